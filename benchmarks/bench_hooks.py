@@ -19,8 +19,8 @@ from __future__ import annotations
 import argparse
 import time
 
-from pyjsb_highalpha.model import load_script
-from pyjsb_highalpha.simulation import Simulation
+from pyjsb_highalpha.fdm.loading import load_script
+from pyjsb_highalpha.sim.runner import Simulation
 
 DURATION = 60.0
 

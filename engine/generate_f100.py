@@ -67,7 +67,7 @@ _SOURCE = ("B. L. Stevens, F. L. Lewis, Aircraft Control and Simulation, 2nd ed.
 
 
 def _err(msg):
-    from pyjsb_highalpha.errors import DataError
+    from pyjsb_highalpha.core.errors import DataError
 
     return DataError(msg)
 
@@ -79,7 +79,7 @@ def read_tables(data_dir=None):
     ----------
     data_dir : path-like or None
         The ``f16-engine`` folder or its parent; default
-        :data:`pyjsb_highalpha.paths.DATA_DIR`.
+        :data:`pyjsb_highalpha.core.paths.DATA_DIR`.
 
     Returns
     -------
@@ -92,7 +92,7 @@ def read_tables(data_dir=None):
     DataError
         Folder or file missing, malformed or inconsistent axes.
     """
-    from pyjsb_highalpha.paths import find_data
+    from pyjsb_highalpha.core.paths import find_data
 
     folder = find_data("f16-engine", Path(data_dir) if data_dir is not None else None)
     out = {}
@@ -412,7 +412,7 @@ def main(argv=None) -> int:
     ap.add_argument("data", nargs="?", default=None, help="f16-engine data folder (default: the shared data folder)")
     ap.add_argument("--out-root", default=None, help="JSBSim root to write into (default: this checkout)")
     args = ap.parse_args(argv)
-    from pyjsb_highalpha.errors import HighAlphaError
+    from pyjsb_highalpha.core.errors import HighAlphaError
 
     try:
         for p in generate(args.data, args.out_root):

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from importlib import import_module
 
-from .paths import ROOT, DATA_DIR, find_aircraft, find_script
+from pyjsb_highalpha.core.paths import ROOT, DATA_DIR, find_aircraft, find_script
 
 __version__ = "0.1.0"
 
@@ -23,7 +23,7 @@ __all__ = [
     "__version__",
 ]
 
-_LAZY = {"Simulation": "simulation", "Result": "simulation"}
+_LAZY = {"Simulation": "sim.runner", "Result": "sim.runner"}
 
 
 def __getattr__(name):  # lazy: importing the package must not load JSBSim

@@ -1,6 +1,6 @@
 """``python -m pyjsb_highalpha`` -> :func:`pyjsb_highalpha.cli.main`."""
 import sys
 
-from .cli import main
+from pyjsb_highalpha.cli import main
 
 sys.exit(main())

@@ -10,7 +10,7 @@ import zipfile
 import pytest
 
 from pyjsb_highalpha import ROOT
-from pyjsb_highalpha.aero import STATE_COLUMNS, evaluate
+from pyjsb_highalpha.analysis.aero import STATE_COLUMNS, evaluate
 
 COLS = [c for c in STATE_COLUMNS if c != "h-ft"]
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha import ROOT
-from pyjsb_highalpha.simulation import Simulation
+from pyjsb_highalpha.sim.runner import Simulation
 
 
 @pytest.fixture(scope="module", params=["default", None], ids=["hooks", "no-hooks"])

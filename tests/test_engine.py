@@ -15,9 +15,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from pyjsb_highalpha.errors import DataError
-from pyjsb_highalpha.model import load_aircraft
-from pyjsb_highalpha.paths import DATA_DIR, ROOT
+from pyjsb_highalpha.core.errors import DataError
+from pyjsb_highalpha.fdm.loading import load_aircraft
+from pyjsb_highalpha.core.paths import DATA_DIR, ROOT
 
 ENGINE_DATA = DATA_DIR / "f16-engine"
 

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from scipy.interpolate import RegularGridInterpolator
 
-from pyjsb_highalpha.aero import AeroEvaluator
+from pyjsb_highalpha.analysis.aero import AeroEvaluator
 
 TOL = 1e-6
 
@@ -116,7 +116,7 @@ def ev(root):
 
 
 def _has_unsteady(root):
-    from pyjsb_highalpha.model import load_aircraft
+    from pyjsb_highalpha.fdm.loading import load_aircraft
 
     return load_aircraft("f16ha", root).get_property_manager().hasNode("aero/unsteady/enabled")
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha import ROOT
-from pyjsb_highalpha.aero import AeroEvaluator
+from pyjsb_highalpha.analysis.aero import AeroEvaluator
 
 EPS = 1e-4          # deg either side of a seam
 JUMP = 2e-3         # allowed change across 2*EPS (slopes are < 0.1 per deg)

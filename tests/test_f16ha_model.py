@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pyjsb_highalpha.errors import InputError, ModelLoadError, TrimError, UnknownAircraftError
-from pyjsb_highalpha.model import load_aircraft
-from pyjsb_highalpha.trim import RESIDUAL_TOL, trim
+from pyjsb_highalpha.core.errors import InputError, ModelLoadError, TrimError, UnknownAircraftError
+from pyjsb_highalpha.fdm.loading import load_aircraft
+from pyjsb_highalpha.analysis.trim import RESIDUAL_TOL, trim
 
 IXX, IYY, IZZ, IXZ = 9496.0, 55814.0, 63100.0, 982.0
 

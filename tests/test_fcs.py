@@ -20,9 +20,9 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
 
-from pyjsb_highalpha import fcs
-from pyjsb_highalpha.model import load_aircraft
-from pyjsb_highalpha.paths import ROOT
+from pyjsb_highalpha.physics import fcs
+from pyjsb_highalpha.fdm.loading import load_aircraft
+from pyjsb_highalpha.core.paths import ROOT
 
 DT = 1.0 / 120.0
 #: systems that write the FCS's auxiliary inputs every frame: left out of the copy

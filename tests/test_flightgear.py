@@ -32,10 +32,10 @@ jsbsim = pytest.importorskip("jsbsim")
 fdm_v24 = pytest.importorskip("flightgear_python.fdm_v24")
 fdm_struct = fdm_v24.fdm_struct  # the independent decoder
 
-from pyjsb_highalpha import flightgear as fg  # noqa: E402
+from pyjsb_highalpha.io.flightgear import _all as fg  # noqa: E402
 from pyjsb_highalpha.cli import main  # noqa: E402
-from pyjsb_highalpha.errors import HighAlphaError, InputError  # noqa: E402
-from pyjsb_highalpha.model import logger, new_fdm  # noqa: E402
+from pyjsb_highalpha.core.errors import HighAlphaError, InputError  # noqa: E402
+from pyjsb_highalpha.fdm.loading import logger, new_fdm  # noqa: E402
 
 STOCK_ROOT = Path(jsbsim.get_default_root_dir())
 DT = 1.0 / 120.0

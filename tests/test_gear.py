@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pyjsb_highalpha.model import load_aircraft
-from pyjsb_highalpha.paths import ROOT
+from pyjsb_highalpha.fdm.loading import load_aircraft
+from pyjsb_highalpha.core.paths import ROOT
 
 DT = 1.0 / 120.0
 W = 20500.0            # lbf

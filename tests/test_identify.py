@@ -1,4 +1,4 @@
-"""Identification (pyjsb_highalpha.identify): known parameters from noisy synthetic data."""
+"""Identification (pyjsb_highalpha.analysis.identify): known parameters from noisy synthetic data."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha.cli import main
-from pyjsb_highalpha.errors import InputError
-from pyjsb_highalpha.identify import (fit_harmonic, fit_rig_files, fit_time_history, harmonic_response,
+from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.analysis.identify import (fit_harmonic, fit_rig_files, fit_time_history, harmonic_response,
                                       simulate_channel)
 
 TROOT = Path(__file__).resolve().parent

@@ -7,10 +7,10 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from pyjsb_highalpha.errors import DataError, InputError
-from pyjsb_highalpha.metrics import (DeepStallCriterion, NormalBand, SpinCriterion, flight_metrics,
+from pyjsb_highalpha.core.errors import DataError, InputError
+from pyjsb_highalpha.analysis.metrics import (DeepStallCriterion, NormalBand, SpinCriterion, flight_metrics,
                                      format_metrics, load_table, time_above)
-from pyjsb_highalpha.paths import ROOT
+from pyjsb_highalpha.core.paths import ROOT
 
 
 def base(t):

@@ -1,5 +1,5 @@
 """Anti-spin parachute: systems/antispin-chute.xml, aircraft/f16ha/chute.xml,
-pyjsb_highalpha.parachute and pyjsb_highalpha.chute_size.
+pyjsb_highalpha.physics.parachute and pyjsb_highalpha.analysis.chute_size.
 
 Expectations are analytic (rotation about a principal axis, the exact
 relaxation law, the closed forms of eqs. 2-3) or independent numpy
@@ -21,12 +21,12 @@ from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 import pyjsb_highalpha as pkg
-from pyjsb_highalpha import chute_size as cs
-from pyjsb_highalpha import parachute as pc
+from pyjsb_highalpha.analysis import chute_size as cs
+from pyjsb_highalpha.physics import parachute as pc
 from pyjsb_highalpha.cli import main
-from pyjsb_highalpha.errors import InputError
-from pyjsb_highalpha.model import load_aircraft
-from pyjsb_highalpha.simulation import Simulation
+from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.fdm.loading import load_aircraft
+from pyjsb_highalpha.sim.runner import Simulation
 
 HERE = Path(__file__).resolve().parent
 DT = 1.0 / 120.0
@@ -557,7 +557,7 @@ def test_chute_size_cli_bad_input(capsys):
 
 
 def test_spin_state_before_is_a_window_mean():
-    from pyjsb_highalpha.simulation import Result
+    from pyjsb_highalpha.sim.runner import Result
 
     t = np.arange(0.0, 20.0, 0.5)
     cols = ["simulation/sim-time-sec"] + list(cs._SPIN_PROPS.values()) + ["moments/n-aero-lbsft"]
@@ -574,7 +574,7 @@ def test_chute_size_end_to_end_on_the_tripod(troot, tmp_path, capsys, monkeypatc
     # axis (roll and pitch inertias huge): only the chute's yaw damping slows it.  "Recovered":
     # |r| < 0.5 rad/s for 2 s within 5 s of deployment (alpha is not aerodynamic here).
     script = troot / "scripts" / "tripod_spin.xml"
-    monkeypatch.setattr(pkg.paths, "ROOT", troot)
+    monkeypatch.setattr(pkg.core.paths, "ROOT", troot)
     crit = cs.RecoveryCriteria(alpha_max_deg=180.0, r_max_rps=0.5)
     run_case = cs.make_run_case(script, cd0=0.55, line_length_ft=45.0, recover_within_s=5.0, deploy_at_s=2.0,
                                 criteria=crit, root=troot)

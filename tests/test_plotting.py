@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha.cli import main
-from pyjsb_highalpha.errors import InputError
-from pyjsb_highalpha.plotting import (LAYOUTS, geodetic_to_local_ft, plot_compare, plot_time_history,
+from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.io.plots._all import (LAYOUTS, geodetic_to_local_ft, plot_compare, plot_time_history,
                                       plot_trajectory_3d, required_columns)
 
 CORE = ["simulation/sim-time-sec", "aero/alpha-deg", "aero/beta-deg", "velocities/p-rad_sec",

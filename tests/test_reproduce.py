@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha.cli import main
-from pyjsb_highalpha.reproduce import (FIGURES, ROCK_INHIBIT, ROCK_START, SweepResult, recovery_start_from_script,
+from pyjsb_highalpha.apps.reproduce import (FIGURES, ROCK_INHIBIT, ROCK_START, SweepResult, recovery_start_from_script,
                                        run_figure, sweep_recovery_time)
 
 STOCK_ROOT = Path(jsbsim.get_default_root_dir())
@@ -187,7 +187,7 @@ def test_cli_list_and_unknown_figure(capsys, tmp_path):
 
 
 def test_diverged_run_counts_as_failed_case(c172_script):
-    from pyjsb_highalpha.simulation import Result
+    from pyjsb_highalpha.sim.runner import Result
 
     good = synthetic_runner()
 
@@ -206,7 +206,7 @@ def test_diverged_run_counts_as_failed_case(c172_script):
 
 
 def test_runner_exception_becomes_one_line_error(tmp_path, c172_script):
-    from pyjsb_highalpha.errors import HighAlphaError
+    from pyjsb_highalpha.core.errors import HighAlphaError
 
     def runner(script, ov):
         raise RuntimeError("Trim\nFailed")
@@ -216,9 +216,9 @@ def test_runner_exception_becomes_one_line_error(tmp_path, c172_script):
 
 
 def test_default_runner_runs_the_project_simulation(tmp_path):
-    from pyjsb_highalpha.metrics import flight_metrics
-    from pyjsb_highalpha.paths import ROOT
-    from pyjsb_highalpha.reproduce import default_runner
+    from pyjsb_highalpha.analysis.metrics import flight_metrics
+    from pyjsb_highalpha.core.paths import ROOT
+    from pyjsb_highalpha.apps.reproduce import default_runner
 
     if not (ROOT / "aircraft" / "f16ha" / "init_cobra.xml").is_file():
         pytest.skip("f16ha initial condition init_cobra not available")

@@ -1,4 +1,4 @@
-"""Virtual rigs (pyjsb_highalpha.rig) on the gk-tripod test aircraft."""
+"""Virtual rigs (pyjsb_highalpha.analysis.rig) on the gk-tripod test aircraft."""
 from __future__ import annotations
 
 import math
@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha.cli import main
-from pyjsb_highalpha.errors import InputError
-from pyjsb_highalpha.rig import Rig, first_harmonic
+from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.analysis.rig import Rig, first_harmonic
 
 TROOT = Path(__file__).resolve().parent
 CBAR, SPAN, V = 5.0, 10.0, 300.0

@@ -4,7 +4,7 @@ Every script runs once (module-scoped fixtures) with the default hooks and
 the physics each one claims in its header is checked on the record, plus a
 variant with pitch rocking inhibited (``systems/sprs/rocking-inhibit`` = 1)
 that shows the trapped regime persists without it.  Independent checks: the
-static pitching moment of the aerodynamic tables (``pyjsb_highalpha.aero``)
+static pitching moment of the aerodynamic tables (``pyjsb_highalpha.analysis.aero``)
 predicts the deep-stall trim alpha, and the recorded heading follows the
 Euler kinematics of the recorded body rates during the spin.
 """
@@ -18,9 +18,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pyjsb_highalpha import ROOT, Simulation
-from pyjsb_highalpha.metrics import flight_metrics
-from pyjsb_highalpha.reproduce import recovery_start_from_script
+from pyjsb_highalpha import ROOT
+from pyjsb_highalpha import Simulation
+from pyjsb_highalpha.analysis.metrics import flight_metrics
+from pyjsb_highalpha.apps.reproduce import recovery_start_from_script
 
 SCRIPTS = ROOT / "scripts"
 TRAINING = sorted((SCRIPTS / "training").glob("*.xml"))
@@ -89,7 +90,7 @@ def test_deep_stall_trapped_at_full_nose_down_tail(deep_stall):
 
 def test_deep_stall_trim_alpha_matches_static_cm(deep_stall):
     """Independent: the static Cm(alpha) at tail +25 deg, cg 0.40, has a stable zero inside the trapped band."""
-    from pyjsb_highalpha.aero import cm_alpha_family
+    from pyjsb_highalpha.analysis.aero import cm_alpha_family
 
     alpha = np.arange(30.0, 80.01, 1.0)
     cm = np.asarray(cm_alpha_family("f16ha", xcg=0.40, elevators=(25.0,), alpha=alpha)["Cm"])
@@ -271,7 +272,7 @@ def _tmp_root(tmp_path, scripts):
 
 
 def test_training_runner_resumes_reports_failures(tmp_path):
-    from pyjsb_highalpha import training
+    from pyjsb_highalpha.apps import training
 
     good = SCRIPTS / "training" / "td10_deep_stall_rocking.xml"
     root = _tmp_root(tmp_path, [good])

@@ -10,10 +10,10 @@ import jsbsim
 import numpy as np
 import pytest
 
-from pyjsb_highalpha import properties as P
-from pyjsb_highalpha.errors import ModelLoadError, UnknownPropertyError, UnknownScriptError
-from pyjsb_highalpha.hooks import Hook
-from pyjsb_highalpha.simulation import RECORDED, Result, Simulation
+from pyjsb_highalpha.core import properties as P
+from pyjsb_highalpha.core.errors import ModelLoadError, UnknownPropertyError, UnknownScriptError
+from pyjsb_highalpha.sim.hooks import Hook
+from pyjsb_highalpha.sim.runner import RECORDED, Result, Simulation
 
 STOCK = Path(jsbsim.get_default_root_dir())
 P.declare("test/hook/x", "1", "test hook state", owner="tests")

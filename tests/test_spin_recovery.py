@@ -17,8 +17,8 @@ import math
 import numpy as np
 import pytest
 
-from pyjsb_highalpha.model import new_fdm
-from pyjsb_highalpha.paths import DATA_DIR, ROOT
+from pyjsb_highalpha.fdm.loading import new_fdm
+from pyjsb_highalpha.core.paths import DATA_DIR, ROOT
 
 DT = 1.0 / 120.0
 SPIN = dict(alpha=60.0, p=0.0, q=0.05, r=1.0, vt=250.0)      # flat-spin-like state

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pyjsb_highalpha.simulation import Simulation
+from pyjsb_highalpha.sim.runner import Simulation
 
 R_EARTH_FT = 20925646.0
 

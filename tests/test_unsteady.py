@@ -1,4 +1,4 @@
-"""Goman-Khrabrov hook (pyjsb_highalpha.unsteady) on the gk-tripod test aircraft.
+"""Goman-Khrabrov hook (pyjsb_highalpha.physics.unsteady) on the gk-tripod test aircraft.
 
 Every expectation is an analytic solution or an independent numpy
 recomputation; the model is evaluated through JSBSim plus the hook by the
@@ -12,11 +12,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pyjsb_highalpha.errors import DivergenceError, HookError
-from pyjsb_highalpha.hooks import default_hooks
-from pyjsb_highalpha.model import load_aircraft
-from pyjsb_highalpha.rig import Rig
-from pyjsb_highalpha.unsteady import UnsteadyAero, discover_channels, exp_step
+from pyjsb_highalpha.core.errors import DivergenceError, HookError
+from pyjsb_highalpha.sim.hooks import default_hooks
+from pyjsb_highalpha.fdm.loading import load_aircraft
+from pyjsb_highalpha.analysis.rig import Rig
+from pyjsb_highalpha.physics.unsteady import UnsteadyAero, discover_channels, exp_step
 
 TROOT = Path(__file__).resolve().parent          # tests/ holds aircraft/gk-tripod
 V = 300.0
@@ -276,7 +276,7 @@ import importlib.util
 
 from lxml import etree
 
-from pyjsb_highalpha.paths import DATA_DIR, ROOT
+from pyjsb_highalpha.core.paths import DATA_DIR, ROOT
 
 _spec = importlib.util.spec_from_file_location("f16ha_unsteady_design", ROOT / "aircraft" / "f16ha" / "unsteady_design.py")
 design = importlib.util.module_from_spec(_spec)

@@ -75,7 +75,7 @@ from pathlib import Path
 import numpy as np
 from lxml import etree
 
-from pyjsb_highalpha.jsbsim_xml import element, fmt, function, prop, value
+from pyjsb_highalpha.fdm.xmlbuild import element, fmt, function, prop, value
 
 HERE = Path(__file__).resolve().parent
 OUT = HERE / "f16ha-aero.xml"

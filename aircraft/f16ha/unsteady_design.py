@@ -4,7 +4,7 @@
 :func:`aero_elements`; the returned elements are spliced into
 ``f16ha-aero.xml`` (``"functions"`` after the static top-level functions,
 ``"axes"`` at the end of each axis).  The hook that integrates the states is
-``pyjsb_highalpha.unsteady.UnsteadyAero``; the full reasoning is in
+``pyjsb_highalpha.physics.unsteady.UnsteadyAero``; the full reasoning is in
 ``docs/unsteady.md``.  All names below are the JSBSim properties created.
 
 Model (Goman, Khramtsovsky & Shapiro, TsAGI 2001, eqs. 4-5)
@@ -76,7 +76,7 @@ from __future__ import annotations
 import math
 
 
-from pyjsb_highalpha.jsbsim_xml import element, function, prop, value
+from pyjsb_highalpha.fdm.xmlbuild import element, function, prop, value
 
 __all__ = ["aero_elements", "CHANNELS", "ATT_FIT", "STATIC0", "NASA_ALPHA", "LAT_ATT", "WINDOW", "ASYM_SHAPE", "ASYM_TAU", "window", "asym_shape"]
 

@@ -21,12 +21,12 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from . import fcs
-from . import properties as P
-from .aero import XCG
-from .errors import InputError, TrimError
-from .model import load_aircraft
-from .paths import ROOT
+from pyjsb_highalpha.physics import fcs
+from pyjsb_highalpha.core import properties as P
+from pyjsb_highalpha.analysis.aero import XCG
+from pyjsb_highalpha.core.errors import InputError, TrimError
+from pyjsb_highalpha.fdm.loading import load_aircraft
+from pyjsb_highalpha.core.paths import ROOT
 
 __all__ = ["TrimResult", "trim", "add_arguments", "command", "RESIDUAL_TOL"]
 
@@ -122,7 +122,7 @@ def trim(aircraft: str = "f16ha", *, vt_fps: float, h_ft: float, gamma_deg: floa
         if not (math.isfinite(v) and lo <= v <= hi):
             raise InputError(f"trim: {name} = {v} is outside [{lo:g}, {hi:g}]")
     fdm = load_aircraft(aircraft, root)
-    from .simulation import apply_settings
+    from pyjsb_highalpha.sim.runner import apply_settings
 
     apply_settings(fdm, dict(set or {}))
     pm = fdm.get_property_manager()
@@ -210,7 +210,7 @@ def add_arguments(p):
 
 
 def command(args) -> int:
-    from .cli import parse_set
+    from pyjsb_highalpha.cli import parse_set
 
     res = trim(args.aircraft, vt_fps=args.vt_fps, h_ft=args.h_ft, gamma_deg=args.gamma_deg, xcg=args.xcg,
                set=parse_set(args.set))

@@ -4,7 +4,7 @@
 >>> res = sim.run()                                   # doctest: +SKIP
 >>> res["aero/alpha-deg"].max(), res.final["velocities/vt-fps"]   # doctest: +SKIP
 
-Frame scheme (see :mod:`pyjsb_highalpha.hooks`): the hook outputs of the
+Frame scheme (see :mod:`pyjsb_highalpha.sim.hooks`): the hook outputs of the
 current state are held over the frame, JSBSim advances one step ``dt``, each
 hook advances its states over the same step with inputs sampled at both ends
 (Heun, second order in the hook state; the airframe/hook coupling is first
@@ -28,11 +28,11 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from . import properties as P
-from .errors import DivergenceError, HighAlphaError, InputError, UnknownPropertyError
-from .hooks import Hook, make_hooks
-from .model import load_aircraft, load_script, logger
-from .paths import ROOT
+from pyjsb_highalpha.core import properties as P
+from pyjsb_highalpha.core.errors import DivergenceError, HighAlphaError, InputError, UnknownPropertyError
+from pyjsb_highalpha.sim.hooks import Hook, make_hooks
+from pyjsb_highalpha.fdm.loading import load_aircraft, load_script, logger
+from pyjsb_highalpha.core.paths import ROOT
 
 __all__ = ["RECORDED", "Event", "Result", "Simulation", "apply_settings", "add_arguments", "command"]
 
@@ -142,14 +142,14 @@ class Result:
 
     def to_csv(self, path) -> Path:
         """Write the CSV (header = property names), atomically."""
-        from .csvio import write_csv
+        from pyjsb_highalpha.core.csvio import write_csv
 
         return write_csv(path, self.as_dict())
 
     @classmethod
     def from_csv(cls, path) -> "Result":
         """Read a CSV written by :meth:`to_csv` (errors name the file and row)."""
-        from .metrics import load_table
+        from pyjsb_highalpha.analysis.metrics import load_table
 
         cols = load_table(Path(path))
         data = np.column_stack([cols[c] for c in cols]) if cols else np.empty((0, 0))
@@ -241,12 +241,12 @@ class Simulation:
         self.dt = self.fdm.get_delta_t()
         self._fg = None
         if flightgear:
-            from . import flightgear as fg
+            from pyjsb_highalpha.io.flightgear import _all as fg
 
             self._fg = fg.attach_live_output(self.fdm, flightgear, fg_rate)   # after dt is set
         self._pacer = None
         if realtime:
-            from .flightgear import RealtimePacer
+            from pyjsb_highalpha.io.flightgear._all import RealtimePacer
 
             self._pacer = RealtimePacer(1.0)
         apply_settings(self.fdm, self.settings)
@@ -381,7 +381,7 @@ class Simulation:
         for et, name in lg.events[n_ev:]:
             self._events.append(Event(et, name, "script event"))
         if self.script is not None:
-            from .scripts import script_events
+            from pyjsb_highalpha.fdm.scripts import script_events
 
             for name, et in script_events(self.script):
                 if math.isfinite(et) and et <= t + 1e-9 and not any(e.name == name for e in self._events):
@@ -392,7 +392,7 @@ class Simulation:
                       error=error, source=self.source, settings=dict(self.settings))
 
     def _script_end(self) -> float:
-        from .scripts import script_end_time
+        from pyjsb_highalpha.fdm.scripts import script_end_time
 
         return script_end_time(self.script)
 
@@ -416,7 +416,7 @@ def add_arguments(p):
 
 
 def command(args) -> int:
-    from .cli import parse_set
+    from pyjsb_highalpha.cli import parse_set
 
     settings = parse_set(args.set)
     sim = Simulation.from_script(args.script, hooks=None if args.no_hooks else "default", set=settings,
@@ -426,7 +426,7 @@ def command(args) -> int:
     out = args.out or Path(Path(sim.source).stem + ".csv")
     res.to_csv(out)
     if args.plot:                      # every file first, then the report
-        from .plotting import plot_time_history
+        from pyjsb_highalpha.io.plots._all import plot_time_history
 
         plot_time_history(res.as_dict(), layout="paper", out=args.plot, title=Path(sim.source).stem)
     print(f"wrote {out}: {len(res)} samples x {len(res.columns)} properties, "
@@ -436,7 +436,7 @@ def command(args) -> int:
     for ev in res.events:
         print(f"  event t = {ev.time:8.3f} s  {ev.name}")
     if not args.quiet:
-        from .metrics import flight_metrics, format_metrics
+        from pyjsb_highalpha.analysis.metrics import flight_metrics, format_metrics
 
         print(format_metrics(flight_metrics(res.as_dict())))
     if not res.ok:

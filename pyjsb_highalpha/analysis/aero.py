@@ -25,11 +25,11 @@ from typing import Iterable, Mapping
 
 import numpy as np
 
-from . import properties as P
-from .errors import InputError
-from .csvio import read_table, write_csv
-from .model import load_aircraft
-from .paths import ROOT
+from pyjsb_highalpha.core import properties as P
+from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.core.csvio import read_table, write_csv
+from pyjsb_highalpha.fdm.loading import load_aircraft
+from pyjsb_highalpha.core.paths import ROOT
 
 __all__ = ["STATE_COLUMNS", "COEFFICIENTS", "SURFACE_OVERRIDE", "SURFACE_OVERRIDES", "XCG", "IC", "AeroEvaluator", "AeroTable", "evaluate",
            "read_states_csv", "cm_alpha_family", "plot_cm_alpha", "plot_extension", "add_arguments", "command"]
@@ -384,7 +384,7 @@ def add_arguments(p):
 
 
 def command(args) -> int:
-    from .cli import parse_set
+    from pyjsb_highalpha.cli import parse_set
 
     if not args.states and not args.plot and not args.plot_extension:
         raise InputError("nothing to do: give --states IN.csv --out OUT.csv, --plot FILE.png or --plot-extension")

@@ -37,7 +37,7 @@ from typing import Mapping
 
 import numpy as np
 
-from .errors import DataError, InputError
+from pyjsb_highalpha.core.errors import DataError, InputError
 
 __all__ = [
     "TIME",
@@ -106,7 +106,7 @@ def load_table(source) -> dict[str, np.ndarray]:
 
 
 def _read_csv(path: Path) -> dict[str, np.ndarray]:
-    from .csvio import read_columns
+    from pyjsb_highalpha.core.csvio import read_columns
 
     return read_columns(path, error=DataError)
 

@@ -17,7 +17,7 @@ from pathlib import Path
 
 from lxml import etree
 
-from .errors import ModelLoadError
+from pyjsb_highalpha.core.errors import ModelLoadError
 
 __all__ = ["ScriptInfo", "read_script", "script_end_time", "script_events"]
 

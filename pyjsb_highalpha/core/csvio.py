@@ -16,7 +16,7 @@ from typing import Iterable, Mapping
 
 import numpy as np
 
-from .errors import InputError
+from pyjsb_highalpha.core.errors import InputError
 
 __all__ = ["CsvTable", "read_table", "read_columns", "write_csv"]
 

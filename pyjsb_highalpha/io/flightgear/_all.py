@@ -53,9 +53,9 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from . import properties as P
-from .errors import InputError, ModelLoadError
-from .properties import CORE
+from pyjsb_highalpha.core import properties as P
+from pyjsb_highalpha.core.errors import InputError, ModelLoadError
+from pyjsb_highalpha.core.properties import CORE
 
 __all__ = [
     "FG_NET_FDM_VERSION",
@@ -97,12 +97,12 @@ DEFAULT_RATE_HZ = 30.0
 _JSBSIM_MAX_RATE_HZ = 1000.0
 
 #: Output-directive template shipped with the package.
-TEMPLATE: Path = Path(str(resources.files("pyjsb_highalpha") / "data" / "flightgear_output.xml"))
+TEMPLATE: Path = Path(str(resources.files("pyjsb_highalpha.io.flightgear") / "data" / "flightgear_output.xml"))
 
 #: Surface travel used to normalise recorded deflections (deg) to FGNetFDM's
 #: -1..1 when the CSV has no ``*-pos-norm`` column: stabilator +-25, aileron
 #: +-21.5, rudder +-30, leading-edge flap 0..25 deg (UMN/NASA TP-1538 F-16
-#: limits, see the README of the raw data folder, pyjsb_highalpha.paths.DATA_DIR).
+#: limits, see the README of the raw data folder, pyjsb_highalpha.core.paths.DATA_DIR).
 SURFACE_LIMITS_DEG: dict[str, float] = {"elevator": 25.0, "aileron": 21.5, "rudder": 30.0, "lef": 25.0}
 
 FT_TO_M = 0.3048  #: exact, international foot
@@ -114,7 +114,7 @@ DEG = math.pi / 180.0
 # properties read from recorded CSV columns (declared once; CORE ones reused)
 
 
-from . import fcs  # noqa: E402  (the FCS module declares the surface, throttle, thrust and gear properties)
+from pyjsb_highalpha.physics import fcs  # noqa: E402  (the FCS module declares the surface, throttle, thrust and gear properties)
 
 def _d(name, unit, meaning, bounds=None):
     return P.declare(name, unit, meaning, bounds, owner="flightgear")
@@ -504,7 +504,7 @@ def read_recording(path) -> Recording:
         if missing:
             raise InputError(f"{path}: cannot replay, missing column(s) {', '.join(missing)} "
                              f"({len(missing)} of the {len(REPLAY_REQUIRED_COLUMNS)} required, "
-                             f"see pyjsb_highalpha.flightgear.REPLAY_REQUIRED_COLUMNS)")
+                             f"see pyjsb_highalpha.io.flightgear._all.REPLAY_REQUIRED_COLUMNS)")
         wanted = [c for c in REPLAY_REQUIRED_COLUMNS + REPLAY_OPTIONAL_COLUMNS if c in index]
         cols = [index[c] for c in wanted]
         required = [c in REPLAY_REQUIRED_COLUMNS for c in wanted]

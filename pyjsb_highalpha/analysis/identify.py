@@ -3,7 +3,7 @@
 Two kinds of data:
 
 Forced oscillation at several reduced frequencies (:func:`fit_harmonic`, :func:`fit_rig_files`)
-    The in-phase and out-of-phase derivatives (:mod:`pyjsb_highalpha.rig`)
+    The in-phase and out-of-phase derivatives (:mod:`pyjsb_highalpha.analysis.rig`)
     of a linear(ised) channel follow the closed-form frequency response of
     eqs. 4-5 (TsAGI 2001) with ``s = i k`` (k = w cbar/2V)::
 
@@ -37,7 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError
+from pyjsb_highalpha.core.errors import InputError
 
 __all__ = ["FitResult", "harmonic_response", "fit_harmonic", "fit_time_history", "simulate_channel",
            "harmonics_from_rig_csv", "fit_rig_files", "add_arguments", "command"]
@@ -343,7 +343,7 @@ def add_arguments(parser) -> None:
 
 
 def command(args) -> int:
-    from .cli import parse_set
+    from pyjsb_highalpha.cli import parse_set
 
     fixed = parse_set(args.fix)
     if args.history:

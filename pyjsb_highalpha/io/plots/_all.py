@@ -36,8 +36,8 @@ from typing import Sequence
 
 import numpy as np
 
-from .errors import InputError
-from .metrics import TIME, load_table, require_columns
+from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.analysis.metrics import TIME, load_table, require_columns
 
 __all__ = [
     "Series",
@@ -205,7 +205,7 @@ def plot_time_history(source, layout: str = "paper", out=None, *, labels: Sequen
     Parameters
     ----------
     source : path, DataFrame, mapping, Result, or a list of them
-        The recorded run(s); see :func:`pyjsb_highalpha.metrics.load_table`.
+        The recorded run(s); see :func:`pyjsb_highalpha.analysis.metrics.load_table`.
         With several runs, each gets one line style (``labels`` name them).
     layout : {"paper", "compact", "compare"}
         Panel layout (see the module docstring).

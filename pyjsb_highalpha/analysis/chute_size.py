@@ -29,7 +29,7 @@ Steady-state estimate (reported beside): in the spin just before deployment
 (alpha, beta, V, omega, rho and the aerodynamic yawing moment averaged over
 ``--estimate-window-s`` seconds before ``TD`` of a baseline run without the
 chute: a developed spin oscillates),
-the chute loads of :func:`pyjsb_highalpha.parachute.steady_spin_chute_moments`
+the chute loads of :func:`pyjsb_highalpha.physics.parachute.steady_spin_chute_moments`
 are linear in S.  The estimate is the area whose anti-spin yawing moment
 equals the aerodynamic yawing moment in the spin direction plus the moment
 that stops the yaw rate within T at constant deceleration::
@@ -49,7 +49,7 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from .errors import HighAlphaError, InputError
+from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 
 __all__ = [
     "RecoveryCriteria",
@@ -281,7 +281,7 @@ def steady_state_estimate(spin: Mapping[str, float], *, cd0: float, line_length_
     r_p_ft : array_like (3,), optional
         Attachment arm (default f16ha).
     """
-    from .parachute import steady_spin_chute_moments, wake_factor
+    from pyjsb_highalpha.physics.parachute import steady_spin_chute_moments, wake_factor
 
     t = float(recover_within_s)
     if not (math.isfinite(t) and t > 0):
@@ -313,8 +313,8 @@ def make_run_case(script, *, cd0: float, line_length_ft: float, recover_within_s
                   deploy_at_s: float | None = None, criteria: RecoveryCriteria = RecoveryCriteria(),
                   settings: Mapping[str, float] | None = None, root=None) -> Callable[[float], RecoveryOutcome]:
     """A ``run_case(area)`` that simulates ``script`` with :class:`pyjsb_highalpha.Simulation`."""
-    from .paths import ROOT
-    from .simulation import Simulation
+    from pyjsb_highalpha.core.paths import ROOT
+    from pyjsb_highalpha.sim.runner import Simulation
 
     root = ROOT if root is None else root
     base = dict(settings or {})
@@ -365,8 +365,8 @@ def spin_state_before(result, deploy_time_s: float, window_s: float = 5.0):
 
 def _spin_before(script, deploy_at_s, settings, root, window_s):
     """Spin state and aero yaw moment before deployment, from a run without the chute."""
-    from .paths import ROOT
-    from .simulation import Simulation
+    from pyjsb_highalpha.core.paths import ROOT
+    from pyjsb_highalpha.sim.runner import Simulation
 
     s = dict(settings or {})
     s["systems/chute/fitted"] = 0.0
@@ -384,8 +384,8 @@ def _spin_before(script, deploy_at_s, settings, root, window_s):
 
 def _script_deploy_time(script, settings):
     """The script's own deployment time (``systems/chute/deploy-at-s`` >= 0), or None."""
-    from .model import load_script
-    from .simulation import apply_settings
+    from pyjsb_highalpha.fdm.loading import load_script
+    from pyjsb_highalpha.sim.runner import apply_settings
 
     fdm, _ = load_script(script)
     apply_settings(fdm, settings)
@@ -415,7 +415,7 @@ def add_arguments(p):
 
 
 def command(args) -> int:
-    from .cli import parse_set
+    from pyjsb_highalpha.cli import parse_set
 
     for name in ("cd", "line_length_ft", "recover_within_s"):
         v = getattr(args, name)

@@ -37,9 +37,9 @@ from typing import Sequence
 
 import numpy as np
 
-from .errors import HookError, InputError
-from .hooks import Hook, register_hook
-from .properties import bind, declare
+from pyjsb_highalpha.core.errors import HookError, InputError
+from pyjsb_highalpha.sim.hooks import Hook, register_hook
+from pyjsb_highalpha.core.properties import bind, declare
 
 __all__ = [
     "CHUTE",
@@ -72,7 +72,7 @@ F16HA_ATTACH_IN = (550.0, 0.0, 30.0)
 #: f16ha nominal centre of gravity (structural, in), 0.30 cbar.
 F16HA_CG_IN = (330.75, 0.0, 0.0)
 
-_OWNER = "pyjsb_highalpha.parachute"
+_OWNER = "pyjsb_highalpha.physics.parachute"
 
 
 def _d(name, unit, meaning, bounds=None):
@@ -383,7 +383,7 @@ def steady_line_direction(omega_rps, vc_fps, r_p_ft, l_p_ft, exact: bool = False
 def _wake_table(path: str):
     from lxml import etree
 
-    from .errors import DataError
+    from pyjsb_highalpha.core.errors import DataError
 
     try:
         doc = etree.parse(path)
@@ -405,7 +405,7 @@ def wake_factor(alpha_deg, root=None) -> np.ndarray:
     """
     from pathlib import Path
 
-    from .paths import ROOT
+    from pyjsb_highalpha.core.paths import ROOT
 
     base = Path(ROOT if root is None else root)
     a, f = _wake_table(str(base / "systems" / "antispin-chute.xml"))

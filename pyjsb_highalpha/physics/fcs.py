@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .properties import declare
+from pyjsb_highalpha.core.properties import declare
 
 __all__ = [
     "SurfaceLimits",

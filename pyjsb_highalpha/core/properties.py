@@ -5,7 +5,7 @@ Every property the Python side touches is declared once with :func:`declare`
 at import time; declaring a name twice with a different unit or meaning is an
 error, so the registry stays the one source of truth.  :func:`bind` resolves
 declared properties on a loaded model and raises
-:class:`~pyjsb_highalpha.errors.UnknownPropertyError` if any is missing, so a
+:class:`~pyjsb_highalpha.core.errors.UnknownPropertyError` if any is missing, so a
 typo fails loudly instead of silently creating a property.
 
 Hot code (the per-frame hooks) keeps the :class:`jsbsim.FGPropertyNode`
@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable
 
-from .errors import UnknownPropertyError
+from pyjsb_highalpha.core.errors import UnknownPropertyError
 
 __all__ = ["Prop", "declare", "get", "registry", "bind", "node", "check_bounds", "CORE"]
 
@@ -74,7 +74,7 @@ def get(name: str) -> Prop:
     try:
         return _REGISTRY[name]
     except KeyError:
-        raise KeyError(f"property {name!r} is not declared in pyjsb_highalpha.properties") from None
+        raise KeyError(f"property {name!r} is not declared in pyjsb_highalpha.core.properties") from None
 
 
 def registry() -> dict[str, Prop]:
@@ -86,7 +86,7 @@ def node(fdm, prop, *, who: str = ""):
     """Resolve one declared property to its node on ``fdm``; fail loudly if absent."""
     name = str(prop)
     if name not in _REGISTRY:
-        raise KeyError(f"property {name!r} is not declared in pyjsb_highalpha.properties")
+        raise KeyError(f"property {name!r} is not declared in pyjsb_highalpha.core.properties")
     pm = fdm.get_property_manager()
     n = pm.get_node(name, False) if pm.hasNode(name) else None
     if n is None:
@@ -102,7 +102,7 @@ def bind(fdm, props: Iterable, *, who: str = "") -> list:
     for p in props:
         name = str(p)
         if name not in _REGISTRY:
-            raise KeyError(f"property {name!r} is not declared in pyjsb_highalpha.properties")
+            raise KeyError(f"property {name!r} is not declared in pyjsb_highalpha.core.properties")
         n = pm.get_node(name, False) if pm.hasNode(name) else None
         if n is None:
             missing.append(name)
@@ -115,10 +115,10 @@ def bind(fdm, props: Iterable, *, who: str = "") -> list:
 
 
 def check_bounds(name: str, value: float) -> None:
-    """Raise :class:`~pyjsb_highalpha.errors.InputError` if ``value`` is outside the declared bounds."""
+    """Raise :class:`~pyjsb_highalpha.core.errors.InputError` if ``value`` is outside the declared bounds."""
     import math
 
-    from .errors import InputError
+    from pyjsb_highalpha.core.errors import InputError
 
     p = _REGISTRY.get(name)
     if not math.isfinite(value):

@@ -5,7 +5,7 @@ aerodynamics states, the parachute static line, ...).  It
 
 1. **binds** once to a loaded model (:meth:`Hook.bind`), resolving the
    property nodes it reads and writes through
-   :func:`pyjsb_highalpha.properties.bind` -- an unknown property fails loudly;
+   :func:`pyjsb_highalpha.core.properties.bind` -- an unknown property fails loudly;
 2. owns **named states** (:attr:`Hook.state_names`, each published as a
    JSBSim property so it is recorded and visible to the XML);
 3. gives their **derivatives** ``dx/dt = f(x, u)`` from inputs ``u`` it reads
@@ -38,7 +38,7 @@ from __future__ import annotations
 import math
 from typing import Sequence
 
-from .errors import DivergenceError
+from pyjsb_highalpha.core.errors import DivergenceError
 
 __all__ = ["Hook", "HOOK_TYPES", "register_hook", "default_hooks", "make_hooks"]
 
@@ -132,7 +132,7 @@ def _import_builtin_hooks() -> None:
     # Modules that define hooks register them on import.
     import importlib
 
-    for mod in ("unsteady", "parachute"):
+    for mod in ("physics.unsteady", "physics.parachute"):
         try:
             importlib.import_module(f"pyjsb_highalpha.{mod}")
         except ModuleNotFoundError as exc:  # module not written yet

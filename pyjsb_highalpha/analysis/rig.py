@@ -50,11 +50,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError
-from .model import load_aircraft
-from .paths import ROOT
-from .properties import CORE, bind, check_bounds
-from .unsteady import ALPHADOT_CMD, ALPHADOT_OVERRIDE, UnsteadyAero, discover_channels
+from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.fdm.loading import load_aircraft
+from pyjsb_highalpha.core.paths import ROOT
+from pyjsb_highalpha.core.properties import CORE, bind, check_bounds
+from pyjsb_highalpha.physics.unsteady import ALPHADOT_CMD, ALPHADOT_OVERRIDE, UnsteadyAero, discover_channels
 
 __all__ = ["Rig", "OscillationResult", "RotaryResult", "Harmonic", "first_harmonic",
            "COEFFICIENTS", "add_arguments", "command"]
@@ -68,7 +68,7 @@ COEFFICIENTS = {
 
 _OWN = "rig"
 # declared once, by the aerodynamics evaluator
-from .aero import IC as _IC, SURFACE_OVERRIDE, SURFACE_OVERRIDES as OVERRIDES  # noqa: E402
+from pyjsb_highalpha.analysis.aero import IC as _IC, SURFACE_OVERRIDE, SURFACE_OVERRIDES as OVERRIDES  # noqa: E402
 
 
 @dataclass
@@ -223,7 +223,7 @@ class RotaryResult:
 
 
 def _write_csv(path, cols: dict) -> Path:
-    from .csvio import write_csv       # one CSV writer for the package (atomic)
+    from pyjsb_highalpha.core.csvio import write_csv       # one CSV writer for the package (atomic)
 
     return write_csv(path, cols)
 
@@ -463,7 +463,7 @@ def add_arguments(parser) -> None:
 
 
 def command(args) -> int:
-    from .cli import parse_set
+    from pyjsb_highalpha.cli import parse_set
 
     rig = Rig(args.aircraft, root=args.root or ROOT, vt_fps=args.vt_fps, altitude_ft=args.altitude_ft,
               sets=parse_set(args.set), surfaces={s: getattr(args, f"{s}_deg") for s in OVERRIDES},

@@ -67,9 +67,9 @@ import math
 import re
 from typing import Sequence
 
-from .errors import DivergenceError, HookError, UnknownPropertyError
-from .hooks import Hook, register_hook
-from .properties import CORE, bind, declare
+from pyjsb_highalpha.core.errors import DivergenceError, HookError, UnknownPropertyError
+from pyjsb_highalpha.sim.hooks import Hook, register_hook
+from pyjsb_highalpha.core.properties import CORE, bind, declare
 
 __all__ = ["UnsteadyAero", "discover_channels", "exp_step", "PREFIX",
            "ENABLED", "HOOK_ACTIVE", "TIME_SCALE", "ALPHA_MIN", "ALPHA_MAX",
@@ -104,7 +104,7 @@ def channel_props(ch: str) -> dict:
     Returns
     -------
     dict
-        ``target``, ``tau``, ``k2``, ``k3``, ``dyn`` -> :class:`~pyjsb_highalpha.properties.Prop`.
+        ``target``, ``tau``, ``k2``, ``k3``, ``dyn`` -> :class:`~pyjsb_highalpha.core.properties.Prop`.
     """
     base = f"{PREFIX}{ch}"
     return {
@@ -130,7 +130,7 @@ def exp_step(x0: float, u0: float, u1: float, h: float) -> float:
     """Exact step of ``dx/ds = (u(s) - x)`` over ``s`` in ``[0, h]`` with ``u`` linear from u0 to u1.
 
     ``h = Lambda dt`` is the step in units of the time constant.  Used by
-    :class:`UnsteadyAero` (inlined there) and by :mod:`pyjsb_highalpha.identify`.
+    :class:`UnsteadyAero` (inlined there) and by :mod:`pyjsb_highalpha.analysis.identify`.
     """
     if h > 1e-6 or h < -1e-6:
         e = math.exp(-h)

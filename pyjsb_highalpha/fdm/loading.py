@@ -12,8 +12,8 @@ from pathlib import Path
 
 import jsbsim
 
-from .errors import ModelLoadError
-from .paths import ROOT, find_aircraft, find_script
+from pyjsb_highalpha.core.errors import ModelLoadError
+from pyjsb_highalpha.core.paths import ROOT, find_aircraft, find_script
 
 __all__ = ["CollectingLogger", "new_fdm", "load_aircraft", "load_script", "logger", "quiet_after_load"]
 

@@ -5,7 +5,7 @@ A registry (:data:`FIGURES`) maps each figure of Goman, Khramtsovsky & Shapiro
 layout, a caption template and the metrics it quotes.  ``pyjsb-highalpha
 reproduce FIGURE|all --out DIR`` runs the scripts, writes ``DIR/<id>.png``, a
 caption ``DIR/<id>.md`` that states what the figure shows with the figures
-measured from the run (:mod:`pyjsb_highalpha.metrics`), and the recorded CSVs.
+measured from the run (:mod:`pyjsb_highalpha.analysis.metrics`), and the recorded CSVs.
 
 Registered figures
 ------------------
@@ -28,14 +28,14 @@ A scenario script states when its recovery action starts by declaring
 ``<property value="T">systems/pilot/recovery-start-s</property>`` in its
 ``<run>`` section (and may use it in its event conditions); the time to recover
 is measured from there.  Without it, the first entry of the recorded SPRS mode
-into 2 or 3 is used (:func:`pyjsb_highalpha.metrics.flight_metrics`).
+into 2 or 3 is used (:func:`pyjsb_highalpha.analysis.metrics.flight_metrics`).
 Variants switch pitch rocking through the spin-recovery system's properties:
 ``systems/sprs/rocking-inhibit`` = 1 (no rocking, whatever the script does) and
 ``systems/sprs/rocking-start-s`` = T (rocking from T until alpha falls below
 ``systems/sprs/exit-alpha-deg``).
 
 Runs go through a *runner*, ``runner(script_path, overrides) -> source``
-returning anything :func:`pyjsb_highalpha.metrics.load_table` reads; the
+returning anything :func:`pyjsb_highalpha.analysis.metrics.load_table` reads; the
 default runs ``pyjsb_highalpha.Simulation.from_script(path).run()`` with the
 overrides applied before the run.  Tests inject their own.
 """
@@ -52,11 +52,11 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
-from .progress import STDERR
-from .errors import HighAlphaError, InputError, ModelLoadError
-from .metrics import FlightMetrics, NormalBand, flight_metrics, format_metrics, load_table
-from .paths import ROOT, find_script
-from .properties import declare
+from pyjsb_highalpha.core.progress import STDERR
+from pyjsb_highalpha.core.errors import HighAlphaError, InputError, ModelLoadError
+from pyjsb_highalpha.analysis.metrics import FlightMetrics, NormalBand, flight_metrics, format_metrics, load_table
+from pyjsb_highalpha.core.paths import ROOT, find_script
+from pyjsb_highalpha.core.properties import declare
 
 __all__ = [
     "FigureSpec",
@@ -102,7 +102,7 @@ class FigureSpec:
         Script name in ``scripts/`` (or a path).
     kind : {"time-history", "trajectory", "compare", "sweep"}
     layout : str
-        Plot layout of :mod:`pyjsb_highalpha.plotting` (not used by sweeps).
+        Plot layout of :mod:`pyjsb_highalpha.io.plots._all` (not used by sweeps).
     caption : str
         Caption template; ``{field}`` of :class:`FlightMetrics` (or, for sweeps,
         ``{cn0_fail}``, ``{values}``) are filled from the measured run; ``None``
@@ -282,7 +282,7 @@ def default_runner(script: Path, overrides: Mapping[str, float]):
     Returns the runner's ``Result`` (a diverged run is returned too, with
     ``status == "diverged"``; :func:`sweep_recovery_time` counts it as failed).
     """
-    from . import Simulation
+    from pyjsb_highalpha import Simulation
 
     return Simulation.from_script(script, set=dict(overrides)).run()
 
@@ -397,7 +397,7 @@ def plot_sweep(sweep: SweepResult, out=None, *, title: str | None = None, xlabel
     """Time to recover against the swept value, one curve per variant; failures marked with x."""
     import matplotlib
 
-    from .plotting import _LINE_STYLES, _STYLE
+    from pyjsb_highalpha.io.plots._all import _LINE_STYLES, _STYLE
 
     with matplotlib.rc_context(_STYLE):
         from matplotlib.figure import Figure
@@ -468,7 +468,7 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
     echo : file, optional
         Where to print the metrics text (``format_metrics``).
     """
-    from .plotting import plot_compare, plot_time_history, plot_trajectory_3d
+    from pyjsb_highalpha.io.plots._all import plot_compare, plot_time_history, plot_trajectory_3d
 
     if isinstance(spec, str):
         if spec not in FIGURES:

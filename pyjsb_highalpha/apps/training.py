@@ -6,7 +6,7 @@ pilot's mistake or by the correct recovery (see ``scripts/training/README.md``
 for the table of flights and their measured outcomes).  This module regenerates
 the recorded time histories with one command::
 
-    python -m pyjsb_highalpha.training [--out DIR] [--force] [--only PATTERN]
+    python -m pyjsb_highalpha.apps.training [--out DIR] [--force] [--only PATTERN]
 
 * every script runs through :class:`pyjsb_highalpha.Simulation` with the
   default hooks (unsteady aerodynamics, yaw asymmetry, chute), and its record
@@ -17,7 +17,7 @@ the recorded time histories with one command::
   ``--force``;
 * a failing flight (load error, divergence) is reported on one line and
   skipped, the others still run; the exit status is 1 if any failed;
-* at the end, a metrics table (:func:`pyjsb_highalpha.metrics.flight_metrics`,
+* at the end, a metrics table (:func:`pyjsb_highalpha.analysis.metrics.flight_metrics`,
   with the recovery time the script declares in
   ``systems/pilot/recovery-start-s``) is printed and written to
   ``DIR/metrics.csv``.
@@ -32,10 +32,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
 
-from .progress import STDERR
-from .errors import HighAlphaError, InputError
-from .paths import ROOT
-from .properties import declare
+from pyjsb_highalpha.core.progress import STDERR
+from pyjsb_highalpha.core.errors import HighAlphaError, InputError
+from pyjsb_highalpha.core.paths import ROOT
+from pyjsb_highalpha.core.properties import declare
 
 __all__ = [
     "SPRS_MODE",
@@ -160,10 +160,10 @@ def training_scripts(root=ROOT, only: str | None = None) -> list[Path]:
 
 def _metrics(csv_path: Path, script: Path):
     try:
-        from .metrics import flight_metrics
+        from pyjsb_highalpha.analysis.metrics import flight_metrics
     except ImportError:                                  # metrics module not installed
         return None
-    from .reproduce import recovery_start_from_script
+    from pyjsb_highalpha.apps.reproduce import recovery_start_from_script
 
     return flight_metrics(csv_path, recovery_start_s=recovery_start_from_script(script))
 
@@ -191,7 +191,7 @@ def run_training(out=DEFAULT_OUT, *, root=ROOT, force: bool = False, only: str |
     -------
     TrainingReport
     """
-    from .simulation import Simulation
+    from pyjsb_highalpha.sim.runner import Simulation
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -272,7 +272,7 @@ def command(args) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m pyjsb_highalpha.training",
+    parser = argparse.ArgumentParser(prog="python -m pyjsb_highalpha.apps.training",
                                      description="regenerate the training database's recorded CSVs")
     add_arguments(parser)
     args = parser.parse_args(argv)

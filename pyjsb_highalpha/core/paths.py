@@ -9,11 +9,11 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from .errors import UnknownAircraftError, UnknownScriptError
+from pyjsb_highalpha.core.errors import UnknownAircraftError, UnknownScriptError
 
 __all__ = ["ROOT", "DATA_DIR", "find_aircraft", "find_script", "find_data", "list_aircraft", "list_scripts"]
 
-_PKG = Path(__file__).resolve().parent
+_PKG = Path(__file__).resolve().parent.parent
 
 
 def _find_root() -> Path:
@@ -71,8 +71,8 @@ def find_script(name_or_path, root: Path = ROOT) -> Path:
 
 
 def find_data(subdir: str, data_dir: Path | None = None) -> Path:
-    """Path of a raw-data folder, or :class:`~pyjsb_highalpha.errors.DataError`."""
-    from .errors import DataError
+    """Path of a raw-data folder, or :class:`~pyjsb_highalpha.core.errors.DataError`."""
+    from pyjsb_highalpha.core.errors import DataError
 
     base = Path(data_dir) if data_dir is not None else DATA_DIR
     path = base / subdir if base.name != subdir else base

@@ -16,8 +16,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-from .errors import DataError
-from .paths import DATA_DIR, ROOT
+from pyjsb_highalpha.core.errors import DataError
+from pyjsb_highalpha.core.paths import DATA_DIR, ROOT
 
 __all__ = ["CONVERTERS", "run_converters", "add_arguments", "command"]
 
@@ -56,7 +56,7 @@ def add_arguments(p):
 
 
 def command(args) -> int:
-    from .errors import InputError
+    from pyjsb_highalpha.core.errors import InputError
 
     unknown = [w for w in args.which if w not in CONVERTERS]
     if unknown:

@@ -2,7 +2,7 @@
 
 Each sub-command lives in the module of its concept, which provides two
 functions: ``add_arguments(parser)`` and ``command(args) -> int``.  Errors
-derived from :class:`~pyjsb_highalpha.errors.HighAlphaError` are printed as
+derived from :class:`~pyjsb_highalpha.core.errors.HighAlphaError` are printed as
 one line ``pyjsb-highalpha <cmd>: error: ...`` with exit status 2.
 """
 from __future__ import annotations
@@ -11,29 +11,29 @@ import argparse
 import importlib
 import sys
 
-from .errors import HighAlphaError
+from pyjsb_highalpha.core.errors import HighAlphaError
 
 __all__ = ["main", "COMMANDS", "parse_set"]
 
 #: sub-command -> (module, one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
-    "run": ("simulation", "run a JSBSim script with the Python hooks, write CSV / plot"),
-    "aero": ("aero", "evaluate aerodynamic coefficients through JSBSim at given states"),
-    "trim": ("trim", "wings-level trimmed flight"),
-    "rig": ("rig", "virtual forced-oscillation / rotary rig"),
-    "identify": ("identify", "fit unsteady-aero time constants to rig or flight data"),
-    "chute-size": ("chute_size", "smallest anti-spin chute that recovers a script's spin"),
-    "replay": ("flightgear", "replay a recorded CSV to FlightGear (FGNetFDM v24)"),
-    "plot": ("plotting", "paper-style figures from a recorded CSV"),
-    "reproduce": ("reproduce", "regenerate the paper's figures from scripts"),
-    "convert": ("convert", "regenerate the aircraft/engine XML from the raw data"),
-    "training": ("training", "regenerate the training database's recorded CSVs"),
+    "run": ("sim.runner", "run a JSBSim script with the Python hooks, write CSV / plot"),
+    "aero": ("analysis.aero", "evaluate aerodynamic coefficients through JSBSim at given states"),
+    "trim": ("analysis.trim", "wings-level trimmed flight"),
+    "rig": ("analysis.rig", "virtual forced-oscillation / rotary rig"),
+    "identify": ("analysis.identify", "fit unsteady-aero time constants to rig or flight data"),
+    "chute-size": ("analysis.chute_size", "smallest anti-spin chute that recovers a script's spin"),
+    "replay": ("io.flightgear._all", "replay a recorded CSV to FlightGear (FGNetFDM v24)"),
+    "plot": ("io.plots._all", "paper-style figures from a recorded CSV"),
+    "reproduce": ("apps.reproduce", "regenerate the paper's figures from scripts"),
+    "convert": ("fdm.convert", "regenerate the aircraft/engine XML from the raw data"),
+    "training": ("apps.training", "regenerate the training database's recorded CSVs"),
 }
 
 
 def parse_set(items) -> dict[str, float]:
     """Parse ``--set PROP=VALUE`` items into a dict (values as floats)."""
-    from .errors import InputError
+    from pyjsb_highalpha.core.errors import InputError
 
     out: dict[str, float] = {}
     for item in items or []:
@@ -52,7 +52,7 @@ def _build_parser(available) -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="pyjsb-highalpha",
         description="High-angle-of-attack flight dynamics on JSBSim (Goman, Khramtsovsky & Shapiro, TsAGI 2001).")
-    from . import __version__
+    from pyjsb_highalpha import __version__
 
     parser.add_argument("--version", action="version", version=f"pyjsb-highalpha {__version__}")
     sub = parser.add_subparsers(dest="cmd", metavar="COMMAND")
