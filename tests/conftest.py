@@ -10,7 +10,7 @@ import pyjsb_highalpha as pkg
 
 #: JSBSim root used by the model tests (override with $PYJSB_TEST_ROOT)
 TEST_ROOT = Path(os.environ.get("PYJSB_TEST_ROOT", pkg.ROOT))
-NASA_DIR = pkg.DATA_DIR / "f16-nasa-tp1538"
+NASA_DIR = pkg.DATA_DIR / "nasa-tp1538"
 ENGINE_DIR = pkg.DATA_DIR / "f16-engine"
 
 

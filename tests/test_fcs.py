@@ -20,7 +20,7 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
 
-from pyjsb_highalpha.physics import fcs
+from pyjsb_highalpha.fdm import fcs
 from pyjsb_highalpha.fdm.loading import load_aircraft
 from pyjsb_highalpha.core.paths import ROOT
 

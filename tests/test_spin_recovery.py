@@ -67,7 +67,7 @@ def first_time(hist, col, value):
 
 
 def nasa(name, shape):
-    path = DATA_DIR / "f16-nasa-tp1538" / name
+    path = DATA_DIR / "nasa-tp1538" / name
     if not path.is_file():
         pytest.skip(f"NASA data not available at {path}")
     return np.loadtxt(path).ravel().reshape(shape)

@@ -422,9 +422,9 @@ def test_design_window_and_asymmetry_shape():
     assert design.asym_shape(40) == 1.0 and design.asym_shape(58) == -1.0 and design.asym_shape(50) == pytest.approx(0, abs=1e-12)
 
 
-@pytest.mark.skipif(not (DATA_DIR / "f16-nasa-tp1538").is_dir(), reason="raw NASA data not available")
+@pytest.mark.skipif(not (DATA_DIR / "nasa-tp1538").is_dir(), reason="raw NASA data not available")
 def test_design_attached_fits_rederived_from_nasa_data():
-    d = DATA_DIR / "f16-nasa-tp1538"
+    d = DATA_DIR / "nasa-tp1538"
     A = np.loadtxt(d / "ALPHA1.dat").ravel()
     B = list(np.loadtxt(d / "BETA1.dat").ravel())
     cz = np.loadtxt(d / "CZ0120_ALPHA1_BETA1_DH1_301.dat").ravel().reshape(5, 19, 20)[2, B.index(0)]

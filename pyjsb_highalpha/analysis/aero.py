@@ -384,7 +384,7 @@ def add_arguments(p):
 
 
 def command(args) -> int:
-    from pyjsb_highalpha.cli import parse_set
+    from pyjsb_highalpha.core.settings import parse_set
 
     if not args.states and not args.plot and not args.plot_extension:
         raise InputError("nothing to do: give --states IN.csv --out OUT.csv, --plot FILE.png or --plot-extension")

@@ -415,7 +415,7 @@ def add_arguments(p):
 
 
 def command(args) -> int:
-    from pyjsb_highalpha.cli import parse_set
+    from pyjsb_highalpha.core.settings import parse_set
 
     for name in ("cd", "line_length_ft", "recover_within_s"):
         v = getattr(args, name)

@@ -343,7 +343,7 @@ def add_arguments(parser) -> None:
 
 
 def command(args) -> int:
-    from pyjsb_highalpha.cli import parse_set
+    from pyjsb_highalpha.core.settings import parse_set
 
     fixed = parse_set(args.fix)
     if args.history:

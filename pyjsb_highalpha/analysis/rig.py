@@ -463,7 +463,7 @@ def add_arguments(parser) -> None:
 
 
 def command(args) -> int:
-    from pyjsb_highalpha.cli import parse_set
+    from pyjsb_highalpha.core.settings import parse_set
 
     rig = Rig(args.aircraft, root=args.root or ROOT, vt_fps=args.vt_fps, altitude_ft=args.altitude_ft,
               sets=parse_set(args.set), surfaces={s: getattr(args, f"{s}_deg") for s in OVERRIDES},

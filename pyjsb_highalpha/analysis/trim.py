@@ -21,7 +21,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from pyjsb_highalpha.physics import fcs
+from pyjsb_highalpha.fdm import fcs
 from pyjsb_highalpha.core import properties as P
 from pyjsb_highalpha.analysis.aero import XCG
 from pyjsb_highalpha.core.errors import InputError, TrimError
@@ -210,7 +210,7 @@ def add_arguments(p):
 
 
 def command(args) -> int:
-    from pyjsb_highalpha.cli import parse_set
+    from pyjsb_highalpha.core.settings import parse_set
 
     res = trim(args.aircraft, vt_fps=args.vt_fps, h_ft=args.h_ft, gamma_deg=args.gamma_deg, xcg=args.xcg,
                set=parse_set(args.set))

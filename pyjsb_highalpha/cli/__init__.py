@@ -1,9 +1,11 @@
 """Command line ``pyjsb-highalpha`` (also ``python -m pyjsb_highalpha``).
 
-Each sub-command lives in the module of its concept, which provides two
-functions: ``add_arguments(parser)`` and ``command(args) -> int``.  Errors
-derived from :class:`~pyjsb_highalpha.core.errors.HighAlphaError` are printed as
-one line ``pyjsb-highalpha <cmd>: error: ...`` with exit status 2.
+One module per sub-command in this package (``cli/run.py``, ``cli/aero.py``,
+...), each with ``add_arguments(parser)`` and ``command(args) -> int``.  Only
+the chosen sub-command's module is imported, so ``--help`` and a run load
+nothing they do not use.  Errors derived from
+:class:`~pyjsb_highalpha.core.errors.HighAlphaError` are printed as one line
+``pyjsb-highalpha <cmd>: error: ...`` with exit status 2.
 """
 from __future__ import annotations
 
@@ -11,79 +13,101 @@ import argparse
 import importlib
 import sys
 
-from pyjsb_highalpha.core.errors import HighAlphaError
-
 __all__ = ["main", "COMMANDS", "parse_set"]
 
-#: sub-command -> (module, one-line help)
+#: sub-command -> (module in pyjsb_highalpha.cli, one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
-    "run": ("sim.runner", "run a JSBSim script with the Python hooks, write CSV / plot"),
-    "aero": ("analysis.aero", "evaluate aerodynamic coefficients through JSBSim at given states"),
-    "trim": ("analysis.trim", "wings-level trimmed flight"),
-    "rig": ("analysis.rig", "virtual forced-oscillation / rotary rig"),
-    "identify": ("analysis.identify", "fit unsteady-aero time constants to rig or flight data"),
-    "chute-size": ("analysis.chute_size", "smallest anti-spin chute that recovers a script's spin"),
-    "replay": ("io.flightgear._all", "replay a recorded CSV to FlightGear (FGNetFDM v24)"),
-    "plot": ("io.plots._all", "paper-style figures from a recorded CSV"),
-    "reproduce": ("apps.reproduce", "regenerate the paper's figures from scripts"),
-    "convert": ("fdm.convert", "regenerate the aircraft/engine XML from the raw data"),
-    "training": ("apps.training", "regenerate the training database's recorded CSVs"),
+    "run": ("run", "run a JSBSim script with the Python hooks, write CSV / plot"),
+    "aero": ("aero", "evaluate aerodynamic coefficients through JSBSim at given states"),
+    "trim": ("trim", "wings-level trimmed flight"),
+    "rig": ("rig", "virtual forced-oscillation / rotary rig"),
+    "identify": ("identify", "fit unsteady-aero time constants to rig or flight data"),
+    "chute-size": ("chute_size", "smallest anti-spin chute that recovers a script's spin"),
+    "replay": ("replay", "replay a recorded CSV to FlightGear (FGNetFDM v24)"),
+    "plot": ("plot", "paper-style figures from a recorded CSV"),
+    "reproduce": ("reproduce", "regenerate the paper's figures from scripts"),
+    "convert": ("convert", "regenerate the aircraft/engine XML from the raw data"),
+    "training": ("training", "regenerate the training database's recorded CSVs"),
 }
 
 
-def parse_set(items) -> dict[str, float]:
-    """Parse ``--set PROP=VALUE`` items into a dict (values as floats)."""
-    from pyjsb_highalpha.core.errors import InputError
+def parse_set(items):
+    """Deprecated alias of :func:`pyjsb_highalpha.core.settings.parse_set`.
 
-    out: dict[str, float] = {}
-    for item in items or []:
-        if "=" not in item:
-            raise InputError(f"--set {item!r}: expected PROP=VALUE")
-        k, v = item.split("=", 1)
-        k = k.strip()
-        try:
-            out[k] = float(v)
-        except ValueError:
-            raise InputError(f"--set {item!r}: value {v!r} is not a number") from None
-    return out
+    Parameters
+    ----------
+    items : iterable of str
+        ``PROP=VALUE`` items.
+
+    Returns
+    -------
+    dict of str to float
+    """
+    import warnings
+
+    from pyjsb_highalpha.core.settings import parse_set as _ps
+
+    warnings.warn("pyjsb_highalpha.cli.parse_set is deprecated; use pyjsb_highalpha.core.settings.parse_set",
+                  DeprecationWarning, stacklevel=2)
+    return _ps(items)
 
 
-def _build_parser(available) -> argparse.ArgumentParser:
+def _chosen(argv) -> str | None:
+    for a in argv:
+        if a in COMMANDS:
+            return a
+        if not a.startswith("-"):
+            return None
+    return None
+
+
+def _build_parser(chosen):
+    from pyjsb_highalpha import __version__
+    from pyjsb_highalpha.cli.common import Formatter
+
     parser = argparse.ArgumentParser(
         prog="pyjsb-highalpha",
         description="High-angle-of-attack flight dynamics on JSBSim (Goman, Khramtsovsky & Shapiro, TsAGI 2001).")
-    from pyjsb_highalpha import __version__
-
     parser.add_argument("--version", action="version", version=f"pyjsb-highalpha {__version__}")
     sub = parser.add_subparsers(dest="cmd", metavar="COMMAND")
+    module = None
     for name, (mod, help_) in COMMANDS.items():
-        if name in available:
-            p = sub.add_parser(name, help=help_, description=help_)
-            available[name].add_arguments(p)
-    return parser
+        p = sub.add_parser(name, help=help_, description=help_, formatter_class=Formatter,
+                           prog=f"pyjsb-highalpha {name}")
+        if name == chosen:
+            module = importlib.import_module(f"pyjsb_highalpha.cli.{mod}")
+            module.add_arguments(p)
+    return parser, module
 
 
 def main(argv=None) -> int:
+    """Run the command line.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Arguments without the program name (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        Exit status: 0 success, 1 no command, 2 bad input or failure, 3 a diverged run, 130 interrupted.
+    """
+    from pyjsb_highalpha.core.errors import HighAlphaError
+
     argv = sys.argv[1:] if argv is None else list(argv)
-    available = {}
-    for name, (mod, _) in COMMANDS.items():
-        try:
-            m = importlib.import_module(f"pyjsb_highalpha.{mod}")
-        except ModuleNotFoundError as exc:
-            if exc.name == f"pyjsb_highalpha.{mod}":
-                continue
-            raise
-        if hasattr(m, "add_arguments") and hasattr(m, "command"):
-            available[name] = m
-    parser = _build_parser(available)
+    parser, module = _build_parser(_chosen(argv))
     args = parser.parse_args(argv)
     if not args.cmd:
         parser.print_help()
         return 1
     try:
-        return int(available[args.cmd].command(args) or 0)
+        return int(module.command(args) or 0)
     except HighAlphaError as exc:
         msg = " ".join(str(exc).split())
+        prefix = f"{args.cmd}: "
+        while msg.startswith(prefix):          # never "trim: error: trim: ..."
+            msg = msg[len(prefix):]
         print(f"pyjsb-highalpha {args.cmd}: error: {msg}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -90,21 +90,55 @@ def read_columns(path, *, error=InputError) -> dict[str, np.ndarray]:
     return {name: data[:, i] for i, name in enumerate(table.header)}
 
 
-def write_csv(path, columns: Mapping[str, Iterable[float]]) -> Path:
+def _column(values):
+    a = np.asarray(values)
+    if a.ndim == 0:
+        a = a.reshape(1)
+    if a.dtype.kind in "biuf":
+        return a.astype(float)
+    return np.asarray(values, dtype=object).reshape(-1)
+
+
+def _cell(v) -> str:
+    if v is None:
+        return ""
+    if isinstance(v, (float, int, np.floating, np.integer)) and not isinstance(v, bool):
+        return repr(float(v))
+    if isinstance(v, (bool, np.bool_)):
+        return "1" if v else "0"
+    return str(v)
+
+
+def write_csv(path, columns: Mapping[str, Iterable]) -> Path:
     """Write named columns as CSV via a temporary file (nothing half-written).
 
-    Values are written with ``repr`` (shortest exact float text).
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Output file; its folder must exist.
+    columns : mapping of str to sequence
+        Column name -> values, all of one length.  Numbers are written with
+        ``repr`` (shortest exact float text), booleans as 1/0, ``None`` as an
+        empty cell, anything else as ``str``.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
     """
     path = Path(path)
     names = list(columns)
-    cols = [np.asarray(columns[n], dtype=float) for n in names]
+    cols = [_column(columns[n]) for n in names]
+    lengths = {len(c) for c in cols}
+    if len(lengths) > 1:
+        raise ValueError(f"write_csv {path}: columns of different lengths {sorted(lengths)}")
     fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent if str(path.parent) else ".")
     try:
         with os.fdopen(fd, "w", newline="") as fh:
             w = csv.writer(fh)
             w.writerow(names)
             for row in zip(*cols):
-                w.writerow([repr(float(v)) for v in row])
+                w.writerow([_cell(v) for v in row])
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)     # mkstemp makes 0600; a CSV is an ordinary file

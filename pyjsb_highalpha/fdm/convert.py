@@ -23,7 +23,7 @@ __all__ = ["CONVERTERS", "run_converters", "add_arguments", "command"]
 
 #: name -> (script relative to ROOT, raw-data sub-folder)
 CONVERTERS = {
-    "aero": ("aircraft/f16ha/generate_aero.py", "f16-nasa-tp1538"),
+    "aero": ("aircraft/f16ha/generate_aero.py", "nasa-tp1538"),
     "engine": ("engine/generate_f100.py", "f16-engine"),
 }
 

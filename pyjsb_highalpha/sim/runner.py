@@ -32,6 +32,7 @@ from pyjsb_highalpha.core import properties as P
 from pyjsb_highalpha.core.errors import DivergenceError, HighAlphaError, InputError, UnknownPropertyError
 from pyjsb_highalpha.sim.hooks import Hook, make_hooks
 from pyjsb_highalpha.fdm.loading import load_aircraft, load_script, logger
+from pyjsb_highalpha.core.settings import apply_settings
 from pyjsb_highalpha.core.paths import ROOT
 
 __all__ = ["RECORDED", "Event", "Result", "Simulation", "apply_settings", "add_arguments", "command"]
@@ -156,7 +157,7 @@ class Result:
         return cls(columns=list(cols), data=data, source=str(path))
 
 
-def apply_settings(fdm, settings: Mapping[str, float], *, where="--set") -> None:
+def _old_apply_settings(fdm, settings: Mapping[str, float], *, where="--set") -> None:
     """Set properties that must already exist in the model (a typo fails loudly)."""
     pm = fdm.get_property_manager()
     for name, value in settings.items():
@@ -416,7 +417,7 @@ def add_arguments(p):
 
 
 def command(args) -> int:
-    from pyjsb_highalpha.cli import parse_set
+    from pyjsb_highalpha.core.settings import parse_set
 
     settings = parse_set(args.set)
     sim = Simulation.from_script(args.script, hooks=None if args.no_hooks else "default", set=settings,

@@ -114,7 +114,7 @@ DEG = math.pi / 180.0
 # properties read from recorded CSV columns (declared once; CORE ones reused)
 
 
-from pyjsb_highalpha.physics import fcs  # noqa: E402  (the FCS module declares the surface, throttle, thrust and gear properties)
+from pyjsb_highalpha.fdm import fcs  # noqa: E402  (the FCS module declares the surface, throttle, thrust and gear properties)
 
 def _d(name, unit, meaning, bounds=None):
     return P.declare(name, unit, meaning, bounds, owner="flightgear")

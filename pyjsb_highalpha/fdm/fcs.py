@@ -4,23 +4,19 @@ The FCS itself is JSBSim XML (``systems/fcs-highalpha.xml`` with the aircraft
 parameters in ``aircraft/f16ha/Systems/fcs-f16ha-params.xml``); this module
 declares, once, the properties the Python side reads or writes (pilot inputs,
 mode switches, auxiliary surface commands of the spin-recovery and
-pitch-rocking systems, surface positions) and gives the f16ha surface limits
-as constants.  See ``docs/fcs.md`` for the control laws and sign conventions.
+pitch-rocking systems, surface positions).  The surface limits are the
+aircraft's: :class:`pyjsb_highalpha.aircraft.AircraftSpec` reads them from its XML.  See ``docs/fcs.md`` for the control laws and sign conventions.
 
 Sign conventions (NASA TP-1538): positive horizontal tail = trailing edge
-down = nose-down moment (+1 stick = +25 deg, aft stick negative); positive
+down = nose-down moment (+1 stick = full nose-down tail, aft stick negative); positive
 aileron = left roll (dCl_a20 < 0); positive rudder = nose-left yaw
 (dCn_r30 < 0).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from pyjsb_highalpha.core.properties import declare
 
 __all__ = [
-    "SurfaceLimits",
-    "F16HA_LIMITS",
     "ELEVATOR_CMD",
     "AILERON_CMD",
     "RUDDER_CMD",
@@ -54,9 +50,9 @@ def _d(name, unit, meaning, bounds=None):
 
 
 # pilot inputs (JSBSim standard names)
-ELEVATOR_CMD = _d("fcs/elevator-cmd-norm", "1", "pitch stick, +1 = full forward (tail +25 deg in DIRECT)", (-1.0, 1.0))
-AILERON_CMD = _d("fcs/aileron-cmd-norm", "1", "roll stick, +1 = aileron +21.5 deg (left roll)", (-1.0, 1.0))
-RUDDER_CMD = _d("fcs/rudder-cmd-norm", "1", "pedals, +1 = rudder +30 deg (nose left)", (-1.0, 1.0))
+ELEVATOR_CMD = _d("fcs/elevator-cmd-norm", "1", "pitch stick, +1 = full forward (full nose-down tail in DIRECT)", (-1.0, 1.0))
+AILERON_CMD = _d("fcs/aileron-cmd-norm", "1", "roll stick, +1 = full positive aileron (left roll)", (-1.0, 1.0))
+RUDDER_CMD = _d("fcs/rudder-cmd-norm", "1", "pedals, +1 = full positive rudder (nose left)", (-1.0, 1.0))
 THROTTLE_CMD = _d("fcs/throttle-cmd-norm", "1", "throttle, 0 = idle, 0.77 = military, 1 = maximum afterburner", (0.0, 1.0))
 
 # modes
@@ -72,7 +68,7 @@ RUDDER_AUX = _d("fcs/rudder-aux-cmd-deg", "deg", "additive rudder command", (-60
 ELEVATOR_CMD_DEG = _d("fcs/elevator-cmd-deg", "deg", "tail command before the actuator (unclipped)")
 AILERON_CMD_DEG = _d("fcs/aileron-cmd-deg", "deg", "aileron command before the actuator (unclipped)")
 RUDDER_CMD_DEG = _d("fcs/rudder-cmd-deg", "deg", "rudder command before the actuator (unclipped)")
-LEF_CMD_DEG = _d("fcs/lef-cmd-deg", "deg", "leading-edge-flap schedule output, 0..25 deg")
+LEF_CMD_DEG = _d("fcs/lef-cmd-deg", "deg", "leading-edge-flap schedule output (within the flap limits)")
 ELEVATOR_POS = _d("fcs/elevator-pos-deg", "deg", "horizontal tail position, + = trailing edge down")
 AILERON_POS = _d("fcs/aileron-pos-deg", "deg", "aileron position, + = left roll")
 RUDDER_POS = _d("fcs/rudder-pos-deg", "deg", "rudder position, + = nose left")
@@ -91,33 +87,3 @@ ENGINE_THRUST = _d("propulsion/engine/thrust-lbs", "lbf", "engine thrust along b
 # landing gear
 GEAR_CMD = _d("gear/gear-cmd-norm", "1", "landing gear command, 1 = down", (0.0, 1.0))
 GEAR_POS = _d("gear/gear-pos-norm", "1", "landing gear position, 1 = down and locked", (0.0, 1.0))
-
-
-@dataclass(frozen=True)
-class SurfaceLimits:
-    """Position and rate limits of one actuated surface.
-
-    Attributes
-    ----------
-    min_deg, max_deg : float
-        Position limits, deg.
-    rate_deg_s : float
-        Rate limit, deg/s.
-    tau_s : float
-        First-order lag time constant, s.
-    """
-
-    min_deg: float
-    max_deg: float
-    rate_deg_s: float
-    tau_s: float
-
-
-#: f16ha surface limits (NASA TP-1538 / UMN F-16 model; flap: Stevens & Lewis),
-#: the defaults of aircraft/f16ha/Systems/fcs-f16ha-params.xml.
-F16HA_LIMITS: dict[str, SurfaceLimits] = {
-    "elevator": SurfaceLimits(-25.0, 25.0, 60.0, 0.0495),
-    "aileron": SurfaceLimits(-21.5, 21.5, 80.0, 0.0495),
-    "rudder": SurfaceLimits(-30.0, 30.0, 120.0, 0.0495),
-    "lef": SurfaceLimits(0.0, 25.0, 25.0, 0.136),
-}

@@ -1,0 +1,103 @@
+"""The one shape of every result the package returns.
+
+Every result object -- a run (:class:`~pyjsb_highalpha.sim.result.Result`), an
+aerodynamic table, a trim, a rig run, an identification, a chute sizing, a
+figure's sweep -- is a :class:`TableResult`: a table of named columns of equal
+length, with
+
+* :attr:`~TableResult.columns`: the column names, in order (the CSV header);
+* :meth:`~TableResult.as_dict`: ``{name: 1-D array}``;
+* :meth:`~TableResult.to_pandas`: a :class:`pandas.DataFrame` of the same columns;
+* :meth:`~TableResult.to_csv`: the CSV, written atomically through
+  :func:`pyjsb_highalpha.core.csvio.write_csv` (never half a file);
+* :meth:`~TableResult.plot`: the result's figure, drawn by the plotting layer
+  :mod:`pyjsb_highalpha.io.plots` (subclasses that have one).
+
+A result with a single row (a trim) is a table of one row.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["TableResult", "require_pandas"]
+
+
+def require_pandas():
+    """Import and return :mod:`pandas`, or raise a one-line ``ImportError`` saying how to get it.
+
+    Returns
+    -------
+    module
+        The pandas module.
+    """
+    try:
+        import pandas
+    except ModuleNotFoundError:     # pragma: no cover - pandas is a required dependency
+        raise ImportError("to_pandas() needs pandas: pip install pandas (a dependency of pyjsb-highalpha)") from None
+    return pandas
+
+
+class TableResult:
+    """Base class of result objects: a table of named columns.
+
+    Subclasses implement :meth:`as_dict`; everything else follows from it.
+    """
+
+    def as_dict(self) -> dict[str, np.ndarray]:
+        """The columns as ``{name: 1-D array}`` (all of one length), in CSV order.
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+        """
+        raise NotImplementedError(f"{type(self).__name__}.as_dict")
+
+    @property
+    def columns(self) -> list[str]:
+        """Column names in order (the CSV header)."""
+        return list(self.as_dict())
+
+    def to_pandas(self):
+        """The table as a :class:`pandas.DataFrame`, one column per name of :attr:`columns`.
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        pd = require_pandas()
+        return pd.DataFrame(self.as_dict())
+
+    def to_csv(self, path) -> Path:
+        """Write the table as CSV, atomically (a temporary file renamed into place).
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            Output file.
+
+        Returns
+        -------
+        pathlib.Path
+            The file written.
+        """
+        from pyjsb_highalpha.core.csvio import write_csv
+
+        return write_csv(path, self.as_dict())
+
+    def plot(self, out=None, **kwargs):
+        """Draw the result's figure (delegated to :mod:`pyjsb_highalpha.io.plots`).
+
+        Parameters
+        ----------
+        out : str or pathlib.Path, optional
+            Image file to write; ``None`` returns the figure only.
+        **kwargs
+            Passed to the plotting function.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        raise NotImplementedError(f"{type(self).__name__} has no figure")

@@ -1,0 +1,113 @@
+"""The package's layers: imports only run downwards, no aircraft's numbers in generic code.
+
+Layer order, lowest first (docs/architecture.md)::
+
+    core < fdm < aircraft < io < sim < physics < analysis < apps < cli
+
+A module may import its own layer and the layers below it, never above; the
+test reads every ``import`` of every module (function-level imports
+included) with :mod:`ast`.
+"""
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+import pytest
+
+import pyjsb_highalpha
+
+PKG = Path(pyjsb_highalpha.__file__).parent
+LAYERS = ["core", "fdm", "aircraft", "io", "sim", "physics", "analysis", "apps", "cli"]
+RANK = {name: i for i, name in enumerate(LAYERS)}
+
+
+def _modules():
+    return sorted(p for p in PKG.rglob("*.py") if "jsbsim_root" not in p.parts)
+
+
+def _layer_of_module(dotted: str) -> str | None:
+    parts = dotted.split(".")
+    if parts[0] != "pyjsb_highalpha" or len(parts) < 2:
+        return None
+    return parts[1] if parts[1] in RANK else None
+
+
+def _own_layer(path: Path) -> str | None:
+    rel = path.relative_to(PKG).parts
+    return rel[0] if len(rel) > 1 and rel[0] in RANK else None
+
+
+def _imports(path: Path):
+    tree = ast.parse(path.read_text(), str(path))
+    pkg_parts = ["pyjsb_highalpha", *path.relative_to(PKG).parts[:-1]]
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for a in node.names:
+                yield node.lineno, a.name
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = pkg_parts[: len(pkg_parts) - node.level + 1]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            if mod == "pyjsb_highalpha":
+                for a in node.names:
+                    yield node.lineno, f"pyjsb_highalpha.{a.name}"
+            else:
+                yield node.lineno, mod
+
+
+def test_every_module_is_in_a_layer():
+    """Only the package's ``__init__`` and ``__main__`` live outside the layer folders."""
+    loose = [p.name for p in PKG.glob("*.py") if p.name not in ("__init__.py", "__main__.py")]
+    assert loose == []
+
+
+@pytest.mark.parametrize("path", _modules(), ids=lambda p: str(p.relative_to(PKG)))
+def test_imports_only_run_downwards(path):
+    own = _own_layer(path)
+    if own is None:
+        return                     # pyjsb_highalpha/__init__.py, __main__.py: the entry points
+    bad = []
+    for line, mod in _imports(path):
+        layer = _layer_of_module(mod)
+        if layer is not None and RANK[layer] > RANK[own]:
+            bad.append(f"line {line}: {mod} ({layer} is above {own})")
+    assert not bad, f"{path.relative_to(PKG)} imports upwards:\n" + "\n".join(bad)
+
+
+def test_the_import_test_catches_an_upward_import(tmp_path):
+    """The checker itself flags an upward import (a core module importing the CLI)."""
+    fake = PKG / "core" / "_upward_probe.py"
+    try:
+        fake.write_text("def f():\n    from pyjsb_highalpha.cli import main\n    return main\n")
+        mods = [m for _, m in _imports(fake)]
+        assert mods == ["pyjsb_highalpha.cli"]
+        assert RANK[_layer_of_module(mods[0])] > RANK[_own_layer(fake)]
+    finally:
+        fake.unlink()
+
+
+# ---------------------------------------------------------------------------
+# no aircraft's numbers in generic code
+# ---------------------------------------------------------------------------
+#: f16ha surface limits (tail 25, aileron 21.5, rudder 30 deg, flap 25 deg), rates 60/80/120 deg/s,
+#: the flap schedule 1.38/9.05/1.45 and the chute attachment 550 in / cg 330.75 in: they live in
+#: aircraft/f16ha/*.xml and reach Python through AircraftSpec only.
+F16_NUMBERS = [r"21\.5", r"\b1\.38\b", r"\b9\.05\b", r"\b1\.45\b", r"\b550(\.0)?\b", r"\b330\.75\b", r"\b0\.0495\b",
+               r"\b0\.136\b", r"\(-?25\.0, ?25\.0\)", r"\(-?30\.0, ?30\.0\)", r"\b120\.0\b.*rudder",
+               r"rudder.*\b30(\.0)? ?deg", r"elevator.*\b25(\.0)? ?deg"]
+
+
+@pytest.mark.parametrize("path", _modules(), ids=lambda p: str(p.relative_to(PKG)))
+def test_no_f16_numbers_outside_aircraft(path):
+    if _own_layer(path) == "aircraft":
+        return
+    hits = []
+    for i, line in enumerate(path.read_text().splitlines(), 1):
+        for pat in F16_NUMBERS:
+            if re.search(pat, line):
+                hits.append(f"line {i}: {line.strip()}")
+    assert not hits, f"{path.relative_to(PKG)} names f16ha numbers:\n" + "\n".join(hits)
