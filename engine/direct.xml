@@ -6,4 +6,11 @@
   the wheel's engine folder.
 -->
 <direct name="Direct">
+ <fileheader>
+  <author>pyjsb-highalpha developers</author>
+  <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
+  <description>Direct thruster: the thrust along the thruster axis equals the engine's output</description>
+  <reference refID="JSBSim" author="JSBSim developers" title="engine/direct.xml of the JSBSim distribution (the direct thruster, an element without parameters)" date="n/a"/>
+ </fileheader>
+
 </direct>

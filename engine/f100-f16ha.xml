@@ -17,5 +17,11 @@
   Source: B. L. Stevens, F. L. Lewis, Aircraft Control and Simulation, 2nd ed., Wiley 2003, F-16 engine model (TGEAR, PDOT, RTAU, THRUST).
 -->
 <electric_engine name="F100-f16ha">
+ <fileheader>
+  <author>pyjsb-highalpha developers</author>
+  <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
+  <description>F100-class engine of f16ha as a thrust scale: an electric engine whose shaft power makes the direct thruster's thrust 30000 lbf times fcs/throttle-pos-norm</description>
+  <reference refID="ISBN 0-471-37145-9" author="B. L. Stevens, F. L. Lewis" title="Aircraft Control and Simulation, 2nd ed., Wiley (F-16 engine model TGEAR, PDOT, RTAU, THRUST and its thrust tables)" date="2003"/>
+ </fileheader>
  <power unit="WATTS"> 40674.545454545456 </power>
 </electric_engine>

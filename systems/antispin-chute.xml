@@ -62,6 +62,7 @@
 <system name="antispin-chute">
  <fileheader>
   <author>pyjsb-highalpha developers</author>
+  <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
   <description>Tail anti-spin parachute: deployment sequence, wake-retarded drag, line direction (hook or fallback), force and location for the external force "chute"</description>
   <reference refID="TsAGI 2001" author="M. G. Goman, A. V. Khramtsovsky, N. B. Shapiro"
    title="Aerodynamics Modeling and Dynamics Simulation at High Angles of Attack (anti-spin parachute model, eqs. 1-3, deployment timeline)" date="2001"/>

@@ -30,8 +30,9 @@
 <system name="fcs-highalpha">
  <fileheader>
   <author>pyjsb-highalpha developers</author>
+  <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
   <description>F-16-like FCS: DIRECT mode, augmented mode with AoA/g limiter, manual pitch override, rate dampers, actuators, leading-edge flap schedule, landing gear</description>
-  <reference refID="NASA TP-1538" author="L. T. Nguyen et al." title="Simulator Study of Stall/Post-Stall Characteristics of a Fighter Airplane With Relaxed Longitudinal Static Stability (actuator limits, flap schedule)" date="1979"/>
+  <reference refID="NASA TP-1538" author="L. T. Nguyen, M. E. Ogburn, W. P. Gilbert, K. S. Kibler, P. W. Brown, P. L. Deal" title="Simulator Study of Stall/Post-Stall Characteristics of a Fighter Airplane With Relaxed Longitudinal Static Stability (actuator limits, flap schedule)" date="1979"/>
   <reference refID="ISBN 0-471-37145-9" author="B. L. Stevens, F. L. Lewis" title="Aircraft Control and Simulation, 2nd ed. (F-16 actuators, leading-edge flap)" date="2003"/>
  </fileheader>
 

@@ -25,6 +25,12 @@
   to 0 (no input).
 -->
 <system name="pilot-programs">
+  <fileheader>
+    <author>pyjsb-highalpha developers</author>
+    <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
+    <description>Pilot programmes for scripts: stick and pedal holds, doublets and rocking by hand</description>
+    <reference refID="TsAGI 2001" author="M. G. Goman, A. V. Khramtsovsky, N. B. Shapiro" title="Aerodynamics Modeling and Dynamics Simulation at High Angles of Attack (pilot-applied pitch rocking, Figs. 12-14)" date="2001"/>
+  </fileheader>
 
   <!-- ===== elevator: pitch stick (aft stick negative, as fcs/elevator-cmd-norm) ===== -->
   <property value="0">systems/pilot/elevator-hold-norm</property>

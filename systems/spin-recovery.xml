@@ -52,6 +52,12 @@
   The SPRS writes the three aux commands every frame (0 when idle): it owns them.
 -->
 <system name="spin-recovery">
+  <fileheader>
+    <author>pyjsb-highalpha developers</author>
+    <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
+    <description>Automatic spin prevention and recovery system (SPRS) with resonance pitch rocking</description>
+    <reference refID="TsAGI 2001" author="M. G. Goman, A. V. Khramtsovsky, N. B. Shapiro" title="Aerodynamics Modeling and Dynamics Simulation at High Angles of Attack (structure of Fig. 15; pitch rocking, Figs. 12-14)" date="2001"/>
+  </fileheader>
 
   <!-- ================= switches ================================================ -->
   <property value="0">systems/sprs/enabled</property>

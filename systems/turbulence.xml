@@ -19,6 +19,13 @@
   publishes monitoring outputs (turbulent velocity and rate magnitudes).
 -->
 <system name="turbulence">
+ <fileheader>
+  <author>pyjsb-highalpha developers</author>
+  <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
+  <description>Monitoring outputs of JSBSim's own atmospheric turbulence models</description>
+  <reference refID="MIL-F-8785C" author="U.S. Department of Defense" title="Military Specification: Flying Qualities of Piloted Airplanes (Dryden turbulence model, as implemented by JSBSim's FGWinds)" date="1980"/>
+ </fileheader>
+
  <channel name="turbulence-monitor">
   <fcs_function name="systems/turbulence/velocity-fps">
    <description>magnitude of the turbulent air velocity |(turb-north, turb-east, turb-down)|, ft/s</description>

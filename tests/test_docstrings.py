@@ -80,7 +80,9 @@ def _check_class(qual, cls) -> list[str]:
             continue
         fn = member.__func__ if isinstance(member, (classmethod, staticmethod)) else member
         if inspect.isfunction(fn):
-            problems += _check_function(f"{qual}.{name}", fn)
+            # an override of a documented base-class method inherits its parameter documentation
+            base_doc = "".join(inspect.getdoc(getattr(b, name)) or "" for b in cls.__mro__[1:] if name in b.__dict__)
+            problems += _check_function(f"{qual}.{name}", fn, base_doc)
         elif isinstance(member, property) and not (inspect.getdoc(member) or "").strip():
             problems.append(f"{qual}.{name}: property without docstring")
     return problems

@@ -7,7 +7,7 @@ from the CSV tables with numpy / scipy, never read back from the model.
 """
 from __future__ import annotations
 
-import importlib.util
+import functools
 import math
 import shutil
 
@@ -65,7 +65,10 @@ def _load(root):
 # --- independent model (numpy) ------------------------------------------------
 
 def _read(name):
-    raw = np.genfromtxt(ENGINE_DATA / f"thrust_{name}_lbf.csv", delimiter=",", names=True)
+    path = ENGINE_DATA / f"thrust_{name}_lbf.csv"
+    if not path.is_file():       # the data is part of the repository: fail, never skip
+        pytest.fail(f"engine table {path} is missing (data/README.md)", pytrace=False)
+    raw = np.genfromtxt(path, delimiter=",", names=True)
     cols = raw.dtype.names
     mach = raw[cols[0]].astype(float)
     alts = np.array([float(c.strip("h").rstrip("ft")) for c in cols[1:]])
@@ -73,12 +76,15 @@ def _read(name):
     return mach, alts, vals
 
 
-TABLES = {k: _read(k) for k in ("idle", "mil", "max")}
+@functools.lru_cache(maxsize=None)
+def tables(name):
+    """(mach, altitude ft, thrust lbf [mach, altitude]) of table ``name``, read with numpy."""
+    return _read(name)
 
 
 def table_thrust(name, mach, alt):
     """Bilinear in Mach and altitude, held at the edges (numpy)."""
-    m_ax, h_ax, v = TABLES[name]
+    m_ax, h_ax, v = tables(name)
     m = float(np.clip(mach, m_ax[0], m_ax[-1]))
     h = float(np.clip(alt, h_ax[0], h_ax[-1]))
     i = min(np.searchsorted(m_ax, m, side="right") - 1, len(m_ax) - 2)
@@ -145,9 +151,9 @@ def test_steady_thrust_matches_table_buildup(rig_root, mach, alt, thr):
 
 def test_sea_level_static_idle_mil_max_equal_csv(rig_root):
     fdm = _load(rig_root)
-    idle = TABLES["idle"][2][0, 0]
-    mil = TABLES["mil"][2][0, 0]
-    mx = TABLES["max"][2][0, 0]
+    idle = tables("idle")[2][0, 0]
+    mil = tables("mil")[2][0, 0]
+    mx = tables("max")[2][0, 0]
     assert (idle, mil, mx) == (1060.0, 12680.0, 20000.0)
     assert _steady(fdm, 0.0, 0.0, 0.0) == pytest.approx(idle, rel=1e-12)
     assert _steady(fdm, 0.0, 0.0, 50.0 / 64.94) == pytest.approx(mil, rel=1e-9)
@@ -250,20 +256,29 @@ def test_thrust_follows_power_level_during_lag(rig_root):
         sl_thrust(p, fdm["velocities/mach"], fdm["position/h-sl-ft"]), rel=1e-4)
 
 
-def test_converter_is_in_sync_and_fails_clearly(tmp_path):
-    spec = importlib.util.spec_from_file_location("generate_f100", ROOT / "engine" / "generate_f100.py")
-    gen = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(gen)
-    eng, sysf = gen.generate(ENGINE_DATA, out_root=tmp_path)
-    assert eng.read_text() == (ROOT / "engine" / "f100-f16ha.xml").read_text()
-    assert sysf.read_text() == (ROOT / "aircraft" / "f16ha" / "Systems" / "f100-engine.xml").read_text()
-    with pytest.raises(DataError, match="not found"):
+def test_converter_is_in_sync_and_fails_clearly(tmp_path, engine_dir):
+    from pyjsb_highalpha.fdm.convert import load_converter
+
+    gen = load_converter("engine")
+    eng, sysf = gen.generate(engine_dir, out_root=tmp_path)
+    assert eng.read_bytes() == (ROOT / "engine" / "f100-f16ha.xml").read_bytes()
+    assert sysf.read_bytes() == (ROOT / "aircraft" / "f16ha" / "Systems" / "f100-engine.xml").read_bytes()
+    assert gen.outputs(engine_dir) == {"engine/f100-f16ha.xml": eng.read_bytes(),
+                                       "aircraft/f16ha/Systems/f100-engine.xml": sysf.read_bytes()}
+    with pytest.raises(DataError, match=r"data folder .*nowhere/f16-engine not found"):
         gen.read_tables(tmp_path / "nowhere")
     bad = tmp_path / "f16-engine"
     bad.mkdir()
     for f in gen.TABLE_FILES.values():
         shutil.copy(ENGINE_DATA / f, bad / f)
     (bad / "thrust_mil_lbf.csv").write_text("mach,h0ft,h10000ft\n0.0,1,2\n0.2,3,x\n")
-    with pytest.raises(DataError, match="thrust_mil_lbf.csv"):
+    with pytest.raises(DataError, match=r"thrust_mil_lbf\.csv: not a numeric table"):
+        gen.read_tables(bad)
+    (bad / "thrust_mil_lbf.csv").write_bytes(b"\x89PNG\r\n\x1a\n\xff\xfe")
+    with pytest.raises(DataError, match=r"thrust_mil_lbf\.csv: cannot read"):
+        gen.read_tables(bad)
+    shutil.copy(engine_dir / "thrust_mil_lbf.csv", bad / "thrust_mil_lbf.csv")
+    (bad / "thrust_idle_lbf.csv").write_text("mach,h0ft\n0.0,1\n0.2,3\n")
+    with pytest.raises(DataError, match=r"thrust_mil_lbf\.csv: mach axis differs from the other engine tables"):
         gen.read_tables(bad)
     assert math.isclose(gen.THRUST_REF_LBF, 30000.0)

@@ -111,14 +111,8 @@ def nasa(nasa_dir):
 
 @pytest.fixture(scope="module")
 def ev(root):
-    return AeroEvaluator("f16ha", root=root, set={"aero/unsteady/enabled": 0}) if _has_unsteady(root) \
-        else AeroEvaluator("f16ha", root=root)
-
-
-def _has_unsteady(root):
-    from pyjsb_highalpha.fdm.loading import load_aircraft
-
-    return load_aircraft("f16ha", root).get_property_manager().hasNode("aero/unsteady/enabled")
+    # the static build-up: the unsteady increments switched off (they are exactly 0 without the hook anyway)
+    return AeroEvaluator("f16ha", root=root, set={"aero/unsteady/enabled": 0})
 
 
 def _jsbsim(ev, s):
@@ -204,6 +198,19 @@ def test_generated_xml_is_current(nasa_dir):
     gen = ROOT / "aircraft" / "f16ha" / "generate_aero.py"
     r = subprocess.run([sys.executable, str(gen), str(nasa_dir), "--check"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == f"{ROOT / 'aircraft' / 'f16ha' / 'f16ha-aero.xml'} is up to date"
+
+
+def test_converter_check_finds_a_stale_file(tmp_path, nasa_dir):
+    from pyjsb_highalpha import ROOT
+
+    gen = ROOT / "aircraft" / "f16ha" / "generate_aero.py"
+    stale = tmp_path / "f16ha-aero.xml"
+    stale.write_bytes((ROOT / "aircraft" / "f16ha" / "f16ha-aero.xml").read_bytes().replace(b"0.", b"0.0", 1))
+    r = subprocess.run([sys.executable, str(gen), str(nasa_dir), "--check", "--out", str(stale)],
+                       capture_output=True, text=True)
+    assert r.returncode == 1
+    assert r.stderr.strip() == f"{stale} is out of date: re-run generate_aero.py"
 
 
 def test_converter_reports_missing_data_folder(tmp_path):
@@ -212,5 +219,8 @@ def test_converter_reports_missing_data_folder(tmp_path):
     gen = ROOT / "aircraft" / "f16ha" / "generate_aero.py"
     r = subprocess.run([sys.executable, str(gen), str(tmp_path / "nope"), "--out", str(tmp_path / "x.xml")],
                        capture_output=True, text=True)
-    assert r.returncode != 0 and "not found" in r.stderr + r.stdout
+    assert r.returncode == 2
+    assert r.stderr.splitlines() == [f"generate_aero: error: data folder {tmp_path / 'nope' / 'nasa-tp1538'} "
+                                     "not found (the repository's data/ folder, $PYJSB_HIGHALPHA_DATA, or pass "
+                                     "the folder)"]
     assert not (tmp_path / "x.xml").exists()

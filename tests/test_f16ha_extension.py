@@ -1,8 +1,6 @@
 """The whole-attitude-range extension of the f16ha tables: continuity and symmetry."""
 from __future__ import annotations
 
-import importlib.util
-
 import numpy as np
 import pytest
 
@@ -66,14 +64,13 @@ def test_no_clamping_anywhere(ev):
     # flat-plate normal force: CZ < 0 for 0 < alpha < 180, > 0 for alpha < 0 (outside the data)
     assert np.all(cz[(alphas > 95) & (alphas < 175)] < 0)
     assert np.all(cz[(alphas < -35) & (alphas > -175)] > 0)
-    assert np.all(np.abs(np.diff(cz)) > 0) or np.count_nonzero(np.diff(cz) == 0) < 3
+    assert np.abs(np.diff(cz)).min() > 1e-3      # no flat stretch: JSBSim never clamps at a table edge
 
 
 def _converter():
-    spec = importlib.util.spec_from_file_location("gen", ROOT / "aircraft" / "f16ha" / "generate_aero.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    from pyjsb_highalpha.fdm.convert import load_converter
+
+    return load_converter("aero", ROOT)
 
 
 def test_extension_preserves_beta_symmetry_of_symmetric_data():

@@ -5,9 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from pyjsb_highalpha.aircraft import AircraftSpec
+from pyjsb_highalpha.analysis.trim import RESIDUAL_TOL, trim
 from pyjsb_highalpha.core.errors import InputError, ModelLoadError, TrimError, UnknownAircraftError
 from pyjsb_highalpha.fdm.loading import load_aircraft
-from pyjsb_highalpha.analysis.trim import RESIDUAL_TOL, trim
 
 IXX, IYY, IZZ, IXZ = 9496.0, 55814.0, 63100.0, 982.0
 
@@ -57,9 +58,8 @@ def test_ixz_coupling_matches_textbook_moment_equations(fdm):
 def test_trim_500fps_15000ft(root, xcg):
     res = trim("f16ha", vt_fps=500.0, h_ft=15000.0, xcg=xcg, root=root)
     assert res.max_residual < RESIDUAL_TOL
-    assert 2.0 < res.alpha_deg < 8.0 and res.theta_deg == pytest.approx(res.alpha_deg)
-    assert 0.0 < res.throttle < 0.77
-    # steady level flight: lift ~ weight, thrust ~ drag
+    assert 2.0 < res.alpha_deg < 8.0
+    assert 0.0 < res.throttle < 0.77                  # dry thrust suffices at 500 ft/s
     assert res.thrust_lbs > 0
 
 
@@ -73,7 +73,70 @@ def test_trim_climb_needs_more_thrust(root):
     lvl = trim("f16ha", vt_fps=600.0, h_ft=10000.0, root=root)
     clb = trim("f16ha", vt_fps=600.0, h_ft=10000.0, gamma_deg=5.0, root=root)
     assert clb.throttle > lvl.throttle
-    assert clb.theta_deg == pytest.approx(clb.alpha_deg + 5.0)
+    assert clb.thrust_lbs > lvl.thrust_lbs + 0.5 * 20500.0 * np.sin(np.radians(5.0))   # ~ W sin(gamma) more
+
+
+FLY_S = 5.0
+
+
+@pytest.mark.parametrize("vt, h, gamma, xcg", [(500.0, 15000.0, 0.0, 0.30), (500.0, 15000.0, 0.0, 0.35),
+                                                (600.0, 10000.0, 5.0, 0.30), (600.0, 10000.0, -3.0, 0.30)])
+def test_trimmed_state_flies_steadily_on_the_requested_flight_path(root, vt, h, gamma, xcg):
+    """Independent of the trim's own arithmetic: JSBSim flies the trimmed state with the controls held.
+
+    The trim's alpha, tail and throttle are given to a fresh model through the pilot's inputs (the
+    FCS in DIRECT mode and its actuators, not the trim's override inputs), with JSBSim's own
+    initial-condition flight-path angle; JSBSim integrates for 5 s.  A true equilibrium keeps
+    alpha, airspeed and pitch rate, and the flight-path angle measured from the velocity vector
+    (asin(h-dot / V)) is the requested one; the altitude changes by V sin(gamma) t.
+    """
+    spec = AircraftSpec.load("f16ha", root)
+    el = spec.surface("elevator")
+    res = trim("f16ha", vt_fps=vt, h_ft=h, gamma_deg=gamma, xcg=xcg, root=root)
+    fdm = load_aircraft("f16ha", root, dt=1.0 / 120.0)
+    fdm[spec.cg_property] = xcg
+    fdm["fcs/direct-mode"] = 1
+    for k, v in (("ic/h-sl-ft", h), ("ic/vt-fps", vt), ("ic/alpha-deg", res.alpha_deg), ("ic/beta-deg", 0.0),
+                 ("ic/gamma-deg", gamma), ("ic/phi-deg", 0.0), ("ic/psi-true-deg", 0.0), ("ic/p-rad_sec", 0.0),
+                 ("ic/q-rad_sec", 0.0), ("ic/r-rad_sec", 0.0)):
+        fdm[k] = v
+    fdm[el.command] = res.elevator_deg / (el.max_deg if res.elevator_deg >= 0 else -el.min_deg)
+    fdm[spec.throttle] = res.throttle
+    fdm.run_ic()
+    assert fdm[el.position] == pytest.approx(res.elevator_deg, abs=1e-9)      # through the FCS
+    assert fdm[spec.surfaces["lef"].position] == pytest.approx(res.lef_deg, abs=1e-6)
+    h0 = fdm["position/h-sl-ft"]
+    n = round(FLY_S * 120)
+    alpha, v, q, fpa = (np.empty(n) for _ in range(4))
+    for i in range(n):
+        assert fdm.run()
+        alpha[i], v[i], q[i] = fdm["aero/alpha-deg"], fdm["velocities/vt-fps"], fdm["velocities/q-rad_sec"]
+        fpa[i] = np.degrees(np.arcsin(fdm["velocities/h-dot-fps"] / v[i]))
+    assert np.abs(alpha - res.alpha_deg).max() < 0.02
+    assert np.abs(v - vt).max() < 0.05
+    assert np.abs(q).max() < 5e-4
+    assert np.abs(fpa - gamma).max() < 0.1            # (a climb loses a little as the air thins)
+    assert fdm["position/h-sl-ft"] - h0 == pytest.approx(vt * np.sin(np.radians(gamma)) * FLY_S, abs=2.0)
+
+
+def test_a_wrong_trim_does_not_fly_steadily(root):
+    """The check above can fail: 1 deg more tail than the trim gives a clear pitch response within 5 s."""
+    spec = AircraftSpec.load("f16ha", root)
+    el = spec.surface("elevator")
+    res = trim("f16ha", vt_fps=500.0, h_ft=15000.0, xcg=0.30, root=root)
+    fdm = load_aircraft("f16ha", root, dt=1.0 / 120.0)
+    fdm["fcs/direct-mode"] = 1
+    for k, v in (("ic/h-sl-ft", 15000.0), ("ic/vt-fps", 500.0), ("ic/alpha-deg", res.alpha_deg),
+                 ("ic/gamma-deg", 0.0)):
+        fdm[k] = v
+    fdm[el.command] = (res.elevator_deg + 1.0) / -el.min_deg
+    fdm[spec.throttle] = res.throttle
+    fdm.run_ic()
+    alpha = []
+    for _ in range(600):
+        fdm.run()
+        alpha.append(fdm["aero/alpha-deg"])
+    assert np.abs(np.array(alpha) - res.alpha_deg).max() > 0.2
 
 
 def test_no_trim_is_a_clear_error(root):
@@ -82,7 +145,7 @@ def test_no_trim_is_a_clear_error(root):
 
 
 def test_bad_input(root, tmp_path):
-    with pytest.raises(InputError):
+    with pytest.raises(InputError, match=r"vt-fps = nan is outside \[50, 3000\]"):
         trim("f16ha", vt_fps=float("nan"), h_ft=1000.0, root=root)
     with pytest.raises(UnknownAircraftError, match="unknown aircraft 'nope'"):
         load_aircraft("nope", root)

@@ -5,11 +5,16 @@ JSBSim root, without the spin-recovery system (which owns the auxiliary surface
 commands in flight) so that the tests can drive those inputs.  Expected values
 are computed here: the continuous rate-saturated servo integrated by scipy,
 the flap schedule from its formula with qbar/ps = (gamma/2) M^2, the
-linear DIRECT map.
+linear DIRECT map.  Surface limits, rates, lags and the flap schedule come
+from three independent places that must agree: the values JSBSim loads from
+the XML, :class:`~pyjsb_highalpha.aircraft.AircraftSpec` (its own XML reader)
+and the source values documented in ``data/README.md``; the actuator tests
+then drive the surfaces beyond those limits in simulation.
 """
 from __future__ import annotations
 
 import math
+import re
 import shutil
 import subprocess
 import sys
@@ -20,9 +25,9 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
 
-from pyjsb_highalpha.fdm import fcs
-from pyjsb_highalpha.fdm.loading import load_aircraft
+from pyjsb_highalpha.aircraft import AircraftSpec
 from pyjsb_highalpha.core.paths import ROOT
+from pyjsb_highalpha.fdm.loading import load_aircraft
 
 DT = 1.0 / 120.0
 #: systems that write the FCS's auxiliary inputs every frame: left out of the copy
@@ -90,12 +95,42 @@ def servo_reference(x0, cmd, tau, rate, t):
     return solve_ivp(f, (0.0, t[-1]), [x0], t_eval=t, rtol=1e-10, atol=1e-12, max_step=1e-3).y[0]
 
 
+#: pilot-commanded surfaces: name, pilot input, aux input, position (the FCS's interface, docs/fcs.md)
 SURFACES = [
-    # name, pilot input, aux input, position, limit, rate, tau
-    ("elevator", "fcs/elevator-cmd-norm", "fcs/elevator-aux-cmd-deg", "fcs/elevator-pos-deg", 25.0, 60.0, 0.0495),
-    ("aileron", "fcs/aileron-cmd-norm", "fcs/aileron-aux-cmd-deg", "fcs/aileron-pos-deg", 21.5, 80.0, 0.0495),
-    ("rudder", "fcs/rudder-cmd-norm", "fcs/rudder-aux-cmd-deg", "fcs/rudder-pos-deg", 30.0, 120.0, 0.0495),
+    ("elevator", "fcs/elevator-cmd-norm", "fcs/elevator-aux-cmd-deg", "fcs/elevator-pos-deg"),
+    ("aileron", "fcs/aileron-cmd-norm", "fcs/aileron-aux-cmd-deg", "fcs/aileron-pos-deg"),
+    ("rudder", "fcs/rudder-cmd-norm", "fcs/rudder-aux-cmd-deg", "fcs/rudder-pos-deg"),
 ]
+#: the FCS parameter properties of each surface: min, max, rate, lag (aircraft/f16ha/Systems/fcs-f16ha-params.xml)
+LIMIT_PROPS = {
+    "elevator": ("fcs/elevator/min-deg", "fcs/elevator/max-deg", "fcs/elevator/rate-max-deg_s", "fcs/actuator/tau-s"),
+    "aileron": ("fcs/aileron/min-deg", "fcs/aileron/max-deg", "fcs/aileron/rate-max-deg_s", "fcs/actuator/tau-s"),
+    "rudder": ("fcs/rudder/min-deg", "fcs/rudder/max-deg", "fcs/rudder/rate-max-deg_s", "fcs/actuator/tau-s"),
+    "lef": ("fcs/lef/min-deg", "fcs/lef/max-deg", "fcs/lef/rate-max-deg_s", "fcs/lef/tau-s"),
+}
+README = ROOT / "data" / "README.md"
+
+
+def readme_limits() -> dict:
+    """Surface limits table of data/README.md: name -> (min, max, rate, tau)."""
+    rows = re.findall(r"^\| (elevator|aileron|rudder|lef) \| ([-\d.]+) \| ([-\d.]+) \| ([\d.]+) \| ([\d.]+) \|$",
+                      README.read_text(), re.M)
+    assert len(rows) == 4, rows
+    return {r[0]: tuple(float(v) for v in r[1:]) for r in rows}
+
+
+def readme_flap_schedule() -> tuple:
+    """(k_alpha, k_qbar_ps, bias, min, max) of the schedule line in data/README.md."""
+    m = re.search(r"lef_deg = ([\d.]+) \* alpha_deg - ([\d.]+) \* qbar/ps \+ ([\d.]+),\s+limited to ([\d.]+) \.\. "
+                  r"([\d.]+) deg", README.read_text())
+    assert m, "data/README.md has no flap-schedule line"
+    k, kq, b, lo, hi = (float(v) for v in m.groups())
+    return k, -kq, b, lo, hi
+
+
+def loaded_limits(fdm, name) -> tuple:
+    """(min, max, rate, tau) of surface ``name`` as JSBSim loaded them from the XML."""
+    return tuple(fdm[p] for p in LIMIT_PROPS[name])
 
 
 def _direct_at_rest(fdm):
@@ -103,17 +138,26 @@ def _direct_at_rest(fdm):
     fdm["ic/h-sl-ft"] = 15000.0
     fdm["ic/vt-fps"] = 500.0
     fdm["fcs/throttle-cmd-norm"] = 0.3
-    for _, cmd, aux, *_ in SURFACES:
+    for _, cmd, aux, _pos in SURFACES:
         fdm[cmd] = 0.0
         fdm[aux] = 0.0
     fdm.run_ic()
 
 
-@pytest.mark.parametrize("name, cmd, aux, pos, limit, rate, tau", SURFACES)
-def test_actuator_lag_and_rate_limit(root, name, cmd, aux, pos, limit, rate, tau):
-    assert (fcs.F16HA_LIMITS[name].max_deg, fcs.F16HA_LIMITS[name].rate_deg_s,
-            fcs.F16HA_LIMITS[name].tau_s) == (limit, rate, tau)
+@pytest.mark.parametrize("name", list(LIMIT_PROPS))
+def test_surface_limits_agree_between_jsbsim_spec_and_source(root, name):
+    """Three independent readings of one set of numbers: JSBSim's, AircraftSpec's, the data README's."""
+    from_jsbsim = loaded_limits(load(root), name)
+    s = AircraftSpec.load("f16ha", root).surfaces[name]
+    assert (s.min_deg, s.max_deg, s.rate_deg_s, s.tau_s) == from_jsbsim
+    assert from_jsbsim == readme_limits()[name]
+    assert s.position == f"fcs/{name}-pos-deg"
+
+
+@pytest.mark.parametrize("name, cmd, aux, pos", SURFACES)
+def test_actuator_lag_and_rate_limit(root, name, cmd, aux, pos):
     fdm = load(root)
+    _, limit, rate, tau = loaded_limits(fdm, name)
     _direct_at_rest(fdm)
     n = 120
     t = DT * np.arange(1, n + 1)
@@ -133,9 +177,11 @@ def test_actuator_lag_and_rate_limit(root, name, cmd, aux, pos, limit, rate, tau
     np.testing.assert_allclose(x, servo_reference(x0, target, tau, rate, t), atol=0.05)
 
 
-@pytest.mark.parametrize("name, cmd, aux, pos, limit, rate, tau", SURFACES)
-def test_position_limits_and_aux_input(root, name, cmd, aux, pos, limit, rate, tau):
+@pytest.mark.parametrize("name, cmd, aux, pos", SURFACES)
+def test_position_limits_and_aux_input(root, name, cmd, aux, pos):
+    """Commanded beyond the stops (full stick plus aux, a huge aux): the surface stops at the XML limits."""
     fdm = load(root)
+    lo, limit, rate, _tau = loaded_limits(fdm, name)
     _direct_at_rest(fdm)
     fdm[cmd] = 1.0
     fdm[aux] = 10.0
@@ -146,17 +192,38 @@ def test_position_limits_and_aux_input(root, name, cmd, aux, pos, limit, rate, t
     fdm[cmd] = 0.0
     fdm[aux] = -500.0
     x = step_history(fdm, pos, 240)
-    assert x.min() >= -limit - 1e-12                      # never beyond the stop
-    assert x[-1] == pytest.approx(-limit, abs=1e-6)       # the lag converges onto it
+    slope = np.diff(np.concatenate([[limit], x])) / DT
+    assert slope.min() == pytest.approx(-rate, rel=1e-9)   # travels at the XML rate
+    assert x.min() >= lo - 1e-12                          # never beyond the stop
+    assert x[-1] == pytest.approx(lo, abs=1e-6)           # the lag converges onto it
     fdm[aux] = 0.3 * limit     # aux alone, DIRECT mode: position = aux
     fdm.run_ic()
     assert fdm[pos] == pytest.approx(0.3 * limit, abs=1e-12)
 
 
+@pytest.mark.parametrize("name, cmd, aux, pos", SURFACES)
+def test_actuator_follows_the_limit_properties(root, name, cmd, aux, pos):
+    """The limits are the XML properties, not numbers copied into the FCS: change them, the surface follows."""
+    fdm = load(root)
+    lo, hi, rate, _tau = loaded_limits(fdm, name)
+    _direct_at_rest(fdm)
+    p_lo, p_hi, p_rate, _ = LIMIT_PROPS[name]
+    fdm[p_hi], fdm[p_lo], fdm[p_rate] = 0.4 * hi, 0.6 * lo, 0.5 * rate
+    fdm[aux] = 2.0 * hi                                   # far beyond both the old and the new stop
+    x = step_history(fdm, pos, 240)
+    slope = np.diff(np.concatenate([[0.0], x])) / DT
+    assert slope.max() == pytest.approx(0.5 * rate, rel=1e-9)
+    assert x.max() <= 0.4 * hi + 1e-12 and x[-1] == pytest.approx(0.4 * hi, abs=1e-6)
+    fdm[aux] = 2.0 * lo
+    x = step_history(fdm, pos, 360)
+    assert x.min() >= 0.6 * lo - 1e-12 and x[-1] == pytest.approx(0.6 * lo, abs=1e-6)
+
+
 def test_lef_actuator_rate_and_lag(root):
     """Schedule made constant (alpha and qbar/ps gains zero): step response of the flap actuator."""
-    assert fcs.F16HA_LIMITS["lef"] == fcs.SurfaceLimits(0.0, 25.0, 25.0, 0.136)
     fdm = load(root)
+    lo, hi, rate, tau = loaded_limits(fdm, "lef")
+    assert (lo, hi, rate, tau) == readme_limits()["lef"]
     _direct_at_rest(fdm)
     fdm["fcs/lef/k-alpha-deg_deg"] = 0.0
     fdm["fcs/lef/k-qbar-ps-deg"] = 0.0
@@ -165,21 +232,22 @@ def test_lef_actuator_rate_and_lag(root):
     assert fdm["fcs/lef-pos-deg"] == pytest.approx(5.0, abs=1e-12)
     n = 120
     t = DT * np.arange(1, n + 1)
-    fdm["fcs/lef/bias-deg"] = 7.0           # 2 deg: needs 14.7 deg/s < 25, pure lag
+    assert 2.0 / tau < rate
+    fdm["fcs/lef/bias-deg"] = 7.0           # 2 deg: needs 2/tau deg/s, below the rate limit: pure lag
     x = step_history(fdm, "fcs/lef-pos-deg", n)
     sel = x < 6.99
-    np.testing.assert_allclose(-t[sel] / np.log(1.0 - (x[sel] - 5.0) / 2.0), 0.136, rtol=1e-9)
+    np.testing.assert_allclose(-t[sel] / np.log(1.0 - (x[sel] - 5.0) / 2.0), tau, rtol=1e-9)
     x0 = x[-1]
-    fdm["fcs/lef/bias-deg"] = 40.0          # beyond the stop: clipped to 25, rate limited at 25 deg/s
+    fdm["fcs/lef/bias-deg"] = hi + 15.0     # beyond the stop: clipped to the max, rate limited
     x = step_history(fdm, "fcs/lef-pos-deg", 2 * n)
     slope = np.diff(np.concatenate([[x0], x])) / DT
-    lim = (25.0 - x) > 25.0 * 0.136 + 0.5
-    np.testing.assert_allclose(slope[lim][1:], 25.0, rtol=1e-9)
-    np.testing.assert_allclose(x, servo_reference(x0, 25.0, 0.136, 25.0, DT * np.arange(1, 2 * n + 1)), atol=0.05)
-    assert x.max() <= 25.0 + 1e-12
-    fdm["fcs/lef/bias-deg"] = -10.0         # flap stops at 0 (up)
+    lim = (hi - x) > rate * tau + 0.5
+    np.testing.assert_allclose(slope[lim][1:], rate, rtol=1e-9)
+    np.testing.assert_allclose(x, servo_reference(x0, hi, tau, rate, DT * np.arange(1, 2 * n + 1)), atol=0.05)
+    assert x.max() <= hi + 1e-12
+    fdm["fcs/lef/bias-deg"] = lo - 10.0     # flap stops at its minimum (up)
     x = step_history(fdm, "fcs/lef-pos-deg", 3 * n)
-    assert x.min() >= -1e-12 and x[-1] == pytest.approx(0.0, abs=1e-4)
+    assert x.min() >= lo - 1e-12 and x[-1] == pytest.approx(lo, abs=1e-4)
 
 
 @pytest.mark.parametrize("alpha, mach", [(5.0, 0.4), (12.0, 0.8), (8.0, 0.95), (-5.0, 0.3), (-60.0, 0.3),
@@ -196,9 +264,23 @@ def test_lef_schedule(root, alpha, mach):
     a = fdm["aero/alpha-deg"]
     assert a == pytest.approx(alpha, abs=1e-6)
     qbar_ps = 0.7 * fdm["velocities/mach"] ** 2          # gamma/2 M^2, independent of the model's qbar
-    expected = float(np.clip(1.38 * np.clip(a, -20.0, 45.0) - 9.05 * qbar_ps + 1.45, 0.0, 25.0))
-    assert fdm["fcs/lef-cmd-deg"] == pytest.approx(expected, abs=1e-6)
-    assert fdm["fcs/lef-pos-deg"] == pytest.approx(expected, abs=1e-6)    # dt = 0: at the command
+    # the source's schedule (data/README.md), scheduling alpha clamped to the flap tables' ALPHA2 range
+    k, kq, bias, lo, hi = readme_flap_schedule()
+    from_source = float(np.clip(k * np.clip(a, -20.0, 45.0) + kq * qbar_ps + bias, lo, hi))
+    from_spec = AircraftSpec.load("f16ha", root).flap_schedule(a, qbar_ps, 1.0)   # numbers read from the XML
+    assert from_spec == pytest.approx(from_source, abs=1e-9)
+    assert fdm["fcs/lef-cmd-deg"] == pytest.approx(from_source, abs=1e-6)
+    assert fdm["fcs/lef-pos-deg"] == pytest.approx(from_source, abs=1e-6)    # dt = 0: at the command
+
+
+def test_flap_schedule_numbers_agree_between_spec_jsbsim_and_source(root):
+    sch = AircraftSpec.load("f16ha", root).flap_schedule
+    fdm = load(root)
+    from_jsbsim = (fdm["fcs/lef/k-alpha-deg_deg"], fdm["fcs/lef/k-qbar-ps-deg"], fdm["fcs/lef/bias-deg"],
+                   fdm["fcs/lef/min-deg"], fdm["fcs/lef/max-deg"])
+    assert (sch.k_alpha, sch.k_qbar_ps, sch.bias_deg, sch.min_deg, sch.max_deg) == from_jsbsim
+    assert from_jsbsim == readme_flap_schedule()
+    assert (sch.alpha_min_deg, sch.alpha_max_deg) == (fdm["fcs/lef/alpha-min-deg"], fdm["fcs/lef/alpha-max-deg"])
 
 
 def test_direct_mode_is_linear(root):
@@ -207,13 +289,14 @@ def test_direct_mode_is_linear(root):
     fdm["ic/p-rad_sec"] = 0.5
     fdm["ic/q-rad_sec"] = 0.3
     fdm["ic/r-rad_sec"] = -0.4
+    limit = {name: loaded_limits(fdm, name)[1] for name, *_ in SURFACES}
     for s in np.linspace(-1.0, 1.0, 9):
-        for _, cmd, aux, pos, limit, *_ in SURFACES:
+        for _, cmd, _aux, _pos in SURFACES:
             fdm[cmd] = s
         fdm.run_ic()
-        for _, cmd, aux, pos, limit, *_ in SURFACES:
-            assert fdm[pos] == pytest.approx(limit * s, abs=1e-12), pos
-        assert fdm["fcs/elevator-pos-rad"] == pytest.approx(math.radians(25.0 * s), abs=1e-12)
+        for name, _cmd, _aux, pos in SURFACES:
+            assert fdm[pos] == pytest.approx(limit[name] * s, abs=1e-12), pos
+        assert fdm["fcs/elevator-pos-rad"] == pytest.approx(math.radians(limit["elevator"] * s), abs=1e-12)
 
 
 def test_surface_signs_follow_nasa_conventions(root):
@@ -256,7 +339,8 @@ def test_trim_in_augmented_mode_equals_direct(root):
                  ("fcs/throttle-cmd-norm", x_direct[2])):
         fdm2[k] = v
     fdm2.run_ic()
-    assert fdm2["fcs/elevator-pos-deg"] == pytest.approx(25.0 * x_direct[1], abs=1e-9)
+    tail_max = loaded_limits(fdm2, "elevator")[1]
+    assert fdm2["fcs/elevator-pos-deg"] == pytest.approx(tail_max * x_direct[1], abs=1e-9)
     assert fdm2["fcs/pitch/stick-trim-norm"] == pytest.approx(x_direct[1], abs=1e-12)
     assert abs(fdm2["accelerations/qdot-rad_sec2"]) < 1e-6
     nz = step_history(fdm2, "accelerations/Nz", 1200)      # 10 s, stick left at trim: holds 1 g
@@ -291,7 +375,7 @@ def test_bare_airframe_at_035_diverges(root):
 
 @pytest.mark.parametrize("xcg, vt", [(0.30, 500.0), (0.35, 500.0), (0.35, 300.0)])
 def test_aoa_limiter_and_pitch_override(root, xcg, vt):
-    limit = 25.0
+    limit = AircraftSpec.load("f16ha", root).values["fcs/limiter/alpha-limit-deg"]
     peaks = {}
     for override in (0, 1):
         fdm = _augmented_from_trim(root, xcg, vt=vt)
@@ -308,13 +392,16 @@ def test_aoa_limiter_and_pitch_override(root, xcg, vt):
 
 def test_g_limiter_high_speed_pull(root):
     fdm = _augmented_from_trim(root, 0.35, vt=900.0, h=15000.0)
+    values = AircraftSpec.load("f16ha", root).values
+    nz_max, nz_min = values["fcs/limiter/nz-limit-g"], values["fcs/limiter/nz-min-g"]
+    assert (fdm["fcs/limiter/nz-limit-g"], fdm["fcs/limiter/nz-min-g"]) == (nz_max, nz_min)
     fdm["fcs/elevator-cmd-norm"] = -1.0
     nz = step_history(fdm, "accelerations/Nz", 480)
-    assert nz.max() > 7.0
-    assert nz.max() < 9.0 + 0.2
+    assert nz.max() > nz_max - 2.0
+    assert nz.max() < nz_max + 0.2
     fdm["fcs/elevator-cmd-norm"] = 1.0
     nz = step_history(fdm, "accelerations/Nz", 480)
-    assert nz.min() > -3.0 - 0.2
+    assert nz.min() > nz_min - 0.2
 
 
 def test_rate_dampers_oppose_rates(root):
@@ -396,7 +483,7 @@ def test_jsbsim_trim_through_pitch_trim_input(root):
     fdm["simulation/do_simple_trim"] = 0          # raises if JSBSim cannot trim
     trim = fdm["fcs/pitch-trim-cmd-norm"]
     assert trim != 0.0
-    assert fdm["fcs/elevator-pos-deg"] == pytest.approx(25.0 * trim, abs=1e-9)
+    assert fdm["fcs/elevator-pos-deg"] == pytest.approx(loaded_limits(fdm, "elevator")[1] * trim, abs=1e-9)
     x = trim_direct(load(root), xcg=0.30)        # the same trim found through fcs/elevator-cmd-norm
     assert trim == pytest.approx(x[1], abs=2e-3)
 
@@ -412,14 +499,13 @@ def test_pilot_programme_inputs_are_summed(root):
     fdm["systems/pilot/aileron-hold-duration-s"] = 10.0
     fdm.run()
     fdm.run()
-    assert fdm["fcs/elevator-cmd-deg"] == pytest.approx(25.0 * -0.3, abs=1e-12)
-    assert fdm["fcs/aileron-cmd-deg"] == pytest.approx(21.5, abs=1e-12)
+    assert fdm["fcs/elevator-cmd-deg"] == pytest.approx(loaded_limits(fdm, "elevator")[1] * -0.3, abs=1e-12)
+    assert fdm["fcs/aileron-cmd-deg"] == pytest.approx(loaded_limits(fdm, "aileron")[1], abs=1e-12)
 
 
 def test_loads_and_runs_in_stock_jsbsim(tmp_path):
     exe = Path(sys.executable).with_name("jsbsim")
-    if not exe.exists():
-        pytest.skip("the jsbsim command of the wheel is not installed beside this Python")
+    assert exe.is_file(), f"the jsbsim command of the jsbsim wheel is not beside {sys.executable}"
     root = make_root(tmp_path / "root", strip=())       # the complete aircraft
     (root / "aircraft" / "f16ha" / "h1-fcs-test-init.xml").write_text(
         '<?xml version="1.0"?>\n<initialize name="h1-fcs-test-init">\n'
@@ -435,4 +521,6 @@ def test_loads_and_runs_in_stock_jsbsim(tmp_path):
     out = subprocess.run([str(exe), f"--root={root}", f"--script={script}"], capture_output=True,
                          text=True, timeout=60)
     assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
-    assert "rror" not in out.stderr
+    assert out.stderr == ""                                  # JSBSim reports problems on stderr
+    assert "Unknown" not in out.stdout
+    assert "fcs-highalpha" in out.stdout and "f100-engine" in out.stdout

@@ -1,12 +1,17 @@
 """FlightGear output: JSBSim's live FGNetFDM stream and the CSV replay.
 
 Every packet is decoded with the FGNetFDM v24 structure of the third-party
-``flightgear-python`` package (not written by this project) and compared with
-the values JSBSim itself recorded at the same frame; the frame is identified
-by the packet's ``cur_time`` field (simulation time in ms).  The recorded
-flight is a stock JSBSim ``f16`` from the ``jsbsim`` wheel (a rolling,
-pulling, yawing manoeuvre at 10,000 ft), so the test does not depend on the
-project's own aircraft.
+``flightgear-python`` package (not written by this project, a test
+dependency) and compared with the values JSBSim itself recorded at the same
+frame; the frame is identified by the packet's ``cur_time`` field (simulation
+time in ms).  The recorded flight is a stock JSBSim ``f16`` from the
+``jsbsim`` wheel (a rolling, pulling, yawing manoeuvre at 10,000 ft), so the
+test does not depend on the project's own aircraft.
+
+Timing: the schedule of the replay is checked exactly with an injected fake
+clock; against the real clock only what holds on a loaded machine is
+asserted (no packet early, generous upper bounds).  The one test that starts
+a real FlightGear is opt-in (``pytest -m flightgear``).
 """
 from __future__ import annotations
 
@@ -28,14 +33,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-jsbsim = pytest.importorskip("jsbsim")
-fdm_v24 = pytest.importorskip("flightgear_python.fdm_v24")
-fdm_struct = fdm_v24.fdm_struct  # the independent decoder
+import jsbsim
+from flightgear_python.fdm_v24 import fdm_struct  # the independent decoder (test dependency)
 
-from pyjsb_highalpha.io.flightgear import _all as fg  # noqa: E402
-from pyjsb_highalpha.cli import main  # noqa: E402
-from pyjsb_highalpha.core.errors import HighAlphaError, InputError  # noqa: E402
-from pyjsb_highalpha.fdm.loading import logger, new_fdm  # noqa: E402
+from pyjsb_highalpha.aircraft import AircraftSpec
+from pyjsb_highalpha.cli import main
+from pyjsb_highalpha.core.csvio import read_table
+from pyjsb_highalpha.core.errors import HighAlphaError, InputError, UnknownAircraftError
+from pyjsb_highalpha.fdm.loading import logger, new_fdm
+from pyjsb_highalpha.io import flightgear as fg
+from pyjsb_highalpha.sim.pacing import RealtimePacer
 
 STOCK_ROOT = Path(jsbsim.get_default_root_dir())
 DT = 1.0 / 120.0
@@ -251,8 +258,7 @@ def test_live_output_leaves_the_recorded_run_unchanged(flight):
 
 def test_stock_jsbsim_command_streams_with_the_directive(receiver, tmp_path):
     exe = shutil.which("jsbsim", path=os.path.dirname(sys.executable)) or shutil.which("jsbsim")
-    if exe is None:
-        pytest.skip("the jsbsim command of the wheel is not installed")
+    assert exe is not None, "the jsbsim command of the jsbsim wheel is not installed"
     path = fg.live_output_directive("127.0.0.1", receiver.port, 10.0, directory=tmp_path)
     proc = subprocess.run([exe, f"--root={STOCK_ROOT}", "--script=scripts/c1721.xml", f"--logdirectivefile={path}",
                            "--end=2"], capture_output=True, text=True, timeout=60, cwd=tmp_path)
@@ -283,7 +289,7 @@ def test_attach_live_output_rejects_bad_input():
         fg.attach_live_output(fdm, "no-such-host.invalid:5550")
     with pytest.raises(InputError, match="out of range"):
         fg.attach_live_output(fdm, "127.0.0.1:70000")
-    with pytest.raises(InputError, match="> 0"):
+    with pytest.raises(InputError, match=r"^FlightGear packet rate 0 Hz: must be a finite number > 0"):
         fg.attach_live_output(fdm, "127.0.0.1:5550", rate_hz=0.0)
 
 
@@ -372,14 +378,19 @@ def test_minimal_csv_derives_velocities_from_vt_alpha_beta(flight):
 
 
 def test_unit_conversions_on_a_hand_made_row():
+    spec = AircraftSpec.load("f16ha")
+    travel = fg.surface_travels(spec)       # from the aircraft XML, not a copy of its numbers
+    assert travel == {k: max(-s.min_deg, s.max_deg) for k, s in spec.surfaces.items()}
     row = {c: np.array([0.0]) for c in fg.REPLAY_REQUIRED_COLUMNS}
     row.update({"position/lat-geod-deg": np.array([45.0]), "position/long-gc-deg": np.array([-90.0]),
                 "position/h-sl-ft": np.array([1000.0]), "attitude/psi-deg": np.array([180.0]),
                 "velocities/vt-fps": np.array([100.0]), "simulation/sim-time-sec": np.array([12.3456]),
-                "fcs/elevator-pos-deg": np.array([-12.5]), "fcs/aileron-pos-deg": np.array([21.5]),
-                "fcs/rudder-pos-deg": np.array([15.0]), "fcs/lef-pos-deg": np.array([12.5]),
+                "fcs/elevator-pos-deg": np.array([-0.5 * travel["elevator"]]),
+                "fcs/aileron-pos-deg": np.array([travel["aileron"]]),
+                "fcs/rudder-pos-deg": np.array([0.5 * travel["rudder"]]),
+                "fcs/lef-pos-deg": np.array([0.5 * travel["lef"]]),
                 "accelerations/n-pilot-z-norm": np.array([-1.0]), "position/h-agl-ft": np.array([10.0])})
-    f = fg.fdm_fields(row)
+    f = fg.fdm_fields(row, surface_travel_deg=travel)
     pkt = fdm_struct.parse(fg.encode_fdm(**{k: v[0] for k, v in f.items()}))
     assert pkt.lat_rad == math.pi / 4 and pkt.lon_rad == -math.pi / 2
     assert pkt.alt_m == pytest.approx(304.8, abs=1e-12)
@@ -387,7 +398,7 @@ def test_unit_conversions_on_a_hand_made_row():
     assert pkt.psi_rad == pytest.approx(math.pi, rel=1e-7)
     assert (pkt.elevator, pkt.left_aileron, pkt.right_aileron) == (-0.5, 1.0, -1.0)
     assert pkt.rudder == pytest.approx(0.5) and pkt.left_flap == pkt.right_flap == 0.0  # as JSBSim: TE flap
-    lef = fg.fdm_fields(row, lef_as_flaps=True)
+    lef = fg.fdm_fields(row, surface_travel_deg=travel, lef_as_flaps=True)
     assert lef["left_flap"][0] == lef["right_flap"][0] == pytest.approx(0.5)
     assert pkt.A_Z_pilot_ft_per_s_per_s == pytest.approx(-9.80665 / 0.3048, rel=1e-6)
     # level flight heading south: v_north = -V; vcas = equivalent airspeed in kt with the
@@ -424,6 +435,30 @@ def test_encode_fdm_checks_its_input():
         fg.encode_fdm(gear_pos=[1, 1, 1, 1])
 
 
+def test_surfaces_in_deg_need_a_travel():
+    """A deflection recorded in deg cannot be normalised without the aircraft's travel: one line, no guess."""
+    row = {c: np.zeros(2) for c in fg.REPLAY_REQUIRED_COLUMNS}
+    row["fcs/rudder-pos-deg"] = np.array([0.0, 6.0])
+    with pytest.raises(InputError, match=r"^column fcs/rudder-pos-deg: no rudder travel to normalise it"):
+        fg.fdm_fields(row, surface_travel_deg={"elevator": 10.0})
+    assert fg.fdm_fields(row, surface_travel_deg={"rudder": 12.0})["rudder"][1] == 0.5
+    with pytest.raises(InputError, match=r"^surface travel rudder = 0 deg: must be a finite number > 0"):
+        fg.fdm_fields(row, surface_travel_deg={"rudder": 0.0})
+    # an aircraft whose rudder position is another property: named by surface_columns
+    row2 = {c: np.zeros(2) for c in fg.REPLAY_REQUIRED_COLUMNS}
+    row2["fcs/yaw-vane-deg"] = np.array([0.0, -3.0])
+    f = fg.fdm_fields(row2, surface_travel_deg={"rudder": 12.0}, surface_columns={"rudder": "fcs/yaw-vane-deg"})
+    assert f["rudder"][1] == -0.25 and f["nose_wheel"][1] == -0.25
+
+
+def test_deprecated_surface_limits_keyword_still_works():
+    row = {c: np.zeros(1) for c in fg.REPLAY_REQUIRED_COLUMNS}
+    row["fcs/elevator-pos-deg"] = np.array([4.0])
+    with pytest.warns(DeprecationWarning, match="surface_travel_deg"):
+        f = fg.fdm_fields(row, surface_limits_deg={"elevator": 8.0})
+    assert f["elevator"][0] == 0.5
+
+
 # --------------------------------------------------------------------------- replay
 
 
@@ -443,25 +478,112 @@ def test_replay_of_the_minimal_csv(flight, receiver):
     check_against_record(pkts, flight["cols"])
 
 
-@pytest.mark.slow
-def test_replay_pacing_is_within_2_percent_over_10_s(flight, receiver):
-    """6 s of recording at speed 0.6: 10 s of wall time, packets timed at the receiver."""
+def test_replay_normalises_surfaces_by_the_aircrafts_travel(flight, receiver, tmp_path):
+    """Deflections recorded in deg (no *-pos-norm column) reach FlightGear divided by the
+    travel of the aircraft named by ``aircraft`` (AircraftSpec, read from its XML)."""
+    spec = AircraftSpec.load("f16ha")
+    cols = {k: flight["cols"][k][:5].copy() for k in fg.REPLAY_REQUIRED_COLUMNS}
+    frac = np.array([-1.0, -0.5, 0.0, 0.5, 1.0])
+    for role in ("elevator", "aileron", "rudder"):
+        cols[spec.surfaces[role].position] = frac * spec.surfaces[role].travel_deg
+    path = write_csv(tmp_path / "surf.csv", cols)
+    fg.replay(path, "127.0.0.1", receiver.port, speed=100.0, aircraft="f16ha")
+    pkts = decode(receiver.drain(timeout=0.3))
+    assert len(pkts) == 5
+    for field in ("elevator", "left_aileron", "rudder"):
+        np.testing.assert_allclose([p[field] for p in pkts], frac, rtol=0, atol=1e-7, err_msg=field)
+    np.testing.assert_allclose([p.right_aileron for p in pkts], -frac, rtol=0, atol=1e-7)
+    # the same file with explicit travels twice the aircraft's: half the deflection
+    twice = {r: 2 * spec.surfaces[r].travel_deg for r in ("elevator", "aileron", "rudder")}
+    fg.replay(path, "127.0.0.1", receiver.port, speed=100.0, aircraft=None, surface_travel_deg=twice)
+    pkts = decode(receiver.drain(timeout=0.3))[5:]     # the receiver keeps every packet: the new ones
+    np.testing.assert_allclose([p.elevator for p in pkts], frac / 2, rtol=0, atol=1e-7)
+    with pytest.raises(UnknownAircraftError):
+        fg.replay(path, "127.0.0.1", receiver.port, aircraft="no_such_aircraft")
+    with pytest.raises(InputError, match="no elevator travel"):
+        fg.replay(path, "127.0.0.1", receiver.port, aircraft=None)
+    assert len(receiver.drain(timeout=0.1)) == 10         # nothing more sent
+
+
+class FakeClock:
+    """A wall clock that only moves when slept on (plus ``overshoot`` per sleep) or told to."""
+
+    def __init__(self, overshoot=0.0):
+        self.now = 100.0
+        self.overshoot = overshoot
+        self.sleeps = []
+
+    def clock(self):
+        return self.now
+
+    def sleep(self, s):
+        assert s > 0
+        self.sleeps.append(s)
+        self.now += s + self.overshoot
+
+
+def test_replay_schedule_is_exact_and_does_not_drift(flight):
+    """Row i leaves at (t_i - t_0) / speed after the first, whatever the sleep overshoot:
+    every target comes from one anchor.  Checked with a fake clock, so it holds under any load."""
+    c = FakeClock(overshoot=0.003)
+    sent = []
     speed = 0.6
+    stats = fg.replay(flight["csv"], "127.0.0.1", closed_port(), speed=speed, clock=c.clock, sleep=c.sleep,
+                      on_packet=lambda i, t: sent.append((c.now, t)))
+    wall, t = np.array(sent).T
+    assert len(sent) == stats.rows == N_FRAMES + 1
+    sched = wall[0] + (t - t[0]) / speed
+    # each packet is late by exactly one overshoot (no accumulation over 720 sleeps)
+    np.testing.assert_allclose(wall[1:] - sched[1:], 0.003, rtol=0, atol=1e-9)
+    assert stats.wall_time_s == pytest.approx(6.0 / speed + 0.003, abs=1e-9)
+    assert stats.achieved_speed == pytest.approx(6.0 / (6.0 / speed + 0.003), rel=1e-12)
+    assert stats.resyncs == 0
+
+
+def test_replay_resyncs_after_a_stall_instead_of_racing(flight):
+    c = FakeClock()
+    sent = []
+
+    def on_packet(i, t):
+        sent.append((c.now, t))
+        if i == 100:
+            c.now += 3.0                # the machine stalls for 3 s
+
+    stats = fg.replay(flight["csv"], "127.0.0.1", closed_port(), speed=1.0, max_lag=1.0, clock=c.clock,
+                      sleep=c.sleep, on_packet=on_packet)
+    wall, t = np.array(sent).T
+    assert stats.resyncs == 1
+    # after the stall the schedule restarts at row 101: later rows keep their recorded spacing
+    np.testing.assert_allclose(np.diff(wall[101:]), np.diff(t[101:]), rtol=0, atol=1e-9)
+    assert wall[-1] - wall[0] == pytest.approx(6.0 + 3.0 - DT, abs=1e-9)
+
+
+def test_replay_pacing_against_the_real_clock(flight, receiver, tmp_path):
+    """Against the wall clock only what a loaded machine guarantees: no packet before its time
+    (counted from the schedule's anchor, the replay's first clock reading), order kept, the whole
+    replay not absurdly late.  The exact schedule is tested with the fake clock."""
+    cols = {k: v[:121] for k, v in flight["full"].items()}   # 1 s of recording
+    path = write_csv(tmp_path / "one_s.csv", cols)
+    speed = 2.0
+    readings, sent = [], []
+
+    def clock():
+        readings.append(time.perf_counter())
+        return readings[-1]
+
     receiver.start()
-    stats = fg.replay(flight["csv"], "127.0.0.1", receiver.port, speed=speed)
+    stats = fg.replay(path, "127.0.0.1", receiver.port, speed=speed, clock=clock,
+                      on_packet=lambda i, t: sent.append((time.perf_counter(), t)))
     packets = receiver.stop()
-    assert len(packets) == stats.rows
-    arrival = np.array([a for a, _ in packets])
+    assert len(packets) == stats.rows == len(sent) == 121
     t_rec = np.array([p.cur_time_s for p in decode(packets)]) / 1000.0
-    wall = arrival[-1] - arrival[0]
-    assert wall == pytest.approx(10.0, rel=0.02)
-    assert (t_rec[-1] - t_rec[0]) / wall == pytest.approx(speed, rel=0.02)
-    slope = np.polyfit(t_rec, arrival, 1)[0]
-    assert 1.0 / slope == pytest.approx(speed, rel=0.02)
-    # no drift: every packet within 2 % of 10 s of its schedule
-    sched = arrival[0] + (t_rec - t_rec[0]) / speed
-    assert np.max(np.abs(arrival - sched)) < 0.2
-    assert stats.achieved_speed == pytest.approx(speed, rel=0.02)
+    assert np.all(np.diff(t_rec) > 0)                         # received in order
+    anchor = readings[0]
+    wall, t = np.array(sent).T
+    due = (t - t[0]) / speed
+    assert np.all(wall - anchor >= due - 1e-3)                # never early (1 ms: timer granularity)
+    assert wall[-1] - anchor < 0.5 + 20.0                     # late only under heavy load
+    assert stats.wall_time_s < 0.5 + 20.0
 
 
 def test_replay_loops_on_one_schedule(flight, receiver, tmp_path):
@@ -475,6 +597,18 @@ def test_replay_loops_on_one_schedule(flight, receiver, tmp_path):
     assert np.all(ms == ms[0])  # each pass carries the recorded times
     period = 1.0 + DT
     assert stats.sim_time_s == pytest.approx(2 * period + 1.0, rel=1e-9)
+
+
+def test_replay_loop_passes_are_chained_without_drift(flight, tmp_path):
+    c = FakeClock(overshoot=0.001)
+    short = {k: v[:121] for k, v in flight["full"].items()}
+    path = write_csv(tmp_path / "short.csv", short)
+    sent = []
+    fg.replay(path, "127.0.0.1", closed_port(), speed=4.0, loop=True, max_loops=3, clock=c.clock, sleep=c.sleep,
+              on_packet=lambda i, t: sent.append(c.now))
+    wall = np.array(sent).reshape(3, 121)
+    period = (1.0 + DT) / 4.0                      # one pass plus one row interval, at speed 4
+    np.testing.assert_allclose(wall[1:, 0] - wall[0, 0], [period + 0.001, 2 * period + 0.001], atol=1e-9)
 
 
 def test_replay_rate_cap(flight, receiver):
@@ -492,7 +626,22 @@ def test_replay_to_a_receiver_that_went_away(flight):
     stats = fg.replay(flight["csv"], "127.0.0.1", port, speed=30.0)
     assert stats.packets_sent == stats.rows
     assert stats.send_errors > 0 and "refused" in stats.last_error.lower()
-    assert stats.wall_time_s == pytest.approx(6.0 / 30.0, rel=0.1)
+    assert 6.0 / 30.0 - 2e-3 <= stats.wall_time_s < 6.0 / 30.0 + 20.0   # paced, not stopped by the errors
+
+
+def test_replay_stats_follow_the_result_protocol(flight, receiver, tmp_path):
+    stats = fg.replay(flight["csv_min"], "127.0.0.1", receiver.port, speed=100.0)
+    d = stats.as_dict()
+    assert stats.columns == list(d) and {len(v) for v in d.values()} == {1}
+    assert d["packets_sent"][0] == N_FRAMES + 1 and d["path"][0] == str(flight["csv_min"])
+    assert stats.to_dict()["achieved_speed"] == d["achieved_speed"][0]
+    out = stats.to_csv(tmp_path / "stats.csv")
+    table = read_table(out)
+    assert table.header == stats.columns and len(table.rows) == 1
+    row = dict(zip(table.header, table.rows[0]))
+    assert float(row["packets_sent"]) == N_FRAMES + 1 and row["host"] == "127.0.0.1"
+    df = stats.to_pandas()
+    assert list(df.columns) == stats.columns and len(df) == 1 and df["rows"][0] == N_FRAMES + 1
 
 
 def _bad_csv(tmp_path, flight, edit):
@@ -506,21 +655,31 @@ def _bad_csv(tmp_path, flight, edit):
     return path
 
 
+def _cell(c, name, row, value):
+    return {**c, name: np.where(np.arange(10) == row, value, c[name])}
+
+
 @pytest.mark.parametrize("edit, message", [
     (lambda c: {k: v for k, v in c.items() if k not in ("aero/alpha-deg", "position/h-sl-ft")},
-     r"missing column\(s\) position/h-sl-ft, aero/alpha-deg"),
-    (lambda c: "", "empty CSV"),
-    (lambda c: ",".join(c) + "\n", "no data rows"),
-    (lambda c: {**c, "simulation/sim-time-sec": c["simulation/sim-time-sec"][::-1].copy()}, "goes backwards"),
-    (lambda c: {**c, "attitude/phi-deg": np.where(np.arange(10) == 4, np.nan, c["attitude/phi-deg"])},
-     r"bad.csv:6: column attitude/phi-deg: value nan is not finite"),
-    (lambda c: {**c, "position/lat-geod-deg": np.full(10, 95.0)}, r"outside \[-90, 90\]"),
+     r"bad.csv: cannot replay, missing column\(s\) position/h-sl-ft, aero/alpha-deg \(2 of the 13 required"),
+    (lambda c: "", r"bad.csv: empty file$"),
+    (lambda c: ",".join(c) + "\n", r"bad.csv: header but no data rows$"),
+    (lambda c: {**c, "simulation/sim-time-sec": c["simulation/sim-time-sec"][::-1].copy()},
+     r"bad.csv: row 3, column simulation/sim-time-sec: time goes backwards"),
+    # NaN and inf cells: file, row and column named (a required column, an optional one)
+    (lambda c: _cell(c, "attitude/phi-deg", 4, np.nan), r"bad.csv: row 6, column attitude/phi-deg: value nan is not finite"),
+    (lambda c: _cell(c, "attitude/phi-deg", 4, np.inf), r"bad.csv: row 6, column attitude/phi-deg: value inf is not finite"),
+    (lambda c: _cell(c, "velocities/u-fps", 0, -np.inf),
+     r"bad.csv: row 2, column velocities/u-fps: value -inf is not finite"),
+    (lambda c: _cell(c, "velocities/u-fps", 9, np.nan), r"bad.csv: row 11, column velocities/u-fps: value nan"),
+    (lambda c: {**c, "position/lat-geod-deg": np.full(10, 95.0)},
+     r"bad.csv: row 2, column position/lat-geod-deg: 95 deg is outside \[-90, 90\]"),
 ])
 def test_replay_rejects_bad_csv_before_sending(flight, receiver, tmp_path, edit, message):
     path = _bad_csv(tmp_path, flight, edit)
     with pytest.raises(InputError, match=message) as exc:
         fg.replay(path, "127.0.0.1", receiver.port)
-    assert "\n" not in str(exc.value)
+    assert "\n" not in str(exc.value) and str(exc.value).startswith(str(path))
     assert receiver.drain(timeout=0.1) == []
 
 
@@ -529,9 +688,20 @@ def test_all_nan_optional_column_counts_as_absent(flight, tmp_path):
     cols["fcs/aileron-pos-deg"] = np.full(10, np.nan)  # the runner's NaN for a column the model lacks
     rec = fg.read_recording(write_csv(tmp_path / "nanopt.csv", cols))
     assert "fcs/aileron-pos-deg" not in rec.columns and "velocities/u-fps" in rec.columns
-    cols["velocities/u-fps"][3] = np.nan  # partly NaN: an error naming the line
-    with pytest.raises(InputError, match=r"nanopt2.csv:5: column velocities/u-fps: value nan"):
+    cols["velocities/u-fps"][3] = np.nan  # partly NaN: an error naming the row
+    with pytest.raises(InputError, match=r"nanopt2.csv: row 5, column velocities/u-fps: value nan"):
         fg.read_recording(write_csv(tmp_path / "nanopt2.csv", cols))
+
+
+def test_text_columns_the_replay_does_not_use_are_ignored(flight, tmp_path):
+    """A run CSV may hold text cells (event names): only the replayed columns must be numbers."""
+    cols = {k: v[:10] for k, v in fg.read_recording(flight["csv_min"]).columns.items()}
+    path = tmp_path / "text.csv"
+    names = list(cols) + ["event"]
+    rows = [[repr(float(cols[n][i])) for n in cols] + ["stall" if i == 3 else ""] for i in range(10)]
+    path.write_text("\n".join(",".join(r) for r in [names] + rows) + "\n")
+    rec = fg.read_recording(path)
+    assert len(rec) == 10 and "event" not in rec.columns
 
 
 def test_replay_rejects_non_numeric_cells_and_bad_arguments(flight, receiver, tmp_path):
@@ -541,22 +711,32 @@ def test_replay_rejects_non_numeric_cells_and_bad_arguments(flight, receiver, tm
     bad = lines[3].split(",")
     bad[j] = "abc"
     (tmp_path / "x.csv").write_text("\n".join([lines[0], lines[1], lines[2], ",".join(bad)]) + "\n")
-    with pytest.raises(InputError, match=r"x.csv:4: column attitude/theta-deg: 'abc' is not a number"):
+    with pytest.raises(InputError, match=r"x.csv: row 4, column attitude/theta-deg: 'abc' is not a number"):
         fg.replay(tmp_path / "x.csv", "127.0.0.1", receiver.port)
     (tmp_path / "y.csv").write_text("\n".join([lines[0], lines[1] + ",7"]) + "\n")
-    with pytest.raises(InputError, match=r"y.csv:2: .* fields, the header has"):
+    with pytest.raises(InputError, match=rf"y.csv: row 2 has {len(header) + 1} fields, the header has {len(header)}"):
         fg.replay(tmp_path / "y.csv", "127.0.0.1", receiver.port)
-    with pytest.raises(InputError, match="no such CSV"):
+    with pytest.raises(InputError, match=r"nope.csv: no such file"):
         fg.replay(tmp_path / "nope.csv", "127.0.0.1", receiver.port)
-    for speed in (0.0, -1.0, float("nan"), float("inf")):
-        with pytest.raises(InputError, match="replay speed"):
+    for speed, shown in ((0.0, "0"), (-1.0, "-1"), (float("nan"), "nan"), (float("inf"), "inf")):
+        with pytest.raises(InputError, match=rf"^replay speed {shown}: must be a finite number > 0 \("):
             fg.replay(flight["csv"], "127.0.0.1", receiver.port, speed=speed)
-    with pytest.raises(InputError, match="packet rate"):
+    with pytest.raises(InputError, match=r"^replay packet rate 0 Hz: must be a finite number > 0"):
         fg.replay(flight["csv"], "127.0.0.1", receiver.port, rate_hz=0.0)
     with pytest.raises(InputError, match="does not resolve"):
         fg.replay(flight["csv"], "no-such-host.invalid", 5550)
     with pytest.raises(InputError, match="out of range"):
         fg.replay(flight["csv"], "127.0.0.1", 0)
+    assert receiver.drain(timeout=0.1) == []
+
+
+def test_binary_file_is_a_one_line_error(receiver, tmp_path):
+    """Review defect: a binary file gave a UnicodeDecodeError traceback."""
+    path = tmp_path / "flight.png"
+    path.write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(range(256)) * 8)
+    with pytest.raises(InputError, match=r"flight.png: not a CSV text file") as exc:
+        fg.replay(path, "127.0.0.1", receiver.port)
+    assert "\n" not in str(exc.value)
     assert receiver.drain(timeout=0.1) == []
 
 
@@ -567,26 +747,12 @@ def test_recording_to_pandas(flight):
     assert len(df) == N_FRAMES + 1
 
 
-# --------------------------------------------------------------------------- pacer
-
-
-class FakeClock:
-    def __init__(self, overshoot=0.0):
-        self.now = 100.0
-        self.overshoot = overshoot
-        self.sleeps = []
-
-    def clock(self):
-        return self.now
-
-    def sleep(self, s):
-        self.sleeps.append(s)
-        self.now += s + self.overshoot
+# --------------------------------------------------------------------------- the runner's pacer (sim.pacing)
 
 
 def test_pacer_does_not_accumulate_sleep_overshoot():
     c = FakeClock(overshoot=0.002)
-    pacer = fg.RealtimePacer(1.0, clock=c.clock, sleep=c.sleep)
+    pacer = RealtimePacer(1.0, clock=c.clock, sleep=c.sleep)
     for k in range(1001):
         pacer.wait(k * 0.01)
         c.now += 0.001  # the work of one frame
@@ -597,7 +763,7 @@ def test_pacer_does_not_accumulate_sleep_overshoot():
 
 def test_pacer_speed_and_resync():
     c = FakeClock()
-    pacer = fg.RealtimePacer(4.0, max_lag=0.5, clock=c.clock, sleep=c.sleep)
+    pacer = RealtimePacer(4.0, max_lag=0.5, clock=c.clock, sleep=c.sleep)
     pacer.wait(10.0)
     pacer.wait(12.0)
     assert c.now == pytest.approx(100.5)  # 2 s of simulation at speed 4
@@ -605,8 +771,14 @@ def test_pacer_speed_and_resync():
     assert pacer.wait(13.0) == 0.0 and pacer.lag == pytest.approx(1.75) and pacer.resyncs == 1
     pacer.wait(14.0)  # new anchor: 1 s of simulation later = 0.25 s
     assert c.now == pytest.approx(102.75)
-    with pytest.raises(InputError):
-        fg.RealtimePacer(0.0)
+    with pytest.raises(InputError, match=r"^real-time speed factor 0: must be a finite number > 0"):
+        RealtimePacer(0.0)
+
+
+def test_pacer_is_not_in_the_flightgear_package():
+    """The pacer is the runner's (sim), and io must not import sim."""
+    assert not hasattr(fg, "RealtimePacer")
+    assert RealtimePacer.__module__ == "pyjsb_highalpha.sim.pacing"
 
 
 # --------------------------------------------------------------------------- command line
@@ -619,15 +791,98 @@ def test_cli_replay(flight, receiver, capsys):
     assert out.startswith(f"replayed {N_FRAMES + 1} packets") and out.count("\n") == 1
 
 
+def test_cli_replay_fg_rate_hz_and_its_deprecated_alias(flight, receiver, capsys):
+    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "10",
+                 "--fg-rate-hz", "50"]) == 0
+    n_new = len(receiver.drain(timeout=0.3))
+    assert capsys.readouterr().err == ""
+    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "10",
+                 "--rate", "50"]) == 0
+    n_old = len(receiver.drain(timeout=0.3)) - n_new   # the receiver keeps every packet
+    assert 28 <= n_new == n_old <= 33          # 6 s at speed 10 = 0.6 s of wall time at 50 Hz
+    assert "--rate is deprecated, use --fg-rate-hz" in capsys.readouterr().err
+
+
 @pytest.mark.parametrize("args, message", [
-    (["--fg", "no-such-host.invalid:5550"], "does not resolve"),
-    (["--fg", "127.0.0.1:99999"], "out of range"),
-    (["--speed", "0"], "replay speed"),
+    (["--fg", "no-such-host.invalid:5550"], "FlightGear target 'no-such-host.invalid:5550': host "),
+    (["--fg", "127.0.0.1:99999"], "FlightGear target '127.0.0.1:99999': port 99999 is out of range 1..65535"),
+    (["--fg-rate-hz", "0"], "--fg-rate-hz 0 Hz: must be a finite number > 0 (packets per second)"),
+    (["--aircraft", "no_such_aircraft"], "unknown aircraft 'no_such_aircraft'"),
 ])
 def test_cli_replay_errors(flight, capsys, args, message):
     assert main(["replay", str(flight["csv_min"]), *args]) == 2
     err = capsys.readouterr().err
-    assert err.startswith("pyjsb-highalpha replay: error:") and message in err and err.count("\n") == 1
+    assert err.startswith(f"pyjsb-highalpha replay: error: {message}") and err.count("\n") == 1
+
+
+@pytest.mark.parametrize("speed", ["0", "-1", "nan", "inf"])
+def test_cli_replay_speed_error_names_the_option_and_its_range(flight, receiver, capsys, speed):
+    """Review defect: ``--speed 0`` said "replay speed 0.0 Hz"."""
+    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", speed]) == 2
+    err = capsys.readouterr().err
+    assert err == (f"pyjsb-highalpha replay: error: --speed {speed}: must be a finite number > 0 "
+                   "(recorded seconds per wall second, 1 = real time)\n")
+    assert receiver.drain(timeout=0.1) == []
+
+
+def test_cli_replay_binary_file(receiver, tmp_path, capsys):
+    """Review defect: a binary file gave a UnicodeDecodeError traceback; now one line, exit 2."""
+    path = tmp_path / "data.bin"
+    path.write_bytes(bytes(range(128, 256)) * 64)
+    assert main(["replay", str(path), "--fg", f"127.0.0.1:{receiver.port}"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"pyjsb-highalpha replay: error: {path}: not a CSV text file") and err.count("\n") == 1
+    assert receiver.drain(timeout=0.1) == []
+
+
+@pytest.mark.parametrize("cell", ["nan", "inf", "-inf"])
+def test_cli_replay_non_finite_cell(flight, receiver, tmp_path, capsys, cell):
+    lines = flight["csv_min"].read_text().splitlines()
+    header = lines[0].split(",")
+    row = lines[5].split(",")
+    row[header.index("velocities/vt-fps")] = cell
+    path = tmp_path / "nonfinite.csv"
+    path.write_text("\n".join(lines[:5] + [",".join(row)] + lines[6:10]) + "\n")
+    assert main(["replay", str(path), "--fg", f"127.0.0.1:{receiver.port}"]) == 2
+    assert capsys.readouterr().err == (f"pyjsb-highalpha replay: error: {path}: row 6, column velocities/vt-fps: "
+                                       f"value {cell} is not finite\n")
+    assert receiver.drain(timeout=0.1) == []
+
+
+@pytest.mark.parametrize("out, message", [
+    ("no_such_dir/d/stats.csv", "folder {tmp}/no_such_dir/d does not exist"),
+    ("/proc/stats.csv", "folder /proc is not writable"),
+    ("DIR", "is a folder, give a file name"),
+    ("stats.xyz", "file type '.xyz' not supported"),
+])
+def test_cli_replay_checks_out_before_sending(flight, receiver, tmp_path, capsys, out, message):
+    """Review defect: an unwritable output is found before the first packet, not after the replay."""
+    out = str(tmp_path) if out == "DIR" else (str(tmp_path / out) if not out.startswith("/") else out)
+    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--out", out]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"pyjsb-highalpha replay: error: --out {out}: {message.format(tmp=tmp_path)}")
+    assert err.count("\n") == 1
+    assert receiver.drain(timeout=0.1) == []
+
+
+def test_cli_replay_bad_target_is_checked_before_reading_or_writing(flight, tmp_path, capsys):
+    out = tmp_path / "stats.csv"
+    assert main(["replay", str(flight["csv_min"]), "--fg", "255.255.255.255:5550", "--out", str(out)]) == 2
+    assert capsys.readouterr().err.startswith(
+        "pyjsb-highalpha replay: error: FlightGear target '255.255.255.255:5550': cannot send UDP")
+    assert not out.exists()
+
+
+def test_cli_replay_writes_its_statistics(flight, receiver, tmp_path, capsys):
+    out = tmp_path / "stats.csv"
+    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "100",
+                 "--out", str(out)]) == 0
+    n = len(receiver.drain(timeout=0.3))
+    assert n == N_FRAMES + 1
+    assert capsys.readouterr().out.splitlines()[-1] == f"wrote {out}"
+    table = read_table(out)
+    row = dict(zip(table.header, table.rows[0]))
+    assert len(table.rows) == 1 and float(row["packets_sent"]) == n and float(row["send_errors"]) == 0
 
 
 def test_cli_replay_missing_columns(flight, tmp_path, capsys):
@@ -638,18 +893,23 @@ def test_cli_replay_missing_columns(flight, tmp_path, capsys):
     assert "missing column(s) velocities/vt-fps" in err and err.count("\n") == 1
 
 
-def test_live_arguments_for_run():
+def test_live_arguments_for_run(capsys):
     import argparse
 
-    p = argparse.ArgumentParser()
-    fg.add_live_arguments(p)
-    a = p.parse_args(["--fg", "127.0.0.1:5550", "--fg-rate", "60", "--realtime"])
-    assert (a.fg, a.fg_rate, a.realtime) == ("127.0.0.1:5550", 60.0, True)
+    from pyjsb_highalpha.cli.replay import add_live_arguments
+
+    p = argparse.ArgumentParser(prog="run")
+    add_live_arguments(p)
+    a = p.parse_args(["--fg", "127.0.0.1:5550", "--fg-rate-hz", "60", "--realtime"])
+    assert (a.fg, a.fg_rate_hz, a.realtime) == ("127.0.0.1:5550", 60.0, True)
+    assert capsys.readouterr().err == ""
+    a = p.parse_args(["--fg-rate", "40"])             # the old spelling: still works, says what to use
+    assert a.fg_rate_hz == 40.0 and "--fg-rate is deprecated, use --fg-rate-hz" in capsys.readouterr().err
     a = p.parse_args([])
-    assert a.fg is None and a.realtime is False  # off by default
+    assert a.fg is None and a.realtime is False and a.fg_rate_hz == fg.DEFAULT_RATE_HZ  # off by default
 
 
-# --------------------------------------------------------------------------- real FlightGear
+# --------------------------------------------------------------------------- real FlightGear (opt-in)
 
 
 def _fgfs():
@@ -667,14 +927,25 @@ def _free_port(kind):
     return port
 
 
-@pytest.mark.flightgear
-@pytest.mark.skipif(_fgfs() is None, reason="FlightGear (fgfs) is not installed")
-def test_real_flightgear_shows_replayed_and_live_positions(flight, tmp_path):
-    """Start a headless FlightGear; replay one recorded frame, then stream a live run; read the position back."""
+@pytest.fixture
+def real_flightgear(request):
+    """The fgfs executable, when the opt-in test was asked for and can run; else a skip saying why."""
+    if "flightgear" not in (request.config.getoption("markexpr", "") or ""):
+        pytest.skip("opt-in: starts a real, headless FlightGear for 1-2 minutes; run it with "
+                    "`pytest -m flightgear tests/test_flightgear.py`")
+    exe = _fgfs()
+    if exe is None:
+        pytest.skip("needs a real FlightGear: no fgfs in /usr/games or on PATH (Debian/Ubuntu package flightgear)")
     if not (shutil.which("xvfb-run") and shutil.which("dbus-run-session")):
-        pytest.skip("xvfb-run and dbus-run-session are needed to run fgfs headless")
+        pytest.skip("needs xvfb-run and dbus-run-session to run fgfs headless (packages xvfb, dbus)")
+    return exe
+
+
+@pytest.mark.flightgear
+def test_real_flightgear_shows_replayed_and_live_positions(flight, tmp_path, real_flightgear):
+    """Start a headless FlightGear; replay one recorded frame, then stream a live run; read the position back."""
     udp, http = _free_port(socket.SOCK_DGRAM), _free_port(socket.SOCK_STREAM)
-    cmd = ["dbus-run-session", "--", "xvfb-run", "-a", "-s", "-screen 0 1024x768x24", _fgfs(),
+    cmd = ["dbus-run-session", "--", "xvfb-run", "-a", "-s", "-screen 0 1024x768x24", real_flightgear,
            "--fdm=null", f"--native-fdm=socket,in,30,,{udp},udp", f"--httpd={http}", "--disable-sound",
            "--disable-ai-traffic", "--disable-real-weather-fetch", "--disable-terrasync", "--aircraft=ufo",
            "--airport=KSFO", "--disable-splash-screen", "--geometry=320x240", "--max-fps=20"]

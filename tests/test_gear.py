@@ -140,7 +140,7 @@ def test_tail_strike_is_caught_by_the_nozzle_contact(root):
         fdm.run()
         if fdm["gear/wow"]:
             theta_ground = max(theta_ground, fdm["attitude/theta-deg"])
-        struck = struck or wow(fdm, "NOZZLE") == 1.0
+        struck |= wow(fdm, "NOZZLE") == 1.0
         if fdm["position/h-agl-ft"] > 60.0:
             break
     assert struck
@@ -172,7 +172,8 @@ def test_gear_retraction_rate_and_belly_landing(root):
     assert fdm["gear/gear-pos-norm"] == 0.0
     for _ in range(120 * 8):
         fdm.run()
-    assert fdm["gear/wow"] == 0.0 or all(fdm[f"gear/unit[{i}]/compression-ft"] == 0.0 for i in range(3))
+    assert fdm["gear/wow"] == 0.0                                   # no wheel on the ground
+    assert [fdm[f"gear/unit[{i}]/compression-ft"] for i in range(3)] == [0.0, 0.0, 0.0]
     assert wow(fdm, "BELLY_FWD") == 1.0 and wow(fdm, "BELLY_AFT") == 1.0
     c = contacts()
     assert fdm["position/h-agl-ft"] == pytest.approx(-c["BELLY_FWD"]["xyz"][2] / 12.0, abs=0.5)
@@ -191,7 +192,7 @@ def test_banked_crash_stays_finite_and_on_the_structure(root, phi, wingtip):
     hit, hmin = False, 1e9
     for _ in range(120 * 12):
         fdm.run()
-        hit = hit or wow(fdm, wingtip) == 1.0
+        hit |= wow(fdm, wingtip) == 1.0
         hmin = min(hmin, fdm["position/h-agl-ft"])
         assert math.isfinite(fdm["velocities/p-rad_sec"])
     assert hit

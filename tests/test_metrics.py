@@ -2,15 +2,21 @@
 from __future__ import annotations
 
 import math
+import sys
 import xml.etree.ElementTree as ET
 
 import numpy as np
+import pandas as pd
 import pytest
 
-from pyjsb_highalpha.core.errors import DataError, InputError
+from pyjsb_highalpha.analysis import metrics as mt
 from pyjsb_highalpha.analysis.metrics import (DeepStallCriterion, NormalBand, SpinCriterion, flight_metrics,
-                                     format_metrics, load_table, time_above)
+                                              format_metrics, time_above)
+from pyjsb_highalpha.core.csvio import write_csv
+from pyjsb_highalpha.core.errors import DataError, InputError
 from pyjsb_highalpha.core.paths import ROOT
+from pyjsb_highalpha.core.tables import load_table
+from pyjsb_highalpha.sim.result import Result
 
 
 def base(t):
@@ -71,7 +77,8 @@ def test_unrecovered_spin():
     m = flight_metrics(d, recovery_start_s=30.0)
     assert m.recovered is False and m.time_to_recover_s is None
     assert m.final_state == "spin"
-    assert "not recovered" in format_metrics(m)
+    line = next(ln for ln in format_metrics(m).splitlines() if "time to recover" in ln)
+    assert line.split(None, 3)[3] == "not recovered within the record (from the recovery action at 30.00 s)"
 
 
 def test_cobra_like_alpha_pulse():
@@ -110,8 +117,8 @@ def test_deep_stall_detection_and_inferred_recovery_start():
     m = flight_metrics(d)
     assert m.deep_stall_detection_time_s == pytest.approx(8.0, abs=1e-9)
     assert m.recovery_start_s == pytest.approx(8.0)
+    assert m.recovery_start_from == "recorded SPRS mode"
     assert m.time_to_recover_s == pytest.approx(12.0, abs=1e-9)
-    assert m.notes and "SPRS" in m.notes[0]
 
 
 def test_time_above_is_exact_for_piecewise_linear():
@@ -124,37 +131,142 @@ def test_time_above_is_exact_for_piecewise_linear():
 
 def test_sources_csv_dataframe_mapping_agree(tmp_path):
     d = spin_history(dt=0.05)
-    path = tmp_path / "spin.csv"
-    names = list(d)
-    np.savetxt(path, np.column_stack([d[n] for n in names]), delimiter=",", header=",".join(names),
-               comments="", fmt="%.10g")
+    path = write_csv(tmp_path / "spin.csv", d)
     from_csv = load_table(path)
-    assert set(from_csv) == set(names)
-    pd = pytest.importorskip("pandas")
+    assert list(from_csv) == list(d)
     df = pd.DataFrame(d)
     m1, m2, m3 = flight_metrics(path), flight_metrics(df), flight_metrics(d)
-    assert m1.spin_turns == pytest.approx(m3.spin_turns, rel=1e-8)
+    assert m1.to_dict() == m3.to_dict()                       # the CSV writes floats exactly (repr)
     assert m2.to_dict() == m3.to_dict()
     row = m3.to_pandas()
-    assert row.shape[0] == 1 and row.loc[0, "spin_turns"] == pytest.approx(m3.spin_turns)
-    text = format_metrics(m3, title="spin")
-    assert text.splitlines()[0] == "spin" and "spin turns" in text and "7.50" in text
+    assert row.shape == (1, len(m3.columns)) and row.loc[0, "spin_turns"] == pytest.approx(m3.spin_turns)
+    text = format_metrics(m3, title="spin").splitlines()
+    assert text[0] == "spin"
+    assert "  spin turns              7.50" in text
+
+
+def test_metrics_result_protocol(tmp_path):
+    m = flight_metrics(spin_history(dt=0.05), recovery_start_s=35.0)
+    tab = m.as_dict()
+    assert m.columns[:3] == ["duration_s", "peak_alpha_deg", "time_of_peak_alpha_s"] and m.columns[-1] == "notes"
+    assert all(len(v) == 1 for v in tab.values())
+    out = m.to_csv(tmp_path / "m.csv")
+    lines = out.read_text().splitlines()
+    assert lines[0].split(",") == m.columns
+    cells = dict(zip(lines[0].split(","), lines[1].split(",")))
+    assert float(cells["spin_turns"]) == m.spin_turns and cells["spin_direction"] == "right"
+    assert cells["recovered"] == "1" and cells["recovery_start_from"] == "given"
+
+
+def test_flight_metrics_of_a_result_needs_no_pandas(monkeypatch):
+    """flight_metrics(Result) used to go through Result.to_pandas() and fail without pandas."""
+    d = spin_history(dt=0.05)
+    res = Result(columns=list(d), data=np.column_stack(list(d.values())))
+    monkeypatch.setitem(sys.modules, "pandas", None)
+    m = flight_metrics(res, recovery_start_s=35.0)
+    assert m.to_dict() == flight_metrics(d, recovery_start_s=35.0).to_dict()
+
+
+def runway_history():
+    """Take-off roll from rest: alpha is meaningless (about 90 deg) while V is near zero."""
+    t = np.round(np.arange(0.0, 40.0, 0.02), 10)
+    d = base(t)
+    vt = np.minimum(10.0 * t, 350.0)
+    d["velocities/vt-fps"] = vt
+    d["aero/alpha-deg"] = np.where(vt < 5.0, 91.3, np.where(vt < 50.0, 40.0, 2.0))
+    d["aero/alpha-deg"][(t > 25.0) & (t < 28.0)] = 12.0                    # rotation
+    return d
+
+
+def test_alpha_is_ignored_below_the_stated_airspeed():
+    """``run takeoff`` reported "peak alpha 91.3 deg at 0.02 s": alpha on the runway at rest."""
+    d = runway_history()
+    m = flight_metrics(d)
+    assert m.min_airspeed_fps == mt.MIN_AIRSPEED_FPS == 50.0
+    assert m.peak_alpha_deg == 12.0 and 25.0 < m.time_of_peak_alpha_s < 25.03
+    assert m.time_above_alpha_s == 0.0 and m.deep_stall_detection_time_s is None and not m.spin_detected
+    assert m.notes == ["alpha ignored at 250 samples with V < 50 ft/s"]          # 0 <= t < 5 s
+    text = format_metrics(m).splitlines()
+    assert text[0] == f"  peak alpha              12.0 deg at {m.time_of_peak_alpha_s:.2f} s (alpha counted where " \
+                      "V >= 50 ft/s)"
+    # the limit is a parameter: 0 counts every sample (the old behaviour)
+    m0 = flight_metrics(d, min_airspeed_fps=0.0)
+    assert m0.peak_alpha_deg == 91.3 and m0.time_of_peak_alpha_s == 0.0
+    assert m0.time_above_alpha_s == pytest.approx(5.0, abs=0.02)
+    with pytest.raises(InputError, match=r"^flight_metrics: min_airspeed_fps = -1.0: must be >= 0 ft/s$"):
+        flight_metrics(d, min_airspeed_fps=-1.0)
+
+
+def test_no_sample_fast_enough_for_alpha():
+    d = runway_history()
+    d["velocities/vt-fps"] = np.zeros_like(d["velocities/vt-fps"])
+    m = flight_metrics(d)
+    assert m.peak_alpha_deg is None and m.min_alpha_deg is None and m.final_state == "low airspeed"
+    assert format_metrics(m).splitlines()[0] == "  peak alpha              - (no sample with V >= 50 ft/s)"
+
+
+def test_takeoff_script_peak_alpha_is_in_flight():
+    from pyjsb_highalpha.sim.runner import Simulation
+
+    res = Simulation.from_script("takeoff").run()
+    m = flight_metrics(res)
+    fast = res["velocities/vt-fps"] >= 50.0
+    assert m.peak_alpha_deg == pytest.approx(res["aero/alpha-deg"][fast].max())
+    assert m.peak_alpha_deg < 25.0 and m.time_of_peak_alpha_s > 5.0
+    assert res["aero/alpha-deg"][~fast].max() > 60.0          # what used to be reported
+
+
+def test_recovery_action_origin_is_stated_and_shared(tmp_path):
+    """One origin: the recovery action (core.criteria).  flat_spin gave 29.8 s in the CLI (measured from the
+    rocking at 60 s) but 59.8 s in the docs (from the recovery action at 30 s)."""
+    d = spin_history(dt=0.05)
+    d["systems/sprs/rocking-active"] = (d["simulation/sim-time-sec"] >= 38.0).astype(float)
+    # without a declaration: the recorded rocking is the fallback
+    m = flight_metrics(d)
+    assert (m.recovery_start_s, m.recovery_start_from) == (38.0, "recorded rocking")
+    # a recorded systems/pilot/recovery-start-s wins
+    d2 = dict(d, **{mt.RECOVERY_PROP: np.full(d["simulation/sim-time-sec"].size, 30.0)})
+    m = flight_metrics(d2)
+    assert (m.recovery_start_s, m.recovery_start_from) == (30.0, "recorded systems/pilot/recovery-start-s")
+    assert m.time_to_recover_s == pytest.approx(10.05, abs=1e-9)                  # band from 40.05 s
+    # a Result knows its script: the script's declaration wins over the recorded SPRS state
+    script = tmp_path / "decl.xml"
+    script.write_text('<runscript><use aircraft="x" initialize="y"/><run start="0" end="60" dt="0.01">'
+                      '<property value="30">systems/pilot/recovery-start-s</property></run></runscript>')
+    res = Result(columns=list(d), data=np.column_stack(list(d.values())), source=str(script))
+    m = flight_metrics(res)
+    assert (m.recovery_start_s, m.recovery_start_from) == (30.0, "script decl.xml")
+    line = next(ln for ln in format_metrics(m).splitlines() if "time to recover" in ln)
+    assert line == ("  time to recover         10.05 s (from the recovery action at 30.00 s to the normal band "
+                    "entered at 40.05 s and held)")
+    assert next(ln for ln in format_metrics(m).splitlines() if "recovery action" in ln) == \
+        "  recovery action at      30.00 s (script decl.xml)"
+
+
+def test_deprecated_aliases_warn_and_agree(tmp_path):
+    d = spin_history(dt=0.5)
+    with pytest.warns(DeprecationWarning, match="metrics.load_table is deprecated"):
+        tab = mt.load_table(d)
+    assert list(tab) == list(load_table(d))
+    with pytest.warns(DeprecationWarning, match=r"held_intervals\(time, cond\) is deprecated"):
+        assert mt.held_intervals(None, [0, 1, 1, 0, 1]) == [(1, 2), (4, 4)]
 
 
 def test_bad_input_is_one_clear_error(tmp_path):
     d = spin_history(dt=0.5)
     del d["velocities/r-rad_sec"], d["attitude/psi-deg"]
-    with pytest.raises(InputError, match="missing columns: velocities/r-rad_sec, attitude/psi-deg"):
+    with pytest.raises(InputError, match="^flight_metrics: missing columns: velocities/r-rad_sec, attitude/psi-deg$"):
         flight_metrics(d)
     d = spin_history(dt=0.5)
     d["aero/alpha-deg"][3] = np.nan
-    with pytest.raises(InputError, match=r"aero/alpha-deg is nan at t = 1.5 s"):
+    with pytest.raises(InputError, match=r"^flight_metrics: aero/alpha-deg is nan at t = 1.5 s$"):
         flight_metrics(d)
     d = spin_history(dt=0.5)
     d["simulation/sim-time-sec"][4] = 0.0
-    with pytest.raises(InputError, match="not strictly increasing"):
+    with pytest.raises(InputError, match="^flight_metrics: simulation/sim-time-sec is not strictly increasing$"):
         flight_metrics(d)
-    with pytest.raises(InputError, match="outside the record"):
+    with pytest.raises(InputError, match=r"^flight_metrics: recovery_start_s = 100 s is outside the record "
+                                         r"\[0, 60\] s$"):
         flight_metrics(spin_history(dt=0.5), recovery_start_s=100.0)
     with pytest.raises(DataError, match="no such file"):
         load_table(tmp_path / "nope.csv")

@@ -12,6 +12,7 @@ test flies the f16ha flat spin of scripts/flat_spin_chute.xml.
 from __future__ import annotations
 
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -21,9 +22,11 @@ from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 import pyjsb_highalpha as pkg
+from pyjsb_highalpha.aircraft.spec import AircraftSpec
 from pyjsb_highalpha.analysis import chute_size as cs
 from pyjsb_highalpha.physics import parachute as pc
 from pyjsb_highalpha.cli import main
+from pyjsb_highalpha.core.csvio import read_table
 from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.fdm.loading import load_aircraft
 from pyjsb_highalpha.sim.runner import Simulation
@@ -32,7 +35,8 @@ HERE = Path(__file__).resolve().parent
 DT = 1.0 / 120.0
 CG_IN = np.array([330.75, 2.0, -3.0])      # chute-tripod mass CG (structural)
 CBAR_IN = 11.32 * 12.0
-RP_F16 = pc.body_arm_ft(pc.F16HA_ATTACH_IN, pc.F16HA_CG_IN)
+#: the f16ha attachment arm about its mass CG, from the aircraft's files (AircraftSpec)
+RP_F16 = AircraftSpec.load("f16ha").chute.arm_ft()
 
 
 SPIN_INIT = """<?xml version="1.0"?>
@@ -95,7 +99,43 @@ vec = st.lists(st.floats(-1.0, 1.0), min_size=3, max_size=3).map(np.array)
 def test_body_arm_conversion():
     r = pc.body_arm_ft((342.0, 24.0, 18.0), (330.0, 12.0, 6.0))
     np.testing.assert_allclose(r, [-1.0, 1.0, -1.0])
+    # docs/parachute.md: attachment at x = 550 in, z = +30 in; mass CG at 330.75 in (0.30 cbar)
     np.testing.assert_allclose(RP_F16, [-(550.0 - 330.75) / 12.0, 0.0, -30.0 / 12.0])
+
+
+def test_spec_arm_agrees_with_the_loaded_jsbsim_model():
+    """Two independent paths to the f16ha arm: the spec (Python reading the XML) and JSBSim's own
+    properties (systems/chute/attach-*-in about inertia/cg-*-in, and the XML's arm-*-ft)."""
+    spec = AircraftSpec.load("f16ha")
+    fdm = load_aircraft("f16ha", None, DT)
+    fdm["ic/h-sl-ft"] = 20000.0
+    fdm["ic/u-fps"] = 500.0
+    fdm.run_ic()
+    fdm[spec.cg_property] = spec.chute.xcg_ref          # effective cg = JSBSim's mass CG
+    fdm.run()
+    attach = props(fdm, [f"systems/chute/attach-{a}-in" for a in "xyz"])
+    cg = props(fdm, [f"inertia/cg-{a}-in" for a in "xyz"])
+    np.testing.assert_allclose(spec.chute.location_in, attach, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(spec.chute.arm_ft(), pc.body_arm_ft(attach, cg), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(spec.chute.arm_ft(), props(fdm, [f"systems/chute/arm-{a}-ft" for a in "xyz"]),
+                               rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(pc.default_arm_ft("f16ha"), spec.chute.arm_ft(), rtol=0, atol=0)
+    assert not hasattr(pc, "F16HA_ATTACH_IN") and not hasattr(pc, "F16HA_CG_IN")
+
+
+def test_default_arm_of_an_aircraft_without_a_chute(tmp_path):
+    from pyjsb_highalpha.core.errors import UnknownAircraftError
+
+    # the tripod has no highalpha.xml, hence no <chute> role
+    root = tmp_path / "r"
+    (root / "aircraft").mkdir(parents=True)
+    (root / "aircraft" / "chute-tripod").symlink_to(HERE / "aircraft" / "chute-tripod", target_is_directory=True)
+    (root / "systems").symlink_to(pkg.ROOT / "systems", target_is_directory=True)
+    with pytest.raises(InputError, match=r"^aircraft 'chute-tripod' has no chute attachment \(no <chute> in its "
+                                         r"highalpha.xml\)$"):
+        pc.default_arm_ft("chute-tripod", root)
+    with pytest.raises(UnknownAircraftError):
+        pc.default_arm_ft("no-such-plane", root)
 
 
 @pytest.mark.parametrize("xcg", [0.30, 0.35, 0.20])
@@ -227,14 +267,15 @@ def test_closed_form_solves_eq3():
 
 def test_steady_line_bad_input():
     w, vc = np.array([0, 0, 1.0]), np.array([0, 0, 300.0])
-    for lp in (0.0, -3.0, math.nan):
-        with pytest.raises(InputError, match="l_p_ft"):
+    for lp, txt in ((0.0, "0"), (-3.0, "-3"), (math.nan, "nan")):
+        with pytest.raises(InputError, match=f"^l_p_ft = {txt}: must be a positive number$"):
             pc.steady_line_direction(w, vc, RP_F16, lp)
-    with pytest.raises(InputError, match="zero"):
+    with pytest.raises(InputError, match=r"^vc_fps is zero: the closed-form line direction \(eq. 3\) needs V_c > 0$"):
         pc.steady_line_direction(w, np.zeros(3), RP_F16, 30.0)
-    with pytest.raises(InputError, match="zero"):
+    with pytest.raises(InputError, match="^airspeed of the attachment point V_c \\+ omega x r_p is zero: line "
+                                         "direction undefined$"):
         pc.steady_line_direction(np.zeros(3), np.zeros(3), RP_F16, 30.0, exact=True)
-    with pytest.raises(InputError, match="3-vector"):
+    with pytest.raises(InputError, match=r"^omega_rps: expected a 3-vector, got shape \(2,\)$"):
         pc.steady_line_direction([1, 2], vc, RP_F16, 30.0)
 
 
@@ -263,10 +304,13 @@ def test_steady_spin_loads_flat_spin_are_anti_spin():
 
 
 @pytest.mark.parametrize("kw,match", [
-    (dict(area_sqft=0.0), "area_sqft"), (dict(area_sqft=-5.0), "area_sqft"),
-    (dict(line_length_ft=0.0), "line_length_ft"), (dict(line_length_ft=-1.0), "line_length_ft"),
-    (dict(cd=-0.1), "cd"), (dict(vt_fps=0.0), "vt_fps"),
-    (dict(r_p_ft=[5.0, 0.0, -1.0]), "not aft of the cg"),
+    (dict(area_sqft=0.0), "^area_sqft = 0: must be a positive number$"),
+    (dict(area_sqft=-5.0), "^area_sqft = -5: must be a positive number$"),
+    (dict(line_length_ft=0.0), "^line_length_ft = 0: must be a positive number$"),
+    (dict(line_length_ft=-1.0), "^line_length_ft = -1: must be a positive number$"),
+    (dict(cd=-0.1), "^cd = -0.1: must be >= 0$"), (dict(vt_fps=0.0), "^vt_fps = 0: must be a positive number$"),
+    (dict(r_p_ft=[5.0, 0.0, -1.0]), r"^attachment point r_p = \[5.0, 0.0, -1.0\] ft is not aft of the cg "
+                                    r"\(needs r_p,x < 0\)$"),
 ])
 def test_steady_spin_bad_input(kw, match):
     args = dict(alpha_deg=70.0, beta_deg=0.0, vt_fps=250.0, omega_rps=[0, 0, 2.0], rho_slug_ft3=0.0015,
@@ -526,10 +570,14 @@ def test_bisection_finds_threshold_with_a_fake_run():
     assert list(res.to_pandas()["area_sqft"]) == calls
     none = cs.size_chute(lambda a: cs.RecoveryOutcome(a, False, math.nan, 10.0), area_min=20, area_max=100)
     assert not none.found and len(none.runs) == 1
-    with pytest.raises(InputError, match="area"):
+    with pytest.raises(InputError, match=r"^area range \[100.0, 50.0\] ft\^2: need 0 < area-min < area-max$"):
         cs.size_chute(fake, area_min=100.0, area_max=50.0)
-    with pytest.raises(InputError, match="area"):
+    with pytest.raises(InputError, match=r"^area range \[0.0, 50.0\] ft\^2: need 0 < area-min < area-max$"):
         cs.size_chute(fake, area_min=0.0, area_max=50.0)
+    # the runs table: one row per simulation, in order, through the result protocol
+    tab = res.as_dict()
+    assert res.columns == ["area_sqft", "recovered", "recovery_time_s", "deploy_time_s", "status"]
+    assert tab["area_sqft"].tolist() == calls and tab["recovered"].tolist() == [r.recovered for r in res.runs]
 
 
 def test_steady_state_estimate_balances_yaw_moment():
@@ -545,15 +593,69 @@ def test_steady_state_estimate_balances_yaw_moment():
     assert est2.area_sqft == pytest.approx(est.area_sqft * 63100 * 0.25 / (5000 + 63100 * 0.25), rel=1e-9)
 
 
+def _err_line(capsys):
+    err = capsys.readouterr().err.strip().splitlines()
+    return err[-1]
+
+
 def test_chute_size_cli_bad_input(capsys):
     assert main(["chute-size", "nosuch", "--cd", "0", "--line-length-ft", "40", "--recover-within-s", "10"]) == 2
-    assert "--cd" in capsys.readouterr().err
+    assert _err_line(capsys) == "pyjsb-highalpha chute-size: error: --cd = 0: must be a positive number"
     assert main(["chute-size", "nosuch", "--cd", "0.5", "--line-length-ft", "40", "--recover-within-s", "10",
-                 "--area-min", "500", "--area-max", "100"]) == 2
-    assert "area-min" in capsys.readouterr().err
+                 "--area-min-ft2", "500", "--area-max-ft2", "100"]) == 2
+    assert _err_line(capsys) == ("pyjsb-highalpha chute-size: error: --area-min-ft2 500 / --area-max-ft2 100: "
+                                 "need 0 < min < max")
     assert main(["chute-size", "nosuch.xml", "--cd", "0.5", "--line-length-ft", "40",
                  "--recover-within-s", "10"]) == 2
-    assert "nosuch" in capsys.readouterr().err
+    assert _err_line(capsys).startswith("pyjsb-highalpha chute-size: error: unknown script 'nosuch.xml' (scripts in ")
+
+
+def test_chute_size_deprecated_flags_still_work(capsys):
+    # old spellings: accepted, warned, same destination (the range check then fails on their values)
+    assert main(["chute-size", "nosuch", "--cd", "0.5", "--line-length-ft", "40", "--recover-within-s", "10",
+                 "--area-min", "500", "--area-max", "100", "--tol-sqft", "3", "--r-max-dps", "5"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["pyjsb-highalpha chute-size: warning: --area-min is deprecated, use --area-min-ft2",
+                   "pyjsb-highalpha chute-size: warning: --area-max is deprecated, use --area-max-ft2",
+                   "pyjsb-highalpha chute-size: warning: --tol-sqft is deprecated, use --tol-ft2",
+                   "pyjsb-highalpha chute-size: warning: --r-max-dps is deprecated, use --r-max-deg-s",
+                   "pyjsb-highalpha chute-size: error: --area-min-ft2 500 / --area-max-ft2 100: need 0 < min < max"]
+
+
+def test_chute_size_checks_out_before_simulating(capsys, monkeypatch, tmp_path):
+    def boom(*a, **k):
+        raise AssertionError("simulated before checking --out")
+
+    monkeypatch.setattr(cs, "size_chute", boom)
+    monkeypatch.setattr(cs, "make_run_case", boom)
+    for bad, msg in ((tmp_path / "no" / "x.csv", f"folder {tmp_path / 'no'} does not exist"),
+                     (tmp_path, "is a folder, give a file name")):
+        assert main(["chute-size", "flat_spin_chute", "--cd", "0.55", "--line-length-ft", "45",
+                     "--recover-within-s", "10", "--out", str(bad)]) == 2
+        assert _err_line(capsys) == f"pyjsb-highalpha chute-size: error: --out {bad}: {msg}"
+
+
+def test_deployment_messages_name_what_happened(troot, capsys):
+    """A given --deploy-at-s is never answered with "give --deploy-at-s"."""
+    script = troot / "scripts" / "tripod_spin.xml"
+    # beyond the script's end: refused before any run
+    assert main(["chute-size", str(script), "--cd", "0.55", "--line-length-ft", "45", "--recover-within-s", "5",
+                 "--deploy-at-s", "8", "--root", str(troot)]) == 2
+    assert _err_line(capsys) == (f"pyjsb-highalpha chute-size: error: {script}: deployment at 8 s + recovery "
+                                 f"within 5 s + hold 2 s = 15 s is beyond the script's end at 12 s")
+    # requested, but the line was cut before: says so
+    run_case = cs.make_run_case(script, cd0=0.55, line_length_ft=45.0, recover_within_s=5.0, deploy_at_s=2.0,
+                                settings={"systems/chute/jettison-cmd": 1.0}, root=troot)
+    with pytest.raises(InputError) as exc:
+        run_case(100.0)
+    assert str(exc.value) == (f"{script}: the chute did not deploy at the requested 2 s (run completed at 9 s) "
+                              "(systems/chute/jettisoned = 1: the line was cut before the deployment)")
+    # not requested and the script deploys nothing: then (and only then) the hint
+    run_case = cs.make_run_case(script, cd0=0.55, line_length_ft=45.0, recover_within_s=5.0, root=troot)
+    with pytest.raises(InputError) as exc:
+        run_case(100.0)
+    assert str(exc.value) == (f"{script}: the script never deploys the chute within 12 s; give a deployment time "
+                              "(--deploy-at-s)")
 
 
 def test_spin_state_before_is_a_window_mean():
@@ -574,7 +676,6 @@ def test_chute_size_end_to_end_on_the_tripod(troot, tmp_path, capsys, monkeypatc
     # axis (roll and pitch inertias huge): only the chute's yaw damping slows it.  "Recovered":
     # |r| < 0.5 rad/s for 2 s within 5 s of deployment (alpha is not aerodynamic here).
     script = troot / "scripts" / "tripod_spin.xml"
-    monkeypatch.setattr(pkg.core.paths, "ROOT", troot)
     crit = cs.RecoveryCriteria(alpha_max_deg=180.0, r_max_rps=0.5)
     run_case = cs.make_run_case(script, cd0=0.55, line_length_ft=45.0, recover_within_s=5.0, deploy_at_s=2.0,
                                 criteria=crit, root=troot)
@@ -587,13 +688,27 @@ def test_chute_size_end_to_end_on_the_tripod(troot, tmp_path, capsys, monkeypatc
     times = sorted((r.area_sqft, r.recovery_time_s) for r in res.runs if r.recovered)
     assert all(a[1] >= b[1] for a, b in zip(times, times[1:]))
     out = tmp_path / "runs.csv"
+    # chute-size --out writes through the package's CSV writer: no pandas needed (it used to need it)
+    monkeypatch.setitem(sys.modules, "pandas", None)
     rc = main(["chute-size", str(script), "--cd", "0.55", "--line-length-ft", "45", "--recover-within-s", "5",
-               "--deploy-at-s", "2", "--alpha-max-deg", "180", "--r-max-dps", str(math.degrees(0.5)),
-               "--area-min", "5", "--area-max", "2000", "--tol-sqft", "10", "--estimate-window-s", "1",
-               "--out", str(out)])
+               "--deploy-at-s", "2", "--alpha-max-deg", "180", "--r-max-deg-s", str(math.degrees(0.5)),
+               "--area-min-ft2", "5", "--area-max-ft2", "2000", "--tol-ft2", "10", "--estimate-window-s", "1",
+               "--root", str(troot), "--out", str(out)])
     text = capsys.readouterr().out
-    assert rc == 0 and f"smallest recovering area: {res.area_sqft:.1f} ft^2" in text
-    assert out.is_file() and len(out.read_text().splitlines()) == len(res.runs) + 1
+    assert rc == 0
+    assert f"smallest recovering area: {res.area_sqft:.1f} ft^2" in text.splitlines()[len(res.runs)]
+    first = res.runs[0]
+    assert text.splitlines()[0] == (f"  S = {first.area_sqft:8.1f} ft^2  recovers  recovery "
+                                    f"{first.recovery_time_s:6.2f} s after the deployment at 2.00 s  (completed)")
+    written = read_table(out)
+    assert written.header == res.columns
+    cols = {n: [row[j] for row in written.rows] for j, n in enumerate(written.header)}
+    assert [float(a) for a in cols["area_sqft"]] == [r.area_sqft for r in res.runs]
+    np.testing.assert_allclose([float(x) for x in cols["recovery_time_s"]], [r.recovery_time_s for r in res.runs],
+                               rtol=1e-12)
+    assert cols["recovered"] == ["1" if r.recovered else "0" for r in res.runs]
+    assert cols["status"] == ["completed"] * len(res.runs)
+    assert text.splitlines()[-1] == f"wrote {out}: {len(res.runs)} runs"
     # steady-state estimate: stop 1.5 rad/s within 5 s at the initial deceleration (pure yaw:
     # no aerodynamic moment).  Same order as the simulated area, larger (the criterion stops at 0.5 rad/s).
     est = float(text.split("steady-state estimate: ")[1].split(" ft^2")[0])

@@ -1,128 +1,440 @@
-"""Paper-style figures: files written, panels and labels, coordinates, CLI errors."""
+"""The plotting layer: the plotted data (through the figures' artists), the fixed layout, the CLI.
+
+Every check reads what was drawn -- line x/y data, 3-D path coordinates,
+shaded intervals, legend texts, axes geometry -- and compares it with the
+input CSV or an independent formula.
+"""
 from __future__ import annotations
 
 import math
+import struct
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 from pyjsb_highalpha.cli import main
-from pyjsb_highalpha.core.errors import InputError
-from pyjsb_highalpha.io.plots._all import (LAYOUTS, geodetic_to_local_ft, plot_compare, plot_time_history,
-                                      plot_trajectory_3d, required_columns)
+from pyjsb_highalpha.core.errors import DataError, InputError
+from pyjsb_highalpha.core.results import TableResult
+from pyjsb_highalpha.io.plots import (LAYOUTS, LINE_STYLES, MARGINS_IN, STYLE, geodetic_to_local_ft, line_style,
+                                      new_figure, paper_style, plot_compare, plot_time_history, plot_trajectory_3d,
+                                      required_columns, save)
 
-CORE = ["simulation/sim-time-sec", "aero/alpha-deg", "aero/beta-deg", "velocities/p-rad_sec",
+TIME = "simulation/sim-time-sec"
+CORE = [TIME, "aero/alpha-deg", "aero/beta-deg", "velocities/p-rad_sec",
         "velocities/q-rad_sec", "velocities/r-rad_sec", "velocities/vt-fps", "position/h-sl-ft",
         "attitude/phi-deg", "attitude/theta-deg", "attitude/psi-deg", "position/lat-geod-deg",
         "position/long-gc-deg", "accelerations/n-pilot-z-norm", "fcs/elevator-pos-deg",
         "fcs/aileron-pos-deg", "fcs/rudder-pos-deg", "fcs/throttle-cmd-norm"]
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 
 def history(n=401, t_end=40.0, spin_rate=math.radians(60.0)):
     t = np.linspace(0.0, t_end, n)
     d = {c: np.zeros(n) for c in CORE}
-    d["simulation/sim-time-sec"] = t
+    d[TIME] = t
     d["aero/alpha-deg"] = 10 + 50 * np.clip(np.sin(np.pi * t / t_end), 0, None)
+    d["aero/beta-deg"] = 3 * np.cos(0.5 * t)
+    d["velocities/p-rad_sec"] = 0.2 * np.sin(0.3 * t)
     d["velocities/r-rad_sec"] = np.full(n, spin_rate)
     d["velocities/q-rad_sec"] = 0.1 * np.sin(t)
     d["velocities/vt-fps"] = 300 - 2 * t
     d["position/h-sl-ft"] = 15000 - 150 * t
+    d["attitude/phi-deg"] = 20 * np.sin(0.2 * t)
+    d["attitude/theta-deg"] = -30 + t
     d["attitude/psi-deg"] = np.mod(np.degrees(spin_rate) * t, 360.0)
     d["position/lat-geod-deg"] = 45.0 + 1e-4 * t
     d["position/long-gc-deg"] = 10.0 + 1e-4 * np.sin(t)
     d["accelerations/n-pilot-z-norm"] = -np.ones(n)
     d["fcs/elevator-pos-deg"] = 25 * np.sign(np.sin(t))
+    d["fcs/aileron-pos-deg"] = 5 * np.sin(0.7 * t)
+    d["fcs/rudder-pos-deg"] = -10 * np.cos(0.4 * t)
     return d
 
 
-def write_csv(path, d):
+def write_csv(path, d, comment=None):
     names = list(d)
     np.savetxt(path, np.column_stack([d[k] for k in names]), delimiter=",", header=",".join(names),
-               comments="", fmt="%.10g")
+               comments="", fmt="%.17g")
+    if comment is not None:
+        path.write_text(f"# {comment}\n" + path.read_text())
     return path
 
 
+def read_csv(path):
+    """Independent reader of the test CSVs (numpy, not the package's reader)."""
+    lines = [ln for ln in path.read_text().splitlines() if ln and not ln.startswith("#")]
+    header = lines[0].split(",")
+    data = np.loadtxt(lines[1:], delimiter=",", ndmin=2)
+    return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def by_ylabel(fig):
+    return {ax.get_ylabel(): ax for ax in fig.axes}
+
+
+def png_size(path):
+    """(width, height) in pixels from the PNG's IHDR chunk."""
+    raw = path.read_bytes()
+    assert raw[:8] == PNG_MAGIC and raw[12:16] == b"IHDR"
+    return struct.unpack(">II", raw[16:24])
+
+
+# --------------------------------------------------------------------------- time histories
 @pytest.mark.parametrize("layout", ["paper", "compact", "compare"])
-def test_time_history_layouts(tmp_path, layout):
-    out = tmp_path / f"{layout}.png"
-    fig = plot_time_history(history(), layout=layout, out=out, title="test")
+def test_time_history_layouts_draw_every_series_against_time(layout):
+    d = history()
+    fig = plot_time_history(d, layout=layout, title="test")
     rows, cols, panels = LAYOUTS[layout]
     assert len(fig.axes) == len(panels) == rows * cols
     assert [ax.get_ylabel() for ax in fig.axes] == [p.ylabel for p in panels]
-    assert all(ax.get_xlabel() == "t, s" for ax in fig.axes[-cols:])
-    assert out.is_file() and out.stat().st_size > 20000
-    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert [ax.get_xlabel() for ax in fig.axes] == [""] * (rows - 1) * cols + ["t, s"] * cols
+    for ax, panel in zip(fig.axes, panels):
+        drawn = [s for s in panel.series if s.column in d]          # optional nx, ny absent
+        assert len(ax.get_lines()) == len(drawn)
+        for line, s in zip(ax.get_lines(), drawn):
+            np.testing.assert_array_equal(line.get_xdata(), d[TIME])
+            np.testing.assert_allclose(line.get_ydata(), s.values(d), rtol=1e-12)
+    assert [t.get_text() for t in fig.texts] == ["test"]
 
 
-def test_paper_panels_show_degrees_and_unwrapped_heading():
+def test_paper_panels_plot_the_csv_values_in_degrees_and_unwrap_psi(tmp_path):
+    csv = write_csv(tmp_path / "run.csv", history())
+    rec = read_csv(csv)
+    ax = by_ylabel(plot_time_history(csv, layout="paper"))
+    y = {label: a.get_lines()[0].get_ydata() for label, a in ax.items()}
+    np.testing.assert_array_equal(ax[r"$\alpha$, deg"].get_lines()[0].get_xdata(), rec[TIME])
+    np.testing.assert_array_equal(y[r"$\alpha$, deg"], rec["aero/alpha-deg"])
+    np.testing.assert_array_equal(y["V, ft/s"], rec["velocities/vt-fps"])
+    np.testing.assert_array_equal(y["H, ft"], rec["position/h-sl-ft"])
+    # rates: rad/s in the CSV, deg/s in the figure
+    for name, col in (("p, deg/s", "velocities/p-rad_sec"), ("q, deg/s", "velocities/q-rad_sec"),
+                      ("r, deg/s", "velocities/r-rad_sec")):
+        np.testing.assert_allclose(y[name], rec[col] * 180.0 / math.pi, rtol=1e-12)
+    np.testing.assert_allclose(y["r, deg/s"], 60.0, rtol=1e-12)
+    # psi: the CSV wraps at 360 deg; the figure adds the turns up (60 deg/s for 40 s)
+    assert rec["attitude/psi-deg"].max() < 360.0
+    np.testing.assert_allclose(y[r"$\psi$, deg"], 60.0 * rec[TIME], rtol=1e-9, atol=1e-9)
+    assert y[r"$\psi$, deg"][-1] == pytest.approx(2400.0, rel=1e-9)           # 6.67 turns
+    controls = ax["controls, deg"].get_lines()
+    assert [ln.get_label() for ln in controls] == [r"$\delta_h$", r"$\delta_a$", r"$\delta_r$"]
+    for ln, col in zip(controls, ("fcs/elevator-pos-deg", "fcs/aileron-pos-deg", "fcs/rudder-pos-deg")):
+        np.testing.assert_array_equal(ln.get_ydata(), rec[col])
+    assert [ln.get_label() for ln in ax["load factor, g"].get_lines()] == ["$n_z$"]
+
+
+def test_optional_load_factors_drawn_when_recorded_and_absent_when_all_nan():
     d = history()
-    fig = plot_time_history(d, layout="paper")
-    by_label = {ax.get_ylabel(): ax for ax in fig.axes}
-    assert set(by_label) >= {r"$\alpha$, deg", "r, deg/s", r"$\psi$, deg", "controls, deg", "load factor, g"}
-    r_line = by_label["r, deg/s"].get_lines()[0]
-    np.testing.assert_allclose(r_line.get_ydata(), 60.0)                     # rad/s -> deg/s
-    psi = by_label[r"$\psi$, deg"].get_lines()[0].get_ydata()
-    assert psi[-1] == pytest.approx(60.0 * 40.0, rel=1e-9)                   # 6.67 turns, unwrapped
-    assert len(by_label["controls, deg"].get_lines()) == 3
-    # optional nx, ny absent: only nz plotted
-    assert [l.get_label() for l in by_label["load factor, g"].get_lines()] == ["$n_z$"]
+    d["accelerations/n-pilot-x-norm"] = np.full_like(d[TIME], 0.1)
+    d["accelerations/n-pilot-y-norm"] = np.full_like(d[TIME], np.nan)    # the model lacks it: recorded NaN
+    lines = by_ylabel(plot_time_history(d, layout="paper"))["load factor, g"].get_lines()
+    assert [ln.get_label() for ln in lines] == ["$n_x$", "$n_z$"]
+    np.testing.assert_array_equal(lines[0].get_ydata(), 0.1)
 
 
-def test_sprs_intervals_are_shaded_and_explained():
+def test_sprs_intervals_are_shaded_and_chute_command_marked():
     d = history()
-    mode = np.zeros_like(d["simulation/sim-time-sec"])
+    mode = np.zeros_like(d[TIME])
     mode[100:200] = 3
     d["systems/sprs/mode"] = mode
+    d["systems/chute/deploy-cmd"] = (d[TIME] >= 30.0).astype(float)
     fig = plot_time_history(d, layout="compact")
-    assert len(fig.axes[0].patches) == 1                                    # one shaded interval
-    assert [t.get_text() for t in fig.legends[0].get_texts()] == ["SPRS recovery (mode 1-4)"]
+    ax = fig.axes[0]
+    (span,) = ax.patches                                                    # one shaded interval
+    xs = span.get_path().transformed(span.get_patch_transform()).vertices[:, 0]        # data x (time), s
+    assert (xs.min(), xs.max()) == pytest.approx((d[TIME][100], d[TIME][199]))
+    vlines = [ln for ln in ax.get_lines() if ln.get_linestyle() == "--" and ln.get_color() == "tab:red"]
+    assert [ln.get_xdata()[0] for ln in vlines] == [pytest.approx(30.0)]
+    assert [t.get_text() for t in fig.legends[0].get_texts()] == ["SPRS recovery (mode 1-4)",
+                                                                  "chute deploy command"]
 
 
-def test_compare_overlays_one_line_per_run(tmp_path):
+def test_compare_overlays_one_line_per_run_with_its_data(tmp_path):
     a, b = history(), history(spin_rate=math.radians(30.0))
-    fig = plot_compare([a, b], tmp_path / "cmp.png", labels=["with rocking", "without"])
+    fig = plot_compare([a, b], labels=["with rocking", "without"])
     assert all(len(ax.get_lines()) == 2 for ax in fig.axes)
     assert [t.get_text() for t in fig.axes[0].get_legend().get_texts()] == ["with rocking", "without"]
+    r_with, r_without = by_ylabel(fig)["r, deg/s"].get_lines()
+    np.testing.assert_allclose(r_with.get_ydata(), 60.0, rtol=1e-12)
+    np.testing.assert_allclose(r_without.get_ydata(), 30.0, rtol=1e-12)
+    assert [(ln.get_color(), ln.get_linestyle()) for ln in (r_with, r_without)] == [("k", "-"), ("tab:blue", "--")]
     with pytest.raises(InputError, match="1 labels for 2 runs"):
         plot_compare([a, b], labels=["one"])
 
 
-def test_trajectory_3d(tmp_path):
-    out = tmp_path / "traj.png"
-    fig = plot_trajectory_3d(history(), out, markers_every_s=10.0)
+class _Run(TableResult):
+    def __init__(self, d):
+        self.d = d
+
+    def as_dict(self):
+        return self.d
+
+
+def test_every_source_kind_plots_the_same_data(tmp_path):
+    d = history()
+    csv = write_csv(tmp_path / "run.csv", d)
+    sources = {"mapping": d, "csv": csv, "csv str": str(csv), "result": _Run(d),
+               "DataFrame": _Run(d).to_pandas()}
+    for kind, src in sources.items():
+        alpha = plot_time_history(src, layout="compare").axes[0].get_lines()[0].get_ydata()
+        np.testing.assert_allclose(alpha, d["aero/alpha-deg"], rtol=1e-15, err_msg=kind)
+        path = plot_trajectory_3d(src).axes[0].get_lines()[0].get_data_3d()
+        np.testing.assert_allclose(path[2], d["position/h-sl-ft"], rtol=1e-15, err_msg=kind)
+    fig = plot_compare(_Run(d))                                  # a single result is one run
+    assert all(len(ax.get_lines()) == 1 for ax in fig.axes)
+
+
+# --------------------------------------------------------------------------- non-finite cells (defect)
+def test_non_finite_plotted_cell_is_refused_naming_source_row_and_column(tmp_path):
+    d = history()
+    d["velocities/q-rad_sec"][6] = np.inf
+    with pytest.raises(DataError, match=r"^run 1: row 7, column velocities/q-rad_sec: inf is not a finite number$"):
+        plot_time_history(d, layout="paper")
+    # rows of a CSV are named by their file line (a comment line, the header, then data)
+    d = history()
+    d["aero/alpha-deg"][4] = np.nan
+    csv = write_csv(tmp_path / "bad.csv", d, comment="recorded by a test")
+    with pytest.raises(DataError, match=rf"^{csv}: row 7, column aero/alpha-deg: nan is not a finite number$"):
+        plot_time_history(csv, layout="compact")
+    with pytest.raises(DataError, match="column aero/alpha-deg"):
+        plot_compare([history(), csv])
+
+
+def test_non_finite_cells_outside_the_plotted_columns_are_accepted():
+    d = history()
+    d["fcs/throttle-cmd-norm"][:] = np.nan                    # not drawn in any time-history panel
+    d["aero/beta-deg"][10] = -np.inf                          # not drawn by the trajectory
+    with pytest.raises(DataError, match="row 11, column aero/beta-deg: -inf"):
+        plot_time_history(d, layout="paper")
+    d["aero/beta-deg"][10] = 0.0
+    assert len(plot_time_history(d, layout="paper").axes) == 12
+    d["aero/beta-deg"][10] = -np.inf
+    assert plot_trajectory_3d(d).axes[0].name == "3d"
+
+
+def test_partly_nan_optional_column_is_refused_but_check_finite_false_draws_gaps():
+    d = history()
+    d["accelerations/n-pilot-x-norm"] = np.where(d[TIME] < 20.0, 0.1, np.nan)
+    with pytest.raises(DataError, match="row 201, column accelerations/n-pilot-x-norm: nan"):
+        plot_time_history(d, layout="paper")
+    d = history()
+    d["aero/alpha-deg"][-1] = np.nan                          # e.g. the last row of a diverged run
+    alpha = plot_time_history(d, layout="compare", check_finite=False).axes[0].get_lines()[0].get_ydata()
+    assert np.isnan(alpha[-1]) and np.all(np.isfinite(alpha[:-1]))
+
+
+def test_non_finite_trajectory_cell_is_refused():
+    d = history()
+    d["position/lat-geod-deg"][3] = np.nan
+    with pytest.raises(DataError, match="run 1: row 4, column position/lat-geod-deg: nan is not a finite number"):
+        plot_trajectory_3d(d)
+
+
+def test_cli_refuses_nan_cell_in_one_line_and_writes_nothing(tmp_path, capsys):
+    d = history()
+    d["attitude/psi-deg"][0] = np.nan
+    csv = write_csv(tmp_path / "nan.csv", d)
+    out = tmp_path / "x.png"
+    assert main(["plot", str(csv), "--layout", "paper", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.splitlines() == [f"pyjsb-highalpha plot: error: {csv}: row 2, column attitude/psi-deg: "
+                                "nan is not a finite number"]
+    assert not out.exists()
+
+
+# --------------------------------------------------------------------------- trajectory
+def test_trajectory_path_is_the_local_north_east_up_of_the_record(tmp_path):
+    d = history()
+    fig = plot_trajectory_3d(d, markers_every_s=10.0)
     ax = fig.axes[0]
     assert ax.name == "3d"
     assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_zlabel()) == ("east, ft", "north, ft", "altitude, ft")
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    east, north, up = lines["flight path"].get_data_3d()
+    n_ref, e_ref, u_ref = geodetic_to_local_ft(d["position/lat-geod-deg"], d["position/long-gc-deg"],
+                                               d["position/h-sl-ft"])
+    np.testing.assert_allclose(north, n_ref, rtol=1e-15)
+    np.testing.assert_allclose(east, e_ref, rtol=1e-15)
+    np.testing.assert_array_equal(up, d["position/h-sl-ft"])
+    # 1e-4 deg of latitude per second for 40 s: about 40 * 36.5 ft north
+    assert north[-1] == pytest.approx(40 * 1e-4 * math.radians(1.0) / math.radians(1 / 60) * 6076.8, rel=1e-3)
+    ge, gn, gz = lines["ground track"].get_data_3d()
+    np.testing.assert_array_equal(ge, east)
+    np.testing.assert_array_equal(gn, north)
+    assert np.all(gz == ax.get_zlim()[0])
     assert sorted(t.get_text().strip() for t in ax.texts) == ["0 s", "10 s", "20 s", "30 s", "40 s"]
-    assert out.is_file() and out.stat().st_size > 20000
+    glyph_lines = len(ax.get_lines()) - 2
+    assert glyph_lines == 2 * 5                                  # nose and wing line per marker
+    assert len(plot_trajectory_3d(d, glyphs=False, markers_every_s=10.0).axes[0].get_lines()) == 2
     with pytest.raises(InputError, match="markers_every_s"):
-        plot_trajectory_3d(history(), markers_every_s=0.0)
+        plot_trajectory_3d(d, markers_every_s=0.0)
 
 
-def test_geodetic_to_local_ft():
-    # equator: 1 deg of longitude is a * pi / 180 (WGS-84 a = 6378137 m)
-    n, e, u = geodetic_to_local_ft([0.0, 0.0], [0.0, 1.0], [0.0, 0.0])
-    assert e[1] == pytest.approx(6378137.0 / 0.3048 * math.pi / 180.0, rel=1e-12) and n[1] == 0.0
-    # one minute of latitude at 45 deg: the meridian radius of curvature there (about 6076 ft)
-    n, e, u = geodetic_to_local_ft([45.0, 45.0 + 1 / 60], [7.0, 7.0], [1000.0, 500.0])
+def _ecef_ft(lat_deg, lon_deg, h_ft):
+    """WGS-84 geodetic -> Earth-centred Earth-fixed coordinates, ft (the textbook formula)."""
     a, e2 = 6378137.0 / 0.3048, 6.69437999014e-3
-    m = a * (1 - e2) / (1 - e2 * 0.5) ** 1.5
-    assert n[1] == pytest.approx((m + 1000.0) * math.radians(1 / 60), rel=1e-12)
-    assert 6070 < n[1] < 6080 and e[1] == 0.0 and list(u) == [1000.0, 500.0]
+    lat, lon = math.radians(lat_deg), math.radians(lon_deg)
+    n = a / math.sqrt(1 - e2 * math.sin(lat) ** 2)
+    return np.array([(n + h_ft) * math.cos(lat) * math.cos(lon), (n + h_ft) * math.cos(lat) * math.sin(lon),
+                     (n * (1 - e2) + h_ft) * math.sin(lat)])
+
+
+def _enu_from_ecef(lat0, lon0, h0, lat, lon, h):
+    """East, north of a point about a reference: the ECEF difference on the local unit vectors, ft."""
+    d = _ecef_ft(lat, lon, h) - _ecef_ft(lat0, lon0, h0)
+    p, q = math.radians(lat0), math.radians(lon0)
+    e_hat = np.array([-math.sin(q), math.cos(q), 0.0])
+    n_hat = np.array([-math.sin(p) * math.cos(q), -math.sin(p) * math.sin(q), math.cos(p)])
+    return float(d @ e_hat), float(d @ n_hat)
+
+
+def test_geodetic_to_local_ft_against_the_ecef_formula():
+    # one arc minute of latitude at 45 deg: about a nautical mile (6076 ft)
+    n, e, u = geodetic_to_local_ft([45.0, 45.0 + 1 / 60], [7.0, 7.0], [1000.0, 1000.0])
+    e_ref, n_ref = _enu_from_ecef(45.0, 7.0, 1000.0, 45.0 + 1 / 60, 7.0, 1000.0)
+    assert n[1] == pytest.approx(n_ref, abs=0.02)              # tangent plane, radius at the reference
+    assert n[1] == pytest.approx(6076.0, abs=2.0) and e[1] == 0.0 and abs(e_ref) < 1e-6
+    np.testing.assert_array_equal(u, [1000.0, 1000.0])
+    # one arc minute of longitude at 45 deg: cos 45 deg of a minute on the prime vertical circle
+    n, e, u = geodetic_to_local_ft([45.0, 45.0], [7.0, 7.0 + 1 / 60], [0.0, 0.0])
+    e_ref, n_ref = _enu_from_ecef(45.0, 7.0, 0.0, 45.0, 7.0 + 1 / 60, 0.0)
+    assert e[1] == pytest.approx(e_ref, abs=0.02) and n[1] == 0.0
+    assert e[1] == pytest.approx(6076.0 * math.cos(math.radians(45.0)), rel=5e-3)
+    # farther away, the tangent-plane error grows like d^2 / (2 R): below 1 ft within a nautical mile
+    for dlat, dlon in ((0.01, 0.015), (0.05, 0.07)):
+        n, e, u = geodetic_to_local_ft([-33.0, -33.0 - dlat], [151.0, 151.0 + dlon], [20000.0, 20000.0])
+        e_ref, n_ref = _enu_from_ecef(-33.0, 151.0, 20000.0, -33.0 - dlat, 151.0 + dlon, 20000.0)
+        d = math.hypot(e_ref, n_ref)
+        err = math.hypot(n[1] - n_ref, e[1] - e_ref)
+        assert err < d ** 2 / (2 * 6378137.0 / 0.3048)
+        if d < 6076.0:
+            assert err < 1.0
     # crossing the antimeridian stays local
     n, e, u = geodetic_to_local_ft([0.0, 0.0], [179.9999, -179.9999], [0.0, 0.0])
-    assert 0 < e[1] < 100
+    e_ref, _ = _enu_from_ecef(0.0, 179.9999, 0.0, 0.0, -179.9999, 0.0)
+    assert e[1] == pytest.approx(e_ref, rel=1e-6) and 0 < e[1] < 100
 
 
-def test_cli_writes_figures(tmp_path, capsys):
+# --------------------------------------------------------------------------- style and layout
+def test_new_figure_has_a_fixed_inch_based_layout():
+    fig = new_figure(3, 2, width_in=6.0, row_height_in=1.0)
+    assert fig.get_layout_engine() is None                         # no tight_layout / constrained layout
+    w, h = fig.get_size_inches()
+    m = MARGINS_IN
+    assert h == pytest.approx(m["top"] + m["bottom"] + 3 * 1.0 + 2 * m["hspace"])
+    left = fig.axes[0].get_position()
+    assert left.x0 * w == pytest.approx(m["left"]) and (1 - left.y1) * h == pytest.approx(m["top"])
+    assert left.height * h == pytest.approx(1.0)
+    right = fig.axes[1].get_position()
+    assert (right.x0 - left.x1) * w == pytest.approx(m["wspace"]) and (1 - right.x1) * w == pytest.approx(m["right"])
+    below = fig.axes[2].get_position()
+    assert (left.y0 - below.y1) * h == pytest.approx(m["hspace"])
+    titled = new_figure(3, 2, width_in=6.0, row_height_in=1.0, title="T", legend_below=True)
+    pos = titled.axes[0].get_position()
+    assert titled.get_size_inches()[1] > h and pos.height * titled.get_size_inches()[1] == pytest.approx(1.0)
+    assert fig.axes[0].get_shared_x_axes().joined(fig.axes[0], fig.axes[5])
+    with pytest.raises(ValueError, match="unknown margins"):
+        new_figure(margins_in={"gutter": 1.0})
+
+
+def test_paper_layout_labels_stay_inside_the_figure_and_do_not_overlap():
+    fig = plot_time_history(history(), layout="paper", title="a title")
+    fig.draw_without_rendering()
+    boxes = [ax.get_tightbbox() for ax in fig.axes]                # axes + tick labels + axis labels
+    fb = fig.bbox
+    for b in boxes:
+        assert fb.x0 <= b.x0 and b.x1 <= fb.x1 and fb.y0 <= b.y0 and b.y1 <= fb.y1
+    assert not any(boxes[i].overlaps(boxes[j]) for i in range(len(boxes)) for j in range(i + 1, len(boxes)))
+
+
+def test_paper_style_applies_to_the_drawn_lines_and_axes():
+    fig = plot_time_history(history(), layout="compare")
+    ax = fig.axes[0]
+    assert ax.get_lines()[0].get_linewidth() == STYLE["lines.linewidth"]
+    assert ax.yaxis.label.get_fontsize() == STYLE["axes.labelsize"]
+    assert all(gl.get_linestyle() == ":" for gl in ax.get_xgridlines())
+    assert [line_style(j) for j in range(len(LINE_STYLES) + 1)] == [*LINE_STYLES, LINE_STYLES[0]]
+    with paper_style():
+        import matplotlib
+        assert matplotlib.rcParams["font.size"] == STYLE["font.size"]
+
+
+def test_save_writes_a_png_and_returns_the_path_written(tmp_path):
+    with paper_style():
+        fig = new_figure(1, 1, width_in=4.0, row_height_in=2.0, dpi=100)
+        fig.axes[0].plot([0, 1], [0, 1])
+    path = save(fig, tmp_path / "noext")
+    assert path == tmp_path / "noext.png"
+    assert png_size(path) == (400, round(100 * fig.get_size_inches()[1]))
+    with pytest.raises(InputError, match="is a folder"):
+        save(fig, tmp_path)
+    with pytest.raises(InputError, match="file type '.xyz' not supported"):
+        save(fig, tmp_path / "x.xyz")
+
+
+def test_out_is_checked_before_drawing(tmp_path):
+    with pytest.raises(InputError, match="does not exist"):
+        plot_time_history({"nothing": [1.0]}, out=tmp_path / "no" / "x.png")   # the data is bad too
+    with pytest.raises(InputError, match="does not exist"):
+        plot_trajectory_3d({"nothing": [1.0]}, out=tmp_path / "no" / "x.png")
+
+
+def test_importing_the_plotting_layer_does_not_import_matplotlib():
+    code = ("import sys, pyjsb_highalpha.io.plots as p, pyjsb_highalpha.cli.plot; "
+            "print('matplotlib' in sys.modules)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert r.stdout.strip() == "False"
+
+
+def test_old_private_style_names_are_deprecated_aliases():
+    import pyjsb_highalpha.io.plots as plots
+
+    with pytest.warns(DeprecationWarning, match="_LINE_STYLES is deprecated; use .*LINE_STYLES"):
+        assert plots._LINE_STYLES is LINE_STYLES
+    with pytest.warns(DeprecationWarning, match="_STYLE is deprecated"):
+        assert plots._STYLE is STYLE
+
+
+# --------------------------------------------------------------------------- command line
+def test_cli_writes_valid_pngs_and_reports_them(tmp_path, capsys):
     csv = write_csv(tmp_path / "run.csv", history())
     csv2 = write_csv(tmp_path / "run2.csv", history(spin_rate=0.2))
-    for layout in ("paper", "trajectory"):
+    for layout, width_in in (("paper", 7.5), ("trajectory", 7.0)):
         out = tmp_path / f"cli-{layout}.png"
         assert main(["plot", str(csv), "--layout", layout, "--out", str(out)]) == 0
-        assert out.is_file() and out.stat().st_size > 20000
+        assert capsys.readouterr().out.splitlines() == [f"wrote {out}"]
+        assert png_size(out)[0] == round(120 * width_in)             # a real PNG of the figure's size
     assert main(["plot", str(csv), str(csv2), "--layout", "compare", "--labels", "a", "b"]) == 0
-    assert (tmp_path / "run.compare.png").is_file()
+    default = tmp_path / "run.compare.png"
+    assert capsys.readouterr().out.splitlines() == [f"wrote {default}"]
+    assert default.read_bytes()[:8] == PNG_MAGIC
+
+
+def test_cli_out_without_ending_writes_and_reports_png(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    write_csv(tmp_path / "run.csv", history())
+    assert main(["plot", "run.csv", "--layout", "compact", "--out", "noext"]) == 0
+    assert capsys.readouterr().out.splitlines() == ["wrote noext.png"]
+    assert (tmp_path / "noext.png").read_bytes()[:8] == PNG_MAGIC
+    assert not (tmp_path / "noext").exists()
+
+
+@pytest.mark.parametrize("out, message", [
+    ("DIR", "--out {tmp}/DIR: is a folder, give a file name"),
+    ("x.xyz", "--out {tmp}/x.xyz: file type '.xyz' not supported"),
+    # a missing folder (under tmp_path: a root-run test elsewhere may create /nonexistent/d)
+    ("nonexistent/d/x.png", "--out {tmp}/nonexistent/d/x.png: folder {tmp}/nonexistent/d does not exist"),
+])
+def test_cli_bad_out_is_one_line_before_reading_the_csv(tmp_path, capsys, out, message):
+    (tmp_path / "DIR").mkdir()
+    target = str(tmp_path / out)
+    # the CSV does not even exist: --out is checked first
+    assert main(["plot", str(tmp_path / "missing.csv"), "--out", target]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1
+    assert err[0].startswith("pyjsb-highalpha plot: error: " + message.format(tmp=tmp_path))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["DIR"]
 
 
 def test_cli_error_for_csv_missing_columns(tmp_path, capsys):
@@ -131,19 +443,30 @@ def test_cli_error_for_csv_missing_columns(tmp_path, capsys):
     csv = write_csv(tmp_path / "short.csv", d)
     assert main(["plot", str(csv), "--layout", "paper", "--out", str(tmp_path / "x.png")]) == 2
     err = capsys.readouterr().err.strip()
-    assert len(err.splitlines()) == 1
-    assert "short.csv: missing columns: aero/beta-deg, fcs/rudder-pos-deg" in err
+    assert err.splitlines() == [f"pyjsb-highalpha plot: error: {csv}: missing columns: aero/beta-deg, "
+                                "fcs/rudder-pos-deg"]
     assert not (tmp_path / "x.png").exists()
     d = history()
     del d["position/lat-geod-deg"]
     csv = write_csv(tmp_path / "nolat.csv", d)
     assert main(["plot", str(csv), "--layout", "trajectory"]) == 2
-    assert "missing columns: position/lat-geod-deg" in capsys.readouterr().err
+    assert capsys.readouterr().err.strip().endswith("nolat.csv: missing columns: position/lat-geod-deg")
+
+
+def test_cli_argument_count_errors(tmp_path, capsys):
+    csv = write_csv(tmp_path / "run.csv", history())
+    assert main(["plot", str(csv), str(csv), "--layout", "trajectory"]) == 2
+    assert capsys.readouterr().err.strip() == ("pyjsb-highalpha plot: error: --layout trajectory takes one CSV "
+                                               "file, got 2")
+    assert main(["plot", str(csv), str(csv), "--labels", "only-one"]) == 2
+    assert capsys.readouterr().err.strip() == "pyjsb-highalpha plot: error: --labels: 1 names for 2 files"
+    assert not list(tmp_path.glob("*.png"))
 
 
 def test_required_columns_and_unknown_layout():
-    assert required_columns("trajectory")[1:] == ["position/lat-geod-deg", "position/long-gc-deg",
-                                                  "position/h-sl-ft"]
+    assert required_columns("trajectory") == [TIME, "position/lat-geod-deg", "position/long-gc-deg",
+                                              "position/h-sl-ft"]
     assert set(required_columns("paper")) <= set(CORE)
+    assert "accelerations/n-pilot-x-norm" not in required_columns("paper")      # optional
     with pytest.raises(InputError, match="unknown plot layout 'fancy'"):
         plot_time_history(history(), layout="fancy")

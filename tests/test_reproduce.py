@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import io
 import math
+import sys
 from dataclasses import replace
 from pathlib import Path
 
@@ -16,9 +17,13 @@ import jsbsim
 import numpy as np
 import pytest
 
+from pyjsb_highalpha.apps import reproduce as rp
+from pyjsb_highalpha.apps.reproduce import (FIGURES, ROCK_INHIBIT, ROCK_START, FigureSpec, SweepResult,
+                                            describe_failures, recovery_start_from_script, register_figure,
+                                            reset_figures, run_figure, sweep_recovery_time)
 from pyjsb_highalpha.cli import main
-from pyjsb_highalpha.apps.reproduce import (FIGURES, ROCK_INHIBIT, ROCK_START, SweepResult, recovery_start_from_script,
-                                       run_figure, sweep_recovery_time)
+from pyjsb_highalpha.core.csvio import read_columns, read_table
+from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 
 STOCK_ROOT = Path(jsbsim.get_default_root_dir())
 REC = ["simulation/sim-time-sec", "aero/alpha-deg", "aero/beta-deg", "velocities/p-rad_sec",
@@ -71,39 +76,80 @@ class JSBSimRunner:
         return out
 
 
-def test_time_history_figure_from_a_real_jsbsim_run(tmp_path, c172_script):
+@pytest.fixture(autouse=True)
+def _figures_registry():
+    yield
+    reset_figures()
+
+
+def test_time_history_figure_and_track_from_a_real_jsbsim_run(tmp_path, c172_script):
     runner = JSBSimRunner()
     spec = replace(FIGURES["fig19"], script=str(c172_script), overrides={"atmosphere/delta-T": 5.0})
     out = run_figure(spec, tmp_path / "figs", runner=runner)
     assert runner.calls == [{"atmosphere/delta-T": 5.0}]
-    assert out.image.stat().st_size > 20000 and out.csv_files[0].is_file()
-    rec = np.genfromtxt(out.csv_files[0], delimiter=",", names=True)
-    alpha = rec["aeroalphadeg"]
+    assert [p.name for p in out.images] == ["fig19.png", "fig19-track.png"] and all(p.is_file() for p in out.images)
+    rec = read_columns(out.csv_files[0])
+    alpha = rec["aero/alpha-deg"]
     m = out.metrics["run"]
     assert m.peak_alpha_deg == pytest.approx(alpha.max())
-    assert m.recovery_start_s == 2.0                        # declared by the script
+    assert m.recovery_start_s == 2.0 and m.recovery_start_from == "given"     # declared by the script
+    # the plotted data are the run's: alpha panel of the time history, and the 3-D path
+    hist, track = out.figures
+    alpha_lines = [ln for ax in hist.axes for ln in ax.lines if np.array_equal(ln.get_ydata(), alpha)]
+    assert len(alpha_lines) == 1 and np.array_equal(alpha_lines[0].get_xdata(), rec["simulation/sim-time-sec"])
+    path3d = next(ln for ln in track.axes[0].lines if ln.get_label() == "flight path")
+    np.testing.assert_allclose(path3d.get_data_3d()[2], rec["position/h-sl-ft"])
+    # a marker (and its time label) every second from the first sample (t = dt; the record ends at 6 s)
+    t = rec["simulation/sim-time-sec"]
+    assert t[0] == pytest.approx(1 / 120) and t[-1] == pytest.approx(6.0)
+    labels = [t.get_text() for t in track.axes[0].texts]
+    assert labels == [f" {k} s" for k in range(6)]
     text = out.caption_file.read_text()
     assert f"Alpha peaks at {alpha.max():.1f} deg" in text
     assert "| peak_alpha_deg |" in text and "standin.xml" in text
+    assert "![fig19](fig19.png)" in text and "![fig19-track](fig19-track.png)" in text
     assert "{" not in out.caption
+    # the result protocol: one row per run
+    assert out.as_dict()["run"].tolist() == ["run"] and out.as_dict()["peak_alpha_deg"][0] == m.peak_alpha_deg
 
 
-def test_trajectory_and_compare_figures(tmp_path, c172_script):
+def test_tracks_figure_one_image_per_flight_with_its_markers(tmp_path, c172_script):
     runner = JSBSimRunner()
-    out = run_figure(replace(FIGURES["fig16"], script=str(c172_script)), tmp_path, runner=runner)
-    assert out.image.is_file() and "Trajectory of the Cobra" in out.caption
+    spec = replace(FIGURES["fig16"], runs=(("deep stall", str(c172_script), 1.0), ("flat spin", str(c172_script), 2.0)))
+    out = run_figure(spec, tmp_path, runner=runner)
+    assert [p.name for p in out.images] == ["fig16a.png", "fig16b.png"]
+    assert [[t.get_text() for t in f.axes[0].texts] for f in out.figures] == [
+        [f" {k} s" for k in range(6)], [f" {k} s" for k in (0, 2, 4)]]
+    assert set(out.metrics) == {"deep stall", "flat spin"}
+    assert "(a) standin: deep stall" in out.caption and "a marker every 1 s" in out.caption
+    assert "a marker every 2 s" in out.caption and "{" not in out.caption
+    assert len(out.csv_files) == 2 and all(p.is_file() for p in out.csv_files)
+
+
+def test_the_paper_fig16_is_the_training_database_tracks():
+    spec = FIGURES["fig16"]
+    assert spec.kind == "tracks"
+    assert [(lab, Path(s).stem, every) for lab, s, every in spec.runs] == [
+        ("deep stall", "td09_deep_stall_stick_forward", 5.0), ("flat spin", "td08_flat_spin_stick_forward", 10.0)]
+    assert FIGURES["fig19"].script == "cobra" and FIGURES["fig19"].track
+
+
+def test_compare_figure(tmp_path, c172_script):
+    runner = JSBSimRunner()
     out = run_figure(replace(FIGURES["fig13"], script=str(c172_script)), tmp_path, runner=runner)
     assert runner.calls[-2:] == [{"aero/asymmetry/cn0": 0.12, ROCK_INHIBIT: 1.0},
                                  {"aero/asymmetry/cn0": 0.12, ROCK_START: 2.0}]   # rocking from recovery start
     assert set(out.metrics) == {"conventional only", "with pitch rocking"}
     assert len(out.csv_files) == 2 and all(p.is_file() for p in out.csv_files)
+    assert "From the recovery action at 2.0 s" in out.caption
 
 
-def synthetic_runner(fail_at=None):
+def synthetic_runner(fail_at=None, isolated=None):
     """Flat spin from 5 s; recovery starts at 20 s (the script's declaration).
 
     Without rocking the normal band is reached 100*cn0 s after 20 s when cn0 < 0.08, never
-    beyond; with rocking 3 + 20*cn0 s after.  ``fail_at`` = (rocking?, cn0) raises.
+    beyond, and never at ``isolated``; with rocking 3 + 20*cn0 s after.  ``fail_at`` = (rocking?,
+    cn0) raises.
     """
     def run(script, ov):
         cn0, rock = ov["aero/asymmetry/cn0"], ROCK_START in ov
@@ -111,7 +157,7 @@ def synthetic_runner(fail_at=None):
         if fail_at == (rock, cn0):
             raise RuntimeError("diverged\nat t = 33 s")
         t = np.round(np.arange(0.0, 60.0, 0.05), 10)
-        ttr = 3.0 + 20.0 * cn0 if rock else (100.0 * cn0 if cn0 < 0.08 else math.inf)
+        ttr = 3.0 + 20.0 * cn0 if rock else (100.0 * cn0 if cn0 < 0.08 and cn0 != isolated else math.inf)
         spin = (t >= 5.0) & (t < 20.0 + ttr)
         n = t.size
         return {"simulation/sim-time-sec": t, "aero/alpha-deg": np.where(spin, 75.0, 5.0),
@@ -134,7 +180,7 @@ def test_sweep_measures_known_recovery_times_and_survives_a_failure(c172_script)
     stream = io.StringIO()
     res = sweep_recovery_time(c172_script, VALUES, VARIANTS, runner=synthetic_runner(fail_at=(True, 0.1)),
                               progress=stream, recovery_start_s=20.0)
-    assert isinstance(res, SweepResult) and len(res.rows) == 14
+    assert isinstance(res, SweepResult) and len(res.rows) == 14 and res.recovery_start_s == 20.0
     for r in res.rows:
         rock = r["variant"] == "with pitch rocking"
         if rock and r["value"] == 0.1:
@@ -144,30 +190,66 @@ def test_sweep_measures_known_recovery_times_and_survives_a_failure(c172_script)
         assert r["recovered"] == (exp is not None) and not r["error"]
         if exp is not None:
             assert r["time_to_recover_s"] == pytest.approx(exp, abs=1e-9)
-    assert res.first_failure("conventional only") == pytest.approx(0.1)
-    assert res.first_failure("with pitch rocking") is None
+    assert res.failed_from("conventional only") == pytest.approx(0.1)
+    assert res.failures("conventional only") == [0.1, 0.125, 0.15]
+    assert res.failed_from("with pitch rocking") is None and res.failures("with pitch rocking") == []
+    assert res.errors("with pitch rocking") == [0.1]
+    with pytest.warns(DeprecationWarning, match="first_failure is deprecated"):
+        assert res.first_failure("conventional only") == pytest.approx(0.1)
     x, y = res.curve("with pitch rocking")
     assert list(x) == VALUES and np.isnan(y[4])
-    assert "14/14" in stream.getvalue()
+    assert "14.0/14.0 cases" in stream.getvalue()
 
 
-def test_sweep_figure_and_caption(tmp_path, c172_script):
+def test_describe_failures_reads_the_rows():
+    v = [0.0, 0.01, 0.02, 0.03, 0.04, 0.12, 0.13, 0.14, 0.15]
+    f = [False, False, False, True, False, True, True, True, True]
+    assert describe_failures(v, f) == "fails at Cn0 = 0.03 and from Cn0 = 0.12 on (5 of 9 values)"
+    assert describe_failures(v, [False] * 9) == "no failure in the range Cn0 = 0 to 0.15"
+    assert describe_failures(v, [False] * 8 + [True]) == "fails at Cn0 = 0.15 (1 of 9 values)"
+    assert describe_failures([0.0, 0.1, 0.2], [False, False, False], errors=[False, True, False]) == (
+        "no failure in the range Cn0 = 0 to 0.2; the run failed (diverged or raised) at Cn0 = 0.1")
+    with pytest.raises(InputError, match="^describe_failures: values, failed and errors differ in length$"):
+        describe_failures([0.0], [True, False])
+
+
+def test_sweep_figure_and_caption_computed_from_the_sweep(tmp_path, c172_script):
+    """The caption is the sweep's own rows: an isolated failure is named, "no failure" reads as such."""
     spec = replace(FIGURES["fig14"], script=str(c172_script), recovery_start_s=20.0)
-    out = run_figure(spec, tmp_path, runner=synthetic_runner(), progress=None, sweep_values=VALUES)
-    assert out.image.stat().st_size > 10000
-    assert "Conventional recovery fails from Cn0 = 0.1 on" in out.caption
-    assert "with rocking the first failure is at Cn0 = none in the range" in out.caption
-    rows = (tmp_path / "fig14-sweep.csv").read_text().splitlines()
-    assert len(rows) == 15 and rows[0].startswith("variant,value,recovered,time_to_recover_s")
+    out = run_figure(spec, tmp_path, runner=synthetic_runner(isolated=0.025), progress=None, sweep_values=VALUES)
+    assert "Conventional recovery: fails at Cn0 = 0.025 and from Cn0 = 0.1 on (4 of 7 values)." in out.caption
+    assert "With pitch rocking: no failure in the range Cn0 = 0 to 0.15." in out.caption
+    assert "none" not in out.caption and "Time from the recovery action at 20 s" in out.caption
+    tab = read_table(tmp_path / "fig14-sweep.csv")
+    assert tab.header == list(SweepResult.COLUMNS) and len(tab.rows) == 14
+    assert [r[2] for r in tab.rows[:7]] == ["1", "0", "1", "1", "0", "0", "0"]       # recovered, conventional
+    # the plotted curves are the sweep's: times where recovered, crosses at the not-recovered values
+    ax = out.figures[0].axes[0]
+    lines = {ln.get_label(): ln for ln in ax.lines}
+    x, y = out.sweep.curve("conventional only")
+    np.testing.assert_array_equal(lines["conventional only"].get_xdata(), x)
+    np.testing.assert_array_equal(lines["conventional only"].get_ydata(), y)
+    assert lines["conventional only: not recovered"].get_xdata().tolist() == [0.025, 0.1, 0.125, 0.15]
+    assert "with pitch rocking: not recovered" not in lines
 
 
 def test_registry_covers_the_paper_figures():
     assert {"fig13", "fig14", "fig16", "fig17", "fig18", "fig19"} <= set(FIGURES)
-    assert FIGURES["fig19"].script == FIGURES["fig16"].script == "cobra"
     assert FIGURES["fig17"].script == "deep_stall" and FIGURES["fig18"].script == "flat_spin"
     sw = FIGURES["fig14"]
     assert sw.kind == "sweep" and sw.sweep_property == "aero/asymmetry/cn0"
     assert sw.sweep_values[0] == 0.0 and sw.sweep_values[-1] == pytest.approx(0.15)
+
+
+def test_registry_reset_and_bad_kinds():
+    register_figure(replace(FIGURES["fig19"], id="figX"))
+    assert "figX" in FIGURES
+    reset_figures()
+    assert "figX" not in FIGURES and list(FIGURES) == ["fig13", "fig14", "fig16", "fig17", "fig18", "fig19"]
+    with pytest.raises(InputError, match=r"^figure figY: unknown kind 'pie' \(kinds: "):
+        register_figure(replace(FIGURES["fig19"], id="figY", kind="pie"))
+    with pytest.raises(InputError, match="^figure figZ: a tracks figure needs runs$"):
+        register_figure(replace(FIGURES["fig16"], id="figZ", runs=()))
 
 
 def test_recovery_start_from_script(tmp_path, c172_script):
@@ -179,15 +261,34 @@ def test_recovery_start_from_script(tmp_path, c172_script):
 
 def test_cli_list_and_unknown_figure(capsys, tmp_path):
     assert main(["reproduce", "--list"]) == 0
-    listing = capsys.readouterr().out
-    assert "fig14" in listing and "flat_spin" in listing
+    listing = capsys.readouterr().out.splitlines()
+    assert [ln.split()[0] for ln in listing] == list(FIGURES)
+    assert listing[1].split()[:3] == ["fig14", "sweep", "flat_spin"]
     assert main(["reproduce", "fig99", "--out", str(tmp_path)]) == 2
-    err = capsys.readouterr().err.strip()
-    assert len(err.splitlines()) == 1 and "unknown figure(s) fig99" in err
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"pyjsb-highalpha reproduce: error: unknown figure(s) fig99 (registered: {', '.join(FIGURES)})"]
+
+
+def test_cli_checks_the_out_folder_before_running(capsys, tmp_path, monkeypatch):
+    def boom(*a, **k):
+        raise AssertionError("ran before checking --out")
+
+    monkeypatch.setattr(rp, "run_figure", boom)
+    monkeypatch.setattr(rp, "reproduce", boom)
+    afile = tmp_path / "a.txt"
+    afile.write_text("x")
+    for out, msg in ((afile, f"--out {afile}: is a file, give a folder"),
+                     (afile / "sub", f"--out {afile / 'sub'}: {afile} is a file, not a folder"),
+                     (Path("/proc/figs"), "--out /proc/figs: folder /proc is not writable"),
+                     (tmp_path / "no" / "figs", f"--out {tmp_path / 'no' / 'figs'}: folder {tmp_path / 'no'} "
+                                                "does not exist")):
+        assert main(["reproduce", "fig19", "--out", str(out)]) == 2
+        assert capsys.readouterr().err.strip().splitlines() == [f"pyjsb-highalpha reproduce: error: {msg}"]
+    assert not (tmp_path / "no").exists()
 
 
 def test_diverged_run_counts_as_failed_case(c172_script):
-    from pyjsb_highalpha.sim.runner import Result
+    from pyjsb_highalpha.sim.result import Result
 
     good = synthetic_runner()
 
@@ -201,27 +302,92 @@ def test_diverged_run_counts_as_failed_case(c172_script):
 
     res = sweep_recovery_time(c172_script, [0.0, 0.05], VARIANTS[:1], runner=runner, progress=None,
                               recovery_start_s=20.0)
-    assert [bool(r["error"]) for r in res.rows] == [False, True]
-    assert "state x = nan at t = 4.95 s" in res.rows[1]["error"]
+    assert [r["error"] for r in res.rows] == ["", "HighAlphaError: hook 'unsteady': state x = nan at t = 4.95 s"]
 
 
 def test_runner_exception_becomes_one_line_error(tmp_path, c172_script):
-    from pyjsb_highalpha.core.errors import HighAlphaError
-
     def runner(script, ov):
         raise RuntimeError("Trim\nFailed")
 
-    with pytest.raises(HighAlphaError, match=r"fig19: running standin.xml failed: RuntimeError: Trim Failed"):
+    with pytest.raises(HighAlphaError, match=r"^fig19: running standin.xml failed: RuntimeError: Trim Failed$"):
         run_figure(replace(FIGURES["fig19"], script=str(c172_script)), tmp_path, runner=runner)
+
+
+def test_figures_are_measured_from_memory_without_pandas(tmp_path, c172_script, monkeypatch):
+    """No CSV is read back and pandas is not needed (reproduce used to fail without it)."""
+    from pyjsb_highalpha.core import csvio
+
+    def no_read(*a, **k):
+        raise AssertionError("a CSV was read back")
+
+    monkeypatch.setitem(sys.modules, "pandas", None)
+    monkeypatch.setattr(csvio, "read_columns", no_read)
+    monkeypatch.setattr(csvio, "read_table", no_read)
+    out = run_figure(replace(FIGURES["fig17"], script=str(c172_script)), tmp_path, runner=JSBSimRunner())
+    assert out.metrics["run"].recovery_start_s == 2.0 and out.images[0].is_file()
+    sw = run_figure(replace(FIGURES["fig14"], script=str(c172_script), recovery_start_s=20.0), tmp_path,
+                    runner=synthetic_runner(), progress=None, sweep_values=[0.0, 0.1])
+    assert (tmp_path / "fig14-sweep.csv").is_file() and len(sw.sweep.rows) == 4
+
+
+def test_training_metrics_from_memory_without_pandas(tmp_path, monkeypatch, capsys):
+    """training computes each flight's metrics from the run, not by re-reading its CSV; no pandas."""
+    import shutil
+
+    from pyjsb_highalpha.apps import training
+    from pyjsb_highalpha.core import csvio
+    from pyjsb_highalpha.core.paths import ROOT
+
+    root = tmp_path / "root"
+    (root / "scripts" / "training").mkdir(parents=True)
+    for d in ("aircraft", "engine", "systems"):
+        (root / d).symlink_to(ROOT / d, target_is_directory=True)
+    src = ROOT / "scripts" / "training" / "td10_deep_stall_rocking.xml"
+    short = root / "scripts" / "training" / src.name
+    shutil.copy(src, short)
+    short.write_text(short.read_text().replace('end="60"', 'end="32"'))
+    reads = []
+    real = csvio.read_columns
+    monkeypatch.setattr(csvio, "read_columns", lambda *a, **k: reads.append(a) or real(*a, **k))
+    monkeypatch.setitem(sys.modules, "pandas", None)
+    out = tmp_path / "out"
+    assert main(["training", "--out", str(out), "--root", str(root), "--force"]) == 0
+    assert reads == []
+    text = capsys.readouterr().out
+    assert f"wrote {out / 'metrics.csv'}: 1 flights" in text
+    tab = read_table(out / "metrics.csv")
+    row = dict(zip(tab.header, tab.rows[0]))
+    assert row["flight"] == "td10_deep_stall_rocking" and row["status"] == "ran"
+    assert float(row["recovery_start_s"]) == 25.0
+    assert row["recovery_start_from"] == "given"
+    # the same numbers as measured from the record itself
+    from pyjsb_highalpha.analysis.metrics import flight_metrics
+
+    monkeypatch.setattr(csvio, "read_columns", real)
+    m = flight_metrics(out / "td10_deep_stall_rocking.csv", recovery_start_s=25.0)
+    assert float(row["peak_alpha_deg"]) == pytest.approx(m.peak_alpha_deg, rel=1e-12)
+    assert row["recovered"] == ("1" if m.recovered else "0")
+
+
+def test_training_cli_errors_before_running(tmp_path, capsys):
+    afile = tmp_path / "f"
+    afile.write_text("")
+    assert main(["training", "--out", str(afile)]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        f"pyjsb-highalpha training: error: --out {afile}: is a file, give a folder"]
+    assert main(["training", "--out", str(tmp_path / "o"), "--only", "nothing*"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("pyjsb-highalpha training: error: no training script in ")
+    assert err[0].endswith("matches 'nothing*'")
+    assert not (tmp_path / "o").exists()
 
 
 def test_default_runner_runs_the_project_simulation(tmp_path):
     from pyjsb_highalpha.analysis.metrics import flight_metrics
-    from pyjsb_highalpha.core.paths import ROOT
     from pyjsb_highalpha.apps.reproduce import default_runner
+    from pyjsb_highalpha.core.paths import ROOT
 
-    if not (ROOT / "aircraft" / "f16ha" / "init_cobra.xml").is_file():
-        pytest.skip("f16ha initial condition init_cobra not available")
+    assert (ROOT / "aircraft" / "f16ha" / "init_cobra.xml").is_file()
     p = tmp_path / "short.xml"
     p.write_text('<?xml version="1.0"?><runscript name="short"><use aircraft="f16ha" initialize="init_cobra"/>'
                  '<run start="0" end="0.5" dt="0.008333333333333333"/></runscript>')

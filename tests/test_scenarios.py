@@ -294,9 +294,11 @@ def test_training_runner_resumes_reports_failures(tmp_path):
     assert [f.status for f in rep3.flights] == ["ran"]
     table = training.format_table(rep)
     assert "td10_deep_stall_rocking" in table and "failed" in table
-    assert training.main(["--out", str(out), "--root", str(root), "--only", "td10*"]) == 0
+    from pyjsb_highalpha.cli import main as cli_main
+
+    assert cli_main(["training", "--out", str(out), "--root", str(root), "--only", "td10*"]) == 0
     assert (out / "metrics.csv").is_file()
-    assert training.main(["--out", str(out), "--root", str(root), "--only", "nothing*"]) == 2
+    assert cli_main(["training", "--out", str(out), "--root", str(root), "--only", "nothing*"]) == 2
 
 
 # =========================================================================== asymmetry boundary (Fig. 14)

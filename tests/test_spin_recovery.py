@@ -68,8 +68,8 @@ def first_time(hist, col, value):
 
 def nasa(name, shape):
     path = DATA_DIR / "nasa-tp1538" / name
-    if not path.is_file():
-        pytest.skip(f"NASA data not available at {path}")
+    if not path.is_file():       # the data is part of the repository: fail, never skip
+        pytest.fail(f"NASA data file {path} is missing (data/README.md)", pytrace=False)
     return np.loadtxt(path).ravel().reshape(shape)
 
 

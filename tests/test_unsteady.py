@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pyjsb_highalpha.core.errors import DivergenceError, HookError
+from pyjsb_highalpha.core.errors import DivergenceError, HookError, InputError
 from pyjsb_highalpha.sim.hooks import default_hooks
 from pyjsb_highalpha.fdm.loading import load_aircraft
 from pyjsb_highalpha.analysis.rig import Rig
@@ -422,7 +422,6 @@ def test_design_window_and_asymmetry_shape():
     assert design.asym_shape(40) == 1.0 and design.asym_shape(58) == -1.0 and design.asym_shape(50) == pytest.approx(0, abs=1e-12)
 
 
-@pytest.mark.skipif(not (DATA_DIR / "nasa-tp1538").is_dir(), reason="raw NASA data not available")
 def test_design_attached_fits_rederived_from_nasa_data():
     d = DATA_DIR / "nasa-tp1538"
     A = np.loadtxt(d / "ALPHA1.dat").ravel()
@@ -474,7 +473,12 @@ def test_asymmetry_dynamic_hysteresis(design_root):
 
 
 def test_asymmetry_amplitude_out_of_range(design_root):
-    r = drig(design_root, **{"aero/asymmetry/cn0": 0.2})
+    # a setting outside the declared range is refused before anything runs ...
+    with pytest.raises(InputError, match=r"aero/asymmetry/cn0 = 0\.2 is outside its valid range \[0, 0\.15\]"):
+        drig(design_root, **{"aero/asymmetry/cn0": 0.2})
+    # ... and the hook itself refuses a value written behind the settings' back (a script's <set>)
+    r = drig(design_root)
+    r.fdm["aero/asymmetry/cn0"] = 0.2
     r.set_state(0.5)
     with pytest.raises(HookError, match=r"aero/asymmetry/cn0 = 0\.2 outside \[0, 0\.15\]"):
         r.hook.start()
@@ -483,8 +487,6 @@ def test_asymmetry_amplitude_out_of_range(design_root):
 def test_f16ha_carries_the_design():
     """The committed f16ha-aero.xml includes the design (after the converter ran)."""
     text = (ROOT / "aircraft" / "f16ha" / "f16ha-aero.xml").read_text()
-    if "aero/unsteady/cz/target" not in text:
-        pytest.skip("f16ha-aero.xml not regenerated with unsteady_design.py yet")
     for ch in ("cz", "cm", "cl", "cn", "cn-asym"):
         assert f"aero/unsteady/{ch}/target" in text and f"aero/unsteady/{ch}-dyn" in text
     assert "aero/coefficient/Cn_asym" in text and "aero/coefficient/CZ_unsteady" in text

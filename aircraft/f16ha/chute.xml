@@ -18,6 +18,14 @@
   nominal cg at 330.75 in), z = +30 in (2.5 ft above the body axis), y = 0.
 -->
 <external_reactions>
+  <fileheader>
+    <author>pyjsb-highalpha developers</author>
+    <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
+    <description>f16ha anti-spin parachute: the external force written each frame by systems/antispin-chute.xml</description>
+    <reference refID="TsAGI 2001" author="M. G. Goman, A. V. Khramtsovsky, N. B. Shapiro" title="Aerodynamics Modeling and Dynamics Simulation at High Angles of Attack (anti-spin parachute model)" date="2001"/>
+    <reference refID="NASA TP-1538" author="L. T. Nguyen, M. E. Ogburn, W. P. Gilbert, K. S. Kibler, P. W. Brown, P. L. Deal" title="Simulator Study of Stall/Post-Stall Characteristics of a Fighter Airplane With Relaxed Longitudinal Static Stability (centre-of-gravity station)" date="1979"/>
+  </fileheader>
+
   <force name="chute" frame="BODY" unit="LBS">
     <location unit="IN">
       <x> 550.0 </x>

@@ -20,6 +20,7 @@
 
  <fileheader>
   <author>pyjsb-highalpha developers</author>
+  <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
   <filecreationdate>2026-12-14</filecreationdate>
   <version>0.1</version>
   <description>F-16 high-alpha research model: NASA TP-1538 wind-tunnel aerodynamics over the

@@ -33,6 +33,13 @@
   +/-32 deg from fcs/steer-cmd-norm (JSBSim's default steering).
 -->
 <ground_reactions>
+ <fileheader>
+  <author>pyjsb-highalpha developers</author>
+  <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
+  <description>f16ha ground reactions: tricycle landing gear (retractable, brakes, nose-wheel steering) and structural contact points</description>
+  <reference refID="None" author="n/a" title="public F-16A dimensions: overall length 15.0 m, height 5.09 m, span over the wing-tip launchers 31.0 ft, wheelbase 4.00 m, main-gear track 2.36 m" date="n/a"/>
+  <reference refID="NASA TP-1538" author="L. T. Nguyen, M. E. Ogburn, W. P. Gilbert, K. S. Kibler, P. W. Brown, P. L. Deal" title="Simulator Study of Stall/Post-Stall Characteristics of a Fighter Airplane With Relaxed Longitudinal Static Stability (weight and centre-of-gravity station)" date="1979"/>
+ </fileheader>
 
  <contact type="BOGEY" name="NOSE">
   <location unit="IN"> <x> 192.0 </x> <y> 0.0 </y> <z> -62.0 </z> </location>

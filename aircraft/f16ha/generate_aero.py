@@ -4,11 +4,16 @@
 Usage::
 
     python aircraft/f16ha/generate_aero.py [DATA_DIR] [--out FILE] [--check]
+    pyjsb-highalpha convert aero [--data DIR] [--check]        # the same, from the package
 
-``DATA_DIR`` is the folder holding the ``*.dat`` tables (default:
-``$PYJSB_HIGHALPHA_DATA/nasa-tp1538`` or ``../shared/data/nasa-tp1538``
-beside the checkout).  ``--check`` regenerates into memory and exits non-zero
-if the committed XML differs (used by the tests to prove the file is current).
+``DATA_DIR`` is the folder holding the ``*.dat`` tables, or its parent
+(default: ``nasa-tp1538`` in :data:`pyjsb_highalpha.core.paths.DATA_DIR`, i.e.
+the repository's ``data/nasa-tp1538``, or ``$PYJSB_HIGHALPHA_DATA/nasa-tp1538``;
+layout and sources in ``data/README.md``).  ``--check`` regenerates into
+memory and exits 1 if the committed XML differs (the tests use it to prove the
+file is current).  Importable: :func:`render` returns the XML bytes,
+:func:`outputs` the files this converter writes (``pyjsb_highalpha.fdm.convert``
+runs it that way).
 
 What it writes
 --------------
@@ -68,17 +73,26 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
-import os
 import sys
 from pathlib import Path
 
 import numpy as np
 from lxml import etree
 
-from pyjsb_highalpha.fdm.xmlbuild import element, fmt, function, prop, value
+from pyjsb_highalpha.core.errors import DataError, HighAlphaError
+from pyjsb_highalpha.core.paths import find_data
+from pyjsb_highalpha.fdm.xmlbuild import element, fileheader, fmt, function, prop, value
+
+__all__ = ["DATA_SUBDIR", "OUTPUT", "RawData", "Tables", "build", "render", "outputs", "default_data_dir", "main"]
 
 HERE = Path(__file__).resolve().parent
-OUT = HERE / "f16ha-aero.xml"
+#: the JSBSim root this converter belongs to (``aircraft/f16ha/..``)
+JSBSIM_ROOT = HERE.parents[1]
+#: raw-data sub-folder read (``data/nasa-tp1538``)
+DATA_SUBDIR = "nasa-tp1538"
+#: the file written, relative to the JSBSim root
+OUTPUT = "aircraft/f16ha/f16ha-aero.xml"
+OUT = JSBSIM_ROOT / OUTPUT
 
 # ----------------------------------------------------------------------------
 # raw data
@@ -96,20 +110,42 @@ POLE = {"CX": 0.0, "CZ": 0.0, "CM": 0.0, "CY": -1.0, "CN": 0.05, "CL": -0.03}
 ODD_IN_BETA = {"CY", "CN", "CL"}
 
 
-def default_data_dir() -> Path:
-    env = os.environ.get("PYJSB_HIGHALPHA_DATA")
-    base = Path(env) if env else HERE.parents[2] / "shared" / "data"
-    return base / "nasa-tp1538"
+def default_data_dir(data=None) -> Path:
+    """The NASA TP-1538 folder: ``data`` (the folder or its parent), else ``DATA_DIR/nasa-tp1538``.
+
+    Parameters
+    ----------
+    data : path-like, optional
+        Raw-data folder or the ``nasa-tp1538`` folder itself.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    DataError
+        The folder does not exist.
+    """
+    return find_data(DATA_SUBDIR, data)
 
 
 class RawData:
-    """The NASA tables as numpy arrays, shaped (n_dh, n_beta, n_alpha)."""
+    """The NASA tables as numpy arrays, shaped (n_dh, n_beta, n_alpha).
 
-    def __init__(self, folder: Path):
-        folder = Path(folder)
-        if not folder.is_dir():
-            raise SystemExit(f"generate_aero: data folder {folder} not found "
-                             "(pass it as the first argument or set $PYJSB_HIGHALPHA_DATA)")
+    Parameters
+    ----------
+    folder : path-like, optional
+        The ``nasa-tp1538`` folder or its parent (default :func:`default_data_dir`).
+
+    Raises
+    ------
+    DataError
+        Folder, axis or table missing, unreadable or of the wrong size.
+    """
+
+    def __init__(self, folder=None):
+        folder = default_data_dir(folder)
         self.folder = folder
         self.alpha1 = self._axis("ALPHA1", 20)
         self.alpha2 = self._axis("ALPHA2", 14)
@@ -121,7 +157,7 @@ class RawData:
     def _axis(self, name, n):
         v = self._load(self.folder / f"{name}.dat")
         if v.size != n:
-            raise SystemExit(f"generate_aero: {name}.dat has {v.size} values, expected {n}")
+            raise DataError(f"{self.folder / name}.dat has {v.size} values, expected {n}")
         return v
 
     @staticmethod
@@ -129,21 +165,24 @@ class RawData:
         try:
             return np.loadtxt(path).ravel()
         except (OSError, ValueError) as exc:
-            raise SystemExit(f"generate_aero: cannot read {path}: {exc}") from None
+            raise DataError(f"cannot read {path}: {' '.join(str(exc).split())}") from None
 
     def table(self, coef_id: str) -> np.ndarray:
         """Table ``coef_id`` (e.g. 'CX0120') reshaped to its axes, alpha last."""
         try:
             path = self.files[coef_id]
         except KeyError:
-            raise SystemExit(f"generate_aero: table {coef_id} missing in {self.folder}") from None
+            raise DataError(f"table {coef_id} (file {coef_id}_*.dat) missing in {self.folder}") from None
         v = self._load(path)
         axes = path.stem.split("_")[1:-1]
-        shape = []
-        for ax in reversed(axes):  # file name lists alpha first; alpha varies fastest
-            shape.append({"ALPHA1": 20, "ALPHA2": 14, "BETA1": 19, "DH1": 5, "DH2": 3}[ax])
+        sizes = {"ALPHA1": self.alpha1.size, "ALPHA2": self.alpha2.size, "BETA1": self.beta.size,
+                 "DH1": self.dh1.size, "DH2": self.dh2.size}
+        unknown = [ax for ax in axes if ax not in sizes]
+        if unknown:
+            raise DataError(f"{path}: unknown axis {unknown[0]!r} in the file name (axes: {', '.join(sizes)})")
+        shape = [sizes[ax] for ax in reversed(axes)]  # file name lists alpha first; alpha varies fastest
         if v.size != int(np.prod(shape)):
-            raise SystemExit(f"generate_aero: {path.name} has {v.size} values, expected {shape}")
+            raise DataError(f"{path} has {v.size} values, expected {' x '.join(map(str, shape))}")
         return v.reshape(shape)
 
 
@@ -238,7 +277,13 @@ def hold_flap_alpha(values, alpha2, alpha1):
 # the build-up: every contribution with its table and extension
 # ----------------------------------------------------------------------------
 class Tables:
-    """All tables of the build-up on their extended grids."""
+    """All tables of the build-up on their extended grids.
+
+    Parameters
+    ----------
+    raw : RawData
+        The NASA tables.
+    """
 
     def __init__(self, raw: RawData):
         self.raw = raw
@@ -396,13 +441,36 @@ def qs(*extra):
     return [prop(p) for p in QS] + list(extra)
 
 
+#: sources of the static build-up, (reference key of pyjsb_highalpha.fdm.xmlbuild.REFERENCES, use)
+SOURCES = [("nasa-tp1538", "wind-tunnel tables and aerodynamic build-up"),
+           ("umn-f16", "table layout of the data files")]
+
+
 def build(raw: RawData, splice=None) -> etree._Element:
+    """The ``<aerodynamics>`` element of ``f16ha-aero.xml``.
+
+    Parameters
+    ----------
+    raw : RawData
+        The NASA tables.
+    splice : module, optional
+        ``unsteady_design`` (its ``aero_elements()`` and ``REFERENCES``), or ``None``.
+
+    Returns
+    -------
+    lxml.etree._Element
+    """
     T = Tables(raw)
     A, B = T.alpha, T.beta
     root = E("aerodynamics")
     root.append(etree.Comment(
-        " GENERATED by aircraft/f16ha/generate_aero.py from the NASA TP-1538 tables "
-        "(../shared/data/nasa-tp1538); do not edit by hand, re-run the converter. "))
+        " GENERATED by aircraft/f16ha/generate_aero.py from the NASA TP-1538 tables in data/nasa-tp1538 "
+        "(sources and layout: data/README.md); do not edit by hand, re-run the converter. "))
+    root.append(fileheader(
+        "f16ha aerodynamics: the NASA TP-1538 build-up extended over alpha -180..180 deg and beta -90..90 deg "
+        "(docs/aero-extension.md), low-speed guard on the rate terms"
+        + (", Goman-Khrabrov unsteady channels and forebody yaw asymmetry (docs/unsteady.md)" if splice else ""),
+        SOURCES + list(getattr(splice, "REFERENCES", []))))
 
     # --- inputs ---------------------------------------------------------------
     root.append(E("property", text="aero/surface-override", value="0"))
@@ -457,7 +525,7 @@ def build(raw: RawData, splice=None) -> etree._Element:
             f"held at alpha 45 deg above the flap tables",
             product(table2(ALPHA, BETA, A, B, T.lef[c].T), prop(DLEF))))
 
-    extra = splice() if splice else {"functions": [], "axes": {}}
+    extra = splice.aero_elements() if splice else {"functions": [], "axes": {}}
     for f in extra.get("functions", []):
         root.append(f)
 
@@ -577,42 +645,99 @@ def build(raw: RawData, splice=None) -> etree._Element:
 
 
 def load_splice():
+    """The unsteady-aerodynamics module ``unsteady_design.py`` beside this file, or ``None``.
+
+    Returns
+    -------
+    module or None
+    """
     path = HERE / "unsteady_design.py"
     if not path.is_file():
         return None
-    spec = importlib.util.spec_from_file_location("f16ha_unsteady_design", path)
+    spec = importlib.util.spec_from_file_location(f"_f16ha_unsteady_design_{abs(hash(str(path)))}", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    return mod.aero_elements
+    return mod
 
 
-def render(data_dir: Path) -> bytes:
+def render(data_dir=None) -> bytes:
+    """The complete ``f16ha-aero.xml`` generated from the raw tables.
+
+    Parameters
+    ----------
+    data_dir : path-like, optional
+        The ``nasa-tp1538`` folder or its parent (default: ``DATA_DIR/nasa-tp1538``).
+
+    Returns
+    -------
+    bytes
+        UTF-8 XML with declaration.
+
+    Raises
+    ------
+    DataError
+        Missing or malformed raw data.
+    """
     raw = RawData(data_dir)
     tree = build(raw, load_splice())
     etree.indent(tree, space=" ")
     return etree.tostring(tree, xml_declaration=True, encoding="utf-8", pretty_print=True)
 
 
+def outputs(data_dir=None) -> dict:
+    """Every file this converter writes, relative to the JSBSim root, with its content.
+
+    Parameters
+    ----------
+    data_dir : path-like, optional
+        The ``nasa-tp1538`` folder or its parent.
+
+    Returns
+    -------
+    dict of str to bytes
+    """
+    return {OUTPUT: render(data_dir)}
+
+
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    """Command line of the script; returns the exit status (0 done/current, 1 stale, 2 error).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Arguments (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+    """
+    from pyjsb_highalpha.core.outputs import check_output
+    from pyjsb_highalpha.fdm.convert import write_atomic
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     ap.add_argument("data_dir", nargs="?", type=Path, default=None,
-                    help="folder with the NASA TP-1538 .dat tables (default: shared/data/nasa-tp1538)")
-    ap.add_argument("--out", type=Path, default=OUT, help=f"output XML (default {OUT.name} beside this script)")
+                    help="folder with the NASA TP-1538 .dat tables, or its parent (default: DATA_DIR/nasa-tp1538)")
+    ap.add_argument("--out", type=Path, default=OUT, help="output XML")
     ap.add_argument("--check", action="store_true", help="exit 1 if the output file is not up to date")
     args = ap.parse_args(argv)
-    data_dir = args.data_dir or default_data_dir()
-    text = render(data_dir)
-    if args.check:
-        current = args.out.read_bytes() if args.out.is_file() else b""
-        if current != text:
-            print(f"{args.out} is out of date: re-run {Path(__file__).name}", file=sys.stderr)
-            return 1
-        print(f"{args.out} is up to date")
-        return 0
-    tmp = args.out.with_suffix(".xml.tmp")
-    tmp.write_bytes(text)
-    tmp.replace(args.out)   # nothing half-written
-    print(f"wrote {args.out} ({len(text) / 1024:.0f} KiB) from {data_dir}")
+    try:
+        if not args.check:
+            check_output(args.out, what="--out", suffixes=(".xml",))
+        folder = default_data_dir(args.data_dir)
+        text = render(folder)
+        if args.check:
+            current = args.out.read_bytes() if args.out.is_file() else b""
+            if current != text:
+                print(f"{args.out} is out of date: re-run {Path(__file__).name}", file=sys.stderr)
+                return 1
+            print(f"{args.out} is up to date")
+            return 0
+        write_atomic(args.out, text)   # nothing half-written
+    except HighAlphaError as exc:
+        print(f"generate_aero: error: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 2
+    print(f"wrote {args.out} ({len(text) / 1024:.0f} KiB) from {folder}")
     return 0
 
 

@@ -15,7 +15,7 @@
     <author>pyjsb-highalpha developers</author>
     <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
     <description>Role map of f16ha for pyjsb-highalpha: surfaces, flap schedule, cg, chute, recorded extras.</description>
-    <reference refID="NASA TP-1538" author="L. T. Nguyen et al." title="Simulator Study of Stall/Post-Stall Characteristics of a Fighter Airplane With Relaxed Longitudinal Static Stability" date="1979"/>
+    <reference refID="NASA TP-1538" author="L. T. Nguyen, M. E. Ogburn, W. P. Gilbert, K. S. Kibler, P. W. Brown, P. L. Deal" title="Simulator Study of Stall/Post-Stall Characteristics of a Fighter Airplane With Relaxed Longitudinal Static Stability" date="1979"/>
   </fileheader>
 
   <!-- Actuated surfaces, NASA signs (positive tail = trailing edge down = nose down).
@@ -48,6 +48,10 @@
   <chute attach-x="systems/chute/attach-x-in" attach-y="systems/chute/attach-y-in"
          attach-z="systems/chute/attach-z-in" xcg-ref="systems/chute/xcg-ref-frac-cbar"/>
 
+  <!-- the range the source data cover (NASA TP-1538 wind-tunnel tables), deg; outside it the
+       aerodynamics are the model's documented extension (docs/aero-extension.md) -->
+  <data_range alpha-min="-20" alpha-max="90" beta-min="-30" beta-max="30"/>
+
   <!-- recorded by every run when present, after the standard columns -->
   <record>position/h-agl-ft</record>
   <record>accelerations/n-pilot-x-norm</record>
@@ -56,4 +60,5 @@
   <record>propulsion/engine/thrust-lbs</record>
   <record>systems/sprs/mode</record>
   <record>systems/sprs/rocking-active</record>
+  <record>systems/pilot/recovery-start-s</record>
 </highalpha_spec>

@@ -2,6 +2,14 @@
 <!-- Deep-stall entry (scripts/deep_stall.xml, training flights): 25,000 ft, Mach 0.45,
      flight-path angle 0, wings level, heading east.  Trimmed by the script. -->
 <initialize name="init_deep_stall">
+  <fileheader>
+    <author>pyjsb-highalpha developers</author>
+    <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
+    <description>f16ha initial condition: deep-stall entry, 25,000 ft, Mach 0.45, level</description>
+    <reference refID="TsAGI 2001" author="M. G. Goman, A. V. Khramtsovsky, N. B. Shapiro" title="Aerodynamics Modeling and Dynamics Simulation at High Angles of Attack (deep-stall flight of Fig. 17; the entry condition is this project's choice)" date="2001"/>
+    <reference refID="UUBW" author="n/a" title="Zhukovsky airfield (ICAO UUBW), the TsAGI flight-test airfield: position of the runway and its heading" date="n/a"/>
+  </fileheader>
+
   <latitude unit="DEG"> 55.57 </latitude>
   <longitude unit="DEG"> 38.15 </longitude>
   <altitude unit="FT"> 25000.0 </altitude>

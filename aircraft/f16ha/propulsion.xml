@@ -10,6 +10,14 @@
   CG and inertias stay those of f16ha.xml.
 -->
 <propulsion>
+ <fileheader>
+  <author>pyjsb-highalpha developers</author>
+  <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
+  <description>f16ha propulsion: one F100-class engine (the f100-engine system) and the direct thruster along body x through the centre of gravity</description>
+  <reference refID="ISBN 0-471-37145-9" author="B. L. Stevens, F. L. Lewis" title="Aircraft Control and Simulation, 2nd ed., Wiley (F-16 engine model, thrust through the cg)" date="2003"/>
+  <reference refID="NASA TP-1538" author="L. T. Nguyen, M. E. Ogburn, W. P. Gilbert, K. S. Kibler, P. W. Brown, P. L. Deal" title="Simulator Study of Stall/Post-Stall Characteristics of a Fighter Airplane With Relaxed Longitudinal Static Stability (centre-of-gravity station)" date="1979"/>
+ </fileheader>
+
  <engine file="f100-f16ha">
   <thruster file="direct">
    <location unit="IN"> <x> 330.75 </x> <y> 0.0 </y> <z> 0.0 </z> </location>

@@ -78,7 +78,13 @@ import math
 
 from pyjsb_highalpha.fdm.xmlbuild import element, function, prop, value
 
-__all__ = ["aero_elements", "CHANNELS", "ATT_FIT", "STATIC0", "NASA_ALPHA", "LAT_ATT", "WINDOW", "ASYM_SHAPE", "ASYM_TAU", "window", "asym_shape"]
+__all__ = ["aero_elements", "CHANNELS", "ATT_FIT", "STATIC0", "NASA_ALPHA", "LAT_ATT", "WINDOW", "ASYM_SHAPE",
+           "ASYM_TAU", "REFERENCES", "window", "asym_shape"]
+
+#: sources of the spliced elements, cited in the ``<fileheader>`` of ``f16ha-aero.xml``
+#: ((key of pyjsb_highalpha.fdm.xmlbuild.REFERENCES, what is taken from it))
+REFERENCES = [("tsagi-2001", "Goman-Khrabrov unsteady channels, eqs. 4-5; yaw asymmetry, Figs. 9-11"),
+              ("gk-1994", "lag form of the asymmetry state")]
 
 #: channel -> (static inputs, default tau [cbar/2V], axis, reference length, declares cadot, declares k2/k3)
 CHANNELS = {

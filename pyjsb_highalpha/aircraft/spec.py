@@ -215,6 +215,8 @@ class AircraftSpec:
         Chute attachment, if the aircraft carries one.
     record : tuple of str
         Extra properties every run records when present.
+    data_alpha_deg, data_beta_deg : tuple of float or None
+        Alpha and beta range covered by the source data, deg (``<data_range>``).
     values : dict of str to float
         Every ``<property value>`` declared by the aircraft's files (later files win).
     """
@@ -233,6 +235,8 @@ class AircraftSpec:
     thrust: str | None = None
     chute: ChuteAttachment | None = None
     record: tuple = ()
+    data_alpha_deg: tuple | None = None
+    data_beta_deg: tuple | None = None
     values: dict = field(default_factory=dict, repr=False)
 
     @classmethod
@@ -375,6 +379,7 @@ def _load(path_s: str, root_s: str, _stamp: float) -> AircraftSpec:
     cg_prop = default_xcg = throttle = thrust = None
     chute = None
     record: list[str] = []
+    data_alpha = data_beta = None
     if roles is not None:
         for s in roles.iter("surface"):
             n = s.get("name")
@@ -400,7 +405,15 @@ def _load(path_s: str, root_s: str, _stamp: float) -> AircraftSpec:
             chute = ChuteAttachment(tuple(val(ch.get(f"attach-{a}"), f"chute attach-{a}") for a in "xyz"),
                                     cg_in, val(ch.get("xcg-ref"), "chute xcg-ref"))
         record = [(r.text or "").strip() for r in roles.iter("record") if (r.text or "").strip()]
+        dr = roles.find("data_range")
+        if dr is not None:
+            try:
+                data_alpha = (float(dr.get("alpha-min")), float(dr.get("alpha-max")))
+                data_beta = (float(dr.get("beta-min")), float(dr.get("beta-max")))
+            except (TypeError, ValueError):
+                raise ModelLoadError(f"{spec_path}: <data_range> needs numeric alpha-min, alpha-max, beta-min, "
+                                     f"beta-max") from None
     return AircraftSpec(name=path.stem, path=path, wing_area_ft2=S, span_ft=b, chord_ft=c, surfaces=surfaces,
                         flap_schedule=schedule, scheduled_surface=scheduled, cg_property=cg_prop,
                         default_xcg=default_xcg, throttle=throttle, thrust=thrust, chute=chute,
-                        record=tuple(record), values=values)
+                        record=tuple(record), data_alpha_deg=data_alpha, data_beta_deg=data_beta, values=values)

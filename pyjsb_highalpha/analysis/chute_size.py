@@ -1,33 +1,35 @@
 """Anti-spin chute sizing: the smallest canopy that recovers a script's spin.
 
-Command line::
+Command line (:mod:`pyjsb_highalpha.cli.chute_size`)::
 
     pyjsb-highalpha chute-size SCRIPT --cd CD --line-length-ft L --recover-within-s T
-                    [--area-min A0] [--area-max A1] [--tol-sqft DA] [--deploy-at-s TD]
-                    [--alpha-max-deg A] [--r-max-dps R] [--hold-s H] [--set PROP=VALUE ...]
+                    [--area-min-ft2 A0] [--area-max-ft2 A1] [--tol-ft2 DA] [--deploy-at-s TD]
+                    [--alpha-max-deg A] [--r-max-deg-s R] [--hold-s H] [--set PROP=VALUE ...]
 
 Method
 ------
 For a canopy area S the script is simulated with the chute fitted
 (``systems/chute/fitted = 1``, ``area-sqft = S``, ``cd0 = CD``,
-``line-length-ft = L``), deployed at ``TD`` (``--deploy-at-s``, through
+``line-length-ft = L``), deployed at ``TD`` (``deploy_at_s``, through
 ``systems/chute/deploy-at-s``; without it, the script's own deployment, read
 from ``systems/chute/deploy-time-s``).
 
-*Recovered* means: at some time ``t_r`` after deployment, the angle of attack
-and the yaw rate enter the band ``|alpha| <= alpha_max`` and
-``|r| <= r_max`` and stay in it for ``hold`` seconds; the recovery time is
-``t_r - TD`` and it must not exceed ``T``.  (Defaults: 30 deg, 10 deg/s, 2 s.)
-Each run lasts ``TD + T + hold``.
+*Recovered* is :func:`pyjsb_highalpha.core.criteria.time_to_recover` with the
+band of :class:`RecoveryCriteria`: at some time ``t_r`` after the recovery
+action (the deployment), the angle of attack and the yaw rate enter the band
+``|alpha| <= alpha_max`` and ``|r| <= r_max`` and stay in it for ``hold``
+seconds; the recovery time is ``t_r - TD`` (measured from the deployment) and
+it must not exceed ``T``.  (Defaults: 30 deg, 10 deg/s, 2 s.)  Each run lasts
+``TD + T + hold``.
 
 Recovery is taken as monotonic in S (a larger canopy gives larger anti-spin
-moments); the area is found by bisection between ``--area-min`` and
-``--area-max`` to ``--tol-sqft``: the reported area recovers, the area
+moments); the area is found by bisection between ``area_min`` and
+``area_max`` to ``tol_sqft``: the reported area recovers, the area
 ``tol`` smaller does not.
 
 Steady-state estimate (reported beside): in the spin just before deployment
 (alpha, beta, V, omega, rho and the aerodynamic yawing moment averaged over
-``--estimate-window-s`` seconds before ``TD`` of a baseline run without the
+``window_s`` seconds before ``TD`` of a baseline run without the
 chute: a developed spin oscillates),
 the chute loads of :func:`pyjsb_highalpha.physics.parachute.steady_spin_chute_moments`
 are linear in S.  The estimate is the area whose anti-spin yawing moment
@@ -49,7 +51,9 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from pyjsb_highalpha.core.errors import HighAlphaError, InputError
+from pyjsb_highalpha.core.criteria import time_to_recover
+from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.core.results import TableResult
 
 __all__ = [
     "RecoveryCriteria",
@@ -60,9 +64,9 @@ __all__ = [
     "size_chute",
     "steady_state_estimate",
     "spin_state_before",
+    "baseline_spin",
+    "script_deploy_time",
     "make_run_case",
-    "add_arguments",
-    "command",
 ]
 
 
@@ -90,6 +94,31 @@ class RecoveryCriteria:
             if not (math.isfinite(v) and v > 0):
                 raise InputError(f"recovery criterion {name} = {v}: must be a positive number")
 
+    def in_band(self, alpha_deg, r_rps) -> np.ndarray:
+        """Whether each sample is in the band ``|alpha| <= alpha_max``, ``|r| <= r_max`` (non-finite: out).
+
+        Parameters
+        ----------
+        alpha_deg : array_like
+            Angle of attack, deg.
+        r_rps : array_like
+            Body yaw rate, rad/s.
+
+        Returns
+        -------
+        numpy.ndarray of bool
+
+        Examples
+        --------
+        >>> RecoveryCriteria().in_band([10.0, 40.0, float("nan")], [0.0, 0.0, 0.0]).tolist()
+        [True, False, False]
+        """
+        a = np.asarray(alpha_deg, dtype=float)
+        r = np.asarray(r_rps, dtype=float)
+        with np.errstate(invalid="ignore"):
+            return (np.abs(a) <= self.alpha_max_deg) & (np.abs(r) <= self.r_max_rps) & np.isfinite(a) \
+                & np.isfinite(r)
+
 
 @dataclass(frozen=True)
 class RecoveryOutcome:
@@ -102,7 +131,8 @@ class RecoveryOutcome:
     recovered : bool
         Recovered within the stated time.
     recovery_time_s : float
-        Time from deployment to entering the band for good, s (``nan`` if never).
+        Time from the deployment (the recovery action) to entering the band
+        for good, s (``nan`` if never).
     deploy_time_s : float
         Deployment time, s.
     status : str
@@ -142,8 +172,8 @@ class SteadyEstimate:
 
 
 @dataclass
-class SizingResult:
-    """Outcome of the bisection.
+class SizingResult(TableResult):
+    """Outcome of the bisection; its table is the runs, one row per simulation.
 
     Attributes
     ----------
@@ -164,57 +194,66 @@ class SizingResult:
 
     @property
     def found(self) -> bool:
+        """Whether some area in the range recovers."""
         return math.isfinite(self.area_sqft)
 
-    def to_pandas(self):
-        """The runs as a :class:`pandas.DataFrame`."""
-        import pandas as pd
+    def as_dict(self) -> dict[str, np.ndarray]:
+        """The runs: ``area_sqft`` (ft^2), ``recovered``, ``recovery_time_s`` (s, from the
+        deployment), ``deploy_time_s`` (s), ``status``.
 
-        return pd.DataFrame([asdict(r) for r in self.runs])
-
-    def to_csv(self, path):
-        """Write the runs as CSV."""
-        self.to_pandas().to_csv(path, index=False)
-        return path
+        Returns
+        -------
+        dict of str to numpy.ndarray
+        """
+        names = [f for f in RecoveryOutcome.__dataclass_fields__]
+        rows = [asdict(r) for r in self.runs]
+        out = {}
+        for n in names:
+            vals = [r[n] for r in rows]
+            out[n] = np.array(vals, dtype=float) if n in ("area_sqft", "recovery_time_s", "deploy_time_s") \
+                else np.array(vals, dtype=object)
+        return out
 
 
 def recovery_time(time, alpha_deg, r_rps, deploy_time_s, criteria: RecoveryCriteria = RecoveryCriteria()) -> float:
-    """Time from deployment until alpha and r enter the band for good (``hold_s``).
+    """Time from the deployment until alpha and r enter the band for good.
+
+    :func:`pyjsb_highalpha.core.criteria.time_to_recover` with the band
+    :meth:`RecoveryCriteria.in_band` and its hold time: the recovery action is
+    the deployment.
 
     Parameters
     ----------
-    time, alpha_deg, r_rps : array_like
-        Time histories (s, deg, rad/s), same length, time increasing.
+    time : array_like
+        Sample times, s, increasing.
+    alpha_deg : array_like
+        Angle of attack, deg (same length).
+    r_rps : array_like
+        Body yaw rate, rad/s (same length).
     deploy_time_s : float
-        Deployment time, s.
+        Deployment time (the recovery action), s.
     criteria : RecoveryCriteria
+        The band and its hold time.
 
     Returns
     -------
     float
-        ``t_r - deploy_time_s`` for the first sample time ``t_r >= deploy_time_s``
-        from which every sample up to ``t_r + hold_s`` is in the band (the
-        history must extend that far); ``nan`` if there is none.
+        ``t_r - deploy_time_s``, s, for the first sample time ``t_r >= deploy_time_s``
+        from which the band holds for ``hold_s`` (the history must extend that
+        far); ``nan`` if there is none.
+
+    Examples
+    --------
+    >>> t = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]
+    >>> recovery_time(t, [80, 80, 10, 10, 10, 10], [0, 0, 0, 0, 0, 0], 1.0)
+    1.0
     """
     t = np.asarray(time, dtype=float)
     a = np.asarray(alpha_deg, dtype=float)
     r = np.asarray(r_rps, dtype=float)
     if not (t.shape == a.shape == r.shape) or t.ndim != 1:
         raise InputError("recovery_time: time, alpha and r must be 1-D arrays of the same length")
-    ok = (np.abs(a) <= criteria.alpha_max_deg) & (np.abs(r) <= criteria.r_max_rps) & np.isfinite(a) & np.isfinite(r)
-    # index of the next out-of-band sample at or after i
-    n = len(t)
-    nxt_bad = np.full(n + 1, n)
-    for i in range(n - 1, -1, -1):
-        nxt_bad[i] = i if not ok[i] else nxt_bad[i + 1]
-    for i in np.nonzero((t >= deploy_time_s - 1e-9) & ok)[0]:
-        t_end = t[i] + criteria.hold_s
-        if t[-1] < t_end - 1e-9:
-            break
-        j = nxt_bad[i]
-        if j == n or t[j] > t_end + 1e-9:
-            return float(t[i] - deploy_time_s)
-    return math.nan
+    return time_to_recover(t, criteria.in_band(a, r), float(deploy_time_s), criteria.hold_s)
 
 
 def size_chute(run_case: Callable[[float], RecoveryOutcome], *, area_min: float, area_max: float,
@@ -225,8 +264,10 @@ def size_chute(run_case: Callable[[float], RecoveryOutcome], *, area_min: float,
     ----------
     run_case : callable
         ``run_case(area_sqft) -> RecoveryOutcome``.
-    area_min, area_max : float
-        Search interval, ft^2 (``0 < area_min < area_max``).
+    area_min : float
+        Smallest area tried, ft^2 (> 0).
+    area_max : float
+        Largest area tried, ft^2 (> ``area_min``).
     tol_sqft : float
         Stop when the bracket is narrower than this, ft^2.
     max_runs : int
@@ -264,22 +305,37 @@ def size_chute(run_case: Callable[[float], RecoveryOutcome], *, area_min: float,
 
 
 def steady_state_estimate(spin: Mapping[str, float], *, cd0: float, line_length_ft: float, recover_within_s: float,
-                          izz_slugft2: float, aero_yaw_moment_lbfft: float, r_p_ft=None, root=None) -> SteadyEstimate:
+                          izz_slugft2: float, aero_yaw_moment_lbfft: float, r_p_ft=None, root=None,
+                          aircraft: str = "f16ha") -> SteadyEstimate:
     """Steady-state area estimate (module docstring) at a spin state.
 
     Parameters
     ----------
     spin : mapping
-        ``alpha_deg, beta_deg, vt_fps, p_rps, q_rps, r_rps, rho_slug_ft3``.
+        ``alpha_deg, beta_deg`` (deg), ``vt_fps`` (ft/s), ``p_rps, q_rps, r_rps`` (rad/s),
+        ``rho_slug_ft3`` (slug/ft^3).
     cd0 : float
         Free-stream canopy drag coefficient (the wake factor of the chute
         system is applied at the spin alpha).
-    line_length_ft, recover_within_s, izz_slugft2 : float
-        Line length (ft), stated recovery time (s), yaw inertia (slug ft^2).
+    line_length_ft : float
+        Line length, ft.
+    recover_within_s : float
+        Stated recovery time, s.
+    izz_slugft2 : float
+        Yaw inertia, slug*ft^2.
     aero_yaw_moment_lbfft : float
         Aerodynamic yawing moment in the spin, lbf*ft.
     r_p_ft : array_like (3,), optional
-        Attachment arm (default f16ha).
+        Attachment arm, body axes, ft (default: that of ``aircraft``,
+        :func:`pyjsb_highalpha.physics.parachute.default_arm_ft`).
+    root : path-like, optional
+        JSBSim root (wake-factor table, aircraft files; default: the package's).
+    aircraft : str
+        Aircraft whose attachment is the default arm.
+
+    Returns
+    -------
+    SteadyEstimate
     """
     from pyjsb_highalpha.physics.parachute import steady_spin_chute_moments, wake_factor
 
@@ -290,7 +346,7 @@ def steady_state_estimate(spin: Mapping[str, float], *, cd0: float, line_length_
     cd = float(cd0) * float(wake_factor(spin["alpha_deg"], root=root))
     loads = steady_spin_chute_moments(spin["alpha_deg"], spin["beta_deg"], spin["vt_fps"],
                                       (spin["p_rps"], spin["q_rps"], r), spin["rho_slug_ft3"], 1.0, cd,
-                                      line_length_ft, r_p_ft)
+                                      line_length_ft, r_p_ft, aircraft=aircraft, root=root)
     n1 = loads.yaw_moment_lbfft
     sgn = 1.0 if r >= 0 else -1.0
     decel = float(izz_slugft2) * abs(r) / t
@@ -306,22 +362,99 @@ _SPIN_PROPS = {
     "rho_slug_ft3": "atmosphere/rho-slugs_ft3",
 }
 _EXTRA = ["atmosphere/rho-slugs_ft3", "moments/n-aero-lbsft", "inertia/izz-slugs_ft2", "systems/chute/state",
-          "systems/chute/deploy-time-s", "systems/chute/arm-x-ft", "systems/chute/arm-y-ft", "systems/chute/arm-z-ft"]
+          "systems/chute/deploy-time-s", "systems/chute/params-ok", "systems/chute/deployed",
+          "systems/chute/jettisoned", "systems/chute/arm-x-ft",
+          "systems/chute/arm-y-ft", "systems/chute/arm-z-ft"]
+_DEPLOY_AT = "systems/chute/deploy-at-s"
+
+
+def script_deploy_time(script, settings: Mapping[str, float] | None = None, root=None) -> float | None:
+    """The script's own deployment time (``systems/chute/deploy-at-s`` >= 0 after ``settings``), s.
+
+    Parameters
+    ----------
+    script : str or path-like
+        JSBSim run script (path or name in ``root/scripts``).
+    settings : mapping, optional
+        Properties set after loading (``--set``), which may change it.
+    root : path-like, optional
+        JSBSim root (default: the package's).
+
+    Returns
+    -------
+    float or None
+        The deployment time, s; ``None`` when the script sets none (it may
+        still deploy through an event).
+    """
+    from pyjsb_highalpha.core.settings import apply_settings
+    from pyjsb_highalpha.fdm.loading import load_script
+
+    fdm, _ = load_script(script, root)
+    apply_settings(fdm, settings or {})
+    pm = fdm.get_property_manager()
+    t = fdm[_DEPLOY_AT] if pm.hasNode(_DEPLOY_AT) else -1.0
+    return float(t) if math.isfinite(t) and t >= 0 else None
+
+
+def _check_window(script, deploy_at_s, recover_within_s, hold_s, root):
+    from pyjsb_highalpha.core.paths import find_script
+    from pyjsb_highalpha.fdm.scripts import read_script
+
+    end = read_script(find_script(script, root)).end
+    need = deploy_at_s + recover_within_s + hold_s
+    if math.isfinite(end) and need > end + 1e-9:
+        raise InputError(f"{script}: deployment at {deploy_at_s:g} s + recovery within {recover_within_s:g} s + "
+                         f"hold {hold_s:g} s = {need:g} s is beyond the script's end at {end:g} s")
 
 
 def make_run_case(script, *, cd0: float, line_length_ft: float, recover_within_s: float,
                   deploy_at_s: float | None = None, criteria: RecoveryCriteria = RecoveryCriteria(),
                   settings: Mapping[str, float] | None = None, root=None) -> Callable[[float], RecoveryOutcome]:
-    """A ``run_case(area)`` that simulates ``script`` with :class:`pyjsb_highalpha.Simulation`."""
-    from pyjsb_highalpha.core.paths import ROOT
+    """A ``run_case(area)`` that simulates ``script`` with :class:`pyjsb_highalpha.sim.runner.Simulation`.
+
+    Parameters
+    ----------
+    script : str or path-like
+        JSBSim run script with a developed spin.
+    cd0 : float
+        Canopy drag coefficient in free stream (``systems/chute/cd0``).
+    line_length_ft : float
+        Static-line length, ft.
+    recover_within_s : float
+        Stated recovery time after the deployment, s.
+    deploy_at_s : float, optional
+        Deployment time, s (``systems/chute/deploy-at-s``); default the
+        script's own deployment.  Then each run lasts
+        ``deploy_at_s + recover_within_s + criteria.hold_s``.
+    criteria : RecoveryCriteria
+        What "recovered" means.
+    settings : mapping, optional
+        Extra properties set in every run.
+    root : path-like, optional
+        JSBSim root (default: the package's).
+
+    Returns
+    -------
+    callable
+        ``run_case(area_sqft) -> RecoveryOutcome``, measured from the run in memory.
+
+    Raises
+    ------
+    InputError
+        The run window ends before ``deploy_at_s + recover_within_s + hold``
+        (checked at once); at a run, the chute never deploys.
+    """
+    from pyjsb_highalpha.core.paths import resolve_root
     from pyjsb_highalpha.sim.runner import Simulation
 
-    root = ROOT if root is None else root
+    root = resolve_root(root)
+    if deploy_at_s is not None:
+        _check_window(script, deploy_at_s, recover_within_s, criteria.hold_s, root)
     base = dict(settings or {})
     base.update({"systems/chute/fitted": 1.0, "systems/chute/cd0": float(cd0),
                  "systems/chute/line-length-ft": float(line_length_ft)})
     if deploy_at_s is not None:
-        base["systems/chute/deploy-at-s"] = float(deploy_at_s)
+        base[_DEPLOY_AT] = float(deploy_at_s)
 
     def run_case(area: float) -> RecoveryOutcome:
         s = dict(base)
@@ -329,10 +462,20 @@ def make_run_case(script, *, cd0: float, line_length_ft: float, recover_within_s
         sim = Simulation.from_script(script, root=root, set=s, record=_EXTRA)
         until = None if deploy_at_s is None else deploy_at_s + recover_within_s + criteria.hold_s
         res = sim.run(until=until)
-        st = res["systems/chute/state"]
-        if not np.any(st >= 0.5):
-            raise InputError(f"{script}: the chute is never deployed (give --deploy-at-s)")
-        td = float(res["systems/chute/deploy-time-s"][np.argmax(st >= 0.5)]) if deploy_at_s is None else deploy_at_s
+        dep = res["systems/chute/deployed"] >= 0.5
+        if not np.any(dep):
+            fin = res.final
+            why = ""
+            if fin["systems/chute/params-ok"] < 0.5:
+                why = " (systems/chute/params-ok = 0: invalid chute parameters)"
+            elif fin["systems/chute/jettisoned"] >= 0.5:
+                why = " (systems/chute/jettisoned = 1: the line was cut before the deployment)"
+            if deploy_at_s is None:
+                raise InputError(f"{script}: the script never deploys the chute within {res.time[-1]:g} s{why}; "
+                                 f"give a deployment time (--deploy-at-s)")
+            raise InputError(f"{script}: the chute did not deploy at the requested {deploy_at_s:g} s "
+                             f"(run {res.status} at {res.time[-1]:g} s){why}")
+        td = float(res["systems/chute/deploy-time-s"][np.argmax(dep)]) if deploy_at_s is None else deploy_at_s
         tr = recovery_time(res.time, res["aero/alpha-deg"], res["velocities/r-rad_sec"], td, criteria)
         ok = res.ok and math.isfinite(tr) and tr <= recover_within_s + 1e-9
         return RecoveryOutcome(float(area), bool(ok), tr, td, res.status)
@@ -348,14 +491,26 @@ def spin_state_before(result, deploy_time_s: float, window_s: float = 5.0):
     over the last ``window_s`` seconds (about two turns) rather than one
     instant.
 
+    Parameters
+    ----------
+    result : Result or mapping
+        Recorded run with the columns of the spin state and ``moments/n-aero-lbsft``.
+    deploy_time_s : float
+        Deployment time, s.
+    window_s : float
+        Averaging window before it, s.
+
     Returns
     -------
     spin : dict
-        ``alpha_deg, beta_deg, vt_fps, p_rps, q_rps, r_rps, rho_slug_ft3``.
+        ``alpha_deg, beta_deg`` (deg), ``vt_fps`` (ft/s), ``p_rps, q_rps, r_rps`` (rad/s),
+        ``rho_slug_ft3`` (slug/ft^3).
     n_aero : float
         Mean aerodynamic yawing moment, lbf*ft.
     """
-    t = result.time
+    from pyjsb_highalpha.core.tables import TIME
+
+    t = result.time if hasattr(result, "time") else np.asarray(result[TIME])
     sel = (t > deploy_time_s - window_s - 1e-9) & (t <= deploy_time_s + 1e-9)
     if not np.any(sel):
         raise InputError(f"no recorded samples in the {window_s:g} s before deployment at {deploy_time_s:g} s")
@@ -363,103 +518,42 @@ def spin_state_before(result, deploy_time_s: float, window_s: float = 5.0):
     return spin, float(np.mean(result["moments/n-aero-lbsft"][sel]))
 
 
-def _spin_before(script, deploy_at_s, settings, root, window_s):
-    """Spin state and aero yaw moment before deployment, from a run without the chute."""
-    from pyjsb_highalpha.core.paths import ROOT
+def baseline_spin(script, deploy_at_s: float, settings: Mapping[str, float] | None = None, root=None,
+                  window_s: float = 5.0):
+    """Spin state, aero yaw moment, yaw inertia and chute arm before deployment, from a run without the chute.
+
+    Parameters
+    ----------
+    script : str or path-like
+        JSBSim run script.
+    deploy_at_s : float
+        Deployment time, s (the run stops there).
+    settings : mapping, optional
+        Extra properties (``systems/chute/fitted`` is set to 0).
+    root : path-like, optional
+        JSBSim root (default: the package's).
+    window_s : float
+        Averaging window of :func:`spin_state_before`, s.
+
+    Returns
+    -------
+    spin : dict
+        As :func:`spin_state_before`.
+    n_aero : float
+        Mean aerodynamic yawing moment, lbf*ft.
+    izz : float
+        Yaw inertia at the deployment, slug*ft^2.
+    arm : tuple of 3 float
+        Chute attachment arm at the deployment, body axes, ft.
+    """
+    from pyjsb_highalpha.core.paths import resolve_root
     from pyjsb_highalpha.sim.runner import Simulation
 
     s = dict(settings or {})
     s["systems/chute/fitted"] = 0.0
-    sim = Simulation.from_script(script, root=ROOT if root is None else root, set=s, record=_EXTRA)
+    sim = Simulation.from_script(script, root=resolve_root(root), set=s, record=_EXTRA)
     res = sim.run(until=deploy_at_s)
     fin = res.final
     spin, n_aero = spin_state_before(res, deploy_at_s, window_s)
     arm = (fin["systems/chute/arm-x-ft"], fin["systems/chute/arm-y-ft"], fin["systems/chute/arm-z-ft"])
     return spin, n_aero, fin["inertia/izz-slugs_ft2"], arm
-
-
-# ---------------------------------------------------------------------------
-# command line
-# ---------------------------------------------------------------------------
-
-def _script_deploy_time(script, settings):
-    """The script's own deployment time (``systems/chute/deploy-at-s`` >= 0), or None."""
-    from pyjsb_highalpha.fdm.loading import load_script
-    from pyjsb_highalpha.sim.runner import apply_settings
-
-    fdm, _ = load_script(script)
-    apply_settings(fdm, settings)
-    pm = fdm.get_property_manager()
-    name = "systems/chute/deploy-at-s"
-    t = fdm[name] if pm.hasNode(name) else -1.0
-    return t if math.isfinite(t) and t >= 0 else None
-
-
-def add_arguments(p):
-    p.add_argument("script", help="JSBSim run script with a developed spin (path or name in scripts/)")
-    p.add_argument("--cd", type=float, required=True, help="canopy drag coefficient in free stream (systems/chute/cd0)")
-    p.add_argument("--line-length-ft", type=float, required=True, help="static-line length, ft")
-    p.add_argument("--recover-within-s", type=float, required=True, help="stated recovery time after deployment, s")
-    p.add_argument("--area-min", type=float, default=20.0, help="smallest area tried, ft^2 (default 20)")
-    p.add_argument("--area-max", type=float, default=2000.0, help="largest area tried, ft^2 (default 2000)")
-    p.add_argument("--tol-sqft", type=float, default=5.0, help="bisection tolerance, ft^2 (default 5)")
-    p.add_argument("--deploy-at-s", type=float, default=None,
-                   help="deployment time, s (default: the script's own deployment; needed for the estimate)")
-    p.add_argument("--alpha-max-deg", type=float, default=30.0, help="recovered: |alpha| below this, deg (30)")
-    p.add_argument("--r-max-dps", type=float, default=10.0, help="recovered: |yaw rate| below this, deg/s (10)")
-    p.add_argument("--hold-s", type=float, default=2.0, help="recovered: for this long, s (2)")
-    p.add_argument("--estimate-window-s", type=float, default=5.0,
-                   help="steady-state estimate: average the spin over this long before deployment, s (5)")
-    p.add_argument("--set", action="append", default=[], metavar="PROP=VALUE", help="extra property settings")
-    p.add_argument("--out", default=None, help="CSV of every run (area, recovered, recovery time)")
-
-
-def command(args) -> int:
-    from pyjsb_highalpha.core.settings import parse_set
-
-    for name in ("cd", "line_length_ft", "recover_within_s"):
-        v = getattr(args, name)
-        if not (math.isfinite(v) and v > 0):
-            raise InputError(f"--{name.replace('_', '-')} = {v:g}: must be a positive number")
-    if args.deploy_at_s is not None and not (math.isfinite(args.deploy_at_s) and args.deploy_at_s >= 0):
-        raise InputError(f"--deploy-at-s = {args.deploy_at_s:g}: must be >= 0")
-    crit = RecoveryCriteria(args.alpha_max_deg, math.radians(args.r_max_dps), args.hold_s)
-    if not (0 < args.area_min < args.area_max):
-        raise InputError(f"--area-min {args.area_min:g} / --area-max {args.area_max:g}: need 0 < min < max")
-    settings = parse_set(args.set)
-    run_case = make_run_case(args.script, cd0=args.cd, line_length_ft=args.line_length_ft,
-                             recover_within_s=args.recover_within_s, deploy_at_s=args.deploy_at_s,
-                             criteria=crit, settings=settings)
-    res = size_chute(run_case, area_min=args.area_min, area_max=args.area_max, tol_sqft=args.tol_sqft)
-    if args.deploy_at_s is None:
-        args.deploy_at_s = _script_deploy_time(args.script, settings)
-    if args.deploy_at_s is not None:
-        try:
-            spin, n_aero, izz, arm = _spin_before(args.script, args.deploy_at_s, settings, None,
-                                                  args.estimate_window_s)
-            res.estimate = steady_state_estimate(spin, cd0=args.cd, line_length_ft=args.line_length_ft,
-                                                 recover_within_s=args.recover_within_s, izz_slugft2=izz,
-                                                 aero_yaw_moment_lbfft=n_aero, r_p_ft=arm)
-        except HighAlphaError as exc:
-            print(f"steady-state estimate not available: {exc}")
-    for r in res.runs:
-        rt = f"{r.recovery_time_s:6.2f} s" if math.isfinite(r.recovery_time_s) else "   never"
-        print(f"  S = {r.area_sqft:8.1f} ft^2  {'recovers' if r.recovered else 'fails   '}  recovery {rt}"
-              f"  ({r.status})")
-    if res.found:
-        d = 2.0 * math.sqrt(res.area_sqft / math.pi)
-        print(f"smallest recovering area: {res.area_sqft:.1f} ft^2 (nominal diameter {d:.1f} ft), "
-              f"within {args.recover_within_s:g} s; not recovering at {res.not_recovering_sqft:.1f} ft^2")
-    else:
-        print(f"no area up to {args.area_max:g} ft^2 recovers within {args.recover_within_s:g} s")
-    if res.estimate is not None and not math.isfinite(res.estimate.area_sqft):
-        print("steady-state estimate: the chute gives no anti-spin yawing moment in the mean spin state")
-    elif res.estimate is not None:
-        e = res.estimate
-        print(f"steady-state estimate: {e.area_sqft:.1f} ft^2 (chute yaw moment {e.yaw_moment_per_sqft:.1f} "
-              f"lbf*ft per ft^2, aero yaw moment {e.aero_yaw_moment_lbfft:.0f} lbf*ft, "
-              f"deceleration moment {e.decel_moment_lbfft:.0f} lbf*ft at alpha {e.spin['alpha_deg']:.1f} deg, "
-              f"r {math.degrees(e.spin['r_rps']):.1f} deg/s)")
-    if args.out:
-        res.to_csv(args.out)
-    return 0 if res.found else 1

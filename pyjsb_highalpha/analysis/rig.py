@@ -2,9 +2,10 @@
 
 The rig prescribes the kinematic state of an aircraft loaded in JSBSim and
 reads the aerodynamic coefficients that JSBSim *plus the unsteady hook*
-produce -- the same XML and hook that fly the aircraft.
+produce -- the same XML and hook that fly the aircraft (Goman, Khramtsovsky &
+Shapiro, TsAGI 2001, eqs. 4-5, :mod:`pyjsb_highalpha.physics.unsteady`).
 
-Forced oscillation (``mode="oscillation"``)
+Forced oscillation (:meth:`Rig.oscillate`)
     Pitch oscillation about the centre of gravity at constant airspeed ``V``
     with the flight path fixed, so that ``q = alphadot``::
 
@@ -15,49 +16,66 @@ Forced oscillation (``mode="oscillation"``)
     ``aero/alphadot-rad_sec`` is computed from accelerations and cannot be set:
     the aircraft XML uses ``aero/unsteady/alphadot-rad_sec``, which equals
     ``aero/unsteady/alphadot-cmd-rad_sec`` while ``aero/unsteady/alphadot-override``
-    = 1), evaluates the model with ``fdm.run_ic()``, advances the hook with the
-    prescribed inputs, writes its states and evaluates again to read
+    = 1), evaluates the model with ``fdm.run_ic()`` and advances the hook's
+    states (eq. 5) with the prescribed inputs.  On a recorded step the states
+    are written back and the model evaluated again to read
     ``forces/fb?-aero-lbs`` and ``moments/?-aero-lbsft``.  Coefficients are
     forces / (qbar S) and moments / (qbar S cbar) (pitch) or / (qbar S b)
     (roll, yaw), body axes; ``CL`` and ``CD`` are the wind-axis forces for
     beta = 0.
 
-    The step is ``period / m`` with an integer ``m`` (>= 200 and >= 120 per
-    second), so that the first-harmonic Fourier sums over whole cycles are
-    exact for a trigonometric signal.  Before the analysed ``cycles`` the rig
-    runs enough settling cycles for the hook transient to decay below 1e-4
-    (8 of the largest ``tau * cbar/2V``).  Components::
+    Time steps and what is recorded (:class:`OscillationPlan`): the hook is
+    integrated with ``m`` steps per period, ``dt = period/m`` no longer than
+    the model's time step (1/120 s); ``m`` is a multiple of the number of
+    recorded samples per period ``n`` (default :data:`SAMPLES_PER_CYCLE` =
+    200), so every ``m/n``-th step is recorded and the samples are uniform
+    over whole periods -- the first-harmonic sums
+    (:func:`~pyjsb_highalpha.analysis.harmonics.first_harmonic`) are exact
+    for a trigonometric signal.  Only the analysed ``cycles`` (at most
+    :data:`MAX_CYCLES`) are recorded, from ``t = 0`` where ``alpha = A0``
+    rising: ``cycles * n`` samples whatever ``k``.  Before them the rig runs
+    from ``t = -t_settle`` so that the hook transient (from a steady start)
+    decays by ``exp(-20)`` = 2e-9: ``t_settle`` = 16 of the largest
+    ``tau cbar/2V`` (x 1.25), independent of ``k``.  The work, ``(t_settle + cycles *
+    period)/dt`` steps, grows like 1/k at low ``k`` (k = 1e-4 on f16ha:
+    0.43 million steps); a long run reports progress on standard error.
 
-        C(t) ~ C0 + C_in sin(w t) + C_out cos(w t)
-        in-phase derivative     C_in / DA,           1/rad
-        out-of-phase derivative C_out / (k DA),      1/rad (= C_q + C_alphadot)
-
-Steady rotation (``mode="rotary"``)
+Steady rotation (:meth:`Rig.rotary`)
     Rotation rate ``W`` about the velocity vector at fixed alpha, beta
     (rotary balance): ``p = W cos(alpha) cos(beta)``, ``q = W sin(beta)``,
     ``r = W sin(alpha) cos(beta)``, ``W_hat = W b/(2V)``.  The unsteady
     states are at their steady values (alpha is constant).
 
 Control surfaces are held through the aircraft's override properties
-(``aero/surface-override`` = 1 and ``aero/override/*-deg``), bypassing the
-FCS, when the aircraft has them.
+(``aero/surface-override`` = 1 and each surface's ``override`` property of
+:class:`~pyjsb_highalpha.aircraft.AircraftSpec`), bypassing the FCS, and
+checked against the aircraft's limits (:meth:`Surface.check
+<pyjsb_highalpha.aircraft.spec.Surface.check>`), the same limits ``aero``
+and ``trim`` use.
 """
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
-from pyjsb_highalpha.core.errors import InputError
-from pyjsb_highalpha.fdm.loading import load_aircraft
-from pyjsb_highalpha.core.paths import ROOT
+from pyjsb_highalpha.aircraft import AircraftSpec
+from pyjsb_highalpha.analysis.aero import IC as _IC
+from pyjsb_highalpha.analysis.aero import SURFACE_OVERRIDE
+from pyjsb_highalpha.analysis.harmonics import Harmonic, first_harmonic
+from pyjsb_highalpha.core.errors import InputError, UnknownPropertyError
+from pyjsb_highalpha.core.paths import resolve_root
+from pyjsb_highalpha.core.progress import STDERR, Progress
 from pyjsb_highalpha.core.properties import CORE, bind, check_bounds
+from pyjsb_highalpha.core.results import TableResult
+from pyjsb_highalpha.core.settings import apply_settings
+from pyjsb_highalpha.fdm.loading import load_aircraft
 from pyjsb_highalpha.physics.unsteady import ALPHADOT_CMD, ALPHADOT_OVERRIDE, UnsteadyAero, discover_channels
 
-__all__ = ["Rig", "OscillationResult", "RotaryResult", "Harmonic", "first_harmonic",
-           "COEFFICIENTS", "add_arguments", "command"]
+__all__ = ["Rig", "OscillationPlan", "OscillationResult", "RotaryResult", "COEFFICIENTS", "SAMPLES_PER_CYCLE",
+           "MAX_CYCLES", "K_RANGE", "LONG_RUN_STEPS", "held_surfaces"]
 
 #: coefficient name -> (force/moment property, reference length: None, "cbar" or "b")
 COEFFICIENTS = {
@@ -66,60 +84,186 @@ COEFFICIENTS = {
     "CL": (None, None), "CD": (None, None),
 }
 
-_OWN = "rig"
-# declared once, by the aerodynamics evaluator
-from pyjsb_highalpha.analysis.aero import IC as _IC, SURFACE_OVERRIDE, SURFACE_OVERRIDES as OVERRIDES  # noqa: E402
+#: recorded samples per period of a forced oscillation (default)
+SAMPLES_PER_CYCLE = 200
+#: largest number of analysed (recorded) cycles
+MAX_CYCLES = 50
+#: valid reduced frequencies w cbar/(2V)
+K_RANGE = (1e-6, 10.0)
+#: a run of more integration steps than this is "long": progress is reported
+LONG_RUN_STEPS = 50_000
+
+_SETTLE_TAUS = 16.0       # 16 time constants of the slowest channel: transient x exp(-20) = 2e-9
+_SETTLE_MARGIN = 1.25     # margin: the time scale uses V; tau may rise with alpha
 
 
-@dataclass
-class Harmonic:
-    """First-harmonic Fourier components of one coefficient over whole cycles.
+def __getattr__(name):
+    if name in ("Harmonic", "first_harmonic"):
+        warnings.warn(f"pyjsb_highalpha.analysis.rig.{name} moved to pyjsb_highalpha.analysis.harmonics.{name}",
+                      DeprecationWarning, stacklevel=2)
+        return {"Harmonic": Harmonic, "first_harmonic": first_harmonic}[name]
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+# ---------------------------------------------------------------- surfaces
+def held_surfaces(spec: AircraftSpec, surfaces=None, *, where=None) -> dict[str, float]:
+    """Positions at which the rig holds every surface of ``spec``, checked against its limits.
+
+    Parameters
+    ----------
+    spec : AircraftSpec
+        The aircraft (its :attr:`~pyjsb_highalpha.aircraft.AircraftSpec.surfaces`).
+    surfaces : mapping of str to float, optional
+        Requested positions by surface name, deg.  Surfaces not named are held
+        at 0 deg (or the limit nearest to 0 when 0 is outside the limits).
+    where : mapping of str to str, optional
+        Where each requested value came from, for messages (e.g.
+        ``{"elevator": "--elevator-deg"}``); default ``"rig"``.
+
+    Returns
+    -------
+    dict of str to float
+        Surface name -> position, deg, for every surface of the aircraft.
+
+    Raises
+    ------
+    InputError
+        A surface the aircraft does not have, or a position outside its
+        limits or not finite (:meth:`~pyjsb_highalpha.aircraft.spec.Surface.check`).
+
+    Examples
+    --------
+    >>> spec = AircraftSpec.load("f16ha")
+    >>> held_surfaces(spec, {"elevator": -5.0})["elevator"]
+    -5.0
+    """
+    surfaces = dict(surfaces or {})
+    where = dict(where or {})
+    out = {}
+    for name, value in surfaces.items():
+        src = where.get(name, "rig")
+        if name not in spec.surfaces:
+            known = ", ".join(spec.surfaces) or f"none declared in aircraft/{spec.name}/highalpha.xml"
+            raise InputError(f"{src}: aircraft {spec.name!r} has no surface {name!r} (surfaces: {known})")
+        out[name] = spec.surfaces[name].check(float(value), src)
+    for name, s in spec.surfaces.items():
+        out.setdefault(name, min(max(0.0, s.min_deg), s.max_deg))
+    return out
+
+
+# ------------------------------------------------------------------ results
+@dataclass(frozen=True)
+class OscillationPlan:
+    """Time steps and recording of one forced oscillation (module docstring).
 
     Attributes
     ----------
-    mean : float
-        C0.
-    in_phase, out_phase : float
-        C_in, C_out of ``C0 + C_in sin(wt) + C_out cos(wt)``.
-    in_phase_deriv : float
-        C_in / DA, 1/rad.
-    out_phase_deriv : float
-        C_out / (k DA), 1/rad.
+    k : float
+        Reduced frequency ``w cbar/(2V)``.
+    omega_rad_sec : float
+        Circular frequency ``w``, rad/s.
+    period_s : float
+        ``2 pi/w``, s.
+    dt_s : float
+        Integration step ``period/steps_per_cycle``, s.
+    steps_per_cycle : int
+        Integration steps per period (a multiple of ``samples_per_cycle``).
+    samples_per_cycle : int
+        Recorded samples per period.
+    cycles : int
+        Analysed (recorded) periods.
+    settle_steps : int
+        Steps run before ``t = 0`` (from a steady start) and not recorded.
     """
 
-    mean: float
-    in_phase: float
-    out_phase: float
-    in_phase_deriv: float
-    out_phase_deriv: float
+    k: float
+    omega_rad_sec: float
+    period_s: float
+    dt_s: float
+    steps_per_cycle: int
+    samples_per_cycle: int
+    cycles: int
+    settle_steps: int
+
+    @property
+    def decimation(self) -> int:
+        """Integration steps per recorded sample."""
+        return self.steps_per_cycle // self.samples_per_cycle
+
+    @property
+    def n_steps(self) -> int:
+        """Integration steps of the whole run (settling included)."""
+        return self.settle_steps + self.cycles * self.steps_per_cycle
+
+    @property
+    def n_samples(self) -> int:
+        """Recorded samples (rows of the CSV): ``cycles * samples_per_cycle``."""
+        return self.cycles * self.samples_per_cycle
+
+    @property
+    def settle_s(self) -> float:
+        """Simulated settling time before ``t = 0``, s."""
+        return self.settle_steps * self.dt_s
+
+    @property
+    def simulated_s(self) -> float:
+        """Simulated time of the whole run, s."""
+        return self.n_steps * self.dt_s
+
+    def describe(self) -> str:
+        """One line: steps, simulated time, what is recorded.
+
+        Returns
+        -------
+        str
+        """
+        every = "every step" if self.decimation == 1 else f"every {self.decimation}{_ordinal(self.decimation)} step"
+        cyc = "cycle" if self.cycles == 1 else "cycles"
+        return (f"{self.n_steps:,} steps of {1e3 * self.dt_s:.3g} ms ({self.simulated_s:.4g} s simulated: "
+                f"{self.settle_s:.3g} s settling + {self.cycles} {cyc} of {self.period_s:.4g} s); "
+                f"recording {self.n_samples} samples ({self.samples_per_cycle} per cycle, {every})")
 
 
-def first_harmonic(t, c, omega: float, amp_rad: float, k: float) -> Harmonic:
-    """First harmonic of ``c(t)`` sampled uniformly over whole periods (end point excluded)."""
-    t = np.asarray(t, float)
-    c = np.asarray(c, float)
-    s, co = np.sin(omega * t), np.cos(omega * t)
-    a = 2.0 * np.mean(c * s)
-    b = 2.0 * np.mean(c * co)
-    return Harmonic(float(np.mean(c)), float(a), float(b), float(a / amp_rad), float(b / (k * amp_rad)))
+def _ordinal(n: int) -> str:
+    return "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
 
 
 @dataclass
-class OscillationResult:
-    """Forced-oscillation record (analysed cycles only) and its harmonics.
+class OscillationResult(TableResult):
+    """Forced-oscillation record (analysed cycles only) and its first harmonics.
+
+    The table (:meth:`as_dict`, the CSV) has the columns ``time-sec``,
+    ``alpha-deg``, ``q-rad_sec``, one per coefficient, then the constants
+    ``k``, ``vt-fps``, ``time-scale-sec`` repeated on every row.
 
     Attributes
     ----------
     aircraft : str
+        Aircraft name.
     coefs : tuple of str
-    alpha0_deg, amp_deg, k : float
-        Mean angle of attack, amplitude (deg) and reduced frequency.
-    vt_fps, time_scale_sec, omega_rad_sec : float
-        Airspeed, cbar/(2V) and circular frequency.
-    time, alpha_deg, q_rad_sec : ndarray
-    values : dict of str -> ndarray
-        Coefficient time histories.
-    harmonics : dict of str -> Harmonic
+        Recorded coefficients.
+    alpha0_deg, amp_deg : float
+        Mean angle of attack and amplitude, deg.
+    k : float
+        Reduced frequency ``w cbar/(2V)``.
+    vt_fps : float
+        Airspeed, ft/s.
+    time_scale_sec : float
+        ``cbar/(2V)``, s.
+    omega_rad_sec : float
+        Circular frequency ``w``, rad/s.
+    time : numpy.ndarray
+        Time from the start of the first analysed cycle, s (uniform, whole cycles, end excluded).
+    alpha_deg : numpy.ndarray
+        Prescribed angle of attack, deg.
+    q_rad_sec : numpy.ndarray
+        Pitch rate = alphadot, rad/s.
+    values : dict of str to numpy.ndarray
+        Coefficient time histories (dimensionless).
+    harmonics : dict of str to Harmonic
+        First harmonic of each coefficient.
+    plan : OscillationPlan or None
+        Steps and recording of the run.
     """
 
     aircraft: str
@@ -135,8 +279,15 @@ class OscillationResult:
     q_rad_sec: np.ndarray
     values: dict = field(default_factory=dict)
     harmonics: dict = field(default_factory=dict)
+    plan: OscillationPlan | None = None
 
-    def columns(self) -> dict:
+    def as_dict(self) -> dict:
+        """The CSV columns (class docstring).
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+        """
         cols = {"time-sec": self.time, "alpha-deg": self.alpha_deg, "q-rad_sec": self.q_rad_sec}
         cols.update(self.values)
         n = len(self.time)
@@ -145,45 +296,99 @@ class OscillationResult:
         cols["time-scale-sec"] = np.full(n, self.time_scale_sec)
         return cols
 
-    def to_pandas(self):
-        import pandas as pd
-
-        return pd.DataFrame(self.columns())
-
-    def to_csv(self, path) -> Path:
-        return _write_csv(path, self.columns())
+    @property
+    def cycles(self) -> int:
+        """Number of whole analysed cycles in the record."""
+        dt = self.time[1] - self.time[0]
+        return max(1, round(self.omega_rad_sec * len(self.time) * dt / (2 * math.pi)))
 
     def loop_area(self, coef: str) -> float:
-        """Area enclosed by the loop C(alpha) over the analysed cycles per cycle, 1*rad (>0 counter-clockwise)."""
+        """Area enclosed by the loop ``C(alpha)`` per cycle, rad (> 0 counter-clockwise).
+
+        The shoelace sum ``(1/2) sum (alpha_i C_{i+1} - alpha_{i+1} C_i)`` over the
+        closed record, divided by the number of cycles.  As alpha is a pure
+        sinusoid, only the first harmonic contributes: area ``= -pi DA C_out``
+        (DA in rad), which vanishes in the quasi-steady limit ``k -> 0``.
+
+        Parameters
+        ----------
+        coef : str
+            A recorded coefficient.
+
+        Returns
+        -------
+        float
+            Loop area, rad (coefficient x rad).
+        """
         a = np.radians(self.alpha_deg)
         c = self.values[coef]
         a2 = np.append(a, a[0])
         c2 = np.append(c, c[0])
-        n_cyc = max(1, round(self.omega_rad_sec * (len(a) * (self.time[1] - self.time[0])) / (2 * math.pi)))
-        return float(0.5 * np.sum(a2[:-1] * c2[1:] - a2[1:] * c2[:-1]) / n_cyc)
+        return float(0.5 * np.sum(a2[:-1] * c2[1:] - a2[1:] * c2[:-1]) / self.cycles)
 
     def report(self) -> str:
+        """Human-readable summary: the oscillation, then each coefficient's harmonic.
+
+        Returns
+        -------
+        str
+        """
         lines = [f"{self.aircraft}: alpha = {self.alpha0_deg:g} + {self.amp_deg:g} sin(wt) deg, k = {self.k:g}, "
                  f"V = {self.vt_fps:g} ft/s, w = {self.omega_rad_sec:.4g} rad/s"]
+        if self.plan is not None:
+            lines.append(f"  {self.plan.describe()}")
         for c in self.coefs:
             h = self.harmonics[c]
             lines.append(f"  {c}: mean {h.mean:+.5f}  in-phase {h.in_phase:+.5f} ({h.in_phase_deriv:+.4f}/rad)  "
                          f"out-of-phase {h.out_phase:+.5f} ({h.out_phase_deriv:+.4f}/rad)")
         return "\n".join(lines)
 
+    def plot(self, out=None, **kwargs):
+        """Hysteresis loops ``C(alpha)``, one panel per coefficient (:func:`pyjsb_highalpha.io.plots.rig.plot_hysteresis`).
+
+        Parameters
+        ----------
+        out : str or pathlib.Path, optional
+            Image file to write.
+        **kwargs
+            Passed to :func:`~pyjsb_highalpha.io.plots.rig.plot_hysteresis` (``title``, ``subtitles``).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from pyjsb_highalpha.io.plots.rig import plot_hysteresis
+
+        kwargs.setdefault("title", f"{self.aircraft}: alpha = {self.alpha0_deg:g} + {self.amp_deg:g} sin(wt) deg, "
+                                   f"V = {self.vt_fps:g} ft/s")
+        kwargs.setdefault("subtitles", {c: f"{c}: k = {self.k:g}" for c in self.coefs})
+        return plot_hysteresis(self.alpha_deg, self.values, out=out, **kwargs)
+
 
 @dataclass
-class RotaryResult:
+class RotaryResult(TableResult):
     """Steady-rotation (rotary balance) coefficients.
+
+    The table has one row per rate: ``omega-rad_sec``, ``omega-hat``,
+    ``alpha-deg``, ``beta-deg``, the body rates ``p-rad_sec``, ``q-rad_sec``,
+    ``r-rad_sec`` and one column per coefficient.
 
     Attributes
     ----------
     aircraft : str
+        Aircraft name.
     coefs : tuple of str
-    alpha_deg, beta_deg, vt_fps : float
-    omega_rad_sec, omega_hat : ndarray
-        Rotation rate about the velocity vector and W b/(2V).
-    values : dict of str -> ndarray
+        Recorded coefficients.
+    alpha_deg, beta_deg : float
+        Angle of attack and sideslip, deg.
+    vt_fps : float
+        Airspeed, ft/s.
+    omega_rad_sec : numpy.ndarray
+        Rotation rates about the velocity vector, rad/s.
+    omega_hat : numpy.ndarray
+        ``W b/(2V)``.
+    values : dict of str to numpy.ndarray
+        Coefficients at each rate (dimensionless).
     """
 
     aircraft: str
@@ -195,7 +400,13 @@ class RotaryResult:
     omega_hat: np.ndarray
     values: dict = field(default_factory=dict)
 
-    def columns(self) -> dict:
+    def as_dict(self) -> dict:
+        """The CSV columns (class docstring).
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+        """
         n = len(self.omega_rad_sec)
         a, b = math.radians(self.alpha_deg), math.radians(self.beta_deg)
         w = self.omega_rad_sec
@@ -206,28 +417,43 @@ class RotaryResult:
         cols.update(self.values)
         return cols
 
-    def to_pandas(self):
-        import pandas as pd
-
-        return pd.DataFrame(self.columns())
-
-    def to_csv(self, path) -> Path:
-        return _write_csv(path, self.columns())
-
     def report(self) -> str:
-        lines = [f"{self.aircraft}: rotary, alpha = {self.alpha_deg:g} deg, beta = {self.beta_deg:g} deg, V = {self.vt_fps:g} ft/s"]
+        """Human-readable summary, one line per rate.
+
+        Returns
+        -------
+        str
+        """
+        lines = [f"{self.aircraft}: rotary, alpha = {self.alpha_deg:g} deg, beta = {self.beta_deg:g} deg, "
+                 f"V = {self.vt_fps:g} ft/s"]
         for i, w in enumerate(self.omega_rad_sec):
             vals = "  ".join(f"{c} {self.values[c][i]:+.5f}" for c in self.coefs)
             lines.append(f"  W = {w:+.4f} rad/s (W b/2V = {self.omega_hat[i]:+.4f}): {vals}")
         return "\n".join(lines)
 
+    def plot(self, out=None, **kwargs):
+        """Coefficients against ``W b/(2V)`` (:func:`pyjsb_highalpha.io.plots.rig.plot_rotary`).
 
-def _write_csv(path, cols: dict) -> Path:
-    from pyjsb_highalpha.core.csvio import write_csv       # one CSV writer for the package (atomic)
+        Parameters
+        ----------
+        out : str or pathlib.Path, optional
+            Image file to write.
+        **kwargs
+            Passed to :func:`~pyjsb_highalpha.io.plots.rig.plot_rotary` (``title``, ``subtitles``).
 
-    return write_csv(path, cols)
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from pyjsb_highalpha.io.plots.rig import plot_rotary
+
+        kwargs.setdefault("title", f"{self.aircraft}: rotary balance, V = {self.vt_fps:g} ft/s")
+        kwargs.setdefault("subtitles", {c: f"{c}: alpha = {self.alpha_deg:g} deg, beta = {self.beta_deg:g} deg"
+                                        for c in self.coefs})
+        return plot_rotary(self.omega_hat, self.values, out=out, **kwargs)
 
 
+# ---------------------------------------------------------------------- rig
 class Rig:
     """An aircraft held on a virtual rig.
 
@@ -235,52 +461,86 @@ class Rig:
     ----------
     aircraft : str
         Aircraft name under ``root/aircraft``.
-    root : path, optional
-        JSBSim root.
+    root : path-like, optional
+        JSBSim root (default: the package's).
     vt_fps : float
         Airspeed, ft/s (> 0).
-    altitude_ft : float
-        Altitude (sets density and qbar only).
-    sets : dict, optional
-        ``PROP: value`` applied after loading (``--set``); each must exist.
-    surfaces : dict, optional
-        ``elevator``, ``aileron``, ``rudder``, ``lef`` positions, deg
-        (default 0), used through the surface override when the aircraft
-        has it.  Setting a non-zero surface on an aircraft without the
-        override raises :class:`InputError`.
+    h_ft : float
+        Altitude, ft (sets density and qbar only).
+    sets : mapping of str to float, optional
+        ``PROP: value`` applied after loading (``--set``); each property must
+        exist (:func:`~pyjsb_highalpha.core.settings.apply_settings`), checked
+        before anything runs.
+    surfaces : mapping of str to float, optional
+        Positions of the aircraft's surfaces (``elevator``, ``aileron``, ...),
+        deg, held through the surface override; surfaces not named are held at
+        0 (:func:`held_surfaces`).  Limits are the aircraft's.
     hooks : bool
         Drive the unsteady hook (default) or evaluate the model as stock
         JSBSim would (static coefficients).
+    altitude_ft : float, optional
+        Deprecated spelling of ``h_ft``.
+
+    Raises
+    ------
+    UnknownAircraftError
+        No such aircraft.
+    UnknownPropertyError
+        A property of ``sets`` the model does not have.
+    InputError
+        Airspeed, altitude or a surface position out of range; a surface the
+        aircraft does not have or cannot hold.
+
+    Attributes
+    ----------
+    fdm : jsbsim.FGFDMExec
+        The loaded model.
+    spec : AircraftSpec
+        The aircraft's spec.
+    cbar, span : float
+        Reference chord and span, ft.
+    time_scale : float
+        ``cbar/(2V)``, s.
+    hook : UnsteadyAero or None
+        The unsteady hook driven by the rig.
+    surfaces : dict of str to float
+        Positions at which every surface is held, deg.
+    dt_model : float
+        The model's time step, s: the longest integration step of :meth:`oscillate`.
     """
 
-    def __init__(self, aircraft: str, *, root=ROOT, vt_fps: float = 300.0, altitude_ft: float = 10000.0,
-                 sets: dict | None = None, surfaces: dict | None = None, hooks: bool = True):
-        if not (vt_fps > 0.0 and math.isfinite(vt_fps)):
-            raise InputError(f"rig: airspeed V = {vt_fps} ft/s must be positive")
-        check_bounds(CORE.H.name, altitude_ft)
+    def __init__(self, aircraft: str, *, root=None, vt_fps: float = 300.0, h_ft: float = 10000.0,
+                 sets=None, surfaces=None, hooks: bool = True, altitude_ft: float | None = None):
+        if altitude_ft is not None:
+            warnings.warn("Rig(altitude_ft=...) is deprecated; use h_ft", DeprecationWarning, stacklevel=2)
+            h_ft = altitude_ft
+        if not (math.isfinite(vt_fps) and vt_fps > 0.0):
+            raise InputError(f"airspeed V = {vt_fps} ft/s must be positive")
+        check_bounds(CORE.VT.name, vt_fps)
+        check_bounds(CORE.H.name, h_ft)
+        root = resolve_root(root)
         self.aircraft = aircraft
         self.V = float(vt_fps)
+        self.spec = spec = AircraftSpec.load(aircraft, root)
+        held = held_surfaces(spec, surfaces)
         self.fdm = fdm = load_aircraft(aircraft, root, dt=1.0 / 120.0)
         pm = fdm.get_property_manager()
-        for k, v in (sets or {}).items():
-            if not pm.hasNode(k):
-                raise InputError(f"--set {k}={v:g}: property {k!r} does not exist in model {aircraft!r}")
-            fdm[k] = v
-        surfaces = dict(surfaces or {})
-        unknown = set(surfaces) - set(OVERRIDES)
-        if unknown:
-            raise InputError(f"rig: unknown surface(s) {', '.join(sorted(unknown))} (known: {', '.join(OVERRIDES)})")
-        if pm.hasNode(SURFACE_OVERRIDE.name):
-            fdm[SURFACE_OVERRIDE.name] = 1.0
-            for s, prop in OVERRIDES.items():
-                val = float(surfaces.get(s, 0.0))
-                check_bounds(prop.name, val)
-                bind(fdm, [prop], who="rig")
-                fdm[prop.name] = val
-        elif any(v != 0.0 for v in surfaces.values()):
-            raise InputError(f"rig: aircraft {aircraft!r} has no {SURFACE_OVERRIDE.name}: surfaces cannot be held")
+        if held:
+            if not pm.hasNode(SURFACE_OVERRIDE.name):
+                if surfaces:
+                    raise InputError(f"aircraft {aircraft!r} has no {SURFACE_OVERRIDE.name}: surfaces cannot be held")
+            else:
+                fdm[SURFACE_OVERRIDE.name] = 1.0
+                for name, value in held.items():
+                    prop = spec.surfaces[name].override
+                    if not pm.hasNode(prop):
+                        raise UnknownPropertyError(f"surface {name}: override property {prop!r} does not exist in "
+                                                   f"model {aircraft!r}")
+                    fdm[prop] = value
+        self.surfaces = held
+        apply_settings(fdm, dict(sets or {}), where="--set")
         self._ic = dict(zip(_IC, bind(fdm, list(_IC.values()), who="rig")))
-        self._ic["h-sl-ft"].set_double_value(altitude_ft)
+        self._ic["h-sl-ft"].set_double_value(h_ft)
         for n in ("theta-deg", "phi-deg", "psi-true-deg"):
             self._ic[n].set_double_value(0.0)
         self.has_unsteady = bool(discover_channels(fdm))
@@ -297,11 +557,24 @@ class Rig:
         self.cbar = self._c.get_double_value()
         self.span = self._b.get_double_value()
         self.time_scale = self.cbar / (2.0 * self.V)
+        self.dt_model = float(fdm.get_delta_t())
 
     # ---------------------------------------------------------------- state
     def set_state(self, alpha_rad: float, alphadot: float = 0.0, *, beta_rad: float = 0.0,
                   p: float = 0.0, q: float = 0.0, r: float = 0.0) -> None:
-        """Set the kinematic state and evaluate the model (``run_ic``)."""
+        """Set the kinematic state and evaluate the model (``run_ic``).
+
+        Parameters
+        ----------
+        alpha_rad : float
+            Angle of attack, rad.
+        alphadot : float
+            Rate of change of alpha used by the unsteady terms, rad/s.
+        beta_rad : float
+            Sideslip, rad.
+        p, q, r : float
+            Body rates, rad/s.
+        """
         V = self.V
         ic = self._ic
         ca = math.cos(alpha_rad)
@@ -317,7 +590,17 @@ class Rig:
         self.fdm.run_ic()
 
     def coefficients(self, names) -> list[float]:
-        """Current coefficients ``names`` (see :data:`COEFFICIENTS`)."""
+        """Current coefficients ``names`` (see :data:`COEFFICIENTS`), dimensionless.
+
+        Parameters
+        ----------
+        names : sequence of str
+            Coefficient names.
+
+        Returns
+        -------
+        list of float
+        """
         qs = self._qbar.get_double_value() * self._S.get_double_value()
         out = []
         for n in names:
@@ -332,90 +615,195 @@ class Rig:
             out.append(self._out[n].get_double_value() / (qs * L))
         return out
 
-    def _settle_time(self) -> float:
+    def _settle_time(self, alphas_rad) -> float:
+        """16 (x 1.25) of the largest ``tau cbar/2V`` over ``alphas_rad``, s (0 without the hook)."""
         if self.hook is None:
             return 0.0
-        taus = [g() for g in self.hook._get_tau]
-        return 8.0 * max(taus) * self.time_scale * 1.25  # 1.25: time-scale uses V, tau may rise with alpha
+        taus = []
+        for a in alphas_rad:
+            self.set_state(a)
+            taus += [g() for g in self.hook._get_tau]
+        return _SETTLE_TAUS * max(taus) * self.time_scale * _SETTLE_MARGIN
 
     # ---------------------------------------------------------- oscillation
+    def plan(self, alpha0_deg: float, amp_deg: float, k: float, cycles: int = 3, *,
+             steps_per_cycle: int | None = None, samples_per_cycle: int | None = None,
+             settle_cycles: int | None = None) -> OscillationPlan:
+        """Check the oscillation's inputs and choose its steps and recording (module docstring).
+
+        Parameters
+        ----------
+        alpha0_deg, amp_deg : float
+            Mean and amplitude of alpha, deg (amplitude > 0, ``|A0| + DA <= 180``).
+        k : float
+            Reduced frequency ``w cbar/(2V)``, within :data:`K_RANGE`.
+        cycles : int
+            Analysed (recorded) cycles, 1 .. :data:`MAX_CYCLES`.
+        steps_per_cycle : int, optional
+            Integration steps per period.  Default: the smallest multiple of
+            ``samples_per_cycle`` with ``dt`` <= the model's time step.
+        samples_per_cycle : int, optional
+            Recorded samples per period; must divide ``steps_per_cycle``.
+            Default :data:`SAMPLES_PER_CYCLE`, or ``steps_per_cycle`` when that
+            is given (every step recorded).
+        settle_cycles : int, optional
+            Whole cycles run (not recorded) before the analysed ones; default:
+            the settling time of the module docstring, independent of ``k``.
+
+        Returns
+        -------
+        OscillationPlan
+
+        Raises
+        ------
+        InputError
+            An input outside its range (message names the option).
+        """
+        for name, v, lo, hi in (("--alpha0-deg", alpha0_deg, -180.0, 180.0), ("--amp-deg", amp_deg, 1e-9, 180.0),
+                                ("--k", k, *K_RANGE)):
+            if not (math.isfinite(v) and lo <= v <= hi):
+                raise InputError(f"{name} {v:g}: must be within [{lo:g}, {hi:g}]")
+        if abs(alpha0_deg) + amp_deg > 180.0:
+            raise InputError(f"--alpha0-deg {alpha0_deg:g} --amp-deg {amp_deg:g}: alpha must stay within "
+                             f"[-180, 180] deg")
+        if not (isinstance(cycles, (int, np.integer)) and 1 <= cycles <= MAX_CYCLES):
+            raise InputError(f"--cycles {cycles}: must be a whole number from 1 to {MAX_CYCLES}")
+        for name, v in (("--samples-per-cycle", samples_per_cycle), ("steps_per_cycle", steps_per_cycle),
+                        ("settle_cycles", settle_cycles)):
+            if v is not None and not (isinstance(v, (int, np.integer)) and v >= (0 if name == "settle_cycles" else 4)):
+                raise InputError(f"{name} {v}: must be a whole number >= {0 if name == 'settle_cycles' else 4}")
+        w = 2.0 * self.V * k / self.cbar
+        period = 2.0 * math.pi / w
+        if steps_per_cycle is not None:
+            n = int(samples_per_cycle if samples_per_cycle is not None else steps_per_cycle)
+            m = int(steps_per_cycle)
+            if m % n:
+                raise InputError(f"--samples-per-cycle {n} does not divide steps_per_cycle {m}")
+        else:
+            n = int(samples_per_cycle if samples_per_cycle is not None else SAMPLES_PER_CYCLE)
+            m = n * max(1, math.ceil(period / (self.dt_model * n) - 1e-9))
+        dt = period / m
+        if settle_cycles is not None:
+            settle = int(settle_cycles) * m
+        else:
+            a0, da = math.radians(alpha0_deg), math.radians(amp_deg)
+            settle = math.ceil(self._settle_time((a0 - da, a0, a0 + da)) / dt)
+        return OscillationPlan(float(k), w, period, dt, m, n, int(cycles), settle)
+
     def oscillate(self, coefs, alpha0_deg: float, amp_deg: float, k: float, cycles: int = 3,
-                  steps_per_cycle: int | None = None, settle_cycles: int | None = None) -> OscillationResult:
+                  steps_per_cycle: int | None = None, settle_cycles: int | None = None, *,
+                  samples_per_cycle: int | None = None, progress: bool | None = False,
+                  stream=STDERR) -> OscillationResult:
         """Forced pitch oscillation; see the module docstring.
 
         Parameters
         ----------
-        coefs : sequence of str
-            Coefficients to record.
+        coefs : str or sequence of str
+            Coefficients to record (:data:`COEFFICIENTS`).
         alpha0_deg, amp_deg : float
-            Mean and amplitude of alpha, deg (amplitude > 0).
+            Mean and amplitude of alpha, deg.
         k : float
-            Reduced frequency w cbar/(2V), > 0.
+            Reduced frequency ``w cbar/(2V)``.
         cycles : int
-            Analysed cycles (after settling).
+            Analysed (recorded) cycles.
         steps_per_cycle : int, optional
-            Steps per period (default: >= 200 and >= 120 per second).
+            Integration steps per period (:meth:`plan`).
         settle_cycles : int, optional
-            Cycles discarded first (default from the largest time constant).
+            Whole cycles discarded first (:meth:`plan`).
+        samples_per_cycle : int, optional
+            Recorded samples per period (:meth:`plan`).
+        progress : bool or None
+            Progress bar on ``stream``: ``True`` always, ``None`` when the run
+            is longer than :data:`LONG_RUN_STEPS` steps and ``stream`` is a
+            terminal, ``False`` never.
+        stream : file-like
+            Where the progress bar goes (default: the current standard error).
+
+        Returns
+        -------
+        OscillationResult
+            ``cycles * samples_per_cycle`` samples of the analysed cycles.
+
+        Raises
+        ------
+        InputError
+            Bad inputs (:meth:`plan`), unknown coefficient.
+        DivergenceError
+            Alpha outside the range of the aircraft's unsteady tables.
         """
         coefs = _check_coefs(coefs)
-        for name, v, lo, hi in (("--alpha0-deg", alpha0_deg, -180, 180), ("--amp-deg", amp_deg, 1e-9, 180), ("--k", k, 1e-6, 10)):
-            if not (math.isfinite(v) and lo <= v <= hi):
-                raise InputError(f"rig: {name} = {v}: must be within [{lo:g}, {hi:g}]")
-        if int(cycles) < 1:
-            raise InputError(f"rig: --cycles = {cycles}: at least 1")
-        w = 2.0 * self.V * k / self.cbar
-        period = 2.0 * math.pi / w
-        m = steps_per_cycle or max(200, math.ceil(120.0 * period))
-        dt = period / m
-        n_settle = settle_cycles if settle_cycles is not None else math.ceil(self._settle_time() / period)
-        n_total = (n_settle + int(cycles)) * m
+        plan = self.plan(alpha0_deg, amp_deg, k, cycles, steps_per_cycle=steps_per_cycle,
+                         samples_per_cycle=samples_per_cycle, settle_cycles=settle_cycles)
+        w, dt, r = plan.omega_rad_sec, plan.dt_s, plan.decimation
         a0, da = math.radians(alpha0_deg), math.radians(amp_deg)
-
-        def kin(t):
-            return a0 + da * math.sin(w * t), da * w * math.cos(w * t)
-
-        keep = int(cycles) * m
-        T = np.empty(keep)
-        A = np.empty(keep)
-        Q = np.empty(keep)
-        C = np.empty((keep, len(coefs)))
-        hook = self.hook
-        a, ad = kin(0.0)
-        self.set_state(a, ad, q=ad)
-        if hook is not None:
-            hook.start()
-            self.fdm.run_ic()
-        for n in range(n_total):
-            if n > 0:
-                a, ad = kin(n * dt)
+        n_rec = plan.n_samples
+        dt_rec = plan.period_s / plan.samples_per_cycle
+        T = np.arange(n_rec) * dt_rec
+        A = np.empty(n_rec)
+        Q = np.empty(n_rec)
+        C = np.empty((n_rec, len(coefs)))
+        hook, fdm, settle = self.hook, self.fdm, plan.settle_steps
+        sin, cos = math.sin, math.cos
+        if progress is None:
+            progress = None if plan.n_steps > LONG_RUN_STEPS else False
+        bar = Progress(plan.simulated_s, f"rig k = {k:g}", unit="s", enabled=progress, stream=stream)
+        with bar:
+            for n in range(plan.n_steps):
+                j = n - settle
+                t = j * dt
+                a = a0 + da * sin(w * t)
+                ad = da * w * cos(w * t)
                 self.set_state(a, ad, q=ad)
                 if hook is not None:
-                    hook.advance(dt)
-                    hook.write_outputs(hook.x)
-                    self.fdm.run_ic()
-            i = n - (n_total - keep)
-            if i >= 0:
-                T[i] = i * dt
-                A[i] = math.degrees(a)
-                Q[i] = ad
-                C[i] = self.coefficients(coefs)
-        t_rec = T
-        res = OscillationResult(self.aircraft, tuple(coefs), alpha0_deg, amp_deg, k, self.V, self.time_scale, w,
-                                t_rec, A, Q, {c: C[:, i].copy() for i, c in enumerate(coefs)})
+                    if n == 0:
+                        hook.start()
+                    else:
+                        hook.advance(dt)
+                if j >= 0 and j % r == 0:
+                    i = j // r
+                    if hook is not None:
+                        hook.write_outputs(hook.x)
+                        fdm.run_ic()
+                    A[i] = math.degrees(a)
+                    Q[i] = ad
+                    C[i] = self.coefficients(coefs)
+                if n % 4096 == 0:
+                    bar.update(n * dt)
+            bar.update(plan.simulated_s)
+        res = OscillationResult(self.aircraft, tuple(coefs), float(alpha0_deg), float(amp_deg), float(k), self.V,
+                                self.time_scale, w, T, A, Q, {c: C[:, i].copy() for i, c in enumerate(coefs)},
+                                plan=plan)
         for i, c in enumerate(coefs):
-            res.harmonics[c] = first_harmonic(t_rec, C[:, i], w, da, k)
+            res.harmonics[c] = first_harmonic(T, C[:, i], w, da, k)
         return res
 
     # --------------------------------------------------------------- rotary
     def rotary(self, coefs, alpha_deg: float, omegas, beta_deg: float = 0.0) -> RotaryResult:
-        """Steady rotation about the velocity vector at each rate in ``omegas`` (rad/s)."""
+        """Steady rotation about the velocity vector at each rate in ``omegas``.
+
+        Parameters
+        ----------
+        coefs : str or sequence of str
+            Coefficients to record (:data:`COEFFICIENTS`).
+        alpha_deg : float
+            Angle of attack, deg, in [-180, 180].
+        omegas : float or sequence of float
+            Rotation rates about the velocity vector, rad/s.
+        beta_deg : float
+            Sideslip, deg, in [-90, 90].
+
+        Returns
+        -------
+        RotaryResult
+        """
         coefs = _check_coefs(coefs)
         om = np.atleast_1d(np.asarray(omegas, float))
-        if not np.all(np.isfinite(om)):
-            raise InputError("rig: --omega-rad-sec values must be finite")
-        if not (-180 <= alpha_deg <= 180 and -90 <= beta_deg <= 90):
-            raise InputError(f"rig: alpha = {alpha_deg} deg / beta = {beta_deg} deg outside (-180, 180] / [-90, 90]")
+        if not np.all(np.isfinite(om)) or om.size == 0:
+            raise InputError("--omega-rad-sec: give one or more finite rates, rad/s")
+        if not (math.isfinite(alpha_deg) and -180 <= alpha_deg <= 180):
+            raise InputError(f"--alpha0-deg {alpha_deg:g}: must be within [-180, 180]")
+        if not (math.isfinite(beta_deg) and -90 <= beta_deg <= 90):
+            raise InputError(f"--beta-deg {beta_deg:g}: must be within [-90, 90]")
         a, b = math.radians(alpha_deg), math.radians(beta_deg)
         vals = np.empty((len(om), len(coefs)))
         for i, W in enumerate(om):
@@ -425,84 +813,13 @@ class Rig:
                 self.hook.start()
                 self.fdm.run_ic()
             vals[i] = self.coefficients(coefs)
-        return RotaryResult(self.aircraft, tuple(coefs), alpha_deg, beta_deg, self.V, om, om * self.span / (2 * self.V),
-                            {c: vals[:, i].copy() for i, c in enumerate(coefs)})
+        return RotaryResult(self.aircraft, tuple(coefs), float(alpha_deg), float(beta_deg), self.V, om,
+                            om * self.span / (2 * self.V), {c: vals[:, i].copy() for i, c in enumerate(coefs)})
 
 
 def _check_coefs(coefs) -> list[str]:
     coefs = [coefs] if isinstance(coefs, str) else list(coefs)
     bad = [c for c in coefs if c not in COEFFICIENTS]
     if bad or not coefs:
-        raise InputError(f"rig: unknown coefficient(s) {', '.join(bad) or '(none)'} (known: {', '.join(COEFFICIENTS)})")
+        raise InputError(f"--coef: unknown coefficient(s) {', '.join(bad) or '(none)'} (known: {', '.join(COEFFICIENTS)})")
     return coefs
-
-
-# ------------------------------------------------------------------- CLI
-def add_arguments(parser) -> None:
-    parser.add_argument("aircraft", help="aircraft name (aircraft/<name>/<name>.xml)")
-    parser.add_argument("--mode", choices=("oscillation", "rotary"), default="oscillation",
-                        help="forced pitch oscillation (default) or steady rotation about the velocity vector")
-    parser.add_argument("--coef", nargs="+", default=["Cm"], metavar="C",
-                        help=f"coefficients to record ({', '.join(COEFFICIENTS)}); default Cm")
-    parser.add_argument("--alpha0-deg", type=float, default=30.0, help="mean angle of attack, deg (rotary: the angle of attack)")
-    parser.add_argument("--amp-deg", type=float, default=5.0, help="oscillation amplitude, deg")
-    parser.add_argument("--k", type=float, default=0.1, help="reduced frequency w cbar/(2V)")
-    parser.add_argument("--cycles", type=int, default=3, help="analysed cycles (after automatic settling)")
-    parser.add_argument("--omega-rad-sec", type=float, nargs="+", default=None, metavar="W",
-                        help="rotary mode: rotation rates about the velocity vector, rad/s")
-    parser.add_argument("--beta-deg", type=float, default=0.0, help="rotary mode: sideslip, deg")
-    parser.add_argument("--vt-fps", type=float, default=300.0, help="airspeed, ft/s")
-    parser.add_argument("--altitude-ft", type=float, default=10000.0, help="altitude, ft")
-    for s in OVERRIDES:
-        parser.add_argument(f"--{s}-deg", type=float, default=0.0, help=f"{s} position held by the rig, deg")
-    parser.add_argument("--no-hooks", action="store_true", help="static model (as stock JSBSim)")
-    parser.add_argument("--root", default=None, help="JSBSim root (default: the package's)")
-    parser.add_argument("--out", default=None, help="CSV file to write")
-    parser.add_argument("--plot", default=None, help="PNG of the hysteresis loop (oscillation) or C(W_hat) (rotary)")
-    parser.add_argument("--set", action="append", default=[], metavar="PROP=VALUE", help="set a property after loading")
-
-
-def command(args) -> int:
-    from pyjsb_highalpha.core.settings import parse_set
-
-    rig = Rig(args.aircraft, root=args.root or ROOT, vt_fps=args.vt_fps, altitude_ft=args.altitude_ft,
-              sets=parse_set(args.set), surfaces={s: getattr(args, f"{s}_deg") for s in OVERRIDES},
-              hooks=not args.no_hooks)
-    if args.mode == "rotary":
-        if not args.omega_rad_sec:
-            raise InputError("rig --mode rotary needs --omega-rad-sec W [W ...]")
-        res = rig.rotary(args.coef, args.alpha0_deg, args.omega_rad_sec, args.beta_deg)
-    else:
-        res = rig.oscillate(args.coef, args.alpha0_deg, args.amp_deg, args.k, args.cycles)
-    print(res.report())
-    if args.out:
-        res.to_csv(args.out)
-        print(f"wrote {args.out}")
-    if args.plot:
-        _plot(res, args.plot)
-        print(f"wrote {args.plot}")
-    return 0
-
-
-def _plot(res, path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axs = plt.subplots(1, len(res.coefs), figsize=(4.5 * len(res.coefs), 4), squeeze=False)
-    for ax, c in zip(axs[0], res.coefs):
-        if isinstance(res, OscillationResult):
-            ax.plot(res.alpha_deg, res.values[c], lw=1.2)
-            ax.set_xlabel("alpha, deg")
-            ax.set_title(f"{c}: k = {res.k:g}")
-        else:
-            ax.plot(res.omega_hat, res.values[c], "o-")
-            ax.set_xlabel("W b/2V")
-            ax.set_title(f"{c}: alpha = {res.alpha_deg:g} deg")
-        ax.set_ylabel(c)
-        ax.grid(True, alpha=0.3)
-    fig.suptitle(res.aircraft)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)

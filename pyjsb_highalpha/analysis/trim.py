@@ -9,9 +9,9 @@ evaluates every model once; the residuals are JSBSim's own body accelerations
 ``udot``, ``wdot`` (ft/s^2) and ``qdot`` (rad/s^2), driven to zero by
 ``scipy.optimize.least_squares`` within the surface and throttle limits.
 
-Command line::
-
-    pyjsb-highalpha trim f16ha --vt-fps 500 --h-ft 15000 [--gamma-deg 0] [--xcg 0.35] [--json]
+The pitch control, the scheduled flap, the throttle and their limits are the
+aircraft's (:class:`~pyjsb_highalpha.aircraft.AircraftSpec`).  Command line:
+:mod:`pyjsb_highalpha.cli.trim`.
 """
 from __future__ import annotations
 
@@ -21,14 +21,14 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from pyjsb_highalpha.fdm import fcs
-from pyjsb_highalpha.core import properties as P
 from pyjsb_highalpha.analysis.aero import XCG
+from pyjsb_highalpha.core import properties as P
 from pyjsb_highalpha.core.errors import InputError, TrimError
+from pyjsb_highalpha.core.results import TableResult
+from pyjsb_highalpha.core.settings import apply_settings
 from pyjsb_highalpha.fdm.loading import load_aircraft
-from pyjsb_highalpha.core.paths import ROOT
 
-__all__ = ["TrimResult", "trim", "add_arguments", "command", "RESIDUAL_TOL"]
+__all__ = ["TrimResult", "trim", "RESIDUAL_TOL", "ALPHA_RANGE"]
 
 #: residual tolerance: ft/s^2 for udot, wdot; rad/s^2 for qdot
 RESIDUAL_TOL = 1e-3
@@ -37,27 +37,29 @@ _UDOT = P.declare("accelerations/udot-ft_sec2", "ft/s^2", "body x acceleration",
 _WDOT = P.declare("accelerations/wdot-ft_sec2", "ft/s^2", "body z acceleration", owner="jsbsim")
 _QDOT = P.declare("accelerations/qdot-rad_sec2", "rad/s^2", "pitch acceleration", owner="jsbsim")
 _PS = P.declare("atmosphere/P-psf", "lbf/ft^2", "static pressure", owner="jsbsim")
-_THR, _THRUST = fcs.THROTTLE_CMD, fcs.ENGINE_THRUST
 
+#: angle-of-attack range searched for a trim, deg
 ALPHA_RANGE = (-10.0, 50.0)
-DH_RANGE = (-25.0, 25.0)
 
 
 @dataclass
-class TrimResult:
-    """A trimmed wings-level flight condition.
+class TrimResult(TableResult):
+    """A trimmed wings-level flight condition (a table of one row).
 
     Attributes
     ----------
     aircraft : str
+        Aircraft name.
     vt_fps, h_ft, gamma_deg, xcg : float
-        The requested condition (xcg in fractions of cbar).
+        The requested condition: airspeed ft/s, altitude ft, flight-path angle deg, cg fraction of cbar.
     alpha_deg, theta_deg, elevator_deg, lef_deg : float
+        Angle of attack, pitch attitude, tail and scheduled-flap deflections, deg.
     throttle : float
-        0..1.
+        Throttle, 0..1.
     thrust_lbs : float
+        Engine thrust, lbf.
     udot_ft_s2, wdot_ft_s2, qdot_rad_s2 : float
-        Residual accelerations at the trim.
+        Residual accelerations at the trim, ft/s^2 and rad/s^2.
     """
 
     aircraft: str
@@ -77,12 +79,34 @@ class TrimResult:
 
     @property
     def max_residual(self) -> float:
+        """Largest residual acceleration (ft/s^2 or rad/s^2)."""
         return max(abs(self.udot_ft_s2), abs(self.wdot_ft_s2), abs(self.qdot_rad_s2))
 
     def to_dict(self) -> dict:
+        """The fields as a plain dict.
+
+        Returns
+        -------
+        dict
+        """
         return asdict(self)
 
+    def as_dict(self) -> dict:
+        """One-row table of the fields (the CSV layout).
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+        """
+        return {k: np.asarray([v]) for k, v in asdict(self).items()}
+
     def to_json(self) -> str:
+        """The fields as JSON text.
+
+        Returns
+        -------
+        str
+        """
         return json.dumps(self.to_dict(), indent=2)
 
     def __str__(self):
@@ -95,43 +119,59 @@ class TrimResult:
                 f"qdot {self.qdot_rad_s2:.2e} rad/s^2")
 
 
-def lef_schedule_deg(alpha_deg: float, qbar_psf: float, ps_psf: float) -> float:
-    """Leading-edge-flap schedule of the data README, limited to 0..25 deg."""
-    return min(25.0, max(0.0, 1.38 * alpha_deg - 9.05 * qbar_psf / ps_psf + 1.45))
-
-
-def trim(aircraft: str = "f16ha", *, vt_fps: float, h_ft: float, gamma_deg: float = 0.0, xcg: float = 0.35,
-         root=ROOT, set=None) -> TrimResult:
+def trim(aircraft: str = "f16ha", *, vt_fps: float, h_ft: float, gamma_deg: float = 0.0, xcg: float | None = None,
+         root=None, set=None) -> TrimResult:
     """Trim wings-level flight; :class:`TrimError` when no trim exists.
 
     Parameters
     ----------
+    aircraft : str
+        Aircraft name.
     vt_fps : float
         True airspeed, ft/s.
     h_ft : float
         Altitude above sea level, ft.
     gamma_deg : float
         Flight-path angle, deg (positive climbing).
-    xcg : float
-        Centre of gravity, fraction of cbar.
+    xcg : float, optional
+        Centre of gravity, fraction of cbar (default: the aircraft's default cg).
+    root : path-like, optional
+        JSBSim root.
+    set : mapping, optional
+        Properties set after loading (each must exist).
+
+    Returns
+    -------
+    TrimResult
+        Residuals below :data:`RESIDUAL_TOL`.
+
+    Raises
+    ------
+    TrimError
+        No trim within the control limits; the message names the saturated control.
     """
     from scipy.optimize import least_squares
+
+    from pyjsb_highalpha.aircraft import AircraftSpec
+
+    spec = AircraftSpec.load(aircraft, root)
+    el = spec.surface("elevator")
+    xcg = spec.default_xcg if xcg is None else xcg
 
     for name, v, lo, hi in (("vt-fps", vt_fps, 50.0, 3000.0), ("h-ft", h_ft, -1000.0, 60000.0),
                             ("gamma-deg", gamma_deg, -60.0, 60.0), ("xcg", xcg, 0.0, 1.0)):
         if not (math.isfinite(v) and lo <= v <= hi):
-            raise InputError(f"trim: {name} = {v} is outside [{lo:g}, {hi:g}]")
+            raise InputError(f"{name} = {v:g} is outside [{lo:g}, {hi:g}]")
     fdm = load_aircraft(aircraft, root)
-    from pyjsb_highalpha.sim.runner import apply_settings
-
     apply_settings(fdm, dict(set or {}))
     pm = fdm.get_property_manager()
-    udot, wdot, qdot, ps, thrust = P.bind(fdm, [_UDOT, _WDOT, _QDOT, _PS, _THRUST], who="trim")
+    P.declare(spec.thrust, "lbf", "engine thrust along body x", owner="fcs")
+    udot, wdot, qdot, ps, thrust = P.bind(fdm, [_UDOT, _WDOT, _QDOT, _PS, spec.thrust], who="trim")
     qbar = P.node(fdm, P.CORE.QBAR)
     fdm[str(XCG)] = xcg
     fdm["aero/surface-override"] = 1.0
-    for s in ("aileron", "rudder"):
-        fdm[f"aero/override/{s}-deg"] = 0.0
+    for s in spec.surfaces.values():
+        fdm[s.override] = 0.0
     has_direct = pm.hasNode("fcs/direct-mode")
     if has_direct:
         fdm["fcs/direct-mode"] = 1.0
@@ -147,23 +187,27 @@ def trim(aircraft: str = "f16ha", *, vt_fps: float, h_ft: float, gamma_deg: floa
         fdm["ic/phi-deg"] = 0.0
         fdm["ic/psi-true-deg"] = 0.0
         fdm["ic/p-rad_sec"] = fdm["ic/q-rad_sec"] = fdm["ic/r-rad_sec"] = 0.0
-        fdm["aero/override/elevator-deg"] = dh
-        fdm["fcs/elevator-cmd-norm"] = dh / 25.0
-        fdm[str(_THR)] = thr
-        lef = evaluate.lef
-        fdm["aero/override/lef-deg"] = lef
-        fdm.run_ic()
-        # the flap schedule depends on qbar/ps at this state: one fixed-point pass
-        lef_new = lef_schedule_deg(a, qbar.get_double_value(), ps.get_double_value())
-        if abs(lef_new - lef) > 1e-10:
-            evaluate.lef = lef_new
-            fdm["aero/override/lef-deg"] = lef_new
+        fdm[el.override] = dh
+        fdm[el.command] = dh / el.max_deg if dh >= 0 else -dh / el.min_deg
+        fdm[spec.throttle] = thr
+        if flap is not None:
+            lef = evaluate.lef
+            fdm[flap.override] = lef
+            fdm.run_ic()
+            # the flap schedule depends on qbar/ps at this state: one fixed-point pass
+            lef_new = spec.flap_schedule(a, qbar.get_double_value(), ps.get_double_value())
+            if abs(lef_new - lef) > 1e-10:
+                evaluate.lef = lef_new
+                fdm[flap.override] = lef_new
+                fdm.run_ic()
+        else:
             fdm.run_ic()
         return np.array([udot.get_double_value(), wdot.get_double_value(), qdot.get_double_value() * 100.0])
 
+    flap = spec.surfaces[spec.scheduled_surface] if spec.scheduled_surface else None
     evaluate.lef = 0.0
-    lo = [ALPHA_RANGE[0], DH_RANGE[0], 0.0]
-    hi = [ALPHA_RANGE[1], DH_RANGE[1], 1.0]
+    lo = [ALPHA_RANGE[0], el.min_deg, 0.0]
+    hi = [ALPHA_RANGE[1], el.max_deg, 1.0]
     best = None
     for x0 in ([3.0, -2.0, 0.3], [8.0, -5.0, 0.5], [15.0, 0.0, 0.8], [1.0, 2.0, 0.1]):
         try:
@@ -189,30 +233,11 @@ def trim(aircraft: str = "f16ha", *, vt_fps: float, h_ft: float, gamma_deg: floa
             limits.append("throttle at maximum afterburner (not enough thrust)")
         if thr <= 1e-6:
             limits.append("throttle at idle (too much thrust for this descent)")
-        if abs(dh) >= 25.0 - 1e-6:
-            limits.append("tail at its 25 deg limit (not enough pitch authority)")
+        if dh >= el.max_deg - 1e-6 or dh <= el.min_deg + 1e-6:
+            limits.append(f"tail at its {dh:+.3g} deg limit (not enough pitch authority)")
         if a >= ALPHA_RANGE[1] - 1e-6:
             limits.append(f"alpha at {ALPHA_RANGE[1]:g} deg (beyond maximum lift)")
         why = "; ".join(limits) or "no combination of alpha, tail and throttle balances the forces"
         raise TrimError(f"no trim for {aircraft} at V = {vt_fps:g} ft/s, h = {h_ft:g} ft, gamma = {gamma_deg:g} deg, "
                         f"xcg = {xcg:g}: {why} (best residual {res.max_residual:.3g})")
     return res
-
-
-def add_arguments(p):
-    p.add_argument("aircraft")
-    p.add_argument("--vt-fps", type=float, required=True, help="true airspeed, ft/s")
-    p.add_argument("--h-ft", type=float, required=True, help="altitude, ft")
-    p.add_argument("--gamma-deg", type=float, default=0.0, help="flight-path angle, deg (default 0)")
-    p.add_argument("--xcg", type=float, default=0.35, help="cg, fraction of cbar (default 0.35)")
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
-    p.add_argument("--set", action="append", metavar="PROP=VALUE")
-
-
-def command(args) -> int:
-    from pyjsb_highalpha.core.settings import parse_set
-
-    res = trim(args.aircraft, vt_fps=args.vt_fps, h_ft=args.h_ft, gamma_deg=args.gamma_deg, xcg=args.xcg,
-               set=parse_set(args.set))
-    print(res.to_json() if args.json else res)
-    return 0

@@ -1,26 +1,39 @@
 """Regenerate the paper's figures from the project's scripts.
 
 A registry (:data:`FIGURES`) maps each figure of Goman, Khramtsovsky & Shapiro
-(TsAGI 2001) within the project's scope to the script that flies it, the plot
+(TsAGI 2001) within the project's scope to the script(s) that fly it, the plot
 layout, a caption template and the metrics it quotes.  ``pyjsb-highalpha
-reproduce FIGURE|all --out DIR`` runs the scripts, writes ``DIR/<id>.png``, a
-caption ``DIR/<id>.md`` that states what the figure shows with the figures
-measured from the run (:mod:`pyjsb_highalpha.analysis.metrics`), and the recorded CSVs.
+reproduce FIGURE|all --out DIR`` (:mod:`pyjsb_highalpha.cli.reproduce`) runs
+the scripts, writes the image(s) ``DIR/<id>*.png``, a caption ``DIR/<id>.md``
+that states what the figure shows with the figures measured from the runs
+(:mod:`pyjsb_highalpha.analysis.metrics`, computed from the runs in memory),
+and the recorded CSVs.
 
 Registered figures
 ------------------
 * ``fig13`` -- flat spin (``flat_spin``) at one yaw asymmetry, recovery attempted
   with conventional anti-spin controls only (rocking inhibited) and with pitch
-  rocking from the recovery time: overlaid time histories.
+  rocking from the recovery action: overlaid time histories.
 * ``fig14`` -- time to recover against the yaw-asymmetry amplitude
   ``aero/asymmetry/cn0`` = 0 ... 0.15, with and without pitch rocking
-  (:func:`sweep_recovery_time` on ``flat_spin``); the caption gives the
-  asymmetry beyond which conventional recovery fails.
-* ``fig16`` -- 3-D trajectory of the Cobra (``cobra``) with time markers.
+  (:func:`sweep_recovery_time` on ``flat_spin``); the caption lists, from the
+  sweep's own rows, the values at which each variant fails.
+* ``fig16`` -- 3-D tracks of the deep-stall and flat-spin flights of the
+  training database (``scripts/training/td09_deep_stall_stick_forward`` with a
+  marker every 5 s, ``td08_flat_spin_stick_forward`` every 10 s): ``fig16a.png``,
+  ``fig16b.png``.
 * ``fig17`` -- deep-stall departure and recovery by rocking (``deep_stall``).
 * ``fig18`` -- flat-spin departure, failed conventional recovery, recovery by
   rocking (``flat_spin``).
-* ``fig19`` -- Cobra time history (``cobra``).
+* ``fig19`` -- the Cobra (``cobra``): time histories (``fig19.png``) and the
+  3-D track with attitude glyphs (``fig19-track.png``).
+
+Times to recover
+----------------
+Every time to recover is :func:`pyjsb_highalpha.core.criteria.time_to_recover`:
+from the recovery action to the entry into the normal band that is then held
+(:class:`~pyjsb_highalpha.analysis.metrics.NormalBand`).  The captions say from
+which time.
 
 Contract with the scripts
 -------------------------
@@ -35,55 +48,64 @@ Variants switch pitch rocking through the spin-recovery system's properties:
 ``systems/sprs/exit-alpha-deg``).
 
 Runs go through a *runner*, ``runner(script_path, overrides) -> source``
-returning anything :func:`pyjsb_highalpha.analysis.metrics.load_table` reads; the
+returning anything :func:`pyjsb_highalpha.core.tables.load_table` reads; the
 default runs ``pyjsb_highalpha.Simulation.from_script(path).run()`` with the
 overrides applied before the run.  Tests inject their own.
 """
 from __future__ import annotations
 
-import csv
 import math
 import string
-import sys
-import xml.etree.ElementTree as ET
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
-from pyjsb_highalpha.core.progress import STDERR
-from pyjsb_highalpha.core.errors import HighAlphaError, InputError, ModelLoadError
-from pyjsb_highalpha.analysis.metrics import FlightMetrics, NormalBand, flight_metrics, format_metrics, load_table
-from pyjsb_highalpha.core.paths import ROOT, find_script
+from pyjsb_highalpha.analysis.metrics import (RECOVERY_PROP, FlightMetrics, NormalBand, flight_metrics,
+                                              format_metrics, recovery_start_from_script)
+from pyjsb_highalpha.core.errors import HighAlphaError, InputError
+from pyjsb_highalpha.core.paths import find_script, resolve_root
+from pyjsb_highalpha.core.progress import STDERR, Progress
 from pyjsb_highalpha.core.properties import declare
+from pyjsb_highalpha.core.results import TableResult
+from pyjsb_highalpha.core.tables import load_table
 
 __all__ = [
+    "RECOVERY_PROP",
+    "ROCK_INHIBIT",
+    "ROCK_START",
+    "CN0",
+    "AT_RECOVERY",
+    "KINDS",
     "FigureSpec",
     "FigureOutput",
     "SweepResult",
     "FIGURES",
     "register_figure",
+    "reset_figures",
     "recovery_start_from_script",
     "default_runner",
+    "describe_failures",
     "run_figure",
     "sweep_recovery_time",
     "plot_sweep",
     "reproduce",
-    "add_arguments",
-    "command",
 ]
 
-RECOVERY_PROP = "systems/pilot/recovery-start-s"
 #: properties of systems/spin-recovery.xml that the variants set (bounds checked by the runner's --set)
 ROCK_INHIBIT = str(declare("systems/sprs/rocking-inhibit", "1", "1 = no pitch rocking at all (spin-recovery.xml)",
                            (0.0, 1.0), owner="reproduce"))
 ROCK_START = str(declare("systems/sprs/rocking-start-s", "s",
                          "scheduled pitch rocking start time, -1 = none (spin-recovery.xml)", (-1.0, 1.0e6),
                          owner="reproduce"))
+#: the yaw-asymmetry amplitude swept by Fig. 14
 CN0 = "aero/asymmetry/cn0"
-#: symbolic override value: replaced by the figure's recovery start time, s
+#: symbolic override value: replaced by the figure's recovery action time, s
 AT_RECOVERY = "recovery-start"
+#: figure kinds :func:`run_figure` knows
+KINDS = ("time-history", "trajectory", "compare", "sweep", "tracks")
 
 Runner = Callable[[Path, Mapping[str, float]], object]
 
@@ -99,26 +121,37 @@ class FigureSpec:
     title : str
         Figure title.
     script : str
-        Script name in ``scripts/`` (or a path).
-    kind : {"time-history", "trajectory", "compare", "sweep"}
+        Script name in ``scripts/`` (or a path); for ``tracks``, unused (see ``runs``).
+    kind : {"time-history", "trajectory", "compare", "sweep", "tracks"}
+        What is drawn: one run's time histories, one run's 3-D track, variants
+        overlaid, a sweep of the time to recover, or the 3-D tracks of several
+        scripts (one image each, ``<id>a.png``, ``<id>b.png``, ...).
     layout : str
-        Plot layout of :mod:`pyjsb_highalpha.io.plots._all` (not used by sweeps).
+        Time-history layout of :mod:`pyjsb_highalpha.io.plots` (time-history and compare kinds).
     caption : str
-        Caption template; ``{field}`` of :class:`FlightMetrics` (or, for sweeps,
-        ``{cn0_fail}``, ``{values}``) are filled from the measured run; ``None``
-        values print as ``n/a``.
+        Caption template; ``{field}`` of :class:`FlightMetrics` of the first run,
+        ``{a.field}``, ``{b.field}``... of each run (variants, tracks), and
+        for sweeps ``{values}``, ``{fail_0}``, ``{fail_1}`` (:func:`describe_failures`
+        of each variant), ``{hold_s}``; ``None`` values print as ``n/a``.
     metrics : tuple of str
         :class:`FlightMetrics` fields tabulated under the caption.
     overrides : mapping
         Properties set before the run (all variants).
     variants : tuple of (label, mapping)
         For ``compare`` and ``sweep``: the runs to overlay / the curves.
-        A value :data:`AT_RECOVERY` stands for the recovery start time.
+        A value :data:`AT_RECOVERY` stands for the recovery action time.
     sweep_property : str
         Property swept (``sweep``).
     sweep_values : tuple of float
+        Its values.
     recovery_start_s : float, optional
-        Overrides the script's declared recovery time.
+        Overrides the script's declared recovery time, s.
+    runs : tuple of (label, script, markers_every_s)
+        For ``tracks``: the flights and the time between their markers, s.
+    track : bool
+        Also draw the run's 3-D track (``<id>-track.png``), time-history kind.
+    markers_every_s : float
+        Time between the markers of that track, s.
     """
 
     id: str
@@ -133,77 +166,283 @@ class FigureSpec:
     sweep_property: str = CN0
     sweep_values: tuple[float, ...] = ()
     recovery_start_s: float | None = None
+    runs: tuple[tuple[str, str, float], ...] = ()
+    track: bool = False
+    markers_every_s: float = 1.0
 
 
+# --------------------------------------------------------------------------- results
 @dataclass
-class FigureOutput:
-    """What :func:`run_figure` produced: files and measured metrics."""
-
-    id: str
-    image: Path
-    caption_file: Path
-    caption: str
-    metrics: dict[str, FlightMetrics]
-    csv_files: list[Path]
-    sweep: "SweepResult | None" = None
-
-
-@dataclass
-class SweepResult:
+class SweepResult(TableResult):
     """Time to recover over a property sweep, one row per (variant, value).
 
     Attributes
     ----------
     property : str
+        The swept property.
     rows : list of dict
-        Keys ``variant``, ``value``, ``recovered``, ``time_to_recover_s``,
-        ``spin_rate_deg_s``, ``final_state``, ``error`` (message of a failed run).
+        Keys ``variant``, ``value``, ``recovered``, ``time_to_recover_s`` (s from
+        the recovery action, ``None`` when not recovered), ``spin_rate_deg_s``,
+        ``final_state``, ``error`` (one-line message of a failed run, else '').
+    recovery_start_s : float or None
+        The recovery action the times are measured from, s.
     """
 
     property: str
-    rows: list[dict]
+    rows: list
+    recovery_start_s: float | None = None
+
+    #: the table's columns, in CSV order
+    COLUMNS = ("variant", "value", "recovered", "time_to_recover_s", "spin_rate_deg_s", "final_state", "error")
+
+    def as_dict(self) -> dict[str, np.ndarray]:
+        """The rows as columns (:attr:`COLUMNS`; times NaN where not recovered).
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+        """
+        out = {}
+        for k in self.COLUMNS:
+            vals = [r.get(k) for r in self.rows]
+            if k in ("value", "time_to_recover_s", "spin_rate_deg_s"):
+                out[k] = np.array([np.nan if v is None else float(v) for v in vals], dtype=float)
+            else:
+                a = np.empty(len(vals), dtype=object)
+                a[:] = vals
+                out[k] = a
+        return out
 
     def variants(self) -> list[str]:
+        """The variant labels, in order of first appearance.
+
+        Returns
+        -------
+        list of str
+        """
         return list(dict.fromkeys(r["variant"] for r in self.rows))
 
+    def _rows(self, variant):
+        rs = [r for r in self.rows if r["variant"] == variant]
+        if not rs:
+            raise InputError(f"sweep: no variant {variant!r} (variants: {', '.join(self.variants())})")
+        return sorted(rs, key=lambda r: r["value"])
+
     def curve(self, variant: str) -> tuple[np.ndarray, np.ndarray]:
-        """Values and times to recover (NaN where not recovered or failed) of one variant."""
+        """Values and times to recover of one variant, in row order.
+
+        Parameters
+        ----------
+        variant : str
+            Variant label.
+
+        Returns
+        -------
+        (numpy.ndarray, numpy.ndarray)
+            Swept values and times to recover, s (NaN where not recovered or failed).
+        """
         rs = [r for r in self.rows if r["variant"] == variant]
         x = np.array([r["value"] for r in rs], dtype=float)
         y = np.array([r["time_to_recover_s"] if r["time_to_recover_s"] is not None else np.nan for r in rs])
         return x, y
 
-    def first_failure(self, variant: str) -> float | None:
-        """Smallest swept value beyond which every run of ``variant`` failed to recover."""
-        rs = sorted((r for r in self.rows if r["variant"] == variant and not r["error"]), key=lambda r: r["value"])
+    def failures(self, variant: str) -> list[float]:
+        """Swept values at which ``variant`` ran to the end without recovering (failed runs excluded).
+
+        Parameters
+        ----------
+        variant : str
+            Variant label.
+
+        Returns
+        -------
+        list of float
+            Increasing.
+        """
+        return [r["value"] for r in self._rows(variant) if not r["error"] and not r["recovered"]]
+
+    def errors(self, variant: str) -> list[float]:
+        """Swept values at which the run of ``variant`` failed (diverged or raised).
+
+        Parameters
+        ----------
+        variant : str
+            Variant label.
+
+        Returns
+        -------
+        list of float
+        """
+        return [r["value"] for r in self._rows(variant) if r["error"]]
+
+    def failed_from(self, variant: str) -> float | None:
+        """Smallest swept value from which every (completed) run of ``variant`` fails to recover.
+
+        Parameters
+        ----------
+        variant : str
+            Variant label.
+
+        Returns
+        -------
+        float or None
+            ``None`` when the largest value recovers.  Isolated failures below
+            it are not included: see :meth:`failures`.
+        """
         fail = None
-        for r in reversed(rs):
+        for r in reversed([r for r in self._rows(variant) if not r["error"]]):
             if r["recovered"]:
                 break
             fail = r["value"]
         return fail
 
-    def to_pandas(self):
-        import pandas as pd
+    def first_failure(self, variant: str) -> float | None:
+        """Deprecated: the name hid isolated failures; use :meth:`failed_from` or :meth:`failures`.
 
-        return pd.DataFrame(self.rows)
+        Parameters
+        ----------
+        variant : str
+            Variant label.
 
-    def to_csv(self, path) -> None:
-        keys = ["variant", "value", "recovered", "time_to_recover_s", "spin_rate_deg_s", "final_state", "error"]
-        with open(path, "w", newline="") as fh:
-            w = csv.DictWriter(fh, fieldnames=keys)
-            w.writeheader()
-            for r in self.rows:
-                w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in keys})
+        Returns
+        -------
+        float or None
+            :meth:`failed_from`.
+        """
+        warnings.warn("SweepResult.first_failure is deprecated; use failed_from() (every value from there on "
+                      "fails) or failures() (every failing value)", DeprecationWarning, stacklevel=2)
+        return self.failed_from(variant)
+
+    def describe(self, variant: str, name: str = "Cn0") -> str:
+        """:func:`describe_failures` of one variant.
+
+        Parameters
+        ----------
+        variant : str
+            Variant label.
+        name : str
+            Name of the swept value in the text.
+
+        Returns
+        -------
+        str
+        """
+        rs = self._rows(variant)
+        return describe_failures([r["value"] for r in rs], [not r["recovered"] and not r["error"] for r in rs],
+                                 name, errors=[bool(r["error"]) for r in rs])
+
+    def plot(self, out=None, **kwargs):
+        """Time to recover against the swept value (:func:`pyjsb_highalpha.io.plots.sweep.plot_sweep`).
+
+        Parameters
+        ----------
+        out : str or pathlib.Path, optional
+            Image file to write.
+        **kwargs
+            ``title``, ``xlabel``, ``ylabel``, ``top_s`` of ``plot_sweep``.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from pyjsb_highalpha.io.plots.sweep import plot_sweep as _plot
+
+        return _plot(self.as_dict(), out, **kwargs)
 
 
+@dataclass
+class FigureOutput(TableResult):
+    """What :func:`run_figure` produced: files and measured metrics.
+
+    Its table is the measured metrics, one row per run (column ``run`` the
+    run's label, then the :class:`FlightMetrics` fields), or for a sweep the
+    sweep's rows.
+
+    Attributes
+    ----------
+    id : str
+        Figure id.
+    images : list of pathlib.Path
+        Images written, main one first.
+    caption_file : pathlib.Path
+        The caption (``<id>.md``).
+    caption : str
+        The caption text.
+    metrics : dict of str to FlightMetrics
+        Metrics by run label.
+    csv_files : list of pathlib.Path
+        Recorded CSVs (and the sweep table).
+    sweep : SweepResult or None
+        The sweep, for ``sweep`` figures.
+    figures : list of matplotlib.figure.Figure
+        The figures drawn, in the order of ``images`` (their artists hold the plotted data).
+    """
+
+    id: str
+    images: list
+    caption_file: Path
+    caption: str
+    metrics: dict
+    csv_files: list
+    sweep: SweepResult | None = None
+    figures: list = field(default_factory=list, repr=False)
+
+    @property
+    def image(self) -> Path:
+        """The main image file."""
+        return self.images[0]
+
+    def as_dict(self) -> dict[str, np.ndarray]:
+        """The metrics table (or the sweep's, for a sweep figure).
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+        """
+        if self.sweep is not None:
+            return self.sweep.as_dict()
+        labels = list(self.metrics)
+        out = {"run": np.array(labels, dtype=object)}
+        for lab in labels:
+            for k, v in self.metrics[lab].as_dict().items():
+                out.setdefault(k, []).append(v[0])
+        for k, v in list(out.items())[1:]:
+            is_num = all(isinstance(x, (float, int)) and not isinstance(x, bool) for x in v)
+            if is_num:
+                out[k] = np.array(v, dtype=float)
+            else:
+                a = np.empty(len(v), dtype=object)
+                a[:] = v
+                out[k] = a
+        return out
+
+
+# --------------------------------------------------------------------------- registry
 FIGURES: dict[str, FigureSpec] = {}
 
 
 def register_figure(spec: FigureSpec) -> FigureSpec:
-    """Add (or replace) a figure in :data:`FIGURES`."""
-    if spec.kind not in ("time-history", "trajectory", "compare", "sweep"):
-        raise ValueError(f"figure {spec.id}: unknown kind {spec.kind!r}")
+    """Add (or replace) a figure in :data:`FIGURES`.
+
+    Parameters
+    ----------
+    spec : FigureSpec
+        The figure.
+
+    Returns
+    -------
+    FigureSpec
+        ``spec``.
+
+    Raises
+    ------
+    InputError
+        An unknown kind, or a ``tracks`` figure without runs.
+    """
+    if spec.kind not in KINDS:
+        raise InputError(f"figure {spec.id}: unknown kind {spec.kind!r} (kinds: {', '.join(KINDS)})")
+    if spec.kind == "tracks" and not spec.runs:
+        raise InputError(f"figure {spec.id}: a tracks figure needs runs")
     FIGURES[spec.id] = spec
     return spec
 
@@ -211,78 +450,107 @@ def register_figure(spec: FigureSpec) -> FigureSpec:
 _NO_ROCK = {ROCK_INHIBIT: 1.0}
 _ROCK = {ROCK_START: AT_RECOVERY}
 
-register_figure(FigureSpec(
-    "fig13", "Flat spin at Cn0 = 0.12: conventional recovery vs pitch rocking", "flat_spin", "compare", "compare",
-    "Flat spin of f16ha with yaw asymmetry Cn0 = 0.12 (script flat_spin). From the recovery time "
-    "{recovery_start_s:.1f} s the anti-spin controls are applied alone (rocking inhibited) or with pitch "
-    "rocking, the tail driven in phase with the pitch rate. Times to recover: {ttr_by_variant}.",
-    ("spin_rate_deg_s", "spin_turns", "time_to_recover_s", "altitude_loss_ft", "final_state"),
-    overrides={CN0: 0.12},
-    variants=(("conventional only", _NO_ROCK), ("with pitch rocking", _ROCK))))
-register_figure(FigureSpec(
-    "fig14", "Time to recover from the flat spin against yaw asymmetry", "flat_spin", "sweep", "",
-    "Time from the recovery action to the normal band (held {hold_s:g} s) against the yaw-asymmetry amplitude "
-    "Cn0 (aero/asymmetry/cn0 = {values}) on the flat_spin script, with conventional anti-spin controls only "
-    "and with pitch rocking. Conventional recovery fails from Cn0 = {cn0_fail} on; with rocking the first "
-    "failure is at Cn0 = {cn0_fail_rocking}.",
-    variants=(("conventional only", _NO_ROCK), ("with pitch rocking", _ROCK)),
-    sweep_values=tuple(np.round(np.linspace(0.0, 0.15, 16), 4).tolist())))
-register_figure(FigureSpec(
-    "fig16", "Cobra manoeuvre: 3-D trajectory", "cobra", "trajectory", "trajectory",
-    "Trajectory of the Cobra (script cobra) from H0 = {initial_altitude_ft:.0f} ft with time markers and "
-    "attitude glyphs: alpha peaks at {peak_alpha_deg:.1f} deg, the speed drops by {speed_loss_fps:.0f} ft/s "
-    "and the heading changes by only {heading_change_deg:+.1f} deg; altitude change {altitude_change_ft:+.0f} ft.",
-    ("peak_alpha_deg", "speed_loss_fps", "heading_change_deg", "altitude_change_ft")))
-register_figure(FigureSpec(
-    "fig17", "Deep stall with aft cg and its recovery by pitch rocking", "deep_stall", "time-history", "paper",
-    "Departure into a locked-in deep stall with the cg aft (script deep_stall): alpha reaches "
-    "{peak_alpha_deg:.1f} deg, the deep-stall criterion holds from {deep_stall_detection_time_s:.1f} s with the "
-    "tail at full nose-down; pitch rocking from {recovery_start_s:.1f} s recovers in {time_to_recover_s:.1f} s "
-    "with an altitude loss of {altitude_loss_ft:.0f} ft. Final state: {final_state}.",
-    ("peak_alpha_deg", "deep_stall_detection_time_s", "time_above_alpha_s", "time_to_recover_s",
-     "altitude_loss_ft", "final_state")))
-register_figure(FigureSpec(
-    "fig18", "Flat spin with yaw asymmetry, failed conventional recovery, recovery by rocking", "flat_spin",
-    "time-history", "paper",
-    "Flat-spin departure with yaw asymmetry (script flat_spin): the spin criterion holds from "
-    "{spin_detection_time_s:.1f} s, {spin_direction} spin at {spin_rate_deg_s:.0f} deg/s mean yaw rate, "
-    "{spin_turns:.1f} turns; from {recovery_start_s:.1f} s the recovery takes {time_to_recover_s:.1f} s, "
-    "altitude lost {altitude_loss_ft:.0f} ft. Final state: {final_state}.",
-    ("spin_detection_time_s", "spin_rate_deg_s", "spin_turns", "time_to_recover_s", "altitude_loss_ft",
-     "final_state")))
-register_figure(FigureSpec(
-    "fig19", "Cobra manoeuvre: time history", "cobra", "time-history", "paper",
-    "Cobra from H0 = {initial_altitude_ft:.0f} ft, V0 = {initial_speed_fps:.0f} ft/s (script cobra), limiter "
-    "overridden: full aft stick then forward. Alpha peaks at {peak_alpha_deg:.1f} deg at "
-    "{time_of_peak_alpha_s:.2f} s and stays above 30 deg for {time_above_alpha_s:.2f} s; speed loss "
-    "{speed_loss_fps:.0f} ft/s; heading change {heading_change_deg:+.1f} deg. Final state: {final_state}.",
-    ("peak_alpha_deg", "time_above_alpha_s", "speed_loss_fps", "heading_change_deg", "altitude_change_ft",
-     "final_state")))
+
+def _builtin_figures() -> list[FigureSpec]:
+    return [
+        FigureSpec(
+            "fig13", "Flat spin at Cn0 = 0.12: conventional recovery vs pitch rocking", "flat_spin", "compare",
+            "compare",
+            "Flat spin of f16ha with yaw asymmetry Cn0 = 0.12 (script flat_spin). From the recovery action at "
+            "{recovery_start_s:.1f} s the anti-spin controls are applied alone (rocking inhibited) or with pitch "
+            "rocking, the tail driven in phase with the pitch rate. Time to recover, from the recovery action: "
+            "{ttr_by_variant}.",
+            ("spin_rate_deg_s", "spin_turns", "time_to_recover_s", "altitude_loss_ft", "final_state"),
+            overrides={CN0: 0.12},
+            variants=(("conventional only", _NO_ROCK), ("with pitch rocking", _ROCK))),
+        FigureSpec(
+            "fig14", "Time to recover from the flat spin against yaw asymmetry", "flat_spin", "sweep", "",
+            "Time from the recovery action at {recovery_start_s:.0f} s to the entry into the normal band (then "
+            "held {hold_s:g} s) against the yaw-asymmetry amplitude Cn0 (aero/asymmetry/cn0 = {values}) on the "
+            "flat_spin script, with conventional anti-spin controls only (rocking inhibited) and with pitch "
+            "rocking from the recovery action. Conventional recovery: {fail_0}. With pitch rocking: {fail_1}.",
+            variants=(("conventional only", _NO_ROCK), ("with pitch rocking", _ROCK)),
+            sweep_values=tuple(np.round(np.linspace(0.0, 0.15, 16), 4).tolist())),
+        FigureSpec(
+            "fig16", "Training database: 3-D tracks of the deep-stall and flat-spin flights", "", "tracks", "",
+            "3-D tracks of two flights of the training database (scripts/training/, with ground track and "
+            "attitude glyphs). (a) {a_name}: deep stall at cg 0.40 cbar from H0 = {a.initial_altitude_ft:.0f} ft, "
+            "full forward stick held from {a.recovery_start_s:.0f} s; the deep-stall criterion holds from "
+            "{a.deep_stall_detection_time_s:.1f} s, alpha stays above 30 deg for {a.time_above_alpha_s:.0f} s, "
+            "heading change {a.heading_change_deg:+.0f} deg, altitude lost {a.altitude_loss_ft:.0f} ft, final "
+            "state {a.final_state}; a marker every {a_markers:g} s. (b) {b_name}: flat spin (Cn0 = 0.12) from "
+            "H0 = {b.initial_altitude_ft:.0f} ft, {b.spin_direction} spin detected at "
+            "{b.spin_detection_time_s:.1f} s, {b.spin_turns:.1f} turns at {b.spin_rate_deg_s:.0f} deg/s mean yaw "
+            "rate against full forward stick from {b.recovery_start_s:.0f} s, altitude lost "
+            "{b.altitude_loss_ft:.0f} ft, final state {b.final_state}; a marker every {b_markers:g} s.",
+            ("peak_alpha_deg", "time_above_alpha_s", "deep_stall_detection_time_s", "spin_detection_time_s",
+             "spin_rate_deg_s", "spin_turns", "heading_change_deg", "altitude_loss_ft", "final_state"),
+            runs=(("deep stall", "training/td09_deep_stall_stick_forward.xml", 5.0),
+                  ("flat spin", "training/td08_flat_spin_stick_forward.xml", 10.0))),
+        FigureSpec(
+            "fig17", "Deep stall with aft cg and its recovery by pitch rocking", "deep_stall", "time-history",
+            "paper",
+            "Departure into a locked-in deep stall with the cg aft (script deep_stall): alpha reaches "
+            "{peak_alpha_deg:.1f} deg, the deep-stall criterion holds from {deep_stall_detection_time_s:.1f} s "
+            "with the tail at full nose-down; pitch rocking from the recovery action at {recovery_start_s:.1f} s "
+            "recovers: time to recover {time_to_recover_s:.1f} s from the recovery action (normal band entered at "
+            "{recovered_at_s:.1f} s and held), altitude loss {altitude_loss_ft:.0f} ft. Final state: "
+            "{final_state}.",
+            ("peak_alpha_deg", "deep_stall_detection_time_s", "time_above_alpha_s", "time_to_recover_s",
+             "altitude_loss_ft", "final_state")),
+        FigureSpec(
+            "fig18", "Flat spin with yaw asymmetry, failed conventional recovery, recovery by rocking", "flat_spin",
+            "time-history", "paper",
+            "Flat-spin departure with yaw asymmetry (script flat_spin): the spin criterion holds from "
+            "{spin_detection_time_s:.1f} s, {spin_direction} spin at {spin_rate_deg_s:.0f} deg/s mean yaw rate, "
+            "{spin_turns:.1f} turns; conventional anti-spin controls from the recovery action at "
+            "{recovery_start_s:.1f} s fail, pitch rocking from {rocking_time_s:g} s follows: time to recover "
+            "{time_to_recover_s:.1f} s from the recovery action (normal band entered at {recovered_at_s:.1f} s "
+            "and held), altitude lost {altitude_loss_ft:.0f} ft. Final state: {final_state}.",
+            ("spin_detection_time_s", "spin_rate_deg_s", "spin_turns", "time_to_recover_s", "altitude_loss_ft",
+             "final_state")),
+        FigureSpec(
+            "fig19", "Cobra manoeuvre", "cobra", "time-history", "paper",
+            "Cobra from H0 = {initial_altitude_ft:.0f} ft, V0 = {initial_speed_fps:.0f} ft/s (script cobra), "
+            "limiter overridden: full aft stick then forward. Alpha peaks at {peak_alpha_deg:.1f} deg at "
+            "{time_of_peak_alpha_s:.2f} s and stays above 30 deg for {time_above_alpha_s:.2f} s; speed loss "
+            "{speed_loss_fps:.0f} ft/s; heading change {heading_change_deg:+.1f} deg; altitude change "
+            "{altitude_change_ft:+.0f} ft. Final state: {final_state}. Time histories in {id}.png, the 3-D track "
+            "(a marker and attitude glyph every {markers_every_s:g} s) in {id}-track.png.",
+            ("peak_alpha_deg", "time_above_alpha_s", "speed_loss_fps", "heading_change_deg", "altitude_change_ft",
+             "final_state"),
+            track=True, markers_every_s=1.0),
+    ]
+
+
+def reset_figures() -> None:
+    """Restore :data:`FIGURES` to the built-in figures (tests that register their own call it)."""
+    FIGURES.clear()
+    for spec in _builtin_figures():
+        register_figure(spec)
+
+
+reset_figures()
 
 
 # --------------------------------------------------------------------------- running
-def recovery_start_from_script(path) -> float | None:
-    """The value the script declares for ``systems/pilot/recovery-start-s``, s (``None`` if absent)."""
-    try:
-        tree = ET.parse(path)
-    except ET.ParseError as exc:
-        raise ModelLoadError(f"script {path}: {exc}") from None
-    for p in tree.getroot().iter("property"):
-        if (p.text or "").strip() == RECOVERY_PROP:
-            try:
-                return float(p.get("value", "nan"))
-            except ValueError:
-                raise InputError(f"script {path}: {RECOVERY_PROP} value {p.get('value')!r} is not a number") from None
-    return None
-
-
 def default_runner(script: Path, overrides: Mapping[str, float]):
-    """Run ``script`` through :class:`pyjsb_highalpha.Simulation` with ``overrides`` set before the run.
+    """Run ``script`` through :class:`pyjsb_highalpha.sim.runner.Simulation` with ``overrides`` set before the run.
 
-    Returns the runner's ``Result`` (a diverged run is returned too, with
-    ``status == "diverged"``; :func:`sweep_recovery_time` counts it as failed).
+    Parameters
+    ----------
+    script : pathlib.Path
+        JSBSim run script.
+    overrides : mapping of str to float
+        Properties set after loading (checked like ``--set``).
+
+    Returns
+    -------
+    pyjsb_highalpha.sim.result.Result
+        A diverged run is returned too, with ``status == "diverged"``
+        (:func:`sweep_recovery_time` counts it as failed).
     """
-    from pyjsb_highalpha import Simulation
+    from pyjsb_highalpha.sim.runner import Simulation
 
     return Simulation.from_script(script, set=dict(overrides)).run()
 
@@ -317,21 +585,77 @@ def _caption(template: str, values: Mapping) -> str:
     return _SafeFormatter().vformat(template, (), dict(values))
 
 
-def _progress(i: int, n: int, label: str, stream) -> None:
-    if stream is None:
-        return
-    width = 24
-    done = int(width * i / n) if n else width
-    bar = "#" * done + "." * (width - done)
-    end = "\n" if (i == n or not getattr(stream, "isatty", lambda: False)()) else ""
-    stream.write(f"\r[{bar}] {i}/{n} {label}"[:120] + end)
-    stream.flush()
+def _fmt_values(vals: Sequence[float]) -> str:
+    return ", ".join(f"{v:g}" for v in vals)
+
+
+def describe_failures(values: Sequence[float], failed: Sequence[bool], name: str = "Cn0", *,
+                      errors: Sequence[bool] | None = None) -> str:
+    """Say in words at which swept values a variant fails, from the rows themselves.
+
+    A trailing run of two or more failing values is "from X on"; other
+    failing values are listed; runs that failed (diverged, raised) are named
+    separately.
+
+    Parameters
+    ----------
+    values : sequence of float
+        Swept values, increasing.
+    failed : sequence of bool
+        Whether the run at each value completed without recovering.
+    name : str
+        Name of the swept value.
+    errors : sequence of bool, optional
+        Whether the run at each value failed (counted neither as recovered nor as failing to recover).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> v = [0.0, 0.03, 0.06, 0.09, 0.12, 0.15]
+    >>> describe_failures(v, [0, 1, 0, 0, 1, 1])
+    'fails at Cn0 = 0.03 and from Cn0 = 0.12 on (3 of 6 values)'
+    >>> describe_failures(v, [0] * 6)
+    'no failure in the range Cn0 = 0 to 0.15'
+    """
+    vals = [float(v) for v in values]
+    bad = [bool(f) for f in failed]
+    err = [bool(e) for e in (errors or [False] * len(vals))]
+    if not (len(vals) == len(bad) == len(err)):
+        raise InputError("describe_failures: values, failed and errors differ in length")
+    done = [(v, b) for v, b, e in zip(vals, bad, err) if not e]
+    tail = []
+    for v, b in reversed(done):
+        if not b:
+            break
+        tail.insert(0, v)
+    if len(tail) < 2:
+        tail = []
+    isolated = [v for v, b in done if b and v not in tail]
+    parts = []
+    if isolated:
+        parts.append(f"at {name} = {_fmt_values(isolated)}")
+    if tail:
+        parts.append(f"from {name} = {tail[0]:g} on")
+    n_fail = len(isolated) + len(tail)
+    if parts:
+        text = f"fails {' and '.join(parts)} ({n_fail} of {len(vals)} values)"
+    elif vals:
+        text = f"no failure in the range {name} = {min(vals):g} to {max(vals):g}"
+    else:
+        text = "no values"
+    bad_runs = [v for v, e in zip(vals, err) if e]
+    if bad_runs:
+        text += f"; the run failed (diverged or raised) at {name} = {_fmt_values(bad_runs)}"
+    return text
 
 
 def sweep_recovery_time(script, values: Sequence[float], variants, *, prop: str = CN0,
                         runner: Runner | None = None, recovery_start_s: float | None = None,
                         overrides: Mapping[str, float] | None = None, progress=STDERR,
-                        root: Path = ROOT, csv_dir: Path | None = None) -> SweepResult:
+                        root=None, csv_dir: Path | None = None) -> SweepResult:
     """Time to recover for each value of ``prop`` and each variant.
 
     Parameters
@@ -352,25 +676,34 @@ def sweep_recovery_time(script, values: Sequence[float], variants, *, prop: str 
     overrides : mapping, optional
         Properties set in every run.
     progress : file or None
-        Progress bar stream (stderr by default; ``None`` for silence).
+        Progress bar stream (:class:`pyjsb_highalpha.core.progress.Progress`;
+        the default standard error shows it on a terminal only, an explicit
+        stream always; ``None`` for silence).
+    root : path-like, optional
+        JSBSim root whose ``scripts/`` holds the script (default: the package's).
     csv_dir : path, optional
         Write each run's record there (when the source has ``to_csv``).
 
     Returns
     -------
     SweepResult
-        A run that raises is recorded with its one-line error and the sweep goes on.
+        Times to recover from the recovery action, measured from each run in
+        memory.  A run that raises is recorded with its one-line error and the
+        sweep goes on.
     """
     runner = runner or default_runner
-    path = find_script(script, root)
+    path = find_script(script, resolve_root(root))
     t_rec = recovery_start_s if recovery_start_s is not None else recovery_start_from_script(path)
     vals = [float(v) for v in values]
     if not vals:
         raise InputError("sweep: no values to sweep")
     jobs = [(label, ov, v) for label, ov in variants for v in vals]
     rows = []
+    bar = None
+    if progress is not None:
+        bar = Progress(len(jobs), f"sweep {prop}", unit="cases", stream=progress,
+                       enabled=None if progress is STDERR else True, updates=len(jobs))
     for i, (label, ov, v) in enumerate(jobs):
-        _progress(i, len(jobs), f"{prop} = {v:g} {label}", progress)
         row = dict(variant=label, value=v, recovered=False, time_to_recover_s=None, spin_rate_deg_s=None,
                    final_state="", error="")
         try:
@@ -388,49 +721,47 @@ def sweep_recovery_time(script, values: Sequence[float], variants, *, prop: str 
         except Exception as exc:                       # a failing case must not end the sweep
             row["error"] = " ".join(f"{type(exc).__name__}: {exc}".split())[:300]
         rows.append(row)
-    _progress(len(jobs), len(jobs), "done", progress)
-    return SweepResult(prop, rows)
+        if bar is not None:
+            bar.update(i + 1)
+    if bar is not None:
+        bar.close()
+    return SweepResult(prop, rows, t_rec)
 
 
 def plot_sweep(sweep: SweepResult, out=None, *, title: str | None = None, xlabel: str = "$C_{n0}$",
                record_s: float | None = None):
-    """Time to recover against the swept value, one curve per variant; failures marked with x."""
-    import matplotlib
+    """Deprecated: use :meth:`SweepResult.plot` (:func:`pyjsb_highalpha.io.plots.sweep.plot_sweep`).
 
-    from pyjsb_highalpha.io.plots._all import _LINE_STYLES, _STYLE
+    Parameters
+    ----------
+    sweep : SweepResult
+        The sweep.
+    out : str or pathlib.Path, optional
+        Image file.
+    title : str, optional
+        Title.
+    xlabel : str
+        Label of the swept value.
+    record_s : float, optional
+        Height of the "not recovered" marks, s.
 
-    with matplotlib.rc_context(_STYLE):
-        from matplotlib.figure import Figure
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    warnings.warn("pyjsb_highalpha.apps.reproduce.plot_sweep is deprecated; use SweepResult.plot()",
+                  DeprecationWarning, stacklevel=2)
+    return sweep.plot(out, title=title, xlabel=xlabel, top_s=record_s)
 
-        fig = Figure(figsize=(5.5, 3.8), dpi=120)
-        ax = fig.add_subplot()
-        ymax = 1.0
-        curves = {v: sweep.curve(v) for v in sweep.variants()}
-        for x, y in curves.values():
-            if np.any(np.isfinite(y)):
-                ymax = max(ymax, float(np.nanmax(y)))
-        top = record_s if record_s is not None else 1.15 * ymax
-        for j, (label, (x, y)) in enumerate(curves.items()):
-            color, ls = _LINE_STYLES[j % len(_LINE_STYLES)]
-            ax.plot(x, y, color=color, ls=ls, marker="o", ms=4, label=label)
-            err = np.array([bool(r["error"]) for r in sweep.rows if r["variant"] == label])
-            fail = ~np.isfinite(y) & ~err
-            if np.any(fail):
-                ax.plot(x[fail], np.full(int(fail.sum()), top), color=color, ls="none", marker="x", ms=7,
-                        label=f"{label}: not recovered")
-            if np.any(err):
-                ax.plot(x[err], np.full(int(err.sum()), top), color=color, ls="none", marker="s", ms=6,
-                        mfc="none", label=f"{label}: run failed")
-        ax.set_xlabel(xlabel)
-        ax.set_ylabel("time to recover, s")
-        ax.set_ylim(bottom=0)
-        ax.legend(loc="best")
-        if title:
-            ax.set_title(title)
-        fig.tight_layout()
-        if out is not None:
-            fig.savefig(out)
-    return fig
+
+def _cell(v) -> str:
+    if v is None:
+        return "n/a"
+    if isinstance(v, bool):
+        return str(v)
+    if isinstance(v, float):
+        return "n/a" if math.isnan(v) else f"{v:.4g}"
+    return str(v)
 
 
 def _metrics_table(metrics: Mapping[str, FlightMetrics], names: Sequence[str]) -> str:
@@ -439,153 +770,229 @@ def _metrics_table(metrics: Mapping[str, FlightMetrics], names: Sequence[str]) -
     labels = list(metrics)
     lines = ["| metric | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]
     for n in names:
-        cells = []
-        for lab in labels:
-            v = getattr(metrics[lab], n)
-            cells.append("n/a" if v is None else (f"{v:.4g}" if isinstance(v, float) else str(v)))
-        lines.append(f"| {n} | " + " | ".join(cells) + " |")
+        lines.append(f"| {n} | " + " | ".join(_cell(getattr(metrics[lab], n)) for lab in labels) + " |")
     return "\n".join(lines)
 
 
+def _write_run(res, path: Path) -> Path:
+    """Write a run's record: the result's own ``to_csv``, or the table through the one CSV writer."""
+    if hasattr(res, "to_csv"):
+        return res.to_csv(path) or path
+    from pyjsb_highalpha.core.csvio import write_csv
+
+    return write_csv(path, load_table(res))
+
+
+def _run_one(runner, path, overrides, fig_id):
+    try:
+        return runner(path, overrides)
+    except (HighAlphaError, KeyboardInterrupt):
+        raise
+    except Exception as exc:                   # JSBSim errors (trim failure, ...): one line
+        msg = " ".join(str(exc).split())
+        raise HighAlphaError(f"{fig_id}: running {path.name} failed: {type(exc).__name__}: {msg}") from None
+
+
+def _letter(i: int) -> str:
+    return "abcdefghijklmnopqrstuvwxyz"[i]
+
+
 def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None, progress=STDERR,
-               root: Path = ROOT, sweep_values: Sequence[float] | None = None, echo=None) -> FigureOutput:
-    """Run one registered figure: image, caption (``.md``) and CSV records in ``out_dir``.
+               root=None, sweep_values: Sequence[float] | None = None, echo=None) -> FigureOutput:
+    """Run one registered figure: image(s), caption (``.md``) and CSV records in ``out_dir``.
 
     Parameters
     ----------
     spec : FigureSpec or str
         The figure or its id in :data:`FIGURES`.
     out_dir : path
-        Created if needed.
+        Output folder (created if needed).
     runner : callable, optional
         See :func:`default_runner`.
     progress : file or None
         Progress stream of sweeps.
-    root : path
-        JSBSim root whose ``scripts/`` holds the script.
+    root : path-like, optional
+        JSBSim root whose ``scripts/`` holds the script (default: the package's).
     sweep_values : sequence of float, optional
         Replace the figure's sweep values (quicker previews).
     echo : file, optional
         Where to print the metrics text (``format_metrics``).
+
+    Returns
+    -------
+    FigureOutput
     """
-    from pyjsb_highalpha.io.plots._all import plot_compare, plot_time_history, plot_trajectory_3d
+    from pyjsb_highalpha.io.plots import plot_compare, plot_time_history, plot_trajectory_3d
 
     if isinstance(spec, str):
         if spec not in FIGURES:
             raise InputError(f"unknown figure {spec!r} (registered: {', '.join(FIGURES)})")
         spec = FIGURES[spec]
+    root = resolve_root(root)
     runner = runner or default_runner
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    path = find_script(spec.script, root)
-    t_rec = spec.recovery_start_s if spec.recovery_start_s is not None else recovery_start_from_script(path)
-    image = out_dir / f"{spec.id}.png"
     metrics: dict[str, FlightMetrics] = {}
     csvs: list[Path] = []
+    images: list[Path] = []
+    figs: list = []
     sweep = None
-    values: dict = {}
-    if spec.kind == "sweep":
-        sweep = sweep_recovery_time(path, sweep_values if sweep_values is not None else spec.sweep_values,
-                                    spec.variants, prop=spec.sweep_property, runner=runner,
-                                    recovery_start_s=t_rec, overrides=spec.overrides, progress=progress,
-                                    root=root)
-        plot_sweep(sweep, image, title=spec.title)
-        sweep_csv = out_dir / f"{spec.id}-sweep.csv"
-        sweep.to_csv(sweep_csv)
-        csvs.append(sweep_csv)
-        labels = sweep.variants()
-        fails = [sweep.first_failure(v) for v in labels]
-        values.update(values=", ".join(f"{v:g}" for v in sorted({r["value"] for r in sweep.rows})),
-                      cn0_fail=_none_or(fails[0], "none in the range"),
-                      cn0_fail_rocking=_none_or(fails[1] if len(fails) > 1 else None, "none in the range"),
-                      hold_s=NormalBand().hold_s)
-        table = "| variant | value | recovered | time to recover, s | error |\n|---|---|---|---|---|\n" + "\n".join(
-            f"| {r['variant']} | {r['value']:g} | {r['recovered']} | "
-            f"{'n/a' if r['time_to_recover_s'] is None else format(r['time_to_recover_s'], '.2f')} | {r['error']} |"
-            for r in sweep.rows)
-    else:
-        runs = spec.variants if spec.kind == "compare" else (("run", {}),)
-        sources = []
-        for label, ov in runs:
-            try:
-                res = runner(path, {**spec.overrides, **_resolve(ov, t_rec, spec.id)})
-            except (HighAlphaError, KeyboardInterrupt):
-                raise
-            except Exception as exc:                   # JSBSim errors (trim failure, ...): one line
-                msg = " ".join(str(exc).split())
-                raise HighAlphaError(f"{spec.id}: running {path.name} failed: {type(exc).__name__}: {msg}") from None
-            tab = load_table(res)
-            m = flight_metrics(tab, recovery_start_s=t_rec)
+    values: dict = {"id": spec.id, "markers_every_s": spec.markers_every_s}
+    if spec.kind == "tracks":
+        paths = [find_script(s, root) for _, s, _ in spec.runs]
+        t_rec = None
+        for i, ((label, _, every), path) in enumerate(zip(spec.runs, paths)):
+            t_run = recovery_start_from_script(path)
+            res = _run_one(runner, path, dict(spec.overrides), spec.id)
+            m = flight_metrics(res, recovery_start_s=t_run)
             if _diverged(res):
                 m.notes.append(f"run stopped early: {_diverged(res)}")
             metrics[label] = m
-            sources.append(tab)
-            csv_path = out_dir / (f"{spec.id}.csv" if len(runs) == 1 else f"{spec.id}-{label.replace(' ', '-')}.csv")
-            _write_table(tab, csv_path)
-            csvs.append(csv_path)
+            csvs.append(_write_run(res, out_dir / f"{spec.id}{_letter(i)}-{path.stem}.csv"))
+            img = out_dir / f"{spec.id}{_letter(i)}.png"
+            figs.append(plot_trajectory_3d(res, img, markers_every_s=every,
+                                           title=f"({_letter(i)}) {path.stem}: {label}, marker every {every:g} s"))
+            images.append(img)
+            values.update({_letter(i): m, f"{_letter(i)}_name": path.stem, f"{_letter(i)}_markers": every})
             if echo is not None:
-                print(format_metrics(m, title=f"{spec.id} {label} ({path.name})"), file=echo)
-        if spec.kind == "trajectory":
-            plot_trajectory_3d(sources[0], image, title=spec.title)
-        elif spec.kind == "compare":
-            plot_compare(sources, image, labels=list(metrics), title=spec.title, layout=spec.layout)
-        else:
-            plot_time_history(sources[0], layout=spec.layout, out=image, title=spec.title)
-        first = next(iter(metrics.values()))
-        values.update(first.to_dict())
-        values["ttr_by_variant"] = "; ".join(
-            f"{lab}: {'not recovered' if m.time_to_recover_s is None else f'{m.time_to_recover_s:.1f} s'}"
-            for lab, m in metrics.items())
+                print(format_metrics(m, title=f"{spec.id}{_letter(i)} {label} ({path.name})"), file=echo)
+        values.update(metrics[spec.runs[0][0]].to_dict())
         table = _metrics_table(metrics, spec.metrics)
+        script_text = ", ".join(f"`{p.relative_to(root / 'scripts') if p.is_relative_to(root / 'scripts') else p.name}`"
+                                for p in paths)
+        rec_text = "; ".join(f"{lab}: {_cell(m.recovery_start_s)} s" for lab, m in metrics.items())
+    else:
+        path = find_script(spec.script, root)
+        t_rec = spec.recovery_start_s if spec.recovery_start_s is not None else recovery_start_from_script(path)
+        script_text = f"`{path.name}`"
+        rec_text = "n/a" if t_rec is None else f"{t_rec:g} s"
+        image = out_dir / f"{spec.id}.png"
+        images.append(image)
+        values["recovery_start_s"] = t_rec
+        values["rocking_time_s"] = _declared(path, "systems/pilot/rocking-time-s")
+        if spec.kind == "sweep":
+            sweep = sweep_recovery_time(path, sweep_values if sweep_values is not None else spec.sweep_values,
+                                        spec.variants, prop=spec.sweep_property, runner=runner,
+                                        recovery_start_s=t_rec, overrides=spec.overrides, progress=progress,
+                                        root=root)
+            figs.append(sweep.plot(image, title=spec.title))
+            csvs.append(sweep.to_csv(out_dir / f"{spec.id}-sweep.csv"))
+            name = "Cn0" if spec.sweep_property == CN0 else spec.sweep_property
+            values.update(values=_fmt_values(sorted({r["value"] for r in sweep.rows})), hold_s=NormalBand().hold_s)
+            for j, lab in enumerate(sweep.variants()):
+                values[f"fail_{j}"] = sweep.describe(lab, name)
+            table = ("| variant | value | recovered | time to recover from the recovery action, s | error |\n"
+                     "|---|---|---|---|---|\n" + "\n".join(
+                         f"| {r['variant']} | {r['value']:g} | {r['recovered']} | "
+                         f"{'n/a' if r['time_to_recover_s'] is None else format(r['time_to_recover_s'], '.2f')} | "
+                         f"{r['error']} |" for r in sweep.rows))
+        else:
+            runs = spec.variants if spec.kind == "compare" else (("run", {}),)
+            results = []
+            for i, (label, ov) in enumerate(runs):
+                res = _run_one(runner, path, {**spec.overrides, **_resolve(ov, t_rec, spec.id)}, spec.id)
+                m = flight_metrics(res, recovery_start_s=t_rec)
+                if _diverged(res):
+                    m.notes.append(f"run stopped early: {_diverged(res)}")
+                metrics[label] = m
+                results.append(res)
+                values[_letter(i)] = m
+                name = f"{spec.id}.csv" if len(runs) == 1 else f"{spec.id}-{label.replace(' ', '-')}.csv"
+                csvs.append(_write_run(res, out_dir / name))
+                if echo is not None:
+                    print(format_metrics(m, title=f"{spec.id} {label} ({path.name})"), file=echo)
+            if spec.kind == "trajectory":
+                figs.append(plot_trajectory_3d(results[0], image, markers_every_s=spec.markers_every_s,
+                                               title=spec.title))
+            elif spec.kind == "compare":
+                figs.append(plot_compare(results, image, labels=list(metrics), title=spec.title, layout=spec.layout))
+            else:
+                figs.append(plot_time_history(results[0], layout=spec.layout, out=image,
+                                              title=f"{spec.title}: time histories" if spec.track else spec.title))
+                if spec.track:
+                    track = out_dir / f"{spec.id}-track.png"
+                    figs.append(plot_trajectory_3d(
+                        results[0], track, markers_every_s=spec.markers_every_s,
+                        title=f"{spec.title}: 3-D track, a marker every {spec.markers_every_s:g} s"))
+                    images.append(track)
+            first = next(iter(metrics.values()))
+            values = {**values, **first.to_dict()}
+            values["ttr_by_variant"] = "; ".join(
+                f"{lab}: {'not recovered within the record' if m.time_to_recover_s is None else f'{m.time_to_recover_s:.1f} s'}"
+                for lab, m in metrics.items())
+            table = _metrics_table(metrics, spec.metrics)
     caption = _caption(spec.caption, values)
     for lab, m in metrics.items():
         caption += "".join(f" ({lab}: {n}.)" for n in m.notes if n.startswith("run stopped"))
     over = ", ".join(f"{k} = {v:g}" for k, v in spec.overrides.items()) or "none"
-    text = (f"# {spec.id}: {spec.title}\n\n{caption}\n\n{table}\n\n"
-            f"Script: `{path.name}`; overrides: {over}; recovery start: "
-            f"{'n/a' if t_rec is None else f'{t_rec:g} s'}.\n")
+    pics = "\n\n".join(f"![{p.stem}]({p.name})" for p in images)
+    text = (f"# {spec.id}: {spec.title}\n\n{pics}\n\n{caption}\n\n{table}\n\n"
+            f"Script{'s' if spec.kind == 'tracks' else ''}: {script_text}; overrides: {over}; "
+            f"recovery action (times to recover are measured from it): {rec_text}.\n")
     cap_file = out_dir / f"{spec.id}.md"
-    cap_file.write_text(text)
-    return FigureOutput(spec.id, image, cap_file, caption, metrics, csvs, sweep)
+    _write_text(cap_file, text)
+    return FigureOutput(spec.id, images, cap_file, caption, metrics, csvs, sweep, figs)
 
 
-def _none_or(v, text):
-    return text if v is None else f"{v:g}"
+def _declared(path: Path, prop: str) -> float | None:
+    """The value ``path`` declares for ``prop`` in a ``<property value=...>``, or None."""
+    import xml.etree.ElementTree as ET
+
+    for p in ET.parse(path).getroot().iter("property"):
+        if (p.text or "").strip() == prop:
+            try:
+                return float(p.get("value", "nan"))
+            except ValueError:
+                return None
+    return None
 
 
-def _write_table(tab: Mapping[str, np.ndarray], path: Path) -> None:
-    names = list(tab)
-    np.savetxt(path, np.column_stack([tab[n] for n in names]), delimiter=",", header=",".join(names),
-               comments="", fmt="%.10g")
+def _write_text(path: Path, text: str) -> None:
+    import os
+    import tempfile
+
+    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
 
 
 def reproduce(figures: Sequence[str], out_dir, *, runner: Runner | None = None, progress=STDERR,
-              root: Path = ROOT, echo=None) -> list[FigureOutput]:
-    """Run several figures (``["all"]`` for every registered one), collecting outputs."""
+              root=None, echo=None) -> list[FigureOutput]:
+    """Run several figures (``["all"]`` for every registered one), collecting outputs.
+
+    Parameters
+    ----------
+    figures : sequence of str
+        Figure ids, or ``["all"]``.
+    out_dir : path
+        Output folder.
+    runner : callable, optional
+        See :func:`default_runner`.
+    progress : file or None
+        Progress stream of sweeps.
+    root : path-like, optional
+        JSBSim root (default: the package's).
+    echo : file, optional
+        Where to print the metrics text.
+
+    Returns
+    -------
+    list of FigureOutput
+
+    Raises
+    ------
+    InputError
+        An unknown figure id (checked before anything runs).
+    """
     ids = list(FIGURES) if list(figures) == ["all"] else list(figures)
     unknown = [f for f in ids if f not in FIGURES]
     if unknown:
         raise InputError(f"unknown figure(s) {', '.join(unknown)} (registered: {', '.join(FIGURES)})")
     return [run_figure(f, out_dir, runner=runner, progress=progress, root=root, echo=echo) for f in ids]
-
-
-# --------------------------------------------------------------------------- CLI
-def add_arguments(parser) -> None:
-    """Arguments of ``pyjsb-highalpha reproduce``."""
-    parser.add_argument("figures", nargs="*", default=["all"], metavar="FIGURE",
-                        help=f"figure ids ({', '.join(FIGURES)}) or 'all' (default)")
-    parser.add_argument("--out", default="figures", metavar="DIR", help="output folder (default: figures)")
-    parser.add_argument("--list", action="store_true", help="list the registered figures and exit")
-
-
-def command(args) -> int:
-    """Run ``pyjsb-highalpha reproduce``."""
-    if args.list:
-        for f in FIGURES.values():
-            print(f"{f.id:7s} {f.kind:13s} {f.script:12s} {f.title}")
-        return 0
-    outs = reproduce(args.figures or ["all"], args.out, echo=sys.stdout)
-    for o in outs:
-        print(f"{o.id}: {o.image} ({o.caption_file.name})")
-        print(f"  {o.caption}")
-    return 0

@@ -4,38 +4,40 @@ Each flight is a JSBSim run script (``scripts/training/tdNN_*.xml``) with a
 one-paragraph ``<description>``: a spin or deep-stall entry followed by a
 pilot's mistake or by the correct recovery (see ``scripts/training/README.md``
 for the table of flights and their measured outcomes).  This module regenerates
-the recorded time histories with one command::
+the recorded time histories; the command line is
+:mod:`pyjsb_highalpha.cli.training`::
 
-    python -m pyjsb_highalpha.apps.training [--out DIR] [--force] [--only PATTERN]
+    pyjsb-highalpha training [--out DIR] [--force] [--only PATTERN] [--root DIR]
 
-* every script runs through :class:`pyjsb_highalpha.Simulation` with the
+* every script runs through :class:`pyjsb_highalpha.sim.runner.Simulation` with the
   default hooks (unsteady aerodynamics, yaw asymmetry, chute), and its record
   is written to ``DIR/<script stem>.csv`` (default ``training-data/`` in the
   current directory);
 * a progress line is printed per flight;
 * resumable: a flight whose CSV is newer than its script is skipped unless
-  ``--force``;
+  ``force`` (its metrics are then read back from that CSV, the only case
+  where a CSV is read);
 * a failing flight (load error, divergence) is reported on one line and
-  skipped, the others still run; the exit status is 1 if any failed;
-* at the end, a metrics table (:func:`pyjsb_highalpha.analysis.metrics.flight_metrics`,
-  with the recovery time the script declares in
-  ``systems/pilot/recovery-start-s``) is printed and written to
-  ``DIR/metrics.csv``.
+  skipped, the others still run;
+* the metrics of each flight (:func:`pyjsb_highalpha.analysis.metrics.flight_metrics`,
+  with the recovery time the script declares in ``systems/pilot/recovery-start-s``;
+  times to recover are measured from it) are computed from the run in memory;
+  :class:`TrainingReport` is their table (``metrics.csv``).
 """
 from __future__ import annotations
 
-import argparse
 import fnmatch
-import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence
 
-from pyjsb_highalpha.core.progress import STDERR
+import numpy as np
+
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError
-from pyjsb_highalpha.core.paths import ROOT
+from pyjsb_highalpha.core.paths import resolve_root
+from pyjsb_highalpha.core.progress import STDERR
 from pyjsb_highalpha.core.properties import declare
+from pyjsb_highalpha.core.results import TableResult
 
 __all__ = [
     "SPRS_MODE",
@@ -49,9 +51,6 @@ __all__ = [
     "training_scripts",
     "run_training",
     "format_table",
-    "add_arguments",
-    "command",
-    "main",
 ]
 
 #: folder of the training flights (relative to the JSBSim root)
@@ -87,8 +86,9 @@ class FlightRun:
 
     Attributes
     ----------
-    script : Path
-    csv : Path
+    script : pathlib.Path
+        The flight's script.
+    csv : pathlib.Path
         Where its record is (or would be) written.
     status : str
         ``"ran"``, ``"skipped"`` (CSV up to date), ``"diverged"`` or ``"failed"``.
@@ -97,7 +97,8 @@ class FlightRun:
     wall_s : float
         Wall-clock time of the run, s (0 when skipped).
     metrics : FlightMetrics or None
-        Measured from the CSV (also for skipped flights), ``None`` if unavailable.
+        Measured from the run in memory (from the up-to-date CSV for a skipped
+        flight), ``None`` if unavailable.
     """
 
     script: Path
@@ -109,45 +110,77 @@ class FlightRun:
 
 
 @dataclass
-class TrainingReport:
-    """All flights of one :func:`run_training` call."""
+class TrainingReport(TableResult):
+    """All flights of one :func:`run_training` call; its table has one row per flight.
+
+    Attributes
+    ----------
+    out : pathlib.Path
+        The output folder.
+    flights : list of FlightRun
+        The flights, in script order.
+    """
 
     out: Path
     flights: list = field(default_factory=list)
 
     @property
     def failed(self) -> list:
+        """The flights that failed or diverged."""
         return [f for f in self.flights if f.status in ("failed", "diverged")]
 
-    def to_pandas(self):
-        """One row per flight: script, status, error and the metrics fields."""
-        import pandas as pd
+    def as_dict(self) -> dict[str, np.ndarray]:
+        """One row per flight: ``flight``, ``status``, ``error``, ``wall_s`` and the metrics fields
+        (empty cells where a flight has no metrics).
 
-        rows = []
+        Returns
+        -------
+        dict of str to numpy.ndarray
+        """
+        from pyjsb_highalpha.analysis.metrics import FlightMetrics
+
+        names = list(FlightMetrics.__dataclass_fields__)
+        cols: dict[str, list] = {"flight": [], "status": [], "error": [], "wall_s": []}
+        cols.update({n: [] for n in names})
         for f in self.flights:
-            row = {"flight": f.script.stem, "status": f.status, "error": f.error, "wall_s": f.wall_s}
-            if f.metrics is not None:
-                row.update(f.metrics.to_dict())
-            rows.append(row)
-        return pd.DataFrame(rows)
+            cols["flight"].append(f.script.stem)
+            cols["status"].append(f.status)
+            cols["error"].append(f.error)
+            cols["wall_s"].append(float(f.wall_s))
+            d = f.metrics.to_dict() if f.metrics is not None else {}
+            for n in names:
+                cols[n].append(d.get(n))
+        out = {}
+        for k, v in cols.items():
+            if all(isinstance(x, (float, int)) and not isinstance(x, bool) for x in v):
+                out[k] = np.array(v, dtype=float)
+            else:
+                a = np.empty(len(v), dtype=object)
+                a[:] = v
+                out[k] = a
+        return out
 
-    def to_csv(self, path) -> Path:
-        path = Path(path)
-        self.to_pandas().to_csv(path, index=False)
-        return path
 
-
-def training_scripts(root=ROOT, only: str | None = None) -> list[Path]:
+def training_scripts(root=None, only: str | None = None) -> list[Path]:
     """The training scripts under ``root/scripts/training``, sorted by name.
 
     Parameters
     ----------
-    root : path-like
-        JSBSim root.
+    root : path-like, optional
+        JSBSim root (default: the package's).
     only : str, optional
         Shell pattern on the file stem (e.g. ``"td0[1-3]*"``).
+
+    Returns
+    -------
+    list of pathlib.Path
+
+    Raises
+    ------
+    InputError
+        No training folder, or no script matches ``only``.
     """
-    folder = Path(root) / TRAINING_DIR
+    folder = resolve_root(root) / TRAINING_DIR
     if not folder.is_dir():
         raise InputError(f"no training folder {folder}")
     paths = sorted(folder.glob("*.xml"))
@@ -158,17 +191,13 @@ def training_scripts(root=ROOT, only: str | None = None) -> list[Path]:
     return paths
 
 
-def _metrics(csv_path: Path, script: Path):
-    try:
-        from pyjsb_highalpha.analysis.metrics import flight_metrics
-    except ImportError:                                  # metrics module not installed
-        return None
-    from pyjsb_highalpha.apps.reproduce import recovery_start_from_script
+def _metrics(source, script: Path):
+    from pyjsb_highalpha.analysis.metrics import flight_metrics, recovery_start_from_script
 
-    return flight_metrics(csv_path, recovery_start_s=recovery_start_from_script(script))
+    return flight_metrics(source, recovery_start_s=recovery_start_from_script(script))
 
 
-def run_training(out=DEFAULT_OUT, *, root=ROOT, force: bool = False, only: str | None = None,
+def run_training(out=DEFAULT_OUT, *, root=None, force: bool = False, only: str | None = None,
                  stream=STDERR, hooks="default") -> TrainingReport:
     """Run the training flights and write their CSVs.
 
@@ -176,8 +205,8 @@ def run_training(out=DEFAULT_OUT, *, root=ROOT, force: bool = False, only: str |
     ----------
     out : path-like
         Output folder (created).
-    root : path-like
-        JSBSim root holding ``scripts/training``.
+    root : path-like, optional
+        JSBSim root holding ``scripts/training`` (default: the package's).
     force : bool
         Rerun flights whose CSV is newer than the script.
     only : str, optional
@@ -190,9 +219,11 @@ def run_training(out=DEFAULT_OUT, *, root=ROOT, force: bool = False, only: str |
     Returns
     -------
     TrainingReport
+        Metrics computed from each run in memory.
     """
     from pyjsb_highalpha.sim.runner import Simulation
 
+    root = resolve_root(root)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     scripts = training_scripts(root, only)
@@ -201,6 +232,7 @@ def run_training(out=DEFAULT_OUT, *, root=ROOT, force: bool = False, only: str |
     for i, script in enumerate(scripts, 1):
         dest = out / f"{script.stem}.csv"
         label = f"[{i}/{n}] {script.stem}"
+        res = None
         if not force and dest.is_file() and dest.stat().st_mtime > script.stat().st_mtime:
             run = FlightRun(script, dest, "skipped")
             _say(stream, f"{label}: up to date ({dest}), skipped")
@@ -215,14 +247,17 @@ def run_training(out=DEFAULT_OUT, *, root=ROOT, force: bool = False, only: str |
                 status, err = "failed", " ".join(str(exc).split())
             except Exception as exc:                     # a failing case must not end the database
                 status, err = "failed", " ".join(f"{type(exc).__name__}: {exc}".split())
+            if status == "failed":
+                res = None
             run = FlightRun(script, dest, status, err, time.perf_counter() - t0)
             if status == "ran":
                 _say(stream, f"{label}: {res.time[-1]:.1f} s simulated in {run.wall_s:.1f} s -> {dest}")
             else:
                 _say(stream, f"{label}: {status}: {err}")
-        if run.status in ("ran", "skipped", "diverged") and dest.is_file():
+        source = res if res is not None else (dest if run.status == "skipped" else None)
+        if source is not None:
             try:
-                run.metrics = _metrics(dest, script)
+                run.metrics = _metrics(source, script)
             except HighAlphaError as exc:
                 run.error = run.error or f"metrics: {exc}"
         report.flights.append(run)
@@ -235,7 +270,20 @@ def _say(stream, text):
 
 
 def format_table(report: TrainingReport) -> str:
-    """Text table of the flights and their metrics (``-`` where not applicable)."""
+    """Text table of the flights and their metrics (``-`` where not applicable).
+
+    Times to recover are from each script's recovery action
+    (``systems/pilot/recovery-start-s``); ``no`` marks a flight not recovered.
+
+    Parameters
+    ----------
+    report : TrainingReport
+        The flights.
+
+    Returns
+    -------
+    str
+    """
     head = ["flight", "status"] + [h for h, _, _ in _TABLE]
     rows = []
     for f in report.flights:
@@ -249,39 +297,8 @@ def format_table(report: TrainingReport) -> str:
         rows.append(row)
     widths = [max(len(str(r[j])) for r in rows + [head]) for j in range(len(head))]
     line = lambda r: "  ".join(str(c).ljust(w) for c, w in zip(r, widths)).rstrip()
-    return "\n".join([line(head), line(["-" * w for w in widths])] + [line(r) for r in rows])
+    foot = ("t recover: from the recovery action each script declares (systems/pilot/recovery-start-s) to the "
+            "normal band then held; no = not recovered within the record")
+    return "\n".join([line(head), line(["-" * w for w in widths])] + [line(r) for r in rows] + [foot])
 
 
-# --------------------------------------------------------------------------- command line
-def add_arguments(p):
-    p.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output folder (default: training-data/)")
-    p.add_argument("--force", action="store_true", help="rerun flights whose CSV is newer than the script")
-    p.add_argument("--only", metavar="PATTERN", help="only flights whose name matches this shell pattern")
-    p.add_argument("--root", type=Path, default=ROOT, help="JSBSim root holding scripts/training")
-
-
-def command(args) -> int:
-    report = run_training(args.out, root=args.root, force=args.force, only=args.only)
-    print(format_table(report))
-    if any(f.metrics is not None for f in report.flights):
-        path = report.to_csv(Path(args.out) / "metrics.csv")
-        print(f"wrote {path}")
-    for f in report.failed:
-        print(f"pyjsb-highalpha training: {f.script.name}: {f.status}: {f.error}", file=sys.stderr)
-    return 1 if report.failed else 0
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m pyjsb_highalpha.apps.training",
-                                     description="regenerate the training database's recorded CSVs")
-    add_arguments(parser)
-    args = parser.parse_args(argv)
-    try:
-        return command(args)
-    except HighAlphaError as exc:
-        print(f"{parser.prog}: error: {exc}", file=sys.stderr)
-        return 2
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -13,11 +13,16 @@ import sys
 from pathlib import Path
 
 __all__ = ["Formatter", "add_set", "add_out", "add_plot", "add_root", "add_aircraft", "add_deprecated_alias",
-           "settings", "root", "out_path", "plot_path"]
+           "settings", "root", "out_path", "out_folder", "plot_path"]
 
 
 class Formatter(argparse.ArgumentDefaultsHelpFormatter):
-    """Help formatter of every sub-command: shows each option's default."""
+    """Help formatter of every sub-command: shows each option's default (not ``None`` or ``False``)."""
+
+    def _get_help_string(self, action):
+        if action.default in (None, False) or action.default is argparse.SUPPRESS:
+            return action.help
+        return super()._get_help_string(action)
 
 
 def add_set(p) -> None:
@@ -182,3 +187,20 @@ def plot_path(path, what="--plot"):
     from pyjsb_highalpha.core.outputs import plot_path as _pp
 
     return _pp(path, what=what)
+
+
+def out_folder(path, what="--out"):
+    """Check an output folder before computing (created later when absent; its parent must exist).
+
+    Parameters
+    ----------
+    path : path-like
+    what : str
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    from pyjsb_highalpha.core.outputs import check_folder
+
+    return check_folder(path, what=what)

@@ -1,2 +1,104 @@
-"""TEMPORARY shim (moves here from pyjsb_highalpha.analysis.identify)."""
-from pyjsb_highalpha.analysis.identify import add_arguments, command  # noqa: F401
+"""``pyjsb-highalpha identify``: fit unsteady-aerodynamics constants (:mod:`pyjsb_highalpha.analysis.identify`).
+
+::
+
+    pyjsb-highalpha identify RIG.csv [RIG.csv ...] --coef C [--model gk|lag] [--fit PAR ...]
+                             [--fix PAR=VALUE ...] [--confidence P] [--out FILE.csv] [--plot FILE.png]
+    pyjsb-highalpha identify --history FILE.csv --coef C --pt COL --static COL [--time-scale COL|VALUE] ...
+
+Harmonic fit: rig CSVs (``pyjsb-highalpha rig --out``), one per reduced
+frequency.  Time-history fit (``--history``): one CSV with a time column
+(``time-sec``, or ``simulation/sim-time-sec`` as ``pyjsb-highalpha run``
+writes), the coefficient, C_pt and C_st columns and the time scale.  Every
+file is read through the package's one CSV reader: a missing, binary or
+ragged file is a one-line error naming it (and the row).  An ill-conditioned
+fit prints a warning line on standard error.
+"""
+from __future__ import annotations
+
+import sys
+
+from pyjsb_highalpha.cli import common
+
+__all__ = ["add_arguments", "command"]
+
+
+def add_arguments(p) -> None:
+    """Arguments of ``identify``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+    """
+    from pyjsb_highalpha.analysis.identify import MODELS
+
+    p.add_argument("files", nargs="+", metavar="FILE",
+                   help="rig CSVs at several k (harmonic fit), or one time-history CSV with --history")
+    p.add_argument("--coef", required=True, help="coefficient column (Cm, CZ, ...)")
+    p.add_argument("--model", choices=sorted(MODELS), default="gk",
+                   help="frequency-response model of the harmonic fit (gk: p, b, tau, cadot; lag: p, a, tau1, tau2)")
+    p.add_argument("--fit", nargs="+", default=None, metavar="PAR",
+                   help="parameters to fit (None: all but cadot, less those given by --fix)")
+    p.add_argument("--fix", action="append", default=None, metavar="PAR=VALUE",
+                   help="hold a parameter at a value (repeatable)")
+    p.add_argument("--history", action="store_true",
+                   help="time-history fit of tau and gain: columns time-sec (or simulation/sim-time-sec), "
+                        "COEF, --pt COL, --static COL, --time-scale")
+    p.add_argument("--pt", default=None, metavar="COL", help="column of C_pt along the record (--history)")
+    p.add_argument("--static", default=None, metavar="COL", help="column of C_st along the record (--history)")
+    p.add_argument("--time-scale", default=None, metavar="COL|VALUE",
+                   help="column or value of cbar/(2V), s (--history; None: column time-scale-sec or "
+                        "aero/unsteady/time-scale-sec)")
+    p.add_argument("--confidence", type=float, default=0.95, help="level of the confidence intervals")
+    common.add_out(p, help="CSV of the estimates (parameter, estimate, stderr, ci_low, ci_high)")
+    common.add_plot(p, help="figure: data and fitted response (harmonic) or record, fit and residual (--history)")
+
+
+def command(args) -> int:
+    """Run ``identify``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+
+    Returns
+    -------
+    int
+        0 (also for an ill-conditioned fit, which is reported as a warning).
+    """
+    from pyjsb_highalpha.analysis import identify as ident
+    from pyjsb_highalpha.core.errors import InputError
+    from pyjsb_highalpha.core.settings import parse_set
+
+    out = common.out_path(args.out)
+    plot = common.plot_path(args.plot)
+    fixed = parse_set(args.fix, flag="--fix")
+    if not (0.0 < args.confidence < 1.0):
+        raise InputError(f"--confidence {args.confidence:g}: must be in (0, 1)")
+    if args.history:
+        if len(args.files) != 1:
+            raise InputError(f"--history takes exactly one CSV, got {len(args.files)}: {' '.join(args.files)}")
+        if not args.pt or not args.static:
+            raise InputError("--history needs --pt COL and --static COL (columns of C_pt and C_st)")
+        ident.check_parameters(ident.HISTORY_PARAMETERS, args.fit, fixed, fit_flag="--fit", fixed_flag="--fix")
+        d = ident.read_history_csv(args.files[0], args.coef, args.pt, args.static, args.time_scale)
+        res = ident.fit_time_history(d["time"], d["c"], d["c_pt"], d["c_st"], d["time_scale"], fit=args.fit,
+                                     fixed=fixed, confidence=args.confidence, fit_flag="--fit", fixed_flag="--fix",
+                                     name=args.coef)
+    else:
+        names = ident.MODELS[args.model]
+        ident.check_parameters(names, args.fit, fixed, fit_flag="--fit", fixed_flag="--fix",
+                               default_fit=[n for n in names if n != "cadot"])
+        res = ident.fit_rig_files(args.files, args.coef, model=args.model, fit=args.fit, fixed=fixed,
+                                  confidence=args.confidence, fit_flag="--fit", fixed_flag="--fix")
+    if out is not None:
+        res.to_csv(out)
+    if plot is not None:
+        res.plot(plot)
+    print(res.report(warn=False))
+    if res.ill_conditioned:
+        print(f"pyjsb-highalpha identify: {res.warning()}", file=sys.stderr)
+    for path in (out, plot):
+        if path is not None:
+            print(f"wrote {path}")
+    return 0

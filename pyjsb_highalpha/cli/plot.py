@@ -1,2 +1,72 @@
-"""TEMPORARY shim (moves here from pyjsb_highalpha.io.plots._all)."""
-from pyjsb_highalpha.io.plots._all import add_arguments, command  # noqa: F401
+"""``pyjsb-highalpha plot``: paper-style figures from recorded CSV files.
+
+``pyjsb-highalpha plot FILE.csv [FILE.csv ...] --layout
+paper|compact|compare|trajectory --out FILE.png``.  Several files are
+overlaid, one line style each.  The output is checked before any file is
+read (a folder, a missing folder or an ending matplotlib cannot write is a
+one-line error); ``.png`` is added when ``--out`` has no ending, and the
+file actually written is printed.  A missing column, or a NaN/inf cell in a
+plotted column, is a one-line error naming the file, row and column.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+__all__ = ["add_arguments", "command"]
+
+
+def add_arguments(p) -> None:
+    """Arguments of ``pyjsb-highalpha plot``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The sub-command's parser.
+    """
+    from pyjsb_highalpha.cli.common import add_out
+    from pyjsb_highalpha.io.plots.timehistory import LAYOUTS
+
+    p.add_argument("files", nargs="+", metavar="FILE.csv", help="recorded run(s); several are overlaid")
+    p.add_argument("--layout", default="paper", choices=[*LAYOUTS, "trajectory"], help="panel layout")
+    add_out(p, help="output image (PNG, PDF, SVG, ...; .png added when no ending; "
+                    "default: the first CSV with .LAYOUT.png)")
+    p.add_argument("--labels", nargs="+", metavar="NAME", help="legend names of the runs, one per file")
+    p.add_argument("--title", help="figure title")
+    p.add_argument("--markers-every-s", type=float, default=5.0, metavar="S",
+                   help="trajectory time-marker spacing, s")
+
+
+def command(args) -> int:
+    """Run ``pyjsb-highalpha plot``: check ``--out``, draw, write the figure, print its path.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments (see :func:`add_arguments`).
+
+    Returns
+    -------
+    int
+        0 (errors raise :class:`~pyjsb_highalpha.core.errors.HighAlphaError`).
+    """
+    from pyjsb_highalpha.cli.common import plot_path
+    from pyjsb_highalpha.core.errors import InputError
+
+    files = [Path(f) for f in args.files]
+    out = args.out if args.out is not None else files[0].with_suffix(f".{args.layout}.png")
+    out = plot_path(out, what="--out")               # before reading anything
+    if args.layout == "trajectory" and len(files) > 1:
+        raise InputError(f"--layout trajectory takes one CSV file, got {len(files)}")
+    if args.labels is not None and len(args.labels) != len(files):
+        raise InputError(f"--labels: {len(args.labels)} names for {len(files)} files")
+    if args.layout == "trajectory":
+        from pyjsb_highalpha.io.plots.trajectory import plot_trajectory_3d
+
+        plot_trajectory_3d(files[0], out, markers_every_s=args.markers_every_s, title=args.title)
+    else:
+        from pyjsb_highalpha.io.plots.timehistory import plot_time_history
+
+        plot_time_history(files if len(files) > 1 else files[0], layout=args.layout, out=out,
+                          labels=args.labels, title=args.title)
+    print(f"wrote {out}")
+    return 0

@@ -1,2 +1,106 @@
-"""TEMPORARY shim (moves here from pyjsb_highalpha.io.flightgear._all)."""
-from pyjsb_highalpha.io.flightgear._all import add_arguments, command  # noqa: F401
+"""``pyjsb-highalpha replay``: send a recorded CSV to FlightGear as FGNetFDM v24 packets.
+
+::
+
+    pyjsb-highalpha replay FILE.csv [--fg HOST:PORT] [--speed X] [--loop] [--fg-rate-hz HZ]
+                           [--aircraft NAME] [--root DIR] [--lef-as-flaps] [--out FILE.csv] [--quiet]
+
+Every input -- the ``--out`` file, ``--speed``, ``--fg-rate-hz``, the
+``--fg`` target, the aircraft and the whole CSV -- is checked before the first
+packet is sent; each problem is one line naming the option, file, row or
+column.  ``--rate`` is the deprecated spelling of ``--fg-rate-hz``.
+
+:func:`add_live_arguments` adds the FlightGear options of ``run``
+(``--fg``, ``--fg-rate-hz`` with ``--fg-rate`` as deprecated alias, ``--realtime``).
+"""
+from __future__ import annotations
+
+from pyjsb_highalpha.cli import common
+from pyjsb_highalpha.io.flightgear.target import DEFAULT_RATE_HZ, DEFAULT_TARGET
+
+__all__ = ["add_arguments", "command", "add_live_arguments"]
+
+_RECEIVER_HINT = "start FlightGear with --fdm=null --native-fdm=socket,in,30,,PORT,udp"
+
+
+def add_live_arguments(p) -> None:
+    """FlightGear options of ``run``: ``--fg HOST:PORT``, ``--fg-rate-hz HZ``, ``--realtime``.
+
+    ``--fg-rate`` stays as a deprecated alias of ``--fg-rate-hz``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The ``run`` parser.
+    """
+    g = p.add_argument_group("FlightGear live output")
+    g.add_argument("--fg", metavar="HOST:PORT", default=None,
+                   help=f"stream FGNetFDM v24 packets over UDP to FlightGear at HOST:PORT ({_RECEIVER_HINT})")
+    g.add_argument("--fg-rate-hz", metavar="HZ", type=float, default=DEFAULT_RATE_HZ, dest="fg_rate_hz",
+                   help="FlightGear packets per second of simulation time, Hz")
+    common.add_deprecated_alias(g, "--fg-rate", "--fg-rate-hz", "fg_rate_hz", type=float)
+    g.add_argument("--realtime", action="store_true",
+                   help="pace the run to the wall clock (true speed in FlightGear)")
+
+
+def add_arguments(p) -> None:
+    """Arguments of ``replay``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The ``replay`` parser.
+    """
+    p.add_argument("csv", metavar="FILE.csv", help="recorded run (CSV with JSBSim property columns)")
+    p.add_argument("--fg", metavar="HOST:PORT", default=DEFAULT_TARGET,
+                   help=f"FlightGear receiver; {_RECEIVER_HINT}")
+    p.add_argument("--speed", metavar="X", type=float, default=1.0,
+                   help="recorded seconds per wall second, > 0 (1 = real time, 0.5 = half speed)")
+    p.add_argument("--loop", action="store_true", help="replay over and over until interrupted (Ctrl-C)")
+    p.add_argument("--fg-rate-hz", metavar="HZ", type=float, default=None, dest="fg_rate_hz",
+                   help="at most HZ packets per wall second, Hz (rows are skipped); without it every row is sent")
+    common.add_deprecated_alias(p, "--rate", "--fg-rate-hz", "fg_rate_hz", type=float)
+    p.add_argument("--aircraft", metavar="NAME", default="f16ha",
+                   help="aircraft that flew the recording: its surface travel normalises the surfaces")
+    common.add_root(p)
+    p.add_argument("--lef-as-flaps", action="store_true",
+                   help="show the leading-edge flap in FlightGear's flap channel (FGNetFDM has no LEF field)")
+    common.add_out(p, help="CSV of the replay statistics (one row: packets, send errors, achieved speed, ...)")
+    p.add_argument("--quiet", action="store_true", help="print nothing on success")
+
+
+def command(args) -> int:
+    """Run ``replay``; print a one-line summary.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed :func:`add_arguments` options.
+
+    Returns
+    -------
+    int
+        0 (errors are raised as :class:`~pyjsb_highalpha.core.errors.HighAlphaError`).
+    """
+    from pyjsb_highalpha.aircraft import AircraftSpec
+    from pyjsb_highalpha.io.flightgear.replay import replay
+    from pyjsb_highalpha.io.flightgear.target import check_rate, check_speed, parse_target
+
+    out = common.out_path(args.out)                       # every check before the first packet
+    speed = check_speed(args.speed, "--speed")
+    rate = None if args.fg_rate_hz is None else check_rate(args.fg_rate_hz, "--fg-rate-hz")
+    host, port = parse_target(args.fg)
+    spec = AircraftSpec.load(args.aircraft, common.root(args))
+    stats = replay(args.csv, host, port, speed=speed, loop=args.loop, rate_hz=rate, aircraft=spec,
+                   lef_as_flaps=args.lef_as_flaps)
+    if out is not None:
+        stats.to_csv(out)
+    if not args.quiet:
+        err = f", {stats.send_errors} send errors ({stats.last_error})" if stats.send_errors else ""
+        stop = ", stopped by interrupt" if stats.interrupted else ""
+        print(f"replayed {stats.packets_sent} packets ({stats.rows} rows, {stats.loops} pass(es){stop}, "
+              f"{stats.sim_time_s:.2f} s recorded) of {stats.path} to {stats.host}:{stats.port} "
+              f"in {stats.wall_time_s:.2f} s, speed {stats.achieved_speed:.3f}{err}")
+        if out is not None:
+            print(f"wrote {out}")
+    return 0

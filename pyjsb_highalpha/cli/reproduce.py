@@ -1,2 +1,71 @@
-"""TEMPORARY shim (moves here from pyjsb_highalpha.apps.reproduce)."""
-from pyjsb_highalpha.apps.reproduce import add_arguments, command  # noqa: F401
+"""``pyjsb-highalpha reproduce``: regenerate the paper's figures from the scripts.
+
+Runs the registered figures (:data:`pyjsb_highalpha.apps.reproduce.FIGURES`),
+writes their images, captions (``.md``) and recorded CSVs into ``--out DIR``
+and prints each figure's metrics and caption.  The output folder is checked
+before anything runs.
+
+Example (README)::
+
+    pyjsb-highalpha reproduce all --out figures/
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from pyjsb_highalpha.cli import common
+from pyjsb_highalpha.cli.common import add_root, root
+from pyjsb_highalpha.core.errors import InputError
+
+__all__ = ["add_arguments", "command"]
+
+
+def add_arguments(parser) -> None:
+    """Arguments of ``pyjsb-highalpha reproduce``.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The sub-command's parser.
+    """
+    from pyjsb_highalpha.apps.reproduce import FIGURES
+
+    parser.add_argument("figures", nargs="*", default=["all"], metavar="FIGURE",
+                        help=f"figure ids ({', '.join(FIGURES)}) or 'all'")
+    parser.add_argument("--out", type=Path, default=Path("figures"), metavar="DIR",
+                        help="output folder (created): images, captions .md, recorded CSVs")
+    parser.add_argument("--list", action="store_true", help="list the registered figures and exit")
+    add_root(parser)
+
+
+def command(args) -> int:
+    """Run ``pyjsb-highalpha reproduce``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments.
+
+    Returns
+    -------
+    int
+        0.
+    """
+    from pyjsb_highalpha.apps.reproduce import FIGURES, reproduce
+
+    if args.list:
+        for f in FIGURES.values():
+            script = f.script or ", ".join(s for _, s, _ in f.runs)
+            print(f"{f.id:7s} {f.kind:13s} {script:12s} {f.title}")
+        return 0
+    ids = list(FIGURES) if list(args.figures or ["all"]) == ["all"] else list(args.figures)
+    unknown = [f for f in ids if f not in FIGURES]
+    if unknown:
+        raise InputError(f"unknown figure(s) {', '.join(unknown)} (registered: {', '.join(FIGURES)})")
+    out = common.out_folder(args.out)            # before any run
+    outs = reproduce(ids, out, echo=sys.stdout, root=root(args))
+    for o in outs:
+        print(f"{o.id}: {', '.join(str(p) for p in o.images)} (caption {o.caption_file})")
+        print(f"  {o.caption}")
+    return 0

@@ -1,2 +1,134 @@
-"""TEMPORARY shim (moves here from pyjsb_highalpha.analysis.rig)."""
-from pyjsb_highalpha.analysis.rig import add_arguments, command  # noqa: F401
+"""``pyjsb-highalpha rig``: the virtual forced-oscillation / rotary rig (:mod:`pyjsb_highalpha.analysis.rig`).
+
+::
+
+    pyjsb-highalpha rig [AIRCRAFT] [--mode oscillation|rotary] [--coef C ...]
+                        [--alpha0-deg A0] [--amp-deg DA] [--k K] [--cycles N] [--samples-per-cycle N]
+                        [--omega-rad-sec W ...] [--beta-deg B] [--vt-fps V] [--h-ft H]
+                        [--elevator-deg D] [--aileron-deg D] [--rudder-deg D] [--lef-deg D]
+                        [--surface NAME=DEG ...] [--no-hooks] [--set PROP=VALUE ...]
+                        [--out FILE.csv] [--plot FILE.png] [--root DIR]
+
+Checked before anything runs, each in one line: the output files, the
+``--set`` items (every property must exist in the model), the surface
+positions (the aircraft's own limits, :class:`~pyjsb_highalpha.aircraft.AircraftSpec`)
+and the oscillation's inputs.  A long run (low ``k``) says how many steps it
+takes and draws a progress bar on a terminal.  The CSV and the figure are
+written before the report is printed.
+"""
+from __future__ import annotations
+
+import sys
+
+from pyjsb_highalpha.cli import common
+
+__all__ = ["add_arguments", "command", "NAMED_SURFACES"]
+
+#: surfaces with their own ``--NAME-deg`` option (any other: ``--surface NAME=DEG``)
+NAMED_SURFACES = ("elevator", "aileron", "rudder", "lef")
+
+
+def add_arguments(p) -> None:
+    """Arguments of ``rig``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+    """
+    from pyjsb_highalpha.analysis.rig import COEFFICIENTS, MAX_CYCLES, SAMPLES_PER_CYCLE
+
+    common.add_aircraft(p)
+    p.add_argument("--mode", choices=("oscillation", "rotary"), default="oscillation",
+                   help="forced pitch oscillation or steady rotation about the velocity vector")
+    p.add_argument("--coef", nargs="+", default=["Cm"], metavar="C",
+                   help=f"coefficients to record ({', '.join(COEFFICIENTS)})")
+    p.add_argument("--alpha0-deg", type=float, default=30.0,
+                   help="mean angle of attack, deg (rotary: the angle of attack)")
+    p.add_argument("--amp-deg", type=float, default=5.0, help="oscillation amplitude, deg")
+    p.add_argument("--k", type=float, default=0.1, help="reduced frequency w cbar/(2V), 1e-6 .. 10")
+    p.add_argument("--cycles", type=int, default=3, help=f"analysed (recorded) cycles, 1 .. {MAX_CYCLES}, after "
+                                                          "automatic settling")
+    p.add_argument("--samples-per-cycle", type=int, default=SAMPLES_PER_CYCLE,
+                   help="recorded samples per cycle (the hook is integrated at the model's time step or finer)")
+    p.add_argument("--omega-rad-sec", type=float, nargs="+", default=None, metavar="W",
+                   help="rotary mode: rotation rates about the velocity vector, rad/s")
+    p.add_argument("--beta-deg", type=float, default=0.0, help="rotary mode: sideslip, deg")
+    p.add_argument("--vt-fps", type=float, default=300.0, help="airspeed, ft/s")
+    p.add_argument("--h-ft", type=float, default=10000.0, help="altitude, ft (density and qbar only)")
+    common.add_deprecated_alias(p, "--altitude-ft", "--h-ft", "h_ft", type=float)
+    for s in NAMED_SURFACES:
+        p.add_argument(f"--{s}-deg", type=float, default=None, metavar="DEG",
+                       help=f"{s} position held by the rig, deg (None: 0, within the aircraft's limits)")
+    p.add_argument("--surface", action="append", default=None, metavar="NAME=DEG",
+                   help="any surface of the aircraft held at a position, deg (repeatable)")
+    p.add_argument("--no-hooks", action="store_true", help="static model (as stock JSBSim)")
+    common.add_set(p)
+    common.add_out(p, help="CSV of the recorded cycles (oscillation) or of the rates (rotary)")
+    common.add_plot(p, help="figure: hysteresis loops C(alpha) (oscillation) or C(W b/2V) (rotary)")
+    common.add_root(p)
+
+
+def _surfaces(args):
+    """``{name: deg}`` and ``{name: option}`` of the surface options given."""
+    from pyjsb_highalpha.core.settings import parse_set
+
+    surfaces, where = {}, {}
+    for s in NAMED_SURFACES:
+        v = getattr(args, f"{s}_deg")
+        if v is not None:
+            surfaces[s], where[s] = v, f"--{s}-deg {v:g}"
+    for name, v in parse_set(args.surface, flag="--surface").items():
+        if name in surfaces:
+            from pyjsb_highalpha.core.errors import InputError
+
+            raise InputError(f"--surface {name}={v:g}: {name} is already given by {where[name]}")
+        surfaces[name], where[name] = v, f"--surface {name}={v:g}"
+    return surfaces, where
+
+
+def command(args) -> int:
+    """Run ``rig``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+
+    Returns
+    -------
+    int
+        0.
+    """
+    from pyjsb_highalpha.aircraft import AircraftSpec
+    from pyjsb_highalpha.analysis.rig import LONG_RUN_STEPS, Rig, held_surfaces
+    from pyjsb_highalpha.core.errors import InputError
+
+    out = common.out_path(args.out)
+    plot = common.plot_path(args.plot)
+    settings = common.settings(args)
+    root = common.root(args)
+    if args.mode == "rotary" and not args.omega_rad_sec:
+        raise InputError("--mode rotary needs --omega-rad-sec W [W ...]")
+    spec = AircraftSpec.load(args.aircraft, root)           # unknown aircraft: one line
+    surfaces, where = _surfaces(args)
+    held_surfaces(spec, surfaces, where=where)              # limits named by the option, before loading
+    rig = Rig(args.aircraft, root=root, vt_fps=args.vt_fps, h_ft=args.h_ft, sets=settings, surfaces=surfaces,
+              hooks=not args.no_hooks)
+    if args.mode == "rotary":
+        res = rig.rotary(args.coef, args.alpha0_deg, args.omega_rad_sec, args.beta_deg)
+    else:
+        plan = rig.plan(args.alpha0_deg, args.amp_deg, args.k, args.cycles,
+                        samples_per_cycle=args.samples_per_cycle)
+        long_run = plan.n_steps > LONG_RUN_STEPS
+        if long_run:
+            print(f"pyjsb-highalpha rig: {plan.describe()}", file=sys.stderr, flush=True)
+        res = rig.oscillate(args.coef, args.alpha0_deg, args.amp_deg, args.k, args.cycles,
+                            samples_per_cycle=args.samples_per_cycle, progress=None if long_run else False)
+    if out is not None:
+        res.to_csv(out)
+    if plot is not None:
+        res.plot(plot)
+    print(res.report())
+    for path in (out, plot):
+        if path is not None:
+            print(f"wrote {path}")
+    return 0

@@ -1,2 +1,65 @@
-"""TEMPORARY shim (moves here from pyjsb_highalpha.apps.training)."""
-from pyjsb_highalpha.apps.training import add_arguments, command  # noqa: F401
+"""``pyjsb-highalpha training``: regenerate the training database's recorded CSVs.
+
+Runs every flight of ``scripts/training/`` (:func:`pyjsb_highalpha.apps.training.run_training`),
+writes ``DIR/<flight>.csv`` and ``DIR/metrics.csv`` (the metrics of every flight,
+computed from the runs in memory; times to recover from each script's recovery
+action) and prints the metrics table.  The output folder is checked before
+anything runs.
+
+Example (README)::
+
+    pyjsb-highalpha training --out training-data/
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from pyjsb_highalpha.cli import common
+from pyjsb_highalpha.cli.common import add_root, root
+
+__all__ = ["add_arguments", "command"]
+
+
+def add_arguments(p) -> None:
+    """Arguments of ``pyjsb-highalpha training``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The sub-command's parser.
+    """
+    p.add_argument("--out", type=Path, default=Path("training-data"), metavar="DIR",
+                   help="output folder (created): one CSV per flight and metrics.csv")
+    p.add_argument("--force", action="store_true", help="rerun flights whose CSV is newer than the script")
+    p.add_argument("--only", metavar="PATTERN", help="only flights whose name matches this shell pattern")
+    add_root(p)
+
+
+def command(args) -> int:
+    """Run ``pyjsb-highalpha training``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments.
+
+    Returns
+    -------
+    int
+        0 when every flight ran (or was up to date), 1 when one failed or diverged.
+    """
+    from pyjsb_highalpha.apps.training import run_training, training_scripts, format_table
+
+    jroot = root(args)
+    training_scripts(jroot, args.only)             # a pattern matching nothing: one line, before anything
+    out = common.out_folder(args.out)
+    report = run_training(out, root=jroot, force=args.force, only=args.only)
+    print(format_table(report))
+    if any(f.metrics is not None for f in report.flights):
+        path = report.to_csv(out / "metrics.csv")
+        print(f"wrote {path}: {len(report.flights)} flights (times to recover from each script's "
+              "systems/pilot/recovery-start-s)")
+    for f in report.failed:
+        print(f"pyjsb-highalpha training: {f.script.name}: {f.status}: {f.error}", file=sys.stderr)
+    return 1 if report.failed else 0

@@ -1,1 +1,10 @@
-"""TODO"""
+"""Layer 0, the base: errors, paths, the property registry, CSV I/O, tables, settings, criteria, results, progress.
+
+Imports nothing else of the package.  Modules: :mod:`~.errors`, :mod:`~.paths`,
+:mod:`~.properties`, :mod:`~.csvio`, :mod:`~.tables`, :mod:`~.settings`,
+:mod:`~.criteria`, :mod:`~.results`, :mod:`~.outputs`, :mod:`~.progress`.
+"""
+
+from __future__ import annotations
+
+__all__: list[str] = []

@@ -27,7 +27,8 @@ class CsvTable:
 
     Attributes
     ----------
-    path : Path
+    path : pathlib.Path
+        The file.
     header : list of str
         Column names (stripped).
     rows : list of list of str
@@ -42,7 +43,17 @@ class CsvTable:
     lines: list
 
     def floats(self, error=InputError) -> np.ndarray:
-        """All cells as floats, shape (n_rows, n_columns); a bad cell names its line and column."""
+        """All cells as floats; a bad cell names its line and column.
+
+        Parameters
+        ----------
+        error : type
+            Exception type raised for a bad cell.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n_rows, n_columns)
+        """
         out = np.empty((len(self.rows), len(self.header)))
         for i, (row, line) in enumerate(zip(self.rows, self.lines)):
             for j, cell in enumerate(row):
@@ -55,7 +66,21 @@ class CsvTable:
 
 
 def read_table(path, *, error=InputError) -> CsvTable:
-    """Read a CSV's header and rows; ``error`` (an exception type) for every problem."""
+    """Read a CSV's header and rows.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file.
+    error : type
+        Exception type raised, with a one-line message naming the file and
+        line, for every problem: missing, unreadable or binary file, empty
+        file, ragged rows.
+
+    Returns
+    -------
+    CsvTable
+    """
     path = Path(path)
     if not path.is_file():
         raise error(f"{path}: no such file")
@@ -84,7 +109,19 @@ def read_table(path, *, error=InputError) -> CsvTable:
 
 
 def read_columns(path, *, error=InputError) -> dict[str, np.ndarray]:
-    """A numeric CSV as ``{column name: array}``."""
+    """A numeric CSV as ``{column name: array}``.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file.
+    error : type
+        Exception type raised for every problem (see :func:`read_table`).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+    """
     table = read_table(path, error=error)
     data = table.floats(error)
     return {name: data[:, i] for i, name in enumerate(table.header)}

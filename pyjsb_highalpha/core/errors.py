@@ -55,6 +55,17 @@ class HookError(HighAlphaError):
 class DivergenceError(HighAlphaError):
     """A run diverged: NaN/inf in a state, or a variable left its valid range.
 
+    Parameters
+    ----------
+    message : str
+        One-line description.
+    where : str
+        Which hook/state or property diverged.
+    time : float
+        Simulation time of the detection, s.
+    value : float
+        The offending value.
+
     Attributes
     ----------
     where : str

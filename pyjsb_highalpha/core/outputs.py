@@ -11,7 +11,7 @@ from pathlib import Path
 
 from pyjsb_highalpha.core.errors import InputError
 
-__all__ = ["IMAGE_SUFFIXES", "check_output", "plot_path"]
+__all__ = ["IMAGE_SUFFIXES", "check_output", "check_folder", "plot_path"]
 
 #: image types matplotlib writes without extra packages
 IMAGE_SUFFIXES = (".png", ".pdf", ".svg", ".svgz", ".jpg", ".jpeg", ".tif", ".tiff", ".eps", ".ps", ".webp",
@@ -97,3 +97,42 @@ def plot_path(path, *, what: str = "--plot") -> Path:
     if not p.suffix:
         p = p.with_name(p.name + ".png")
     return check_output(p, what=what, suffixes=IMAGE_SUFFIXES)
+
+
+def check_folder(path, what: str = "--out") -> Path:
+    """Check that ``path`` is a writable folder, or can be created in an existing one, without creating it.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The output folder (created by the command when absent; its parent must exist).
+    what : str
+        The option it came from, for the message.
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``.
+
+    Raises
+    ------
+    InputError
+        ``path`` is a file, its parent folder does not exist (or is a file),
+        or the folder that would receive the files is not writable.
+    """
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise InputError(f"{what} {p}: is a file, give a folder")
+    target = p if p.exists() else (p.parent if str(p.parent) else Path("."))
+    if not p.exists():
+        if target.exists() and not target.is_dir():
+            raise InputError(f"{what} {p}: {target} is a file, not a folder")
+        if not target.is_dir():
+            raise InputError(f"{what} {p}: folder {target} does not exist")
+    try:
+        pseudo = target.resolve().parts[:2] in (("/", "proc"), ("/", "sys"))
+    except OSError:
+        pseudo = True
+    if pseudo or not os.access(target, os.W_OK | os.X_OK):
+        raise InputError(f"{what} {p}: folder {target} is not writable")
+    return p

@@ -19,7 +19,7 @@ from typing import Iterable
 
 from pyjsb_highalpha.core.errors import UnknownPropertyError
 
-__all__ = ["Prop", "declare", "get", "registry", "bind", "node", "check_bounds", "CORE"]
+__all__ = ["Prop", "declare", "reset_registry", "get", "registry", "bind", "node", "check_bounds", "CORE"]
 
 
 @dataclass(frozen=True)
@@ -56,21 +56,71 @@ _REGISTRY: dict[str, Prop] = {}
 def declare(name: str, unit: str, meaning: str, bounds=None, owner: str = "") -> Prop:
     """Declare a property once and return its :class:`Prop`.
 
-    Re-declaring the same name with the same unit is allowed (module reload)
-    and returns the existing entry; a conflicting unit raises ``ValueError``.
+    Parameters
+    ----------
+    name : str
+        JSBSim property path.
+    unit : str
+        Physical unit (``"1"`` for none).
+    meaning : str
+        One-line description.
+    bounds : (float, float), optional
+        Valid range of user-set values.
+    owner : str
+        Declaring module or system.
+
+    Returns
+    -------
+    Prop
+        The registered property (the existing one when re-declared identically).
+
+    Raises
+    ------
+    ValueError
+        ``name`` already declared with another unit, meaning or bounds.
     """
+    b = tuple(bounds) if bounds is not None else None
     if name in _REGISTRY:
         old = _REGISTRY[name]
-        if old.unit != unit:
-            raise ValueError(f"property {name!r} declared twice with units {old.unit!r} and {unit!r}")
+        for what, a, c in (("unit", old.unit, unit), ("meaning", old.meaning, meaning), ("bounds", old.bounds, b)):
+            if a != c:
+                raise ValueError(f"property {name!r} declared twice with different {what}: {a!r} "
+                                 f"({old.owner or 'unknown'}) and {c!r} ({owner or 'unknown'})")
         return old
-    p = Prop(name, unit, meaning, tuple(bounds) if bounds is not None else None, owner)
+    p = Prop(name, unit, meaning, b, owner)
     _REGISTRY[name] = p
     return p
 
 
+def reset_registry(keep_core: bool = True) -> None:
+    """Forget the declared properties (tests): all of them, or all but the standard JSBSim ones.
+
+    Parameters
+    ----------
+    keep_core : bool
+        Keep the properties of :class:`CORE` (owner ``"jsbsim"``).
+
+    Notes
+    -----
+    Modules declare their properties on import; after a full reset, re-import
+    (``importlib.reload``) the modules whose declarations a test needs.
+    """
+    for k in [k for k, p in _REGISTRY.items() if not (keep_core and p.owner == "jsbsim")]:
+        del _REGISTRY[k]
+
+
 def get(name: str) -> Prop:
-    """The declared :class:`Prop` of ``name`` (``KeyError`` with a hint if undeclared)."""
+    """The declared :class:`Prop` of ``name`` (``KeyError`` with a hint if undeclared).
+
+    Parameters
+    ----------
+    name : str
+        Property path.
+
+    Returns
+    -------
+    Prop
+    """
     try:
         return _REGISTRY[name]
     except KeyError:
@@ -78,12 +128,38 @@ def get(name: str) -> Prop:
 
 
 def registry() -> dict[str, Prop]:
-    """A copy of the whole registry, name -> :class:`Prop`."""
+    """A copy of the whole registry.
+
+    Returns
+    -------
+    dict of str to Prop
+    """
     return dict(_REGISTRY)
 
 
 def node(fdm, prop, *, who: str = ""):
-    """Resolve one declared property to its node on ``fdm``; fail loudly if absent."""
+    """Resolve one declared property to its node on ``fdm``; fail loudly if absent.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        A loaded model.
+    prop : Prop or str
+        A declared property.
+    who : str
+        Who needs it, for the message.
+
+    Returns
+    -------
+    jsbsim.FGPropertyNode
+
+    Raises
+    ------
+    UnknownPropertyError
+        The model does not have it (a typo would otherwise create it).
+    KeyError
+        ``prop`` was never declared.
+    """
     name = str(prop)
     if name not in _REGISTRY:
         raise KeyError(f"property {name!r} is not declared in pyjsb_highalpha.core.properties")
@@ -96,7 +172,27 @@ def node(fdm, prop, *, who: str = ""):
 
 
 def bind(fdm, props: Iterable, *, who: str = "") -> list:
-    """Resolve several declared properties; report every missing one at once."""
+    """Resolve several declared properties; report every missing one at once.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        A loaded model.
+    props : iterable of Prop or str
+        Declared properties.
+    who : str
+        Who needs them, for the message.
+
+    Returns
+    -------
+    list of jsbsim.FGPropertyNode
+        In the order of ``props``.
+
+    Raises
+    ------
+    UnknownPropertyError
+        Naming every property the model lacks.
+    """
     nodes, missing = [], []
     pm = fdm.get_property_manager()
     for p in props:
@@ -115,7 +211,15 @@ def bind(fdm, props: Iterable, *, who: str = "") -> list:
 
 
 def check_bounds(name: str, value: float) -> None:
-    """Raise :class:`~pyjsb_highalpha.core.errors.InputError` if ``value`` is outside the declared bounds."""
+    """Raise :class:`~pyjsb_highalpha.core.errors.InputError` if ``value`` is outside the declared bounds.
+
+    Parameters
+    ----------
+    name : str
+        Property path.
+    value : float
+        Value, in the property's unit.
+    """
     import math
 
     from pyjsb_highalpha.core.errors import InputError
@@ -126,7 +230,8 @@ def check_bounds(name: str, value: float) -> None:
     if p is not None and p.bounds is not None:
         lo, hi = p.bounds
         if not (lo <= value <= hi):
-            raise InputError(f"{name} = {value:g} {p.unit} is outside its valid range [{lo:g}, {hi:g}]")
+            unit = "" if p.unit in ("1", "") else f" {p.unit}"
+            raise InputError(f"{name} = {value:g}{unit} is outside its valid range [{lo:g}{unit}, {hi:g}{unit}]")
 
 
 def _core(name, unit, meaning, bounds=None):

@@ -43,6 +43,12 @@ class TableResult:
     """Base class of result objects: a table of named columns.
 
     Subclasses implement :meth:`as_dict`; everything else follows from it.
+
+    Attributes
+    ----------
+    columns : list of str
+        Column names in order (the CSV header): the keys of :meth:`as_dict`,
+        unless the subclass stores its own ``columns``.
     """
 
     def as_dict(self) -> dict[str, np.ndarray]:
@@ -54,10 +60,13 @@ class TableResult:
         """
         raise NotImplementedError(f"{type(self).__name__}.as_dict")
 
-    @property
-    def columns(self) -> list[str]:
-        """Column names in order (the CSV header)."""
-        return list(self.as_dict())
+    # ``columns`` (the column names in CSV order) is looked up here only when the
+    # subclass does not store it itself (a dataclass field named ``columns`` wins);
+    # a property would become the default value of such a field.
+    def __getattr__(self, name):
+        if name == "columns":
+            return list(self.as_dict())
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
 
     def to_pandas(self):
         """The table as a :class:`pandas.DataFrame`, one column per name of :attr:`columns`.

@@ -1,65 +1,248 @@
-"""``pyjsb-highalpha convert``: re-run the committed converters.
+"""Re-run the committed converters that turn the raw data into JSBSim XML.
 
-The converters live beside the XML they generate and read the raw data from
-``../shared/data`` (or ``--data DIR``):
+The converters live beside the XML they generate and read the raw tables from
+the repository's ``data/`` folder (:data:`pyjsb_highalpha.core.paths.DATA_DIR`,
+or ``$PYJSB_HIGHALPHA_DATA``, or a folder given explicitly; sources and layout
+in ``data/README.md``):
 
-* ``aircraft/f16ha/generate_aero.py``  NASA TP-1538 tables -> ``aircraft/f16ha/f16ha-aero.xml``
-* ``engine/generate_f100.py``          F-16 engine tables  -> ``engine/f100-f16ha.xml``,
-  ``aircraft/f16ha/Systems/f100-engine.xml``
+* ``aircraft/f16ha/generate_aero.py``: ``data/nasa-tp1538`` -> ``aircraft/f16ha/f16ha-aero.xml``;
+* ``engine/generate_f100.py``: ``data/f16-engine`` -> ``engine/f100-f16ha.xml`` and
+  ``aircraft/f16ha/Systems/f100-engine.xml``.
 
-``--check`` regenerates the aerodynamics in memory and fails if the committed
-file differs.
+Each converter is a plain script (``python engine/generate_f100.py --check``
+works) and an importable module with ``outputs(data_dir) -> {relative path:
+bytes}``; this module loads it by path from the JSBSim root (a checkout, or
+the copy a wheel installs, which also carries ``data/``) and either writes the
+files (atomically) or compares them with the committed ones.
+
+>>> sorted(CONVERTERS)
+['aero', 'engine']
 """
 from __future__ import annotations
 
-import subprocess
+import importlib.util
+import os
 import sys
+import tempfile
+from dataclasses import dataclass
 from pathlib import Path
 
-from pyjsb_highalpha.core.errors import DataError
-from pyjsb_highalpha.core.paths import DATA_DIR, ROOT
+from pyjsb_highalpha.core.errors import DataError, InputError
+from pyjsb_highalpha.core.paths import find_data, resolve_root
 
-__all__ = ["CONVERTERS", "run_converters", "add_arguments", "command"]
+__all__ = ["Converter", "CONVERTERS", "Conversion", "load_converter", "render", "run_converters", "write_atomic"]
 
-#: name -> (script relative to ROOT, raw-data sub-folder)
-CONVERTERS = {
-    "aero": ("aircraft/f16ha/generate_aero.py", "nasa-tp1538"),
-    "engine": ("engine/generate_f100.py", "f16-engine"),
+
+@dataclass(frozen=True)
+class Converter:
+    """A committed converter script.
+
+    Attributes
+    ----------
+    name : str
+        Name on the command line (``pyjsb-highalpha convert NAME``).
+    script : str
+        The script, relative to the JSBSim root.
+    data_subdir : str
+        Raw-data sub-folder it reads (in :data:`~pyjsb_highalpha.core.paths.DATA_DIR`).
+    description : str
+        What it converts, one line.
+    """
+
+    name: str
+    script: str
+    data_subdir: str
+    description: str
+
+
+#: The converters by name, in the order ``convert`` runs them.
+CONVERTERS: dict[str, Converter] = {
+    "aero": Converter("aero", "aircraft/f16ha/generate_aero.py", "nasa-tp1538",
+                      "NASA TP-1538 wind-tunnel tables -> f16ha aerodynamics"),
+    "engine": Converter("engine", "engine/generate_f100.py", "f16-engine",
+                        "Stevens & Lewis F-16 engine tables -> f100 engine and engine system"),
 }
 
 
-def run_converters(which=("aero", "engine"), *, data_dir: Path | None = None, check: bool = False) -> None:
-    """Run the converters; raise :class:`DataError` with the converter's message on failure."""
-    base = Path(data_dir) if data_dir else DATA_DIR
-    for name in which:
-        script, sub = CONVERTERS[name]
-        folder = base / sub
-        if not folder.is_dir():
-            raise DataError(f"{name}: raw data folder {folder} not found (give --data DIR)")
-        args = [sys.executable, str(ROOT / script), str(folder)]
-        if check:
-            if name != "aero":
-                continue
-            args.append("--check")
-        r = subprocess.run(args, capture_output=True, text=True)
-        out = (r.stdout + r.stderr).strip()
-        if r.returncode != 0:
-            raise DataError(f"{script}: {out.splitlines()[-1] if out else 'failed'}")
-        if out:
-            print(out)
+@dataclass(frozen=True)
+class Conversion:
+    """What one converter did to one file.
+
+    Attributes
+    ----------
+    converter : str
+        Converter name.
+    path : pathlib.Path
+        The file (absolute).
+    status : str
+        ``"wrote"``, ``"current"`` (check: identical to the regenerated file) or
+        ``"stale"`` (check: differs or is missing).
+    nbytes : int
+        Size of the regenerated content, bytes.
+    """
+
+    converter: str
+    path: Path
+    status: str
+    nbytes: int
+
+    @property
+    def ok(self) -> bool:
+        """``False`` only for a stale file found by a check."""
+        return self.status != "stale"
 
 
-def add_arguments(p):
-    p.add_argument("which", nargs="*", metavar="NAME", help=f"converters to run: {', '.join(CONVERTERS)} (default: all)")
-    p.add_argument("--data", type=Path, help=f"raw data folder holding {', '.join(s for _, s in CONVERTERS.values())}")
-    p.add_argument("--check", action="store_true", help="only check that the committed aero XML is current")
+def _converter(name: str) -> Converter:
+    try:
+        return CONVERTERS[name]
+    except KeyError:
+        raise InputError(f"unknown converter {name!r} (known: {', '.join(CONVERTERS)})") from None
 
 
-def command(args) -> int:
-    from pyjsb_highalpha.core.errors import InputError
+def load_converter(name: str, root=None):
+    """Import the converter script ``name`` of a JSBSim root as a module.
 
-    unknown = [w for w in args.which if w not in CONVERTERS]
-    if unknown:
-        raise InputError(f"unknown converter(s) {', '.join(unknown)} (known: {', '.join(CONVERTERS)})")
-    run_converters(args.which or list(CONVERTERS), data_dir=args.data, check=args.check)
-    return 0
+    Parameters
+    ----------
+    name : str
+        A key of :data:`CONVERTERS`.
+    root : path-like, optional
+        JSBSim root (default :data:`pyjsb_highalpha.core.paths.ROOT`).
+
+    Returns
+    -------
+    module
+        The script as a module (its ``outputs``, ``main``, ...).
+
+    Raises
+    ------
+    InputError
+        Unknown converter name.
+    DataError
+        The script is not in ``root``.
+    """
+    conv = _converter(name)
+    path = resolve_root(root) / conv.script
+    if not path.is_file():
+        raise DataError(f"converter {name}: script {path} not found")
+    modname = f"_pyjsb_converter_{name}_{abs(hash(str(path.resolve())))}"
+    spec = importlib.util.spec_from_file_location(modname, path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[modname] = mod
+    try:
+        spec.loader.exec_module(mod)
+    except BaseException:
+        sys.modules.pop(modname, None)
+        raise
+    return mod
+
+
+def render(name: str, data=None, root=None) -> dict[Path, bytes]:
+    """Regenerate the files of converter ``name`` in memory.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`CONVERTERS`.
+    data : path-like, optional
+        Raw-data folder holding the converter's sub-folder, or that sub-folder itself
+        (default :data:`~pyjsb_highalpha.core.paths.DATA_DIR`).
+    root : path-like, optional
+        JSBSim root holding the converter and its outputs.
+
+    Returns
+    -------
+    dict of pathlib.Path to bytes
+        Absolute output path -> content.
+
+    Raises
+    ------
+    DataError
+        Raw data missing or malformed (one line naming the folder or file).
+    """
+    conv = _converter(name)
+    folder = find_data(conv.data_subdir, data)
+    mod = load_converter(name, root)
+    base = resolve_root(root)
+    return {base / rel: content for rel, content in mod.outputs(folder).items()}
+
+
+def write_atomic(path, content: bytes) -> Path:
+    """Write ``content`` to ``path`` through a temporary file in the same folder (nothing half-written).
+
+    Parameters
+    ----------
+    path : path-like
+        Destination file.
+    content : bytes or str
+        Content (``str`` is written as UTF-8).
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    InputError
+        The file cannot be written (one line naming it).
+    """
+    path = Path(path)
+    data = content.encode("utf-8") if isinstance(content, str) else content
+    try:
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    except OSError as exc:
+        raise InputError(f"cannot write {path}: {exc.strerror or exc}") from None
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except OSError as exc:
+        Path(tmp).unlink(missing_ok=True)
+        raise InputError(f"cannot write {path}: {exc.strerror or exc}") from None
+    return path
+
+
+def run_converters(which=None, *, data_dir=None, check: bool = False, root=None) -> list[Conversion]:
+    """Run (or, with ``check``, verify) the converters.
+
+    Every converter renders in memory first; files are written only once all
+    of them succeeded, so a data error leaves every committed file untouched.
+
+    Parameters
+    ----------
+    which : iterable of str, optional
+        Converter names (default: all of :data:`CONVERTERS`).
+    data_dir : path-like, optional
+        Raw-data folder (default :data:`~pyjsb_highalpha.core.paths.DATA_DIR`).
+    check : bool
+        Compare with the committed files instead of writing.
+    root : path-like, optional
+        JSBSim root (default :data:`~pyjsb_highalpha.core.paths.ROOT`).
+
+    Returns
+    -------
+    list of Conversion
+        One per output file; with ``check``, ``status`` says whether it is current.
+
+    Raises
+    ------
+    InputError
+        Unknown converter name, or an output that cannot be written.
+    DataError
+        Raw data or a converter script missing or malformed.
+    """
+    names = list(CONVERTERS) if not which else list(which)
+    for n in names:
+        _converter(n)
+    rendered = [(n, render(n, data_dir, root)) for n in names]
+    out = []
+    for n, files in rendered:
+        for path, content in files.items():
+            if check:
+                same = path.is_file() and path.read_bytes() == content
+                out.append(Conversion(n, path, "current" if same else "stale", len(content)))
+            else:
+                write_atomic(path, content)
+                out.append(Conversion(n, path, "wrote", len(content)))
+    return out

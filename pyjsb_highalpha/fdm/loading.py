@@ -13,7 +13,7 @@ from pathlib import Path
 import jsbsim
 
 from pyjsb_highalpha.core.errors import ModelLoadError
-from pyjsb_highalpha.core.paths import ROOT, find_aircraft, find_script
+from pyjsb_highalpha.core.paths import find_aircraft, find_script, resolve_root
 
 __all__ = ["CollectingLogger", "new_fdm", "load_aircraft", "load_script", "logger", "quiet_after_load"]
 
@@ -24,8 +24,11 @@ _EVENT = re.compile(r"^\s*(.*?) \(Event \d+\) executed at time: ([-+0-9.eE]+)")
 class CollectingLogger(jsbsim.FGLogger):
     """JSBSim logger that keeps WARN and above, and prints nothing.
 
-    Script events with ``<notify/>`` that fire are kept in :attr:`events` as
-    ``(time, name)`` (JSBSim reports them at INFO level).
+    Script events with ``<notify/>`` that fire are appended as ``(time, name)``
+    (JSBSim reports them at INFO level) to the list of the run in progress,
+    :meth:`collect_events` (the runner opens one list per run, so events never
+    leak between runs nor get lost in a bounded buffer, however many runs a
+    process makes).
 
     Attributes
     ----------
@@ -43,28 +46,53 @@ class CollectingLogger(jsbsim.FGLogger):
         self.echo = echo
         #: "Socket error in Send" messages of JSBSim's network output (receiver absent)
         self.socket_errors = 0
-        #: (time, name) of notified script events that fired, oldest first
-        self.events: list[tuple[float, str]] = []
+        #: (time, name) of notified script events of the run in progress (None: not collecting)
+        self.events: list[tuple[float, str]] | None = None
 
     def set_level(self, level):
+        """Start a message of JSBSim log level ``level``.
+
+        Parameters
+        ----------
+        level : jsbsim.LogLevel
+        """
         self._lvl = level
         self._cur = []
 
     def file_location(self, filename, line):
+        """Prefix the message with the XML file and line it refers to.
+
+        Parameters
+        ----------
+        filename : str
+        line : int
+        """
         self._cur.append(f"{filename}:{line}: ")
 
     def message(self, message):
+        """Append text to the message.
+
+        Parameters
+        ----------
+        message : str
+        """
         self._cur.append(message)
 
     def format(self, fmt):
+        """Ignore terminal formatting.
+
+        Parameters
+        ----------
+        fmt : jsbsim.LogFormat
+        """
         pass
 
     def flush(self):
+        """End the message: keep it if WARN or above, collect it if it is a notified script event."""
         if self._lvl == jsbsim.LogLevel.INFO and self._cur:
             m = _EVENT.match("".join(self._cur))
-            if m:
+            if m and self.events is not None:
                 self.events.append((float(m.group(2)), m.group(1)))
-                del self.events[:-1000]
         if self._lvl >= jsbsim.LogLevel.WARN and self._lvl != jsbsim.LogLevel.STDOUT:
             text = "".join(self._cur).strip()
             if text.startswith("Socket error"):   # a FlightGear receiver gone away: counted, not kept
@@ -78,11 +106,28 @@ class CollectingLogger(jsbsim.FGLogger):
                     print(f"jsbsim: {text}", file=sys.stderr)
         self._cur = []
 
+    def collect_events(self) -> list:
+        """Start collecting notified script events into a new list and return it.
+
+        Returns
+        -------
+        list of (float, str)
+            The list that receives ``(time, name)`` of every notified event from now on,
+            until the next call or :meth:`stop_events`.
+        """
+        self.events = []
+        return self.events
+
+    def stop_events(self) -> None:
+        """Stop collecting script events."""
+        self.events = None
+
     def errors(self) -> list[str]:
         """Messages of level ERROR and FATAL."""
         return [t for lvl, t in self.records if lvl >= jsbsim.LogLevel.ERROR]
 
     def clear(self):
+        """Forget the kept messages and the socket-error count."""
         self.records.clear()
         self.socket_errors = 0
 
@@ -91,7 +136,12 @@ _local = threading.local()
 
 
 def logger() -> CollectingLogger:
-    """The collecting logger of this thread (installed on first use)."""
+    """The collecting logger of this thread (installed on first use).
+
+    Returns
+    -------
+    CollectingLogger
+    """
     lg = getattr(_local, "logger", None)
     if lg is None:
         lg = _local.logger = CollectingLogger()
@@ -99,10 +149,22 @@ def logger() -> CollectingLogger:
     return lg
 
 
-def new_fdm(root: Path | str = ROOT, dt: float | None = None) -> jsbsim.FGFDMExec:
-    """A fresh, quiet :class:`jsbsim.FGFDMExec` on ``root``."""
+def new_fdm(root=None, dt: float | None = None) -> jsbsim.FGFDMExec:
+    """A fresh, quiet :class:`jsbsim.FGFDMExec` on ``root``.
+
+    Parameters
+    ----------
+    root : path-like, optional
+        JSBSim root (default :data:`pyjsb_highalpha.ROOT`).
+    dt : float, optional
+        Time step, s.
+
+    Returns
+    -------
+    jsbsim.FGFDMExec
+    """
     logger()
-    fdm = jsbsim.FGFDMExec(str(root))
+    fdm = jsbsim.FGFDMExec(str(resolve_root(root)))
     # Loaded at JSBSim's default debug level 1 (its messages go to the collecting
     # logger, nothing is printed; a script's <notify/> flags are kept), then run
     # at level 0 (quiet, and 7 % faster per frame): see quiet_after_load.
@@ -112,7 +174,12 @@ def new_fdm(root: Path | str = ROOT, dt: float | None = None) -> jsbsim.FGFDMExe
 
 
 def quiet_after_load(fdm) -> None:
-    """Debug level 0 for running; notified script events are still reported."""
+    """Debug level 0 for running; notified script events are still reported.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+    """
     fdm.set_debug_level(0)
 
 
@@ -122,8 +189,22 @@ def _fail(what: str, lg: CollectingLogger, exc: Exception | None = None) -> Mode
     return ModelLoadError(f"{what}: {' '.join(reason.split())}")
 
 
-def load_aircraft(name: str, root: Path | str = ROOT, dt: float | None = None) -> jsbsim.FGFDMExec:
+def load_aircraft(name: str, root=None, dt: float | None = None) -> jsbsim.FGFDMExec:
     """Load ``aircraft/<name>/<name>.xml`` into a new FDM.
+
+    Parameters
+    ----------
+    name : str
+        Aircraft name.
+    root : path-like, optional
+        JSBSim root (default :data:`pyjsb_highalpha.ROOT`).
+    dt : float, optional
+        Time step, s.
+
+    Returns
+    -------
+    jsbsim.FGFDMExec
+        The loaded model, quiet (debug level 0).
 
     Raises
     ------
@@ -132,7 +213,8 @@ def load_aircraft(name: str, root: Path | str = ROOT, dt: float | None = None) -
     ModelLoadError
         JSBSim failed to parse or build the model (message names file and reason).
     """
-    path = find_aircraft(name, Path(root))
+    root = resolve_root(root)
+    path = find_aircraft(name, root)
     lg = logger()
     lg.clear()
     fdm = new_fdm(root, dt)
@@ -146,9 +228,32 @@ def load_aircraft(name: str, root: Path | str = ROOT, dt: float | None = None) -
     return fdm
 
 
-def load_script(script, root: Path | str = ROOT, dt: float | None = None) -> tuple[jsbsim.FGFDMExec, Path]:
-    """Load a JSBSim run script (path or name in ``root/scripts``) into a new FDM."""
-    path = find_script(script, Path(root))
+def load_script(script, root=None, dt: float | None = None) -> tuple[jsbsim.FGFDMExec, Path]:
+    """Load a JSBSim run script (path or name in ``root/scripts``) into a new FDM.
+
+    Parameters
+    ----------
+    script : str or path-like
+        Script path or name.
+    root : path-like, optional
+        JSBSim root (default :data:`pyjsb_highalpha.ROOT`).
+    dt : float, optional
+        Time step, s (default: the script's own).
+
+    Returns
+    -------
+    (jsbsim.FGFDMExec, pathlib.Path)
+        The loaded model and the script's path.
+
+    Raises
+    ------
+    UnknownScriptError
+        No such script.
+    ModelLoadError
+        JSBSim failed to load it (message names the file and reason).
+    """
+    root = resolve_root(root)
+    path = find_script(script, root)
     lg = logger()
     lg.clear()
     fdm = new_fdm(root)

@@ -30,7 +30,8 @@ class ScriptInfo:
 
     Attributes
     ----------
-    path : Path
+    path : pathlib.Path
+        The script file.
     name : str
         ``<runscript name=...>``.
     aircraft : str
@@ -38,6 +39,7 @@ class ScriptInfo:
     start, end, dt : float
         Run window and step, s.
     description : str
+        ``<description>``, white space folded.
     events : list of (name, time)
         Events with their trigger time when it is a plain time test, else nan.
     """
@@ -53,6 +55,22 @@ class ScriptInfo:
 
 
 def read_script(path) -> ScriptInfo:
+    """Read a run script's aircraft, run window and events.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The script file.
+
+    Returns
+    -------
+    ScriptInfo
+
+    Raises
+    ------
+    ModelLoadError
+        Unreadable or malformed XML, or not a run script.
+    """
     path = Path(path)
     try:
         doc = etree.parse(str(path))
@@ -81,10 +99,30 @@ def read_script(path) -> ScriptInfo:
 
 
 def script_end_time(path) -> float:
-    """End time of the script's ``<run>``, s."""
+    """End time of the script's ``<run>``, s.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The script file.
+
+    Returns
+    -------
+    float
+    """
     return read_script(path).end
 
 
 def script_events(path) -> tuple:
-    """``(name, time)`` of every event (time nan when not a plain time test)."""
+    """``(name, time)`` of every event (time nan when not a plain time test).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The script file.
+
+    Returns
+    -------
+    tuple of (str, float)
+    """
     return read_script(path).events

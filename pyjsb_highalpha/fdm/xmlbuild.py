@@ -1,24 +1,131 @@
 """Building JSBSim XML with lxml: the element helpers shared by the converters.
 
-Used by ``aircraft/f16ha/generate_aero.py`` and its unsteady-aerodynamics
-splice ``aircraft/f16ha/unsteady_design.py`` (and any later converter), so
-that every generated file writes numbers, properties and functions the same way.
+Used by ``aircraft/f16ha/generate_aero.py``, its unsteady-aerodynamics splice
+``aircraft/f16ha/unsteady_design.py`` and ``engine/generate_f100.py`` (and any
+later converter), so that every generated file writes numbers, properties,
+functions and its ``<fileheader>`` the same way.
+
+>>> from lxml import etree
+>>> etree.tostring(function("aero/x", "two", value(2.0))).decode()
+'<function name="aero/x"><description>two</description><value>2</value></function>'
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from lxml import etree
 
-__all__ = ["fmt", "element", "prop", "value", "function"]
+__all__ = ["fmt", "element", "prop", "value", "function", "Reference", "REFERENCES", "AUTHOR", "LICENSE_NAME",
+           "LICENSE_URL", "fileheader", "fileheader_text"]
+
+#: ``<author>`` of every file this project writes.
+AUTHOR = "pyjsb-highalpha developers"
+#: Licence of the project's XML files (the package's licence, ``pyproject.toml``).
+LICENSE_NAME = "MIT"
+#: URL of :data:`LICENSE_NAME`.
+LICENSE_URL = "https://opensource.org/licenses/MIT"
+
+
+@dataclass(frozen=True)
+class Reference:
+    """One ``<reference>`` of a JSBSim ``<fileheader>``.
+
+    Attributes
+    ----------
+    ref_id : str
+        ``refID`` attribute: report number, ISBN or short key.
+    author : str
+        Authors.
+    title : str
+        Title (and, in parentheses, what the file takes from it).
+    date : str
+        Year of publication.
+    """
+
+    ref_id: str
+    author: str
+    title: str
+    date: str
+
+    def element(self, use: str | None = None) -> etree._Element:
+        """The ``<reference .../>`` element.
+
+        Parameters
+        ----------
+        use : str, optional
+            What the file takes from the source, appended to the title in parentheses.
+
+        Returns
+        -------
+        lxml.etree._Element
+        """
+        title = f"{self.title} ({use})" if use else self.title
+        return element("reference", refID=self.ref_id, author=self.author, title=title, date=self.date)
+
+
+#: The sources the project's generated files cite, by short key (see ``data/README.md``).
+REFERENCES = {
+    "nasa-tp1538": Reference(
+        "NASA TP-1538", "L. T. Nguyen, M. E. Ogburn, W. P. Gilbert, K. S. Kibler, P. W. Brown, P. L. Deal",
+        "Simulator Study of Stall/Post-Stall Characteristics of a Fighter Airplane With Relaxed Longitudinal "
+        "Static Stability", "1979"),
+    "umn-f16": Reference(
+        "UMN F-16", "R. S. Russell",
+        "Non-linear F-16 Simulation using Simulink and Matlab, University of Minnesota", "2003"),
+    "stevens-lewis": Reference(
+        "ISBN 0-471-37145-9", "B. L. Stevens, F. L. Lewis", "Aircraft Control and Simulation, 2nd ed., Wiley",
+        "2003"),
+    "tsagi-2001": Reference(
+        "TsAGI 2001", "M. G. Goman, A. V. Khramtsovsky, N. B. Shapiro",
+        "Aerodynamics Modeling and Dynamics Simulation at High Angles of Attack", "2001"),
+    "gk-1994": Reference(
+        "GK 1994", "M. G. Goman, A. N. Khrabrov",
+        "State-space representation of aerodynamic characteristics of an aircraft at high angles of attack, "
+        "J. Aircraft 31(5)", "1994"),
+}
 
 
 def fmt(x: float, digits: int = 8) -> str:
-    """``x`` with ``digits`` significant digits; negative zero written as 0."""
+    """``x`` with ``digits`` significant digits; negative zero written as 0.
+
+    Parameters
+    ----------
+    x : float
+        The number.
+    digits : int
+        Significant digits.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> fmt(-0.0), fmt(1 / 3, 4)
+    ('0', '0.3333')
+    """
     s = f"{x:.{digits}g}"
     return "0" if s in ("-0", "0") else s
 
 
 def element(tag: str, *children, text: str | None = None, **attrib) -> etree._Element:
-    """``<tag attrib...>text children...</tag>`` (attribute values converted with ``str``)."""
+    """``<tag attrib...>text children...</tag>`` (attribute values converted with ``str``).
+
+    Parameters
+    ----------
+    tag : str
+        Element name.
+    *children : lxml.etree._Element
+        Child elements, appended in order.
+    text : str, optional
+        Text content.
+    **attrib
+        Attributes (keyword order is kept).
+
+    Returns
+    -------
+    lxml.etree._Element
+    """
     el = etree.Element(tag, {k: str(v) for k, v in attrib.items()})
     if text is not None:
         el.text = text
@@ -28,15 +135,118 @@ def element(tag: str, *children, text: str | None = None, **attrib) -> etree._El
 
 
 def prop(name: str) -> etree._Element:
-    """``<property>name</property>``."""
+    """``<property>name</property>``.
+
+    Parameters
+    ----------
+    name : str
+        JSBSim property name.
+
+    Returns
+    -------
+    lxml.etree._Element
+    """
     return element("property", text=name)
 
 
 def value(x: float, digits: int = 8) -> etree._Element:
-    """``<value>x</value>``."""
+    """``<value>x</value>``.
+
+    Parameters
+    ----------
+    x : float
+        The number.
+    digits : int
+        Significant digits (:func:`fmt`).
+
+    Returns
+    -------
+    lxml.etree._Element
+    """
     return element("value", text=fmt(x, digits))
 
 
 def function(name: str, description: str, body) -> etree._Element:
-    """``<function name=...>`` with its ``<description>`` and one body element."""
+    """``<function name=...>`` with its ``<description>`` and one body element.
+
+    Parameters
+    ----------
+    name : str
+        Property the function defines.
+    description : str
+        Its ``<description>``.
+    body : lxml.etree._Element
+        The function body (``<product>``, ``<table>``, ...).
+
+    Returns
+    -------
+    lxml.etree._Element
+    """
     return element("function", element("description", text=description), body, name=name)
+
+
+def fileheader(description: str, references, *, note: str | None = None) -> etree._Element:
+    """A JSBSim ``<fileheader>``: author, licence, description, references, optional note.
+
+    Parameters
+    ----------
+    description : str
+        One-line ``<description>`` of the file.
+    references : iterable
+        Each a :class:`Reference`, a key of :data:`REFERENCES`, or a pair ``(reference or key, use)``
+        where ``use`` says what the file takes from the source.
+    note : str, optional
+        ``<note>`` text.
+
+    Returns
+    -------
+    lxml.etree._Element
+        ``<fileheader>`` in JSBSim's layout (the ``<license licenseName licenseURL>``
+        attributes as in JSBSim's own aircraft).
+
+    Examples
+    --------
+    >>> h = fileheader("test", ["nasa-tp1538"])
+    >>> [c.tag for c in h]
+    ['author', 'license', 'description', 'reference']
+    """
+    el = element("fileheader",
+                 element("author", text=AUTHOR),
+                 element("license", licenseName=LICENSE_NAME, licenseURL=LICENSE_URL),
+                 element("description", text=description))
+    if note:
+        el.append(element("note", text=note))
+    for r in references:
+        use = None
+        if isinstance(r, tuple):
+            r, use = r
+        ref = REFERENCES[r] if isinstance(r, str) else r
+        el.append(ref.element(use))
+    return el
+
+
+def fileheader_text(description: str, references, *, note: str | None = None, indent: str = " ",
+                    level: int = 1) -> str:
+    """:func:`fileheader` as indented text, for converters that write XML as text.
+
+    Parameters
+    ----------
+    description : str
+        One-line ``<description>``.
+    references : iterable
+        As for :func:`fileheader`.
+    note : str, optional
+        ``<note>`` text.
+    indent : str
+        One level of indentation.
+    level : int
+        Indentation level of the ``<fileheader>`` line itself.
+
+    Returns
+    -------
+    str
+        The element, one child per line, without a trailing newline.
+    """
+    el = fileheader(description, references, note=note)
+    etree.indent(el, space=indent, level=level)
+    return indent * level + etree.tostring(el, encoding="unicode").rstrip()

@@ -38,8 +38,9 @@ from typing import Sequence
 import numpy as np
 
 from pyjsb_highalpha.core.errors import HookError, InputError
-from pyjsb_highalpha.sim.hooks import Hook, register_hook
 from pyjsb_highalpha.core.properties import bind, declare
+from pyjsb_highalpha.core.results import TableResult
+from pyjsb_highalpha.sim.hooks import Hook, register_hook
 
 __all__ = [
     "CHUTE",
@@ -49,8 +50,7 @@ __all__ = [
     "STATE_FULL",
     "STATE_JETTISONED",
     "STATE_NAMES",
-    "F16HA_ATTACH_IN",
-    "F16HA_CG_IN",
+    "default_arm_ft",
     "body_arm_ft",
     "line_vector",
     "line_rate",
@@ -65,12 +65,6 @@ __all__ = [
 #: Deployment states published as ``systems/chute/state``.
 STATE_ARMED, STATE_EJECTING, STATE_INFLATING, STATE_FULL, STATE_JETTISONED = 0, 1, 2, 3, 4
 STATE_NAMES = {0: "armed", 1: "ejecting", 2: "inflating", 3: "full", 4: "jettisoned"}
-
-#: f16ha attachment point (structural x aft, y right, z up, in): canister above
-#: the nozzle at the fin root trailing edge (docs/parachute.md).
-F16HA_ATTACH_IN = (550.0, 0.0, 30.0)
-#: f16ha nominal centre of gravity (structural, in), 0.30 cbar.
-F16HA_CG_IN = (330.75, 0.0, 0.0)
 
 _OWNER = "pyjsb_highalpha.physics.parachute"
 
@@ -161,8 +155,59 @@ def body_arm_ft(location_in, cg_in) -> np.ndarray:
     return np.array([-d[0], d[1], -d[2]])
 
 
+def default_arm_ft(aircraft: str = "f16ha", root=None) -> np.ndarray:
+    """The chute attachment arm of ``aircraft`` about its mass CG, body axes, ft.
+
+    Read from the aircraft's own files through
+    :meth:`pyjsb_highalpha.aircraft.spec.AircraftSpec.load` (``chute.arm_ft()``:
+    the ``systems/chute/attach-{x,y,z}-in`` values about the ``<mass_balance>``
+    CG, i.e. the arm at ``xcg = systems/chute/xcg-ref-frac-cbar``).
+
+    Parameters
+    ----------
+    aircraft : str
+        Aircraft name under ``root/aircraft``.
+    root : path-like, optional
+        JSBSim root (default: the package's).
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        Arm r_p, ft (x forward, y right, z down).
+
+    Raises
+    ------
+    InputError
+        The aircraft carries no chute.
+    """
+    from pyjsb_highalpha.aircraft.spec import AircraftSpec
+
+    spec = AircraftSpec.load(aircraft, root)
+    if spec.chute is None:
+        raise InputError(f"aircraft {aircraft!r} has no chute attachment (no <chute> in its highalpha.xml)")
+    return np.asarray(spec.chute.arm_ft(), dtype=float)
+
+
 def line_vector(a_p: float, b_p: float) -> np.ndarray:
-    """Unit line vector from its angles, ``p = (-cos a cos b, -sin b, -sin a cos b)`` (rad)."""
+    """Unit line vector from its angles, ``p = (-cos a cos b, -sin b, -sin a cos b)``.
+
+    Parameters
+    ----------
+    a_p : float
+        Line angle in the body x-z plane, rad.
+    b_p : float
+        Line sideslip angle, rad.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        Unit vector, body axes.
+
+    Examples
+    --------
+    >>> line_vector(0.0, 0.0).tolist()
+    [-1.0, -0.0, -0.0]
+    """
     return np.array([-math.cos(a_p) * math.cos(b_p), -math.sin(b_p), -math.sin(a_p) * math.cos(b_p)])
 
 
@@ -402,12 +447,22 @@ def wake_factor(alpha_deg, root=None) -> np.ndarray:
 
     Linear interpolation of the same table JSBSim uses (end values held), so
     ``C_Dp(alpha) = cd0 * wake_factor(alpha)`` matches the simulation.
+
+    Parameters
+    ----------
+    alpha_deg : float or array_like
+        Angle of attack, deg.
+    root : path-like, optional
+        JSBSim root holding ``systems/antispin-chute.xml`` (default: the package's).
+
+    Returns
+    -------
+    numpy.ndarray
+        Factor q_canopy / q_free (dimensionless), the shape of ``alpha_deg``.
     """
-    from pathlib import Path
+    from pyjsb_highalpha.core.paths import resolve_root
 
-    from pyjsb_highalpha.core.paths import ROOT
-
-    base = Path(ROOT if root is None else root)
+    base = resolve_root(root)
     a, f = _wake_table(str(base / "systems" / "antispin-chute.xml"))
     return np.interp(np.asarray(alpha_deg, dtype=float), a, f)
 
@@ -417,7 +472,7 @@ def wake_factor(alpha_deg, root=None) -> np.ndarray:
 # ---------------------------------------------------------------------------
 
 @dataclass(frozen=True)
-class SpinChuteLoads:
+class SpinChuteLoads(TableResult):
     """Force and moment an open chute adds to the aircraft in a steady spin.
 
     Attributes
@@ -462,7 +517,13 @@ class SpinChuteLoads:
         return self.moment_lbfft[2]
 
     def to_dict(self) -> dict:
-        """Flat dict with one column per vector component."""
+        """Flat dict with one column per vector component.
+
+        Returns
+        -------
+        dict
+            ``omega_rps_x``, ..., ``moment_lbfft_l``, ``_m``, ``_n``, and the scalars.
+        """
         d = asdict(self)
         out = {}
         for k, v in d.items():
@@ -473,15 +534,19 @@ class SpinChuteLoads:
                 out[k] = v
         return out
 
-    def to_pandas(self):
-        """One-row :class:`pandas.DataFrame` of :meth:`to_dict`."""
-        import pandas as pd
+    def as_dict(self) -> dict[str, np.ndarray]:
+        """The loads as a one-row table (:meth:`to_dict`, each value a 1-element array).
 
-        return pd.DataFrame([self.to_dict()])
+        Returns
+        -------
+        dict of str to numpy.ndarray
+        """
+        return {k: np.array([float(v)]) for k, v in self.to_dict().items()}
 
 
 def steady_spin_chute_moments(alpha_deg, beta_deg, vt_fps, omega_rps, rho_slug_ft3, area_sqft, cd,
-                              line_length_ft, r_p_ft=None, *, exact: bool = True) -> SpinChuteLoads:
+                              line_length_ft, r_p_ft=None, *, exact: bool = True, aircraft: str = "f16ha",
+                              root=None) -> SpinChuteLoads:
     """Force and moments of an open chute in a steady spin.
 
     Parameters
@@ -502,11 +567,15 @@ def steady_spin_chute_moments(alpha_deg, beta_deg, vt_fps, omega_rps, rho_slug_f
     line_length_ft : float
         Line length l_p, ft (> 0).
     r_p_ft : array_like (3,), optional
-        Attachment point from the cg, body axes, ft; default the f16ha
-        attachment about the nominal cg.
+        Attachment point from the cg, body axes, ft; default the attachment of
+        ``aircraft`` about its mass CG (:func:`default_arm_ft`).
     exact : bool
         Line direction from eq. 2 (default) or from the closed form of eq. 3,
         normalised.
+    aircraft : str
+        Aircraft whose attachment is the default arm (used only when ``r_p_ft`` is ``None``).
+    root : path-like, optional
+        JSBSim root of ``aircraft`` (default: the package's).
 
     Returns
     -------
@@ -529,7 +598,7 @@ def steady_spin_chute_moments(alpha_deg, beta_deg, vt_fps, omega_rps, rho_slug_f
     a, b = math.radians(float(alpha_deg)), math.radians(float(beta_deg))
     if not (math.isfinite(a) and math.isfinite(b)):
         raise InputError(f"alpha_deg, beta_deg = {alpha_deg}, {beta_deg}: not finite")
-    r = body_arm_ft(F16HA_ATTACH_IN, F16HA_CG_IN) if r_p_ft is None else _vec3(r_p_ft, "r_p_ft")
+    r = default_arm_ft(aircraft, root) if r_p_ft is None else _vec3(r_p_ft, "r_p_ft")
     if r[0] >= 0.0:
         raise InputError(f"attachment point r_p = {r.tolist()} ft is not aft of the cg (needs r_p,x < 0)")
     w = _vec3(omega_rps, "omega_rps")
@@ -597,12 +666,33 @@ class ChuteHook(Hook):
         ``<run>`` (or with ``--set``) so that it holds when the hooks bind.  An
         aircraft without the chute fitted gets no chute hook at all (nothing to
         integrate, nothing to record).
+
+        Parameters
+        ----------
+        fdm : jsbsim.FGFDMExec
+            The loaded model.
+
+        Returns
+        -------
+        bool
         """
         pm = fdm.get_property_manager()
         names = (CHUTE.STATE.name, CHUTE.HOOK_ACTIVE.name, CHUTE.LINE_X.name, CHUTE.VA_U.name, CHUTE.FITTED.name)
         return all(pm.hasNode(n) for n in names) and fdm[CHUTE.FITTED.name] > 0.5
 
     def bind(self, fdm) -> None:
+        """Bind the chute properties of ``fdm`` and switch the XML to the hook's line direction.
+
+        Parameters
+        ----------
+        fdm : jsbsim.FGFDMExec
+            The loaded model.
+
+        Raises
+        ------
+        HookError
+            A chute property is missing.
+        """
         try:
             nodes = bind(fdm, [CHUTE.STATE, CHUTE.VA_U, CHUTE.VA_V, CHUTE.VA_W,
                                "velocities/p-rad_sec", "velocities/q-rad_sec", "velocities/r-rad_sec",
@@ -645,11 +735,18 @@ class ChuteHook(Hook):
                              f"cg ({CHUTE.ARM_X.name} = {armx:g} ft): it must be aft of the centre of gravity")
 
     def start(self) -> None:
+        """Validate the parameters (:meth:`validate`), then start as every hook."""
         self.validate()
         super().start()
 
     # -- protocol ----------------------------------------------------------
     def initial_state(self) -> list[float]:
+        """The line vector to start from: the published one once inflating, else body -X.
+
+        Returns
+        -------
+        list of 3 float
+        """
         st = self._n_state.get_double_value()
         if STATE_INFLATING <= st <= STATE_JETTISONED:
             x = [self._n_lx.get_double_value(), self._n_ly.get_double_value(), self._n_lz.get_double_value()]
@@ -659,9 +756,29 @@ class ChuteHook(Hook):
         return [-1.0, 0.0, 0.0]
 
     def read_inputs(self) -> list[float]:
+        """The inputs u (class docstring) read from the properties.
+
+        Returns
+        -------
+        list of float
+        """
         return [g() for g in self._g]
 
     def derivatives(self, x: Sequence[float], u: Sequence[float]) -> list[float]:
+        """dp/dt of the phase given by ``u[0]``: zero, ``-omega x p`` (inertial ejection) or eq. 1.
+
+        Parameters
+        ----------
+        x : sequence of 3 float
+            Line unit vector p, body axes.
+        u : sequence of float
+            Inputs (class docstring): state, V_a (ft/s), p, q, r (rad/s), l_p (ft), eject-inertial.
+
+        Returns
+        -------
+        list of 3 float
+            dp/dt, 1/s.
+        """
         st = u[0]
         if st < 0.5 or st > 3.5:
             return [0.0, 0.0, 0.0]
@@ -682,6 +799,13 @@ class ChuteHook(Hook):
         return [-(cy * pz - cz * py) / lp, -(cz * px - cx * pz) / lp, -(cx * py - cy * px) / lp]
 
     def write_outputs(self, x: Sequence[float]) -> None:
+        """Publish the line vector as ``systems/chute/line-{x,y,z}``.
+
+        Parameters
+        ----------
+        x : sequence of 3 float
+            Line unit vector p, body axes.
+        """
         if x is self._written:
             return
         self._sx(x[0])
@@ -690,6 +814,13 @@ class ChuteHook(Hook):
         self._written = x
 
     def advance(self, dt: float) -> None:
+        """Advance the line by one frame with :func:`line_step` (exact on the unit sphere).
+
+        Parameters
+        ----------
+        dt : float
+            Frame time step, s.
+        """
         g = self._g
         st = g[0]()
         if st < 0.5 or st > 3.5:  # armed or jettisoned: nothing moves

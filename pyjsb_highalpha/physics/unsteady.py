@@ -101,6 +101,11 @@ _TARGET_RE = re.compile(r"^aero/unsteady/([^/\s]+)/target\b")
 def channel_props(ch: str) -> dict:
     """Declare (idempotently) and return the properties of channel ``ch``.
 
+    Parameters
+    ----------
+    ch : str
+        Channel name (``"cm"``, ``"cz"``, ...).
+
     Returns
     -------
     dict
@@ -117,7 +122,18 @@ def channel_props(ch: str) -> dict:
 
 
 def discover_channels(fdm) -> list[str]:
-    """Names of the unsteady channels the loaded model declares (in catalogue order)."""
+    """Names of the unsteady channels the loaded model declares (in catalogue order).
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        A loaded model.
+
+    Returns
+    -------
+    list of str
+        Every ``<ch>`` with an ``aero/unsteady/<ch>/target`` property.
+    """
     out = []
     for line in fdm.query_property_catalog(PREFIX).splitlines():
         m = _TARGET_RE.match(line.strip())
@@ -129,8 +145,26 @@ def discover_channels(fdm) -> list[str]:
 def exp_step(x0: float, u0: float, u1: float, h: float) -> float:
     """Exact step of ``dx/ds = (u(s) - x)`` over ``s`` in ``[0, h]`` with ``u`` linear from u0 to u1.
 
-    ``h = Lambda dt`` is the step in units of the time constant.  Used by
-    :class:`UnsteadyAero` (inlined there) and by :mod:`pyjsb_highalpha.analysis.identify`.
+    Used by :class:`UnsteadyAero` (inlined there) and by :mod:`pyjsb_highalpha.analysis.identify`.
+
+    Parameters
+    ----------
+    x0 : float
+        State at the start of the step.
+    u0, u1 : float
+        Input (target) at the start and the end of the step.
+    h : float
+        Step in units of the time constant, ``h = Lambda dt``.
+
+    Returns
+    -------
+    float
+        State at the end of the step.
+
+    Examples
+    --------
+    >>> round(exp_step(0.0, 1.0, 1.0, 1.0), 12) == round(1 - math.exp(-1), 12)    # step response
+    True
     """
     if h > 1e-6 or h < -1e-6:
         e = math.exp(-h)
@@ -181,6 +215,17 @@ class UnsteadyAero(Hook):
     # ------------------------------------------------------------------ bind
     @classmethod
     def applies(cls, fdm) -> bool:
+        """True when the model declares at least one unsteady channel.
+
+        Parameters
+        ----------
+        fdm : jsbsim.FGFDMExec
+            A loaded model.
+
+        Returns
+        -------
+        bool
+        """
         return bool(discover_channels(fdm))
 
     def bind(self, fdm) -> None:

@@ -40,7 +40,8 @@ from typing import Sequence
 
 from pyjsb_highalpha.core.errors import DivergenceError
 
-__all__ = ["Hook", "HOOK_TYPES", "register_hook", "default_hooks", "make_hooks"]
+__all__ = ["Hook", "HOOK_TYPES", "ENTRY_POINT_GROUP", "BUILTIN_HOOKS", "register_hook", "hook_types", "reset_registry",
+           "default_hooks", "make_hooks"]
 
 
 class Hook:
@@ -68,28 +69,72 @@ class Hook:
     # --- binding -----------------------------------------------------------
     @classmethod
     def applies(cls, fdm) -> bool:
-        """Whether the loaded model declares what this hook needs (default hooks)."""
+        """Whether the loaded model declares what this hook needs (default hooks).
+
+        Parameters
+        ----------
+        fdm : jsbsim.FGFDMExec
+            A loaded model.
+
+        Returns
+        -------
+        bool
+        """
         return False
 
     def bind(self, fdm) -> None:
-        """Resolve property nodes on ``fdm``; raise on unknown properties."""
+        """Resolve property nodes on ``fdm``; raise on unknown properties.
+
+        Parameters
+        ----------
+        fdm : jsbsim.FGFDMExec
+            A loaded model.
+        """
         raise NotImplementedError
 
     # --- the ODE -----------------------------------------------------------
     def initial_state(self) -> list[float]:
-        """State at the current model condition (called after bind and IC)."""
+        """State at the current model condition (called after bind and IC).
+
+        Returns
+        -------
+        list of float
+        """
         raise NotImplementedError
 
     def read_inputs(self) -> list[float]:
-        """Inputs ``u`` read from the current properties."""
+        """Inputs ``u`` read from the current properties.
+
+        Returns
+        -------
+        list of float
+        """
         raise NotImplementedError
 
     def derivatives(self, x: Sequence[float], u: Sequence[float]) -> list[float]:
-        """``dx/dt`` in units of state per second."""
+        """``dx/dt`` in units of state per second.
+
+        Parameters
+        ----------
+        x : sequence of float
+            State.
+        u : sequence of float
+            Inputs (:meth:`read_inputs`).
+
+        Returns
+        -------
+        list of float
+        """
         raise NotImplementedError
 
     def write_outputs(self, x: Sequence[float]) -> None:
-        """Write the states (and derived outputs) to their properties."""
+        """Write the states (and derived outputs) to their properties.
+
+        Parameters
+        ----------
+        x : sequence of float
+            State.
+        """
         raise NotImplementedError
 
     # --- stepping (runner side) -------------------------------------------
@@ -100,7 +145,13 @@ class Hook:
         self.write_outputs(self.x)
 
     def advance(self, dt: float) -> None:
-        """Advance ``self.x`` by one frame with Heun's method (see module doc)."""
+        """Advance ``self.x`` by one frame with Heun's method (see module doc).
+
+        Parameters
+        ----------
+        dt : float
+            Frame length, s.
+        """
         x0, u0 = self.x, self.u
         u1 = self.read_inputs()
         k1 = self.derivatives(x0, u0)
@@ -110,7 +161,13 @@ class Hook:
         self.u = u1
 
     def check(self, t: float) -> None:
-        """Raise :class:`DivergenceError` naming the state if any is NaN/inf."""
+        """Raise :class:`DivergenceError` naming the state if any is NaN/inf.
+
+        Parameters
+        ----------
+        t : float
+            Simulation time, s (for the message).
+        """
         for name, v in zip(self.state_names, self.x):
             if not math.isfinite(v):
                 raise DivergenceError(
@@ -118,39 +175,116 @@ class Hook:
                     where=f"{self.name}:{name}", time=t, value=v)
 
 
+#: hook types registered with :func:`register_hook` (built-ins and entry points are added on first use)
 HOOK_TYPES: list[type[Hook]] = []
+
+#: entry-point group through which another package adds hooks (``name = "module:Class"``)
+ENTRY_POINT_GROUP = "pyjsb_highalpha.hooks"
+
+#: the package's own hooks, by import path; also declared as entry points in pyproject.toml, listed
+#: here so a source checkout that was never installed still finds them
+BUILTIN_HOOKS: tuple[str, ...] = ("pyjsb_highalpha.physics.unsteady:UnsteadyAero",
+                                  "pyjsb_highalpha.physics.parachute:ChuteHook")
+
+_loaded = False
 
 
 def register_hook(cls: type[Hook]) -> type[Hook]:
-    """Class decorator: make ``cls`` one of the default hooks."""
+    """Class decorator: make ``cls`` one of the default hooks.
+
+    Parameters
+    ----------
+    cls : type
+        A :class:`Hook` subclass.
+
+    Returns
+    -------
+    type
+        ``cls`` itself.
+    """
     if cls not in HOOK_TYPES:
         HOOK_TYPES.append(cls)
     return cls
 
 
-def _import_builtin_hooks() -> None:
-    # Modules that define hooks register them on import.
+def _load_path(spec: str):
     import importlib
 
-    for mod in ("physics.unsteady", "physics.parachute"):
-        try:
-            importlib.import_module(f"pyjsb_highalpha.{mod}")
-        except ModuleNotFoundError as exc:  # module not written yet
-            if exc.name != f"pyjsb_highalpha.{mod}":
-                raise
+    mod, _, attr = spec.partition(":")
+    return getattr(importlib.import_module(mod), attr)
+
+
+def hook_types() -> list[type[Hook]]:
+    """Every registered hook type: built-ins, entry points of group :data:`ENTRY_POINT_GROUP`, decorated ones.
+
+    Returns
+    -------
+    list of type
+        Hook classes in registration order (duplicates removed).
+
+    Raises
+    ------
+    HookError
+        An entry point that cannot be imported or is not a :class:`Hook` subclass.
+    """
+    global _loaded
+    if not _loaded:
+        from importlib.metadata import entry_points
+
+        from pyjsb_highalpha.core.errors import HookError
+
+        specs = [(s.split(":")[1], s) for s in BUILTIN_HOOKS]
+        specs += [(ep.name, ep.value) for ep in entry_points(group=ENTRY_POINT_GROUP)]
+        for name, spec in specs:
+            try:
+                cls = _load_path(spec)
+            except (ImportError, AttributeError) as exc:
+                raise HookError(f"hook entry point {name} = {spec!r} cannot be loaded: {exc}") from None
+            if not (isinstance(cls, type) and issubclass(cls, Hook)):
+                raise HookError(f"hook entry point {name} = {spec!r} is not a Hook subclass")
+            register_hook(cls)
+        _loaded = True
+    return list(HOOK_TYPES)
+
+
+def reset_registry() -> None:
+    """Forget every registered hook type; the next :func:`hook_types` call loads the built-ins again (tests)."""
+    global _loaded
+    HOOK_TYPES.clear()
+    _loaded = False
 
 
 def default_hooks(fdm) -> list[Hook]:
-    """Instances of every registered hook type that applies to ``fdm``."""
-    _import_builtin_hooks()
-    return [cls() for cls in HOOK_TYPES if cls.applies(fdm)]
+    """Instances of every registered hook type that applies to ``fdm``.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        A loaded model.
+
+    Returns
+    -------
+    list of Hook
+        Unbound hook instances.
+    """
+    return [cls() for cls in hook_types() if cls.applies(fdm)]
 
 
 def make_hooks(spec, fdm) -> list[Hook]:
     """Turn the ``hooks=`` argument of the runner into bound hook instances.
 
-    ``"default"`` -> :func:`default_hooks`; ``None`` -> no hooks; a sequence of
-    :class:`Hook` instances or classes -> those.
+    Parameters
+    ----------
+    spec : "default", None or sequence of Hook instances or classes
+        ``"default"`` -> :func:`default_hooks`; ``None`` -> no hooks; a
+        sequence -> those.
+    fdm : jsbsim.FGFDMExec
+        The model to bind to.
+
+    Returns
+    -------
+    list of Hook
+        Bound hooks.
     """
     if spec is None:
         hooks = []

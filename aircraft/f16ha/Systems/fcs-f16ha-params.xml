@@ -9,6 +9,15 @@
   500 ft/s, 15,000 ft, xcg 0.30 and 0.35 cbar).
 -->
 <system name="fcs-f16ha-params">
+ <fileheader>
+  <author>pyjsb-highalpha developers</author>
+  <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
+  <description>f16ha parameters of systems/fcs-highalpha.xml: actuator limits, rates and lags, leading-edge-flap schedule, limiter and damper gains, gear rate</description>
+  <reference refID="NASA TP-1538" author="L. T. Nguyen, M. E. Ogburn, W. P. Gilbert, K. S. Kibler, P. W. Brown, P. L. Deal" title="Simulator Study of Stall/Post-Stall Characteristics of a Fighter Airplane With Relaxed Longitudinal Static Stability (surface limits, rates and actuator lag, leading-edge-flap schedule)" date="1979"/>
+  <reference refID="UMN F-16" author="R. S. Russell" title="Non-linear F-16 Simulation using Simulink and Matlab, University of Minnesota (surface limits, rates and actuator lag)" date="2003"/>
+  <reference refID="ISBN 0-471-37145-9" author="B. L. Stevens, F. L. Lewis" title="Aircraft Control and Simulation, 2nd ed., Wiley (leading-edge-flap schedule and actuator)" date="2003"/>
+ </fileheader>
+
  <!-- actuators: first-order lag, rate and position limits -->
  <property value="0.0495">fcs/actuator/tau-s</property>
  <property value="25.0">fcs/elevator/max-deg</property>

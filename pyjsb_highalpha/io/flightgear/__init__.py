@@ -1,1 +1,97 @@
-"""TODO"""
+"""FlightGear output: a live FGNetFDM stream from a run, and the replay of a recorded CSV.
+
+FlightGear's ``native-fdm`` input reads FGNetFDM packets over UDP: one
+fixed-layout, big-endian C structure per frame (protocol version 24, 408
+bytes).  The package is split by concept:
+
+:mod:`~pyjsb_highalpha.io.flightgear.target`
+    The receiver ``HOST:PORT`` (:func:`parse_target`), packet rate and replay
+    speed checks (:func:`check_rate`, :func:`check_speed`), defaults.
+:mod:`~pyjsb_highalpha.io.flightgear.packet`
+    The FGNetFDM v24 fields and units: :func:`fdm_fields` converts recorded
+    states (JSBSim properties) to them, surfaces normalised by the aircraft's
+    travel (:func:`surface_travels`); :func:`encode_fdm` builds a packet.
+:mod:`~pyjsb_highalpha.io.flightgear.live`
+    JSBSim's own ``FLIGHTGEAR`` output: :func:`attach_live_output` loads the
+    shipped directive (:data:`TEMPLATE`, filled in by
+    :func:`live_output_directive`) into an FDM.
+:mod:`~pyjsb_highalpha.io.flightgear.recording`
+    :func:`read_recording`: the replay columns of a recorded CSV, checked.
+:mod:`~pyjsb_highalpha.io.flightgear.replay`
+    :func:`replay`: one packet per row at the recorded times divided by
+    ``speed``; :class:`ReplayStats`.
+
+Pacing a *run* to the wall clock is the simulation's business
+(:class:`pyjsb_highalpha.sim.pacing.RealtimePacer`); the command line is
+``pyjsb-highalpha replay`` (:mod:`pyjsb_highalpha.cli.replay`) and
+``pyjsb-highalpha run --fg HOST:PORT``.  See ``docs/flightgear.md``.
+"""
+from __future__ import annotations
+
+from pyjsb_highalpha.io.flightgear.live import TEMPLATE, LiveOutput, attach_live_output, live_output_directive
+from pyjsb_highalpha.io.flightgear.packet import (
+    DEG,
+    FG_NET_FDM_VERSION,
+    FPS_TO_KT,
+    FT_TO_M,
+    G0_FPS2,
+    PACKET_SIZE,
+    REPLAY_OPTIONAL_COLUMNS,
+    REPLAY_REQUIRED_COLUMNS,
+    SURFACE_ROLES,
+    check_encoder,
+    encode_fdm,
+    fdm_fields,
+    surface_columns,
+    surface_travels,
+)
+from pyjsb_highalpha.io.flightgear.recording import Recording, read_recording
+from pyjsb_highalpha.io.flightgear.replay import ReplayStats, replay
+from pyjsb_highalpha.io.flightgear.target import (
+    DEFAULT_HOST,
+    DEFAULT_PORT,
+    DEFAULT_RATE_HZ,
+    DEFAULT_TARGET,
+    JSBSIM_MAX_RATE_HZ,
+    check_rate,
+    check_speed,
+    parse_target,
+)
+
+__all__ = [
+    # target
+    "DEFAULT_HOST",
+    "DEFAULT_PORT",
+    "DEFAULT_TARGET",
+    "DEFAULT_RATE_HZ",
+    "JSBSIM_MAX_RATE_HZ",
+    "parse_target",
+    "check_rate",
+    "check_speed",
+    # packet
+    "FG_NET_FDM_VERSION",
+    "PACKET_SIZE",
+    "FT_TO_M",
+    "FPS_TO_KT",
+    "G0_FPS2",
+    "DEG",
+    "SURFACE_ROLES",
+    "REPLAY_REQUIRED_COLUMNS",
+    "REPLAY_OPTIONAL_COLUMNS",
+    "surface_travels",
+    "surface_columns",
+    "fdm_fields",
+    "check_encoder",
+    "encode_fdm",
+    # live
+    "TEMPLATE",
+    "live_output_directive",
+    "LiveOutput",
+    "attach_live_output",
+    # recording
+    "Recording",
+    "read_recording",
+    # replay
+    "ReplayStats",
+    "replay",
+]

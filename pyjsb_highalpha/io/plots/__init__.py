@@ -1,1 +1,63 @@
-"""TODO"""
+"""The plotting layer: every matplotlib figure of the package.
+
+Modules
+-------
+:mod:`~pyjsb_highalpha.io.plots.style`
+    The shared paper style: :data:`STYLE` (rcParams), :data:`LINE_STYLES`
+    (the colour/dash cycle, :func:`line_style`), :func:`paper_style` (the rc
+    context), :func:`new_figure` (a bare :class:`matplotlib.figure.Figure`
+    with a fixed, inch-based layout) and :func:`save` (writes, returns the path
+    actually written).  Every figure module draws with these.
+:mod:`~pyjsb_highalpha.io.plots.sources`
+    :func:`load_sources` / :class:`Source`: the data of a figure from a CSV
+    path, a mapping, a DataFrame or a result object, checked (missing
+    columns, NaN/inf cells named by file, row and column).
+:mod:`~pyjsb_highalpha.io.plots.timehistory`
+    Time-history panels (:data:`LAYOUTS` ``paper``, ``compact``, ``compare``):
+    :func:`plot_time_history`, :func:`plot_compare`, :func:`required_columns`.
+:mod:`~pyjsb_highalpha.io.plots.trajectory`
+    The 3-D flight path: :func:`plot_trajectory_3d`, :func:`geodetic_to_local_ft`.
+
+Every plotting function takes a table (mapping), a CSV path or a result
+object, returns the :class:`~matplotlib.figure.Figure` and writes ``out``
+when given.  No pyplot and no global backend are used, and importing this
+package does not import matplotlib.  The layer sits in ``io``: it imports
+only ``core`` (and ``fdm``/``aircraft``), never the simulation or analysis.
+
+Command line: ``pyjsb-highalpha plot FILE.csv [FILE.csv ...] --layout
+paper|compact|compare|trajectory --out FILE.png`` (:mod:`pyjsb_highalpha.cli.plot`).
+"""
+from __future__ import annotations
+
+import warnings
+
+from pyjsb_highalpha.io.plots.sources import Source, load_sources
+from pyjsb_highalpha.io.plots.style import (LINE_STYLES, MARGINS_IN, STYLE, checked_image_path, line_style,
+                                            new_figure, paper_style, save)
+from pyjsb_highalpha.io.plots.timehistory import (LAYOUTS, SHADED_COLUMNS, Panel, Series, plot_compare,
+                                                  plot_time_history, required_columns)
+from pyjsb_highalpha.io.plots.trajectory import (ATTITUDE_COLUMNS, TRAJECTORY_COLUMNS, geodetic_to_local_ft,
+                                                 plot_trajectory_3d)
+
+__all__ = [
+    # style
+    "STYLE", "LINE_STYLES", "MARGINS_IN", "line_style", "paper_style", "new_figure", "save", "checked_image_path",
+    # sources
+    "Source", "load_sources",
+    # time histories
+    "Series", "Panel", "LAYOUTS", "SHADED_COLUMNS", "required_columns", "plot_time_history", "plot_compare",
+    # trajectory
+    "TRAJECTORY_COLUMNS", "ATTITUDE_COLUMNS", "geodetic_to_local_ft", "plot_trajectory_3d",
+]
+
+#: deprecated private names of the old ``io.plots._all`` module -> public name
+_DEPRECATED = {"_STYLE": "STYLE", "_LINE_STYLES": "LINE_STYLES"}
+
+
+def __getattr__(name):
+    if name in _DEPRECATED:
+        new = _DEPRECATED[name]
+        warnings.warn(f"pyjsb_highalpha.io.plots.{name} is deprecated; use pyjsb_highalpha.io.plots.{new}",
+                      DeprecationWarning, stacklevel=2)
+        return globals()[new]
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

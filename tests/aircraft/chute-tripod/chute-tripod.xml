@@ -13,6 +13,7 @@
 <fdm_config name="chute-tripod" version="2.0" release="BETA">
  <fileheader>
   <author>pyjsb-highalpha developers</author>
+  <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
   <filecreationdate>2026-12-14</filecreationdate>
   <version>0.1</version>
   <description>Test aircraft for the anti-spin parachute.</description>

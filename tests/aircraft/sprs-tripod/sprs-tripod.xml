@@ -10,7 +10,10 @@
 <fdm_config name="sprs-tripod" version="2.0" release="BETA">
  <fileheader>
   <author>pyjsb-highalpha developers</author>
+  <license licenseName="MIT" licenseURL="https://opensource.org/licenses/MIT"/>
   <description>Logic test stand for the SPRS and pilot programmes (no aerodynamic forces).</description>
+  <reference refID="TsAGI 2001" author="M. G. Goman, A. V. Khramtsovsky, N. B. Shapiro"
+   title="Aerodynamics Modeling and Dynamics Simulation at High Angles of Attack (spin prevention and recovery system, Fig. 15)" date="2001"/>
  </fileheader>
  <metrics>
   <wingarea unit="FT2"> 300.0 </wingarea>

@@ -8,7 +8,7 @@
 
   This file is a complete, valid JSBSim output directive; the values below
   (host 127.0.0.1, port 5550, 30 Hz) are the defaults.  The package fills in
-  host, port and rate with pyjsb_highalpha.flightgear.live_output_directive()
+  host, port and rate with pyjsb_highalpha.io.flightgear.live_output_directive()
   and loads the result with FGFDMExec.set_output_directive(); stock JSBSim
   takes this file as it is through the logdirectivefile option of the jsbsim
   command (see docs/flightgear.md).

@@ -1,0 +1,281 @@
+"""Replay of a recorded run to FlightGear: one FGNetFDM v24 packet per CSV row, at the recorded times.
+
+:func:`replay` reads a recorded CSV (columns named by JSBSim properties, as
+written by ``pyjsb-highalpha run``; :func:`~pyjsb_highalpha.io.flightgear.recording.read_recording`),
+converts the states to FGNetFDM units
+(:func:`~pyjsb_highalpha.io.flightgear.packet.fdm_fields`, surfaces
+normalised by the travel of the aircraft that flew it) and sends row ``i`` at
+wall time ``(t_i - t_0) / speed`` after the first.  Every target time is
+computed from one anchor, so sleep overshoots never accumulate into a drift.
+
+All input (target, speed, rate, aircraft, CSV columns and values) is checked
+before the first packet leaves.  Sending never stops or slows the replay: UDP
+send errors (``ECONNREFUSED`` after the receiver went away, a full socket
+buffer) are counted in :class:`ReplayStats` and otherwise ignored.
+"""
+from __future__ import annotations
+
+import math
+import socket
+import time
+import warnings
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Callable, Mapping
+
+import numpy as np
+
+from pyjsb_highalpha.aircraft import AircraftSpec
+from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.core.results import TableResult
+from pyjsb_highalpha.io.flightgear.packet import check_encoder, encode_fdm, fdm_fields, surface_columns, surface_travels
+from pyjsb_highalpha.io.flightgear.recording import read_recording
+from pyjsb_highalpha.io.flightgear.target import DEFAULT_RATE_HZ, check_rate, check_speed, parse_target
+
+__all__ = ["ReplayStats", "replay"]
+
+
+@dataclass
+class ReplayStats(TableResult):
+    """What a :func:`replay` did: a one-row table (:meth:`as_dict`, ``to_csv``, ``to_pandas``).
+
+    Attributes
+    ----------
+    path : pathlib.Path
+        Replayed CSV.
+    host : str
+        Receiver IPv4 address.
+    port : int
+        Receiver UDP port.
+    speed : float
+        Requested speed factor, recorded seconds per wall second.
+    rows : int
+        Data rows in the CSV.
+    packets_sent : int
+        Packets handed to the network (including those whose send failed).
+    send_errors : int
+        Sends that failed (receiver gone, buffer full, ...), ignored.
+    loops : int
+        Passes over the recording (started).
+    sim_span_s : float
+        Recorded time covered by one pass, s.
+    sim_time_s : float
+        Recorded time covered by all packets sent (passes chained), s.
+    wall_time_s : float
+        Wall time from the first to the last packet, s.
+    resyncs : int
+        Times the replay fell more than ``max_lag`` behind its schedule and re-anchored.
+    last_error : str
+        Message of the last failed send ("" if none).
+    interrupted : bool
+        An endless loop (``loop=True``, no ``max_loops``) was stopped by
+        KeyboardInterrupt, its normal end.
+    """
+
+    path: Path
+    host: str
+    port: int
+    speed: float
+    rows: int
+    packets_sent: int = 0
+    send_errors: int = 0
+    loops: int = 0
+    sim_span_s: float = 0.0
+    sim_time_s: float = 0.0
+    wall_time_s: float = 0.0
+    resyncs: int = 0
+    last_error: str = ""
+    interrupted: bool = False
+
+    @property
+    def achieved_speed(self) -> float:
+        """Recorded seconds sent per wall second (NaN for a single packet)."""
+        return self.sim_time_s / self.wall_time_s if self.wall_time_s > 0 else float("nan")
+
+    def to_dict(self) -> dict:
+        """The fields and ``achieved_speed`` as a plain dict of scalars (``path`` as str).
+
+        Returns
+        -------
+        dict
+            Field name -> value.
+        """
+        d = asdict(self)
+        d["path"] = str(self.path)
+        d["achieved_speed"] = self.achieved_speed
+        return d
+
+    def as_dict(self) -> dict[str, np.ndarray]:
+        """The statistics as a table of one row, ``{name: 1-element array}`` (the CSV columns).
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+            The :meth:`to_dict` entries, each as an array of length 1
+            (``path``, ``host`` and ``last_error`` as object arrays).
+        """
+        out = {}
+        for k, v in self.to_dict().items():
+            out[k] = np.array([v], dtype=object) if isinstance(v, str) else np.array([v])
+        return out
+
+
+def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = False, *,
+           rate_hz: float | None = None, max_loops: int | None = None, aircraft: str | AircraftSpec | None = "f16ha",
+           root=None, surface_travel_deg: Mapping[str, float] | None = None, num_engines: int = 1,
+           lef_as_flaps: bool = False, max_lag: float | None = 1.0,
+           on_packet: Callable[[int, float], None] | None = None,
+           clock: Callable[[], float] = time.perf_counter, sleep: Callable[[float], None] = time.sleep,
+           surface_limits_deg: Mapping[str, float] | None = None) -> ReplayStats:
+    """Send a recorded CSV to FlightGear as FGNetFDM v24 packets, paced to the wall clock.
+
+    Row ``i`` is sent at wall time ``(t_i - t_0) / speed`` after the first;
+    with ``loop`` the recording restarts one median row interval after its
+    last row, on the same schedule (no drift between passes).  A replay that
+    falls behind (a slow machine) sends unpaced until it is on time again; if
+    it falls more than ``max_lag`` wall seconds behind, it re-anchors its
+    schedule at the current row instead of racing to catch up.
+
+    Parameters
+    ----------
+    csv_path : path-like
+        Recorded CSV (see :func:`~pyjsb_highalpha.io.flightgear.recording.read_recording`).
+    host : str
+        Receiver host name or IPv4 address (resolved and checked first).
+    port : int
+        Receiver UDP port, 1..65535.
+    speed : float
+        Recorded seconds per wall second, > 0 (1 = real time, 2 = twice as fast).
+    loop : bool
+        Replay over and over, until ``max_loops`` passes or, without
+        ``max_loops``, until KeyboardInterrupt (then the statistics are
+        returned with ``interrupted`` set).
+    rate_hz : float, optional
+        At most this many packets per wall second, Hz (rows are skipped, the
+        last row of a pass is always sent); default: every row.
+    max_loops : int, optional
+        Number of passes when ``loop`` is true (default: unlimited).
+    aircraft : str or AircraftSpec or None
+        The aircraft that flew the recording: its surface travels
+        (:func:`~pyjsb_highalpha.io.flightgear.packet.surface_travels`, deg)
+        and position columns normalise recorded deflections to -1..1.
+        ``None``: only ``surface_travel_deg``.
+    root : path-like, optional
+        JSBSim root of ``aircraft`` (default: the package's own).
+    surface_travel_deg : mapping of str to float, optional
+        Travel by surface role, deg, overriding the aircraft's.
+    num_engines : int
+        Engines to report, 0..4 (see :func:`~pyjsb_highalpha.io.flightgear.packet.fdm_fields`).
+    lef_as_flaps : bool
+        Show the leading-edge flap in the flap channel (see
+        :func:`~pyjsb_highalpha.io.flightgear.packet.fdm_fields`).
+    max_lag : float or None
+        Re-anchor the schedule when behind by more than this many wall
+        seconds, s (``None``: never).
+    on_packet : callable(row_index, recorded_time), optional
+        Called after each packet is sent (recorded time in s).
+    clock : callable
+        Monotonic wall clock, s (injectable for tests).
+    sleep : callable
+        Sleep function taking seconds (injectable for tests).
+    surface_limits_deg : mapping of str to float, optional
+        Deprecated spelling of ``surface_travel_deg``.
+
+    Returns
+    -------
+    ReplayStats
+        Packets sent, send errors, passes, recorded and wall time.
+
+    Raises
+    ------
+    InputError
+        Bad target, speed, rate, ``max_loops``, ``max_lag`` or CSV; raised
+        before any packet is sent.
+    UnknownAircraftError
+        ``aircraft`` is not under ``root``.
+    """
+    if surface_limits_deg is not None:
+        warnings.warn("replay(surface_limits_deg=) is deprecated; use surface_travel_deg=", DeprecationWarning,
+                      stacklevel=2)
+        surface_travel_deg = {**surface_limits_deg, **(surface_travel_deg or {})}
+    speed = check_speed(speed)
+    if rate_hz is not None:
+        rate_hz = check_rate(rate_hz, "replay packet rate")
+    if max_loops is not None and int(max_loops) < 1:
+        raise InputError(f"max_loops = {max_loops!r}: must be >= 1")
+    if max_lag is not None and not (math.isfinite(max_lag) and max_lag > 0):
+        raise InputError(f"max_lag {max_lag!r} s: must be a finite number > 0, or None")
+    addr, port = parse_target((host, port))
+    travel: dict[str, float] = {}
+    where: dict[str, str] = {}
+    if aircraft is not None:
+        spec = aircraft if isinstance(aircraft, AircraftSpec) else AircraftSpec.load(aircraft, root)
+        travel, where = surface_travels(spec), surface_columns(spec)
+    travel.update(surface_travel_deg or {})
+    rec = read_recording(csv_path, extra_columns=where.values())
+    fields = fdm_fields(rec.columns, surface_travel_deg=travel, surface_columns=where, num_engines=num_engines,
+                        lef_as_flaps=lef_as_flaps)
+    check_encoder()  # fail on a missing encoder before sending
+    t = rec.time
+    n = len(t)
+    span = float(t[-1] - t[0])
+    step = float(np.median(np.diff(t))) if n > 1 else 0.0
+    period = span + (step if step > 0 else 1.0 / (rate_hz or DEFAULT_RATE_HZ))
+    passes = (None if max_loops is None else int(max_loops)) if loop else 1
+
+    stats = ReplayStats(rec.path, addr, port, speed, n, sim_span_s=span)
+    anchor: list[float] = []          # [recorded time, wall time] of the schedule's origin
+
+    def wait(te: float) -> None:
+        now = clock()
+        if not anchor:
+            anchor[:] = [te, now]
+            return
+        delay = anchor[1] + (te - anchor[0]) / speed - now
+        if delay > 0.0:
+            sleep(delay)
+        elif max_lag is not None and -delay > max_lag:
+            anchor[:] = [te, now]
+            stats.resyncs += 1
+
+    sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    sock.setblocking(False)  # a full buffer drops the packet, never stalls the replay
+    min_gap = None if rate_hz is None else speed / rate_hz  # in recorded seconds
+    first_wall = last_wall = first_t = last_t = None
+    try:
+        sock.connect((addr, port))
+        k = 0
+        while passes is None or k < passes:
+            stats.loops += 1
+            offset = k * period
+            last_sent = -math.inf
+            for i in range(n):
+                te = float(t[i] - t[0]) + offset  # chained recorded time
+                if min_gap is not None and i != n - 1 and te - last_sent < min_gap:
+                    continue
+                wait(te)
+                pkt = encode_fdm(**{name: v[i] for name, v in fields.items()})
+                try:
+                    sock.send(pkt)
+                except OSError as exc:  # ECONNREFUSED, EAGAIN, ENETUNREACH...: count, carry on
+                    stats.send_errors += 1
+                    stats.last_error = exc.strerror or str(exc)
+                stats.packets_sent += 1
+                last_sent = te
+                now = clock()
+                if first_wall is None:
+                    first_wall, first_t = now, te
+                last_wall, last_t = now, te
+                if on_packet is not None:
+                    on_packet(i, float(t[i]))
+            k += 1
+    except KeyboardInterrupt:
+        if passes is not None:
+            raise
+        stats.interrupted = True  # the normal end of an endless loop
+    finally:
+        sock.close()
+        if first_wall is not None:
+            stats.wall_time_s = last_wall - first_wall
+            stats.sim_time_s = last_t - first_t
+    return stats
