@@ -741,7 +741,7 @@ def test_binary_file_is_a_one_line_error(receiver, tmp_path):
 
 
 def test_recording_to_pandas(flight):
-    pd = pytest.importorskip("pandas")
+    import pandas as pd
     df = fg.read_recording(flight["csv_min"]).to_pandas()
     assert isinstance(df, pd.DataFrame) and list(df.columns) == list(fg.REPLAY_REQUIRED_COLUMNS)
     assert len(df) == N_FRAMES + 1

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha.apps import reproduce as rp
-from pyjsb_highalpha.apps.reproduce import (FIGURES, ROCK_INHIBIT, ROCK_START, FigureSpec, SweepResult,
+from pyjsb_highalpha.apps.reproduce import (FIGURES, ROCK_INHIBIT, ROCK_START, SweepResult,
                                             describe_failures, recovery_start_from_script, register_figure,
                                             reset_figures, run_figure, sweep_recovery_time)
 from pyjsb_highalpha.cli import main

@@ -69,7 +69,7 @@ from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 from pyjsb_highalpha.core.paths import find_script, resolve_root
 from pyjsb_highalpha.core.progress import STDERR, Progress
 from pyjsb_highalpha.core.properties import declare
-from pyjsb_highalpha.core.results import TableResult
+from pyjsb_highalpha.core.results import TableResult, column
 from pyjsb_highalpha.core.tables import load_table
 
 __all__ = [
@@ -407,13 +407,7 @@ class FigureOutput(TableResult):
             for k, v in self.metrics[lab].as_dict().items():
                 out.setdefault(k, []).append(v[0])
         for k, v in list(out.items())[1:]:
-            is_num = all(isinstance(x, (float, int)) and not isinstance(x, bool) for x in v)
-            if is_num:
-                out[k] = np.array(v, dtype=float)
-            else:
-                a = np.empty(len(v), dtype=object)
-                a[:] = v
-                out[k] = a
+            out[k] = column(v)
         return out
 
 

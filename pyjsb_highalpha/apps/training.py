@@ -37,7 +37,7 @@ from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 from pyjsb_highalpha.core.paths import resolve_root
 from pyjsb_highalpha.core.progress import STDERR
 from pyjsb_highalpha.core.properties import declare
-from pyjsb_highalpha.core.results import TableResult
+from pyjsb_highalpha.core.results import TableResult, column
 
 __all__ = [
     "SPRS_MODE",
@@ -150,15 +150,7 @@ class TrainingReport(TableResult):
             d = f.metrics.to_dict() if f.metrics is not None else {}
             for n in names:
                 cols[n].append(d.get(n))
-        out = {}
-        for k, v in cols.items():
-            if all(isinstance(x, (float, int)) and not isinstance(x, bool) for x in v):
-                out[k] = np.array(v, dtype=float)
-            else:
-                a = np.empty(len(v), dtype=object)
-                a[:] = v
-                out[k] = a
-        return out
+        return {k: column(v) for k, v in cols.items()}
 
 
 def training_scripts(root=None, only: str | None = None) -> list[Path]:

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["TableResult", "require_pandas"]
+__all__ = ["TableResult", "require_pandas", "column"]
 
 
 def require_pandas():
@@ -37,6 +37,33 @@ def require_pandas():
     except ModuleNotFoundError:     # pragma: no cover - pandas is a required dependency
         raise ImportError("to_pandas() needs pandas: pip install pandas (a dependency of pyjsb-highalpha)") from None
     return pandas
+
+
+def column(values) -> np.ndarray:
+    """A list of cell values as one table column: floats when every cell is a number, else objects.
+
+    Parameters
+    ----------
+    values : sequence
+        The cells (numbers, strings, ``None``, booleans).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``float`` array, or ``object`` array keeping each cell as it is.
+
+    Examples
+    --------
+    >>> column([1, 2.5]).dtype.kind, column([1.0, None]).dtype.kind
+    ('f', 'O')
+    """
+    values = list(values)
+    if all(isinstance(x, (float, int, np.floating, np.integer)) and not isinstance(x, (bool, np.bool_))
+           for x in values):
+        return np.array(values, dtype=float)
+    a = np.empty(len(values), dtype=object)
+    a[:] = values
+    return a
 
 
 class TableResult:

@@ -17,6 +17,15 @@ Modules
     :func:`plot_time_history`, :func:`plot_compare`, :func:`required_columns`.
 :mod:`~pyjsb_highalpha.io.plots.trajectory`
     The 3-D flight path: :func:`plot_trajectory_3d`, :func:`geodetic_to_local_ft`.
+:mod:`~pyjsb_highalpha.io.plots.aero`
+    Cm(alpha) families and the whole-attitude-range extension (``aero`` command).
+:mod:`~pyjsb_highalpha.io.plots.rig`
+    Rig hysteresis loops, rotary curves and identification fits.
+:mod:`~pyjsb_highalpha.io.plots.sweep`
+    The Fig. 14 recovery-time sweep.
+
+The last three import matplotlib when imported, so they are not re-exported
+here: import them from their modules.
 
 Every plotting function takes a table (mapping), a CSV path or a result
 object, returns the :class:`~matplotlib.figure.Figure` and writes ``out``
