@@ -1,67 +1,52 @@
 #!/usr/bin/env python3
-"""Cost of the per-frame Python hooks on a 60 s f16ha run at 120 Hz.
+"""Cost of the per-frame Python hooks on one f16ha flight at 120 Hz (a thin wrapper of ``run.py``).
 
-    python benchmarks/bench_hooks.py [--script cobra] [--repeat 5]
+    python benchmarks/bench_hooks.py [--script benchmark_60s] [--repeat 5] [--until S]
 
-Prints the wall time of
-
-* ``bare``: a plain ``FGFDMExec.run()`` loop (no Python per frame at all),
-* ``runner, hooks off``: :class:`pyjsb_highalpha.Simulation` with ``hooks=None``
-  (recording every frame),
-* ``runner, hooks on``: the same with all default hooks,
-
-the ratios, and the real-time factor (simulated seconds per wall second).
-Targets (issue 3): hooks on <= 1.3 x the bare JSBSim run, >= 400 x real time.
-The best of ``--repeat`` runs is reported (least disturbed by other load).
+Times, paired and interleaved (see ``benchmarks/run.py``): a bare
+``FGFDMExec.run()`` loop, :class:`pyjsb_highalpha.Simulation` with
+``hooks=None`` and with all default hooks, the trim outside the timed loop, and
+prints the median paired ratios to the bare loop, the best-of-N times and
+real-time factors, and the hooks' own cost per frame.  ``benchmarks/run.py`` runs
+the whole suite (stock f16, Cobra, flat spin, memory, whole processes).
 """
 from __future__ import annotations
 
 import argparse
-import time
+import sys
+from pathlib import Path
 
-from pyjsb_highalpha.fdm.loading import load_script
-from pyjsb_highalpha.sim.runner import Simulation
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-DURATION = 60.0
+import run as bench  # noqa: E402  (benchmarks/run.py, next to this file)
 
-
-def bare(script):
-    fdm, _ = load_script(script, dt=1 / 120)
-    fdm.run_ic()
-    t0 = time.perf_counter()
-    n = int(round(DURATION * 120))
-    for _ in range(n):
-        fdm.run()
-    return time.perf_counter() - t0
+from pyjsb_highalpha import Simulation  # noqa: E402
 
 
-def runner(script, hooks):
-    sim = Simulation.from_script(script, hooks=hooks, dt=1 / 120)
-    t0 = time.perf_counter()
-    res = sim.run(until=DURATION)
-    dt = time.perf_counter() - t0
-    return dt, [h.name for h in sim.hooks], res
+def main(argv=None) -> int:
+    """Command line: time one script, print the ratios.
 
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Arguments (default: ``sys.argv[1:]``).
 
-def main(argv=None):
+    Returns
+    -------
+    int
+        0.
+    """
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--script", default="benchmark_60s")
-    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--script", default="benchmark_60s", help="script name in the package's scripts/")
+    ap.add_argument("--repeat", type=int, default=5, help="pairs per comparison")
+    ap.add_argument("--until", type=float, metavar="S", help="end of the timed run, s (default: 60 or the script end)")
     args = ap.parse_args(argv)
-    tb = min(bare(args.script) for _ in range(args.repeat))
-    off = min(runner(args.script, None)[0] for _ in range(args.repeat))
-    ons = [runner(args.script, "default") for _ in range(args.repeat)]
-    on = min(t for t, _, _ in ons)
-    names = ons[0][1]
-    print(f"60 s of {args.script} at 120 Hz (best of {args.repeat}):")
-    print(f"  bare JSBSim loop      {tb * 1e3:8.1f} ms   {DURATION / tb:7.0f} x real time")
-    print(f"  runner, hooks off     {off * 1e3:8.1f} ms   {DURATION / off:7.0f} x real time   ratio to bare {off / tb:5.2f}")
-    print(f"  runner, hooks on      {on * 1e3:8.1f} ms   {DURATION / on:7.0f} x real time   ratio to bare {on / tb:5.2f}"
-          f"   ratio to hooks off {on / off:5.2f}")
-    print(f"  hooks: {', '.join(names) or 'none'}")
-    print(f"  target: hooks on / bare <= 1.30 -> {'met' if on / tb <= 1.3 else 'NOT met'}; "
-          f"real-time factor >= 400 -> {'met' if DURATION / on >= 400 else 'NOT met'}")
+    end = args.until or min(60.0, Simulation.from_script(args.script, hooks=None).end_time)
+    name = next((k for k, (s, _) in bench.FLIGHTS.items() if s == args.script), args.script)
+    part = bench.group_flight(name, args.repeat, end_s=end, script=args.script)
+    print(bench.render({"machine": bench.machine(), "rounds": args.repeat, **part}))
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

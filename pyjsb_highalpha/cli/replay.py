@@ -83,7 +83,7 @@ def command(args) -> int:
         0 (errors are raised as :class:`~pyjsb_highalpha.core.errors.HighAlphaError`).
     """
     from pyjsb_highalpha.aircraft import AircraftSpec
-    from pyjsb_highalpha.io.flightgear.replay import replay
+    from pyjsb_highalpha.io.flightgear.player import replay
     from pyjsb_highalpha.io.flightgear.target import check_rate, check_speed, parse_target
 
     out = common.out_path(args.out)                       # every check before the first packet

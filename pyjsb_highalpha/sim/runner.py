@@ -22,7 +22,6 @@ import warnings
 from pathlib import Path
 from typing import Mapping, Sequence
 
-import numpy as np
 
 from pyjsb_highalpha.core import properties as P
 from pyjsb_highalpha.core.errors import DivergenceError, HighAlphaError, InputError, UnknownAircraftError, \
@@ -33,6 +32,7 @@ from pyjsb_highalpha.core.settings import apply_settings
 from pyjsb_highalpha.fdm import fcs as _fcs  # noqa: F401  (declares the FCS properties: --set checks their bounds)
 from pyjsb_highalpha.fdm.loading import load_aircraft, load_script, logger
 from pyjsb_highalpha.sim.hooks import Hook, make_hooks
+from pyjsb_highalpha.sim.recorder import Recorder
 from pyjsb_highalpha.sim.result import Event, Result
 
 __all__ = ["RECORDED", "Simulation", "Event", "Result", "apply_settings"]
@@ -165,7 +165,7 @@ class Simulation:
         self._time = pm.get_node("simulation/sim-time-sec", False)
         self._alpha = pm.get_node("aero/alpha-deg", False)
         self._vt = pm.get_node("velocities/vt-fps", False)
-        self._buf: list[float] = []
+        self._rec = Recorder(len(names))
         self._events: list[Event] = []
         self._record()
 
@@ -210,7 +210,7 @@ class Simulation:
         return self._info.end if self._info is not None else math.inf
 
     def _record(self):
-        self._buf.extend([n.get_double_value() for n in self._nodes])
+        self._rec.pending.extend([n.get_double_value() for n in self._nodes])
 
     def _diagnose(self, row):
         """A recorded value is NaN/inf: raise :class:`DivergenceError` naming it (hooks first)."""
@@ -271,8 +271,11 @@ class Simulation:
         pacer = self._pacer
         status, error = "completed", ""
         getters = [n.get_double_value for n in self._nodes]   # column 0 is the time
-        buf = self._buf
+        rec = self._rec
+        buf = rec.pending
         extend = buf.extend
+        flush_at = rec.flush_at
+        flush = rec.flush
         ncol = len(self.columns)
         i_t, i_a, i_v = -ncol, -ncol + 1, -ncol + 6      # time, alpha, airspeed of the last row
         isfinite = math.isfinite
@@ -281,6 +284,7 @@ class Simulation:
         checked = [h for h in hooks if not h.checks_itself]
         show = bar.update if bar.enabled else None
         stop = end - 0.5 * dt
+        self._rec.reserve(int((end - t) / dt) + 2)       # the whole run's rows, allocated once
         try:
             while t < stop:
                 if not run():
@@ -292,6 +296,8 @@ class Simulation:
                 t = buf[i_t]
                 if not isfinite(buf[i_a] + buf[i_v]):   # alpha, airspeed: the airframe diverged
                     self._diagnose(buf[i_t:len(buf) + i_t + ncol])
+                if len(buf) >= flush_at:
+                    flush()
                 for h in checked:                   # hooks that do not check their states themselves
                     h.check(t)
                 if pacer is not None:
@@ -313,13 +319,11 @@ class Simulation:
         for et, name in fired:
             self._events.append(Event(et, name, "script event"))
         if self.script is not None:
-            from pyjsb_highalpha.fdm.scripts import script_events
-
-            for name, et in script_events(self.script):
+            for name, et in self._info.events:          # read once, when the script was loaded
                 if math.isfinite(et) and now - 1e-9 < et <= t + 1e-9 and not any(e.name == name for e in self._events):
                     self._events.append(Event(et, name, "time-triggered script event (no notify)"))
         self._events.sort(key=lambda e: e.time)
-        data = np.asarray(self._buf, dtype=float).reshape(-1, len(self.columns))
+        data = self._rec.array()          # a view: rows already recorded never change, later runs append
         return Result(columns=list(self.columns), data=data, events=list(self._events), status=status,
                       error=error, source=self.source, settings=dict(self.settings))
 

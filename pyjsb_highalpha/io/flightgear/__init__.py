@@ -17,7 +17,7 @@ bytes).  The package is split by concept:
     :func:`live_output_directive`) into an FDM.
 :mod:`~pyjsb_highalpha.io.flightgear.recording`
     :func:`read_recording`: the replay columns of a recorded CSV, checked.
-:mod:`~pyjsb_highalpha.io.flightgear.replay`
+:mod:`~pyjsb_highalpha.io.flightgear.player`
     :func:`replay`: one packet per row at the recorded times divided by
     ``speed``; :class:`ReplayStats`.
 
@@ -28,35 +28,49 @@ Pacing a *run* to the wall clock is the simulation's business
 """
 from __future__ import annotations
 
-from pyjsb_highalpha.io.flightgear.live import TEMPLATE, LiveOutput, attach_live_output, live_output_directive
-from pyjsb_highalpha.io.flightgear.packet import (
-    DEG,
-    FG_NET_FDM_VERSION,
-    FPS_TO_KT,
-    FT_TO_M,
-    G0_FPS2,
-    PACKET_SIZE,
-    REPLAY_OPTIONAL_COLUMNS,
-    REPLAY_REQUIRED_COLUMNS,
-    SURFACE_ROLES,
-    check_encoder,
-    encode_fdm,
-    fdm_fields,
-    surface_columns,
-    surface_travels,
-)
-from pyjsb_highalpha.io.flightgear.recording import Recording, read_recording
-from pyjsb_highalpha.io.flightgear.replay import ReplayStats, replay
-from pyjsb_highalpha.io.flightgear.target import (
-    DEFAULT_HOST,
-    DEFAULT_PORT,
-    DEFAULT_RATE_HZ,
-    DEFAULT_TARGET,
-    JSBSIM_MAX_RATE_HZ,
-    check_rate,
-    check_speed,
-    parse_target,
-)
+_LAZY = {
+    "TEMPLATE": "live",
+    "LiveOutput": "live",
+    "attach_live_output": "live",
+    "live_output_directive": "live",
+    "DEG": "packet",
+    "FG_NET_FDM_VERSION": "packet",
+    "FPS_TO_KT": "packet",
+    "FT_TO_M": "packet",
+    "G0_FPS2": "packet",
+    "PACKET_SIZE": "packet",
+    "REPLAY_OPTIONAL_COLUMNS": "packet",
+    "REPLAY_REQUIRED_COLUMNS": "packet",
+    "SURFACE_ROLES": "packet",
+    "check_encoder": "packet",
+    "encode_fdm": "packet",
+    "fdm_fields": "packet",
+    "surface_columns": "packet",
+    "surface_travels": "packet",
+    "Recording": "recording",
+    "read_recording": "recording",
+    "ReplayStats": "player",
+    "replay": "player",
+    "DEFAULT_HOST": "target",
+    "DEFAULT_PORT": "target",
+    "DEFAULT_RATE_HZ": "target",
+    "DEFAULT_TARGET": "target",
+    "JSBSIM_MAX_RATE_HZ": "target",
+    "check_rate": "target",
+    "check_speed": "target",
+    "parse_target": "target",
+}
+
+
+def __getattr__(name):
+    # lazy re-exports: importing the package (e.g. for its target checks) loads no packet code
+    mod = _LAZY.get(name)
+    if mod is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    from importlib import import_module
+
+    return getattr(import_module(f"{__name__}.{mod}"), name)
+
 
 __all__ = [
     # target
