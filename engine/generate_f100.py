@@ -185,39 +185,33 @@ def _target_fn(name, p, what):
 """
 
 
-def _rate_fn(name, p, target, what):
-    """fcs_function: S&L reciprocal time constant T at power level ``p``."""
-    return f"""  <fcs_function name="{name}">
-   <description>S&amp;L PDOT reciprocal time constant T at {what}, 1/s: 5 in afterburner (P >= 50 %), else RTAU(P2 - P)</description>
-   <function>
-    <ifthen>
-     <ge> <property>{p}</property> <value>50</value> </ge>
-     <value>5</value>
-     <max>
-      <value>0.1</value>
-      <min>
-       <value>1</value>
-       <difference>
-        <value>1.9</value>
-        <product>
-         <value>0.036</value>
-         <difference>
-          <property>{target}</property>
-          <property>{p}</property>
-         </difference>
-        </product>
-       </difference>
-      </min>
-     </max>
-    </ifthen>
-   </function>
-  </fcs_function>
-"""
+def _rate_expr(p, target, indent):
+    """S&L reciprocal time constant T at power level ``p``, 1/s, as an expression (``indent``: its first column)."""
+    body = f"""<ifthen>
+ <ge> <property>{p}</property> <value>50</value> </ge>
+ <value>5</value>
+ <max>
+  <value>0.1</value>
+  <min>
+   <value>1</value>
+   <difference>
+    <value>1.9</value>
+    <product>
+     <value>0.036</value>
+     <difference>
+      <property>{target}</property>
+      <property>{p}</property>
+     </difference>
+    </product>
+   </difference>
+  </min>
+ </max>
+</ifthen>"""
+    return "\n".join(indent + line for line in body.splitlines())
 
 
-def _relax_fn(name, target, rate, frac, otherwise, what, output=None):
-    """fcs_function: P2 + (P - P2) exp(-T frac dt) if dt > 0 else ``otherwise``."""
-    out = f"\n   <output>{output}</output>" if output else ""
+def _relax_fn(name, target, rate_xml, frac, otherwise, what):
+    """fcs_function: P2 + (P - P2) exp(-T frac dt) if dt > 0 else ``otherwise``; T is the expression ``rate_xml``."""
     return f"""  <fcs_function name="{name}">
    <description>{what}</description>
    <function>
@@ -233,7 +227,7 @@ def _relax_fn(name, target, rate, frac, otherwise, what, output=None):
        <exp>
         <product>
          <value>{-frac:g}</value>
-         <property>{rate}</property>
+{rate_xml}
          <property>simulation/dt</property>
         </product>
        </exp>
@@ -241,25 +235,28 @@ def _relax_fn(name, target, rate, frac, otherwise, what, output=None):
      </sum>
      <property>{otherwise}</property>
     </ifthen>
-   </function>{out}
+   </function>
   </fcs_function>
 """
 
 
 def _power_stages_xml():
     p = "systems/engine/power-level-pct"
+    rtau = ("T, the S&amp;L PDOT reciprocal time constant at {}: 5 /s in afterburner (P >= 50 %), "
+            "else RTAU(P2 - P) = clip(1.9 - 0.036 (P2 - P), 0.1, 1) /s")
     return "\n".join([
         _target_fn("systems/engine/power-target-pct", p, "the power level"),
-        _rate_fn("systems/engine/power-rate-per-s", p, "systems/engine/power-target-pct", "the power level"),
-        _relax_fn("systems/engine/power-mid-pct", "systems/engine/power-target-pct", "systems/engine/power-rate-per-s",
-                  0.5, p, "predicted power level at mid-frame, percent (exponential half step)"),
+        _relax_fn("systems/engine/power-mid-pct", "systems/engine/power-target-pct",
+                  _rate_expr(p, "systems/engine/power-target-pct", " " * 9), 0.5, p,
+                  "predicted power level at mid-frame, percent: the exponential half step "
+                  "P2 + (P - P2) exp(-T dt/2), with " + rtau.format("the power level")),
         _target_fn("systems/engine/power-target-mid-pct", "systems/engine/power-mid-pct", "mid-frame"),
-        _rate_fn("systems/engine/power-rate-mid-per-s", "systems/engine/power-mid-pct",
-                 "systems/engine/power-target-mid-pct", "mid-frame"),
-        _relax_fn("systems/engine/power-update", "systems/engine/power-target-mid-pct",
-                  "systems/engine/power-rate-mid-per-s", 1.0, "systems/engine/power-cmd-pct",
-                  "power level after this frame, percent: exponential midpoint step, or the command while dt = 0",
-                  output=p),
+        # the state itself: the component writes systems/engine/power-level-pct (read above as the old value)
+        _relax_fn(p, "systems/engine/power-target-mid-pct",
+                  _rate_expr("systems/engine/power-mid-pct", "systems/engine/power-target-mid-pct", " " * 9), 1.0,
+                  "systems/engine/power-cmd-pct",
+                  "power level after this frame, percent: exponential midpoint step P2m + (P - P2m) exp(-Tm dt) "
+                  "with P2m the target and Tm = " + rtau.format("mid-frame") + "; the command while dt = 0"),
     ])
 
 
@@ -426,12 +423,11 @@ def system_xml(tab, thrust_ref_lbf=THRUST_REF_LBF):
    </function>
   </fcs_function>
 
-  <fcs_function name="systems/engine/thrust-norm">
+  <fcs_function name="fcs/throttle-pos-norm">
    <description>thrust / {thrust_ref_lbf:g} lbf, fed to the electric engine as its throttle position</description>
    <function>
     <quotient> <property>systems/engine/thrust-lbs</property> <value>{thrust_ref_lbf:.17g}</value> </quotient>
    </function>
-   <output>fcs/throttle-pos-norm</output>
   </fcs_function>
 
  </channel>

@@ -103,21 +103,62 @@
   <property value="0">systems/chute/deploy-time-s</property>
   <property value="0">systems/chute/deploy-ignored</property>
 
-  <channel name="chute-geometry">
-
-    <fcs_function name="systems/chute/cg-shift-in">
-      <function>
+  <!-- Geometry.  The attachment point handed to JSBSim's external force is written every
+       frame (chute-geometry channel).  The cg shift, the arm r_p and the parameter check are
+       configuration-only and evaluated when read: named operations inside a template
+       function, which JSBSim binds to their properties but never runs by itself, so an
+       aircraft with the chute not fitted pays nothing for them. -->
+  <function type="template" name="chute-geometry">
+    <description>chute geometry, evaluated on read: cg shift, arm from the effective cg, parameter check</description>
+    <sum>
+      <product name="systems/chute/cg-shift-in">
         <description>Effective cg aft of JSBSim's mass CG, in (structural x): (xcg - xcg_ref) * cbar</description>
-        <product>
-          <difference>
-            <property>inertia/xcg-frac-cbar</property>
-            <property>systems/chute/xcg-ref-frac-cbar</property>
-          </difference>
-          <property>metrics/cbarw-ft</property>
-          <value>12.0</value>
-        </product>
-      </function>
-    </fcs_function>
+        <difference>
+          <property>inertia/xcg-frac-cbar</property>
+          <property>systems/chute/xcg-ref-frac-cbar</property>
+        </difference>
+        <property>metrics/cbarw-ft</property>
+        <value>12.0</value>
+      </product>
+      <!-- arm r_p from the effective cg in body axes (x fwd, y right, z down), ft:
+           r = T_s2b (loc - cg) / 12 with T_s2b = diag(-1, 1, -1) -->
+      <quotient name="systems/chute/arm-x-ft">
+        <description>Arm of the attachment from the cg, body x (forward), ft</description>
+        <difference>
+          <property>inertia/cg-x-in</property>
+          <property>systems/chute/force-location-x-in</property>
+        </difference>
+        <value>12.0</value>
+      </quotient>
+      <quotient name="systems/chute/arm-y-ft">
+        <description>Arm of the attachment from the cg, body y (right), ft</description>
+        <difference>
+          <property>systems/chute/force-location-y-in</property>
+          <property>inertia/cg-y-in</property>
+        </difference>
+        <value>12.0</value>
+      </quotient>
+      <quotient name="systems/chute/arm-z-ft">
+        <description>Arm of the attachment from the cg, body z (down), ft</description>
+        <difference>
+          <property>inertia/cg-z-in</property>
+          <property>systems/chute/force-location-z-in</property>
+        </difference>
+        <value>12.0</value>
+      </quotient>
+      <and name="systems/chute/params-ok">
+        <description>1 when the parameters allow a deployment: area, line length > 0, cd0, eject and inflate times >= 0, attachment aft of the cg</description>
+        <gt> <property>systems/chute/area-sqft</property> <value>0</value> </gt>
+        <gt> <property>systems/chute/line-length-ft</property> <value>0</value> </gt>
+        <ge> <property>systems/chute/cd0</property> <value>0</value> </ge>
+        <ge> <property>systems/chute/eject-time-s</property> <value>0</value> </ge>
+        <ge> <property>systems/chute/inflate-time-s</property> <value>0</value> </ge>
+        <lt> <property>systems/chute/arm-x-ft</property> <value>0</value> </lt>
+      </and>
+    </sum>
+  </function>
+
+  <channel name="chute-geometry">
 
     <fcs_function name="systems/chute/force-location-x-in">
       <function>
@@ -146,60 +187,6 @@
       <output>external_reactions/chute/location-z-in</output>
     </fcs_function>
 
-    <!-- arm r_p from the effective cg in body axes (x fwd, y right, z down), ft:
-         r = T_s2b (loc - cg) / 12 with T_s2b = diag(-1, 1, -1) -->
-    <fcs_function name="systems/chute/arm-x-ft">
-      <function>
-        <description>Arm of the attachment from the cg, body x (forward), ft</description>
-        <quotient>
-          <difference>
-            <property>inertia/cg-x-in</property>
-            <property>systems/chute/force-location-x-in</property>
-          </difference>
-          <value>12.0</value>
-        </quotient>
-      </function>
-    </fcs_function>
-
-    <fcs_function name="systems/chute/arm-y-ft">
-      <function>
-        <description>Arm of the attachment from the cg, body y (right), ft</description>
-        <quotient>
-          <difference>
-            <property>systems/chute/force-location-y-in</property>
-            <property>inertia/cg-y-in</property>
-          </difference>
-          <value>12.0</value>
-        </quotient>
-      </function>
-    </fcs_function>
-
-    <fcs_function name="systems/chute/arm-z-ft">
-      <function>
-        <description>Arm of the attachment from the cg, body z (down), ft</description>
-        <quotient>
-          <difference>
-            <property>inertia/cg-z-in</property>
-            <property>systems/chute/force-location-z-in</property>
-          </difference>
-          <value>12.0</value>
-        </quotient>
-      </function>
-    </fcs_function>
-
-    <!-- 1 when the parameters allow a deployment -->
-    <switch name="systems/chute/params-ok">
-      <default value="0"/>
-      <test logic="AND" value="1">
-        systems/chute/area-sqft gt 0
-        systems/chute/line-length-ft gt 0
-        systems/chute/cd0 ge 0
-        systems/chute/eject-time-s ge 0
-        systems/chute/inflate-time-s ge 0
-        systems/chute/arm-x-ft lt 0
-      </test>
-    </switch>
-
   </channel>
 
   <!-- The sequence and force channels run only when the chute is fitted (execute=...):
@@ -207,6 +194,12 @@
        initial values (state 0 armed, force 0).  systems/chute/fitted is a configuration:
        set it before or at the start of a run. -->
   <channel name="chute-sequence" execute="systems/chute/fitted">
+
+    <!-- the parameter check, once a frame for the sequence and force logic below -->
+    <fcs_function name="systems/chute/seq/params-ok">
+      <description>systems/chute/params-ok of this frame, 0/1</description>
+      <function> <property>systems/chute/params-ok</property> </function>
+    </fcs_function>
 
     <!-- deployment request this frame -->
     <switch name="systems/chute/deploy-request">
@@ -236,7 +229,7 @@
         systems/chute/deploy-request ge 0.5
         systems/chute/deployed lt 0.5
         systems/chute/fitted ge 0.5
-        systems/chute/params-ok ge 0.5
+        systems/chute/seq/params-ok ge 0.5
         systems/chute/jettisoned lt 0.5
       </test>
     </switch>
@@ -247,7 +240,7 @@
       <test logic="AND" value="1">
         systems/chute/deploy-request ge 0.5
         systems/chute/fitted ge 0.5
-        systems/chute/params-ok ge 0.5
+        systems/chute/seq/params-ok ge 0.5
         systems/chute/jettisoned lt 0.5
       </test>
     </switch>
@@ -498,7 +491,7 @@
           <property>systems/chute/area-sqft</property>
           <property>systems/chute/inflation</property>
           <property>systems/chute/fitted</property>
-          <property>systems/chute/params-ok</property>
+          <property>systems/chute/seq/params-ok</property>
           <pow>
             <min> <property>systems/chute/line-speed-fps</property> <value>0.0</value> </min>
             <value>2</value>

@@ -26,6 +26,15 @@
   in trim), the pitch integrator tracks so that the tail equals the DIRECT
   command in every mode, and the stick position is captured as the trim stick
   (fcs/pitch/stick-trim-norm), from which the augmented g command is measured.
+  Frame cost: a component exists only for a value that is read elsewhere, used
+  more than once, or carries state; single-use intermediates (the 1-g
+  reference, the g command, the rates in deg/s, the trim-time feedback, the
+  augmented command, each actuator's clipped command and step, the effective
+  roll stick and pedals, the washed-out yaw rate, the flap's scheduling alpha
+  and qbar/ps) are written inline where they are used, in the same operations
+  and order, so every output is the same to the last bit as with one
+  component each, and a branch not taken (e.g. the trim-time feedback while
+  dt > 0) costs nothing.  The components and their properties: docs/fcs.md.
 -->
 <system name="fcs-highalpha">
  <fileheader>
@@ -52,7 +61,17 @@
   <fcs_function name="fcs/pitch/stick-norm">
    <description>effective pitch stick: pilot fcs/elevator-cmd-norm plus JSBSim pitch trim fcs/pitch-trim-cmd-norm (what JSBSim's own trim adjusts) plus the pilot programme systems/pilot/elevator-cmd-norm, limited to -1..1</description>
    <function>
-    <max> <value>-1</value> <min> <value>1</value> <sum> <property>fcs/elevator-cmd-norm</property> <property>fcs/pitch-trim-cmd-norm</property> <property>systems/pilot/elevator-cmd-norm</property> </sum> </min> </max>
+    <max>
+     <value>-1</value>
+     <min>
+      <value>1</value>
+      <sum>
+       <property>fcs/elevator-cmd-norm</property>
+       <property>fcs/pitch-trim-cmd-norm</property>
+       <property>systems/pilot/elevator-cmd-norm</property>
+      </sum>
+     </min>
+    </max>
    </function>
   </fcs_function>
   <fcs_function name="fcs/pitch/direct-cmd-deg">
@@ -61,276 +80,619 @@
     <product> <property>fcs/pitch/stick-norm</property> <property>fcs/elevator/max-deg</property> </product>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/pitch/nz-ref-g">
-   <description>1-g reference of straight flight, cos(theta) cos(phi), g</description>
-   <function>
-    <product> <cos> <property>attitude/theta-rad</property> </cos> <cos> <property>attitude/phi-rad</property> </cos> </product>
-   </function>
-  </fcs_function>
-  <fcs_function name="fcs/pitch/stick-trim-update">
+  <fcs_function name="fcs/pitch/stick-trim-norm">
    <description>trim stick position, -1..1: follows the stick while dt = 0 (IC, trim), then holds</description>
    <function>
-    <ifthen> <gt> <property>simulation/dt</property> <value>0</value> </gt> <property>fcs/pitch/stick-trim-norm</property> <property>fcs/pitch/stick-norm</property> </ifthen>
-   </function>
-   <output>fcs/pitch/stick-trim-norm</output>
-  </fcs_function>
-  <fcs_function name="fcs/pitch/nz-cmd-g">
-   <description>commanded normal load factor: reference minus (stick - trim stick) times gain (aft stick negative = pull), g limiter</description>
-   <function>
-    <max> <property>fcs/limiter/nz-min-g</property> <min> <property>fcs/limiter/nz-limit-g</property> <difference> <property>fcs/pitch/nz-ref-g</property> <product> <difference> <property>fcs/pitch/stick-norm</property> <property>fcs/pitch/stick-trim-norm</property> </difference> <property>fcs/pitch/stick-gain-g</property> </product> </difference> </min> </max>
-   </function>
-  </fcs_function>
-  <fcs_function name="fcs/pitch/alpha-deg">
-   <description>angle of attack seen by the FCS, deg</description>
-   <function>
-    <property>aero/alpha-deg</property>
-   </function>
-  </fcs_function>
-  <fcs_function name="fcs/pitch/q-deg_s">
-   <description>pitch rate seen by the FCS, deg/s</description>
-   <function>
-    <product> <property>velocities/q-rad_sec</property> <value>57.29577951308232</value> </product>
+    <ifthen>
+     <gt> <property>simulation/dt</property> <value>0</value> </gt>
+     <property>fcs/pitch/stick-trim-norm</property>
+     <property>fcs/pitch/stick-norm</property>
+    </ifthen>
    </function>
   </fcs_function>
   <fcs_function name="fcs/pitch/alpha-pred-deg">
    <description>angle of attack anticipated by the limiter, alpha + T_lead alphadot, deg</description>
    <function>
-    <sum> <property>fcs/pitch/alpha-deg</property> <product> <property>fcs/limiter/alpha-lead-s</property> <property>aero/alphadot-deg_sec</property> </product> </sum>
+    <sum>
+     <property>aero/alpha-deg</property>
+     <product>
+      <property>fcs/limiter/alpha-lead-s</property>
+      <property>aero/alphadot-deg_sec</property>
+     </product>
+    </sum>
    </function>
   </fcs_function>
   <fcs_function name="fcs/pitch/error-g">
-   <description>pitch error, g: load-factor error n_cmd - Nz, overridden by the AoA limiter G (alpha_lim - alpha_pred) when smaller and by G (alpha_min - alpha_pred) when larger</description>
+   <description>pitch error, g: load-factor error n_cmd - Nz, overridden by the AoA limiter G (alpha_lim - alpha_pred) when smaller and by G (alpha_min - alpha_pred) when larger; n_cmd = cos(theta) cos(phi) (1-g reference of straight flight) - (stick - trim stick) * stick gain, within the g limits nz-min-g..nz-limit-g (aft stick negative = pull)</description>
    <function>
-    <max> <product> <property>fcs/limiter/alpha-gain-g_deg</property> <difference> <property>fcs/limiter/alpha-min-deg</property> <property>fcs/pitch/alpha-pred-deg</property> </difference> </product> <min> <product> <property>fcs/limiter/alpha-gain-g_deg</property> <difference> <property>fcs/limiter/alpha-limit-deg</property> <property>fcs/pitch/alpha-pred-deg</property> </difference> </product> <difference> <property>fcs/pitch/nz-cmd-g</property> <property>accelerations/Nz</property> </difference> </min> </max>
+    <max>
+     <product>
+      <property>fcs/limiter/alpha-gain-g_deg</property>
+      <difference>
+       <property>fcs/limiter/alpha-min-deg</property>
+       <property>fcs/pitch/alpha-pred-deg</property>
+      </difference>
+     </product>
+     <min>
+      <product>
+       <property>fcs/limiter/alpha-gain-g_deg</property>
+       <difference>
+        <property>fcs/limiter/alpha-limit-deg</property>
+        <property>fcs/pitch/alpha-pred-deg</property>
+       </difference>
+      </product>
+      <difference>
+       <max>
+        <property>fcs/limiter/nz-min-g</property>
+        <min>
+         <property>fcs/limiter/nz-limit-g</property>
+         <difference>
+          <product>
+           <cos> <property>attitude/theta-rad</property> </cos>
+           <cos> <property>attitude/phi-rad</property> </cos>
+          </product>
+          <product>
+           <difference>
+            <property>fcs/pitch/stick-norm</property>
+            <property>fcs/pitch/stick-trim-norm</property>
+           </difference>
+           <property>fcs/pitch/stick-gain-g</property>
+          </product>
+         </difference>
+        </min>
+       </max>
+       <property>accelerations/Nz</property>
+      </difference>
+     </min>
+    </max>
    </function>
   </fcs_function>
   <fcs_function name="fcs/pitch/feedback-deg">
-   <description>proportional part of the augmented law, deg: k_alpha alpha + k_q q - k_p e</description>
+   <description>proportional part of the augmented law, deg: k_alpha alpha + k_q q - k_p e (alpha = aero/alpha-deg, q in deg/s)</description>
    <function>
-    <difference> <sum> <product> <property>fcs/pitch/k-alpha-deg_deg</property> <property>fcs/pitch/alpha-deg</property> </product> <product> <property>fcs/pitch/kq-deg_deg_s</property> <property>fcs/pitch/q-deg_s</property> </product> </sum> <product> <property>fcs/pitch/kp-deg_g</property> <property>fcs/pitch/error-g</property> </product> </difference>
-   </function>
-  </fcs_function>
-  <fcs_function name="fcs/pitch/feedback-trim-deg">
-   <description>proportional part for the tracking while dt = 0, deg: load-factor error taken as zero (accelerations/Nz is not yet valid during run_ic/trim), limiter errors kept</description>
-   <function>
-    <difference> <sum> <product> <property>fcs/pitch/k-alpha-deg_deg</property> <property>fcs/pitch/alpha-deg</property> </product> <product> <property>fcs/pitch/kq-deg_deg_s</property> <property>fcs/pitch/q-deg_s</property> </product> </sum> <product> <property>fcs/pitch/kp-deg_g</property> <max> <product> <property>fcs/limiter/alpha-gain-g_deg</property> <difference> <property>fcs/limiter/alpha-min-deg</property> <property>fcs/pitch/alpha-pred-deg</property> </difference> </product> <min> <product> <property>fcs/limiter/alpha-gain-g_deg</property> <difference> <property>fcs/limiter/alpha-limit-deg</property> <property>fcs/pitch/alpha-pred-deg</property> </difference> </product> <value>0</value> </min> </max> </product> </difference>
+    <difference>
+     <sum>
+      <product> <property>fcs/pitch/k-alpha-deg_deg</property> <property>aero/alpha-deg</property> </product>
+      <product>
+       <property>fcs/pitch/kq-deg_deg_s</property>
+       <product> <property>velocities/q-rad_sec</property> <value>57.29577951308232</value> </product>
+      </product>
+     </sum>
+     <product> <property>fcs/pitch/kp-deg_g</property> <property>fcs/pitch/error-g</property> </product>
+    </difference>
    </function>
   </fcs_function>
   <fcs_function name="fcs/pitch/manual">
    <description>1 when the pitch axis is manual (DIRECT mode, manual pitch override, or the spin
     prevention/recovery system in command: systems/sprs/active, 0 when no such system is fitted)</description>
    <function>
-    <max> <gt> <property>fcs/direct-mode</property> <value>0.5</value> </gt> <gt> <property>fcs/pitch-override</property> <value>0.5</value> </gt> <gt> <property>systems/sprs/active</property> <value>0.5</value> </gt> </max>
+    <max>
+     <gt> <property>fcs/direct-mode</property> <value>0.5</value> </gt>
+     <gt> <property>fcs/pitch-override</property> <value>0.5</value> </gt>
+     <gt> <property>systems/sprs/active</property> <value>0.5</value> </gt>
+    </max>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/pitch/integrator-update">
-   <description>integral part, deg: I - k_i clip(e) dt, clipped so that feedback + I stays within the tail range (anti-windup); in DIRECT/override it tracks direct - feedback, and while dt = 0 direct - feedback-trim, so that the augmented command equals the direct one (trim in any mode, bumpless switching)</description>
+  <fcs_function name="fcs/pitch/integrator-deg">
+   <description>integral part, deg: I - k_i clip(e) dt, clipped so that feedback + I stays within the tail range (anti-windup); in DIRECT/override it tracks direct - feedback, and while dt = 0 direct - the feedback with the load-factor error taken as zero (accelerations/Nz is not yet valid during run_ic/trim; the limiter errors kept), so that the augmented command equals the direct one (trim in any mode, bumpless switching)</description>
    <function>
-    <ifthen> <not> <gt> <property>simulation/dt</property> <value>0</value> </gt> </not> <difference> <property>fcs/pitch/direct-cmd-deg</property> <property>fcs/pitch/feedback-trim-deg</property> </difference> <ifthen> <gt> <property>fcs/pitch/manual</property> <value>0.5</value> </gt> <difference> <property>fcs/pitch/direct-cmd-deg</property> <property>fcs/pitch/feedback-deg</property> </difference> <max> <difference> <property>fcs/elevator/min-deg</property> <property>fcs/pitch/feedback-deg</property> </difference> <min> <difference> <property>fcs/elevator/max-deg</property> <property>fcs/pitch/feedback-deg</property> </difference> <difference> <property>fcs/pitch/integrator-deg</property> <product> <property>fcs/pitch/ki-deg_g_s</property> <max> <product> <value>-1</value> <property>fcs/pitch/error-int-limit-g</property> </product> <min> <property>fcs/pitch/error-int-limit-g</property> <property>fcs/pitch/error-g</property> </min> </max> <property>simulation/dt</property> </product> </difference> </min> </max> </ifthen> </ifthen>
-   </function>
-   <output>fcs/pitch/integrator-deg</output>
-  </fcs_function>
-  <fcs_function name="fcs/pitch/augmented-cmd-deg">
-   <description>augmented tail command, deg: feedback + integral; the direct command while dt = 0</description>
-   <function>
-    <ifthen> <gt> <property>simulation/dt</property> <value>0</value> </gt> <sum> <property>fcs/pitch/feedback-deg</property> <property>fcs/pitch/integrator-deg</property> </sum> <property>fcs/pitch/direct-cmd-deg</property> </ifthen>
+    <ifthen>
+     <not> <gt> <property>simulation/dt</property> <value>0</value> </gt> </not>
+     <difference>
+      <property>fcs/pitch/direct-cmd-deg</property>
+      <difference>
+       <sum>
+        <product>
+         <property>fcs/pitch/k-alpha-deg_deg</property>
+         <property>aero/alpha-deg</property>
+        </product>
+        <product>
+         <property>fcs/pitch/kq-deg_deg_s</property>
+         <product> <property>velocities/q-rad_sec</property> <value>57.29577951308232</value> </product>
+        </product>
+       </sum>
+       <product>
+        <property>fcs/pitch/kp-deg_g</property>
+        <max>
+         <product>
+          <property>fcs/limiter/alpha-gain-g_deg</property>
+          <difference>
+           <property>fcs/limiter/alpha-min-deg</property>
+           <property>fcs/pitch/alpha-pred-deg</property>
+          </difference>
+         </product>
+         <min>
+          <product>
+           <property>fcs/limiter/alpha-gain-g_deg</property>
+           <difference>
+            <property>fcs/limiter/alpha-limit-deg</property>
+            <property>fcs/pitch/alpha-pred-deg</property>
+           </difference>
+          </product>
+          <value>0</value>
+         </min>
+        </max>
+       </product>
+      </difference>
+     </difference>
+     <ifthen>
+      <gt> <property>fcs/pitch/manual</property> <value>0.5</value> </gt>
+      <difference>
+       <property>fcs/pitch/direct-cmd-deg</property>
+       <property>fcs/pitch/feedback-deg</property>
+      </difference>
+      <max>
+       <difference>
+        <property>fcs/elevator/min-deg</property>
+        <property>fcs/pitch/feedback-deg</property>
+       </difference>
+       <min>
+        <difference>
+         <property>fcs/elevator/max-deg</property>
+         <property>fcs/pitch/feedback-deg</property>
+        </difference>
+        <difference>
+         <property>fcs/pitch/integrator-deg</property>
+         <product>
+          <property>fcs/pitch/ki-deg_g_s</property>
+          <max>
+           <product> <value>-1</value> <property>fcs/pitch/error-int-limit-g</property> </product>
+           <min>
+            <property>fcs/pitch/error-int-limit-g</property>
+            <property>fcs/pitch/error-g</property>
+           </min>
+          </max>
+          <property>simulation/dt</property>
+         </product>
+        </difference>
+       </min>
+      </max>
+     </ifthen>
+    </ifthen>
    </function>
   </fcs_function>
   <fcs_function name="fcs/elevator-cmd-deg">
-   <description>tail command before the actuator, deg: direct or augmented, plus the auxiliary input</description>
+   <description>tail command before the actuator, deg: direct, or augmented (feedback + integral; the direct command while dt = 0), plus the auxiliary input</description>
    <function>
-    <sum> <ifthen> <gt> <property>fcs/pitch/manual</property> <value>0.5</value> </gt> <property>fcs/pitch/direct-cmd-deg</property> <property>fcs/pitch/augmented-cmd-deg</property> </ifthen> <property>fcs/elevator-aux-cmd-deg</property> </sum>
+    <sum>
+     <ifthen>
+      <gt> <property>fcs/pitch/manual</property> <value>0.5</value> </gt>
+      <property>fcs/pitch/direct-cmd-deg</property>
+      <ifthen>
+       <gt> <property>simulation/dt</property> <value>0</value> </gt>
+       <sum> <property>fcs/pitch/feedback-deg</property> <property>fcs/pitch/integrator-deg</property> </sum>
+       <property>fcs/pitch/direct-cmd-deg</property>
+      </ifthen>
+     </ifthen>
+     <property>fcs/elevator-aux-cmd-deg</property>
+    </sum>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/elevator/act/cmd-limited-deg">
-   <description>horizontal tail command clipped to the position limits, deg</description>
+  <fcs_function name="fcs/elevator-pos-deg">
+   <description>horizontal tail actuator, deg: x + step, limited to the position limits, with c the command clipped to the position limits and step = (c - x)(1 - exp(-dt/tau)) (first order, tau = fcs/actuator/tau-s) limited to +/- rate*dt; c while dt = 0 (IC, trim)</description>
    <function>
-    <max> <property>fcs/elevator/min-deg</property> <min> <property>fcs/elevator/max-deg</property> <property>fcs/elevator-cmd-deg</property> </min> </max>
+    <ifthen>
+     <gt> <property>simulation/dt</property> <value>0</value> </gt>
+     <max>
+      <property>fcs/elevator/min-deg</property>
+      <min>
+       <property>fcs/elevator/max-deg</property>
+       <sum>
+        <property>fcs/elevator-pos-deg</property>
+        <max>
+         <product>
+          <value>-1</value>
+          <product>
+           <property>fcs/elevator/rate-max-deg_s</property>
+           <property>simulation/dt</property>
+          </product>
+         </product>
+         <min>
+          <product>
+           <property>fcs/elevator/rate-max-deg_s</property>
+           <property>simulation/dt</property>
+          </product>
+          <product>
+           <difference>
+            <max>
+             <property>fcs/elevator/min-deg</property>
+             <min> <property>fcs/elevator/max-deg</property> <property>fcs/elevator-cmd-deg</property> </min>
+            </max>
+            <property>fcs/elevator-pos-deg</property>
+           </difference>
+           <difference>
+            <value>1</value>
+            <exp>
+             <quotient>
+              <product> <value>-1</value> <property>simulation/dt</property> </product>
+              <property>fcs/actuator/tau-s</property>
+             </quotient>
+            </exp>
+           </difference>
+          </product>
+         </min>
+        </max>
+       </sum>
+      </min>
+     </max>
+     <max>
+      <property>fcs/elevator/min-deg</property>
+      <min> <property>fcs/elevator/max-deg</property> <property>fcs/elevator-cmd-deg</property> </min>
+     </max>
+    </ifthen>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/elevator/act/step-deg">
-   <description>horizontal tail actuator travel this frame, deg: first-order step (c - x)(1 - exp(-dt/tau)), limited to +/- rate*dt</description>
-   <function>
-    <max> <product> <value>-1</value> <product> <property>fcs/elevator/rate-max-deg_s</property> <property>simulation/dt</property> </product> </product> <min> <product> <property>fcs/elevator/rate-max-deg_s</property> <property>simulation/dt</property> </product> <product> <difference> <property>fcs/elevator/act/cmd-limited-deg</property> <property>fcs/elevator-pos-deg</property> </difference> <difference> <value>1</value> <exp> <quotient> <product> <value>-1</value> <property>simulation/dt</property> </product> <property>fcs/actuator/tau-s</property> </quotient> </exp> </difference> </product> </min> </max>
-   </function>
-  </fcs_function>
-  <fcs_function name="fcs/elevator/act/pos-update-deg">
-   <description>horizontal tail position, deg: x + step, limited; equal to the command while dt = 0 (IC, trim)</description>
-   <function>
-    <ifthen> <gt> <property>simulation/dt</property> <value>0</value> </gt> <max> <property>fcs/elevator/min-deg</property> <min> <property>fcs/elevator/max-deg</property> <sum> <property>fcs/elevator-pos-deg</property> <property>fcs/elevator/act/step-deg</property> </sum> </min> </max> <property>fcs/elevator/act/cmd-limited-deg</property> </ifthen>
-   </function>
-   <output>fcs/elevator-pos-deg</output>
-  </fcs_function>
-  <fcs_function name="fcs/elevator/pos-norm">
+  <fcs_function name="fcs/elevator-pos-norm">
    <description>tail position / limit, for visual output</description>
    <function>
     <quotient> <property>fcs/elevator-pos-deg</property> <property>fcs/elevator/max-deg</property> </quotient>
    </function>
-   <output>fcs/elevator-pos-norm</output>
   </fcs_function>
  </channel>
 
  <channel name="roll">
-  <fcs_function name="fcs/roll/stick-norm">
-   <description>effective roll stick: fcs/aileron-cmd-norm plus fcs/roll-trim-cmd-norm plus systems/pilot/aileron-cmd-norm, limited to -1..1</description>
-   <function>
-    <max> <value>-1</value> <min> <value>1</value> <sum> <property>fcs/aileron-cmd-norm</property> <property>fcs/roll-trim-cmd-norm</property> <property>systems/pilot/aileron-cmd-norm</property> </sum> </min> </max>
-   </function>
-  </fcs_function>
-  <fcs_function name="fcs/roll/p-deg_s">
-   <description>roll rate seen by the FCS, deg/s</description>
-   <function>
-    <product> <property>velocities/p-rad_sec</property> <value>57.29577951308232</value> </product>
-   </function>
-  </fcs_function>
   <fcs_function name="fcs/aileron-cmd-deg">
-   <description>aileron command before the actuator, deg: stick times limit, plus roll damping k_p p unless DIRECT, plus auxiliary input</description>
+   <description>aileron command before the actuator, deg: roll stick (fcs/aileron-cmd-norm plus fcs/roll-trim-cmd-norm plus systems/pilot/aileron-cmd-norm, limited to -1..1) times limit, plus roll damping k_p p (deg/s) unless DIRECT, plus auxiliary input</description>
    <function>
-    <sum> <product> <property>fcs/roll/stick-norm</property> <property>fcs/aileron/max-deg</property> </product> <ifthen> <gt> <property>fcs/direct-mode</property> <value>0.5</value> </gt> <value>0</value> <product> <property>fcs/roll/kp-deg_deg_s</property> <property>fcs/roll/p-deg_s</property> </product> </ifthen> <property>fcs/aileron-aux-cmd-deg</property> </sum>
+    <sum>
+     <product>
+      <max>
+       <value>-1</value>
+       <min>
+        <value>1</value>
+        <sum>
+         <property>fcs/aileron-cmd-norm</property>
+         <property>fcs/roll-trim-cmd-norm</property>
+         <property>systems/pilot/aileron-cmd-norm</property>
+        </sum>
+       </min>
+      </max>
+      <property>fcs/aileron/max-deg</property>
+     </product>
+     <ifthen>
+      <gt> <property>fcs/direct-mode</property> <value>0.5</value> </gt>
+      <value>0</value>
+      <product>
+       <property>fcs/roll/kp-deg_deg_s</property>
+       <product> <property>velocities/p-rad_sec</property> <value>57.29577951308232</value> </product>
+      </product>
+     </ifthen>
+     <property>fcs/aileron-aux-cmd-deg</property>
+    </sum>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/aileron/act/cmd-limited-deg">
-   <description>aileron command clipped to the position limits, deg</description>
+  <fcs_function name="fcs/aileron-pos-deg">
+   <description>aileron actuator, deg: x + step, limited to the position limits, with c the command clipped to the position limits and step = (c - x)(1 - exp(-dt/tau)) (first order, tau = fcs/actuator/tau-s) limited to +/- rate*dt; c while dt = 0 (IC, trim)</description>
    <function>
-    <max> <property>fcs/aileron/min-deg</property> <min> <property>fcs/aileron/max-deg</property> <property>fcs/aileron-cmd-deg</property> </min> </max>
+    <ifthen>
+     <gt> <property>simulation/dt</property> <value>0</value> </gt>
+     <max>
+      <property>fcs/aileron/min-deg</property>
+      <min>
+       <property>fcs/aileron/max-deg</property>
+       <sum>
+        <property>fcs/aileron-pos-deg</property>
+        <max>
+         <product>
+          <value>-1</value>
+          <product>
+           <property>fcs/aileron/rate-max-deg_s</property>
+           <property>simulation/dt</property>
+          </product>
+         </product>
+         <min>
+          <product>
+           <property>fcs/aileron/rate-max-deg_s</property>
+           <property>simulation/dt</property>
+          </product>
+          <product>
+           <difference>
+            <max>
+             <property>fcs/aileron/min-deg</property>
+             <min> <property>fcs/aileron/max-deg</property> <property>fcs/aileron-cmd-deg</property> </min>
+            </max>
+            <property>fcs/aileron-pos-deg</property>
+           </difference>
+           <difference>
+            <value>1</value>
+            <exp>
+             <quotient>
+              <product> <value>-1</value> <property>simulation/dt</property> </product>
+              <property>fcs/actuator/tau-s</property>
+             </quotient>
+            </exp>
+           </difference>
+          </product>
+         </min>
+        </max>
+       </sum>
+      </min>
+     </max>
+     <max>
+      <property>fcs/aileron/min-deg</property>
+      <min> <property>fcs/aileron/max-deg</property> <property>fcs/aileron-cmd-deg</property> </min>
+     </max>
+    </ifthen>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/aileron/act/step-deg">
-   <description>aileron actuator travel this frame, deg: first-order step (c - x)(1 - exp(-dt/tau)), limited to +/- rate*dt</description>
-   <function>
-    <max> <product> <value>-1</value> <product> <property>fcs/aileron/rate-max-deg_s</property> <property>simulation/dt</property> </product> </product> <min> <product> <property>fcs/aileron/rate-max-deg_s</property> <property>simulation/dt</property> </product> <product> <difference> <property>fcs/aileron/act/cmd-limited-deg</property> <property>fcs/aileron-pos-deg</property> </difference> <difference> <value>1</value> <exp> <quotient> <product> <value>-1</value> <property>simulation/dt</property> </product> <property>fcs/actuator/tau-s</property> </quotient> </exp> </difference> </product> </min> </max>
-   </function>
-  </fcs_function>
-  <fcs_function name="fcs/aileron/act/pos-update-deg">
-   <description>aileron position, deg: x + step, limited; equal to the command while dt = 0 (IC, trim)</description>
-   <function>
-    <ifthen> <gt> <property>simulation/dt</property> <value>0</value> </gt> <max> <property>fcs/aileron/min-deg</property> <min> <property>fcs/aileron/max-deg</property> <sum> <property>fcs/aileron-pos-deg</property> <property>fcs/aileron/act/step-deg</property> </sum> </min> </max> <property>fcs/aileron/act/cmd-limited-deg</property> </ifthen>
-   </function>
-   <output>fcs/aileron-pos-deg</output>
-  </fcs_function>
-  <fcs_function name="fcs/aileron/left-pos-norm">
+  <fcs_function name="fcs/left-aileron-pos-norm">
    <description>left aileron position / limit, for visual output (positive aileron = left roll)</description>
    <function>
     <quotient> <property>fcs/aileron-pos-deg</property> <property>fcs/aileron/max-deg</property> </quotient>
    </function>
-   <output>fcs/left-aileron-pos-norm</output>
   </fcs_function>
-  <fcs_function name="fcs/aileron/right-pos-norm">
+  <fcs_function name="fcs/right-aileron-pos-norm">
    <description>right aileron position / limit, for visual output</description>
    <function>
-    <quotient> <product> <value>-1</value> <property>fcs/aileron-pos-deg</property> </product> <property>fcs/aileron/max-deg</property> </quotient>
+    <quotient>
+     <product> <value>-1</value> <property>fcs/aileron-pos-deg</property> </product>
+     <property>fcs/aileron/max-deg</property>
+    </quotient>
    </function>
-   <output>fcs/right-aileron-pos-norm</output>
   </fcs_function>
  </channel>
 
  <channel name="yaw">
-  <fcs_function name="fcs/yaw/pedal-norm">
-   <description>effective pedals: fcs/rudder-cmd-norm plus fcs/yaw-trim-cmd-norm plus systems/pilot/rudder-cmd-norm, limited to -1..1</description>
-   <function>
-    <max> <value>-1</value> <min> <value>1</value> <sum> <property>fcs/rudder-cmd-norm</property> <property>fcs/yaw-trim-cmd-norm</property> <property>systems/pilot/rudder-cmd-norm</property> </sum> </min> </max>
-   </function>
-  </fcs_function>
   <fcs_function name="fcs/yaw/r-stab-deg_s">
    <description>stability-axis yaw rate r cos(alpha) - p sin(alpha), deg/s</description>
    <function>
-    <product> <difference> <product> <property>velocities/r-rad_sec</property> <cos> <property>aero/alpha-rad</property> </cos> </product> <product> <property>velocities/p-rad_sec</property> <sin> <property>aero/alpha-rad</property> </sin> </product> </difference> <value>57.29577951308232</value> </product>
+    <product>
+     <difference>
+      <product>
+       <property>velocities/r-rad_sec</property>
+       <cos> <property>aero/alpha-rad</property> </cos>
+      </product>
+      <product>
+       <property>velocities/p-rad_sec</property>
+       <sin> <property>aero/alpha-rad</property> </sin>
+      </product>
+     </difference>
+     <value>57.29577951308232</value>
+    </product>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/yaw/lowpass-update">
+  <fcs_function name="fcs/yaw/r-stab-lowpass-deg_s">
    <description>low-passed stability-axis yaw rate (time constant fcs/yaw/washout-tau-s), deg/s; equal to the input while dt = 0</description>
    <function>
-    <ifthen> <gt> <property>simulation/dt</property> <value>0</value> </gt> <sum> <property>fcs/yaw/r-stab-lowpass-deg_s</property> <product> <difference> <property>fcs/yaw/r-stab-deg_s</property> <property>fcs/yaw/r-stab-lowpass-deg_s</property> </difference> <difference> <value>1</value> <exp> <quotient> <product> <value>-1</value> <property>simulation/dt</property> </product> <property>fcs/yaw/washout-tau-s</property> </quotient> </exp> </difference> </product> </sum> <property>fcs/yaw/r-stab-deg_s</property> </ifthen>
-   </function>
-   <output>fcs/yaw/r-stab-lowpass-deg_s</output>
-  </fcs_function>
-  <fcs_function name="fcs/yaw/r-washout-deg_s">
-   <description>washed-out stability-axis yaw rate, deg/s (zero in steady turns)</description>
-   <function>
-    <difference> <property>fcs/yaw/r-stab-deg_s</property> <property>fcs/yaw/r-stab-lowpass-deg_s</property> </difference>
+    <ifthen>
+     <gt> <property>simulation/dt</property> <value>0</value> </gt>
+     <sum>
+      <property>fcs/yaw/r-stab-lowpass-deg_s</property>
+      <product>
+       <difference>
+        <property>fcs/yaw/r-stab-deg_s</property>
+        <property>fcs/yaw/r-stab-lowpass-deg_s</property>
+       </difference>
+       <difference>
+        <value>1</value>
+        <exp>
+         <quotient>
+          <product> <value>-1</value> <property>simulation/dt</property> </product>
+          <property>fcs/yaw/washout-tau-s</property>
+         </quotient>
+        </exp>
+       </difference>
+      </product>
+     </sum>
+     <property>fcs/yaw/r-stab-deg_s</property>
+    </ifthen>
    </function>
   </fcs_function>
   <fcs_function name="fcs/rudder-cmd-deg">
-   <description>rudder command before the actuator, deg: pedal times limit, plus yaw damping k_r r_wo and aileron-rudder interconnect k_ari sin(alpha) aileron unless DIRECT, plus auxiliary input</description>
+   <description>rudder command before the actuator, deg: pedals (fcs/rudder-cmd-norm plus fcs/yaw-trim-cmd-norm plus systems/pilot/rudder-cmd-norm, limited to -1..1) times limit, plus yaw damping k_r r_wo (washed-out stability-axis yaw rate r_stab - lowpass(r_stab), zero in steady turns) and aileron-rudder interconnect k_ari sin(alpha) aileron unless DIRECT, plus auxiliary input</description>
    <function>
-    <sum> <product> <property>fcs/yaw/pedal-norm</property> <property>fcs/rudder/max-deg</property> </product> <ifthen> <gt> <property>fcs/direct-mode</property> <value>0.5</value> </gt> <value>0</value> <sum> <product> <property>fcs/yaw/kr-deg_deg_s</property> <property>fcs/yaw/r-washout-deg_s</property> </product> <product> <property>fcs/yaw/k-ari-deg_deg</property> <sin> <property>aero/alpha-rad</property> </sin> <property>fcs/aileron-cmd-deg</property> </product> </sum> </ifthen> <property>fcs/rudder-aux-cmd-deg</property> </sum>
+    <sum>
+     <product>
+      <max>
+       <value>-1</value>
+       <min>
+        <value>1</value>
+        <sum>
+         <property>fcs/rudder-cmd-norm</property>
+         <property>fcs/yaw-trim-cmd-norm</property>
+         <property>systems/pilot/rudder-cmd-norm</property>
+        </sum>
+       </min>
+      </max>
+      <property>fcs/rudder/max-deg</property>
+     </product>
+     <ifthen>
+      <gt> <property>fcs/direct-mode</property> <value>0.5</value> </gt>
+      <value>0</value>
+      <sum>
+       <product>
+        <property>fcs/yaw/kr-deg_deg_s</property>
+        <difference>
+         <property>fcs/yaw/r-stab-deg_s</property>
+         <property>fcs/yaw/r-stab-lowpass-deg_s</property>
+        </difference>
+       </product>
+       <product>
+        <property>fcs/yaw/k-ari-deg_deg</property>
+        <sin> <property>aero/alpha-rad</property> </sin>
+        <property>fcs/aileron-cmd-deg</property>
+       </product>
+      </sum>
+     </ifthen>
+     <property>fcs/rudder-aux-cmd-deg</property>
+    </sum>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/rudder/act/cmd-limited-deg">
-   <description>rudder command clipped to the position limits, deg</description>
+  <fcs_function name="fcs/rudder-pos-deg">
+   <description>rudder actuator, deg: x + step, limited to the position limits, with c the command clipped to the position limits and step = (c - x)(1 - exp(-dt/tau)) (first order, tau = fcs/actuator/tau-s) limited to +/- rate*dt; c while dt = 0 (IC, trim)</description>
    <function>
-    <max> <property>fcs/rudder/min-deg</property> <min> <property>fcs/rudder/max-deg</property> <property>fcs/rudder-cmd-deg</property> </min> </max>
+    <ifthen>
+     <gt> <property>simulation/dt</property> <value>0</value> </gt>
+     <max>
+      <property>fcs/rudder/min-deg</property>
+      <min>
+       <property>fcs/rudder/max-deg</property>
+       <sum>
+        <property>fcs/rudder-pos-deg</property>
+        <max>
+         <product>
+          <value>-1</value>
+          <product>
+           <property>fcs/rudder/rate-max-deg_s</property>
+           <property>simulation/dt</property>
+          </product>
+         </product>
+         <min>
+          <product>
+           <property>fcs/rudder/rate-max-deg_s</property>
+           <property>simulation/dt</property>
+          </product>
+          <product>
+           <difference>
+            <max>
+             <property>fcs/rudder/min-deg</property>
+             <min> <property>fcs/rudder/max-deg</property> <property>fcs/rudder-cmd-deg</property> </min>
+            </max>
+            <property>fcs/rudder-pos-deg</property>
+           </difference>
+           <difference>
+            <value>1</value>
+            <exp>
+             <quotient>
+              <product> <value>-1</value> <property>simulation/dt</property> </product>
+              <property>fcs/actuator/tau-s</property>
+             </quotient>
+            </exp>
+           </difference>
+          </product>
+         </min>
+        </max>
+       </sum>
+      </min>
+     </max>
+     <max>
+      <property>fcs/rudder/min-deg</property>
+      <min> <property>fcs/rudder/max-deg</property> <property>fcs/rudder-cmd-deg</property> </min>
+     </max>
+    </ifthen>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/rudder/act/step-deg">
-   <description>rudder actuator travel this frame, deg: first-order step (c - x)(1 - exp(-dt/tau)), limited to +/- rate*dt</description>
-   <function>
-    <max> <product> <value>-1</value> <product> <property>fcs/rudder/rate-max-deg_s</property> <property>simulation/dt</property> </product> </product> <min> <product> <property>fcs/rudder/rate-max-deg_s</property> <property>simulation/dt</property> </product> <product> <difference> <property>fcs/rudder/act/cmd-limited-deg</property> <property>fcs/rudder-pos-deg</property> </difference> <difference> <value>1</value> <exp> <quotient> <product> <value>-1</value> <property>simulation/dt</property> </product> <property>fcs/actuator/tau-s</property> </quotient> </exp> </difference> </product> </min> </max>
-   </function>
-  </fcs_function>
-  <fcs_function name="fcs/rudder/act/pos-update-deg">
-   <description>rudder position, deg: x + step, limited; equal to the command while dt = 0 (IC, trim)</description>
-   <function>
-    <ifthen> <gt> <property>simulation/dt</property> <value>0</value> </gt> <max> <property>fcs/rudder/min-deg</property> <min> <property>fcs/rudder/max-deg</property> <sum> <property>fcs/rudder-pos-deg</property> <property>fcs/rudder/act/step-deg</property> </sum> </min> </max> <property>fcs/rudder/act/cmd-limited-deg</property> </ifthen>
-   </function>
-   <output>fcs/rudder-pos-deg</output>
-  </fcs_function>
-  <fcs_function name="fcs/rudder/pos-norm">
+  <fcs_function name="fcs/rudder-pos-norm">
    <description>rudder position / limit, for visual output</description>
    <function>
     <quotient> <property>fcs/rudder-pos-deg</property> <property>fcs/rudder/max-deg</property> </quotient>
    </function>
-   <output>fcs/rudder-pos-norm</output>
   </fcs_function>
  </channel>
 
  <channel name="leading-edge-flap">
-  <fcs_function name="fcs/lef/alpha-deg">
-   <description>scheduling angle of attack, deg: aero/alpha-deg clamped to the flap schedule's range [fcs/lef/alpha-min-deg, fcs/lef/alpha-max-deg] (alpha beyond, up to +/-180 deg, holds the edge value)</description>
-   <function>
-    <max> <property>fcs/lef/alpha-min-deg</property> <min> <property>fcs/lef/alpha-max-deg</property> <property>aero/alpha-deg</property> </min> </max>
-   </function>
-  </fcs_function>
-  <fcs_function name="fcs/lef/qbar-ps">
-   <description>dynamic over static pressure qbar/ps</description>
-   <function>
-    <quotient> <property>aero/qbar-psf</property> <property>atmosphere/P-psf</property> </quotient>
-   </function>
-  </fcs_function>
   <fcs_function name="fcs/lef-cmd-deg">
-   <description>flap schedule (NASA TP-1538): 1.38 alpha - 9.05 qbar/ps + 1.45 deg, limited to the flap range</description>
+   <description>flap schedule (NASA TP-1538): 1.38 alpha - 9.05 qbar/ps + 1.45 deg, limited to the flap range; alpha = aero/alpha-deg clamped to the schedule's range [fcs/lef/alpha-min-deg, fcs/lef/alpha-max-deg] (alpha beyond, up to +/-180 deg, holds the edge value)</description>
    <function>
-    <max> <property>fcs/lef/min-deg</property> <min> <property>fcs/lef/max-deg</property> <sum> <product> <property>fcs/lef/k-alpha-deg_deg</property> <property>fcs/lef/alpha-deg</property> </product> <product> <property>fcs/lef/k-qbar-ps-deg</property> <property>fcs/lef/qbar-ps</property> </product> <property>fcs/lef/bias-deg</property> </sum> </min> </max>
+    <max>
+     <property>fcs/lef/min-deg</property>
+     <min>
+      <property>fcs/lef/max-deg</property>
+      <sum>
+       <product>
+        <property>fcs/lef/k-alpha-deg_deg</property>
+        <max>
+         <property>fcs/lef/alpha-min-deg</property>
+         <min> <property>fcs/lef/alpha-max-deg</property> <property>aero/alpha-deg</property> </min>
+        </max>
+       </product>
+       <product>
+        <property>fcs/lef/k-qbar-ps-deg</property>
+        <quotient> <property>aero/qbar-psf</property> <property>atmosphere/P-psf</property> </quotient>
+       </product>
+       <property>fcs/lef/bias-deg</property>
+      </sum>
+     </min>
+    </max>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/lef/act/cmd-limited-deg">
-   <description>leading-edge flap command clipped to the position limits, deg</description>
+  <fcs_function name="fcs/lef-pos-deg">
+   <description>leading-edge flap actuator, deg: x + step, limited to the position limits, with c the command clipped to the position limits and step = (c - x)(1 - exp(-dt/tau)) (first order, tau = fcs/lef/tau-s) limited to +/- rate*dt; c while dt = 0 (IC, trim)</description>
    <function>
-    <max> <property>fcs/lef/min-deg</property> <min> <property>fcs/lef/max-deg</property> <property>fcs/lef-cmd-deg</property> </min> </max>
+    <ifthen>
+     <gt> <property>simulation/dt</property> <value>0</value> </gt>
+     <max>
+      <property>fcs/lef/min-deg</property>
+      <min>
+       <property>fcs/lef/max-deg</property>
+       <sum>
+        <property>fcs/lef-pos-deg</property>
+        <max>
+         <product>
+          <value>-1</value>
+          <product> <property>fcs/lef/rate-max-deg_s</property> <property>simulation/dt</property> </product>
+         </product>
+         <min>
+          <product> <property>fcs/lef/rate-max-deg_s</property> <property>simulation/dt</property> </product>
+          <product>
+           <difference>
+            <max>
+             <property>fcs/lef/min-deg</property>
+             <min> <property>fcs/lef/max-deg</property> <property>fcs/lef-cmd-deg</property> </min>
+            </max>
+            <property>fcs/lef-pos-deg</property>
+           </difference>
+           <difference>
+            <value>1</value>
+            <exp>
+             <quotient>
+              <product> <value>-1</value> <property>simulation/dt</property> </product>
+              <property>fcs/lef/tau-s</property>
+             </quotient>
+            </exp>
+           </difference>
+          </product>
+         </min>
+        </max>
+       </sum>
+      </min>
+     </max>
+     <max>
+      <property>fcs/lef/min-deg</property>
+      <min> <property>fcs/lef/max-deg</property> <property>fcs/lef-cmd-deg</property> </min>
+     </max>
+    </ifthen>
    </function>
-  </fcs_function>
-  <fcs_function name="fcs/lef/act/step-deg">
-   <description>leading-edge flap actuator travel this frame, deg: first-order step (c - x)(1 - exp(-dt/tau)), limited to +/- rate*dt</description>
-   <function>
-    <max> <product> <value>-1</value> <product> <property>fcs/lef/rate-max-deg_s</property> <property>simulation/dt</property> </product> </product> <min> <product> <property>fcs/lef/rate-max-deg_s</property> <property>simulation/dt</property> </product> <product> <difference> <property>fcs/lef/act/cmd-limited-deg</property> <property>fcs/lef-pos-deg</property> </difference> <difference> <value>1</value> <exp> <quotient> <product> <value>-1</value> <property>simulation/dt</property> </product> <property>fcs/lef/tau-s</property> </quotient> </exp> </difference> </product> </min> </max>
-   </function>
-  </fcs_function>
-  <fcs_function name="fcs/lef/act/pos-update-deg">
-   <description>leading-edge flap position, deg: x + step, limited; equal to the command while dt = 0 (IC, trim)</description>
-   <function>
-    <ifthen> <gt> <property>simulation/dt</property> <value>0</value> </gt> <max> <property>fcs/lef/min-deg</property> <min> <property>fcs/lef/max-deg</property> <sum> <property>fcs/lef-pos-deg</property> <property>fcs/lef/act/step-deg</property> </sum> </min> </max> <property>fcs/lef/act/cmd-limited-deg</property> </ifthen>
-   </function>
-   <output>fcs/lef-pos-deg</output>
   </fcs_function>
  </channel>
 
- <channel name="landing-gear">
-  <fcs_function name="fcs/gear/update">
+ <!-- The gear channel runs only while the gear moves: fcs/gear/moving is evaluated when read
+      (a named operation inside a template function, which JSBSim binds to its property but
+      never runs by itself).  At rest the update would give the position unchanged, to the bit. -->
+ <function type="template" name="landing-gear-gate">
+  <description>landing-gear gate, evaluated on read</description>
+  <nq name="fcs/gear/moving">
+   <description>1 while gear/gear-pos-norm differs from its command gear/gear-cmd-norm clipped to 0..1</description>
+   <property>gear/gear-pos-norm</property>
+   <max> <value>0</value> <min> <value>1</value> <property>gear/gear-cmd-norm</property> </min> </max>
+  </nq>
+ </function>
+
+ <channel name="landing-gear" execute="fcs/gear/moving">
+  <fcs_function name="gear/gear-pos-norm">
    <description>gear position (1 = down and locked), moving to gear/gear-cmd-norm at gear/rate-norm_s; equal to the command while dt = 0</description>
    <function>
-    <ifthen> <gt> <property>simulation/dt</property> <value>0</value> </gt> <sum> <property>gear/gear-pos-norm</property> <max> <product> <value>-1</value> <product> <property>gear/rate-norm_s</property> <property>simulation/dt</property> </product> </product> <min> <product> <property>gear/rate-norm_s</property> <property>simulation/dt</property> </product> <difference> <max> <value>0</value> <min> <value>1</value> <property>gear/gear-cmd-norm</property> </min> </max> <property>gear/gear-pos-norm</property> </difference> </min> </max> </sum> <max> <value>0</value> <min> <value>1</value> <property>gear/gear-cmd-norm</property> </min> </max> </ifthen>
+    <ifthen>
+     <gt> <property>simulation/dt</property> <value>0</value> </gt>
+     <sum>
+      <property>gear/gear-pos-norm</property>
+      <max>
+       <product>
+        <value>-1</value>
+        <product> <property>gear/rate-norm_s</property> <property>simulation/dt</property> </product>
+       </product>
+       <min>
+        <product> <property>gear/rate-norm_s</property> <property>simulation/dt</property> </product>
+        <difference>
+         <max> <value>0</value> <min> <value>1</value> <property>gear/gear-cmd-norm</property> </min> </max>
+         <property>gear/gear-pos-norm</property>
+        </difference>
+       </min>
+      </max>
+     </sum>
+     <max> <value>0</value> <min> <value>1</value> <property>gear/gear-cmd-norm</property> </min> </max>
+    </ifthen>
    </function>
-   <output>gear/gear-pos-norm</output>
   </fcs_function>
  </channel>
 

@@ -71,36 +71,45 @@
   <property value="0">systems/pilot/rudder-rock-cycles</property>
   <property value="0">systems/pilot/rudder-rock-square</property>
 
-  <!-- Execution gate: an axis channel runs only while one of its programmes has a
-       non-zero amplitude; otherwise its output is held at 0 (last channel). -->
-  <channel name="pilot programme gate">
-    <fcs_function name="systems/pilot/elevator-active">
-      <description>1 while a elevator hold, doublet or rocking amplitude is non-zero</description>
-      <function><max>
+  <!-- Execution gate, evaluated when read (named operations inside a template function,
+       which JSBSim binds to their properties but never runs by itself): 1 while any
+       programme amplitude is non-zero.  Only then do the programmes run (one channel, all
+       three axes; an axis without a programme computes 0); the frame after the last one
+       ends, the idle channel (run only while systems/pilot/was-active = 1) sets the three
+       outputs to 0 once.  With no programme, the system costs one gate read per frame. -->
+  <property value="0">systems/pilot/was-active</property>
+  <function type="template" name="pilot-programme-gate">
+    <description>programme gates, evaluated on read</description>
+    <max name="systems/pilot/active">
+      <description>1 while any hold, doublet or rocking amplitude of any axis is non-zero</description>
+      <max name="systems/pilot/elevator-active">
+        <description>1 while an elevator hold, doublet or rocking amplitude is non-zero</description>
         <nq><property>systems/pilot/elevator-hold-norm</property><value>0</value></nq>
         <nq><property>systems/pilot/elevator-doublet-amp-norm</property><value>0</value></nq>
         <nq><property>systems/pilot/elevator-rock-amp-norm</property><value>0</value></nq>
-      </max></function>
-    </fcs_function>
-    <fcs_function name="systems/pilot/aileron-active">
-      <description>1 while a aileron hold, doublet or rocking amplitude is non-zero</description>
-      <function><max>
+      </max>
+      <max name="systems/pilot/aileron-active">
+        <description>1 while an aileron hold, doublet or rocking amplitude is non-zero</description>
         <nq><property>systems/pilot/aileron-hold-norm</property><value>0</value></nq>
         <nq><property>systems/pilot/aileron-doublet-amp-norm</property><value>0</value></nq>
         <nq><property>systems/pilot/aileron-rock-amp-norm</property><value>0</value></nq>
-      </max></function>
-    </fcs_function>
-    <fcs_function name="systems/pilot/rudder-active">
-      <description>1 while a rudder hold, doublet or rocking amplitude is non-zero</description>
-      <function><max>
+      </max>
+      <max name="systems/pilot/rudder-active">
+        <description>1 while a rudder hold, doublet or rocking amplitude is non-zero</description>
         <nq><property>systems/pilot/rudder-hold-norm</property><value>0</value></nq>
         <nq><property>systems/pilot/rudder-doublet-amp-norm</property><value>0</value></nq>
         <nq><property>systems/pilot/rudder-rock-amp-norm</property><value>0</value></nq>
-      </max></function>
-    </fcs_function>
-  </channel>
+      </max>
+    </max>
+  </function>
 
-  <channel name="pilot programme elevator" execute="systems/pilot/elevator-active">
+  <channel name="pilot programmes" execute="systems/pilot/active">
+    <fcs_function name="systems/pilot/programme-ran">
+      <description>1: a programme ran this frame (arms the idle channel)</description>
+      <function><value>1</value></function>
+      <output>systems/pilot/was-active</output>
+    </fcs_function>
+    <!-- elevator -->
     <fcs_function name="systems/pilot/elevator-hold-out-norm">
       <description>elevator hold: hold-norm on [start, start + duration)</description>
       <function><product><property>systems/pilot/elevator-hold-norm</property>
@@ -129,9 +138,8 @@
       <input>systems/pilot/elevator-rock-out-norm</input>
       <clipto><min>-1</min><max>1</max></clipto>
     </summer>
-  </channel>
 
-  <channel name="pilot programme aileron" execute="systems/pilot/aileron-active">
+    <!-- aileron -->
     <fcs_function name="systems/pilot/aileron-hold-out-norm">
       <description>aileron hold: hold-norm on [start, start + duration)</description>
       <function><product><property>systems/pilot/aileron-hold-norm</property>
@@ -160,9 +168,8 @@
       <input>systems/pilot/aileron-rock-out-norm</input>
       <clipto><min>-1</min><max>1</max></clipto>
     </summer>
-  </channel>
 
-  <channel name="pilot programme rudder" execute="systems/pilot/rudder-active">
+    <!-- rudder -->
     <fcs_function name="systems/pilot/rudder-hold-out-norm">
       <description>rudder hold: hold-norm on [start, start + duration)</description>
       <function><product><property>systems/pilot/rudder-hold-norm</property>
@@ -193,7 +200,7 @@
     </summer>
   </channel>
 
-  <channel name="pilot programme idle">
+  <channel name="pilot programme idle" execute="systems/pilot/was-active">
     <switch name="systems/pilot/idle/elevator">
       <default value="systems/pilot/elevator-cmd-norm"/>
       <test value="0"> systems/pilot/elevator-active lt 0.5 </test>
@@ -209,5 +216,10 @@
       <test value="0"> systems/pilot/rudder-active lt 0.5 </test>
       <output>systems/pilot/rudder-cmd-norm</output>
     </switch>
+    <fcs_function name="systems/pilot/idle/was-active">
+      <description>keeps this channel running while a programme runs, stops it after the frame that zeroed the outputs</description>
+      <function><property>systems/pilot/active</property></function>
+      <output>systems/pilot/was-active</output>
+    </fcs_function>
   </channel>
 </system>

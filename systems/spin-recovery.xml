@@ -49,7 +49,8 @@
      fcs/elevator-aux-cmd-deg, fcs/aileron-aux-cmd-deg, fcs/rudder-aux-cmd-deg
      systems/chute/deploy-cmd (raised to 1, never lowered, when
      systems/chute/fitted = 1 and no recovery within chute-delay-s)
-  The SPRS writes the three aux commands every frame (0 when idle): it owns them.
+  The SPRS owns the three aux commands: it writes them every frame while it runs
+  and sets them to 0 on its first idle frame (they stay 0 while it is idle).
 -->
 <system name="spin-recovery">
   <fileheader>
@@ -134,25 +135,32 @@
   <property value="0">systems/sprs/mode</property>
 
   <!-- ================= execution gate ============================================
-       The detection, mode logic and control-law channels run only while the system
-       has something to do (enabled, rocking commanded or scheduled): an idle SPRS
-       costs three components per frame instead of about seventy.  The last channel
-       holds every output at its idle value (aux commands 0, mode 0) while idle. -->
-  <property value="0">systems/sprs/run</property>
-  <channel name="SPRS gate">
-    <fcs_function name="systems/sprs/run">
+       The detection, mode logic and control-law components run only while the system
+       has something to do (enabled, rocking commanded or scheduled): systems/sprs/run,
+       evaluated when read (a named operation inside a template function, which JSBSim
+       binds to its property but never runs by itself), gates one channel holding them
+       all.  The frame after they stop, the idle channel (run only while
+       systems/sprs/was-running = 1) sets every output to its idle value (aux commands 0,
+       mode 0) once; they stay there.  An idle SPRS costs one gate read per frame. -->
+  <property value="0">systems/sprs/was-running</property>
+  <function type="template" name="sprs-gate">
+    <description>SPRS execution gate, evaluated on read</description>
+    <max name="systems/sprs/run">
       <description>1 while the SPRS is enabled, rocking is commanded, or rocking is scheduled</description>
-      <function>
-        <max>
-          <gt> <property>systems/sprs/enabled</property> <value>0.5</value> </gt>
-          <gt> <property>systems/sprs/rocking-cmd</property> <value>0.5</value> </gt>
-          <ge> <property>systems/sprs/rocking-start-s</property> <value>0</value> </ge>
-        </max>
-      </function>
-    </fcs_function>
-  </channel>
+      <gt> <property>systems/sprs/enabled</property> <value>0.5</value> </gt>
+      <gt> <property>systems/sprs/rocking-cmd</property> <value>0.5</value> </gt>
+      <ge> <property>systems/sprs/rocking-start-s</property> <value>0</value> </ge>
+    </max>
+  </function>
 
-  <channel name="SPRS inputs" execute="systems/sprs/run">
+  <channel name="SPRS" execute="systems/sprs/run">
+    <fcs_function name="systems/sprs/ran">
+      <description>1: the SPRS ran this frame (arms the idle channel)</description>
+      <function><value>1</value></function>
+      <output>systems/sprs/was-running</output>
+    </fcs_function>
+
+    <!-- ================= inputs -->
     <fcs_function name="systems/sprs/in/alpha-deg">
       <description>alpha seen by the SPRS, deg</description>
       <function><ifthen><property>systems/sprs/test/override</property>
@@ -178,9 +186,8 @@
       <function><ifthen><property>systems/sprs/test/override</property>
         <property>systems/sprs/test/vt-fps</property><property>velocities/vt-fps</property></ifthen></function>
     </fcs_function>
-  </channel>
 
-  <channel name="SPRS detection" execute="systems/sprs/run">
+    <!-- ================= detection -->
     <!-- instantaneous conditions, 0/1 -->
     <fcs_function name="systems/sprs/cond/departure">
       <description>alpha above departure-alpha-deg or below departure-alpha-min-deg, or |r| above departure-yaw-rate</description>
@@ -272,9 +279,8 @@
       <function><ge><sum><property>systems/sprs/timer/normal-s</property><value>1e-9</value></sum>
         <property>systems/sprs/recover-persist-s</property></ge></function>
     </fcs_function>
-  </channel>
 
-  <channel name="SPRS mode logic" execute="systems/sprs/run">
+    <!-- ================= mode logic -->
     <!-- candidate next mode from each current mode (systems/sprs/mode is the
          previous frame's value here) -->
     <fcs_function name="systems/sprs/logic/from-idle">
@@ -339,9 +345,8 @@
         <sum><property>systems/sprs/trapped-time-s</property><property>simulation/dt</property></sum>
         <value>0</value></ifthen></function>
     </fcs_function>
-  </channel>
 
-  <channel name="SPRS pitch rocking" execute="systems/sprs/run">
+    <!-- ================= pitch rocking -->
     <!-- scheduled rocking: 0 waiting, 1 rocking, 2 done (alpha fell below exit-alpha) -->
     <fcs_function name="systems/sprs/rocking-schedule-state">
       <description>scheduled rocking state: 0 waiting for rocking-start-s, 1 rocking, 2 done</description>
@@ -397,9 +402,8 @@
           </ifthen></product></sum></function>
       <clipto><min>-systems/sprs/tail-max-deg</min><max>systems/sprs/tail-max-deg</max></clipto>
     </fcs_function>
-  </channel>
 
-  <channel name="SPRS recovery control laws" execute="systems/sprs/run">
+    <!-- ================= recovery control laws -->
     <!-- Pitch recovery law of modes 1-4: tail moment driving alpha to
          recovery-alpha-deg (inside the normal band), plus pitch damping against q
          (it stops an aft-cg aircraft pitching back up from the bottom of a pitch
@@ -462,9 +466,8 @@
         <and><ge><property>systems/sprs/mode</property><value>1</value></ge>
              <le><property>systems/sprs/mode</property><value>4</value></le></and></or></function>
     </fcs_function>
-  </channel>
 
-  <channel name="SPRS last-resort chute" execute="systems/sprs/run">
+    <!-- ================= last-resort chute -->
     <!-- latched request: enabled, chute fitted, trapped for chute-delay-s without recovery -->
     <fcs_function name="systems/sprs/chute-request">
       <description>1 once the trapped regime lasted chute-delay-s without recovery (chute fitted, SPRS enabled); latched</description>
@@ -479,8 +482,9 @@
     </fcs_function>
   </channel>
 
-  <channel name="SPRS idle outputs">
-    <!-- while idle (systems/sprs/run = 0) the gated channels do not run: hold the outputs idle -->
+  <channel name="SPRS idle outputs" execute="systems/sprs/was-running">
+    <!-- while running, every output passes; the first idle frame (systems/sprs/run = 0) sets them
+         idle, and the channel stops until the SPRS runs again -->
     <switch name="systems/sprs/idle/elevator-aux-cmd-deg">
       <default value="fcs/elevator-aux-cmd-deg"/>
       <test value="0"> systems/sprs/run lt 0.5 </test>
@@ -511,5 +515,10 @@
       <test value="0"> systems/sprs/run lt 0.5 </test>
       <output>systems/sprs/rocking-active</output>
     </switch>
+    <fcs_function name="systems/sprs/idle/was-running">
+      <description>keeps this channel running while the SPRS runs, stops it after the frame that set the outputs idle</description>
+      <function><property>systems/sprs/run</property></function>
+      <output>systems/sprs/was-running</output>
+    </fcs_function>
   </channel>
 </system>

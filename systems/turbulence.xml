@@ -16,7 +16,8 @@
   JSBSim's defaults are type 3 with zero wind speed and severity 0, i.e. no
   turbulence; a system cannot re-initialise these tied properties (JSBSim keeps
   their values), so the safe default is JSBSim's own.  This system only
-  publishes monitoring outputs (turbulent velocity and rate magnitudes).
+  publishes monitoring outputs (turbulent velocity and rate magnitudes),
+  evaluated when read: they cost nothing per frame.
 -->
 <system name="turbulence">
  <fileheader>
@@ -26,32 +27,32 @@
   <reference refID="MIL-F-8785C" author="U.S. Department of Defense" title="Military Specification: Flying Qualities of Piloted Airplanes (Dryden turbulence model, as implemented by JSBSim's FGWinds)" date="1980"/>
  </fileheader>
 
- <channel name="turbulence-monitor">
-  <fcs_function name="systems/turbulence/velocity-fps">
-   <description>magnitude of the turbulent air velocity |(turb-north, turb-east, turb-down)|, ft/s</description>
-   <function>
-    <pow>
-     <sum>
-      <pow> <property>atmosphere/turb-north-fps</property> <value>2</value> </pow>
-      <pow> <property>atmosphere/turb-east-fps</property> <value>2</value> </pow>
-      <pow> <property>atmosphere/turb-down-fps</property> <value>2</value> </pow>
-     </sum>
-     <value>0.5</value>
-    </pow>
-   </function>
-  </fcs_function>
-  <fcs_function name="systems/turbulence/rate-rad_sec">
-   <description>magnitude of the turbulent rotation rates |(p-turb, q-turb, r-turb)|, rad/s</description>
-   <function>
-    <pow>
-     <sum>
-      <pow> <property>atmosphere/p-turb-rad_sec</property> <value>2</value> </pow>
-      <pow> <property>atmosphere/q-turb-rad_sec</property> <value>2</value> </pow>
-      <pow> <property>atmosphere/r-turb-rad_sec</property> <value>2</value> </pow>
-     </sum>
-     <value>0.5</value>
-    </pow>
-   </function>
-  </fcs_function>
- </channel>
+ <!-- The monitoring outputs are evaluated when read, not every frame: they are named
+      operations inside a template function, which JSBSim binds to their properties
+      (FGFunction::Load) but never runs by itself.  Reading one computes it from the
+      turbulence of the last frame (FGWinds runs before the systems and not again
+      until the next frame), i.e. the value a per-frame component would hold. -->
+ <function type="template" name="turbulence-monitor">
+  <description>monitoring outputs, evaluated on read: systems/turbulence/velocity-fps and systems/turbulence/rate-rad_sec</description>
+  <sum>
+   <pow name="systems/turbulence/velocity-fps">
+    <description>magnitude of the turbulent air velocity |(turb-north, turb-east, turb-down)|, ft/s</description>
+    <sum>
+     <pow> <property>atmosphere/turb-north-fps</property> <value>2</value> </pow>
+     <pow> <property>atmosphere/turb-east-fps</property> <value>2</value> </pow>
+     <pow> <property>atmosphere/turb-down-fps</property> <value>2</value> </pow>
+    </sum>
+    <value>0.5</value>
+   </pow>
+   <pow name="systems/turbulence/rate-rad_sec">
+    <description>magnitude of the turbulent rotation rates |(p-turb, q-turb, r-turb)|, rad/s</description>
+    <sum>
+     <pow> <property>atmosphere/p-turb-rad_sec</property> <value>2</value> </pow>
+     <pow> <property>atmosphere/q-turb-rad_sec</property> <value>2</value> </pow>
+     <pow> <property>atmosphere/r-turb-rad_sec</property> <value>2</value> </pow>
+    </sum>
+    <value>0.5</value>
+   </pow>
+  </sum>
+ </function>
 </system>

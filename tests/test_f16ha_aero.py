@@ -224,3 +224,84 @@ def test_converter_reports_missing_data_folder(tmp_path):
                                      "not found (the repository's data/ folder, $PYJSB_HIGHALPHA_DATA, or pass "
                                      "the folder)"]
     assert not (tmp_path / "x.xml").exists()
+
+
+# --- the frame structure (docs/aero-extension.md, issue 15) ------------------------------------
+AXIS_TOTAL = {"X": "aero/axis/x-lbs", "Y": "aero/axis/y-lbs", "Z": "aero/axis/z-lbs",
+              "ROLL": "aero/axis/roll-lbsft", "PITCH": "aero/axis/pitch-lbsft", "YAW": "aero/axis/yaw-lbsft"}
+JSBSIM_TOTAL = {"X": "forces/fbx-aero-lbs", "Y": "forces/fby-aero-lbs", "Z": "forces/fbz-aero-lbs",
+                "ROLL": "moments/l-aero-lbsft", "PITCH": "moments/m-aero-lbsft", "YAW": "moments/n-aero-lbsft"}
+
+
+def _aero_xml(root):
+    from lxml import etree
+
+    return etree.parse(str(root / "aircraft" / "f16ha" / "f16ha-aero.xml")).getroot()
+
+
+def _axis_terms(root):
+    """axis -> names of the contributions of its one function, in summation order."""
+    out = {}
+    for ax in _aero_xml(root).findall("axis"):
+        (fn,) = ax.findall("function")
+        (body,) = [c for c in fn if c.tag != "description"]
+        assert body.tag == "sum", ax.get("name")
+        assert fn.get("name") == AXIS_TOTAL[ax.get("name")]
+        out[ax.get("name")] = [c.get("name") for c in body]
+    return out
+
+
+def test_one_function_per_axis_with_every_contribution_named_and_described(root, nasa):
+    terms = _axis_terms(root)
+    assert set(terms) == set(AXIS_TOTAL)
+    names = [n for t in terms.values() for n in t]
+    assert None not in names and len(names) == len(set(names)) == 49
+    assert all(n.startswith("aero/coefficient/") for n in names)
+    # the NASA build-up's terms (NasaModel.build) are all there, on their axes
+    ref, _ = nasa.build(dict(alpha=10.0, beta=5.0, dh=0.0, da=0.0, dr=0.0, lef=0.0, p=0.0, q=0.0, r=0.0,
+                             V=500.0, xcg=0.3))
+    prefix = {"CX": "X", "CY": "Y", "CZ": "Z", "Cl": "ROLL", "Cm": "PITCH", "Cn": "YAW"}
+    for k in ref:
+        assert f"aero/coefficient/{k}" in terms[prefix[k[:2]]], k
+    # every function and every named operation carries a description
+    for el in _aero_xml(root).iter():
+        if el.tag == "function" or (el.get("name") and el.tag not in ("axis",)):
+            d = el.find("description")
+            assert d is not None and d.text.strip(), el.get("name") or el.get("copyto")
+
+
+@pytest.mark.parametrize("alpha,beta,q,p,r", [(8.0, 0.0, 0.1, 0.0, 0.0), (42.0, -12.0, -0.3, 0.8, 0.5),
+                                              (-60.0, 40.0, 0.2, -1.0, 0.3), (150.0, 70.0, 0.0, 0.4, -0.6)])
+def test_axis_sums_of_the_named_terms_are_the_forces_to_the_bit(ev, root, alpha, beta, q, p, r):
+    """Summing the terms from 0 in file order gives the axis function and JSBSim's force exactly."""
+    ev.set_state(alpha_deg=alpha, beta_deg=beta, q_rad_sec=q, p_rad_sec=p, r_rad_sec=r, vt_fps=420.0,
+                 elevator_deg=-7.0, aileron_deg=6.0, rudder_deg=-9.0, lef_deg=12.0, xcg=0.33)
+    fdm = ev.fdm
+    for ax, names in _axis_terms(root).items():
+        total = 0.0
+        for n in names:
+            total += fdm[n]
+        assert total == fdm[AXIS_TOTAL[ax]] == fdm[JSBSIM_TOTAL[ax]], ax
+        assert total != 0.0, ax
+
+
+def test_unsteady_chain_costs_nothing_without_its_hook(root):
+    """Stock run: the GK targets are evaluated at run_ic (for a hook bound after it), not while flying."""
+    from pyjsb_highalpha.fdm.loading import load_aircraft
+
+    fdm = load_aircraft("f16ha", root, dt=1 / 120)
+    for k, v in {"ic/h-sl-ft": 20000.0, "ic/vt-fps": 300.0, "ic/alpha-deg": 40.0, "ic/theta-deg": 40.0}.items():
+        fdm[k] = v
+    fdm.run_ic()
+    targets = ["aero/unsteady/cz/target", "aero/unsteady/cm/target", "aero/unsteady/cn-asym/target"]
+    at_ic = [fdm[t] for t in targets]
+    assert fdm["aero/unsteady/evaluate"] == 1.0 and all(abs(v) > 1e-3 for v in at_ic)
+    fdm.run()
+    assert fdm["aero/unsteady/evaluate"] == 0.0 and fdm["aero/unsteady/switch"] == 0.0
+    assert [fdm[t] for t in targets] == [0.0, 0.0, 0.0] and fdm["aero/unsteady/window"] == 0.0
+    assert fdm["aero/coefficient/CZ_unsteady"] == 0.0 and fdm["aero/coefficient/Cn_asym"] == 0.0
+    # a hook switches the chain on again: the targets are those of the current state
+    fdm["aero/unsteady/hook-active"] = 1.0
+    fdm.run()
+    assert fdm["aero/unsteady/evaluate"] == 1.0
+    assert all(abs(fdm[t]) > 1e-3 for t in targets)

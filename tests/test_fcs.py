@@ -468,6 +468,50 @@ def test_turbulence_on_disturbs_airspeed_and_rates(root, ttype):
     assert np.abs(dq).max() > 10.0 * max(np.abs(dq0).max(), 1e-5)
 
 
+def test_turbulence_monitor_is_the_magnitude_of_the_frame_turbulence(root):
+    """The monitors are evaluated when read: exactly |turbulent velocity| and |turbulent rates| of the frame."""
+    fdm = load(root)
+    trim_direct(fdm, vt=400.0, h=800.0)
+    fdm["atmosphere/turb-type"] = 3
+    fdm["atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps"] = 30.0
+    fdm["atmosphere/turbulence/milspec/severity"] = 4
+    fdm["atmosphere/randomseed"] = 7
+    seen = 0.0
+    for _ in range(120):
+        fdm.run()
+        v = [fdm[f"atmosphere/turb-{a}-fps"] for a in ("north", "east", "down")]
+        w = [fdm[f"atmosphere/{a}-turb-rad_sec"] for a in "pqr"]
+        assert fdm["systems/turbulence/velocity-fps"] == pytest.approx(math.sqrt(sum(x * x for x in v)), rel=1e-12)
+        assert fdm["systems/turbulence/rate-rad_sec"] == pytest.approx(math.sqrt(sum(x * x for x in w)), rel=1e-12)
+        seen = max(seen, fdm["systems/turbulence/velocity-fps"])
+    assert seen > 1.0
+
+
+def test_pilot_programme_outputs_return_to_zero_when_it_ends(root):
+    """The programmes run only while an amplitude is set; an axis that ends, or all, read 0 the next frame."""
+    fdm = load(root)
+    _direct_at_rest(fdm)
+    fdm.run()
+    assert fdm["systems/pilot/active"] == 0.0 and fdm["systems/pilot/was-active"] == 0.0
+    fdm["systems/pilot/elevator-hold-norm"] = -0.2
+    fdm["systems/pilot/elevator-hold-duration-s"] = 10.0
+    fdm["systems/pilot/aileron-hold-norm"] = 0.5
+    fdm["systems/pilot/aileron-hold-duration-s"] = 10.0
+    fdm.run()
+    assert (fdm["systems/pilot/elevator-cmd-norm"], fdm["systems/pilot/aileron-cmd-norm"]) == (-0.2, 0.5)
+    assert fdm["systems/pilot/rudder-cmd-norm"] == 0.0 and fdm["systems/pilot/was-active"] == 1.0
+    fdm["systems/pilot/elevator-hold-norm"] = 0.0           # the elevator programme ends
+    fdm.run()
+    assert (fdm["systems/pilot/elevator-cmd-norm"], fdm["systems/pilot/aileron-cmd-norm"]) == (0.0, 0.5)
+    fdm["systems/pilot/aileron-hold-norm"] = 0.0            # and the last one
+    fdm.run()
+    assert fdm["systems/pilot/aileron-cmd-norm"] == 0.0 and fdm["systems/pilot/was-active"] == 0.0
+    for _ in range(3):
+        fdm.run()
+    assert [fdm[f"systems/pilot/{a}-cmd-norm"] for a in ("elevator", "aileron", "rudder")] == [0.0, 0.0, 0.0]
+    assert fdm["fcs/elevator-cmd-deg"] == 0.0
+
+
 # --- stock JSBSim ------------------------------------------------------------------
 
 def test_jsbsim_trim_through_pitch_trim_input(root):

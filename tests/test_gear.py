@@ -162,6 +162,18 @@ def test_gear_retraction_rate_and_belly_landing(root):
     pos = np.array(pos)
     np.testing.assert_allclose(pos[:590], 1.0 - 0.2 * DT * np.arange(1, 591), atol=1e-9)   # 0.2 /s: 5 s
     assert pos[-1] == 0.0
+    # the gear channel runs only while the gear moves (fcs/gear/moving, evaluated when read) ...
+    assert fdm["fcs/gear/moving"] == 0.0
+    fdm["gear/gear-cmd-norm"] = 1.0
+    assert fdm["fcs/gear/moving"] == 1.0
+    fdm.run()
+    assert fdm["gear/gear-pos-norm"] == pytest.approx(0.2 * DT, abs=1e-15)
+    # ... and a command beyond 0..1 is clipped: at 1 with the command at 2 the gear is at rest
+    fdm["gear/gear-pos-norm"] = 1.0
+    fdm["gear/gear-cmd-norm"] = 2.0
+    assert fdm["fcs/gear/moving"] == 0.0
+    fdm.run()
+    assert fdm["gear/gear-pos-norm"] == 1.0
     # gear up on the ground: rests on the belly contacts, cg stays above the ground
     fdm = load_aircraft("f16ha", root=root, dt=DT)
     fdm["fcs/direct-mode"] = 1

@@ -18,13 +18,17 @@ runs it that way).
 What it writes
 --------------
 The JSBSim ``<aerodynamics>`` section of ``f16ha``: body axes X, Y, Z, ROLL,
-PITCH, YAW, one ``aero/coefficient/...`` function per contribution of the build-up
-given in the data README (basic tables, leading-edge flap, aileron, rudder,
-q/p/r damping with their flap increments, dCn_beta, dCl_beta, dCm, eta, and the
-moment transfer from the reference 0.35 cbar to the per-run cg
-``inertia/xcg-frac-cbar``).  The increments ``dC_...`` are written as single
-difference tables on the common grid, which equals the difference of the two
-multilinear interpolants exactly.
+PITCH, YAW, each ONE function ``aero/axis/...``, the ``<sum>`` of the
+contributions of the build-up given in the data README (basic tables,
+leading-edge flap, aileron, rudder, q/p/r damping with their flap increments,
+dCn_beta, dCl_beta, dCm, eta, and the moment transfer from the reference
+0.35 cbar to the per-run cg ``inertia/xcg-frac-cbar``), each a named operation
+``aero/coefficient/<term>`` inside the sum: computed once a frame there and
+readable by name (``docs/aero-extension.md``, "How the file is organised": the
+same doubles as one function per contribution, at a fraction of the frame
+cost).  The increments ``dC_...`` are written as single difference tables on
+the common grid, which equals the difference of the two multilinear
+interpolants exactly.
 
 Whole attitude range
 --------------------
@@ -72,6 +76,7 @@ static functions; the moment transfer includes their Z and Y forces.
 from __future__ import annotations
 
 import argparse
+import copy
 import importlib.util
 import sys
 from pathlib import Path
@@ -81,7 +86,8 @@ from lxml import etree
 
 from pyjsb_highalpha.core.errors import DataError, HighAlphaError
 from pyjsb_highalpha.core.paths import find_data
-from pyjsb_highalpha.fdm.xmlbuild import element, fileheader, fmt, function, prop, value
+from pyjsb_highalpha.fdm.xmlbuild import (as_named, element, fileheader, fmt, function, named, prop, stored_function,
+                                          value)
 
 __all__ = ["DATA_SUBDIR", "OUTPUT", "RawData", "Tables", "build", "render", "outputs", "default_data_dir", "main"]
 
@@ -422,8 +428,9 @@ def product(*items):
     return E("product", *items)
 
 
-ALPHA = "aero/alpha-deg"
-BETA = "aero/beta-deg"
+#: table inputs: aero/alpha-deg and aero/beta-deg stored once a frame in plain properties
+ALPHA = "aero/table/alpha-deg"
+BETA = "aero/table/beta-deg"
 DH = "aero/surface/elevator-deg"
 DA = "aero/surface/aileron-deg"
 DR = "aero/surface/rudder-deg"
@@ -433,12 +440,24 @@ DAIL = "aero/surface/dail-norm"
 DRUD = "aero/surface/drud-norm"
 KC = "aero/guard/ci2vel"
 KB = "aero/guard/bi2vel"
-QS = ["aero/qbar-psf", "metrics/Sw-sqft"]
 XCG = "inertia/xcg-frac-cbar"
 
 
-def qs(*extra):
-    return [prop(p) for p in QS] + list(extra)
+#: JSBSim's own qbar*S (``FGAerodynamics``: wing area times qbar, set after the top-level
+#: functions and before the axes): equal to the product qbar-psf * Sw-sqft to the last bit
+QA = "aero/qbar-area"
+#: qbar*S*b and qbar*S*cbar, lbf*ft: left prefixes of every moment contribution, computed once a frame
+QSB = "aero/scale/qbar-area-bw"
+QSC = "aero/scale/qbar-area-cbar"
+#: qbar*S*kc*q and qbar*S*b*kb*p, qbar*S*b*kb*r: left prefixes of the X/Z q-damping and the roll/yaw p-, r-damping
+QKCQ = "aero/scale/qbar-area-kc-q"
+QBKB = {"p": "aero/scale/qbar-area-bw-kb-p", "r": "aero/scale/qbar-area-bw-kb-r"}
+RATE = {"q": "velocities/q-aero-rad_sec", "p": "velocities/p-aero-rad_sec", "r": "velocities/r-aero-rad_sec"}
+CBAR = "metrics/cbarw-ft"
+BSPAN = "metrics/bw-ft"
+#: the per-axis functions (forces lbf, moments lbf*ft): the sum of the axis' contributions
+AXIS_TOTAL = {"X": "aero/axis/x-lbs", "Y": "aero/axis/y-lbs", "Z": "aero/axis/z-lbs",
+              "ROLL": "aero/axis/roll-lbsft", "PITCH": "aero/axis/pitch-lbsft", "YAW": "aero/axis/yaw-lbsft"}
 
 
 #: sources of the static build-up, (reference key of pyjsb_highalpha.fdm.xmlbuild.REFERENCES, use)
@@ -448,6 +467,15 @@ SOURCES = [("nasa-tp1538", "wind-tunnel tables and aerodynamic build-up"),
 
 def build(raw: RawData, splice=None) -> etree._Element:
     """The ``<aerodynamics>`` element of ``f16ha-aero.xml``.
+
+    Every axis is ONE function, ``aero/axis/...`` = ``<sum>`` of its
+    contributions in build-up order; each contribution is a named nested
+    operation ``aero/coefficient/<term>`` (:func:`pyjsb_highalpha.fdm.xmlbuild.named`),
+    computed once a frame inside the sum and readable by name (the ``aero``
+    command's terms).  The sum adds the contributions from 0 in the same
+    order as JSBSim's ``FGAerodynamics`` adds one function per contribution,
+    and every contribution is the same left-folded product, so the forces and
+    moments are those of the one-function-per-term build to the last bit.
 
     Parameters
     ----------
@@ -479,168 +507,190 @@ def build(raw: RawData, splice=None) -> etree._Element:
     root.append(E("property", text="aero/guard/vt-min-fps", value="30"))
 
     def surface(name, fcs):
-        return function(
-            f"aero/surface/{name}-deg",
-            f"{name} position used by the aerodynamics, deg: fcs/{fcs}-pos-deg, or "
-            f"aero/override/{name}-deg when aero/surface-override = 1 (actuators bypassed)",
-            E("sum",
-              product(prop("aero/surface-override"), prop(f"aero/override/{name}-deg")),
-              product(E("difference", value(1), prop("aero/surface-override")), prop(f"fcs/{fcs}-pos-deg"))))
+        desc = (f"{name} position used by the aerodynamics, deg: fcs/{fcs}-pos-deg, or "
+                f"aero/override/{name}-deg when aero/surface-override is not 0 (= 1: actuators bypassed)")
+        body = E("ifthen", E("nq", prop("aero/surface-override"), value(0)),
+                 prop(f"aero/override/{name}-deg"), prop(f"fcs/{fcs}-pos-deg"))
+        return desc, body
 
-    root.append(surface("elevator", "elevator"))
-    root.append(surface("aileron", "aileron"))
-    root.append(surface("rudder", "rudder"))
-    root.append(surface("lef", "lef"))
-    root.append(function(DLEF, "dlef = 1 - lef/25 (1 = flap up, 0 = fully down), NASA build-up",
-                         E("difference", value(1), product(prop(LEF), value(1 / DLEF_MAX)))))
-    root.append(function(DAIL, "dail = aileron/21.5 deg", product(prop(DA), value(1 / DA_MAX))))
-    root.append(function(DRUD, "drud = rudder/30 deg", product(prop(DR), value(1 / DR_MAX))))
-    for name, ref, sym in ((KC, "metrics/cbarw-ft", "cbar"), (KB, "metrics/bw-ft", "b")):
-        root.append(function(
+    # Values read several times a frame are stored in plain properties (stored_function: the
+    # same double, cheaper to read than the property JSBSim ties to a named function): the
+    # table inputs alpha, beta and the tail (every table reads its inputs), the control and
+    # flap factors, the rate scalings and the left factors shared by several contributions.
+    # The aileron, rudder and flap positions are read once, by dail, drud and dlef: named
+    # inside them (readable by name, computed there).
+    stored = []
+    stored += stored_function(ALPHA, "aero/alpha-deg for the tables, deg (read by every table)", prop("aero/alpha-deg"))
+    stored += stored_function(BETA, "aero/beta-deg for the tables and the beta terms, deg", prop("aero/beta-deg"))
+    stored += stored_function(DH, *surface("elevator", "elevator"))
+    stored += stored_function(DLEF, "dlef = 1 - lef/25 (1 = flap up, 0 = fully down), NASA build-up",
+                              E("difference", value(1), product(named(LEF, *surface("lef", "lef")), value(1 / DLEF_MAX))))
+    stored += stored_function(DAIL, "dail = aileron/21.5 deg",
+                              product(named(DA, *surface("aileron", "aileron")), value(1 / DA_MAX)))
+    stored += stored_function(DRUD, "drud = rudder/30 deg",
+                              product(named(DR, *surface("rudder", "rudder")), value(1 / DR_MAX)))
+    for name, ref, sym in ((KC, CBAR, "cbar"), (KB, BSPAN, "b")):
+        stored += stored_function(
             name, f"{sym}/(2*max(V, Vmin)), s: the rate scaling of the NASA build-up, guarded at low airspeed "
                   f"(Vmin = aero/guard/vt-min-fps) so that tail slides and Cobras keep finite rate terms",
             E("quotient", prop(ref),
-              product(value(2), E("max", prop("velocities/vt-fps"), prop("aero/guard/vt-min-fps"))))))
+              product(value(2), E("max", prop("velocities/vt-fps"), prop("aero/guard/vt-min-fps")))))
+    # left prefixes shared by several contributions: each is the same left-folded product as
+    # inside every contribution that starts with it, so the contributions are unchanged to the bit
+    def qs():
+        return prop("aero/qbar-psf"), prop("metrics/Sw-sqft")
+
+    stored += stored_function(QSB, "qbar*S*b, lbf*ft: the common left factor of every rolling- and yawing-moment "
+                                   "contribution", product(*qs(), prop(BSPAN)))
+    stored += stored_function(QSC, "qbar*S*cbar, lbf*ft: the common left factor of the pitching-moment "
+                                   "contributions", product(*qs(), prop(CBAR)))
+    stored += stored_function(QKCQ, "qbar*S*kc*q, lbf: the common left factor of CX_q, CX_q_lef, CZ_q, CZ_q_lef",
+                              product(*qs(), prop(KC), prop(RATE["q"])))
+    for r in ("p", "r"):
+        stored += stored_function(QBKB[r], f"qbar*S*b*kb*{r}, lbf*ft: the common left factor of Cl_{r}, Cl_{r}_lef, "
+                                           f"Cn_{r}, Cn_{r}_lef", product(prop(QSB), prop(KB), prop(RATE[r])))
+    for e in stored:
+        root.append(e)
 
     # --- static parts (dimensionless), top level -------------------------------
     labels = {"CX": "cx", "CY": "cy", "CZ": "cz", "CL": "cl", "CM": "cm", "CN": "cn"}
     nasa_id = {"CX": "CX0120", "CZ": "CZ0120", "CM": "CM0120", "CY": "CY0320", "CN": "CN0120", "CL": "CL0120"}
+    # The static parts of CX, CZ, Cm and CY are read by their contribution only: they are named
+    # inside it (computed there, readable by name).  Those of Cl and Cn also feed the unsteady
+    # channels' targets: top-level functions, computed once a frame.
+    static = {}
     for c in ("CX", "CZ", "CM"):
         data = T.basic[c]  # (dh, beta, alpha) -> tables[dh][alpha row][beta col]
         tab = table3(ALPHA, BETA, DH, A, B, T.basic_dh[c], np.transpose(data, (0, 2, 1)))
         body = product(tab, table1(DH, T.eta_dh, T.eta)) if c == "CM" else tab
         desc = (f"basic {c}(alpha, beta, dh) from NASA {nasa_id[c]}, extended over the whole attitude range"
                 + (", times the tail-effectiveness factor eta(dh) (ETA_DH1)" if c == "CM" else ""))
-        root.append(function(f"aero/static/{labels[c]}-basic", desc, body))
+        static[f"{labels[c]}-basic"] = (desc, body)
     for c in ("CN", "CL"):
         tab = table3(ALPHA, BETA, DH, A, B, T.basic_dh[c], np.transpose(T.basic[c], (0, 2, 1)))
-        root.append(function(f"aero/static/{labels[c]}-basic",
-                             f"basic {c}(alpha, beta, dh) from NASA {nasa_id[c]}, extended", tab))
-    root.append(function("aero/static/cy-basic", "basic CY(alpha, beta) from NASA CY0320, extended",
-                         table2(ALPHA, BETA, A, B, T.basic["CY"].T)))
+        static[f"{labels[c]}-basic"] = (f"basic {c}(alpha, beta, dh) from NASA {nasa_id[c]}, extended", tab)
+    static["cy-basic"] = ("basic CY(alpha, beta) from NASA CY0320, extended", table2(ALPHA, BETA, A, B, T.basic["CY"].T))
     for c in ("CX", "CZ", "CM", "CY", "CN", "CL"):
-        root.append(function(
-            f"aero/static/{labels[c]}-lef",
+        static[f"{labels[c]}-lef"] = (
             f"leading-edge-flap increment d{c}_lef*dlef = ({c}0820 - basic at dh 0)*dlef, "
             f"held at alpha 45 deg above the flap tables",
-            product(table2(ALPHA, BETA, A, B, T.lef[c].T), prop(DLEF))))
+            product(table2(ALPHA, BETA, A, B, T.lef[c].T), prop(DLEF)))
+    for key in ("cn-basic", "cl-basic", "cn-lef", "cl-lef"):
+        root.append(function(f"aero/static/{key}", *static.pop(key)))
+
+    def st(key):
+        """The static part ``aero/static/<key>``: its property, or the named operation itself."""
+        if key in static:
+            return named(f"aero/static/{key}", *static.pop(key))
+        return prop(f"aero/static/{key}")
 
     extra = splice.aero_elements() if splice else {"functions": [], "axes": {}}
     for f in extra.get("functions", []):
         root.append(f)
 
-    # --- axes ---------------------------------------------------------------
-    def axis(name, funcs):
-        ax = E("axis", name=name)
-        for f in funcs:
-            ax.append(f)
-        return ax
-
+    # --- axes: one function each, the contributions named inside ----------------
     def coef(name, desc, *factors):
-        return function(f"aero/coefficient/{name}", desc, product(*factors))
+        return named(f"aero/coefficient/{name}", desc, product(*factors))
 
-    def damping(axis_c, deriv, rate, scale, ref_len=None):
-        """Rate term kc*(C + dC_lef*dlef)*rate split into two functions."""
-        rate_prop = {"q": "velocities/q-aero-rad_sec", "p": "velocities/p-aero-rad_sec",
-                     "r": "velocities/r-aero-rad_sec"}[rate]
-        def extra_len():
-            return [prop(ref_len)] if ref_len else []
+    PREFIX = {(QA, "q"): QKCQ, (QSB, "p"): QBKB["p"], (QSB, "r"): QBKB["r"]}
 
+    def damping(axis_c, deriv, rate, scale, lead, unit):
+        """Rate term lead*kc*(C + dC_lef*dlef)*rate as its two contributions."""
         tab = table1(ALPHA, A, T.damp[deriv])
         tab_lef = table1(ALPHA, A, T.damp_lef[deriv])
-        base = coef(f"{axis_c}_{rate}", f"{rate}-damping: qbar*S{'*' + ref_len.split('/')[-1] if ref_len else ''}"
-                    f"*{scale.split('/')[-1]}*{deriv}(alpha)*{rate} (NASA {deriv})",
-                    *qs(*extra_len(), prop(scale), prop(rate_prop), tab))
-        lef = coef(f"{axis_c}_{rate}_lef", f"flap-25 increment of {deriv}: qbar*S*{scale.split('/')[-1]}"
-                   f"*d{deriv}_lef(alpha)*dlef*{rate}",
-                   *qs(*extra_len(), prop(scale), prop(rate_prop), prop(DLEF), tab_lef))
+        k = scale.split("/")[-1]
+        if (lead, rate) in PREFIX:          # the left factor lead*scale*rate, computed once a frame
+            head = [prop(PREFIX[(lead, rate)])]
+        else:
+            head = [prop(lead), prop(scale), prop(RATE[rate])]
+        base = coef(f"{axis_c}_{rate}", f"{rate}-damping: {unit}*{k}*{rate}*{deriv}(alpha) (NASA {deriv})",
+                    *head, tab)
+        lef = coef(f"{axis_c}_{rate}_lef", f"flap-25 increment of {deriv}: {unit}*{k}*{rate}*dlef*d{deriv}_lef(alpha)",
+                   *[copy.deepcopy(h) for h in head], prop(DLEF), tab_lef)
         return [base, lef]
 
     def spliced(ax):
-        return list(extra.get("axes", {}).get(ax, []))
+        return [as_named(f) for f in extra.get("axes", {}).get(ax, [])]
 
-    x_funcs = [
-        coef("CX_basic", "basic CX(alpha, beta, dh)", *qs(prop("aero/static/cx-basic"))),
-        coef("CX_lef", "leading-edge-flap increment of CX", *qs(prop("aero/static/cx-lef"))),
-        *damping("CX", "CXq", "q", KC),
+    x_terms = [
+        coef("CX_basic", "basic CX(alpha, beta, dh): qbar*S*cx-basic", prop(QA), st("cx-basic")),
+        coef("CX_lef", "leading-edge-flap increment of CX: qbar*S*cx-lef", prop(QA), st("cx-lef")),
+        *damping("CX", "CXq", "q", KC, QA, "qbar*S"),
         *spliced("X"),
     ]
-    z_funcs = [
-        coef("CZ_basic", "basic CZ(alpha, beta, dh)", *qs(prop("aero/static/cz-basic"))),
-        coef("CZ_lef", "leading-edge-flap increment of CZ", *qs(prop("aero/static/cz-lef"))),
-        *damping("CZ", "CZq", "q", KC),
+    z_terms = [
+        coef("CZ_basic", "basic CZ(alpha, beta, dh): qbar*S*cz-basic", prop(QA), st("cz-basic")),
+        coef("CZ_lef", "leading-edge-flap increment of CZ: qbar*S*cz-lef", prop(QA), st("cz-lef")),
+        *damping("CZ", "CZq", "q", KC, QA, "qbar*S"),
         *spliced("Z"),
     ]
-    y_funcs = [
-        coef("CY_basic", "basic CY(alpha, beta)", *qs(prop("aero/static/cy-basic"))),
-        coef("CY_lef", "leading-edge-flap increment of CY", *qs(prop("aero/static/cy-lef"))),
-        coef("CY_da", "aileron: dCY_a20(alpha, beta)*dail, dCY_a20 = CY0620 - CY0320",
-             *qs(prop(DAIL), table2(ALPHA, BETA, A, B, T.ail["CY"].T))),
-        coef("CY_da_lef", "flap-25 aileron correction dCY_a20_lef*dlef*dail",
-             *qs(prop(DAIL), prop(DLEF), table2(ALPHA, BETA, A, B, T.ail_lef["CY"].T))),
-        coef("CY_dr", "rudder: dCY_r30(alpha, beta)*drud, dCY_r30 = CY0720 - CY0320",
-             *qs(prop(DRUD), table2(ALPHA, BETA, A, B, T.rud["CY"].T))),
-        *damping("CY", "CYr", "r", KB),
-        *damping("CY", "CYp", "p", KB),
+    y_terms = [
+        coef("CY_basic", "basic CY(alpha, beta): qbar*S*cy-basic", prop(QA), st("cy-basic")),
+        coef("CY_lef", "leading-edge-flap increment of CY: qbar*S*cy-lef", prop(QA), st("cy-lef")),
+        coef("CY_da", "aileron: qbar*S*dail*dCY_a20(alpha, beta), dCY_a20 = CY0620 - CY0320",
+             prop(QA), prop(DAIL), table2(ALPHA, BETA, A, B, T.ail["CY"].T)),
+        coef("CY_da_lef", "flap-25 aileron correction qbar*S*dail*dlef*dCY_a20_lef",
+             prop(QA), prop(DAIL), prop(DLEF), table2(ALPHA, BETA, A, B, T.ail_lef["CY"].T)),
+        coef("CY_dr", "rudder: qbar*S*drud*dCY_r30(alpha, beta), dCY_r30 = CY0720 - CY0320",
+             prop(QA), prop(DRUD), table2(ALPHA, BETA, A, B, T.rud["CY"].T)),
+        *damping("CY", "CYr", "r", KB, QA, "qbar*S"),
+        *damping("CY", "CYp", "p", KB, QA, "qbar*S"),
         *spliced("Y"),
     ]
 
-    def names(funcs):
-        return [f.get("name") for f in funcs]
-
-    def transfer_sum(funcs):
-        return E("sum", *[prop(n) for n in names(funcs)])
-
-    cbar = "metrics/cbarw-ft"
-    bspan = "metrics/bw-ft"
     def arm():
         return E("difference", value(XREF), prop(XCG))
 
-    pitch_funcs = [
-        coef("Cm_basic", "basic Cm(alpha, beta, dh)*eta(dh)", *qs(prop(cbar), prop("aero/static/cm-basic"))),
-        coef("Cm_lef", "leading-edge-flap increment of Cm", *qs(prop(cbar), prop("aero/static/cm-lef"))),
-        *damping("Cm", "CMq", "q", KC, cbar),
-        coef("Cm_delta", "pitching-moment increment dCm(alpha) (NASA CM9999), faded to 0 at beta +-90 deg",
-             *qs(prop(cbar), table2(ALPHA, BETA, A, B, T.dcm.T))),
-        function("aero/coefficient/Cm_xcg",
-                 "moment transfer from the reference 0.35 cbar to the cg: CZ*(0.35 - xcg), "
-                 "i.e. (sum of all Z-axis forces)*cbar*(0.35 - xcg)",
-                 product(transfer_sum(z_funcs), prop(cbar), arm())),
+    pitch_terms = [
+        coef("Cm_basic", "basic Cm(alpha, beta, dh)*eta(dh): qbar*S*cbar*cm-basic", prop(QSC),
+             st("cm-basic")),
+        coef("Cm_lef", "leading-edge-flap increment of Cm: qbar*S*cbar*cm-lef", prop(QSC), st("cm-lef")),
+        *damping("Cm", "CMq", "q", KC, QSC, "qbar*S*cbar"),
+        coef("Cm_delta", "pitching-moment increment qbar*S*cbar*dCm(alpha) (NASA CM9999), faded to 0 at beta +-90 deg",
+             prop(QSC), table2(ALPHA, BETA, A, B, T.dcm.T)),
+        coef("Cm_xcg", f"moment transfer from the reference 0.35 cbar to the cg: (sum of all Z-axis forces, "
+                       f"{AXIS_TOTAL['Z']})*cbar*(0.35 - xcg), i.e. CZ*(0.35 - xcg)",
+             prop(AXIS_TOTAL["Z"]), prop(CBAR), arm()),
         *spliced("PITCH"),
     ]
 
     def lat(c, axis_c):
         lc = labels[c]
         return [
-            coef(f"{axis_c}_basic", f"basic {c}(alpha, beta, dh)", *qs(prop(bspan), prop(f"aero/static/{lc}-basic"))),
-            coef(f"{axis_c}_lef", f"leading-edge-flap increment of {c}", *qs(prop(bspan), prop(f"aero/static/{lc}-lef"))),
-            coef(f"{axis_c}_da", f"aileron: d{c}_a20(alpha, beta)*dail, d{c}_a20 = {c}0620 - {c}0120(dh 0)",
-                 *qs(prop(bspan), prop(DAIL), table2(ALPHA, BETA, A, B, T.ail[c].T))),
-            coef(f"{axis_c}_da_lef", f"flap-25 aileron correction d{c}_a20_lef*dlef*dail",
-                 *qs(prop(bspan), prop(DAIL), prop(DLEF), table2(ALPHA, BETA, A, B, T.ail_lef[c].T))),
-            coef(f"{axis_c}_dr", f"rudder: d{c}_r30(alpha, beta)*drud, d{c}_r30 = {c}0720 - {c}0120(dh 0)",
-                 *qs(prop(bspan), prop(DRUD), table2(ALPHA, BETA, A, B, T.rud[c].T))),
-            *damping(axis_c, f"{c}r", "r", KB, bspan),
-            *damping(axis_c, f"{c}p", "p", KB, bspan),
+            coef(f"{axis_c}_basic", f"basic {c}(alpha, beta, dh): qbar*S*b*{lc}-basic", prop(QSB), st(f"{lc}-basic")),
+            coef(f"{axis_c}_lef", f"leading-edge-flap increment of {c}: qbar*S*b*{lc}-lef", prop(QSB), st(f"{lc}-lef")),
+            coef(f"{axis_c}_da", f"aileron: qbar*S*b*dail*d{c}_a20(alpha, beta), d{c}_a20 = {c}0620 - {c}0120(dh 0)",
+                 prop(QSB), prop(DAIL), table2(ALPHA, BETA, A, B, T.ail[c].T)),
+            coef(f"{axis_c}_da_lef", f"flap-25 aileron correction qbar*S*b*dail*dlef*d{c}_a20_lef",
+                 prop(QSB), prop(DAIL), prop(DLEF), table2(ALPHA, BETA, A, B, T.ail_lef[c].T)),
+            coef(f"{axis_c}_dr", f"rudder: qbar*S*b*drud*d{c}_r30(alpha, beta), d{c}_r30 = {c}0720 - {c}0120(dh 0)",
+                 prop(QSB), prop(DRUD), table2(ALPHA, BETA, A, B, T.rud[c].T)),
+            *damping(axis_c, f"{c}r", "r", KB, QSB, "qbar*S*b"),
+            *damping(axis_c, f"{c}p", "p", KB, QSB, "qbar*S*b"),
         ]
 
-    yaw_funcs = lat("CN", "Cn") + [
-        coef("Cn_beta", "dCn_beta(alpha)*beta_deg (NASA CN9999), faded to 0 at beta +-90 deg",
-             *qs(prop(bspan), prop(BETA), table2(ALPHA, BETA, A, B, T.dcn_beta.T))),
-        function("aero/coefficient/Cn_xcg",
-                 "moment transfer from 0.35 cbar to the cg: -CY*(0.35 - xcg)*cbar/b, "
-                 "i.e. -(sum of all Y-axis forces)*cbar*(0.35 - xcg)",
-                 product(value(-1), transfer_sum(y_funcs), prop(cbar), arm())),
+    yaw_terms = lat("CN", "Cn") + [
+        coef("Cn_beta", "qbar*S*b*beta_deg*dCn_beta(alpha) (NASA CN9999), faded to 0 at beta +-90 deg",
+             prop(QSB), prop(BETA), table2(ALPHA, BETA, A, B, T.dcn_beta.T)),
+        coef("Cn_xcg", f"moment transfer from 0.35 cbar to the cg: -(sum of all Y-axis forces, {AXIS_TOTAL['Y']})"
+                       f"*cbar*(0.35 - xcg), i.e. -CY*(0.35 - xcg)*cbar/b",
+             value(-1), prop(AXIS_TOTAL["Y"]), prop(CBAR), arm()),
         *spliced("YAW"),
     ]
-    roll_funcs = lat("CL", "Cl") + [
-        coef("Cl_beta", "dCl_beta(alpha)*beta_deg (NASA CL9999), faded to 0 at beta +-90 deg",
-             *qs(prop(bspan), prop(BETA), table2(ALPHA, BETA, A, B, T.dcl_beta.T))),
+    roll_terms = lat("CL", "Cl") + [
+        coef("Cl_beta", "qbar*S*b*beta_deg*dCl_beta(alpha) (NASA CL9999), faded to 0 at beta +-90 deg",
+             prop(QSB), prop(BETA), table2(ALPHA, BETA, A, B, T.dcl_beta.T)),
         *spliced("ROLL"),
     ]
-    for name, funcs in (("X", x_funcs), ("Y", y_funcs), ("Z", z_funcs),
-                        ("ROLL", roll_funcs), ("PITCH", pitch_funcs), ("YAW", yaw_funcs)):
-        root.append(axis(name, funcs))
+    what = {"X": "body X force, lbf", "Y": "body Y force, lbf", "Z": "body Z force, lbf",
+            "ROLL": "rolling moment, lbf*ft", "PITCH": "pitching moment about the cg, lbf*ft",
+            "YAW": "yawing moment about the cg, lbf*ft"}
+    for name, terms in (("X", x_terms), ("Y", y_terms), ("Z", z_terms),
+                        ("ROLL", roll_terms), ("PITCH", pitch_terms), ("YAW", yaw_terms)):
+        listing = ", ".join(t.get("name") for t in terms)
+        root.append(E("axis", function(AXIS_TOTAL[name], f"{what[name]}: the sum, in this order, of {listing}",
+                                       E("sum", *terms)), name=name))
+    assert not static, f"static parts not used: {sorted(static)}"
     return root
 
 

@@ -64,6 +64,15 @@ original model, ``tau1 dx_a/dt_hat + x_a = S(alpha - tau2 alphadot_hat)``,
 appears and switches sign later than on pitch-down, a dynamic hysteresis.
 Static (hook absent or disabled): ``Cn_asym = cn0 S(alpha)``.
 
+Frame cost: the axis contributions are ``<function>`` elements (the converter
+turns them into named operations of its per-axis sums); the window, alphadot_hat,
+the lagged alpha and the targets are evaluated only while :data:`EVALUATE` = 1
+(a hook integrates the states, or dt = 0: run_ic, trim) and read 0 otherwise;
+the increments and ``Cn_asym`` are skipped while their switch (``aero/unsteady/switch``,
+``aero/asymmetry/cn0``) is 0; the attached-flow curves, static parts and the
+asymmetry shape are named operations inside the functions that use them.
+``C_pt = C_st - C_vb0`` is the static part minus the target.
+
 alphadot: JSBSim's ``aero/alphadot-rad_sec`` (computed from the body
 accelerations) is used unless ``aero/unsteady/alphadot-override`` = 1 (the
 virtual rig), then ``aero/unsteady/alphadot-cmd-rad_sec``; the dimensionless
@@ -76,7 +85,7 @@ from __future__ import annotations
 import math
 
 
-from pyjsb_highalpha.fdm.xmlbuild import element, function, prop, value
+from pyjsb_highalpha.fdm.xmlbuild import element, function, named, prop, stored_function, value
 
 __all__ = ["aero_elements", "CHANNELS", "ATT_FIT", "STATIC0", "NASA_ALPHA", "LAT_ATT", "WINDOW", "ASYM_SHAPE",
            "ASYM_TAU", "REFERENCES", "window", "asym_shape"]
@@ -125,9 +134,12 @@ ALPHADOT_HAT_MAX = 0.1
 ALPHA = "aero/alpha-deg"
 ALPHA_RAD = "aero/alpha-rad"
 BETA_RAD = "aero/beta-rad"
-QS = ("aero/qbar-psf", "metrics/Sw-sqft")
 SWITCH = "aero/unsteady/switch"
+#: 1 while the unsteady chain is evaluated (a hook integrates it, or dt = 0); see :func:`aero_elements`
+EVALUATE = "aero/unsteady/evaluate"
 ADOT_HAT = "aero/unsteady/alphadot-hat"
+#: JSBSim's qbar*S (set by FGAerodynamics before the axes; equal to qbar-psf * Sw-sqft to the last bit)
+QA = "aero/qbar-area"
 
 
 def window(alpha_deg: float) -> float:
@@ -152,7 +164,7 @@ def asym_shape(alpha_deg: float) -> float:
 
 
 # ---------------------------------------------------------------- builders
-_el, _p, _fn = element, prop, function
+_el, _p, _fn, _named = element, prop, function, named
 
 
 def _v(x):
@@ -183,6 +195,16 @@ def _att_table(c):
     return _table1(ALPHA, pts)
 
 
+def _gated(body):
+    """``body`` while the unsteady chain is evaluated (:data:`EVALUATE` = 1), else 0 (nothing computed)."""
+    return _el("ifthen", _p(EVALUATE), body, _v(0))
+
+
+def _unless_zero(gain, body):
+    """``body`` when ``gain`` is not 0, else 0 without computing it (``body`` is a product with ``gain``)."""
+    return _el("ifthen", _el("nq", _p(gain), _v(0)), body, _v(0))
+
+
 def _common():
     out = [
         _decl("aero/unsteady/enabled", 1),
@@ -192,23 +214,33 @@ def _common():
         _decl("aero/unsteady/alpha-min-deg", -180),
         _decl("aero/unsteady/alpha-max-deg", 180),
         _decl("aero/asymmetry/cn0", 0),
-        _fn(SWITCH, "1 when the GK hook integrates the states and aero/unsteady/enabled = 1, else 0: "
-                    "every unsteady increment is multiplied by it (0 = exact static model, stock JSBSim)",
-            _el("product", _p("aero/unsteady/enabled"), _p("aero/unsteady/hook-active"))),
+        # the two switches are read by several functions: stored in plain properties (stored_function)
+        *stored_function(SWITCH, "1 when the GK hook integrates the states and aero/unsteady/enabled = 1, else 0: "
+                                 "every unsteady increment is multiplied by it (0 = exact static model, stock JSBSim)",
+                         _el("product", _p("aero/unsteady/enabled"), _p("aero/unsteady/hook-active"))),
+        *stored_function(EVALUATE, "1 while the unsteady chain (window, targets, alphadot_hat) is evaluated: a hook "
+                                   "integrates the states (aero/unsteady/hook-active = 1) or the integration is "
+                                   "suspended (simulation/dt = 0: run_ic, trim, so that a hook bound after run_ic "
+                                   "starts from the right targets); 0 in a stock-JSBSim run, where those properties "
+                                   "then read 0 and cost nothing",
+                         _el("max", _p("aero/unsteady/hook-active"), _el("eq", _p("simulation/dt"), _v(0)))),
         _fn("aero/unsteady/time-scale-sec", "aerodynamic time unit cbar/(2 max(V, Vmin)), s (= aero/guard/ci2vel): "
                                             "dimensionless time constants are multiples of it",
             _p("aero/guard/ci2vel")),
-        _fn("aero/unsteady/alphadot-rad_sec", "alphadot of the unsteady terms, rad/s: the rig command when "
-                                              "aero/unsteady/alphadot-override = 1, else JSBSim's aero/alphadot-rad_sec",
-            _el("ifthen", _p("aero/unsteady/alphadot-override"), _p("aero/unsteady/alphadot-cmd-rad_sec"),
-                _p("aero/alphadot-rad_sec"))),
-        _fn(ADOT_HAT, f"dimensionless alphadot*cbar/(2 max(V, Vmin)), clipped to +-{ALPHADOT_HAT_MAX:g}",
-            _el("max", _v(-ALPHADOT_HAT_MAX), _el("min", _v(ALPHADOT_HAT_MAX),
-                                                   _el("product", _p("aero/unsteady/alphadot-rad_sec"),
-                                                       _p("aero/unsteady/time-scale-sec"))))),
+        _fn(ADOT_HAT, f"dimensionless alphadot*cbar/(2 max(V, Vmin)), clipped to +-{ALPHADOT_HAT_MAX:g} "
+                      f"(0 while {EVALUATE} = 0)",
+            _gated(_el("max", _v(-ALPHADOT_HAT_MAX), _el("min", _v(ALPHADOT_HAT_MAX), _el(
+                "product",
+                _named("aero/unsteady/alphadot-rad_sec",
+                       "alphadot of the unsteady terms, rad/s: the rig command when aero/unsteady/alphadot-override "
+                       "= 1, else JSBSim's aero/alphadot-rad_sec",
+                       _el("ifthen", _p("aero/unsteady/alphadot-override"), _p("aero/unsteady/alphadot-cmd-rad_sec"),
+                           _p("aero/alphadot-rad_sec"))),
+                _p("aero/unsteady/time-scale-sec")))))),
         _fn("aero/unsteady/window", f"W(alpha): degree of vortex breakdown / separation development, 0 below "
                                     f"{WINDOW[0]:g} deg, 1 on {WINDOW[1]:g}..{WINDOW[2]:g} deg, 0 above {WINDOW[3]:g} deg "
-                                    f"(cosine blends); C_vb0 = W (C_st - C_att)", _window_table()),
+                                    f"(cosine blends); C_vb0 = W (C_st - C_att) (0 while {EVALUATE} = 0)",
+            _gated(_window_table())),
     ]
     return out
 
@@ -223,42 +255,38 @@ def _channel(ch):
         decls += [_decl(f"{base}/k2", 0), _decl(f"{base}/k3", 0)]
     if ch in ATT_FIT:
         c0, c1, c2 = ATT_FIT[ch]
-        att = _fn(f"{base}/att", f"attached / vortex-intact continuation of {ch.upper()}: {c0:g} + {c1:g} sin(a)cos(a) "
-                                 f"+ {c2:g} sin(a)^2 (fit to NASA basic, beta 0, dh 0, alpha 0..25 deg)",
-                  _att_table(ch))
+        att = _named(f"{base}/att", f"attached / vortex-intact continuation of {ch.upper()}: {c0:g} + {c1:g} "
+                                    f"sin(a)cos(a) + {c2:g} sin(a)^2 (fit to NASA basic, beta 0, dh 0, alpha 0..25 deg)",
+                     _att_table(ch))
     else:
-        att = _fn(f"{base}/att", f"attached-flow {ch.capitalize()} = {LAT_ATT[ch]:g} sin(beta) (NASA C_beta, mean over alpha 15..25 deg)",
-                  _el("product", _v(LAT_ATT[ch]), _el("sin", _p(BETA_RAD))))
-    funcs = [
-        _fn(f"{base}/static", f"static flow part C_st = aero/static/{stat}-basic + aero/static/{stat}-lef",
-            _el("sum", _p(f"aero/static/{stat}-basic"), _p(f"aero/static/{stat}-lef"))),
-        att,
-    ]
+        att = _named(f"{base}/att", f"attached-flow {ch.capitalize()} = {LAT_ATT[ch]:g} sin(beta) (NASA C_beta, "
+                                    f"mean over alpha 15..25 deg)",
+                     _el("product", _v(LAT_ATT[ch]), _el("sin", _p(BETA_RAD))))
     if ch in STATIC0:
         # alpha-driven increment only: tail, flap and sideslip effects stay quasi-steady
-        funcs.append(_fn(f"{base}/static0", f"NASA basic {ch.upper()}(alpha) at beta = 0, dh = 0 "
-                                            f"({'CZ0120' if ch == 'cz' else 'CM0120'}): the alpha-driven static part",
-                         _table1(ALPHA, list(zip(NASA_ALPHA, STATIC0[ch])))))
-        funcs.append(_fn(f"{base}/target", f"C_vb0 = W(alpha) (C_st0(alpha) - C_att(alpha)): target of {base}-dyn (GK eq. 5)",
-                         _el("product", _p("aero/unsteady/window"),
-                             _el("difference", _p(f"{base}/static0"), _p(f"{base}/att")))))
+        st = _named(f"{base}/static0", f"NASA basic {ch.upper()}(alpha) at beta = 0, dh = 0 "
+                                       f"({'CZ0120' if ch == 'cz' else 'CM0120'}): the alpha-driven static part",
+                    _table1(ALPHA, list(zip(NASA_ALPHA, STATIC0[ch]))))
+        what = "C_st0(alpha) - C_att(alpha)"
     else:
-        funcs.append(_fn(f"{base}/target", f"C_vb0 = W(alpha) (C_st - C_att): target of {base}-dyn (GK eq. 5)",
-                         _el("product", _p("aero/unsteady/window"),
-                             _el("difference", _p(f"{base}/static"), _p(f"{base}/att")))))
-    funcs.append(_fn(f"{base}/pt", "C_pt = C_st - C_vb0 (attached / vortex-flow part, GK eq. 4)",
-                     _el("difference", _p(f"{base}/static"), _p(f"{base}/target"))))
+        st = _named(f"{base}/static", f"static flow part C_st = aero/static/{stat}-basic + aero/static/{stat}-lef",
+                    _el("sum", _p(f"aero/static/{stat}-basic"), _p(f"aero/static/{stat}-lef")))
+        what = "C_st - C_att"
+    funcs = [_fn(f"{base}/target", f"C_vb0 = W(alpha) ({what}): target of {base}-dyn (GK eq. 5); "
+                                   f"C_pt = C_st - C_vb0 (GK eq. 4); 0 while {EVALUATE} = 0",
+                 _gated(_el("product", _p("aero/unsteady/window"), _el("difference", st, att))))]
     inc_terms = [_p(f"{base}-dyn"), _el("product", _v(-1.0), _p(f"{base}/target"))]
     if cadot:
         inc_terms.insert(0, _el("product", _p(f"{base}/cadot"), _p(ADOT_HAT)))
-    funcs.append(_fn(f"{base}/increment", "unsteady increment switch*(C_pt + C_alphadot*alphadot_hat + C_dyn - C_st): "
-                                          "exactly 0 without the hook or with aero/unsteady/enabled = 0",
-                     _el("product", _p(SWITCH), _el("sum", *inc_terms))))
+    inc = _named(f"{base}/increment", "unsteady increment switch*(C_pt + C_alphadot*alphadot_hat + C_dyn - C_st): "
+                                      "exactly 0 without the hook or with aero/unsteady/enabled = 0",
+                 _el("product", _p(SWITCH), _el("sum", *inc_terms)))
     coef = {"Z": "CZ", "PITCH": "Cm", "ROLL": "Cl", "YAW": "Cn"}[axis]
-    factors = [_p(q) for q in QS] + ([_p(ref)] if ref else []) + [_p(f"{base}/increment")]
+    factors = [_p(QA)] + ([_p(ref)] if ref else []) + [inc]
     unit = "qbar*S" + ("*" + ref.split("/")[-1].replace("w-ft", "").replace("-ft", "") if ref else "")
     ax = _fn(f"aero/coefficient/{coef}_unsteady", f"Goman-Khrabrov unsteady increment of {coef}: {unit}*"
-                                                  f"{base}/increment (TsAGI 2001 eqs. 4-5)", _el("product", *factors))
+                                                  f"{base}/increment (TsAGI 2001 eqs. 4-5); not computed (0) while "
+                                                  f"{SWITCH} = 0", _unless_zero(SWITCH, _el("product", *factors)))
     return decls, funcs, axis, ax
 
 
@@ -267,20 +295,23 @@ def _asymmetry():
     t1, t2 = ASYM_TAU
     decls = [_decl(f"{base}-dyn", 0), _decl(f"{base}/tau", t1), _decl(f"{base}/tau2", t2)]
     funcs = [
-        _fn(f"{base}/shape", "static asymmetry shape S(alpha): sign change at 50 deg (forebody vortex pattern switch)",
-            _table1(ALPHA, ASYM_SHAPE)),
-        _fn(f"{base}/alpha-lag-deg", "lagged argument alpha - tau2*alphadot_hat of the lag form, deg",
-            _el("difference", _p(ALPHA), _el("product", _v(180.0 / math.pi), _p(f"{base}/tau2"), _p(ADOT_HAT)))),
+        _fn(f"{base}/alpha-lag-deg", f"lagged argument alpha - tau2*alphadot_hat of the lag form, deg "
+                                     f"(0 while {EVALUATE} = 0)",
+            _gated(_el("difference", _p(ALPHA), _el("product", _v(180.0 / math.pi), _p(f"{base}/tau2"),
+                                                     _p(ADOT_HAT))))),
         _fn(f"{base}/target", "x0 = S(alpha - tau2*alphadot_hat): target of the lag form "
-                              "tau1 dx/dt_hat + x = x0 (Goman-Khrabrov 1994)",
-            _table1(f"{base}/alpha-lag-deg", ASYM_SHAPE)),
+                              f"tau1 dx/dt_hat + x = x0 (Goman-Khrabrov 1994); 0 while {EVALUATE} = 0",
+            _gated(_table1(f"{base}/alpha-lag-deg", ASYM_SHAPE))),
     ]
+    shape = _named(f"{base}/shape", "static asymmetry shape S(alpha): sign change at 50 deg "
+                                    "(forebody vortex pattern switch)", _table1(ALPHA, ASYM_SHAPE))
     ax = _fn("aero/coefficient/Cn_asym",
              "yaw asymmetry qbar*S*b*cn0*(S(alpha) + switch*(x_a - S(alpha))), cn0 = aero/asymmetry/cn0; "
-             "static cn0*S(alpha) without the hook",
-             _el("product", *[_p(q) for q in QS], _p("metrics/bw-ft"), _p("aero/asymmetry/cn0"),
-                 _el("sum", _p(f"{base}/shape"),
-                     _el("product", _p(SWITCH), _el("difference", _p(f"{base}-dyn"), _p(f"{base}/shape"))))))
+             "static cn0*S(alpha) without the hook; not computed (0) while cn0 = 0",
+             _unless_zero("aero/asymmetry/cn0", _el(
+                 "product", _p(QA), _p("metrics/bw-ft"), _p("aero/asymmetry/cn0"),
+                 _el("sum", shape,
+                     _el("product", _p(SWITCH), _el("difference", _p(f"{base}-dyn"), _table1(ALPHA, ASYM_SHAPE)))))))
     return decls, funcs, ax
 
 

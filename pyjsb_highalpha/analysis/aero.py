@@ -340,7 +340,13 @@ class AeroEvaluator:
                 "p-aero-rad_sec": p, "q-aero-rad_sec": q, "r-aero-rad_sec": r}
 
     def terms(self) -> dict[str, float]:
-        """Every ``aero/coefficient/<name>`` function value (lbf or lbf*ft).
+        """Every ``aero/coefficient/<name>`` contribution at the current state (lbf or lbf*ft).
+
+        In the aircraft's aerodynamics the contributions are named operations
+        inside the per-axis sums (``docs/aero-extension.md``): JSBSim computes
+        them once a frame inside the sum, and reading one evaluates it again
+        at the current state, which after :meth:`set_state` is the value the
+        sum used.  A model with one function per contribution works the same.
 
         Returns
         -------

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from lxml import etree
 
-__all__ = ["fmt", "element", "prop", "value", "function", "Reference", "REFERENCES", "AUTHOR", "LICENSE_NAME",
+__all__ = ["fmt", "element", "prop", "value", "function", "stored_function", "named", "as_named", "Reference", "REFERENCES", "AUTHOR", "LICENSE_NAME",
            "LICENSE_URL", "fileheader", "fileheader_text"]
 
 #: ``<author>`` of every file this project writes.
@@ -183,6 +183,99 @@ def function(name: str, description: str, body) -> etree._Element:
     lxml.etree._Element
     """
     return element("function", element("description", text=description), body, name=name)
+
+
+def stored_function(name: str, description: str, body) -> list:
+    """A top-level function whose value JSBSim stores in the plain property ``name`` each time it runs.
+
+    The pair ``<property value="0">name</property>`` (the declaration that
+    ``copyto`` needs) and an *unnamed* ``<function copyto="name">``.  A plain
+    property is cheaper to read than the property JSBSim ties to a named
+    function (no getter call behind it), which pays for the one write per
+    frame as soon as the value is read a few times a frame.  The value read
+    is the very double the function computed.
+
+    Parameters
+    ----------
+    name : str
+        Property the value is stored in.
+    description : str
+        The function's ``<description>``.
+    body : lxml.etree._Element
+        The function body.
+
+    Returns
+    -------
+    list of lxml.etree._Element
+        ``[<property>, <function>]``, to append in that order.
+
+    Examples
+    --------
+    >>> [etree.tostring(e).decode() for e in stored_function("aero/x", "two", value(2.0))]
+    ['<property value="0">aero/x</property>', '<function copyto="aero/x"><description>two</description><value>2</value></function>']
+    """
+    return [element("property", text=name, value="0"),
+            element("function", element("description", text=description), body, copyto=name)]
+
+
+def named(name: str, description: str, body) -> etree._Element:
+    """``body`` (an operation such as ``<product>``) named ``name``, with its ``<description>`` first.
+
+    JSBSim binds every operation element that carries a ``name`` attribute to
+    the property of that name, nested or not (``FGFunction::Load`` ends with
+    ``bind()``).  A nested named operation is *not* cached: it is computed
+    where it stands in its function, and again, at the current state, when
+    the property is read.  That makes the contributions of a per-axis
+    ``<sum>`` readable by name without a function (and a property write) per
+    contribution every frame.  JSBSim ignores the ``<description>`` inside an
+    operation.
+
+    Parameters
+    ----------
+    name : str
+        Property the operation defines.
+    description : str
+        Its ``<description>``.
+    body : lxml.etree._Element
+        The operation (``<product>``, ``<sum>``, ``<table>``, ``<ifthen>``, ...); modified and returned.
+
+    Returns
+    -------
+    lxml.etree._Element
+
+    Examples
+    --------
+    >>> etree.tostring(named("aero/x", "two", element("sum", value(1.0), value(1.0)))).decode()
+    '<sum name="aero/x"><description>two</description><value>1</value><value>1</value></sum>'
+    """
+    body.set("name", name)
+    body.insert(0, element("description", text=description))
+    return body
+
+
+def as_named(fn) -> etree._Element:
+    """A ``<function name=...>`` (as built by :func:`function`) turned into its :func:`named` body.
+
+    Parameters
+    ----------
+    fn : lxml.etree._Element
+        ``<function name="N"><description>D</description>BODY</function>``.
+
+    Returns
+    -------
+    lxml.etree._Element
+        ``BODY`` named ``N`` with ``<description>D</description>`` first (a new element; ``fn`` is unchanged).
+
+    Examples
+    --------
+    >>> f = function("aero/x", "two", element("sum", value(1.0), value(1.0)))
+    >>> etree.tostring(as_named(f)).decode()
+    '<sum name="aero/x"><description>two</description><value>1</value><value>1</value></sum>'
+    """
+    import copy
+
+    desc, body = (copy.deepcopy(c) for c in fn)
+    return named(fn.get("name"), desc.text, body)
 
 
 def fileheader(description: str, references, *, note: str | None = None) -> etree._Element:

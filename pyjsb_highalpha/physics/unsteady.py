@@ -255,12 +255,16 @@ class UnsteadyAero(Hook):
         except UnknownPropertyError as exc:
             raise HookError(str(exc)) from None
         tgt, tau, dyn, nl = [], [], [], []
+        tgt_nodes, tau_nodes, dyn_nodes = [], [], []
         for ch in chans:
             p = channel_props(ch)
             try:
                 t_, ta_, d_ = bind(fdm, [p["target"], p["tau"], p["dyn"]], who=f"hook 'unsteady' channel {ch!r}")
             except UnknownPropertyError as exc:
                 raise HookError(str(exc)) from None
+            tgt_nodes.append(t_)
+            tau_nodes.append(ta_)
+            dyn_nodes.append(d_)
             tgt.append(t_.get_double_value)
             tau.append(ta_.get_double_value)
             dyn.append(d_.set_double_value)
@@ -272,6 +276,10 @@ class UnsteadyAero(Hook):
         self.state_names = tuple(channel_props(c)["dyn"].name for c in chans)
         self._get_target = tgt
         self._get_tau = tau
+        # hot path: node lists read with the unbound getter/setter through map (cheaper than bound calls)
+        self._tgt_nodes, self._tau_nodes, self._dyn_nodes = tgt_nodes, tau_nodes, dyn_nodes
+        self._G = type(tgt_nodes[0]).get_double_value
+        self._S = type(tgt_nodes[0]).set_double_value
         self._set_dyn = dyn
         self._nl = nl
         # hot-path table: (target getter, tau getter, k2 getter, k3 getter); a channel
@@ -362,8 +370,8 @@ class UnsteadyAero(Hook):
             if self._zero_written:
                 return                    # idle: the zeros are already there
             self._zero_written = True
-        for s, v in zip(self._set_dyn, x):
-            s(v)
+        for _ in map(self._S, self._dyn_nodes, x):
+            pass
 
     # ------------------------------------------------------------ stepping
     def start(self) -> None:
@@ -375,6 +383,9 @@ class UnsteadyAero(Hook):
             Bad time constant or target (see :meth:`initial_state`), or
             ``aero/asymmetry/cn0`` outside [0, 0.15].
         """
+        if _has(self.fdm, "aero/unsteady/evaluate") and self.fdm["aero/unsteady/evaluate"] == 0.0:
+            raise HookError("hook 'unsteady': the targets were not evaluated in the last frame "
+                            "(aero/unsteady/evaluate = 0): bind the hook before run_ic or right after it")
         if _has(self.fdm, ASYM_CN0.name):
             v = self.fdm[ASYM_CN0.name]
             lo, hi = ASYM_CN0.bounds
@@ -436,7 +447,8 @@ class UnsteadyAero(Hook):
         """
         if self._alpha is not None:
             self._check_alpha()
-        targets = [g() for g in self._get_target]
+        G = self._G
+        targets = list(map(G, self._tgt_nodes))
         if self._idle:
             if not any(targets):          # every target exactly 0 (NaN is truthy): nothing moves
                 return
@@ -450,8 +462,9 @@ class UnsteadyAero(Hook):
         new, l1 = [], []
         push_x, push_l = new.append, l1.append
         try:
-            for (gt, gtau, k2g, k3g), a, b, xi, lam0 in zip(self._chan, u0, targets, x, l0):
-                lam = 1.0 / (gtau() * T)
+            for (gt, gtau, k2g, k3g), a, b, xi, lam0, tau in zip(self._chan, u0, targets, x, l0,
+                                                                  map(G, self._tau_nodes)):
+                lam = 1.0 / (tau * T)
                 if not lam > 0.0:
                     raise ZeroDivisionError
                 h = 0.5 * (lam0 + lam) * dt

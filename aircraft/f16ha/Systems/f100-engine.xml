@@ -72,34 +72,8 @@
    </function>
   </fcs_function>
 
-  <fcs_function name="systems/engine/power-rate-per-s">
-   <description>S&amp;L PDOT reciprocal time constant T at the power level, 1/s: 5 in afterburner (P >= 50 %), else RTAU(P2 - P)</description>
-   <function>
-    <ifthen>
-     <ge> <property>systems/engine/power-level-pct</property> <value>50</value> </ge>
-     <value>5</value>
-     <max>
-      <value>0.1</value>
-      <min>
-       <value>1</value>
-       <difference>
-        <value>1.9</value>
-        <product>
-         <value>0.036</value>
-         <difference>
-          <property>systems/engine/power-target-pct</property>
-          <property>systems/engine/power-level-pct</property>
-         </difference>
-        </product>
-       </difference>
-      </min>
-     </max>
-    </ifthen>
-   </function>
-  </fcs_function>
-
   <fcs_function name="systems/engine/power-mid-pct">
-   <description>predicted power level at mid-frame, percent (exponential half step)</description>
+   <description>predicted power level at mid-frame, percent: the exponential half step P2 + (P - P2) exp(-T dt/2), with T, the S&amp;L PDOT reciprocal time constant at the power level: 5 /s in afterburner (P >= 50 %), else RTAU(P2 - P) = clip(1.9 - 0.036 (P2 - P), 0.1, 1) /s</description>
    <function>
     <ifthen>
      <gt> <property>simulation/dt</property> <value>0</value> </gt>
@@ -113,7 +87,26 @@
        <exp>
         <product>
          <value>-0.5</value>
-         <property>systems/engine/power-rate-per-s</property>
+         <ifthen>
+          <ge> <property>systems/engine/power-level-pct</property> <value>50</value> </ge>
+          <value>5</value>
+          <max>
+           <value>0.1</value>
+           <min>
+            <value>1</value>
+            <difference>
+             <value>1.9</value>
+             <product>
+              <value>0.036</value>
+              <difference>
+               <property>systems/engine/power-target-pct</property>
+               <property>systems/engine/power-level-pct</property>
+              </difference>
+             </product>
+            </difference>
+           </min>
+          </max>
+         </ifthen>
          <property>simulation/dt</property>
         </product>
        </exp>
@@ -143,34 +136,8 @@
    </function>
   </fcs_function>
 
-  <fcs_function name="systems/engine/power-rate-mid-per-s">
-   <description>S&amp;L PDOT reciprocal time constant T at mid-frame, 1/s: 5 in afterburner (P >= 50 %), else RTAU(P2 - P)</description>
-   <function>
-    <ifthen>
-     <ge> <property>systems/engine/power-mid-pct</property> <value>50</value> </ge>
-     <value>5</value>
-     <max>
-      <value>0.1</value>
-      <min>
-       <value>1</value>
-       <difference>
-        <value>1.9</value>
-        <product>
-         <value>0.036</value>
-         <difference>
-          <property>systems/engine/power-target-mid-pct</property>
-          <property>systems/engine/power-mid-pct</property>
-         </difference>
-        </product>
-       </difference>
-      </min>
-     </max>
-    </ifthen>
-   </function>
-  </fcs_function>
-
-  <fcs_function name="systems/engine/power-update">
-   <description>power level after this frame, percent: exponential midpoint step, or the command while dt = 0</description>
+  <fcs_function name="systems/engine/power-level-pct">
+   <description>power level after this frame, percent: exponential midpoint step P2m + (P - P2m) exp(-Tm dt) with P2m the target and Tm = T, the S&amp;L PDOT reciprocal time constant at mid-frame: 5 /s in afterburner (P >= 50 %), else RTAU(P2 - P) = clip(1.9 - 0.036 (P2 - P), 0.1, 1) /s; the command while dt = 0</description>
    <function>
     <ifthen>
      <gt> <property>simulation/dt</property> <value>0</value> </gt>
@@ -184,7 +151,26 @@
        <exp>
         <product>
          <value>-1</value>
-         <property>systems/engine/power-rate-mid-per-s</property>
+         <ifthen>
+          <ge> <property>systems/engine/power-mid-pct</property> <value>50</value> </ge>
+          <value>5</value>
+          <max>
+           <value>0.1</value>
+           <min>
+            <value>1</value>
+            <difference>
+             <value>1.9</value>
+             <product>
+              <value>0.036</value>
+              <difference>
+               <property>systems/engine/power-target-mid-pct</property>
+               <property>systems/engine/power-mid-pct</property>
+              </difference>
+             </product>
+            </difference>
+           </min>
+          </max>
+         </ifthen>
          <property>simulation/dt</property>
         </product>
        </exp>
@@ -193,7 +179,6 @@
      <property>systems/engine/power-cmd-pct</property>
     </ifthen>
    </function>
-   <output>systems/engine/power-level-pct</output>
   </fcs_function>
 
   <fcs_function name="systems/engine/thrust-idle-lbs">
@@ -287,12 +272,11 @@
    </function>
   </fcs_function>
 
-  <fcs_function name="systems/engine/thrust-norm">
+  <fcs_function name="fcs/throttle-pos-norm">
    <description>thrust / 30000 lbf, fed to the electric engine as its throttle position</description>
    <function>
     <quotient> <property>systems/engine/thrust-lbs</property> <value>30000</value> </quotient>
    </function>
-   <output>fcs/throttle-pos-norm</output>
   </fcs_function>
 
  </channel>
