@@ -2,7 +2,7 @@
 
 Layer order, lowest first (docs/architecture.md)::
 
-    core < fdm < aircraft < io < sim < physics < analysis < apps < cli
+    core < fdm < aircraft < io < sim < physics < analysis < batch < apps < cli
 
 A module may import its own layer and the layers below it, never above; the
 test reads every ``import`` of every module (function-level imports
@@ -19,7 +19,7 @@ import pytest
 import pyjsb_highalpha
 
 PKG = Path(pyjsb_highalpha.__file__).parent
-LAYERS = ["core", "fdm", "aircraft", "io", "sim", "physics", "analysis", "apps", "cli"]
+LAYERS = ["core", "fdm", "aircraft", "io", "sim", "physics", "analysis", "batch", "apps", "cli"]
 RANK = {name: i for i, name in enumerate(LAYERS)}
 
 

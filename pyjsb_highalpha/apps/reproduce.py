@@ -18,6 +18,11 @@ Registered figures
   ``aero/asymmetry/cn0`` = 0 ... 0.15, with and without pitch rocking
   (:func:`sweep_recovery_time` on ``flat_spin``); the caption lists, from the
   sweep's own rows, the values at which each variant fails.
+* ``fig14-ensemble`` -- Fig. 14 as an ensemble (study ``fig14_ensemble`` of
+  :mod:`pyjsb_highalpha.batch`): Cn0 = 0 ... 0.15 x {conventional, rocking} x 8
+  replicates whose recovery action is drawn in 28-32 s from each case's seed;
+  median and inter-quartile band of the time to recover and the fraction
+  recovered (:func:`run_ensemble`; 256 flights, about 50 s on two cores).
 * ``fig16`` -- 3-D tracks of the deep-stall and flat-spin flights of the
   training database (``scripts/training/td09_deep_stall_stick_forward`` with a
   marker every 5 s, ``td08_flat_spin_stick_forward`` every 10 s): ``fig16a.png``,
@@ -89,6 +94,7 @@ __all__ = [
     "default_runner",
     "describe_failures",
     "run_figure",
+    "run_ensemble",
     "sweep_recovery_time",
     "plot_sweep",
     "reproduce",
@@ -105,7 +111,7 @@ CN0 = "aero/asymmetry/cn0"
 #: symbolic override value: replaced by the figure's recovery action time, s
 AT_RECOVERY = "recovery-start"
 #: figure kinds :func:`run_figure` knows
-KINDS = ("time-history", "trajectory", "compare", "sweep", "tracks")
+KINDS = ("time-history", "trajectory", "compare", "sweep", "tracks", "ensemble")
 
 Runner = Callable[[Path, Mapping[str, float]], object]
 
@@ -152,6 +158,9 @@ class FigureSpec:
         Also draw the run's 3-D track (``<id>-track.png``), time-history kind.
     markers_every_s : float
         Time between the markers of that track, s.
+    study : str
+        For ``ensemble``: the study (a built-in name of :mod:`pyjsb_highalpha.batch.spec`
+        or a TOML path) whose replicates are summarised; its first grid property is the x axis.
     """
 
     id: str
@@ -169,6 +178,7 @@ class FigureSpec:
     runs: tuple[tuple[str, str, float], ...] = ()
     track: bool = False
     markers_every_s: float = 1.0
+    study: str = ""
 
 
 # --------------------------------------------------------------------------- results
@@ -372,8 +382,9 @@ class FigureOutput(TableResult):
         Metrics by run label.
     csv_files : list of pathlib.Path
         Recorded CSVs (and the sweep table).
-    sweep : SweepResult or None
-        The sweep, for ``sweep`` figures.
+    sweep : SweepResult or EnsembleResult or None
+        The sweep, for ``sweep`` figures; the ensemble statistics
+        (:class:`pyjsb_highalpha.batch.ensemble.EnsembleResult`) for ``ensemble`` figures.
     figures : list of matplotlib.figure.Figure
         The figures drawn, in the order of ``images`` (their artists hold the plotted data).
     """
@@ -431,12 +442,14 @@ def register_figure(spec: FigureSpec) -> FigureSpec:
     Raises
     ------
     InputError
-        An unknown kind, or a ``tracks`` figure without runs.
+        An unknown kind, a ``tracks`` figure without runs, an ``ensemble`` figure without a study.
     """
     if spec.kind not in KINDS:
         raise InputError(f"figure {spec.id}: unknown kind {spec.kind!r} (kinds: {', '.join(KINDS)})")
     if spec.kind == "tracks" and not spec.runs:
         raise InputError(f"figure {spec.id}: a tracks figure needs runs")
+    if spec.kind == "ensemble" and not spec.study:
+        raise InputError(f"figure {spec.id}: an ensemble figure needs a study")
     FIGURES[spec.id] = spec
     return spec
 
@@ -465,6 +478,18 @@ def _builtin_figures() -> list[FigureSpec]:
             "rocking from the recovery action. Conventional recovery: {fail_0}. With pitch rocking: {fail_1}.",
             variants=(("conventional only", _NO_ROCK), ("with pitch rocking", _ROCK)),
             sweep_values=tuple(np.round(np.linspace(0.0, 0.15, 16), 4).tolist())),
+        FigureSpec(
+            "fig14-ensemble", "Flat-spin recovery time against yaw asymmetry (ensemble)",
+            "flat_spin", "ensemble", "",
+            "Time to recover from the flat spin (script flat_spin) against the yaw-asymmetry amplitude Cn0 "
+            "(aero/asymmetry/cn0 = {values}), {replicates} replicates per point and variant whose recovery "
+            "action (systems/pilot/recovery-start-s) is drawn uniformly in {perturb} from each case's own seed "
+            "(study {study}, {n_cases} flights). Times are measured from each replicate's recovery action to the "
+            "entry into the normal band (then held {hold_s:g} s); a replicate that does not recover within the "
+            "record counts as infinitely slow. Upper panel: median and inter-quartile band; lower panel: "
+            "fraction recovered. Conventional anti-spin controls only (rocking inhibited): {conventional}. With "
+            "pitch rocking from the recovery action: {rocking}.",
+            study="fig14_ensemble"),
         FigureSpec(
             "fig16", "Training database: 3-D tracks of the deep-stall and flat-spin flights", "", "tracks", "",
             "3-D tracks of two flights of the training database (scripts/training/, with ground track and "
@@ -822,6 +847,9 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
         if spec not in FIGURES:
             raise InputError(f"unknown figure {spec!r} (registered: {', '.join(FIGURES)})")
         spec = FIGURES[spec]
+    if spec.kind == "ensemble":
+        return run_ensemble(spec, out_dir, runner=runner, progress=progress, root=root, sweep_values=sweep_values,
+                            echo=echo)
     root = resolve_root(root)
     runner = runner or default_runner
     out_dir = Path(out_dir)
@@ -926,6 +954,124 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
     cap_file = out_dir / f"{spec.id}.md"
     _write_text(cap_file, text)
     return FigureOutput(spec.id, images, cap_file, caption, metrics, csvs, sweep, figs)
+
+
+class _CaseRunner:
+    """Adapts a figure runner ``runner(script_path, overrides)`` to a study runner ``runner(case)``."""
+
+    def __init__(self, runner, path):
+        self.runner, self.path = runner, path
+
+    def __call__(self, case):
+        return self.runner(self.path, dict(case.params))
+
+
+def _describe_ensemble(ens, variant: str, name: str = "Cn0") -> str:
+    rows = [r for r in ens.rows if r["variant"] == variant]
+    if not rows:
+        return "no runs"
+    worst = min(rows, key=lambda r: (r["fraction_recovered"], -r["value"]))
+    fails = ens.fails_from(variant)
+    meds = [r["median_s"] for r in rows if math.isfinite(r["median_s"])]
+    text = (f"median time to recover {min(meds):.1f} to {max(meds):.1f} s where more than half recover"
+            if meds else "no value where more than half recover")
+    text += (f"; fails in more than half the replicates from {name} = {fails:g} on" if fails is not None
+             else "; recovers in at least half the replicates up to the largest value")
+    text += f"; lowest fraction recovered {worst['fraction_recovered']:.2f} (at {name} = {worst['value']:g})"
+    failed = sum(r["n_failed"] for r in rows)
+    if failed:
+        text += f"; {failed} run(s) failed (diverged or raised)"
+    return text
+
+
+def run_ensemble(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None, progress=STDERR, root=None,
+                 sweep_values: Sequence[float] | None = None, echo=None, executor=None) -> FigureOutput:
+    """Run an ``ensemble`` figure through :mod:`pyjsb_highalpha.batch`: image, caption, tables.
+
+    Parameters
+    ----------
+    spec : FigureSpec or str
+        The figure or its id.
+    out_dir : path
+        Output folder: ``<id>.png``, ``<id>.md``, ``<id>-cases.csv`` (every
+        case's record), ``<id>-stats.csv`` (median, quartiles, fraction per
+        variant and value), and the study's results folder ``<id>-study/``.
+    runner : callable, optional
+        ``runner(script_path, overrides) -> source`` (tests); given, the cases run serially in this process.
+    progress : file or None
+        Progress stream.
+    root : path-like, optional
+        JSBSim root (default: the package's, resolved by each worker).
+    sweep_values : sequence of float, optional
+        Replace the study's values of its first grid property (quicker previews).
+    echo : file, optional
+        Where to print the statistics table.
+    executor : pyjsb_highalpha.batch.executors.Executor, optional
+        Where the cases run (default: local processes, one per core; serial with ``runner``).
+
+    Returns
+    -------
+    FigureOutput
+        ``sweep`` holds the :class:`~pyjsb_highalpha.batch.ensemble.EnsembleResult`.
+    """
+    from dataclasses import replace
+
+    from pyjsb_highalpha.batch.ensemble import ensemble_stats
+    from pyjsb_highalpha.batch.executors import LocalExecutor, SerialExecutor
+    from pyjsb_highalpha.batch.run import run_study
+    from pyjsb_highalpha.batch.spec import load_study
+
+    if isinstance(spec, str):
+        if spec not in FIGURES:
+            raise InputError(f"unknown figure {spec!r} (registered: {', '.join(FIGURES)})")
+        spec = FIGURES[spec]
+    study = load_study(spec.study)
+    if not study.grid:
+        raise InputError(f"figure {spec.id}: study {study.name} has no grid property to plot against")
+    prop = next(iter(study.grid))
+    changes = {}
+    if sweep_values is not None:
+        changes["grid"] = {**study.grid, prop: [float(v) for v in sweep_values]}
+    if root is not None:
+        changes["root"] = str(resolve_root(root))
+    if spec.script and spec.script != study.script:
+        changes["script"] = spec.script
+    if runner is not None:
+        path = find_script(changes.get("script", study.script), resolve_root(root))
+        changes["runner"] = _CaseRunner(runner, path)
+    if changes:
+        study = replace(study, **changes)
+    if executor is None:
+        executor = SerialExecutor() if runner is not None else LocalExecutor()
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    import shutil
+
+    work = out_dir / f"{spec.id}-study"
+    if work.exists():                         # the figure is regenerated from scratch
+        shutil.rmtree(work)
+    res = run_study(study, executor=executor, out=work, progress=progress)
+    ens = ensemble_stats(res.records, prop)
+    image = out_dir / f"{spec.id}.png"
+    name = "Cn0" if prop == CN0 else prop
+    fig = ens.plot(image, title=spec.title, xlabel="$C_{n0}$" if prop == CN0 else prop)
+    csvs = [res.to_csv(out_dir / f"{spec.id}-cases.csv"), ens.to_csv(out_dir / f"{spec.id}-stats.csv")]
+    labels = ens.variants()
+    perturb = "; ".join(f"{k} {d} [{a:g}, {b:g}]" for k, (d, a, b) in study.perturb.items()) or "none"
+    perturb_s = ", ".join(f"{a:g}-{b:g} s" for k, (d, a, b) in study.perturb.items() if d == "uniform") or perturb
+    values = dict(values=_fmt_values(sorted({r["value"] for r in ens.rows})), replicates=study.replicates,
+                  perturb=perturb_s, study=study.name, n_cases=len(res.records), hold_s=NormalBand().hold_s)
+    for lab in labels:
+        values[lab] = _describe_ensemble(ens, lab, name)
+    caption = _caption(spec.caption, values)
+    table = ens.table_md()
+    if echo is not None:
+        print(table, file=echo)
+    text = (f"# {spec.id}: {spec.title}\n\n![{spec.id}]({image.name})\n\n{caption}\n\n{table}\n\n"
+            f"Study: `{spec.study}` ({study.spec_hash()}); perturbation: {perturb}; {res.summary()}.\n")
+    cap_file = out_dir / f"{spec.id}.md"
+    _write_text(cap_file, text)
+    return FigureOutput(spec.id, [image], cap_file, caption, {}, csvs, ens, [fig])
 
 
 def _declared(path: Path, prop: str) -> float | None:

@@ -28,6 +28,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "reproduce": ("reproduce", "regenerate the paper's figures from scripts"),
     "convert": ("convert", "regenerate the aircraft/engine XML from the raw data"),
     "training": ("training", "regenerate the training database's recorded CSVs"),
+    "sweep": ("sweep", "run a study (TOML) on local cores or a Dask cluster, resumable"),
 }
 
 
