@@ -245,8 +245,9 @@ def test_registry_reset_and_bad_kinds():
     register_figure(replace(FIGURES["fig19"], id="figX"))
     assert "figX" in FIGURES
     reset_figures()
-    assert "figX" not in FIGURES and list(FIGURES) == ["fig13", "fig14", "fig14-ensemble", "fig16", "fig17", "fig18",
-                                                      "fig19"]
+    assert "figX" not in FIGURES and list(FIGURES) == ["fig13", "fig14", "fig14-ensemble", "chute-map",
+                                                      "departure-map", "cobra-turbulence", "fig16", "fig17",
+                                                      "fig18", "fig19"]
     with pytest.raises(InputError, match=r"^figure figY: unknown kind 'pie' \(kinds: "):
         register_figure(replace(FIGURES["fig19"], id="figY", kind="pie"))
     with pytest.raises(InputError, match="^figure figZ: a tracks figure needs runs$"):

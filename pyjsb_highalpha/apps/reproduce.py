@@ -23,6 +23,13 @@ Registered figures
   replicates whose recovery action is drawn in 28-32 s from each case's seed;
   median and inter-quartile band of the time to recover and the fraction
   recovered (:func:`run_ensemble`; 256 flights, about 50 s on two cores).
+* ``chute-map``, ``departure-map``, ``cobra-turbulence`` -- ``study`` figures
+  (:func:`run_study_figure`, drawn by :mod:`pyjsb_highalpha.io.plots.maps`):
+  the chute-sizing map (study ``chute_map``: canopy area x line length ->
+  recovered or not and time to recover), the departure map (study
+  ``departure_map``: cg x yaw asymmetry -> attractor reached) and the
+  turbulence Monte-Carlo of the Cobra (study ``cobra_turbulence``: spread of
+  peak alpha, heading change and speed loss over 32 gust sequences).
 * ``fig16`` -- 3-D tracks of the deep-stall and flat-spin flights of the
   training database (``scripts/training/td09_deep_stall_stick_forward`` with a
   marker every 5 s, ``td08_flat_spin_stick_forward`` every 10 s): ``fig16a.png``,
@@ -95,6 +102,8 @@ __all__ = [
     "describe_failures",
     "run_figure",
     "run_ensemble",
+    "STUDY_LAYOUTS",
+    "run_study_figure",
     "sweep_recovery_time",
     "plot_sweep",
     "reproduce",
@@ -111,7 +120,9 @@ CN0 = "aero/asymmetry/cn0"
 #: symbolic override value: replaced by the figure's recovery action time, s
 AT_RECOVERY = "recovery-start"
 #: figure kinds :func:`run_figure` knows
-KINDS = ("time-history", "trajectory", "compare", "sweep", "tracks", "ensemble")
+KINDS = ("time-history", "trajectory", "compare", "sweep", "tracks", "ensemble", "study")
+#: layouts of ``study`` figures (:func:`run_study_figure`): recovery map, attractor map, Monte-Carlo spread
+STUDY_LAYOUTS = ("recovery-map", "attractor-map", "distributions")
 
 Runner = Callable[[Path, Mapping[str, float]], object]
 
@@ -450,6 +461,9 @@ def register_figure(spec: FigureSpec) -> FigureSpec:
         raise InputError(f"figure {spec.id}: a tracks figure needs runs")
     if spec.kind == "ensemble" and not spec.study:
         raise InputError(f"figure {spec.id}: an ensemble figure needs a study")
+    if spec.kind == "study" and (not spec.study or spec.layout not in STUDY_LAYOUTS):
+        raise InputError(f"figure {spec.id}: a study figure needs a study and a layout in "
+                         f"{', '.join(STUDY_LAYOUTS)} (layout {spec.layout!r})")
     FIGURES[spec.id] = spec
     return spec
 
@@ -490,6 +504,35 @@ def _builtin_figures() -> list[FigureSpec]:
             "fraction recovered. Conventional anti-spin controls only (rocking inhibited): {conventional}. With "
             "pitch rocking from the recovery action: {rocking}.",
             study="fig14_ensemble"),
+        FigureSpec(
+            "chute-map", "Anti-spin chute sizing map: canopy area x line length", "flat_spin_chute", "study",
+            "recovery-map",
+            "Flat spin with the anti-spin chute deployed at {recovery_start_s:g} s (script flat_spin_chute, study "
+            "{study}, {n_cases} flights): canopy area systems/chute/area-sqft = {x_values} ft2 against line length "
+            "systems/chute/line-length-ft = {y_values} ft. Circles: recovered, coloured and labelled with the time "
+            "to recover from the deployment (entry into the normal band, then held {hold_s:g} s); crosses: not "
+            "recovered (final states: {not_recovered}). {n_recovered} of {n_cases} recover. Smallest recovering canopy per "
+            "line length: {smallest}. Times to recover {t_range}.",
+            study="chute_map"),
+        FigureSpec(
+            "departure-map", "Departure map of the deep-stall entry: cg x yaw asymmetry", "deep_stall", "study",
+            "attractor-map",
+            "Attractor reached at the end of the deep_stall script (aft-stick entry, full forward stick from 12 s, "
+            "pitch rocking from the recovery action at 40 s, 60 s record) over cg inertia/xcg-frac-cbar = {x_range} cbar and yaw asymmetry "
+            "aero/asymmetry/cn0 = {y_range} (Latin hypercube of {n_cases} flights, study {study}, seed {seed}); "
+            "the attractor is the final state of the flight metrics (normal: inside the normal band for the "
+            "last {hold_s:g} s; otherwise spin, deep stall, high alpha or recovering at the last row). Cases per "
+            "attractor: {counts}. By cg band: {bands}.",
+            study="departure_map"),
+        FigureSpec(
+            "cobra-turbulence", "Cobra in moderate Dryden turbulence: Monte-Carlo spread", "cobra_turbulence",
+            "study", "distributions",
+            "The Cobra of Fig. 19 (script cobra_turbulence: same entry, trim and pilot events) flown {n_cases} "
+            "times in moderate low-altitude Dryden turbulence (Tustin, 30 ft/s at 20 ft AGL, severity 4, on from "
+            "0.5 s), each with its own gust sequence (atmosphere/randomseed = the case's seed; study {study}, "
+            "seed {seed}). Peak alpha: {peak_alpha_deg}. Heading change: {heading_change_deg}. Speed loss: "
+            "{speed_loss_fps}. (Median, quartiles and range over the replicates.) Final states: {counts}.",
+            study="cobra_turbulence"),
         FigureSpec(
             "fig16", "Training database: 3-D tracks of the deep-stall and flat-spin flights", "", "tracks", "",
             "3-D tracks of two flights of the training database (scripts/training/, with ground track and "
@@ -850,6 +893,8 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
     if spec.kind == "ensemble":
         return run_ensemble(spec, out_dir, runner=runner, progress=progress, root=root, sweep_values=sweep_values,
                             echo=echo)
+    if spec.kind == "study":
+        return run_study_figure(spec, out_dir, runner=runner, progress=progress, root=root, echo=echo)
     root = resolve_root(root)
     runner = runner or default_runner
     out_dir = Path(out_dir)
@@ -1072,6 +1117,219 @@ def run_ensemble(spec: FigureSpec | str, out_dir, *, runner: Runner | None = Non
     cap_file = out_dir / f"{spec.id}.md"
     _write_text(cap_file, text)
     return FigureOutput(spec.id, [image], cap_file, caption, {}, csvs, ens, [fig])
+
+
+#: per-metric units and axis labels of ``distributions`` figures
+_DIST_LABELS = {"peak_alpha_deg": ("peak alpha, deg", "deg"), "heading_change_deg": ("heading change, deg", "deg"),
+                "speed_loss_fps": ("speed loss, ft/s", "ft/s"), "altitude_change_ft": ("altitude change, ft", "ft")}
+#: axis labels of the map properties
+_MAP_LABELS = {"systems/chute/area-sqft": "canopy area, ft$^2$", "systems/chute/line-length-ft": "line length, ft",
+               "inertia/xcg-frac-cbar": "cg, fraction of $\\bar c$", CN0: "$C_{n0}$"}
+
+
+def _counts(labels) -> str:
+    n: dict = {}
+    for v in labels:
+        v = "failed" if v in (None, "") or (isinstance(v, float) and math.isnan(v)) else str(v)
+        n[v] = n.get(v, 0) + 1
+    return ", ".join(f"{k} {c}" for k, c in sorted(n.items(), key=lambda kv: (-kv[1], kv[0]))) or "none"
+
+
+def _spread(values, unit: str) -> str:
+    from pyjsb_highalpha.io.plots.maps import quartiles
+
+    v = np.array([np.nan if x is None else float(x) for x in values], dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return "no completed replicate"
+    q1, med, q3 = quartiles(v)
+    return (f"median {med:.1f} {unit}, quartiles {q1:.1f} to {q3:.1f} {unit} (IQR {q3 - q1:.1f}), range "
+            f"{v.min():.1f} to {v.max():.1f} {unit}")
+
+
+def _study_stats(layout: str, records: list, props: list[str], metrics: Sequence[str]) -> tuple[dict, dict]:
+    """Caption values and a statistics table (columns) of a study figure's records."""
+    ok = [r for r in records if r.get("status") == "ok"]
+    vals: dict = {"counts": _counts([r.get("final_state", r.get("attractor")) for r in ok])}
+    if layout == "distributions":
+        rows = {"metric": [], "n": [], "q1": [], "median": [], "q3": [], "min": [], "max": []}
+        from pyjsb_highalpha.io.plots.maps import quartiles
+
+        for m in metrics:
+            if m not in _DIST_LABELS:
+                continue
+            x = np.array([np.nan if r.get(m) is None else float(r[m]) for r in ok], dtype=float)
+            x = x[np.isfinite(x)]
+            vals[m] = _spread(x, _DIST_LABELS[m][1])
+            q1, med, q3 = quartiles(x)
+            for k, v in zip(rows, (m, int(x.size), q1, med, q3, float(x.min()) if x.size else math.nan,
+                                   float(x.max()) if x.size else math.nan)):
+                rows[k].append(v)
+        return vals, rows
+    px, py = props[0], props[1]
+    xs = sorted({float(r[px]) for r in records})
+    ys = sorted({float(r[py]) for r in records})
+    vals.update(x_values=_fmt_values(xs), y_values=_fmt_values(ys), x_range=f"{min(xs):.3g} to {max(xs):.3g}",
+                y_range=f"{min(ys):.3g} to {max(ys):.3g}")
+    if layout == "recovery-map":
+        rec = [r for r in ok if bool(r.get("recovered"))]
+        vals["n_recovered"] = len(rec)
+        vals["not_recovered"] = _counts([r.get("final_state") for r in ok if not bool(r.get("recovered"))])
+        rows = {"line_value": [], "smallest_recovering": [], "time_to_recover_s": [], "n_recovered": [], "n": []}
+        parts = []
+        for y in ys:
+            ry = sorted((r for r in rec if float(r[py]) == y), key=lambda r: float(r[px]))
+            n_y = sum(1 for r in ok if float(r[py]) == y)
+            small = float(ry[0][px]) if ry else math.nan
+            t = float(ry[0]["time_to_recover_s"]) if ry and ry[0].get("time_to_recover_s") is not None else math.nan
+            parts.append(f"{small:g} ({t:.1f} s) at {y:g}" if ry else f"none at {y:g}")
+            for k, v in zip(rows, (y, small, t, len(ry), n_y)):
+                rows[k].append(v)
+        vals["smallest"] = "; ".join(parts)
+        ts = [float(r["time_to_recover_s"]) for r in rec if r.get("time_to_recover_s") is not None]
+        vals["t_range"] = f"{min(ts):.1f} to {max(ts):.1f} s" if ts else "(none recovered)"
+        return vals, rows
+    # attractor map: attractors per band of the first property (quarters of its range)
+    lo, hi = min(xs), max(xs)
+    edges = np.linspace(lo, hi, 5)
+    rows = {"band_low": [], "band_high": [], "attractor": [], "n": []}
+    parts = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        inband = [r for r in ok if a <= float(r[px]) <= b and (float(r[px]) < b or b == hi)]
+        txt = _counts([r.get("attractor") for r in inband])
+        parts.append(f"{a:.3f}-{b:.3f}: {txt}")
+        for lab in sorted({str(r.get("attractor")) for r in inband}):
+            for k, v in zip(rows, (float(a), float(b), lab, sum(1 for r in inband if str(r.get("attractor")) == lab))):
+                rows[k].append(v)
+    vals["bands"] = "; ".join(parts)
+    return vals, rows
+
+
+def _md_table(rows: dict) -> str:
+    keys = list(rows)
+    if not keys:
+        return ""
+    lines = ["| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
+    for i in range(len(rows[keys[0]])):
+        lines.append("| " + " | ".join(_cell(rows[k][i]) for k in keys) + " |")
+    return "\n".join(lines)
+
+
+def run_study_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None, progress=STDERR, root=None,
+                     echo=None, executor=None, replicates: int | None = None,
+                     until: float | None = None) -> FigureOutput:
+    """Run a ``study`` figure through :mod:`pyjsb_highalpha.batch`: map or Monte-Carlo spread, caption, tables.
+
+    The study's records are drawn by :mod:`pyjsb_highalpha.io.plots.maps`
+    according to ``spec.layout`` (:data:`STUDY_LAYOUTS`): ``recovery-map`` and
+    ``attractor-map`` over the study's first two design properties,
+    ``distributions`` of its metrics over the replicates.
+
+    Parameters
+    ----------
+    spec : FigureSpec or str
+        The figure or its id.
+    out_dir : path
+        Output folder: ``<id>.png``, ``<id>.md``, ``<id>-cases.csv`` (every
+        case's record), ``<id>-stats.csv`` (the caption's numbers as a table)
+        and the study's results folder ``<id>-study/`` (regenerated).
+    runner : callable, optional
+        ``runner(script_path, overrides) -> source`` (tests); given, the cases run serially in this process.
+    progress : file or None
+        Progress stream.
+    root : path-like, optional
+        JSBSim root (default: the package's, resolved by each worker).
+    echo : file, optional
+        Where to print the statistics table.
+    executor : pyjsb_highalpha.batch.executors.Executor, optional
+        Where the cases run (default: local processes, one per core; serial with ``runner``).
+    replicates : int, optional
+        Replace the study's replicates (quicker previews, tests).
+    until : float, optional
+        Replace the study's end time, s (quicker previews, tests).
+
+    Returns
+    -------
+    FigureOutput
+        ``sweep`` is None; ``figures`` holds the figure drawn.
+
+    Raises
+    ------
+    InputError
+        An unknown figure id, a map study with fewer than two design properties.
+    """
+    from dataclasses import replace
+
+    from pyjsb_highalpha.batch.executors import LocalExecutor, SerialExecutor
+    from pyjsb_highalpha.batch.run import run_study
+    from pyjsb_highalpha.batch.spec import load_study
+    from pyjsb_highalpha.io.plots.maps import plot_attractor_map, plot_distributions, plot_recovery_map
+
+    if isinstance(spec, str):
+        if spec not in FIGURES:
+            raise InputError(f"unknown figure {spec!r} (registered: {', '.join(FIGURES)})")
+        spec = FIGURES[spec]
+    study = load_study(spec.study)
+    props = list(study.grid) or list(study.ranges)
+    if spec.layout != "distributions" and len(props) < 2:
+        raise InputError(f"figure {spec.id}: study {study.name} needs two design properties for a map "
+                         f"(has {len(props)})")
+    changes: dict = {}
+    if replicates is not None:
+        changes["replicates"] = int(replicates)
+    if until is not None:
+        changes["until"] = float(until)
+    if root is not None:
+        changes["root"] = str(resolve_root(root))
+    if spec.script and spec.script != study.script:
+        changes["script"] = spec.script
+    if runner is not None:
+        changes["runner"] = _CaseRunner(runner, find_script(changes.get("script", study.script), resolve_root(root)))
+    if changes:
+        study = replace(study, **changes)
+    if executor is None:
+        executor = SerialExecutor() if runner is not None else LocalExecutor()
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    import shutil
+
+    work = out_dir / f"{spec.id}-study"
+    if work.exists():                         # the figure is regenerated from scratch
+        shutil.rmtree(work)
+    res = run_study(study, executor=executor, out=work, progress=progress)
+    records = res.records
+    ok = [r for r in records if r.get("status") == "ok"]
+    table = {k: [r.get(k) for r in ok] for k in dict.fromkeys(k for r in records for k in r)}
+    image = out_dir / f"{spec.id}.png"
+    if spec.layout == "recovery-map":
+        fig = plot_recovery_map(table, props[0], props[1], image, title=spec.title,
+                                xlabel=_MAP_LABELS.get(props[0]), ylabel=_MAP_LABELS.get(props[1]))
+    elif spec.layout == "attractor-map":
+        fig = plot_attractor_map(table, props[0], props[1], image, title=spec.title,
+                                 xlabel=_MAP_LABELS.get(props[0]), ylabel=_MAP_LABELS.get(props[1]),
+                                 order=("normal", "recovering", "high alpha", "deep stall", "spin"))
+    else:
+        cols = [m for m in study.metrics if m in _DIST_LABELS]
+        fig = plot_distributions(table, cols, image, title=spec.title, labels=[_DIST_LABELS[m][0] for m in cols])
+    vals, stats = _study_stats(spec.layout, records, props, study.metrics)
+    t_rec = study.recovery_start_s
+    vals.update(study=study.name, n_cases=len(records), seed=study.seed, hold_s=NormalBand().hold_s,
+                recovery_start_s=t_rec if t_rec is not None else math.nan)
+    caption = _caption(spec.caption, vals)
+    from pyjsb_highalpha.core.csvio import write_csv
+
+    stats_csv = out_dir / f"{spec.id}-stats.csv"
+    write_csv(stats_csv, stats)
+    csvs = [res.to_csv(out_dir / f"{spec.id}-cases.csv"), stats_csv]
+    md = _md_table(stats)
+    if echo is not None:
+        print(md, file=echo)
+    failed = len(records) - len(ok)
+    text = (f"# {spec.id}: {spec.title}\n\n![{spec.id}]({image.name})\n\n{caption}\n\n{md}\n\n"
+            f"Study: `{spec.study}` ({study.spec_hash()}); {failed} case(s) failed; {res.summary()}.\n")
+    cap_file = out_dir / f"{spec.id}.md"
+    _write_text(cap_file, text)
+    return FigureOutput(spec.id, [image], cap_file, caption, {}, csvs, None, [fig])
 
 
 def _declared(path: Path, prop: str) -> float | None:
