@@ -1029,6 +1029,36 @@ def _describe_ensemble(ens, variant: str, name: str = "Cn0") -> str:
     return text
 
 
+def _fly_study(spec, study, changes: dict, out_dir, *, runner, executor, root, progress):
+    """Apply a figure's changes to its study and fly it into ``out_dir/<id>-study`` (regenerated from scratch).
+
+    Returns ``(study, StudyResult, out_dir as a Path)``.
+    """
+    import shutil
+    from dataclasses import replace
+
+    from pyjsb_highalpha.batch.executors import LocalExecutor, SerialExecutor
+    from pyjsb_highalpha.batch.run import run_study
+
+    changes = dict(changes)
+    if root is not None:
+        changes["root"] = str(resolve_root(root))
+    if spec.script and spec.script != study.script:
+        changes["script"] = spec.script
+    if runner is not None:
+        changes["runner"] = _CaseRunner(runner, find_script(changes.get("script", study.script), resolve_root(root)))
+    if changes:
+        study = replace(study, **changes)
+    if executor is None:
+        executor = SerialExecutor() if runner is not None else LocalExecutor()
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    work = out_dir / f"{spec.id}-study"
+    if work.exists():
+        shutil.rmtree(work)
+    return study, run_study(study, executor=executor, out=work, progress=progress), out_dir
+
+
 def run_ensemble(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None, progress=STDERR, root=None,
                  sweep_values: Sequence[float] | None = None, echo=None, executor=None) -> FigureOutput:
     """Run an ``ensemble`` figure through :mod:`pyjsb_highalpha.batch`: image, caption, tables.
@@ -1059,11 +1089,7 @@ def run_ensemble(spec: FigureSpec | str, out_dir, *, runner: Runner | None = Non
     FigureOutput
         ``sweep`` holds the :class:`~pyjsb_highalpha.batch.ensemble.EnsembleResult`.
     """
-    from dataclasses import replace
-
     from pyjsb_highalpha.batch.ensemble import ensemble_stats
-    from pyjsb_highalpha.batch.executors import LocalExecutor, SerialExecutor
-    from pyjsb_highalpha.batch.run import run_study
     from pyjsb_highalpha.batch.spec import load_study
 
     if isinstance(spec, str):
@@ -1077,25 +1103,8 @@ def run_ensemble(spec: FigureSpec | str, out_dir, *, runner: Runner | None = Non
     changes = {}
     if sweep_values is not None:
         changes["grid"] = {**study.grid, prop: [float(v) for v in sweep_values]}
-    if root is not None:
-        changes["root"] = str(resolve_root(root))
-    if spec.script and spec.script != study.script:
-        changes["script"] = spec.script
-    if runner is not None:
-        path = find_script(changes.get("script", study.script), resolve_root(root))
-        changes["runner"] = _CaseRunner(runner, path)
-    if changes:
-        study = replace(study, **changes)
-    if executor is None:
-        executor = SerialExecutor() if runner is not None else LocalExecutor()
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    import shutil
-
-    work = out_dir / f"{spec.id}-study"
-    if work.exists():                         # the figure is regenerated from scratch
-        shutil.rmtree(work)
-    res = run_study(study, executor=executor, out=work, progress=progress)
+    study, res, out_dir = _fly_study(spec, study, changes, out_dir, runner=runner, executor=executor, root=root,
+                                     progress=progress)
     ens = ensemble_stats(res.records, prop)
     image = out_dir / f"{spec.id}.png"
     name = "Cn0" if prop == CN0 else prop
@@ -1258,10 +1267,6 @@ def run_study_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None =
     InputError
         An unknown figure id, a map study with fewer than two design properties.
     """
-    from dataclasses import replace
-
-    from pyjsb_highalpha.batch.executors import LocalExecutor, SerialExecutor
-    from pyjsb_highalpha.batch.run import run_study
     from pyjsb_highalpha.batch.spec import load_study
     from pyjsb_highalpha.io.plots.maps import plot_attractor_map, plot_distributions, plot_recovery_map
 
@@ -1279,24 +1284,8 @@ def run_study_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None =
         changes["replicates"] = int(replicates)
     if until is not None:
         changes["until"] = float(until)
-    if root is not None:
-        changes["root"] = str(resolve_root(root))
-    if spec.script and spec.script != study.script:
-        changes["script"] = spec.script
-    if runner is not None:
-        changes["runner"] = _CaseRunner(runner, find_script(changes.get("script", study.script), resolve_root(root)))
-    if changes:
-        study = replace(study, **changes)
-    if executor is None:
-        executor = SerialExecutor() if runner is not None else LocalExecutor()
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    import shutil
-
-    work = out_dir / f"{spec.id}-study"
-    if work.exists():                         # the figure is regenerated from scratch
-        shutil.rmtree(work)
-    res = run_study(study, executor=executor, out=work, progress=progress)
+    study, res, out_dir = _fly_study(spec, study, changes, out_dir, runner=runner, executor=executor, root=root,
+                                     progress=progress)
     records = res.records
     ok = [r for r in records if r.get("status") == "ok"]
     table = {k: [r.get(k) for r in ok] for k in dict.fromkeys(k for r in records for k in r)}
