@@ -39,6 +39,8 @@
     <property value="0">systems/scenario/pullout-armed</property>
     <!-- a run property (not a t = 0 event), so that - -set overrides it -->
     <property value="0.40"> inertia/xcg-frac-cbar </property>
+    <!-- the entry's aft stick (-1 = full aft), a run property so that - -set and sweeps change it -->
+    <property value="-0.5">systems/pilot/entry-stick-norm</property>
 
     <event name="trim">
       <description>longitudinal trim in DIRECT mode</description>
@@ -50,11 +52,13 @@
       <set name="fcs/direct-mode" value="0"/>
     </event>
     <event name="pull">
-      <description>manual pitch override, idle, half aft stick</description>
+      <description>manual pitch override, idle, entry stick (half aft by default)</description>
       <condition> simulation/sim-time-sec ge 2.0 </condition>
       <set name="fcs/pitch-override" value="1"/>
       <set name="fcs/throttle-cmd-norm" value="0.0"/>
-      <set name="fcs/elevator-cmd-norm" value="-0.5" action="FG_RAMP" tc="1.0"/>
+      <set name="fcs/elevator-cmd-norm" action="FG_RAMP" tc="1.0">
+        <function><property>systems/pilot/entry-stick-norm</property></function>
+      </set>
       <notify/>
     </event>
     <event name="release">

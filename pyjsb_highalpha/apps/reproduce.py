@@ -27,7 +27,7 @@ Registered figures
   (:func:`run_study_figure`, drawn by :mod:`pyjsb_highalpha.io.plots.maps`):
   the chute-sizing map (study ``chute_map``: canopy area x line length ->
   recovered or not and time to recover), the departure map (study
-  ``departure_map``: cg x yaw asymmetry -> attractor reached) and the
+  ``departure_map``: cg x entry elevator stick -> attractor reached) and the
   turbulence Monte-Carlo of the Cobra (study ``cobra_turbulence``: spread of
   peak alpha, heading change and speed loss over 32 gust sequences).
 * ``fig16`` -- 3-D tracks of the deep-stall and flat-spin flights of the
@@ -515,11 +515,12 @@ def _builtin_figures() -> list[FigureSpec]:
             "line length: {smallest}. Times to recover {t_range}.",
             study="chute_map"),
         FigureSpec(
-            "departure-map", "Departure map of the deep-stall entry: cg x yaw asymmetry", "deep_stall", "study",
+            "departure-map", "Departure map of the deep-stall entry: cg x elevator", "deep_stall", "study",
             "attractor-map",
-            "Attractor reached at the end of the deep_stall script (aft-stick entry, full forward stick from 12 s, "
-            "pitch rocking from the recovery action at 40 s, 60 s record) over cg inertia/xcg-frac-cbar = {x_range} cbar and yaw asymmetry "
-            "aero/asymmetry/cn0 = {y_range} (Latin hypercube of {n_cases} flights, study {study}, seed {seed}); "
+            "Attractor reached at the end of the deep_stall script (aft-stick entry at 2 s, full forward stick from "
+            "12 s, pitch rocking from the recovery action at 40 s, 60 s record) over cg inertia/xcg-frac-cbar = "
+            "{x_range} cbar and the entry's elevator stick systems/pilot/entry-stick-norm = {y_range} (-1 = full "
+            "aft, full nose-up tail) (Latin hypercube of {n_cases} flights, study {study}, seed {seed}); "
             "the attractor is the final state of the flight metrics (normal: inside the normal band for the "
             "last {hold_s:g} s; otherwise spin, deep stall, high alpha or recovering at the last row). Cases per "
             "attractor: {counts}. By cg band: {bands}.",
@@ -1133,7 +1134,8 @@ _DIST_LABELS = {"peak_alpha_deg": ("peak alpha, deg", "deg"), "heading_change_de
                 "speed_loss_fps": ("speed loss, ft/s", "ft/s"), "altitude_change_ft": ("altitude change, ft", "ft")}
 #: axis labels of the map properties
 _MAP_LABELS = {"systems/chute/area-sqft": "canopy area, ft$^2$", "systems/chute/line-length-ft": "line length, ft",
-               "inertia/xcg-frac-cbar": "cg, fraction of $\\bar c$", CN0: "$C_{n0}$"}
+               "inertia/xcg-frac-cbar": "cg, fraction of $\\bar c$", CN0: "$C_{n0}$",
+               "systems/pilot/entry-stick-norm": "entry stick (elevator), -1 = full aft"}
 
 
 def _counts(labels) -> str:
