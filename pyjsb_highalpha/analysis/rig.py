@@ -622,7 +622,7 @@ class Rig:
         taus = []
         for a in alphas_rad:
             self.set_state(a)
-            taus += [g() for g in self.hook._get_tau]
+            taus += self.hook.taus()
         return _SETTLE_TAUS * max(taus) * self.time_scale * _SETTLE_MARGIN
 
     # ---------------------------------------------------------- oscillation

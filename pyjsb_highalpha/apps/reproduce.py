@@ -77,6 +77,7 @@ import numpy as np
 
 from pyjsb_highalpha.analysis.metrics import (RECOVERY_PROP, FlightMetrics, NormalBand, flight_metrics,
                                               format_metrics, recovery_start_from_script)
+from pyjsb_highalpha.core.criteria import failing_from
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 from pyjsb_highalpha.core.paths import find_script, resolve_root
 from pyjsb_highalpha.core.progress import STDERR, Progress
@@ -262,7 +263,7 @@ class SweepResult(TableResult):
         (numpy.ndarray, numpy.ndarray)
             Swept values and times to recover, s (NaN where not recovered or failed).
         """
-        rs = [r for r in self.rows if r["variant"] == variant]
+        rs = self._rows(variant)
         x = np.array([r["value"] for r in rs], dtype=float)
         y = np.array([r["time_to_recover_s"] if r["time_to_recover_s"] is not None else np.nan for r in rs])
         return x, y
@@ -310,12 +311,8 @@ class SweepResult(TableResult):
             ``None`` when the largest value recovers.  Isolated failures below
             it are not included: see :meth:`failures`.
         """
-        fail = None
-        for r in reversed([r for r in self._rows(variant) if not r["error"]]):
-            if r["recovered"]:
-                break
-            fail = r["value"]
-        return fail
+        rows = [r for r in self._rows(variant) if not r["error"]]
+        return failing_from([r["value"] for r in rows], [not r["recovered"] for r in rows])
 
     def first_failure(self, variant: str) -> float | None:
         """Deprecated: the name hid isolated failures; use :meth:`failed_from` or :meth:`failures`.

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pyjsb_highalpha.core.criteria import failing_from
 from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.results import TableResult, column
 
@@ -102,13 +103,7 @@ class EnsembleResult(TableResult):
             ``None`` when it recovers in at least half the replicates at the largest value.
         """
         rows = sorted((r for r in self.rows if r["variant"] == variant), key=lambda r: r["value"])
-        start = None
-        for r in rows:
-            if r["n"] and r["fraction_recovered"] < 0.5:
-                start = r["value"] if start is None else start
-            else:
-                start = None
-        return start
+        return failing_from([r["value"] for r in rows], [bool(r["n"]) and r["fraction_recovered"] < 0.5 for r in rows])
 
     def table_md(self) -> str:
         """A Markdown table of the rows (times in s, 1 decimal; ``n/r`` for a quartile not recovered).

@@ -105,10 +105,7 @@ def main(argv=None) -> int:
     try:
         return int(module.command(args) or 0)
     except HighAlphaError as exc:
-        msg = " ".join(str(exc).split())
-        prefix = f"{args.cmd}: "
-        while msg.startswith(prefix):          # never "trim: error: trim: ..."
-            msg = msg[len(prefix):]
+        msg = " ".join(str(exc).split())      # messages never repeat the command: main() adds it
         print(f"pyjsb-highalpha {args.cmd}: error: {msg}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

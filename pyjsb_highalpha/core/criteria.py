@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Held", "first_held", "held_intervals", "time_to_recover"]
+__all__ = ["Held", "first_held", "held_intervals", "time_to_recover", "failing_from"]
 
 _EPS = 1e-9
 
@@ -145,3 +145,32 @@ def time_to_recover(time, in_band, action_s: float, hold_s: float) -> float:
     """
     h = first_held(time, in_band, hold_s, after=action_s)
     return math.nan if h is None else h.start_s - float(action_s)
+
+
+def failing_from(values, failed):
+    """The smallest swept value from which every larger value fails too ("fails from X on").
+
+    Parameters
+    ----------
+    values : sequence of float
+        Swept values, increasing.
+    failed : sequence of bool
+        Whether the case (or most replicates) at each value failed.
+
+    Returns
+    -------
+    float or None
+        The first value of the trailing run of failures; ``None`` when the largest value does not fail.
+        Isolated failures below that run do not count.
+
+    Examples
+    --------
+    >>> failing_from([0.0, 0.03, 0.1, 0.12, 0.15], [False, True, False, True, True])
+    0.12
+    >>> failing_from([0.0, 0.1], [True, False]) is None
+    True
+    """
+    start = None
+    for v, f in zip(values, failed):
+        start = (v if start is None else start) if f else None
+    return start

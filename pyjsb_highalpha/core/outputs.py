@@ -129,10 +129,6 @@ def check_folder(path, what: str = "--out") -> Path:
             raise InputError(f"{what} {p}: {target} is a file, not a folder")
         if not target.is_dir():
             raise InputError(f"{what} {p}: folder {target} does not exist")
-    try:
-        pseudo = target.resolve().parts[:2] in (("/", "proc"), ("/", "sys"))
-    except OSError:
-        pseudo = True
-    if pseudo or not os.access(target, os.W_OK | os.X_OK):
+    if _is_pseudo(target) or not os.access(target, os.W_OK | os.X_OK):
         raise InputError(f"{what} {p}: folder {target} is not writable")
     return p

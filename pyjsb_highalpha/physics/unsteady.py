@@ -254,8 +254,7 @@ class UnsteadyAero(Hook):
             bind(fdm, [ENABLED], who="hook 'unsteady'")
         except UnknownPropertyError as exc:
             raise HookError(str(exc)) from None
-        tgt, tau, dyn, nl = [], [], [], []
-        tgt_nodes, tau_nodes, dyn_nodes = [], [], []
+        tgt_nodes, tau_nodes, dyn_nodes, nl = [], [], [], []
         for ch in chans:
             p = channel_props(ch)
             try:
@@ -265,31 +264,20 @@ class UnsteadyAero(Hook):
             tgt_nodes.append(t_)
             tau_nodes.append(ta_)
             dyn_nodes.append(d_)
-            tgt.append(t_.get_double_value)
-            tau.append(ta_.get_double_value)
-            dyn.append(d_.set_double_value)
             k2 = bind(fdm, [p["k2"]])[0].get_double_value if _has(fdm, p["k2"].name) else None
             k3 = bind(fdm, [p["k3"]])[0].get_double_value if _has(fdm, p["k3"].name) else None
             nl.append((k2, k3))
         self.fdm = fdm
         self.channels = tuple(chans)
         self.state_names = tuple(channel_props(c)["dyn"].name for c in chans)
-        self._get_target = tgt
-        self._get_tau = tau
-        # hot path: node lists read with the unbound getter/setter through map (cheaper than bound calls)
+        # node lists, read and written with the unbound getter/setter through map (cheaper than bound calls)
         self._tgt_nodes, self._tau_nodes, self._dyn_nodes = tgt_nodes, tau_nodes, dyn_nodes
         self._G = type(tgt_nodes[0]).get_double_value
         self._S = type(tgt_nodes[0]).set_double_value
-        self._set_dyn = dyn
         self._nl = nl
-        # hot-path table: (target getter, tau getter, k2 getter, k3 getter); a channel
-        # with k3 but no k2 gets a constant-zero k2 getter so that the nonlinear branch runs
-        self._chan = []
-        for i in range(len(chans)):
-            k2g, k3g = nl[i]
-            if k2g is None and k3g is not None:
-                k2g = _zero
-            self._chan.append((tgt[i], tau[i], k2g, k3g))
+        # hot-path table: (k2 getter, k3 getter) per channel; a channel with k3 but no k2 gets
+        # a constant-zero k2 getter so that the nonlinear branch runs
+        self._chan = [(_zero if k2g is None and k3g is not None else k2g, k3g) for k2g, k3g in nl]
         # alpha range check only when the tables do not cover the whole circle
         self._alpha = None
         if _has(fdm, ALPHA_MIN.name) and _has(fdm, ALPHA_MAX.name):
@@ -330,11 +318,11 @@ class UnsteadyAero(Hook):
         if not (T > 0.0 and T < 1e30):
             raise self._fail(f"{TIME_SCALE.name} not positive", None, T)
         u = [T]
-        for i, (gt, gtau, (k2, k3)) in enumerate(zip(self._get_target, self._get_tau, self._nl)):
-            tau = gtau()
+        G = self._G
+        for i, (tgt, tau, (k2, k3)) in enumerate(zip(map(G, self._tgt_nodes), map(G, self._tau_nodes), self._nl)):
             if not (tau > 0.0 and tau < 1e30):
                 raise self._fail(f"time constant tau of channel {self.channels[i]!r}", i, tau)
-            u += [gt(), tau, k2() if k2 else 0.0, k3() if k3 else 0.0]
+            u += [tgt, tau, k2() if k2 else 0.0, k3() if k3 else 0.0]
         return u
 
     def initial_state(self) -> list[float]:
@@ -404,11 +392,19 @@ class UnsteadyAero(Hook):
         """The error for a bad time scale or time constant (slow path)."""
         if not (T > 0.0 and T < 1e30):
             return self._fail(f"{TIME_SCALE.name} not positive", None, T)
-        for i, g in enumerate(self._get_tau):
-            tau = g()
+        for i, tau in enumerate(self.taus()):
             if not (tau > 0.0 and tau < 1e30):
                 return self._fail(f"time constant tau of channel {self.channels[i]!r}", i, tau)
         return self._fail("rate 1/(tau T) not finite, T", None, T)
+
+    def taus(self) -> list[float]:
+        """The channels' time constants tau now, in cbar/2V units (state order).
+
+        Returns
+        -------
+        list of float
+        """
+        return list(map(self._G, self._tau_nodes))
 
     def _check_alpha(self) -> None:
         a = self._alpha()
@@ -426,9 +422,9 @@ class UnsteadyAero(Hook):
         if self._alpha is not None:
             self._check_alpha()
         T = self._n_scale.get_double_value()
-        self._u0 = [g() for g in self._get_target]
+        self._u0 = list(map(self._G, self._tgt_nodes))
         try:
-            self._lam0 = [1.0 / (g() * T) for g in self._get_tau]
+            self._lam0 = [1.0 / (tau * T) for tau in self.taus()]
         except ZeroDivisionError:
             raise self._culprit(T) from None
         lam = self._lam0
@@ -462,8 +458,7 @@ class UnsteadyAero(Hook):
         new, l1 = [], []
         push_x, push_l = new.append, l1.append
         try:
-            for (gt, gtau, k2g, k3g), a, b, xi, lam0, tau in zip(self._chan, u0, targets, x, l0,
-                                                                  map(G, self._tau_nodes)):
+            for (k2g, k3g), a, b, xi, lam0, tau in zip(self._chan, u0, targets, x, l0, map(G, self._tau_nodes)):
                 lam = 1.0 / (tau * T)
                 if not lam > 0.0:
                     raise ZeroDivisionError

@@ -162,8 +162,6 @@ class Simulation:
         self._nan.set_double_value(math.nan)
         self._nodes = [pm.get_node(n, False) if pm.hasNode(n) else self._nan for n in names]
         self._time = pm.get_node("simulation/sim-time-sec", False)
-        self._alpha = pm.get_node("aero/alpha-deg", False)
-        self._vt = pm.get_node("velocities/vt-fps", False)
         self._rec = Recorder(len(names))
         self._events: list[Event] = []
         self._record()
@@ -216,16 +214,9 @@ class Simulation:
         t = row[0]
         for h in self.hooks:
             h.check(t)
-        self._check(t)
-        for name, v in zip(self.columns, row):
-            if not math.isfinite(v) and self._nodes[self.columns.index(name)] is not self._nan:
+        for name, v, node in zip(self.columns, row, self._nodes):
+            if not math.isfinite(v) and node is not self._nan:
                 raise DivergenceError(f"{self.source}: {name} = {v} at t = {t:.4f} s", where=name, time=t, value=v)
-
-    def _check(self, t):
-        a, v = self._alpha.get_double_value(), self._vt.get_double_value()
-        if not (math.isfinite(a) and math.isfinite(v)):
-            bad, val = ("aero/alpha-deg", a) if not math.isfinite(a) else ("velocities/vt-fps", v)
-            raise DivergenceError(f"{self.source}: {bad} = {val} at t = {t:.4f} s", where=bad, time=t, value=val)
 
     def run(self, until: float | None = None, *, progress: bool = False) -> Result:
         """Run to the script's end (or to ``until`` seconds of simulation time).
@@ -277,7 +268,8 @@ class Simulation:
         flush_at = rec.flush_at
         flush = rec.flush
         ncol = len(self.columns)
-        i_t, i_a, i_v = -ncol, -ncol + 1, -ncol + 6      # time, alpha, airspeed of the last row
+        # time, alpha and airspeed of the last row (standard columns, in RECORDED order)
+        i_t, i_a, i_v = (RECORDED.index(c) - ncol for c in (C.TIME.name, C.ALPHA_DEG.name, C.VT.name))
         isfinite = math.isfinite
         steps = [(h.advance, h.write_outputs, h) for h in hooks]
         checked = [h for h in hooks if not h.checks_itself]

@@ -72,40 +72,5 @@ def __getattr__(name):
     return getattr(import_module(f"{__name__}.{mod}"), name)
 
 
-__all__ = [
-    # target
-    "DEFAULT_HOST",
-    "DEFAULT_PORT",
-    "DEFAULT_TARGET",
-    "DEFAULT_RATE_HZ",
-    "JSBSIM_MAX_RATE_HZ",
-    "parse_target",
-    "check_rate",
-    "check_speed",
-    # packet
-    "FG_NET_FDM_VERSION",
-    "PACKET_SIZE",
-    "FT_TO_M",
-    "FPS_TO_KT",
-    "G0_FPS2",
-    "DEG",
-    "SURFACE_ROLES",
-    "REPLAY_REQUIRED_COLUMNS",
-    "REPLAY_OPTIONAL_COLUMNS",
-    "surface_travels",
-    "surface_columns",
-    "fdm_fields",
-    "check_encoder",
-    "encode_fdm",
-    # live
-    "TEMPLATE",
-    "live_output_directive",
-    "LiveOutput",
-    "attach_live_output",
-    # recording
-    "Recording",
-    "read_recording",
-    # replay
-    "ReplayStats",
-    "replay",
-]
+#: the public API: every re-exported name
+__all__ = list(_LAZY)

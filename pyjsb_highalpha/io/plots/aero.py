@@ -5,19 +5,19 @@ Drawing only: the numbers come from :mod:`pyjsb_highalpha.analysis.aero`
 """
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 from matplotlib.figure import Figure
+
+from pyjsb_highalpha.io.plots.style import save
 
 __all__ = ["plot_cm_alpha", "plot_extension"]
 
 _COEFS = ("CX", "CY", "CZ", "Cl", "Cm", "Cn")
 
 
-def _save(fig, out, dpi):
+def _save(fig, out):
     if out is not None:
-        fig.savefig(Path(out), dpi=dpi)
+        save(fig, out)
     return fig
 
 
@@ -39,7 +39,7 @@ def plot_cm_alpha(table, out=None, *, title=None) -> Figure:
     matplotlib.figure.Figure
         One axes; line ``i`` is the ``i``-th distinct deflection in increasing order.
     """
-    fig = Figure(figsize=(7.5, 5))
+    fig = Figure(figsize=(7.5, 5), dpi=120)
     ax = fig.add_axes((0.11, 0.11, 0.85, 0.80))
     dh = np.asarray(table["elevator-deg"])
     alpha, cm = np.asarray(table["alpha-deg"]), np.asarray(table["Cm"])
@@ -53,7 +53,7 @@ def plot_cm_alpha(table, out=None, *, title=None) -> Figure:
     ax.grid(True, alpha=0.4)
     ax.legend()
     ax.set_title(title or f"Static pitching moment, xcg = {', '.join(f'{x:.2f}' for x in xcgs)} cbar, beta = 0")
-    return _save(fig, out, 120)
+    return _save(fig, out)
 
 
 def plot_extension(sweep, out=None) -> Figure:
@@ -72,7 +72,7 @@ def plot_extension(sweep, out=None) -> Figure:
         3 x 4 axes: for each coefficient, against alpha (one line per beta) and
         against beta (one line per alpha); the source data's range shaded.
     """
-    fig = Figure(figsize=(15, 9.5))
+    fig = Figure(figsize=(15, 9.5), dpi=90)
     axes = fig.subplots(3, 4)
     fig.subplots_adjust(left=0.05, right=0.985, bottom=0.06, top=0.93, wspace=0.28, hspace=0.33)
     alpha, beta = sweep["alpha"], sweep["beta"]
@@ -101,4 +101,4 @@ def plot_extension(sweep, out=None) -> Figure:
     axes[0, 1].legend(fontsize=8)
     fig.suptitle(f"{sweep.get('aircraft', '')}: static coefficients over the whole attitude range (surfaces, "
                  f"rates zero; xcg {sweep.get('xcg', float('nan')):.2f}; shaded = range of the source data)")
-    return _save(fig, out, 90)
+    return _save(fig, out)

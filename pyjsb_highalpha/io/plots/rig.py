@@ -18,7 +18,6 @@ can be read back from ``fig.axes[i].lines[j].get_xdata()/get_ydata()``.
 """
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Mapping
 
 import numpy as np
@@ -46,9 +45,9 @@ def _figure(n_cols: int, n_rows: int = 1, *, height_in: float | None = None):
 
 def _write(fig, out):
     if out is not None:
-        from pyjsb_highalpha.core.outputs import plot_path
+        from pyjsb_highalpha.io.plots.style import save
 
-        fig.savefig(plot_path(Path(out), what="out"))
+        save(fig, out)
     return fig
 
 
