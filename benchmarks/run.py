@@ -84,7 +84,7 @@ CRUISE_IC = {"ic/h-sl-ft": 15000.0, "ic/vt-fps": 500.0, "ic/gamma-deg": 0.0, "ic
 FLIGHTS = {"cruise": ("benchmark_60s", 60.0), "cobra": ("cobra", 15.0), "flat-spin": ("flat_spin", 90.0)}
 
 #: benchmark groups selectable with ``--only``, in running order
-GROUPS = ("stock", "cruise", "cobra", "flat-spin", "columns", "memory", "process")
+GROUPS = ("stock", "cruise", "cobra", "flat-spin", "floor", "columns", "memory", "process")
 
 #: targets of issue 15 (key -> (description, comparison, threshold))
 TARGETS = {
@@ -544,6 +544,172 @@ def group_flight(name: str, rounds: int, end_s: float | None = None, script: str
             "hooks": {name: frame_profile(script, end_s, max(1, min(3, rounds)))}}
 
 
+# ---------------------------------------------------------------------------
+# the floor of any per-frame Python hook: replayed states
+# ---------------------------------------------------------------------------
+def hook_states(script: str, end_s: float) -> list[tuple]:
+    """The states every hook publishes after each frame of one all-hooks run (untimed reference).
+
+    Parameters
+    ----------
+    script : str
+        Script name.
+    end_s : float
+        End of the run, s.
+
+    Returns
+    -------
+    list of tuple
+        Per hook (runner order), one tuple of states per frame after the warm frames; a frame
+        whose states equal the previous frame's holds the *same* tuple object (the replay then
+        writes nothing, as an idle hook does).
+    """
+    sim = Simulation.from_script(script, dt=DT)
+    sim.run(until=WARM_FRAMES * DT)
+    per_hook = []
+    for h in sim.hooks:
+        seq = []
+        write = h.write_outputs
+
+        def logged(x, write=write, seq=seq):
+            t = tuple(x)
+            seq.append(seq[-1] if seq and seq[-1] == t else t)
+            return write(x)
+        h.write_outputs = logged
+        per_hook.append(seq)
+    res = sim.run(until=end_s)
+    if res.status != "completed":
+        raise BenchmarkError(f"reference run of {script}: {res.status} {res.error}")
+    return per_hook
+
+
+def _input_nodes(fdm, hook) -> tuple[list, list]:
+    """The nodes a Python integrator of ``hook`` must read each frame: (all inputs, targets only).
+
+    For the unsteady hook: the time scale and every channel's target, tau and declared gains
+    (the reads of ``UnsteadyAero.advance``; while idle it reads the targets only).  Other hooks:
+    none known (their replay only writes).
+    """
+    from pyjsb_highalpha.physics.unsteady import TIME_SCALE, UnsteadyAero, channel_props
+
+    if not isinstance(hook, UnsteadyAero):
+        return [], []
+    pm = fdm.get_property_manager()
+    props = [channel_props(ch) for ch in hook.channels]
+    targets = [pm.get_node(p["target"].name, False) for p in props]
+    names = [TIME_SCALE.name] + [p["target"].name for p in props] + [p["tau"].name for p in props]
+    names += [p[k].name for p in props for k in ("k2", "k3") if pm.hasNode(p[k].name)]
+    return [pm.get_node(n, False) for n in names], targets
+
+
+def _state_writer(fdm, hook) -> Callable:
+    """A function publishing ``hook``'s states: the unsteady hook's five writes without its idle logic
+    (the replay decides itself when to skip), any other hook's own ``write_outputs``."""
+    from pyjsb_highalpha.physics.unsteady import UnsteadyAero
+
+    if not isinstance(hook, UnsteadyAero):
+        return hook.write_outputs
+    pm = fdm.get_property_manager()
+    nodes = [pm.get_node(n, False) for n in hook.state_names]
+    put = type(nodes[0]).set_double_value
+
+    def write(x):
+        for _ in map(put, nodes, x):
+            pass
+    return write
+
+
+def replayed(script: str, end_s: float, reads: bool = True, label: str | None = None) -> Config:
+    """The runner with every hook's integration replaced by its recorded states (the floor of a Python hook).
+
+    Each frame the replaying hook reads the inputs a Python integrator must read (``reads``:
+    all of them, the targets only while the states stay at zero, as the idle unsteady hook
+    does) and publishes the next recorded states (the hook's own ``write_outputs``, skipped when
+    they did not change).  The airframe flies exactly the all-hooks trajectory (the replay
+    checks its last recorded row against the reference run, bit for bit), so the paired ratio
+    against the bare loop is the least any per-frame Python hook can cost with the runner's
+    recording: zero arithmetic.
+
+    Parameters
+    ----------
+    script : str
+        Script name.
+    end_s : float
+        End of the timed run, s.
+    reads : bool
+        Read the integrator's inputs (else: write only, the absolute floor).
+    label : str, optional
+        Name in the tables.
+
+    Returns
+    -------
+    Config
+    """
+    frames = round(end_s / DT) - WARM_FRAMES
+    cache: dict = {}
+
+    def prepare():
+        if "states" not in cache:
+            cache["states"] = hook_states(script, end_s)
+            ref = Simulation.from_script(script, dt=DT)
+            cache["last"] = ref.run(until=end_s).data[-1].copy()
+        sim = Simulation.from_script(script, dt=DT)
+        sim.run(until=WARM_FRAMES * DT)
+        for h, seq in zip(sim.hooks, cache["states"]):
+            nodes, targets = _input_nodes(sim.fdm, h) if reads else ([], [])
+            get = type(nodes[0]).get_double_value if nodes else None
+            it = iter(seq)
+            write = _state_writer(sim.fdm, h)
+            zero = tuple([0.0] * len(seq[0])) if seq else ()
+            last = [None]
+
+            def advance(dt, h=h, it=it, nodes=nodes, targets=targets, get=get, zero=zero):
+                x = next(it)
+                if get is not None:
+                    for _ in map(get, targets if x == zero and x is h.x else nodes):
+                        pass
+                h.x = x
+
+            def publish(x, write=write, last=last):
+                if x is not last[0]:
+                    last[0] = x
+                    write(x)
+            h.advance, h.write_outputs = advance, publish
+
+        def timed():
+            res = sim.run(until=end_s)
+            if res.status != "completed":
+                raise BenchmarkError(f"replay of {script}: {res.status} {res.error}")
+            if not np.array_equal(res.data[-1], cache["last"], equal_nan=True):
+                raise BenchmarkError(f"replay of {script}: the last row differs from the all-hooks run's")
+        return timed
+    what = "replayed states, inputs read" if reads else "replayed states, writes only"
+    return Config(label or f"runner, {what}, {script}", prepare, frames)
+
+
+def group_floor(rounds: int) -> dict:
+    """The floor of a per-frame Python hook on the Cobra and the flat spin: replayed states against bare.
+
+    Parameters
+    ----------
+    rounds : int
+        Pairs per comparison.
+
+    Returns
+    -------
+    dict
+        ``comparisons``: ``NAME-floor`` (inputs read, states written) and ``NAME-floor-w``
+        (states written only) against the bare loop, for NAME in cobra, flat-spin.
+    """
+    out = {}
+    for name in ("cobra", "flat-spin"):
+        script, end_s = FLIGHTS[name]
+        bare = bare_script(script, end_s)
+        out[f"{name}-floor"] = compare(bare, replayed(script, end_s, True), rounds)
+        out[f"{name}-floor-w"] = compare(bare, replayed(script, end_s, False), rounds)
+    return {"comparisons": out}
+
+
 def extra_columns(script: str, skip: Sequence[str], n: int = 30) -> list[str]:
     """``n`` readable properties of the model flown by ``script`` that are not in ``skip`` (for the column cost).
 
@@ -833,6 +999,8 @@ def run(only: Sequence[str] = GROUPS, rounds: int = 9, quick: bool = False, log=
             part = group_stock(rounds)
         elif g in FLIGHTS:
             part = group_flight(g, rounds)
+        elif g == "floor":
+            part = group_floor(rounds)
         elif g == "columns":
             part = group_columns(rounds)
         elif g == "memory":

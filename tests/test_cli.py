@@ -240,3 +240,27 @@ def test_help_is_quick_and_imports_no_subcommand():
             " 'jsbsim', 'numpy', 'matplotlib'))]\nprint(bad)")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.stdout.strip().splitlines()[-1] == "[]"
+
+
+def test_batch_commands_share_one_executor_flag_set():
+    """``sweep`` and ``basins`` name executors the same way: ``--workers N`` | ``--dask ...``, exclusive."""
+    import argparse
+
+    from pyjsb_highalpha.cli import _build_parser
+
+    seen = {}
+    for cmd in ("sweep", "basins"):
+        parser, _ = _build_parser(cmd)
+        sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction)).choices[cmd]
+        acts = {s: a for a in sub._actions for s in a.option_strings}
+        seen[cmd] = [(acts[f].dest, acts[f].type, acts[f].metavar, acts[f].help, acts[f].default)
+                     for f in ("--workers", "--dask")]
+        group = next(g for g in sub._mutually_exclusive_groups if acts["--workers"] in g._group_actions)
+        assert acts["--dask"] in group._group_actions
+        assert ("--executor" in acts) == (cmd == "basins")           # basins' old spelling, hidden
+        if cmd == "basins":
+            assert acts["--executor"].help == argparse.SUPPRESS and acts["--executor"] in group._group_actions
+    assert seen["sweep"] == seen["basins"] == [
+        ("workers", int, "N", "run on N local worker processes", None),
+        ("dask", None, "local[:N]|tcp://HOST:PORT",
+         "run on dask.distributed: a LocalCluster of N processes, or a running scheduler", None)]

@@ -10,9 +10,12 @@ row per cell) and ``DIR/basins.png``.  Guide: docs/basins.md.
 
 Examples (README)::
 
-    pyjsb-highalpha basins basins_deep_stall --out ds-basins/ --executor local:2
-    pyjsb-highalpha basins my_slice.toml --out runs/ --executor dask:4 --resume
+    pyjsb-highalpha basins basins_deep_stall --out ds-basins/ --workers 2
+    pyjsb-highalpha basins my_slice.toml --out runs/ --dask local:4 --resume
     pyjsb-highalpha basins --list
+
+The executor flags are those of ``sweep`` (:func:`pyjsb_highalpha.cli.common.add_executor`);
+the old ``--executor serial|local[:N]|dask[:N]|tcp://HOST:PORT`` still works, deprecated.
 """
 from __future__ import annotations
 
@@ -35,9 +38,7 @@ def add_arguments(parser) -> None:
                         help="basin spec file, or the name of a built-in slice (--list)")
     parser.add_argument("--out", type=Path, metavar="DIR",
                         help="results folder (default: ./basins-<map name>)")
-    parser.add_argument("--executor", default="serial", metavar="serial|local[:N]|dask[:N]|tcp://HOST:PORT",
-                        help="where the cases run: this process, N local processes, a Dask LocalCluster of N "
-                             "workers, or a running Dask scheduler")
+    common.add_executor(parser, deprecated_executor=True)
     parser.add_argument("--resume", action="store_true", help="fly only the cases without a record in --out")
     parser.add_argument("--plot", type=Path, metavar="FILE", help="image of the map (default: DIR/basins.png)")
     parser.add_argument("--list", action="store_true", help="list the built-in basin slices and exit")
@@ -56,7 +57,7 @@ def command(args) -> int:
     int
         0 (failed cases are recorded, labelled ``failed`` and counted in the summary).
     """
-    from pyjsb_highalpha.batch.basins import builtin_basins, load_basin, parse_executor, run_basin
+    from pyjsb_highalpha.batch.basins import builtin_basins, load_basin, run_basin
     from pyjsb_highalpha.core.errors import InputError
 
     if args.list:
@@ -69,7 +70,7 @@ def command(args) -> int:
         raise InputError("give a basin spec SPEC.toml (or --list)")
     spec = load_basin(args.spec)
     out = common.out_folder(args.out if args.out is not None else Path(f"basins-{spec.name}"))
-    executor = parse_executor(args.executor)
+    executor = common.executor(args)
     from pyjsb_highalpha.io.plots.style import checked_image_path
 
     image = checked_image_path(args.plot if args.plot is not None else Path(out) / "basins.png", "--plot") \

@@ -1,8 +1,10 @@
 """Arguments shared by the sub-commands: one spelling, one meaning, one default.
 
 Every sub-command builds its parser from these helpers, so ``--set``,
-``--out``, ``--plot``, ``--root``, ``--h-ft``, ``--xcg`` and the FlightGear
-options read the same everywhere.  Renamed flags keep their old spelling as a
+``--out``, ``--plot``, ``--root``, ``--h-ft``, ``--xcg``, the FlightGear
+options and the executor flags of the batch commands (``--workers N`` |
+``--dask local[:N]|tcp://HOST:PORT``, :func:`add_executor`) read the same
+everywhere.  Renamed flags keep their old spelling as a
 deprecated alias (:func:`add_deprecated_alias`), which still works and says
 what to use instead.
 """
@@ -12,8 +14,8 @@ import argparse
 import sys
 from pathlib import Path
 
-__all__ = ["Formatter", "add_set", "add_out", "add_plot", "add_root", "add_aircraft", "add_deprecated_alias",
-           "settings", "root", "out_path", "out_folder", "plot_path"]
+__all__ = ["Formatter", "add_set", "add_out", "add_plot", "add_root", "add_aircraft", "add_executor",
+           "add_deprecated_alias", "settings", "root", "executor", "out_path", "out_folder", "plot_path"]
 
 
 class Formatter(argparse.ArgumentDefaultsHelpFormatter):
@@ -90,24 +92,81 @@ def add_aircraft(p, *, default="f16ha") -> None:
         p.add_argument("aircraft", nargs="?", default=default, help="aircraft name under ROOT/aircraft")
 
 
+def add_executor(p, *, deprecated_executor: bool = False):
+    """Where a batch of cases runs: ``--workers N`` | ``--dask local[:N]|tcp://HOST:PORT`` (neither: this process).
+
+    The one executor vocabulary of the batch commands (``sweep``, ``basins``);
+    :func:`executor` turns the parsed flags into the executor.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+    deprecated_executor : bool
+        Also accept ``basins``' old ``--executor serial|local[:N]|dask[:N]|tcp://HOST:PORT``
+        (hidden from ``--help``; warns with its replacement; exclusive with
+        ``--workers`` / ``--dask``).  ``serial`` is neither flag,
+        ``local[:N]`` is ``--workers N`` (N default: one per core),
+        ``dask[:N]`` is ``--dask local[:N]``, ``tcp://...`` is ``--dask tcp://...``
+        (:func:`pyjsb_highalpha.batch.basins.executor_flags`).
+
+    Returns
+    -------
+    argparse._MutuallyExclusiveGroup
+        The group of the flags.
+    """
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, metavar="N", help="run on N local worker processes")
+    where.add_argument("--dask", metavar="local[:N]|tcp://HOST:PORT",
+                       help="run on dask.distributed: a LocalCluster of N processes, or a running scheduler")
+    if deprecated_executor:
+        add_deprecated_alias(where, "--executor", _executor_replacement, "executor",
+                             metavar="serial|local[:N]|dask[:N]|tcp://HOST:PORT")
+    return where
+
+
+def _executor_replacement(text) -> str:
+    """The new flags meaning ``--executor TEXT`` (raises InputError for a text of no meaning)."""
+    from pyjsb_highalpha.batch.basins import executor_flags
+
+    workers, dask = executor_flags(text)
+    if workers is not None:
+        return f"--workers {workers}"
+    if dask is not None:
+        return f"--dask {dask}"
+    return "neither --workers nor --dask (serial is the default)"
+
+
 class _Deprecated(argparse.Action):
     def __init__(self, option_strings, dest, new=None, **kw):
         self.new = new
         super().__init__(option_strings, dest, **kw)
 
     def __call__(self, parser, namespace, values, option_string=None):
-        print(f"{parser.prog}: warning: {option_string} is deprecated, use {self.new}", file=sys.stderr)
+        new = self.new
+        if callable(new):
+            from pyjsb_highalpha.core.errors import HighAlphaError
+
+            try:
+                new = new(values)
+            except HighAlphaError:          # a value of no meaning: kept as given, the command reports it
+                setattr(namespace, self.dest, values)
+                return
+        print(f"{parser.prog}: warning: {option_string} is deprecated, use {new}", file=sys.stderr)
         setattr(namespace, self.dest, values)
 
 
-def add_deprecated_alias(p, old: str, new: str, dest: str, **kw) -> None:
+def add_deprecated_alias(p, old: str, new, dest: str, **kw) -> None:
     """Accept ``old`` as a deprecated spelling of ``new`` (same ``dest``), hidden from ``--help``.
 
     Parameters
     ----------
     p : argparse.ArgumentParser
-    old, new : str
-        Old and new option strings.
+    old : str
+        Old option string.
+    new : str or callable
+        New option string; or ``new(value) -> str``, the replacement of one
+        value (shown in the warning; when it raises a ``HighAlphaError`` the
+        value is stored without a warning and the command reports the error).
     dest : str
         Destination attribute shared with ``new``.
     **kw
@@ -147,6 +206,40 @@ def root(args):
     from pyjsb_highalpha.core.paths import resolve_root
 
     return resolve_root(getattr(args, "root", None))
+
+
+def executor(args):
+    """The executor named by ``args``' :func:`add_executor` flags (serial when none is given).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``workers``, ``dask``, optionally the deprecated ``executor`` text and
+        ``timeout_s`` (scheduler connection timeout, s; default 10 s).
+
+    Returns
+    -------
+    pyjsb_highalpha.batch.executors.Executor
+        Not started yet.
+
+    Raises
+    ------
+    InputError
+        A flag of no meaning, or ``--executor`` together with ``--workers`` / ``--dask``.
+    """
+    from pyjsb_highalpha.batch.executors import make_executor
+    from pyjsb_highalpha.core.errors import InputError
+
+    workers, dask = getattr(args, "workers", None), getattr(args, "dask", None)
+    old = getattr(args, "executor", None)
+    if old is not None:
+        if workers is not None or dask is not None:
+            raise InputError(f"--executor {old} (deprecated) and --{'workers' if workers is not None else 'dask'}: "
+                             "give --workers or --dask only")
+        from pyjsb_highalpha.batch.basins import executor_flags
+
+        workers, dask = executor_flags(old)
+    return make_executor(workers, dask, timeout_s=getattr(args, "timeout_s", 10.0))
 
 
 def out_path(path, what="--out", suffixes=(".csv",)):

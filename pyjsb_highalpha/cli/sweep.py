@@ -31,10 +31,7 @@ def add_arguments(parser) -> None:
     """
     parser.add_argument("spec", nargs="?", metavar="SPEC.toml",
                         help="study file, or the name of a built-in study (--list)")
-    where = parser.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=int, metavar="N", help="run on N local worker processes")
-    where.add_argument("--dask", metavar="local[:N]|tcp://HOST:PORT",
-                       help="run on dask.distributed: a LocalCluster of N processes, or a running scheduler")
+    common.add_executor(parser)
     parser.add_argument("--out", type=Path, metavar="DIR",
                         help="results folder (default: ./sweep-<study name>)")
     parser.add_argument("--resume", action="store_true", help="run only the cases without a record in --out")
@@ -56,7 +53,6 @@ def command(args) -> int:
     int
         0 (failed cases are recorded and counted in the summary).
     """
-    from pyjsb_highalpha.batch.executors import make_executor
     from pyjsb_highalpha.batch.spec import builtin_studies, load_study
     from pyjsb_highalpha.batch.run import run_study
     from pyjsb_highalpha.core.errors import InputError
@@ -72,7 +68,7 @@ def command(args) -> int:
     out = common.out_folder(args.out if args.out is not None else Path(f"sweep-{study.name}"))
     if args.timeout_s <= 0:
         raise InputError(f"--timeout-s {args.timeout_s:g}: must be positive")
-    executor = make_executor(args.workers, args.dask, timeout_s=args.timeout_s)
+    executor = common.executor(args)
     res = run_study(study, executor=executor, out=out, resume=args.resume)
     print(res.summary())
     return 0
