@@ -213,229 +213,10 @@ def continue_fold(f2, point, p2_0, p2_span, *, step=None, max_points=300, min_st
     InputError
         ``point`` not a fold, no null vector, malformed arguments.
     """
-    x0, p10 = _check_point(point, "fold")
-    n = x0.size
-    names = state_labels(n, state_names)
-    lo2, hi2, width, dp2 = _span2(p2_span, corner_step)
-    calls = [0]
-
-    def f2c(x, p1, p2):
-        calls[0] += 1
-        return np.asarray(f2(x, p1, p2), float)
-
-    sx = np.maximum(np.abs(x0), 1.0) if scale is None else np.broadcast_to(np.asarray(scale, float), (n,))
-    rows = []                  # (p1, p2, x, at_corner) of the whole curve
-    sps = []
-    notes = []
-    status = ""
-    x_s, p1_s, p2_s, dirn = x0, p10, float(p2_0), 1.0 if direction >= 0 else -1.0
-    for piece in range(max(1, int(max_corners)) * 2 + 1):
-        try:
-            J = fd_jacobian(lambda x, p: f2c(x, p1_s, p2_s), x_s, 0.0)
-        except EvaluationError as exc:
-            status = exc.status(p2_name)
-            break
-        v0 = np.linalg.svd(J)[2][-1]
-        c = v0 / (v0 @ v0)
-
-        def G(u, p2, c=c):
-            x, v, p1 = u[:n], u[n:2 * n], float(u[-1])
-            return np.concatenate([f2c(x, p1, p2), _dirder(f2c, x, v, p1, p2), [c @ v - 1.0]])
-
-        stall = _StallGuard(progress, width, len(rows))
-        sc = np.concatenate([sx, np.ones(n), [float(p1_scale)]])
-        bb = None if bounds is None else list(bounds) + [None] * (n + 1)
-        span = (lo2, hi2)
-        if not (lo2 <= p2_s <= hi2):
-            break
-        br = continue_equilibria(G, np.concatenate([x_s, v0, [p1_s]]), p2_s, span, step=step,
-                                 max_points=max(2, max_points - len(rows)), min_step=min_step, max_step=max_step,
-                                 tol=tol, max_newton=max_newton, direction=dirn, bounds=bb, detect=("fold",),
-                                 scale=sc, p_scale=p2_scale, scheme="central", parameter_name=p2_name,
-                                 progress=stall)
-        off = len(rows)
-        keep = len(br)
-        if stall.stalled:                   # drop the creeping points (central differences straddle the corner)
-            keep = max(2, len(br) - stall.window)
-            while keep > 2 and _straddles(f2c, br.x[keep - 1], n, float(br.p[keep - 1])):
-                keep -= 1
-        for k in range(keep):
-            rows.append((float(br.x[k, -1]), float(br.p[k]), br.x[k, :n].copy(), False))
-        for sp in br.special_points:
-            if sp.index >= keep - 1:
-                continue
-            sps.append(SpecialPoint(kind="turning_point", p=sp.p, x=sp.x[:n].copy(), index=sp.index + off,
-                                    note=f"turning point in {p2_name} at {p1_name} = {sp.x[-1]:.10g}",
-                                    tangent=sp.tangent))
-        status = br.status
-        if status.startswith("f failed at p="):
-            status = f"f failed at {p2_name}=" + status[len("f failed at p="):]
-        ended = status.startswith(("reached", "left bounds", "f failed")) or len(rows) >= max_points
-        if stall.stalled:
-            status = f"stalled at {p2_name}={br.p[-1]:.10g}"
-        if ended and not stall.stalled:
-            break
-        if piece >= 2 * int(max_corners) or keep < 2:
-            break
-        # the extended system has no solution beyond here: a table corner?  Follow the fold in slices.
-        k = keep - 1
-        dirn = 1.0 if br.p[k] >= br.p[k - 1] else -1.0
-        xL, vL, p1L = br.x[k, :n], br.x[k, n:2 * n], float(br.x[k, -1])
-        sl, exit_pt, why = _fold_slices(f2c, xL, vL, p1L, float(br.p[k]), dirn, lo2, hi2, dp2, sx,
-                                        max_points - len(rows))
-        if not sl and exit_pt is None:
-            status = f"{status}; no corner fold found beyond it ({why})"
-            break
-        if not sl:
-            notes.append(f"stepped over between {p2_name} = {br.p[keep - 1]:.6g} and {exit_pt[2]:.6g}")
-        for r in sl:
-            rows.append(r + (True,))
-            if progress is not None:
-                progress(len(rows), r[1])
-        if sl:
-            notes.append(f"{p2_name} in [{min(sl[0][1], sl[-1][1]):.6g}, {max(sl[0][1], sl[-1][1]):.6g}]")
-        if exit_pt is None:
-            status = why
-            break
-        x_s, p1_s, p2_s = exit_pt
-    if notes:
-        status = f"{status}; table corner (fold followed by one-parameter slices): " + ", ".join(notes)
-    P1 = np.array([r[0] for r in rows])
-    P2 = np.array([r[1] for r in rows])
-    X = np.array([r[2] for r in rows]).reshape(len(rows), n)
-    return BifurcationCurve(p1=P1, p2=P2, x=X, kind="fold", status=status, omega=np.full(len(rows), np.nan),
-                            special_points=sps, state_names=names, p1_name=p1_name, p2_name=p2_name,
-                            n_f_calls=calls[0], at_corner=np.array([r[3] for r in rows], dtype=bool))
-
-
-def _straddles(f2, u, n, p2):
-    """True when a corner of f2 lies within twice the directional-difference step of the fold point u."""
-    x, v, p1 = u[:n], u[n:2 * n], float(u[-1])
-    h = 2.0 * REL_CENTRAL * max(1.0, float(np.max(np.abs(x)))) / max(float(np.max(np.abs(v))), 1e-300)
-    f0 = f2(x, p1, p2)
-    for j in range(n):
-        D = []
-        for hh in (h, h / 2):                # smooth: D(h) = h f'' + O(h^3), linear in h; a corner breaks it
-            e = np.zeros(n)
-            e[j] = hh
-            D.append((f2(x + e, p1, p2) - 2 * f0 + f2(x - e, p1, p2)) / hh)
-        lim = 1e-8 * (1.0 + np.abs(f0).max())
-        if np.any(np.abs(D[0] - 2 * D[1]) > 0.05 * np.abs(D[0]) + lim):
-            return True
-    return False
-
-
-class _Stalled(EvaluationError):
-    """Raised from the progress hook to stop a smooth piece that creeps against a corner."""
-
-
-class _StallGuard:
-    """progress hook of a smooth piece: forwards to the user's, and stops the piece when the last
-    ``window`` points advanced ``p2`` by less than ``1e-6`` of the span (the extended system has no
-    solution beyond a table corner: the corrector creeps against it)."""
-
-    def __init__(self, user, width, offset, window=12):
-        self.user, self.width, self.offset, self.window = user, width, offset, window
-        self.hist = []
-        self.stalled = False
-
-    def __call__(self, k, p2):
-        if self.user is not None:
-            self.user(self.offset + k, p2)
-        self.hist.append(p2)
-        if len(self.hist) > self.window and abs(self.hist[-1] - self.hist[-1 - self.window]) < 1e-6 * self.width:
-            self.stalled = True
-            raise _Stalled(p2, RuntimeError("the fold curve creeps against a table corner"))
-
-
-def _fold_slices(f2, x, v, p1, p2, dirn, lo2, hi2, dp2, sx, max_rows, max_slices=2000):
-    """Follow a fold sitting on a table corner in steps ``dp2`` of p2.
-
-    At each p2 the equilibria near the fold are parametrised by ``sigma = c . (x - x_prev)`` (``c`` the
-    unit null vector where the smooth curve stopped, scaled): ``p1(sigma)`` solves ``f2 = 0`` with that
-    constraint (a regular system, Newton), and the fold is the extremum of ``p1(sigma)`` -- a kink on a
-    corner -- found by bounded Brent.  The slices stop at the first *smooth* fold (no kink in the
-    one-sided Jacobians at the extremum) after the corner; returns (rows, (x, p1, p2) of that smooth
-    fold or None, reason).
-    """
-    from scipy.optimize import minimize_scalar
-
-    n = x.size
-    c = v / sx
-    c = c / np.linalg.norm(c)
-    cx = c / sx                              # constraint on unscaled x: c . ((x - x_ref) / sx) = sigma
-    rows = []
-    seen_corner = False
-
-    def solve(sig, xg, p1g, xref, p2v):
-        u = np.append(xg, p1g)
-        for _ in range(30):
-            F = np.append(f2(u[:n], u[-1], p2v), cx @ (u[:n] - xref) - sig)
-            h = 1e-7 * np.append(np.maximum(np.abs(u[:n]), sx), max(abs(u[-1]), 1.0))
-            Jm = np.empty((n + 1, n + 1))
-            for j in range(n + 1):
-                e = np.zeros(n + 1)
-                e[j] = h[j]
-                Jm[:, j] = (np.append(f2(u[:n] + e[:n], u[-1] + e[-1], p2v), cx @ (u[:n] + e[:n] - xref) - sig)
-                            - F) / h[j]
-            try:
-                du = np.linalg.solve(Jm, F)
-            except np.linalg.LinAlgError:
-                return None
-            u = u - du
-            if not np.all(np.isfinite(u)):
-                return None
-            if np.max(np.abs(du) / np.append(sx, max(abs(u[-1]), 1.0))) < 1e-12:
-                return u
-        return None
-
-    why = "max_points"
-    for k in range(1, min(max_slices, max(max_rows, 0)) + 1):
-        p2n = p2 + dirn * dp2
-        last = False
-        if p2n > hi2 or p2n < lo2:
-            p2n, last = (hi2 if p2n > hi2 else lo2), True
-        cache = {}
-
-        def p1_of(sig, xref=x, p1g=p1, p2v=p2n):
-            if sig not in cache:
-                u = solve(sig, xref + sig * c * sx, p1g, xref, p2v)
-                cache[sig] = u
-            u = cache[sig]
-            return None if u is None else float(u[-1])
-
-        D = 0.02
-        vals = None
-        for _ in range(6):
-            a, m, b = p1_of(-D), p1_of(0.0), p1_of(D)
-            if None in (a, m, b):
-                D *= 0.5
-                continue
-            if m >= max(a, b) or m <= min(a, b):
-                vals = (a, m, b)
-                break
-            D *= 2.0
-        if vals is None:
-            why = f"fold lost in the slice at p2={p2n:.10g}"
-            break
-        sgn = -1.0 if vals[1] >= max(vals[0], vals[2]) else 1.0      # maximise p1 -> minimise -p1
-        res = minimize_scalar(lambda sg: sgn * (p1_of(sg) if p1_of(sg) is not None else -sgn * 1e300),
-                              bounds=(-D, D), method="bounded", options={"xatol": 1e-11 * D, "maxiter": 200})
-        u = cache.get(res.x)
-        if u is None:
-            why = f"fold lost in the slice at p2={p2n:.10g}"
-            break
-        xs, p1s = u[:n], float(u[-1])
-        r = fd_jacobian(lambda xx, pp: f2(xx, p1s, p2n), xs, 0.0, scheme="one-sided-both")
-        if not r.kink and (seen_corner or not rows):
-            return rows, (xs, p1s, p2n), "left the corner"
-        seen_corner = seen_corner or r.kink
-        rows.append((p1s, p2n, xs.copy()))
-        x, p1, p2 = xs, p1s, p2n
-        if last:
-            why = f"reached p2 {'max' if dirn > 0 else 'min'}"
-            return rows, None, why
-    return rows, None, why
+    return _Fold(f2, point, state_names, p2_span, corner_step, scale, bounds, p1_scale).run(
+        p2_0, None, step=step, max_points=max_points, min_step=min_step, max_step=max_step, tol=tol,
+        max_newton=max_newton, direction=direction, p1_name=p1_name, p2_name=p2_name, p2_scale=p2_scale,
+        progress=progress, max_corners=max_corners)
 
 
 def continue_hopf(f2, point, p2_0, p2_span, *, step=None, max_points=300, min_step=None, max_step=None, tol=1e-9,
@@ -508,35 +289,178 @@ def continue_hopf(f2, point, p2_0, p2_span, *, step=None, max_points=300, min_st
     InputError
         ``point`` not a Hopf point, malformed arguments.
     """
-    x0, p10 = _check_point(point, "hopf")
-    n = x0.size
-    names = state_labels(n, state_names)
-    lo2, hi2, width, dp2 = _span2(p2_span, corner_step)
-    calls = [0]
+    return _Hopf(f2, point, state_names, p2_span, corner_step, scale, bounds, p1_scale, omega_min=omega_min).run(
+        p2_0, point.omega, step=step, max_points=max_points, min_step=min_step, max_step=max_step, tol=tol,
+        max_newton=max_newton, direction=direction, p1_name=p1_name, p2_name=p2_name, p2_scale=p2_scale,
+        progress=progress, max_corners=max_corners)
 
-    def f2c(x, p1, p2):
-        calls[0] += 1
-        return np.asarray(f2(x, p1, p2), float)
 
-    sx = np.maximum(np.abs(x0), 1.0) if scale is None else np.broadcast_to(np.asarray(scale, float), (n,))
-    rows, sps, notes = [], [], []
-    status = ""
-    om_min = None
-    x_s, p1_s, p2_s, om_s = x0, p10, float(p2_0), point.omega
-    dirn = 1.0 if direction >= 0 else -1.0
-    for piece in range(max(1, int(max_corners)) * 2 + 1):
-        try:
-            J = fd_jacobian(lambda x, p: f2c(x, p1_s, p2_s), x_s, 0.0)
-        except EvaluationError as exc:
-            status = exc.status(p2_name)
-            break
+class _Follower:
+    """The loop :func:`continue_fold` and :func:`continue_hopf` share: follow a special point in ``p2``.
+
+    Each piece continues in ``p2`` the extended system of the kind, ``system(J, x, p1, p2, omega,
+    piece, p2_name) -> (G, u0, scale, bounds)`` (or the status to stop with; None: as it is); where
+    a piece stops short (a table corner: the corrector creeps or diverges) the point is followed by
+    one-parameter slices, ``slices(piece_branch, i, dirn, max_rows) -> (rows, exit start or None,
+    reason)``, until it leaves the corner, and the next piece starts there.  Rows of the curve are
+    ``(p1, p2, x, omega, at_corner)`` (``omega`` NaN for folds).  ``kind``: the SpecialPoint's;
+    ``label``: its name in the status; ``stall_at_last``: a stalled piece's status names its last
+    (creeping) point, else its last kept one.
+    """
+
+    kind = label = ""
+    stall_at_last = True
+
+    def __init__(self, f2, point, state_names, p2_span, corner_step, scale, bounds, p1_scale):
+        self.x0, self.p10 = _check_point(point, self.kind)
+        self.n = n = self.x0.size
+        self.names = state_labels(n, state_names)
+        self.lo2, self.hi2, self.width, self.dp2 = _span2(p2_span, corner_step)
+        self.sx = np.maximum(np.abs(self.x0), 1.0) if scale is None else np.broadcast_to(np.asarray(scale, float), (n,))
+        self.f2, self.calls, self.bounds, self.p1_scale = f2, 0, bounds, p1_scale
+
+    def f2c(self, x, p1, p2):
+        """``f2``, counted."""
+        self.calls += 1
+        return np.asarray(self.f2(x, p1, p2), float)
+
+    def run(self, p2_0, omega, *, step, max_points, min_step, max_step, tol, max_newton, direction, p1_name, p2_name,
+            p2_scale, progress, max_corners) -> BifurcationCurve:
+        """The curve from the special point at ``p2 = p2_0`` (``omega``: its frequency, Hopf points)."""
+        n = self.n
+        rows, sps, notes = [], [], []
+        status = ""
+        x_s, p1_s, p2_s, om_s = self.x0, self.p10, float(p2_0), omega
+        dirn = 1.0 if direction >= 0 else -1.0
+        for piece in range(max(1, int(max_corners)) * 2 + 1):
+            try:
+                J = fd_jacobian(lambda x, p: self.f2c(x, p1_s, p2_s), x_s, 0.0)
+            except EvaluationError as exc:
+                status = exc.status(p2_name)
+                break
+            ext = self.system(J, x_s, p1_s, p2_s, om_s, piece, p2_name)
+            if not isinstance(ext, tuple):          # no extended system here: stop (with this status)
+                status = status if ext is None else ext
+                break
+            G, u0, sc, bb = ext
+            stall = _StallGuard(progress, self.width, len(rows))
+            br = continue_equilibria(G, u0, p2_s, (self.lo2, self.hi2), step=step,
+                                     max_points=max(2, max_points - len(rows)), min_step=min_step, max_step=max_step,
+                                     tol=tol, max_newton=max_newton, direction=dirn, bounds=bb, detect=("fold",),
+                                     scale=sc, p_scale=p2_scale, scheme="central", parameter_name=p2_name,
+                                     progress=stall)
+            off = len(rows)
+            keep = self.trim(br, max(2, len(br) - stall.window)) if stall.stalled else len(br)
+            for k in range(keep):
+                rows.append((float(br.x[k, -1]), float(br.p[k]), br.x[k, :n].copy(), self.omega(br, k), False))
+            for sp in br.special_points:
+                if sp.index < keep - 1:
+                    sps.append(SpecialPoint(kind="turning_point", p=sp.p, x=sp.x[:n].copy(), index=sp.index + off,
+                                            note=f"turning point in {p2_name} at {p1_name} = {sp.x[-1]:.10g}",
+                                            tangent=sp.tangent))
+            status = br.status
+            if status.startswith("f failed at p="):
+                status = f"f failed at {p2_name}=" + status[len("f failed at p="):]
+            end = self.ended(status)
+            if end is not None:
+                status = end
+                break
+            if stall.stalled:
+                status = f"stalled at {p2_name}={br.p[-1 if self.stall_at_last else keep - 1]:.10g}"
+            elif status.startswith(("reached", "left bounds", "f failed")) or len(rows) >= max_points:
+                break
+            if piece >= 2 * int(max_corners) or keep < 2:
+                break
+            # the extended system has no solution beyond here: a table corner?  Follow the point in slices.
+            i = keep - 1
+            dirn = 1.0 if br.p[i] >= br.p[i - 1] else -1.0
+            sl, exit_pt, why = self.slices(br, i, dirn, max_points - len(rows))
+            if not sl and exit_pt is None:
+                status = f"{status}; no corner {self.label} found beyond it ({why})"
+                break
+            if not sl:
+                notes.append(f"stepped over between {p2_name} = {br.p[keep - 1]:.6g} and {exit_pt[2]:.6g}")
+            for r in sl:
+                rows.append(r + (True,))
+                if progress is not None:
+                    progress(len(rows), r[1])
+            if sl:
+                notes.append(f"{p2_name} in [{min(sl[0][1], sl[-1][1]):.6g}, {max(sl[0][1], sl[-1][1]):.6g}]")
+            if exit_pt is None:
+                status = why
+                break
+            x_s, p1_s, p2_s, om_s = exit_pt
+        if notes:
+            status = f"{status}; table corner ({self.label} followed by one-parameter slices): " + ", ".join(notes)
+        return BifurcationCurve(p1=np.array([r[0] for r in rows]), p2=np.array([r[1] for r in rows]),
+                                x=np.array([r[2] for r in rows]).reshape(len(rows), n), kind=self.kind, status=status,
+                                omega=np.array([r[3] for r in rows]), special_points=sps, state_names=self.names,
+                                p1_name=p1_name, p2_name=p2_name, n_f_calls=self.calls,
+                                at_corner=np.array([r[4] for r in rows], dtype=bool))
+
+    def trim(self, br, keep):
+        """How many points of a stalled piece to keep (at most ``keep``)."""
+        return keep
+
+    def omega(self, br, k):
+        """``omega`` at point ``k`` of a piece."""
+        return np.nan
+
+    def ended(self, status):
+        """The curve's final status when a piece's ``status`` ends it for this kind, else None."""
+        return None
+
+
+class _Fold(_Follower):
+    """Fold points: unknowns ``(x, v, p1)``, ``2 n + 1`` equations (module docstring)."""
+
+    kind, label = "fold", "fold"
+
+    def system(self, J, x, p1, p2, omega, piece, p2_name):
+        n, f2c = self.n, self.f2c
+        v0 = np.linalg.svd(J)[2][-1]
+        c = v0 / (v0 @ v0)
+
+        def G(u, p2, c=c):
+            x, v, p1 = u[:n], u[n:2 * n], float(u[-1])
+            return np.concatenate([f2c(x, p1, p2), _dirder(f2c, x, v, p1, p2), [c @ v - 1.0]])
+
+        if not (self.lo2 <= p2 <= self.hi2):
+            return None
+        sc = np.concatenate([self.sx, np.ones(n), [float(self.p1_scale)]])
+        bb = None if self.bounds is None else list(self.bounds) + [None] * (n + 1)
+        return G, np.concatenate([x, v0, [p1]]), sc, bb
+
+    def trim(self, br, keep):
+        # drop the creeping points (central differences straddle the corner)
+        while keep > 2 and _straddles(self.f2c, br.x[keep - 1], self.n, float(br.p[keep - 1])):
+            keep -= 1
+        return keep
+
+    def slices(self, br, i, dirn, max_rows):
+        n = self.n
+        return _fold_slices(self.f2c, br.x[i, :n], br.x[i, n:2 * n], float(br.x[i, -1]), float(br.p[i]), dirn,
+                            self.lo2, self.hi2, self.dp2, self.sx, max_rows)
+
+
+class _Hopf(_Follower):
+    """Hopf points: unknowns ``(x, v_r, v_i, omega, p1)``, ``3 n + 2`` equations; stops below ``omega_min``."""
+
+    kind, label = "hopf", "Hopf point"
+    stall_at_last = False
+
+    def __init__(self, *args, omega_min=None):
+        super().__init__(*args)
+        self.omega_min, self.om_min = omega_min, None
+
+    def system(self, J, x, p1, p2, omega, piece, p2_name):
+        n, f2c = self.n, self.f2c
         lam, V = np.linalg.eig(J)
-        omega0 = float(om_s) if om_s else float(np.max(np.abs(lam.imag)))
+        omega0 = float(omega) if omega else float(np.max(np.abs(lam.imag)))
         if not omega0 > 0:
             if piece == 0:
                 raise InputError("continue_hopf: the point has no positive omega")
-            status = f"no complex pair at {p2_name}={p2_s:.10g}"
-            break
+            return f"no complex pair at {p2_name}={p2:.10g}"
         k = int(np.argmin(np.abs(lam - 1j * omega0)))
         omega0 = float(abs(lam[k].imag))
         q = V[:, k] if lam[k].imag > 0 else np.conj(V[:, k])
@@ -554,67 +478,158 @@ def continue_hopf(f2, point, p2_0, p2_span, *, step=None, max_points=300, min_st
             return np.concatenate([f2c(x, p1, p2), Jr + om * vi, Ji - om * vr,
                                    [vr @ vr + vi @ vi - 1.0, c @ vi]])
 
-        sc = np.concatenate([sx, np.ones(2 * n), [max(omega0, 1.0), float(p1_scale)]])
-        if om_min is None:
-            om_min = 0.02 * omega0 if omega_min is None else float(omega_min)
-        bb = (list(bounds) if bounds is not None else [None] * n) + [None] * (2 * n) + [(om_min, None), None]
-        u0 = np.concatenate([x_s, vr, vi, [omega0, p1_s]])
-        stall = _StallGuard(progress, width, len(rows))
-        br = continue_equilibria(G, u0, p2_s, (lo2, hi2), step=step, max_points=max(2, max_points - len(rows)),
-                                 min_step=min_step, max_step=max_step, tol=tol, max_newton=max_newton,
-                                 direction=dirn, bounds=bb, detect=("fold",), scale=sc, p_scale=p2_scale,
-                                 scheme="central", parameter_name=p2_name, progress=stall)
-        keep = len(br)
-        if stall.stalled:
-            keep = max(2, len(br) - stall.window)
-        off = len(rows)
-        for i in range(keep):
-            rows.append((float(br.x[i, -1]), float(br.p[i]), br.x[i, :n].copy(), float(br.x[i, 3 * n]), False))
-        for sp in br.special_points:
-            if sp.index < keep - 1:
-                sps.append(SpecialPoint(kind="turning_point", p=sp.p, x=sp.x[:n].copy(), index=sp.index + off,
-                                        note=f"turning point in {p2_name} at {p1_name} = {sp.x[-1]:.10g}",
-                                        tangent=sp.tangent))
-        status = br.status
-        if status.startswith("f failed at p="):
-            status = f"f failed at {p2_name}=" + status[len("f failed at p="):]
-        if status.startswith("left bounds") and f"(state {3 * n} =" in status:
-            status = (f"omega below omega_min = {om_min:.6g} (approaching a Bogdanov-Takens point) "
-                      + status[len("left bounds "):])
+        sc = np.concatenate([self.sx, np.ones(2 * n), [max(omega0, 1.0), float(self.p1_scale)]])
+        if self.om_min is None:
+            self.om_min = 0.02 * omega0 if self.omega_min is None else float(self.omega_min)
+        bb = ((list(self.bounds) if self.bounds is not None else [None] * n) + [None] * (2 * n)
+              + [(self.om_min, None), None])
+        return G, np.concatenate([x, vr, vi, [omega0, p1]]), sc, bb
+
+    def omega(self, br, k):
+        return float(br.x[k, 3 * self.n])
+
+    def ended(self, status):
+        if status.startswith("left bounds") and f"(state {3 * self.n} =" in status:
+            return (f"omega below omega_min = {self.om_min:.6g} (approaching a Bogdanov-Takens point) "
+                    + status[len("left bounds "):])
+        return None
+
+    def slices(self, br, i, dirn, max_rows):
+        dp1 = abs(float(br.x[i, -1] - br.x[i - 1, -1])) / max(abs(float(br.p[i] - br.p[i - 1])), 1e-300) * self.dp2
+        return _hopf_slices(self.f2c, br.x[i, :self.n], float(br.x[i, -1]), float(br.p[i]), dirn, self.lo2,
+                            self.hi2, self.dp2, self.sx, dp1, max_rows)
+
+
+
+
+def _straddles(f2, u, n, p2):
+    """True when a corner of f2 lies within twice the directional-difference step of the fold point u."""
+    x, v, p1 = u[:n], u[n:2 * n], float(u[-1])
+    h = 2.0 * REL_CENTRAL * max(1.0, float(np.max(np.abs(x)))) / max(float(np.max(np.abs(v))), 1e-300)
+    f0 = f2(x, p1, p2)
+    for j in range(n):
+        D = []
+        for hh in (h, h / 2):                # smooth: D(h) = h f'' + O(h^3), linear in h; a corner breaks it
+            e = np.zeros(n)
+            e[j] = hh
+            D.append((f2(x + e, p1, p2) - 2 * f0 + f2(x - e, p1, p2)) / hh)
+        lim = 1e-8 * (1.0 + np.abs(f0).max())
+        if np.any(np.abs(D[0] - 2 * D[1]) > 0.05 * np.abs(D[0]) + lim):
+            return True
+    return False
+
+
+class _Stalled(EvaluationError):
+    """Raised from the progress hook to stop a smooth piece that creeps against a corner."""
+
+
+class _StallGuard:
+    """progress hook of a smooth piece: forwards to the user's, and stops the piece when the last
+    ``window`` points advanced ``p2`` by less than ``1e-6`` of the span (the extended system has no
+    solution beyond a table corner: the corrector creeps against it)."""
+
+    def __init__(self, user, width, offset, window=12):
+        self.user, self.width, self.offset, self.window = user, width, offset, window
+        self.hist = []
+        self.stalled = False
+
+    def __call__(self, k, p2):
+        if self.user is not None:
+            self.user(self.offset + k, p2)
+        self.hist.append(p2)
+        if len(self.hist) > self.window and abs(self.hist[-1] - self.hist[-1 - self.window]) < 1e-6 * self.width:
+            self.stalled = True
+            raise _Stalled(p2, RuntimeError("the fold curve creeps against a table corner"))
+
+
+def _fold_slices(f2, x, v, p1, p2, dirn, lo2, hi2, dp2, sx, max_rows, max_slices=2000):
+    """Follow a fold sitting on a table corner in steps ``dp2`` of p2.
+
+    At each p2 the equilibria near the fold are parametrised by ``sigma = c . (x - x_prev)`` (``c`` the
+    unit null vector where the smooth curve stopped, scaled): ``p1(sigma)`` solves ``f2 = 0`` with that
+    constraint (a regular system, Newton), and the fold is the extremum of ``p1(sigma)`` -- a kink on a
+    corner -- found by bounded Brent.  The slices stop at the first *smooth* fold (no kink in the
+    one-sided Jacobians at the extremum) after the corner; returns (rows ``(p1, p2, x, nan)``,
+    ``(x, p1, p2, None)`` of that smooth fold or None, reason).
+    """
+    from scipy.optimize import minimize_scalar
+
+    n = x.size
+    c = v / sx
+    c = c / np.linalg.norm(c)
+    cx = c / sx                              # constraint on unscaled x: c . ((x - x_ref) / sx) = sigma
+    rows = []
+    seen_corner = False
+
+    def solve(sig, xg, p1g, xref, p2v):
+        u = np.append(xg, p1g)
+        for _ in range(30):
+            F = np.append(f2(u[:n], u[-1], p2v), cx @ (u[:n] - xref) - sig)
+            h = 1e-7 * np.append(np.maximum(np.abs(u[:n]), sx), max(abs(u[-1]), 1.0))
+            Jm = np.empty((n + 1, n + 1))
+            for j in range(n + 1):
+                e = np.zeros(n + 1)
+                e[j] = h[j]
+                Jm[:, j] = (np.append(f2(u[:n] + e[:n], u[-1] + e[-1], p2v), cx @ (u[:n] + e[:n] - xref) - sig)
+                            - F) / h[j]
+            try:
+                du = np.linalg.solve(Jm, F)
+            except np.linalg.LinAlgError:
+                return None
+            u = u - du
+            if not np.all(np.isfinite(u)):
+                return None
+            if np.max(np.abs(du) / np.append(sx, max(abs(u[-1]), 1.0))) < 1e-12:
+                return u
+        return None
+
+    why = "max_points"
+    for k in range(1, min(max_slices, max(max_rows, 0)) + 1):
+        p2n = p2 + dirn * dp2
+        last = False
+        if p2n > hi2 or p2n < lo2:
+            p2n, last = (hi2 if p2n > hi2 else lo2), True
+        cache = {}
+
+        def p1_of(sig, xref=x, p1g=p1, p2v=p2n):
+            if sig not in cache:
+                u = solve(sig, xref + sig * c * sx, p1g, xref, p2v)
+                cache[sig] = u
+            u = cache[sig]
+            return None if u is None else float(u[-1])
+
+        D = 0.02
+        vals = None
+        for _ in range(6):
+            a, m, b = p1_of(-D), p1_of(0.0), p1_of(D)
+            if None in (a, m, b):
+                D *= 0.5
+                continue
+            if m >= max(a, b) or m <= min(a, b):
+                vals = (a, m, b)
+                break
+            D *= 2.0
+        if vals is None:
+            why = f"fold lost in the slice at p2={p2n:.10g}"
             break
-        if stall.stalled:
-            status = f"stalled at {p2_name}={br.p[keep - 1]:.10g}"
-        elif status.startswith(("reached", "left bounds", "f failed")) or len(rows) >= max_points:
+        sgn = -1.0 if vals[1] >= max(vals[0], vals[2]) else 1.0      # maximise p1 -> minimise -p1
+        res = minimize_scalar(lambda sg: sgn * (p1_of(sg) if p1_of(sg) is not None else -sgn * 1e300),
+                              bounds=(-D, D), method="bounded", options={"xatol": 1e-11 * D, "maxiter": 200})
+        u = cache.get(res.x)
+        if u is None:
+            why = f"fold lost in the slice at p2={p2n:.10g}"
             break
-        if piece >= 2 * int(max_corners) or keep < 2:
-            break
-        i = keep - 1
-        dirn = 1.0 if br.p[i] >= br.p[i - 1] else -1.0
-        dp1 = abs(float(br.x[i, -1] - br.x[i - 1, -1])) / max(abs(float(br.p[i] - br.p[i - 1])), 1e-300) * dp2
-        sl, exit_pt, why = _hopf_slices(f2c, br.x[i, :n], float(br.x[i, -1]), float(br.p[i]), dirn, lo2, hi2,
-                                        dp2, sx, dp1, max_points - len(rows))
-        if not sl and exit_pt is None:
-            status = f"{status}; no corner Hopf point found beyond it ({why})"
-            break
-        if not sl:
-            notes.append(f"stepped over between {p2_name} = {br.p[keep - 1]:.6g} and {exit_pt[2]:.6g}")
-        for r in sl:
-            rows.append(r + (True,))
-            if progress is not None:
-                progress(len(rows), r[1])
-        if sl:
-            notes.append(f"{p2_name} in [{min(sl[0][1], sl[-1][1]):.6g}, {max(sl[0][1], sl[-1][1]):.6g}]")
-        if exit_pt is None:
-            status = why
-            break
-        x_s, p1_s, p2_s, om_s = exit_pt
-    if notes:
-        status = f"{status}; table corner (Hopf point followed by one-parameter slices): " + ", ".join(notes)
-    return BifurcationCurve(p1=np.array([r[0] for r in rows]), p2=np.array([r[1] for r in rows]),
-                            x=np.array([r[2] for r in rows]).reshape(len(rows), n), kind="hopf", status=status,
-                            omega=np.array([r[3] for r in rows]), special_points=sps, state_names=names,
-                            p1_name=p1_name, p2_name=p2_name, n_f_calls=calls[0],
-                            at_corner=np.array([r[4] for r in rows], dtype=bool))
+        xs, p1s = u[:n], float(u[-1])
+        r = fd_jacobian(lambda xx, pp: f2(xx, p1s, p2n), xs, 0.0, scheme="one-sided-both")
+        if not r.kink and (seen_corner or not rows):
+            return rows, (xs, p1s, p2n, None), "left the corner"
+        seen_corner = seen_corner or r.kink
+        rows.append((p1s, p2n, xs.copy(), np.nan))
+        x, p1, p2 = xs, p1s, p2n
+        if last:
+            why = f"reached p2 {'max' if dirn > 0 else 'min'}"
+            return rows, None, why
+    return rows, None, why
 
 
 def _hopf_slices(f2, x, p1, p2, dirn, lo2, hi2, dp2, sx, dp1, max_rows, max_slices=2000):

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from pyjsb_highalpha.apps._figures import figure_doc, finish
 from pyjsb_highalpha.core.progress import STDERR
 from pyjsb_highalpha.core.properties import declare
 from pyjsb_highalpha.core.results import TableResult
@@ -167,10 +168,9 @@ def asymmetry_loop(shape: int, *, alpha0_deg: float = LOOP[0], amp_deg: float = 
                          (on.values["Cn"] - base.values["Cn"]) / cn0, (st.values["Cn"] - st0.values["Cn"]) / cn0)
 
 
-def _figure(spec, out_dir, shape, name, root):
+def _figure(spec, out_dir, shape, name, root, echo):
     from matplotlib.figure import Figure
 
-    from pyjsb_highalpha.apps.reproduce import write_function_figure
     from pyjsb_highalpha.io.plots.style import save
 
     loop = asymmetry_loop(shape, root=root)
@@ -204,29 +204,12 @@ def _figure(spec, out_dir, shape, name, root):
                f"(V = {V:g} ft/s, peak pitch rate {rate:.0f} deg/s), lag-form state tau1 dx/dt_hat + x = "
                f"S(alpha - tau2 alphadot_hat). Sign changes: static {fmt(cs)}; pitch-up {fmt(cu)}; pitch-down "
                f"{fmt(cd)}: the pattern switches later on pitch-up than on pitch-down (dynamic hysteresis).")
-    return write_function_figure(spec, out_dir, image, caption, csv_files=[csv], figures=[fig])
+    return finish(spec, out_dir, image, caption, csv_files=[csv], figures=[fig], echo=echo)
 
 
 _FIGURE_DOC = """Figure ``{fig_id}``: the {name} asymmetry loop (shape {shape}).
 
-    Parameters
-    ----------
-    spec : pyjsb_highalpha.apps.reproduce.FigureSpec
-        The figure (id, title).
-    out_dir : pathlib.Path
-        Output folder.
-    runner : callable, optional
-        Unused (no flight is run).
-    progress : file or None
-        Unused.
-    root : path-like, optional
-        JSBSim root.
-    echo : file, optional
-        Where to print the caption.
-
-    Returns
-    -------
-    pyjsb_highalpha.apps.reproduce.FigureOutput
+    %(figure_parameters)s
     """
 
 
@@ -234,14 +217,11 @@ def _loop_figure(fig_id: str, shape: int, name: str):
     """The reproduce function of the loop figure ``fig_id`` (``aero/asymmetry/shape`` = ``shape``)."""
 
     def make(spec, out_dir, *, runner=None, progress=STDERR, root=None, echo=None):
-        out = _figure(spec, out_dir, shape, name, root)
-        if echo is not None:
-            print(out.caption, file=echo)
-        return out
+        return _figure(spec, out_dir, shape, name, root, echo)
 
     make.__name__ = make.__qualname__ = fig_id
     make.__doc__ = _FIGURE_DOC.format(fig_id=fig_id, name=name, shape=shape)
-    return make
+    return figure_doc(runner="Unused (no flight is run).")(make)
 
 
 fig9 = _loop_figure("fig9", 1, "Su-27-like")

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from pyjsb_highalpha.apps._figures import figure_doc, finish
 from pyjsb_highalpha.core.progress import STDERR
 
 __all__ = ["basins_deep_stall", "basins_spin", "basin_figure"]
@@ -63,7 +64,6 @@ def basin_figure(spec, out_dir, basin: str, *, runner=None, progress=STDERR, roo
     -------
     pyjsb_highalpha.apps.reproduce.FigureOutput
     """
-    from pyjsb_highalpha.apps.reproduce import write_function_figure
     from pyjsb_highalpha.batch.basins import run_basin
     from pyjsb_highalpha.batch.executors import LocalExecutor, SerialExecutor
 
@@ -112,29 +112,12 @@ def basin_figure(spec, out_dir, basin: str, *, runner=None, progress=STDERR, roo
     if echo is not None:
         print(table, file=echo)
     details = f"{table}\n\nBasin spec: `{basin}` ({s.spec_hash()}); {sr.failed} case(s) failed; {sr.summary()}."
-    return write_function_figure(spec, out_dir, image, caption, details=details, csv_files=[csv], figures=[fig])
+    return finish(spec, out_dir, image, caption, details=details, csv_files=[csv], figures=[fig])
 
 
 _FIGURE_DOC = """Figure ``{fig_id}``: {what} (built-in slice ``{basin}``).
 
-    Parameters
-    ----------
-    spec : pyjsb_highalpha.apps.reproduce.FigureSpec
-        The figure.
-    out_dir : pathlib.Path
-        Output folder.
-    runner : callable, optional
-        Given (tests): the cases run serially.
-    progress : file or None
-        Progress stream.
-    root : path-like, optional
-        JSBSim root.
-    echo : file, optional
-        Where to print the cells per attractor.
-
-    Returns
-    -------
-    pyjsb_highalpha.apps.reproduce.FigureOutput
+    %(figure_parameters)s
     """
 
 
@@ -146,7 +129,8 @@ def _builtin_basin_figure(fig_id: str, basin: str, what: str):
 
     make.__name__ = make.__qualname__ = basin
     make.__doc__ = _FIGURE_DOC.format(fig_id=fig_id, what=what, basin=basin)
-    return make
+    return figure_doc(runner="Given (tests): the cases run serially.", progress="Progress stream.",
+                      echo="Where to print the cells per attractor.")(make)
 
 
 basins_deep_stall = _builtin_basin_figure("basins-deep-stall", "basins_deep_stall", "the deep-stall lock-in region")

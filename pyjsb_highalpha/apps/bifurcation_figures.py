@@ -22,19 +22,14 @@ from pathlib import Path
 
 import numpy as np
 
+from pyjsb_highalpha.apps._figures import figure_doc, finish
+
 __all__ = ["fig6", "deep_stall_cg", "fig11", "fig12", "FIG11_CN0", "summarise_branches", "oscillatory_regimes",
            "simulated_cycle", "closed_loop", "CLOSED_LOOP_VARIANTS"]
 
 #: the three asymmetry levels of Fig. 11 (none, just above the birth of the left-spin equilibria, the
 #: flat-spin scenario's value)
 FIG11_CN0 = (0.0, 0.03, 0.12)
-
-
-def _output(spec, out_dir: Path, images, caption, metrics, csvs, figs, body=""):
-    from pyjsb_highalpha.apps.reproduce import write_function_figure
-
-    return write_function_figure(spec, out_dir, images, caption, details=body.rstrip("\n"), csv_files=csvs,
-                                 figures=figs, metrics=metrics)
 
 
 def _tail_max(root=None) -> float:
@@ -121,86 +116,57 @@ def _branch_body(result, run_name):
     return "\n".join(lines) + "\n"
 
 
-def fig6(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
-    """Fig. 6: f16ha equilibria against the elevator command (built-in spec ``fig6``).
+def _spec_branches(spec, out_dir, name, runs, image, root, **plot):
+    """Run the built-in bifurcation spec ``name``, draw the branches of its ``runs`` into ``image``.
 
-    Parameters
-    ----------
-    spec : FigureSpec
-        The registry entry.
-    out_dir : pathlib.Path
-        Output folder.
-    runner : callable, optional
-        Unused (no simulation).
-    progress : file, optional
-        Unused.
-    root : path-like, optional
-        JSBSim root.
-    echo : file, optional
-        Where to print a summary.
-
-    Returns
-    -------
-    FigureOutput
+    Returns ``(tables, figure, summarise_branches(tables), the run's CSV files, its branch tables in
+    markdown)``; ``plot``: keywords of :func:`~pyjsb_highalpha.io.plots.bifurcation.plot_branches`.
     """
     from pyjsb_highalpha.apps.bifurcation import run_spec
     from pyjsb_highalpha.io.plots.bifurcation import plot_branches
 
+    res = run_spec(name, out_dir, root=root, prefix=f"{spec.id}-")
+    tabs = [t for run in runs for t in res.branches.get(run, [])]
+    fig = plot_branches(tabs, image, **plot)
+    return (tabs, fig, summarise_branches(tabs), [p for p in res.files if p.suffix == ".csv"],
+            "\n".join(_branch_body(res, run) for run in runs))
+
+
+@figure_doc(runner="Unused (no simulation).")
+def fig6(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
+    """Fig. 6: f16ha equilibria against the elevator command (built-in spec ``fig6``).
+
+    %(figure_parameters)s
+    """
     out_dir = Path(out_dir)
-    res = run_spec("fig6", out_dir, root=root, prefix=f"{spec.id}-")
-    runs = ("elevator-down", "elevator-neutral", "elevator-up", "elevator-normal")
-    tabs = [t for name in runs for t in res.branches.get(name, [])]
     img = out_dir / f"{spec.id}.png"
-    tail = _tail_max(root)
-    fig = plot_branches(tabs, img, xlabel=f"elevator command (+1 = full nose-down tail {tail:+g} deg)",
-                        title="f16ha: equilibria against the elevator (cg 0.30, idle, 25,000 ft)")
-    s = summarise_branches(tabs)
+    tabs, fig, s, csvs, body = _spec_branches(
+        spec, out_dir, "fig6", ("elevator-down", "elevator-neutral", "elevator-up", "elevator-normal"), img, root,
+        xlabel=f"elevator command (+1 = full nose-down tail {_tail_max(root):+g} deg)",
+        title="f16ha: equilibria against the elevator (cg 0.30, idle, 25,000 ft)")
     st, hp, fd = _describe(s, "elevator")
     caption = (f"All equilibria of f16ha (full model with its unsteady states, direct controls, cg 0.30, idle, "
                f"altitude frozen at 25,000 ft) against the elevator command, {len(tabs)} branches from starts "
                f"over alpha and spin rate at commands +1, 0, -0.5 and -0.2; solid = stable, dashed = unstable, squares = "
                f"folds, circles = Hopf points. Stable segments: {st}. Hopf points: {hp}. Folds at elevator "
                f"{fd}.")
-    if echo is not None:
-        print(caption, file=echo)
-    csvs = [p for p in res.files if p.suffix == ".csv"]
     metrics = {"n_branches": len(tabs), "stable": s["stable"], "hopf": s["hopf"], "folds": s["folds"]}
-    return _output(spec, out_dir, [img], caption, metrics, csvs, [fig],
-                   "\n".join(_branch_body(res, r) for r in runs))
+    return finish(spec, out_dir, [img], caption, csv_files=csvs, figures=[fig], metrics=metrics, details=body,
+                  echo=echo)
 
 
+@figure_doc()
 def deep_stall_cg(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
     """Equilibria of f16ha at full nose-down tail against the cg (built-in spec ``deep_stall_cg``).
 
-    Parameters
-    ----------
-    spec : FigureSpec
-        The registry entry.
-    out_dir : pathlib.Path
-        Output folder.
-    runner : callable, optional
-        Unused.
-    progress : file, optional
-        Unused.
-    root : path-like, optional
-        JSBSim root.
-    echo : file, optional
-        Where to print a summary.
-
-    Returns
-    -------
-    FigureOutput
+    %(figure_parameters)s
     """
-    from pyjsb_highalpha.apps.bifurcation import run_spec
-    from pyjsb_highalpha.io.plots.bifurcation import plot_branches
-
     out_dir = Path(out_dir)
-    res = run_spec("deep_stall_cg", out_dir, root=root, prefix=f"{spec.id}-")
-    tabs = res.branches.get("cg", [])
     img = out_dir / f"{spec.id}.png"
-    fig = plot_branches(tabs, img, xlabel="cg, fraction of cbar", quantities=("alpha_deg", "omega_deg_s", "V_fps"),
-                        title=f"f16ha: equilibria at full nose-down tail ({_tail_max(root):+g} deg) against the cg")
-    s = summarise_branches(tabs)
+    tabs, fig, s, csvs, body = _spec_branches(
+        spec, out_dir, "deep_stall_cg", ("cg",), img, root, xlabel="cg, fraction of cbar",
+        quantities=("alpha_deg", "omega_deg_s", "V_fps"),
+        title=f"f16ha: equilibria at full nose-down tail ({_tail_max(root):+g} deg) against the cg")
     st, hp, fd = _describe(s, "cg")
     hi = [t for t in tabs if np.max(t["alpha_deg"]) > 45.0]
     caption = (f"Equilibria of f16ha at full nose-down tail ({_tail_max(root):+g} deg, idle, 25,000 ft, unsteady states in) "
@@ -209,13 +175,12 @@ def deep_stall_cg(spec, out_dir, *, runner=None, progress=None, root=None, echo=
                f"{fd}. Every high-alpha equilibrium turns slowly (Omega != 0): the trapped deep stall of the "
                f"deep_stall scenario is not a stable steady state where no stable segment is listed, but an "
                f"oscillatory motion about an unstable focus.")
-    if echo is not None:
-        print(caption, file=echo)
     metrics = {"stable": s["stable"], "hopf": s["hopf"], "folds": s["folds"]}
-    return _output(spec, out_dir, [img], caption, metrics, [p for p in res.files if p.suffix == ".csv"], [fig],
-                   _branch_body(res, "cg"))
+    return finish(spec, out_dir, [img], caption, csv_files=csvs, figures=[fig], metrics=metrics, details=body,
+                  echo=echo)
 
 
+@figure_doc()
 def fig11(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, cn0_levels=FIG11_CN0,
           alphas_deg=None, omegas_deg_s=None):
     """Fig. 11: spin balance curves for three asymmetry levels and the spin equilibria against Cn0.
@@ -224,33 +189,16 @@ def fig11(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, cn
     balance curves (:func:`~pyjsb_highalpha.apps.bifurcation.spin_balance`, hook states on their steady
     values) and the equilibria with their stability come from the same full model.
 
-    Parameters
-    ----------
-    spec : FigureSpec
-        The registry entry.
-    out_dir : pathlib.Path
-        Output folder.
-    runner : callable, optional
-        Unused.
-    progress : file, optional
-        Unused.
-    root : path-like, optional
-        JSBSim root.
-    echo : file, optional
-        Where to print a summary.
+    %(figure_parameters)s
     cn0_levels : sequence of 3 float
         Asymmetry levels of the panels.
     alphas_deg, omegas_deg_s : array_like, optional
         Grid of the balance curves (default alpha 20..88 deg by 2, Omega -240..240 deg/s by 10).
-
-    Returns
-    -------
-    FigureOutput
     """
     from pyjsb_highalpha.analysis.model import AircraftModel
-    from pyjsb_highalpha.apps.bifurcation import find_all_equilibria, run_spec, spin_balance
+    from pyjsb_highalpha.apps.bifurcation import find_all_equilibria, spin_balance
     from pyjsb_highalpha.core.csvio import write_csv
-    from pyjsb_highalpha.io.plots.bifurcation import plot_balance_curves, plot_branches
+    from pyjsb_highalpha.io.plots.bifurcation import plot_balance_curves
 
     out_dir = Path(out_dir)
     controls = {"fcs/elevator-cmd-norm": 1.0, "fcs/rudder-cmd-norm": -1.0, "fcs/aileron-cmd-norm": 1.0}
@@ -284,13 +232,11 @@ def fig11(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, cn
         csvs.append(path)
     img = out_dir / f"{spec.id}.png"
     fig = plot_balance_curves(panels, img, title="f16ha steady spins under full anti-spin controls: balance curves")
-    res = run_spec("spin_cn0", out_dir, root=root, prefix=f"{spec.id}-")
-    tabs = res.branches.get("cn0", [])
     img2 = out_dir / f"{spec.id}-cn0.png"
-    fig2 = plot_branches(tabs, img2, xlabel="yaw asymmetry $C_{n0}$",
-                         title="f16ha spin equilibria against Cn0, full anti-spin controls")
-    csvs += [p for p in res.files if p.suffix == ".csv"]
-    s = summarise_branches(tabs)
+    tabs, fig2, s, cn0_csvs, body = _spec_branches(spec, out_dir, "spin_cn0", ("cn0",), img2, root,
+                                                   xlabel="yaw asymmetry $C_{n0}$",
+                                                   title="f16ha spin equilibria against Cn0, full anti-spin controls")
+    csvs += cn0_csvs
     left = [t for t in tabs if np.min(t["omega_deg_s"]) < -20.0]
     births = [f["param"] for f in s["folds"] if f["omega_deg_s"] < -20.0]
     stable_left = [x for x in s["stable"] if x["omega_max"] < -20.0]
@@ -312,36 +258,19 @@ def fig11(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, cn
                f"{', '.join(f'{b:.4f}' for b in sorted(births)) or 'none found'}; stable left-spin segments: "
                f"{stable_text}. "
                f"All stable segments: {st}. Hopf points: {hp}.")
-    if echo is not None:
-        print(caption, file=echo)
     metrics = {"equilibria": eq_rows, "left_spin_births": sorted(births), "stable_left": stable_left,
                "hopf": s["hopf"], "n_left_branches": len(left)}
-    return _output(spec, out_dir, [img, img2], caption, metrics, csvs, [fig, fig2], _branch_body(res, "cn0"))
+    return finish(spec, out_dir, [img, img2], caption, csv_files=csvs, figures=[fig, fig2], metrics=metrics,
+                  details=body, echo=echo)
 
 
+@figure_doc()
 def fig12(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, xcg: float = 0.40):
     """Fig. 12: the pitch-moment potential at full nose-down and nose-up tail, wells and rocking energy.
 
-    Parameters
-    ----------
-    spec : FigureSpec
-        The registry entry.
-    out_dir : pathlib.Path
-        Output folder.
-    runner : callable, optional
-        Unused.
-    progress : file, optional
-        Unused.
-    root : path-like, optional
-        JSBSim root.
-    echo : file, optional
-        Where to print a summary.
+    %(figure_parameters)s
     xcg : float
         cg, fraction of cbar (the deep-stall scenario's).
-
-    Returns
-    -------
-    FigureOutput
     """
     from pyjsb_highalpha.apps.bifurcation import pitch_potential
     from pyjsb_highalpha.core.csvio import write_csv
@@ -380,11 +309,9 @@ def fig12(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, xc
                f"while it falls) between the barrier and the well pumps in {_fmt(pot['rocking_energy'], '.4f')} "
                f"per cycle, so about {_fmt(pot['cycles'], '.2f')} cycles lift the motion over the barrier "
                f"(static estimate, damping and unsteady lags not counted).")
-    if echo is not None:
-        print(caption, file=echo)
     metrics = {"wells_deg": [w[0] for w in pot["wells"][d0]], "barriers_deg": [b[0] for b in pot["barriers"][d0]],
                "depth": pot["depth"], "rocking_energy": pot["rocking_energy"], "cycles": pot["cycles"]}
-    return _output(spec, out_dir, [img], caption, metrics, [path], [fig])
+    return finish(spec, out_dir, [img], caption, csv_files=[path], figures=[fig], metrics=metrics, echo=echo)
 
 
 # ------------------------------------------------------------------ oscillatory deep stall and spin
@@ -392,6 +319,12 @@ _RIGID_PROPS = ("velocities/vt-fps", "aero/alpha-rad", "aero/beta-rad", "velocit
                 "velocities/q-rad_sec", "velocities/r-rad_sec", "attitude/phi-rad", "attitude/theta-rad")
 _AB3 = {f"simulation/integrator/{k}": 4.0 for k in ("rate/rotational", "rate/translational", "position/rotational",
                                                      "position/translational")}
+
+
+def _sim_state(sim):
+    """The analysis model's state of a simulation with the unsteady hook first: rigid body, then hook states."""
+    f = sim.fdm
+    return np.array([f[n] for n in _RIGID_PROPS] + list(sim.hooks[0].x))
 
 
 def _altitude_hold(h_ft):
@@ -474,9 +407,7 @@ def simulated_cycle(model, x0, p, settings, *, until, dt, window, steps=200, roo
         out.update(period_sim=float("nan"), error="fewer than 3 section crossings: no oscillation")
         return out
     out["period_sim"] = float(np.mean(ps.return_times()))
-    f = sim.fdm
-    xs = np.array([f[n] for n in _RIGID_PROPS] + list(sim.hooks[0].x))
-    out["x_last"] = xs
+    out["x_last"] = xs = _sim_state(sim)
     try:
         out["cycle"] = find_cycle(model.rhs, xs, p, out["period_sim"], method="rk4", steps=steps, scale=model.scale,
                                   max_newton=25, tol=1e-6, monodromy="broyden")
@@ -509,6 +440,7 @@ def _cycle_panel(label, res):
     return pnl
 
 
+@figure_doc()
 def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
     """The trapped deep stall and the flat spin under anti-spin controls as stable periodic orbits.
 
@@ -518,24 +450,7 @@ def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None,
     (held) with the same controls as direct surface commands.  Each: return map of the section
     ``q = 0`` and the shooting cycle (:func:`simulated_cycle`).
 
-    Parameters
-    ----------
-    spec : FigureSpec
-        The registry entry.
-    out_dir : pathlib.Path
-        Output folder.
-    runner : callable, optional
-        Unused.
-    progress : file, optional
-        Unused.
-    root : path-like, optional
-        JSBSim root.
-    echo : file, optional
-        Where to print a summary.
-
-    Returns
-    -------
-    FigureOutput
+    %(figure_parameters)s
     """
     from pyjsb_highalpha import Simulation
     from pyjsb_highalpha.analysis.model import AircraftModel
@@ -546,7 +461,7 @@ def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None,
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    results, labels = [], []
+    results = []
     # deep stall
     ds_set = {"fcs/elevator-cmd-norm": 1.0}
     m = AircraftModel("f16ha", set=ds_set, parameters=("inertia/xcg-frac-cbar",), h_ft=25000.0, root=root)
@@ -574,7 +489,7 @@ def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None,
     cn0 = float(f["aero/asymmetry/cn0"])
     ms = AircraftModel("f16ha", set=fs_set, parameters=("aero/asymmetry/cn0",), h_ft=float(f["position/h-sl-ft"]),
                        root=root)
-    x = np.array([f[n] for n in _RIGID_PROPS] + list(sim.hooks[0].x))
+    x = _sim_state(sim)
     results.append((f"flat spin, anti-spin controls, Cn0 {cn0:g}, {ms.h_ft:,.0f} ft held",
                     simulated_cycle(ms, x, cn0, {**fs_set, "aero/asymmetry/cn0": cn0}, until=900.0, dt=1 / 240,
                                     window=60.0, steps=100, root=root)))
@@ -612,9 +527,7 @@ def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None,
                "unstable equilibria (left: alpha over one period, simulation solid, shooting orbit dashed; right: "
                "return map of alpha at the section q = 0, the orbit's fixed point circled). " + "; ".join(parts)
                + ". Altitude held in both simulations (the reduced system of the analysis).")
-    if echo is not None:
-        print(caption, file=echo)
-    return _output(spec, out_dir, [img], caption, metrics, [csv], [fig])
+    return finish(spec, out_dir, [img], caption, csv_files=[csv], figures=[fig], metrics=metrics, echo=echo)
 
 
 # ------------------------------------------------------------------ closed-loop assessment (item 6)
@@ -623,6 +536,7 @@ CLOSED_LOOP_VARIANTS = {"limiter on": {}, "limiter off": {"fcs/limiter/alpha-lim
                         "manual pitch override": {"fcs/pitch-override": 1.0}}
 
 
+@figure_doc()
 def closed_loop(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, n_sticks: int = 21):
     """Closed-loop assessment: straight-flight equilibria against the stick, limiter on, off and bypassed.
 
@@ -630,26 +544,9 @@ def closed_loop(spec, out_dir, *, runner=None, progress=None, root=None, echo=No
     model per :data:`CLOSED_LOOP_VARIANTS` (the pitch integrator an explicit state) and solves the
     equilibria at ``n_sticks`` stick values from -1 (full aft) to 0 (:func:`closed_loop_equilibria`).
 
-    Parameters
-    ----------
-    spec : FigureSpec
-        The registry entry.
-    out_dir : pathlib.Path
-        Output folder.
-    runner : callable, optional
-        Unused.
-    progress : file, optional
-        Unused.
-    root : path-like, optional
-        JSBSim root.
-    echo : file, optional
-        Where to print a summary.
+    %(figure_parameters)s
     n_sticks : int
         Stick values from -1 to 0.
-
-    Returns
-    -------
-    FigureOutput
     """
     from pyjsb_highalpha.analysis.model import AircraftModel
     from pyjsb_highalpha.apps.bifurcation import closed_loop_equilibria, load_spec
@@ -692,6 +589,4 @@ def closed_loop(spec, out_dir, *, runner=None, progress=None, root=None, echo=No
                f"the manual pitch override gives the direct (open-loop) equilibria. Full aft stick: "
                + "; ".join(f"{k} alpha {', '.join(f'{a:.2f}' for a in v) or 'none'} deg"
                            for k, v in ((k[len('alpha_deg_full_aft['):-1], v) for k, v in metrics.items())) + ".")
-    if echo is not None:
-        print(caption, file=echo)
-    return _output(spec, out_dir, [img], caption, metrics, csvs, [fig])
+    return finish(spec, out_dir, [img], caption, csv_files=csvs, figures=[fig], metrics=metrics, echo=echo)

@@ -35,6 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
+from pyjsb_highalpha.apps._figures import figure_doc, finish
 from pyjsb_highalpha.core.results import TableResult
 
 __all__ = ["AIRCRAFT", "SCRIPT", "RIG_MOTION", "ANALYSIS", "CycleStats", "cycle_stats", "pitch_oscillation_flight",
@@ -538,33 +539,11 @@ def rig_loop(alpha0_deg: float, *, root=None, cycles: int = 1) -> RigLoop:
 
 
 # ---------------------------------------------------------------------------------------------- figures
-def _output(spec, out_dir, images, caption, csvs, figs):
-    from pyjsb_highalpha.apps.reproduce import write_function_figure
-
-    return write_function_figure(spec, out_dir, images, caption, csv_files=csvs, figures=figs)
-
-
+@figure_doc(runner="Unused (the rig runs its own model).", echo="Unused.")
 def fig22(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
     """Rig Cm loops of molniya1 below and above alpha_sens (the paper's Fig. 22).
 
-    Parameters
-    ----------
-    spec : FigureSpec
-        The registry entry.
-    out_dir : pathlib.Path
-        Output folder.
-    runner : callable, optional
-        Unused (the rig runs its own model).
-    progress : callable, optional
-        Unused.
-    root : path-like, optional
-        JSBSim root.
-    echo : file, optional
-        Unused.
-
-    Returns
-    -------
-    FigureOutput
+    %(figure_parameters)s
     """
     from matplotlib.figure import Figure
 
@@ -600,30 +579,14 @@ def fig22(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
                f"canard's separation lags the motion on the negative slope of its stall and the loop reverses: "
                f"{b.out_of_phase:+.2f}/rad (anti-damping) against {b.out_of_phase_static:+.2f}/rad static, loop "
                f"area {b.area:+.4f} (counter-clockwise positive: the loop reverses from counter-clockwise to clockwise).")
-    return _output(spec, out_dir, [image], caption, csvs, [fig])
+    return finish(spec, out_dir, [image], caption, csv_files=csvs, figures=[fig])
 
 
+@figure_doc(runner="Unused (the script is flown with and without the hook).", echo="Unused.")
 def fig23(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
     """The pitch-oscillation flight and the push recovery (the paper's Fig. 23).
 
-    Parameters
-    ----------
-    spec : FigureSpec
-        The registry entry.
-    out_dir : pathlib.Path
-        Output folder.
-    runner : callable, optional
-        Unused (the script is flown with and without the hook).
-    progress : callable, optional
-        Unused.
-    root : path-like, optional
-        JSBSim root.
-    echo : file, optional
-        Unused.
-
-    Returns
-    -------
-    FigureOutput
+    %(figure_parameters)s
     """
     from matplotlib.figure import Figure
 
@@ -663,30 +626,14 @@ def fig23(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
                f"with no oscillation (alpha peak-to-peak {np.ptp(off['aero/alpha-deg'][(off['simulation/sim-time-sec'] > push - 25) & (off['simulation/sim-time-sec'] < push)]):.2f} deg over the same 25 s). Pushing the stick stops the oscillation: alpha "
                f"{on['aero/alpha-deg'][after].min():.1f} .. {on['aero/alpha-deg'][after].max():.1f} deg from "
                f"{push + 10:g} s.")
-    return _output(spec, out_dir, [image], caption, [csv, csv2], [fig])
+    return finish(spec, out_dir, [image], caption, csv_files=[csv, csv2], figures=[fig])
 
 
+@figure_doc(echo="Unused.")
 def molniya_bifurcation(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
     """Equilibria against the elevator, the Hopf point and the limit cycles of molniya1.
 
-    Parameters
-    ----------
-    spec : FigureSpec
-        The registry entry.
-    out_dir : pathlib.Path
-        Output folder.
-    runner : callable, optional
-        Unused.
-    progress : callable, optional
-        Unused.
-    root : path-like, optional
-        JSBSim root.
-    echo : file, optional
-        Unused.
-
-    Returns
-    -------
-    FigureOutput
+    %(figure_parameters)s
     """
     from matplotlib.figure import Figure
 
@@ -746,4 +693,4 @@ def molniya_bifurcation(spec, out_dir, *, runner=None, progress=None, root=None,
                f"the elevator. With the canard separation state the branch has {hop}; the stable limit cycles "
                f"born there (integrated to the attractor of the same model): {cyc_txt or 'none'}. The static "
                f"model (aero/unsteady/enabled = 0) has {sh} ({len(st.branch)} points, status: {st.branch.status}).")
-    return _output(spec, out_dir, [image], caption, csvs, [fig])
+    return finish(spec, out_dir, [image], caption, csv_files=csvs, figures=[fig])
