@@ -401,3 +401,113 @@ def test_default_runner_runs_the_project_simulation(tmp_path):
     assert res.time[-1] == pytest.approx(0.5, abs=0.01)
     m = flight_metrics(res)
     assert m.duration_s == pytest.approx(0.5, abs=0.01) and m.initial_altitude_ft == pytest.approx(1423.0, abs=1.0)
+
+
+class _Reached(Exception):
+    """Raised by a stand-in batch engine once it has seen the executor (stops the figure there)."""
+
+
+def _capture_executor(monkeypatch, module, name):
+    """Replace ``module.name`` (a batch entry point) by a stand-in recording the executor it is given."""
+    import importlib
+
+    seen = []
+
+    def stand_in(*a, executor=None, **k):
+        seen.append(executor)
+        raise _Reached
+
+    monkeypatch.setattr(importlib.import_module(module), name, stand_in)
+    return seen
+
+
+@pytest.mark.parametrize("fig, module, name", [
+    ("chute-map", "pyjsb_highalpha.batch.run", "run_study"),             # a study figure
+    ("fig14-ensemble", "pyjsb_highalpha.batch.run", "run_study"),        # an ensemble figure
+    ("basins-spin", "pyjsb_highalpha.batch.basins", "run_basin"),        # a basin-map function figure
+])
+def test_cli_reproduce_runs_the_batch_figures_on_the_executor_of_the_flags(tmp_path, monkeypatch, fig, module,
+                                                                             name):
+    import os
+
+    from pyjsb_highalpha.batch.executors import DaskExecutor, LocalExecutor
+
+    seen = _capture_executor(monkeypatch, module, name)
+    with pytest.raises(_Reached):
+        main(["reproduce", fig, "--out", str(tmp_path / "a"), "--workers", "1"])
+    with pytest.raises(_Reached):
+        main(["reproduce", fig, "--out", str(tmp_path / "b"), "--dask", "local:1"])
+    with pytest.raises(_Reached):                                       # no flag: the figure's old default
+        main(["reproduce", fig, "--out", str(tmp_path / "c")])
+    assert [type(e) for e in seen] == [LocalExecutor, DaskExecutor, LocalExecutor]
+    assert seen[0].workers == 1
+    assert (seen[1].address, seen[1].workers) == (None, 1)
+    assert seen[2].workers == (os.cpu_count() or 1)                    # one process per core, as before
+
+
+def test_cli_reproduce_without_executor_flags_passes_none_down(tmp_path, monkeypatch):
+    from pyjsb_highalpha.batch.executors import LocalExecutor
+
+    seen = []
+
+    def fake_run_figure(f, out_dir, **kw):
+        seen.append((f, kw["executor"]))
+        raise _Reached
+
+    monkeypatch.setattr(rp, "run_figure", fake_run_figure)
+    with pytest.raises(_Reached):
+        main(["reproduce", "fig19", "--out", str(tmp_path / "a")])
+    with pytest.raises(_Reached):
+        main(["reproduce", "fig19", "--out", str(tmp_path / "b"), "--workers", "3"])
+    assert seen[0] == ("fig19", None)
+    assert seen[1][0] == "fig19" and type(seen[1][1]) is LocalExecutor and seen[1][1].workers == 3
+
+
+def test_cli_reproduce_workers_and_dask_together_is_an_argparse_error(tmp_path, capsys):
+    out = tmp_path / "o"
+    with pytest.raises(SystemExit) as e:
+        main(["reproduce", "fig19", "--out", str(out), "--workers", "1", "--dask", "local:1"])
+    assert e.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1] == "pyjsb-highalpha reproduce: error: argument --dask: not allowed with argument --workers"
+    assert not out.exists()
+
+
+def test_cli_reproduce_bad_executor_flag_is_reported_before_running(tmp_path, capsys, monkeypatch):
+    def boom(*a, **k):
+        raise AssertionError("ran before checking the executor flags")
+
+    monkeypatch.setattr(rp, "run_figure", boom)
+    assert main(["reproduce", "fig19", "--out", str(tmp_path / "o"), "--dask", "cores"]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        "pyjsb-highalpha reproduce: error: --dask cores: give local, local:N or tcp://HOST:PORT"]
+    assert main(["reproduce", "fig19", "--out", str(tmp_path / "o"), "--workers", "0"]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        "pyjsb-highalpha reproduce: error: --workers 0: must be at least 1"]
+
+
+def _figure_without_executor(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
+    _FUNCTION_CALLS.append(("plain", None))
+    raise _Reached
+
+
+def _figure_with_executor(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, executor=None):
+    _FUNCTION_CALLS.append(("batch", executor))
+    raise _Reached
+
+
+_FUNCTION_CALLS: list = []
+
+
+def test_run_figure_gives_the_executor_only_to_function_figures_that_take_it(tmp_path):
+    from pyjsb_highalpha.batch.executors import SerialExecutor
+
+    _FUNCTION_CALLS.clear()
+    ex = SerialExecutor()
+    for fid, func in (("t-plain", "_figure_without_executor"), ("t-batch", "_figure_with_executor")):
+        register_figure(rp.FigureSpec(fid, fid, "", "function", "", "caption", make=f"{__name__}:{func}"))
+        with pytest.raises(_Reached):                 # no TypeError for the figure without the keyword
+            run_figure(fid, tmp_path, executor=ex)
+        with pytest.raises(_Reached):
+            rp.reproduce([fid], tmp_path)
+    assert _FUNCTION_CALLS == [("plain", None), ("plain", None), ("batch", ex), ("batch", None)]

@@ -2,7 +2,9 @@
 
 Every ``function`` figure of :mod:`pyjsb_highalpha.apps.reproduce` (the bifurcation, basin,
 asymmetry and rig/flight figure modules of this layer) is called as
-``func(spec, out_dir, *, runner, progress, root, echo)``, returns a
+``func(spec, out_dir, *, runner, progress, root, echo)`` (figures that run a batch, the
+basin maps, also take ``executor=None``, which ``run_figure`` passes only to functions with
+that keyword), returns a
 :class:`~pyjsb_highalpha.apps.reproduce.FigureOutput` and ends by writing its caption file
 ``<id>.md``.  :func:`figure_doc` writes the numpydoc of that calling convention into a
 figure's docstring, :func:`finish` prints the caption and writes the caption file.

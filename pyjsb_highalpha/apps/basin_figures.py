@@ -118,14 +118,18 @@ def basin_figure(spec, out_dir, basin: str, *, runner=None, progress=STDERR, roo
 _FIGURE_DOC = """Figure ``{fig_id}``: {what} (built-in slice ``{basin}``).
 
     %(figure_parameters)s
+    executor : Executor or str, optional
+        Where the cases run (``reproduce --workers N | --dask ...``; default: local
+        processes, one per core; serial with ``runner``).
     """
 
 
 def _builtin_basin_figure(fig_id: str, basin: str, what: str):
     """The reproduce function of figure ``fig_id``: :func:`basin_figure` of the built-in slice ``basin``."""
 
-    def make(spec, out_dir, *, runner=None, progress=STDERR, root=None, echo=None):
-        return basin_figure(spec, out_dir, basin, runner=runner, progress=progress, root=root, echo=echo)
+    def make(spec, out_dir, *, runner=None, progress=STDERR, root=None, echo=None, executor=None):
+        return basin_figure(spec, out_dir, basin, runner=runner, progress=progress, root=root, echo=echo,
+                            executor=executor)
 
     make.__name__ = make.__qualname__ = basin
     make.__doc__ = _FIGURE_DOC.format(fig_id=fig_id, what=what, basin=basin)

@@ -176,7 +176,8 @@ class FigureSpec:
         or a TOML path) whose replicates are summarised; its first grid property is the x axis.
     make : str
         For ``function``: ``"package.module:function"``, imported when the figure runs and
-        called as ``function(spec, out_dir, *, runner=..., progress=..., root=..., echo=...)``;
+        called as ``function(spec, out_dir, *, runner=..., progress=..., root=..., echo=...)``
+        (and ``executor=...`` when it takes that keyword: it runs a batch);
         it returns a :class:`FigureOutput` (figures that are not flights: bifurcation
         diagrams, rig loops, aerodynamic curves).
     """
@@ -946,7 +947,7 @@ def write_function_figure(spec: FigureSpec, out_dir, image, caption: str, *, det
 
 
 def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None, progress=STDERR,
-               root=None, sweep_values: Sequence[float] | None = None, echo=None) -> FigureOutput:
+               root=None, sweep_values: Sequence[float] | None = None, echo=None, executor=None) -> FigureOutput:
     """Run one registered figure: image(s), caption (``.md``) and CSV records in ``out_dir``.
 
     Parameters
@@ -965,6 +966,13 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
         Replace the figure's sweep values (quicker previews).
     echo : file, optional
         Where to print the metrics text (``format_metrics``).
+    executor : pyjsb_highalpha.batch.executors.Executor, optional
+        Where the cases of a batch figure run: ``ensemble`` and ``study`` figures
+        (:func:`run_ensemble`, :func:`run_study_figure`) and the ``function``
+        figures whose function takes an ``executor`` keyword (the basin maps of
+        :mod:`pyjsb_highalpha.apps.basin_figures`).  ``None`` (default): each
+        figure's own default (local processes, one per core; serial with
+        ``runner``).  The other figures fly in this process and ignore it.
 
     Returns
     -------
@@ -978,16 +986,18 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
         spec = FIGURES[spec]
     if spec.kind == "ensemble":
         return run_ensemble(spec, out_dir, runner=runner, progress=progress, root=root, sweep_values=sweep_values,
-                            echo=echo)
+                            echo=echo, executor=executor)
     if spec.kind == "study":
-        return run_study_figure(spec, out_dir, runner=runner, progress=progress, root=root, echo=echo)
+        return run_study_figure(spec, out_dir, runner=runner, progress=progress, root=root, echo=echo,
+                                executor=executor)
     if spec.kind == "function":
         import importlib
 
         module, name = spec.make.split(":")
+        func = getattr(importlib.import_module(module), name)
         Path(out_dir).mkdir(parents=True, exist_ok=True)
-        return getattr(importlib.import_module(module), name)(spec, Path(out_dir), runner=runner, progress=progress,
-                                                             root=root, echo=echo)
+        extra = {"executor": executor} if _takes_executor(func) else {}
+        return func(spec, Path(out_dir), runner=runner, progress=progress, root=root, echo=echo, **extra)
     root = resolve_root(root)
     runner = runner or default_runner
     out_dir = Path(out_dir)
@@ -1092,6 +1102,18 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
     cap_file = out_dir / f"{spec.id}.md"
     _write_text(cap_file, text)
     return FigureOutput(spec.id, images, cap_file, caption, metrics, csvs, sweep, figs)
+
+
+def _takes_executor(func) -> bool:
+    """Whether the ``function`` figure ``func`` takes an ``executor`` keyword (it runs a batch)."""
+    import inspect
+
+    try:
+        params = inspect.signature(func).parameters
+    except (TypeError, ValueError):           # no signature to read: call it the plain way
+        return False
+    p = params.get("executor")
+    return p is not None and p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)
 
 
 class _CaseRunner:
@@ -1445,7 +1467,7 @@ def _write_text(path: Path, text: str) -> None:
 
 
 def reproduce(figures: Sequence[str], out_dir, *, runner: Runner | None = None, progress=STDERR,
-              root=None, echo=None) -> list[FigureOutput]:
+              root=None, echo=None, executor=None) -> list[FigureOutput]:
     """Run several figures (``["all"]`` for every registered one), collecting outputs.
 
     Parameters
@@ -1462,6 +1484,10 @@ def reproduce(figures: Sequence[str], out_dir, *, runner: Runner | None = None, 
         JSBSim root (default: the package's).
     echo : file, optional
         Where to print the metrics text.
+    executor : pyjsb_highalpha.batch.executors.Executor, optional
+        Where the cases of the batch figures run (:func:`run_figure`; started and
+        closed by each figure's batch, so one executor serves them all).  ``None``
+        (default): each figure's own default.
 
     Returns
     -------
@@ -1476,4 +1502,5 @@ def reproduce(figures: Sequence[str], out_dir, *, runner: Runner | None = None, 
     unknown = [f for f in ids if f not in FIGURES]
     if unknown:
         raise InputError(f"unknown figure(s) {', '.join(unknown)} (registered: {', '.join(FIGURES)})")
-    return [run_figure(f, out_dir, runner=runner, progress=progress, root=root, echo=echo) for f in ids]
+    return [run_figure(f, out_dir, runner=runner, progress=progress, root=root, echo=echo, executor=executor)
+            for f in ids]

@@ -5,9 +5,16 @@ writes their images, captions (``.md``) and recorded CSVs into ``--out DIR``
 and prints each figure's metrics and caption.  The output folder is checked
 before anything runs.
 
+The study, ensemble and basin-map figures run their cases on the executor of
+the batch commands (``--workers N`` | ``--dask local[:N]|tcp://HOST:PORT``,
+:func:`pyjsb_highalpha.cli.common.add_executor`); with neither flag each
+figure keeps its own default (local processes, one per core).  The other
+figures run in this process whatever the flags.
+
 Example (README)::
 
     pyjsb-highalpha reproduce all --out figures/
+    pyjsb-highalpha reproduce chute-map departure-map --out figures/ --workers 2
 """
 from __future__ import annotations
 
@@ -37,6 +44,14 @@ def add_arguments(parser) -> None:
                         help="output folder (created): images, captions .md, recorded CSVs")
     parser.add_argument("--list", action="store_true", help="list the registered figures and exit")
     add_root(parser)
+    common.add_executor(parser)
+
+
+def _executor(args):
+    """The executor of ``--workers`` / ``--dask``, or ``None`` when neither is given (each figure's default)."""
+    if getattr(args, "workers", None) is None and getattr(args, "dask", None) is None:
+        return None
+    return common.executor(args)
 
 
 def command(args) -> int:
@@ -64,7 +79,8 @@ def command(args) -> int:
     if unknown:
         raise InputError(f"unknown figure(s) {', '.join(unknown)} (registered: {', '.join(FIGURES)})")
     out = common.out_folder(args.out)            # before any run
-    outs = reproduce(ids, out, echo=sys.stdout, root=root(args))
+    executor = _executor(args)                   # a malformed --dask is reported before any run too
+    outs = reproduce(ids, out, echo=sys.stdout, root=root(args), executor=executor)
     for o in outs:
         print(f"{o.id}: {', '.join(str(p) for p in o.images)} (caption {o.caption_file})")
         print(f"  {o.caption}")
