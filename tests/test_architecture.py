@@ -90,6 +90,52 @@ def test_the_import_test_catches_an_upward_import(tmp_path):
         fake.unlink()
 
 
+#: the only package folder that may import matplotlib (or its mpl_toolkits): the plotting layer
+PLOTTING = ("io", "plots")
+MPL = ("matplotlib", "mpl_toolkits")
+
+
+def _matplotlib_imports(path: Path) -> list[str]:
+    """``import matplotlib...`` / ``from matplotlib... import`` (and ``mpl_toolkits``) of a module, with lines.
+
+    Read with :mod:`ast` (function-level imports included), so a name in a docstring or comment
+    (``matplotlib.figure.Figure``) does not count; ``importlib.import_module("matplotlib...")`` and
+    ``__import__("matplotlib...")`` do.
+    """
+    hits = []
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            hits += [(node.lineno, a.name) for a in node.names if a.name.split(".")[0] in MPL]
+        elif isinstance(node, ast.ImportFrom) and not node.level and (node.module or "").split(".")[0] in MPL:
+            hits.append((node.lineno, node.module))
+        elif (isinstance(node, ast.Call) and node.args and isinstance(node.args[0], ast.Constant)
+              and isinstance(node.args[0].value, str) and node.args[0].value.split(".")[0] in MPL
+              and getattr(node.func, "attr", getattr(node.func, "id", None)) in ("import_module", "__import__")):
+            hits.append((node.lineno, f"{node.args[0].value} (dynamic)"))
+    return [f"line {line}: {mod}" for line, mod in sorted(hits)]
+
+
+def test_only_the_plotting_layer_imports_matplotlib(tmp_path):
+    """Figures are drawn in ``io/plots/`` only: no other module (function-level imports included) imports matplotlib.
+
+    The layers above hand their data (arrays, tables, result objects) to a function of
+    :mod:`pyjsb_highalpha.io.plots`.  The checker finds the plotting layer's own imports, and a
+    probe module's lazy and dynamic imports but not the type name in its docstring.
+    """
+    offenders = {str(p.relative_to(PKG)): hits for p in _modules()
+                 if p.relative_to(PKG).parts[:2] != PLOTTING and (hits := _matplotlib_imports(p))}
+    assert offenders == {}, "matplotlib imported outside io/plots/:\n" + "\n".join(
+        f"{name}: {', '.join(h)}" for name, h in sorted(offenders.items()))
+    assert any(_matplotlib_imports(p) for p in (PKG / "io" / "plots").glob("*.py"))     # the layer that draws
+    probe = tmp_path / "probe.py"
+    probe.write_text('"""Returns a matplotlib.figure.Figure."""\n\n\ndef f():\n'
+                     '    from matplotlib.figure import Figure\n'
+                     '    import importlib\n    return Figure, importlib.import_module("matplotlib.pyplot")\n'
+                     'import mpl_toolkits.mplot3d\n')
+    assert _matplotlib_imports(probe) == ["line 5: matplotlib.figure", "line 7: matplotlib.pyplot (dynamic)",
+                                          "line 8: mpl_toolkits.mplot3d"]
+
+
 # ---------------------------------------------------------------------------
 # no aircraft's numbers in generic code
 # ---------------------------------------------------------------------------

@@ -470,3 +470,108 @@ def test_required_columns_and_unknown_layout():
     assert "accelerations/n-pilot-x-norm" not in required_columns("paper")      # optional
     with pytest.raises(InputError, match="unknown plot layout 'fancy'"):
         plot_time_history(history(), layout="fancy")
+
+
+# --------------------------------------------------------------------------- pitch oscillation, asymmetry loop
+def _rig_loop(alpha0, amp=4.0, n=240, phase=0.6):
+    """A synthetic rig loop: alpha = alpha0 + amp sin(wt), Cm lagging by ``phase`` (with the state) or not."""
+    from types import SimpleNamespace
+
+    wt = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
+    return SimpleNamespace(alpha0_deg=alpha0, alpha_deg=alpha0 + amp * np.sin(wt), q_rad_sec=np.cos(wt) * 0.1,
+                           cm=-0.01 * amp * np.sin(wt - phase), cm_static=-0.01 * amp * np.sin(wt),
+                           out_of_phase=-12.41 if alpha0 < 15 else 8.83, out_of_phase_static=-4.73)
+
+
+def test_rig_loops_draw_each_loop_with_its_static_curve_and_direction_arrow(tmp_path):
+    from pyjsb_highalpha.io.plots.pitch_oscillation import MODEL_LABELS, plot_rig_loops
+
+    loops = [_rig_loop(13.0), _rig_loop(21.0)]
+    out = tmp_path / "loops.png"
+    fig = plot_rig_loops(loops, out, amplitude_deg=4.0, regimes=["below", "above"], title="Fig. 22")
+    assert len(fig.axes) == 2 and tuple(fig.get_size_inches()) == (9.0, 4.0) and fig.get_layout_engine() is None
+    for ax, lp in zip(fig.axes, loops):
+        np.testing.assert_array_equal(ax.lines[0].get_xdata(), lp.alpha_deg)
+        np.testing.assert_array_equal(ax.lines[0].get_ydata(), lp.cm_static)
+        np.testing.assert_array_equal(ax.lines[1].get_ydata(), lp.cm)
+        assert [ln.get_label() for ln in ax.lines] == list(MODEL_LABELS)
+        j = int(np.argmax(lp.q_rad_sec))                   # the arrow starts at the largest pitch rate
+        arrow = ax.texts[0]
+        assert arrow.xyann == (lp.alpha_deg[j], lp.cm[j]) and arrow.xy == (lp.alpha_deg[j + 3], lp.cm[j + 3])
+    assert fig.axes[0].get_title() == "alpha = 13 +- 4 deg (below alpha_sens)\nCm out-of-phase -12.4/rad (static -4.7)"
+    assert fig.axes[1].get_title().startswith("alpha = 21 +- 4 deg (above alpha_sens)\nCm out-of-phase +8.8/rad")
+    assert fig._suptitle.get_text() == "Fig. 22"
+    assert png_size(out) == tuple(round(fig.dpi * s) for s in fig.get_size_inches())
+    with pytest.raises(InputError, match="does not exist"):        # checked before the loops are read
+        plot_rig_loops([object()], tmp_path / "no" / "x.png", amplitude_deg=4.0)
+
+
+def test_flight_comparison_draws_both_flights_per_row_and_the_marked_time():
+    from pyjsb_highalpha.io.plots.pitch_oscillation import FLIGHT_ROWS, plot_flight_comparison
+
+    t = np.linspace(0.0, 100.0, 501)
+    on = {TIME: t, **{col: (i + 1) * np.sin(t) for i, (col, _) in enumerate(FLIGHT_ROWS)}}
+    off = {TIME: t[::2], **{col: np.full(t[::2].size, float(i)) for i, (col, _) in enumerate(FLIGHT_ROWS)}}
+    fig = plot_flight_comparison(on, off, mark_s=85.0, title="Fig. 23")
+    assert [ax.get_ylabel() for ax in fig.axes] == [lab for _, lab in FLIGHT_ROWS]
+    for ax, (col, _) in zip(fig.axes, FLIGHT_ROWS):
+        np.testing.assert_array_equal(ax.lines[0].get_xdata(), off[TIME])
+        np.testing.assert_array_equal(ax.lines[0].get_ydata(), off[col])
+        np.testing.assert_array_equal(ax.lines[1].get_xdata(), t)
+        np.testing.assert_array_equal(ax.lines[1].get_ydata(), on[col])
+        assert list(ax.lines[2].get_xdata()) == [85.0, 85.0]
+    assert [ax.get_legend() is not None for ax in fig.axes] == [True, False, False, False]
+    assert [ax.get_xlabel() for ax in fig.axes] == ["", "", "", "time, s"]
+    assert [len(ax.lines) for ax in plot_flight_comparison(on, off).axes] == [2, 2, 2, 2]     # no mark
+
+
+def test_hopf_diagram_splits_branches_by_stability_and_starts_the_cycles_at_the_hopf_point():
+    from pyjsb_highalpha.io.plots.pitch_oscillation import BRANCH_STYLES, plot_hopf_diagram
+
+    x = np.linspace(0.0, -15.0, 31)
+    alpha = 10.0 - 0.8 * x
+    stable = x > -8.0
+    branches = [{"x": x, "alpha_deg": alpha + 1.0, "stable": np.ones(31, bool), "label": "static model"},
+                {"x": x, "alpha_deg": alpha, "stable": stable, "label": "with the state"}]
+    cycles = {"x": [-8.5, -9.0], "alpha_max": [19.0, 20.5], "alpha_min": [15.5, 14.0]}
+    fig = plot_hopf_diagram(branches, hopf=(-8.0, 16.4), cycles=cycles, title="bifurcation")
+    lines = fig.axes[0].lines
+    assert len(lines) == 7
+    np.testing.assert_array_equal(lines[2].get_xdata(), np.where(stable, x, np.nan))
+    np.testing.assert_array_equal(lines[3].get_xdata(), np.where(~stable, x, np.nan))
+    np.testing.assert_array_equal(lines[3].get_ydata(), alpha)
+    assert np.isnan(lines[1].get_xdata()).all()                    # the static branch is stable everywhere
+    assert [(ln.get_color(), ln.get_linewidth()) for ln in lines[:4]] == [BRANCH_STYLES[0]] * 2 + [BRANCH_STYLES[1]] * 2
+    assert lines[2].get_linestyle() == "-" and lines[3].get_linestyle() == "--"
+    assert list(lines[4].get_xdata()) == [-8.0] and list(lines[4].get_ydata()) == [16.4]
+    assert list(lines[5].get_xdata()) == [-8.0, -8.5, -9.0] and list(lines[5].get_ydata()) == [16.4, 19.0, 20.5]
+    assert list(lines[6].get_ydata()) == [16.4, 15.5, 14.0]
+    assert [t.get_text() for t in fig.axes[0].get_legend().get_texts()] == [
+        "static model: stable equilibria", "static model: unstable", "with the state: stable equilibria",
+        "with the state: unstable", "Hopf point", "stable limit cycle, max/min alpha"]
+    assert len(plot_hopf_diagram(branches, cycles=cycles).axes[0].lines) == 4        # no Hopf point: no cycles
+
+
+def test_asymmetry_loop_draws_the_static_shape_and_both_pitch_branches(tmp_path):
+    from pyjsb_highalpha.apps.asymmetry_figures import AsymmetryLoop
+
+    wt = np.linspace(0.0, 2 * np.pi, 200, endpoint=False)
+    alpha = 55.0 - 35.0 * np.cos(wt)
+    q = np.sin(wt)                                                 # > 0 while alpha rises
+    static = np.tanh((55.0 - alpha) / 5.0)
+    x = np.tanh((55.0 - alpha + 8.0 * np.sign(q)) / 5.0)           # switches later on pitch-up
+    loop = AsymmetryLoop(1, 0.02, 300.0, alpha, q, x, static)
+    fig = loop.plot(tmp_path / "loop", title="Fig. 9")
+    ax = fig.axes[0]
+    o = np.argsort(alpha)
+    np.testing.assert_array_equal(ax.lines[0].get_xdata(), alpha[o])
+    np.testing.assert_array_equal(ax.lines[0].get_ydata(), static[o])
+    up, dn = q > 0, q < 0
+    np.testing.assert_array_equal(ax.lines[1].get_xdata(), np.sort(alpha[up]))
+    np.testing.assert_array_equal(ax.lines[1].get_ydata(), x[up][np.argsort(alpha[up])])
+    np.testing.assert_array_equal(ax.lines[2].get_ydata(), x[dn][np.argsort(alpha[dn])])
+    assert list(ax.lines[3].get_ydata()) == [0.0, 0.0]
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["static S(alpha)", "pitch-up", "pitch-down"]
+    assert ax.get_title() == "Fig. 9" and ax.get_ylabel() == "Cn_asym / Cn0"
+    assert tuple(fig.get_size_inches()) == (6.4, 4.2)
+    assert png_size(tmp_path / "loop.png") == (round(fig.dpi * 6.4), round(fig.dpi * 4.2))

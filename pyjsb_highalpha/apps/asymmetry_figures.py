@@ -95,6 +95,27 @@ class AsymmetryLoop(TableResult):
         o = np.argsort(self.alpha_deg[m])
         return self.alpha_deg[m][o], self.x[m][o]
 
+    def plot(self, out=None, *, title: str | None = None):
+        """Draw the loop: static shape, pitch-up and pitch-down branches against alpha.
+
+        Delegates to :func:`pyjsb_highalpha.io.plots.asymmetry.plot_asymmetry_loop`.
+
+        Parameters
+        ----------
+        out : str or pathlib.Path, optional
+            Image file to write (``.png`` added when it has no ending).
+        title : str, optional
+            Axes title.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            ``axes[0].lines``: static shape, pitch-up, pitch-down, zero line.
+        """
+        from pyjsb_highalpha.io.plots.asymmetry import plot_asymmetry_loop
+
+        return plot_asymmetry_loop(self, out, title=title)
+
 
 def zero_crossings(alpha_deg, x, threshold: float = 0.05) -> list[tuple[float, int]]:
     """Sign changes of ``x`` along increasing ``alpha``, ignoring values within ``threshold`` of 0.
@@ -169,29 +190,15 @@ def asymmetry_loop(shape: int, *, alpha0_deg: float = LOOP[0], amp_deg: float = 
 
 
 def _figure(spec, out_dir, shape, name, root, echo):
-    from matplotlib.figure import Figure
-
-    from pyjsb_highalpha.io.plots.style import save
-
     loop = asymmetry_loop(shape, root=root)
     a0, amp, k, V, cn0 = LOOP
     up_a, up_x = loop.branch(True)
     dn_a, dn_x = loop.branch(False)
     o = np.argsort(loop.alpha_deg)
-    fig = Figure(figsize=(6.4, 4.2))
-    ax = fig.add_subplot(1, 1, 1)
-    fig.subplots_adjust(left=0.12, right=0.97, bottom=0.13, top=0.88)
-    ax.plot(loop.alpha_deg[o], loop.static[o], color="0.5", lw=1.0, ls="--", label="static S(alpha)")
-    ax.plot(up_a, up_x, color="C3", lw=1.6, label="pitch-up")
-    ax.plot(dn_a, dn_x, color="C0", lw=1.6, label="pitch-down")
-    ax.axhline(0.0, color="k", lw=0.5)
-    ax.set_xlabel("alpha, deg")
-    ax.set_ylabel("Cn_asym / Cn0")
     rate = float(np.degrees(np.abs(loop.q_rad_sec).max()))
-    ax.set_title(f"{spec.title}\nalpha = {a0:g} +- {amp:g} deg, k = {k:g}, V = {V:g} ft/s, peak pitch rate "
-                 f"{rate:.0f} deg/s", fontsize=9)
-    ax.legend(loc="best", fontsize=8)
-    image = save(fig, Path(out_dir) / f"{spec.id}.png")
+    image = Path(out_dir) / f"{spec.id}.png"
+    fig = loop.plot(image, title=f"{spec.title}\nalpha = {a0:g} +- {amp:g} deg, k = {k:g}, V = {V:g} ft/s, peak "
+                                 f"pitch rate {rate:.0f} deg/s")
     csv = loop.to_csv(Path(out_dir) / f"{spec.id}-loop.csv")
 
     def fmt(cr):

@@ -545,32 +545,15 @@ def fig22(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
 
     %(figure_parameters)s
     """
-    from matplotlib.figure import Figure
-
-    from pyjsb_highalpha.io.plots.style import save
+    from pyjsb_highalpha.io.plots.pitch_oscillation import plot_rig_loops
 
     lo, hi, amp, k, V, h, el = RIG_MOTION
     loops = [rig_loop(lo, root=root), rig_loop(hi, root=root)]
-    fig = Figure(figsize=(9.0, 4.0))
-    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.13, top=0.84, wspace=0.25)
-    csvs = []
-    for i, lp in enumerate(loops):
-        ax = fig.add_subplot(1, 2, i + 1)
-        ax.plot(lp.alpha_deg, lp.cm_static, color="0.5", lw=1.0, ls="--", label="static (enabled = 0)")
-        ax.plot(lp.alpha_deg, lp.cm, color="C3", lw=1.6, label="canard separation state")
-        j = int(np.argmax(lp.q_rad_sec))
-        j1 = (j + 3) % len(lp.alpha_deg)
-        ax.annotate("", xy=(lp.alpha_deg[j1], lp.cm[j1]), xytext=(lp.alpha_deg[j], lp.cm[j]),
-                    arrowprops={"arrowstyle": "->", "color": "C3"})
-        ax.set_xlabel("alpha, deg")
-        ax.set_ylabel("Cm")
-        where = "below" if lp.alpha0_deg == lo else "above"
-        ax.set_title(f"alpha = {lp.alpha0_deg:g} +- {amp:g} deg ({where} alpha_sens)\nCm out-of-phase "
-                     f"{lp.out_of_phase:+.1f}/rad (static {lp.out_of_phase_static:+.1f})", fontsize=9)
-        ax.legend(loc="best", fontsize=8)
-        csvs.append(lp.to_csv(Path(out_dir) / f"{spec.id}-alpha{lp.alpha0_deg:g}.csv"))
-    fig.suptitle(f"{spec.title}: k = {k:g}, V = {V:g} ft/s, elevator {el:g} deg", fontsize=10)
-    image = save(fig, Path(out_dir) / f"{spec.id}.png")
+    csvs = [lp.to_csv(Path(out_dir) / f"{spec.id}-alpha{lp.alpha0_deg:g}.csv") for lp in loops]
+    image = Path(out_dir) / f"{spec.id}.png"
+    fig = plot_rig_loops(loops, image, amplitude_deg=amp,
+                         regimes=["below" if lp.alpha0_deg == lo else "above" for lp in loops],
+                         title=f"{spec.title}: k = {k:g}, V = {V:g} ft/s, elevator {el:g} deg")
     a, b = loops
     caption = (f"Forced pitch oscillation of molniya1 on the virtual rig, alpha = alpha0 +- {amp:g} deg at k = {k:g} "
                f"(V = {V:g} ft/s, h = {h:g} ft, elevator {el:g} deg). Below alpha_sens (alpha0 = {lo:g} deg) the "
@@ -588,32 +571,15 @@ def fig23(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
 
     %(figure_parameters)s
     """
-    from matplotlib.figure import Figure
-
-    from pyjsb_highalpha.io.plots.style import save
+    from pyjsb_highalpha.io.plots.pitch_oscillation import plot_flight_comparison
 
     on = pitch_oscillation_flight(root=root)
     off = pitch_oscillation_flight(root=root, set={"aero/unsteady/enabled": 0.0})
     push = _script_value("systems/pilot/push-time-s", root)
     t = on["simulation/sim-time-sec"]
     st = cycle_stats(t, on["aero/alpha-deg"], push - 25.0, push)
-    fig = Figure(figsize=(8.0, 7.0))
-    fig.subplots_adjust(left=0.11, right=0.97, bottom=0.07, top=0.93, hspace=0.12)
-    rows = (("aero/alpha-deg", "alpha, deg"), ("velocities/q-rad_sec", "q, rad/s"),
-            ("fcs/elevator-pos-deg", "elevator, deg"), ("velocities/vt-fps", "V, ft/s"))
-    for i, (col, lab) in enumerate(rows):
-        ax = fig.add_subplot(len(rows), 1, i + 1)
-        ax.plot(off["simulation/sim-time-sec"], off[col], color="0.5", lw=1.0, ls="--", label="static model")
-        ax.plot(t, on[col], color="C3", lw=1.1, label="canard separation state")
-        ax.axvline(push, color="k", lw=0.6, ls=":")
-        ax.set_ylabel(lab)
-        if i < len(rows) - 1:
-            ax.tick_params(labelbottom=False)
-        if i == 0:
-            ax.legend(loc="upper left", fontsize=8)
-    ax.set_xlabel("time, s")
-    fig.suptitle(spec.title, fontsize=10)
-    image = save(fig, Path(out_dir) / f"{spec.id}.png")
+    image = Path(out_dir) / f"{spec.id}.png"
+    fig = plot_flight_comparison(on, off, image, mark_s=push, title=spec.title)
     csv = on.to_csv(Path(out_dir) / f"{spec.id}-unsteady.csv")
     csv2 = off.to_csv(Path(out_dir) / f"{spec.id}-static.csv")
     after = t > push + 10.0
@@ -635,9 +601,7 @@ def molniya_bifurcation(spec, out_dir, *, runner=None, progress=None, root=None,
 
     %(figure_parameters)s
     """
-    from matplotlib.figure import Figure
-
-    from pyjsb_highalpha.io.plots.style import save
+    from pyjsb_highalpha.io.plots.pitch_oscillation import plot_hopf_diagram
 
     m = analysis_model(unsteady=True, root=root)
     un = hopf_analysis(unsteady=True, root=root, model=m)
@@ -648,26 +612,16 @@ def molniya_bifurcation(spec, out_dir, *, runner=None, progress=None, root=None,
             c = model_cycle(m, un.hopf.p - dp)
             if c.stats.n:
                 cyc.append(c)
-    fig = Figure(figsize=(7.0, 4.6))
-    fig.subplots_adjust(left=0.11, right=0.97, bottom=0.12, top=0.88)
-    ax = fig.add_subplot(1, 1, 1)
-    for res, col, lw, lab in ((st, "0.75", 5.0, "static model"), (un, "C0", 1.6, "canard separation state")):
+    branches = []
+    for res, lab in ((st, "static model"), (un, "canard separation state")):
         d = res.as_dict()
-        x, y, s = _deg(d["elevator-cmd"], root), d["alpha-deg"], d["stable"] > 0.5
-        ax.plot(np.where(s, x, np.nan), y, color=col, lw=lw, label=f"{lab}: stable equilibria")
-        ax.plot(np.where(~s, x, np.nan), y, color=col, lw=lw, ls=(0, (2, 1.5)), label=f"{lab}: unstable")
-    if un.hopf is not None:
-        ax.plot([float(_deg(un.hopf.p, root))], [un.alpha_hopf_deg], "o", color="C3", label="Hopf point")
-    if cyc:
-        pe = [float(_deg(un.hopf.p, root))] + [float(_deg(c.elevator_cmd, root)) for c in cyc]
-        ax.plot(pe, [un.alpha_hopf_deg] + [c.stats.high.mean() for c in cyc], "s-", color="C3", ms=4,
-                label="stable limit cycle, max/min alpha")
-        ax.plot(pe, [un.alpha_hopf_deg] + [c.stats.low.mean() for c in cyc], "s-", color="C3", ms=4)
-    ax.set_xlabel("elevator, deg")
-    ax.set_ylabel("alpha, deg")
-    ax.set_title(spec.title, fontsize=10)
-    ax.legend(loc="best", fontsize=7)
-    image = save(fig, Path(out_dir) / f"{spec.id}.png")
+        branches.append({"x": _deg(d["elevator-cmd"], root), "alpha_deg": d["alpha-deg"], "stable": d["stable"] > 0.5,
+                         "label": lab})
+    hopf = (float(_deg(un.hopf.p, root)), un.alpha_hopf_deg) if un.hopf is not None else None
+    cycles = {"x": [float(_deg(c.elevator_cmd, root)) for c in cyc],
+              "alpha_max": [c.stats.high.mean() for c in cyc], "alpha_min": [c.stats.low.mean() for c in cyc]}
+    image = Path(out_dir) / f"{spec.id}.png"
+    fig = plot_hopf_diagram(branches, image, hopf=hopf, cycles=cycles, title=spec.title)
     csvs = [un.to_csv(Path(out_dir) / f"{spec.id}-unsteady.csv"), st.to_csv(Path(out_dir) / f"{spec.id}-static.csv")]
     rows = {"elevator-cmd": np.array([c.elevator_cmd for c in cyc]),
             "alpha-min-deg": np.array([c.stats.low.mean() for c in cyc]),

@@ -17,6 +17,14 @@ Modules
     :func:`plot_time_history`, :func:`plot_compare`, :func:`required_columns`.
 :mod:`~pyjsb_highalpha.io.plots.trajectory`
     The 3-D flight path: :func:`plot_trajectory_3d`, :func:`geodetic_to_local_ft`.
+:mod:`~pyjsb_highalpha.io.plots.pitch_oscillation`
+    A self-sustained pitch oscillation against the static model (Figs. 22-23 and their Hopf
+    bifurcation): :func:`~pyjsb_highalpha.io.plots.pitch_oscillation.plot_rig_loops`,
+    :func:`~pyjsb_highalpha.io.plots.pitch_oscillation.plot_flight_comparison`,
+    :func:`~pyjsb_highalpha.io.plots.pitch_oscillation.plot_hopf_diagram`.
+:mod:`~pyjsb_highalpha.io.plots.asymmetry`
+    The yaw-asymmetry hysteresis loop (Figs. 9-10):
+    :func:`~pyjsb_highalpha.io.plots.asymmetry.plot_asymmetry_loop`.
 :mod:`~pyjsb_highalpha.io.plots.aero`
     Cm(alpha) families and the whole-attitude-range extension (``aero`` command).
 :mod:`~pyjsb_highalpha.io.plots.rig`
@@ -25,7 +33,10 @@ Modules
     The Fig. 14 recovery-time sweep.
 
 The last three import matplotlib when imported, so they are not re-exported
-here: import them from their modules.
+here: import them from their modules.  The other figure modules of this
+folder (``pitch_oscillation``, ``asymmetry``, the bifurcation diagrams, basin
+and recovery maps, ensembles, identification fits, motion cues) import
+matplotlib only when drawing, and are imported from their modules too.
 
 Every plotting function takes a table (mapping), a CSV path or a result
 object, returns the :class:`~matplotlib.figure.Figure` and writes ``out``
