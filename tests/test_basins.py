@@ -400,3 +400,22 @@ def test_a_bad_deprecated_executor_is_one_line_before_any_case(tmp_path, capsys,
     assert err == [f"pyjsb-highalpha basins: error: --executor {bad}: give serial, local[:N], dask[:N] or "
                    "tcp://HOST:PORT"]
     assert not (out / "cases").exists()
+
+
+def test_basins_takes_the_shared_scheduler_timeout(tmp_path, capsys):
+    """``--timeout-s`` comes with the shared executor flags: an unreachable scheduler is one line, fast."""
+    import time
+
+    out = tmp_path / "o"
+    t0 = time.time()
+    assert main(["basins", str(_tiny_file(tmp_path)), "--out", str(out), "--dask", "tcp://127.0.0.1:9",
+                 "--timeout-s", "1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(
+        "pyjsb-highalpha basins: error: --dask tcp://127.0.0.1:9: cannot reach the scheduler within 1 s"), err
+    assert time.time() - t0 < 30 and not (out / "cases").exists()
+    for cmd in ("basins", "sweep"):
+        assert main([cmd, str(_tiny_file(tmp_path)) if cmd == "basins" else "fig14_ensemble", "--out",
+                     str(tmp_path / cmd), "--workers", "1", "--timeout-s", "0"]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert err == [f"pyjsb-highalpha {cmd}: error: --timeout-s 0: must be positive"], err

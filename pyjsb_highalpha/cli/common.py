@@ -95,12 +95,15 @@ def add_aircraft(p, *, default="f16ha") -> None:
 def add_executor(p, *, deprecated_executor: bool = False):
     """Where a batch of cases runs: ``--workers N`` | ``--dask local[:N]|tcp://HOST:PORT`` (neither: this process).
 
-    The one executor vocabulary of the batch commands (``sweep``, ``basins``);
-    :func:`executor` turns the parsed flags into the executor.
+    The one executor vocabulary of the batch commands (``sweep``, ``basins``,
+    ``reproduce``), with ``--timeout-s S`` (how long to try to reach a Dask
+    scheduler, s; default 10); :func:`executor` turns the parsed flags into
+    the executor.
 
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The sub-command's parser.
     deprecated_executor : bool
         Also accept ``basins``' old ``--executor serial|local[:N]|dask[:N]|tcp://HOST:PORT``
         (hidden from ``--help``; warns with its replacement; exclusive with
@@ -121,6 +124,8 @@ def add_executor(p, *, deprecated_executor: bool = False):
     if deprecated_executor:
         add_deprecated_alias(where, "--executor", _executor_replacement, "executor",
                              metavar="serial|local[:N]|dask[:N]|tcp://HOST:PORT")
+    p.add_argument("--timeout-s", type=float, default=10.0, metavar="S",
+                   help="how long to try to reach a Dask scheduler, s")
     return where
 
 
@@ -225,11 +230,15 @@ def executor(args):
     Raises
     ------
     InputError
-        A flag of no meaning, or ``--executor`` together with ``--workers`` / ``--dask``.
+        A flag of no meaning, ``--executor`` together with ``--workers`` / ``--dask``,
+        or a ``--timeout-s`` that is not positive.
     """
     from pyjsb_highalpha.batch.executors import make_executor
     from pyjsb_highalpha.core.errors import InputError
 
+    timeout = getattr(args, "timeout_s", 10.0)
+    if not timeout > 0:
+        raise InputError(f"--timeout-s {timeout:g}: must be positive")
     workers, dask = getattr(args, "workers", None), getattr(args, "dask", None)
     old = getattr(args, "executor", None)
     if old is not None:
@@ -239,7 +248,7 @@ def executor(args):
         from pyjsb_highalpha.batch.basins import executor_flags
 
         workers, dask = executor_flags(old)
-    return make_executor(workers, dask, timeout_s=getattr(args, "timeout_s", 10.0))
+    return make_executor(workers, dask, timeout_s=timeout)
 
 
 def out_path(path, what="--out", suffixes=(".csv",)):

@@ -35,8 +35,6 @@ def add_arguments(parser) -> None:
     parser.add_argument("--out", type=Path, metavar="DIR",
                         help="results folder (default: ./sweep-<study name>)")
     parser.add_argument("--resume", action="store_true", help="run only the cases without a record in --out")
-    parser.add_argument("--timeout-s", type=float, default=10.0, metavar="S",
-                        help="how long to try to reach a Dask scheduler, s")
     parser.add_argument("--list", action="store_true", help="list the built-in studies and exit")
 
 
@@ -66,8 +64,6 @@ def command(args) -> int:
         raise InputError("give a study file SPEC.toml (or --list)")
     study = load_study(args.spec)
     out = common.out_folder(args.out if args.out is not None else Path(f"sweep-{study.name}"))
-    if args.timeout_s <= 0:
-        raise InputError(f"--timeout-s {args.timeout_s:g}: must be positive")
     executor = common.executor(args)
     res = run_study(study, executor=executor, out=out, resume=args.resume)
     print(res.summary())
