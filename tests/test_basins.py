@@ -419,3 +419,16 @@ def test_basins_takes_the_shared_scheduler_timeout(tmp_path, capsys):
                      str(tmp_path / cmd), "--workers", "1", "--timeout-s", "0"]) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert err == [f"pyjsb-highalpha {cmd}: error: --timeout-s 0: must be positive"], err
+
+
+def test_the_package_root_leaves_the_map_hash_unchanged(tmp_path):
+    """``reproduce`` passes the package's root explicitly: the map (and its hash in basin.json and the caption)
+    must not depend on where the repository was cloned."""
+    import pyjsb_highalpha
+    from pyjsb_highalpha.batch.basins import load_basin, run_basin
+
+    tiny = _tiny_file(tmp_path)
+    want = load_basin(tiny).spec_hash()
+    m = run_basin(tiny, tmp_path / "o", root=pyjsb_highalpha.ROOT, progress=None)
+    assert m.spec.root is None and m.spec.spec_hash() == want
+    assert json.loads((tmp_path / "o" / "basin.json").read_text())["hash"] == want

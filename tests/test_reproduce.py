@@ -511,3 +511,24 @@ def test_run_figure_gives_the_executor_only_to_function_figures_that_take_it(tmp
         with pytest.raises(_Reached):
             rp.reproduce([fid], tmp_path)
     assert _FUNCTION_CALLS == [("plain", None), ("plain", None), ("batch", ex), ("batch", None)]
+
+
+@pytest.mark.parametrize("fig", ["chute-map", "fig14-ensemble"])
+def test_the_package_root_leaves_the_study_hash_unchanged(tmp_path, monkeypatch, fig):
+    """The CLI passes the package's root explicitly: the study flown (and the hash its caption prints) must not
+    depend on where the repository was cloned, so the study keeps ``root = None``."""
+    import pyjsb_highalpha
+    import pyjsb_highalpha.batch.run as batch_run
+
+    seen = []
+
+    def stand_in(study, *a, **k):
+        seen.append(study)
+        raise _Reached
+
+    monkeypatch.setattr(batch_run, "run_study", stand_in)
+    with pytest.raises(_Reached):
+        main(["reproduce", fig, "--out", str(tmp_path / "a"), "--root", str(pyjsb_highalpha.ROOT)])
+    with pytest.raises(_Reached):
+        main(["reproduce", fig, "--out", str(tmp_path / "b")])
+    assert seen[0].root is None and seen[0].spec_hash() == seen[1].spec_hash()

@@ -1156,8 +1156,10 @@ def _fly_study(spec, study, changes: dict, out_dir, *, runner, executor, root, p
     from pyjsb_highalpha.batch.run import run_study
 
     changes = dict(changes)
-    if root is not None:
-        changes["root"] = str(resolve_root(root))
+    if root is not None:               # the package's own root stays None: the study hash is the same in every clone
+        r = resolve_root(root)
+        if r != resolve_root(None):
+            changes["root"] = str(r)
     if spec.script and spec.script != study.script:
         changes["script"] = spec.script
     if runner is not None:

@@ -963,8 +963,9 @@ def run_basin(spec: BasinSpec | str, out=None, *, executor=None, resume: bool = 
 
     if not isinstance(spec, BasinSpec):
         spec = load_basin(spec)
-    if root is not None:
-        spec = replace(spec, root=str(resolve_root(root)))
+    if root is not None:                 # the package's own root stays None: the map's hash is the same in every clone
+        r = resolve_root(root)
+        spec = replace(spec, root=None if r == resolve_root(None) else str(r))
     if executor is None or isinstance(executor, str):
         executor = parse_executor(executor)
     register_basin_metrics()
