@@ -89,96 +89,89 @@
     </fcs_function>
   </channel>
 
-  <!-- ===== always: positions (mm) and forces (lbf) from the commands the FCS sees ===== -->
-  <channel name="cockpit positions">
-    <fcs_function name="cockpit/stick-pitch-mm">
-      <description>pitch stick X_theta, mm, + aft: -(elevator command + programme) times the aft travel (aft) or the forward travel (forward)</description>
-      <function>
+  <!-- ===== positions (mm) and forces (lbf) from the commands the FCS sees, evaluated when read =====
+       Named operations inside template functions (as the gates above): JSBSim binds each to its
+       property and evaluates it when the property is read (the trainer, a recording, an <output>),
+       never by itself.  Nothing the flight reads depends on them, so a frame that nobody reads them
+       in costs nothing for them (3.8k instructions per frame less than a channel); read after a
+       frame they hold the values of that frame's commands. -->
+  <function type="template" name="cockpit-stick-pitch-mm">
+    <description>pitch stick X_theta, mm, + aft: -(elevator command + programme) times the aft travel (aft) or the forward travel (forward) (evaluated on read)</description>
+    <product name="cockpit/stick-pitch-mm">
+      <value>-1</value>
+      <max><value>-1</value><min><value>1</value>
+        <sum><property>fcs/elevator-cmd-norm</property><property>systems/pilot/elevator-cmd-norm</property></sum></min></max>
+      <ifthen>
+        <lt><sum><property>fcs/elevator-cmd-norm</property><property>systems/pilot/elevator-cmd-norm</property></sum><value>0</value></lt>
+        <property>cockpit/params/stick-pitch-aft-mm</property>
+        <property>cockpit/params/stick-pitch-fwd-mm</property>
+      </ifthen>
+    </product>
+  </function>
+  <function type="template" name="cockpit-stick-roll-mm">
+    <description>roll stick X_phi, mm, + right: -(aileron command + programme) times the roll travel (evaluated on read)</description>
+    <product name="cockpit/stick-roll-mm">
+      <value>-1</value>
+      <max><value>-1</value><min><value>1</value>
+        <sum><property>fcs/aileron-cmd-norm</property><property>systems/pilot/aileron-cmd-norm</property></sum></min></max>
+      <property>cockpit/params/stick-roll-mm</property>
+    </product>
+  </function>
+  <function type="template" name="cockpit-pedal-mm">
+    <description>pedals X_psi, mm, + right pedal: -(rudder command + programme) times the pedal travel (evaluated on read)</description>
+    <product name="cockpit/pedal-mm">
+      <value>-1</value>
+      <max><value>-1</value><min><value>1</value>
+        <sum><property>fcs/rudder-cmd-norm</property><property>systems/pilot/rudder-cmd-norm</property></sum></min></max>
+      <property>cockpit/params/pedal-mm</property>
+    </product>
+  </function>
+  <function type="template" name="cockpit-throttle-norm">
+    <description>throttle lever position, 0 idle .. 1 maximum afterburner (fcs/throttle-cmd-norm) (evaluated on read)</description>
+    <!-- times 1, the same double: JSBSim 1.3.3 reads a one-argument operation named inside a
+         template function as 0 (tests/test_trainer.py checks the lever against the command) -->
+    <product name="cockpit/throttle-norm"><property>fcs/throttle-cmd-norm</property><value>1</value></product>
+  </function>
+  <function type="template" name="cockpit-stick-pitch-force-lbf">
+    <description>pitch stick force, lbf, + pull: sign(x) (breakout + gradient |x|), 0 at neutral (evaluated on read)</description>
+    <product name="cockpit/stick-pitch-force-lbf">
+      <sign><property>cockpit/stick-pitch-mm</property></sign>
+      <nq><property>cockpit/stick-pitch-mm</property><value>0</value></nq>
+      <sum>
+        <property>cockpit/params/stick-pitch-breakout-lbf</property>
         <product>
-          <value>-1</value>
-          <max><value>-1</value><min><value>1</value>
-            <sum><property>fcs/elevator-cmd-norm</property><property>systems/pilot/elevator-cmd-norm</property></sum></min></max>
+          <abs><property>cockpit/stick-pitch-mm</property></abs>
           <ifthen>
-            <lt><sum><property>fcs/elevator-cmd-norm</property><property>systems/pilot/elevator-cmd-norm</property></sum><value>0</value></lt>
-            <property>cockpit/params/stick-pitch-aft-mm</property>
-            <property>cockpit/params/stick-pitch-fwd-mm</property>
+            <gt><property>cockpit/stick-pitch-mm</property><value>0</value></gt>
+            <property>cockpit/params/stick-pitch-aft-gradient-lbf_mm</property>
+            <property>cockpit/params/stick-pitch-fwd-gradient-lbf_mm</property>
           </ifthen>
         </product>
-      </function>
-    </fcs_function>
-    <fcs_function name="cockpit/stick-roll-mm">
-      <description>roll stick X_phi, mm, + right: -(aileron command + programme) times the roll travel</description>
-      <function>
-        <product>
-          <value>-1</value>
-          <max><value>-1</value><min><value>1</value>
-            <sum><property>fcs/aileron-cmd-norm</property><property>systems/pilot/aileron-cmd-norm</property></sum></min></max>
-          <property>cockpit/params/stick-roll-mm</property>
-        </product>
-      </function>
-    </fcs_function>
-    <fcs_function name="cockpit/pedal-mm">
-      <description>pedals X_psi, mm, + right pedal: -(rudder command + programme) times the pedal travel</description>
-      <function>
-        <product>
-          <value>-1</value>
-          <max><value>-1</value><min><value>1</value>
-            <sum><property>fcs/rudder-cmd-norm</property><property>systems/pilot/rudder-cmd-norm</property></sum></min></max>
-          <property>cockpit/params/pedal-mm</property>
-        </product>
-      </function>
-    </fcs_function>
-    <fcs_function name="cockpit/throttle-norm">
-      <description>throttle lever position, 0 idle .. 1 maximum afterburner (fcs/throttle-cmd-norm)</description>
-      <function><property>fcs/throttle-cmd-norm</property></function>
-    </fcs_function>
-    <fcs_function name="cockpit/stick-pitch-force-lbf">
-      <description>pitch stick force, lbf, + pull: sign(x) (breakout + gradient |x|), 0 at neutral</description>
-      <function>
-        <product>
-          <sign><property>cockpit/stick-pitch-mm</property></sign>
-          <nq><property>cockpit/stick-pitch-mm</property><value>0</value></nq>
-          <sum>
-            <property>cockpit/params/stick-pitch-breakout-lbf</property>
-            <product>
-              <abs><property>cockpit/stick-pitch-mm</property></abs>
-              <ifthen>
-                <gt><property>cockpit/stick-pitch-mm</property><value>0</value></gt>
-                <property>cockpit/params/stick-pitch-aft-gradient-lbf_mm</property>
-                <property>cockpit/params/stick-pitch-fwd-gradient-lbf_mm</property>
-              </ifthen>
-            </product>
-          </sum>
-        </product>
-      </function>
-    </fcs_function>
-    <fcs_function name="cockpit/stick-roll-force-lbf">
-      <description>roll stick force, lbf, + right: sign(x) (breakout + gradient |x|)</description>
-      <function>
-        <product>
-          <sign><property>cockpit/stick-roll-mm</property></sign>
-          <nq><property>cockpit/stick-roll-mm</property><value>0</value></nq>
-          <sum>
-            <property>cockpit/params/stick-roll-breakout-lbf</property>
-            <product><abs><property>cockpit/stick-roll-mm</property></abs>
-              <property>cockpit/params/stick-roll-gradient-lbf_mm</property></product>
-          </sum>
-        </product>
-      </function>
-    </fcs_function>
-    <fcs_function name="cockpit/pedal-force-lbf">
-      <description>pedal force, lbf, + right pedal: sign(x) (breakout + gradient |x|)</description>
-      <function>
-        <product>
-          <sign><property>cockpit/pedal-mm</property></sign>
-          <nq><property>cockpit/pedal-mm</property><value>0</value></nq>
-          <sum>
-            <property>cockpit/params/pedal-breakout-lbf</property>
-            <product><abs><property>cockpit/pedal-mm</property></abs>
-              <property>cockpit/params/pedal-gradient-lbf_mm</property></product>
-          </sum>
-        </product>
-      </function>
-    </fcs_function>
-  </channel>
+      </sum>
+    </product>
+  </function>
+  <function type="template" name="cockpit-stick-roll-force-lbf">
+    <description>roll stick force, lbf, + right: sign(x) (breakout + gradient |x|) (evaluated on read)</description>
+    <product name="cockpit/stick-roll-force-lbf">
+      <sign><property>cockpit/stick-roll-mm</property></sign>
+      <nq><property>cockpit/stick-roll-mm</property><value>0</value></nq>
+      <sum>
+        <property>cockpit/params/stick-roll-breakout-lbf</property>
+        <product><abs><property>cockpit/stick-roll-mm</property></abs>
+          <property>cockpit/params/stick-roll-gradient-lbf_mm</property></product>
+      </sum>
+    </product>
+  </function>
+  <function type="template" name="cockpit-pedal-force-lbf">
+    <description>pedal force, lbf, + right pedal: sign(x) (breakout + gradient |x|) (evaluated on read)</description>
+    <product name="cockpit/pedal-force-lbf">
+      <sign><property>cockpit/pedal-mm</property></sign>
+      <nq><property>cockpit/pedal-mm</property><value>0</value></nq>
+      <sum>
+        <property>cockpit/params/pedal-breakout-lbf</property>
+        <product><abs><property>cockpit/pedal-mm</property></abs>
+          <property>cockpit/params/pedal-gradient-lbf_mm</property></product>
+      </sum>
+    </product>
+  </function>
 </system>

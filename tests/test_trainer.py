@@ -453,6 +453,19 @@ def test_scripted_flight_records_inceptor_positions_from_the_commands():
     assert np.all(force[mm == 0] == 0) and np.all(force[mm < 0] < 0)
 
 
+
+def test_cockpit_positions_read_after_a_frame_are_that_frames_commands():
+    """The positions are evaluated when read (systems/cockpit.xml): every recorded row equals the commands of
+    its frame, bit for bit -- the throttle lever included, which is the command itself."""
+    cols = ["cockpit/throttle-norm", "cockpit/stick-roll-mm", "fcs/aileron-cmd-norm", "systems/pilot/aileron-cmd-norm"]
+    sim = Simulation.from_script("flat_spin", record=cols)
+    r = sim.run(until=8.0)
+    thr = r["fcs/throttle-cmd-norm"]
+    assert thr.max() > 0.9 and thr.min() == 0.0                                  # 0.904, then idle from 5 s
+    assert np.array_equal(r["cockpit/throttle-norm"], thr)
+    x = np.clip(r["fcs/aileron-cmd-norm"] + r["systems/pilot/aileron-cmd-norm"], -1, 1)
+    assert np.array_equal(r["cockpit/stick-roll-mm"], -1.0 * x * sim.fdm["cockpit/params/stick-roll-mm"])
+
 def test_cockpit_leaves_scripted_flights_bit_identical(tmp_path):
     """A/B in the same tree: f16ha with and without the cockpit includes flies the same to the last bit."""
     root = resolve_root(None)
