@@ -155,3 +155,46 @@ def test_f2_raising_stops_the_fold_curve_with_the_message():
     assert fc.status.startswith("f failed at cg=") and fc.status.endswith("ValueError: p2 beyond the table")
     assert len(fc) > 3 and np.all(fc.p2 <= 1.5) and fc.p2.max() > 1.4
     np.testing.assert_allclose(27 * fc.p1 ** 2, 4 * fc.p2 ** 3, atol=1e-6)
+
+
+class _CuspModel:
+    """The cusp ``x' = p1 + p2 x - x^3`` dressed as the model ``_run_two_parameter`` drives (no JSBSim)."""
+
+    scale = np.ones(1)
+    state_names = ["x"]
+    parameter_names = ("p1", "p2")
+
+    def rhs(self, x, p):
+        return cusp(np.asarray(x, float), float(p[0]), float(p[1]))
+
+    def starts(self, p, alphas_deg=None, omegas=(0.0,)):
+        return np.array([[-1.2], [0.1], [1.2]])        # the three equilibria at p1 = 0, p2 = 1: one S-branch
+
+    def bounds(self):
+        return [(-5.0, 5.0)]
+
+
+def test_two_parameter_run_follows_each_special_point_once(tmp_path):
+    """Every start lies on the one S-shaped branch of the cusp at p2 = 1, so the p1 scans meet each fold
+    (p1 = -+2/sqrt(27)) several times; each is followed once per direction of p2: four curves, not one pair
+    per scan that meets it (before: twelve curves, the two folds' pairs repeated)."""
+    from pyjsb_highalpha.apps.bifurcation import BifurcationOutput, _run_two_parameter, parse_spec
+    from pyjsb_highalpha.core.csvio import read_table
+
+    spec = parse_spec({"name": "cusp", "model": {"aircraft": "f16ha"},
+                       "run": [{"kind": "two_parameter", "name": "c", "parameters": ["p1", "p2"], "span": [-1.0, 1.0],
+                                "start": 0.0, "value2": 1.0, "span2": [0.5, 1.5], "max_points": 60}]})
+    res = BifurcationOutput(spec=spec)
+    curves = _run_two_parameter(_CuspModel(), spec.runs[0], tmp_path, "t-", None, res)
+    starts = sorted((round(float(c.p1[0]), 9), float(np.sign(c.p2[-1] - c.p2[0]))) for _, c in curves)
+    f = 2 / np.sqrt(27)
+    assert [k for k, _ in curves] == ["fold"] * 4
+    np.testing.assert_allclose([s[0] for s in starts], [-f, -f, f, f], atol=1e-8)
+    assert [s[1] for s in starts] == [-1.0, 1.0, -1.0, 1.0]               # each fold down and up in p2
+    for _, c in curves:
+        np.testing.assert_allclose(27 * c.p1 ** 2, 4 * c.p2 ** 3, atol=1e-6)
+        assert c.p2[0] == 1.0 and c.p2[-1] == pytest.approx(0.5 if c.p2[-1] < 1.0 else 1.5)   # to the span's end
+        assert c.status == ("reached p_min" if c.p2[-1] < 1.0 else "reached p_max")
+    t = read_table(tmp_path / "t-c.csv")
+    ids = {row[t.header.index("curve")] for row in t.rows}
+    assert len(ids) == 4 and res.rows[0]["points"] == len(t.rows) == sum(len(c) for _, c in curves)

@@ -747,6 +747,19 @@ def _run_cycles(model, run: RunSpec, out_dir: Path, prefix: str, progress, resul
     return cyc_tabs
 
 
+def _seen_special(sp, followed, scale, span, p_rel=1e-3, x_rel=1e-2):
+    """True when ``sp`` is a point of ``followed`` again: a fold or Hopf point met by several scans of
+    one branch (starts on the same branch, a branch that turns back) -- same kind, ``p1`` within
+    ``p_rel`` of the span's width, states within ``x_rel`` (scaled by ``scale``)."""
+    tol_p = p_rel * abs(float(span[1]) - float(span[0]))
+    x = np.asarray(sp.x, float)
+    for o in followed:
+        if (o.kind == sp.kind and abs(float(o.p) - float(sp.p)) <= tol_p
+                and float(np.max(np.abs(np.asarray(o.x, float) - x) / scale)) <= x_rel):
+            return True
+    return False
+
+
 def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress, result: BifurcationOutput):
     from pyjsb_highalpha.core.csvio import write_csv
 
@@ -768,6 +781,7 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
     curves = []
     from pyjsb_highalpha.analysis.continuation import continue_equilibria
 
+    followed = []                               # special points already followed (one curve pair each)
     for e in eqs.equilibria:
         for d in (-1, 1):
             try:
@@ -778,6 +792,9 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
             for sp in br.special_points:
                 if sp.kind not in ("fold", "hopf"):
                     continue
+                if _seen_special(sp, followed, model.scale, run.span):
+                    continue                    # the same point on another scan of its branch
+                followed.append(sp)
                 fn = tp.continue_fold if sp.kind == "fold" else tp.continue_hopf
                 for d2 in (-1, +1):
                     try:
