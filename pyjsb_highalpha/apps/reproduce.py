@@ -79,7 +79,7 @@ from pyjsb_highalpha.analysis.metrics import (RECOVERY_PROP, FlightMetrics, Norm
                                               format_metrics, recovery_start_from_script)
 from pyjsb_highalpha.core.criteria import failing_from
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError
-from pyjsb_highalpha.core.paths import find_script, resolve_root
+from pyjsb_highalpha.core.paths import find_script, portable_root, resolve_root
 from pyjsb_highalpha.core.progress import STDERR, Progress
 from pyjsb_highalpha.core.properties import declare
 from pyjsb_highalpha.core.results import TableResult, column
@@ -1156,10 +1156,8 @@ def _fly_study(spec, study, changes: dict, out_dir, *, runner, executor, root, p
     from pyjsb_highalpha.batch.run import run_study
 
     changes = dict(changes)
-    if root is not None:               # the package's own root stays None: the study hash is the same in every clone
-        r = resolve_root(root)
-        if r != resolve_root(None):
-            changes["root"] = str(r)
+    if root is not None and portable_root(root) is not None:    # the package's own root stays None (same hash)
+        changes["root"] = portable_root(root)
     if spec.script and spec.script != study.script:
         changes["script"] = spec.script
     if runner is not None:

@@ -959,13 +959,12 @@ def run_basin(spec: BasinSpec | str, out=None, *, executor=None, resume: bool = 
         folder holding another map's results.
     """
     from pyjsb_highalpha.batch.run import run_study
-    from pyjsb_highalpha.core.paths import resolve_root
+    from pyjsb_highalpha.core.paths import portable_root
 
     if not isinstance(spec, BasinSpec):
         spec = load_basin(spec)
-    if root is not None:                 # the package's own root stays None: the map's hash is the same in every clone
-        r = resolve_root(root)
-        spec = replace(spec, root=None if r == resolve_root(None) else str(r))
+    if root is not None:
+        spec = replace(spec, root=portable_root(root))
     if executor is None or isinstance(executor, str):
         executor = parse_executor(executor)
     register_basin_metrics()

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from pyjsb_highalpha.core.errors import DataError, UnknownAircraftError, UnknownScriptError
 
-__all__ = ["ROOT", "DATA_DIR", "resolve_root", "data_dir", "find_aircraft", "find_script", "find_data",
+__all__ = ["ROOT", "DATA_DIR", "resolve_root", "portable_root", "data_dir", "find_aircraft", "find_script", "find_data",
            "list_aircraft", "list_scripts"]
 
 _PKG = Path(__file__).resolve().parent.parent
@@ -49,6 +49,31 @@ def resolve_root(root=None) -> Path:
     pathlib.Path
     """
     return ROOT if root is None else Path(root)
+
+
+def portable_root(root=None) -> str | None:
+    """``root`` as a batch spec stores it: ``None`` for the package's own root, else its path.
+
+    A study or basin map sent to workers names its root only when it is not
+    the package's (each worker resolves ``None`` to its installed one), so that
+    the spec -- and its hash -- is the same in every clone of the repository.
+
+    Parameters
+    ----------
+    root : path-like, optional
+        A JSBSim root (``None``: the package's).
+
+    Returns
+    -------
+    str or None
+
+    Examples
+    --------
+    >>> portable_root(ROOT) is None and portable_root(None) is None
+    True
+    """
+    r = resolve_root(root)
+    return None if r == resolve_root(None) else str(r)
 
 
 def data_dir(data=None) -> Path:
