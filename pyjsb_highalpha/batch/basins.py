@@ -89,6 +89,7 @@ from pyjsb_highalpha.batch.spec import check_keys, read_spec_file
 from pyjsb_highalpha.batch.study import Study
 from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.progress import STDERR
+from pyjsb_highalpha.batch.executors import executor_flags
 from pyjsb_highalpha.core.results import TableResult, column
 
 __all__ = ["STATES", "ATTRACTORS", "BASIN_METRICS", "KEYS", "Axis", "Release", "BasinSpec", "AttractorClass",
@@ -854,53 +855,6 @@ def _check_release(spec: BasinSpec) -> None:
         check_settings(fdm, spec.release.set, where=f"{spec.name}: release set")
     finally:
         del fdm
-
-
-def executor_flags(text: str | None) -> tuple:
-    """The ``--workers`` / ``--dask`` equivalent of an ``--executor`` text (the one reading of that vocabulary).
-
-    ``basins --executor`` (deprecated) and :func:`parse_executor` both go
-    through this mapping onto the executor words every batch command shares
-    (:func:`pyjsb_highalpha.batch.executors.make_executor`).
-
-    Parameters
-    ----------
-    text : str or None
-        ``serial`` (or None), ``local`` / ``local:N`` (N local processes;
-        ``local``: one per core), ``dask`` / ``dask:N`` (a Dask LocalCluster of
-        N workers; ``dask``: one per core) or ``tcp://HOST:PORT`` (a running
-        Dask scheduler).
-
-    Returns
-    -------
-    tuple of (int or None, str or None)
-        ``(workers, dask)``: ``(None, None)`` serial, ``(N, None)`` for
-        ``--workers N``, ``(None, "local[:N]")`` or ``(None, "tcp://HOST:PORT")``
-        for ``--dask``.
-
-    Raises
-    ------
-    InputError
-        Any other text, a worker count that is not a positive integer.
-
-    Examples
-    --------
-    >>> executor_flags("local:2"), executor_flags("dask:4"), executor_flags("serial")
-    ((2, None), (None, 'local:4'), (None, None))
-    """
-    import os
-
-    if text is None or str(text).strip() == "serial":
-        return None, None
-    s = str(text).strip()
-    if s.startswith("tcp://"):
-        return None, s
-    kind, _, n = s.partition(":")
-    if kind in ("local", "dask") and (n == "" or n.isdigit() and int(n) >= 1):
-        if kind == "local":
-            return (int(n) if n else (os.cpu_count() or 1)), None
-        return None, (f"local:{int(n)}" if n else "local")
-    raise InputError(f"--executor {s}: give serial, local[:N], dask[:N] or tcp://HOST:PORT")
 
 
 def parse_executor(text: str | None):

@@ -33,7 +33,8 @@ from typing import Callable, Iterable, Iterator
 
 from pyjsb_highalpha.core.errors import InputError
 
-__all__ = ["WORKER_CONFIG", "Executor", "SerialExecutor", "LocalExecutor", "DaskExecutor", "make_executor"]
+__all__ = ["WORKER_CONFIG", "Executor", "SerialExecutor", "LocalExecutor", "DaskExecutor", "make_executor",
+           "executor_flags"]
 
 #: dask configuration of the LocalCluster's workers (set the same on the workers of a cluster you start:
 #: ``DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False dask worker ...``)
@@ -352,3 +353,49 @@ def make_executor(workers: int | None = None, dask: str | None = None, *, timeou
     if workers is not None:
         return LocalExecutor(workers)
     return SerialExecutor()
+
+
+def executor_flags(text: str | None) -> tuple:
+    """The ``--workers`` / ``--dask`` equivalent of an ``--executor`` text (the one reading of that vocabulary).
+
+    ``basins --executor`` (deprecated) and
+    :func:`pyjsb_highalpha.batch.basins.parse_executor` both go through this
+    mapping onto the words of :func:`make_executor`, which every batch
+    command shares.
+
+    Parameters
+    ----------
+    text : str or None
+        ``serial`` (or None), ``local`` / ``local:N`` (N local processes;
+        ``local``: one per core), ``dask`` / ``dask:N`` (a Dask LocalCluster of
+        N workers; ``dask``: one per core) or ``tcp://HOST:PORT`` (a running
+        Dask scheduler).
+
+    Returns
+    -------
+    tuple of (int or None, str or None)
+        ``(workers, dask)``: ``(None, None)`` serial, ``(N, None)`` for
+        ``--workers N``, ``(None, "local[:N]")`` or ``(None, "tcp://HOST:PORT")``
+        for ``--dask``.
+
+    Raises
+    ------
+    InputError
+        Any other text, a worker count that is not a positive integer.
+
+    Examples
+    --------
+    >>> executor_flags("local:2"), executor_flags("dask:4"), executor_flags("serial")
+    ((2, None), (None, 'local:4'), (None, None))
+    """
+    if text is None or str(text).strip() == "serial":
+        return None, None
+    s = str(text).strip()
+    if s.startswith("tcp://"):
+        return None, s
+    kind, _, n = s.partition(":")
+    if kind in ("local", "dask") and (n == "" or n.isdigit() and int(n) >= 1):
+        if kind == "local":
+            return (int(n) if n else (os.cpu_count() or 1)), None
+        return None, (f"local:{int(n)}" if n else "local")
+    raise InputError(f"--executor {s}: give serial, local[:N], dask[:N] or tcp://HOST:PORT")

@@ -110,7 +110,7 @@ def add_executor(p, *, deprecated_executor: bool = False):
         ``--workers`` / ``--dask``).  ``serial`` is neither flag,
         ``local[:N]`` is ``--workers N`` (N default: one per core),
         ``dask[:N]`` is ``--dask local[:N]``, ``tcp://...`` is ``--dask tcp://...``
-        (:func:`pyjsb_highalpha.batch.basins.executor_flags`).
+        (:func:`pyjsb_highalpha.batch.executors.executor_flags`).
 
     Returns
     -------
@@ -131,7 +131,7 @@ def add_executor(p, *, deprecated_executor: bool = False):
 
 def _executor_replacement(text) -> str:
     """The new flags meaning ``--executor TEXT`` (raises InputError for a text of no meaning)."""
-    from pyjsb_highalpha.batch.basins import executor_flags
+    from pyjsb_highalpha.batch.executors import executor_flags
 
     workers, dask = executor_flags(text)
     if workers is not None:
@@ -245,7 +245,7 @@ def executor(args):
         if workers is not None or dask is not None:
             raise InputError(f"--executor {old} (deprecated) and --{'workers' if workers is not None else 'dask'}: "
                              "give --workers or --dask only")
-        from pyjsb_highalpha.batch.basins import executor_flags
+        from pyjsb_highalpha.batch.executors import executor_flags
 
         workers, dask = executor_flags(old)
     return make_executor(workers, dask, timeout_s=timeout)
