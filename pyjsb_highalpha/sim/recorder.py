@@ -54,16 +54,11 @@ class Recorder:
 
     def __init__(self, ncol: int, capacity: int = BLOCK):
         self.ncol = int(ncol)
+        self._buf = np.empty((max(capacity, BLOCK), self.ncol))
         self._n = 0
-        self._set_buffer(np.empty((max(capacity, BLOCK), self.ncol)))
         self.pending: list[float] = []
         self.flush_at = BLOCK * self.ncol
         self._block = struct.Struct(f"{self.flush_at}d")      # one full block of values
-
-    def _set_buffer(self, buf: np.ndarray) -> None:
-        """Use ``buf`` (C-contiguous float64) from now on, with a byte view for packing into it."""
-        self._buf = buf
-        self._bytes = memoryview(buf).cast("B")
 
     def __len__(self) -> int:
         return self._n + len(self.pending) // self.ncol
@@ -80,7 +75,7 @@ class Recorder:
         if need > self._buf.shape[0]:
             new = np.empty((need, self.ncol))
             new[: self._n] = self._buf[: self._n]
-            self._set_buffer(new)
+            self._buf = new
 
     def flush(self) -> None:
         """Move the pending rows into the buffer (growing it by whole blocks when full)."""
@@ -93,11 +88,11 @@ class Recorder:
             rows = -(-(need - self._buf.shape[0]) // grow) * grow
             new = np.empty((self._buf.shape[0] + rows, self.ncol))
             new[: self._n] = self._buf[: self._n]
-            self._set_buffer(new)
+            self._buf = new
         m = k * self.ncol
-        pending = self.pending if len(self.pending) == m else self.pending[:m]
-        packer = self._block if m == self._block.size // 8 else struct.Struct(f"{m}d")
-        packer.pack_into(self._bytes, self._n * self.ncol * 8, *pending)
+        packer = self._block if m == self.flush_at else struct.Struct(f"{m}d")
+        packer.pack_into(memoryview(self._buf).cast("B"), self._n * self._buf.strides[0],
+                         *(self.pending if len(self.pending) == m else self.pending[:m]))
         self._n = need
         del self.pending[:]
 
