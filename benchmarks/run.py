@@ -583,34 +583,28 @@ def hook_states(script: str, end_s: float) -> list[tuple]:
     return per_hook
 
 
-def _input_nodes(fdm, hook) -> tuple[list, list]:
+def _input_nodes(hook) -> tuple[tuple, tuple]:
     """The nodes a Python integrator of ``hook`` must read each frame: (all inputs, targets only).
 
-    For the unsteady hook: the time scale and every channel's target, tau and declared gains
-    (the reads of ``UnsteadyAero.advance``; while idle it reads the targets only).  Other hooks:
-    none known (their replay only writes).
+    For the unsteady hook, its own :attr:`~pyjsb_highalpha.physics.unsteady.UnsteadyAero.input_nodes`
+    and ``target_nodes`` (what ``advance`` reads, busy and idle); other hooks: none known (their
+    replay only writes).
     """
-    from pyjsb_highalpha.physics.unsteady import TIME_SCALE, UnsteadyAero, channel_props
+    from pyjsb_highalpha.physics.unsteady import UnsteadyAero
 
     if not isinstance(hook, UnsteadyAero):
-        return [], []
-    pm = fdm.get_property_manager()
-    props = [channel_props(ch) for ch in hook.channels]
-    targets = [pm.get_node(p["target"].name, False) for p in props]
-    names = [TIME_SCALE.name] + [p["target"].name for p in props] + [p["tau"].name for p in props]
-    names += [p[k].name for p in props for k in ("k2", "k3") if pm.hasNode(p[k].name)]
-    return [pm.get_node(n, False) for n in names], targets
+        return (), ()
+    return hook.input_nodes, hook.target_nodes
 
 
-def _state_writer(fdm, hook) -> Callable:
-    """A function publishing ``hook``'s states: the unsteady hook's five writes without its idle logic
+def _state_writer(hook) -> Callable:
+    """A function publishing ``hook``'s states: the unsteady hook's writes without its idle logic
     (the replay decides itself when to skip), any other hook's own ``write_outputs``."""
     from pyjsb_highalpha.physics.unsteady import UnsteadyAero
 
     if not isinstance(hook, UnsteadyAero):
         return hook.write_outputs
-    pm = fdm.get_property_manager()
-    nodes = [pm.get_node(n, False) for n in hook.state_names]
+    nodes = hook.state_nodes
     put = type(nodes[0]).set_double_value
 
     def write(x):
@@ -656,10 +650,10 @@ def replayed(script: str, end_s: float, reads: bool = True, label: str | None = 
         sim = Simulation.from_script(script, dt=DT)
         sim.run(until=WARM_FRAMES * DT)
         for h, seq in zip(sim.hooks, cache["states"]):
-            nodes, targets = _input_nodes(sim.fdm, h) if reads else ([], [])
+            nodes, targets = _input_nodes(h) if reads else ((), ())
             get = type(nodes[0]).get_double_value if nodes else None
             it = iter(seq)
-            write = _state_writer(sim.fdm, h)
+            write = _state_writer(h)
             zero = tuple([0.0] * len(seq[0])) if seq else ()
             last = [None]
 

@@ -304,6 +304,36 @@ class UnsteadyAero(Hook):
                 self._alpha_range = (lo, hi)
         self._n_active.set_double_value(1.0)
 
+    @property
+    def input_nodes(self) -> tuple:
+        """The property nodes :meth:`advance` reads each frame (time scale, targets, taus, gains), bound.
+
+        Returns
+        -------
+        tuple of jsbsim.FGPropertyNode
+        """
+        return tuple(self._in_nodes)
+
+    @property
+    def target_nodes(self) -> tuple:
+        """The targets' nodes, state order: all :meth:`advance` reads while idle.
+
+        Returns
+        -------
+        tuple of jsbsim.FGPropertyNode
+        """
+        return tuple(self._tgt_nodes)
+
+    @property
+    def state_nodes(self) -> tuple:
+        """The nodes :meth:`write_outputs` writes (``aero/unsteady/<ch>-dyn``), state order.
+
+        Returns
+        -------
+        tuple of jsbsim.FGPropertyNode
+        """
+        return tuple(self._dyn_nodes)
+
     def unbind(self) -> None:
         """Set ``hook-active`` back to 0: the model returns to its static coefficients."""
         if self.fdm is not None:
