@@ -73,10 +73,9 @@ def command(args) -> int:
     executor = common.executor(args)
     from pyjsb_highalpha.io.plots.style import checked_image_path
 
-    image = checked_image_path(args.plot if args.plot is not None else Path(out) / "basins.png", "--plot") \
-        if args.plot is not None else None
+    image = checked_image_path(args.plot, "--plot") if args.plot is not None else Path(out) / "basins.png"
     m = run_basin(spec, out, executor=executor, resume=args.resume)
     m.to_csv(Path(out) / "basins.csv")
-    m.plot(image if image is not None else Path(out) / "basins.png")
+    m.plot(image)
     print(m.summary())
     return 0
