@@ -376,6 +376,22 @@ def test_recording_round_trips_through_replay_and_metrics(tmp_path, sink):
     assert main(["replay", str(csv), "--fg", f"127.0.0.1:{sink.port}", "--speed", "100", "--quiet"]) == 0
 
 
+
+def test_a_recording_longer_than_a_block_keeps_every_frame(tmp_path):
+    """The trainer records through the runner's block recorder: 1100 frames (two full blocks of 512 and a
+    part) come back in order and equal the batch runner's flight."""
+    s = TrainerSession("cobra", record_dir=tmp_path)
+    s.command("record-start")
+    for _ in range(1100):
+        s.step()
+    s.command("record-stop")
+    s.step()
+    rec = Result.from_csv(s.last_recording)
+    assert len(rec) == 1101 and np.allclose(np.diff(rec.time), s.dt_s, rtol=0, atol=1e-9)
+    ref = Simulation.from_script("cobra", set=s.settings).run(until=1100 * s.dt_s + 1e-9)
+    for col in ("aero/alpha-deg", "velocities/q-rad_sec", "aero/unsteady/cm-dyn"):
+        np.testing.assert_allclose(rec[col], ref[col], rtol=1e-9, atol=1e-12, err_msg=col)
+
 def test_recording_folder_not_writable_is_one_line_and_the_flight_goes_on(tmp_path):
     blocker = tmp_path / "file.txt"
     blocker.write_text("x")

@@ -36,7 +36,6 @@ import threading
 import time
 from pathlib import Path
 
-import numpy as np
 
 from pyjsb_highalpha.core import properties as P
 from pyjsb_highalpha.core.errors import DivergenceError, HighAlphaError, InputError, UnknownAircraftError
@@ -176,7 +175,7 @@ class TrainerSession:
         self.overruns = 0
         self.notices: list[str] = []
         self.frozen = False
-        self._recording = None           # list of rows while recording
+        self._recording = None           # a sim.recorder.Recorder while recording
         self._rec_events: list = []
         self._last_recording: Path | None = None
         self._inputs = None
@@ -448,7 +447,7 @@ class TrainerSession:
         if self._engage_pending:
             self._engage()
         if self._recording is not None:
-            self._recording.append([n.get_double_value() if n is not None else math.nan for n in self._rec_nodes])
+            self._record_row()
         self._sample()
         return True
 
@@ -671,20 +670,30 @@ class TrainerSession:
             self.notice(f"recording folder {self.record_dir} cannot be written ({exc.strerror or exc}); "
                         "not recording, the flight goes on")
             return
-        self._recording = [[n.get_double_value() if n is not None else math.nan for n in self._rec_nodes]]
+        from pyjsb_highalpha.sim.recorder import Recorder
+
+        self._recording = Recorder(len(self._rec_nodes))      # 8 bytes per value, as the runner's
+        self._record_row()
         self._rec_events = []
         self._rec_wall = time.strftime("%Y%m%dT%H%M%S")
 
+    def _record_row(self):
+        rec = self._recording
+        rec.pending.extend([n.get_double_value() if n is not None else math.nan for n in self._rec_nodes])
+        if len(rec.pending) >= rec.flush_at:
+            rec.flush()
+
     def _record_stop(self):
-        rows, self._recording = self._recording, None
-        if rows is None:
+        rec, self._recording = self._recording, None
+        if rec is None:
             return
+        rows = rec.array()
         from pyjsb_highalpha.sim.result import Event, Result
 
         stem = f"trainer_{self.flight}_{self._rec_wall}"
         csv = self.record_dir / f"{stem}.csv"
         events = [Event(t, n, "instructor command") for t, n in self._rec_events]
-        res = Result(columns=list(self.columns), data=np.asarray(rows, dtype=float), events=events,
+        res = Result(columns=list(self.columns), data=rows, events=events,
                      source=str(self.script or self.flight), settings=dict(self._settings))
         try:
             res.to_csv(csv)
