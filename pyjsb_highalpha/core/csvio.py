@@ -131,7 +131,9 @@ def _column(values):
     a = np.asarray(values)
     if a.ndim == 0:
         a = a.reshape(1)
-    if a.dtype.kind in "biuf":
+    if a.dtype.kind in "biu":
+        return a                       # integers and booleans keep their type (written 58030, 1/0)
+    if a.dtype.kind == "f":
         return a.astype(float)
     return np.asarray(values, dtype=object).reshape(-1)
 
@@ -139,10 +141,12 @@ def _column(values):
 def _cell(v) -> str:
     if v is None:
         return ""
-    if isinstance(v, (float, int, np.floating, np.integer)) and not isinstance(v, bool):
-        return repr(float(v))
     if isinstance(v, (bool, np.bool_)):
         return "1" if v else "0"
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    if isinstance(v, (float, np.floating)):
+        return repr(float(v))
     return str(v)
 
 
@@ -154,9 +158,15 @@ def write_csv(path, columns: Mapping[str, Iterable]) -> Path:
     path : str or pathlib.Path
         Output file; its folder must exist.
     columns : mapping of str to sequence
-        Column name -> values, all of one length.  Numbers are written with
-        ``repr`` (shortest exact float text), booleans as 1/0, ``None`` as an
-        empty cell, anything else as ``str``.
+        Column name -> values, all of one length.  The column's type decides
+        the text: integers (an integer array, or ``int`` cells of an object
+        column) as integers (``58030``), floats with ``repr`` (shortest exact
+        float text, ``58030.0``: a float column stays one even when its values
+        are whole numbers, so that its type never depends on its values),
+        booleans as 1/0, ``None`` as an empty cell, anything else as ``str``.
+        A table whose column means a count or an index carries integer dtype
+        (:func:`pyjsb_highalpha.core.results.column` gives one for all-``int``
+        cells).
 
     Returns
     -------

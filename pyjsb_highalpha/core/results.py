@@ -40,7 +40,7 @@ def require_pandas():
 
 
 def column(values) -> np.ndarray:
-    """A list of cell values as one table column: floats when every cell is a number, else objects.
+    """A list of cell values as one table column: integers, floats, or objects.
 
     Parameters
     ----------
@@ -50,16 +50,25 @@ def column(values) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        ``float`` array, or ``object`` array keeping each cell as it is.
+        ``int64`` array when every cell is an integer (a count, an index, a
+        port: written as ``43``, not ``43.0``), ``float`` array when every cell
+        is a number and one at least is a float, else ``object`` array keeping
+        each cell as it is.
 
     Examples
     --------
-    >>> column([1, 2.5]).dtype.kind, column([1.0, None]).dtype.kind
-    ('f', 'O')
+    >>> column([1, 2]).dtype.kind, column([1, 2.5]).dtype.kind, column([1.0, None]).dtype.kind
+    ('i', 'f', 'O')
     """
     values = list(values)
-    if all(isinstance(x, (float, int, np.floating, np.integer)) and not isinstance(x, (bool, np.bool_))
-           for x in values):
+    ints = all(isinstance(x, (int, np.integer)) and not isinstance(x, (bool, np.bool_)) for x in values)
+    if values and ints:
+        try:
+            return np.array(values, dtype=np.int64)
+        except OverflowError:          # beyond int64: kept as Python ints (still written as integers)
+            pass
+    elif all(isinstance(x, (float, int, np.floating, np.integer)) and not isinstance(x, (bool, np.bool_))
+             for x in values):
         return np.array(values, dtype=float)
     a = np.empty(len(values), dtype=object)
     a[:] = values
