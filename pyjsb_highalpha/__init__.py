@@ -23,8 +23,7 @@ import warnings
 from importlib import import_module
 
 from pyjsb_highalpha.core.paths import DATA_DIR, ROOT, find_aircraft, find_script
-
-__version__ = "0.2.0"
+from pyjsb_highalpha.core.version import __version__
 
 __all__ = [
     "ROOT",
