@@ -1,4 +1,4 @@
-"""Command-line front ends of issue 2: aero, trim; packaging of the JSBSim root."""
+"""Command-line front ends: aero, trim; packaging of the JSBSim root (issue 2); help, options, messages (issue 20)."""
 from __future__ import annotations
 
 import csv
@@ -12,6 +12,7 @@ import pytest
 
 from pyjsb_highalpha import ROOT
 from pyjsb_highalpha.analysis.aero import evaluate, state_columns
+from pyjsb_highalpha.cli import COMMANDS, main
 
 COLS = [c for c in state_columns("f16ha") if c != "h-ft"]
 
@@ -214,22 +215,263 @@ def test_plot_without_ending_writes_and_reports_png(tmp_path):
     assert r.stdout.strip() == "wrote cm.png"
 
 
-@pytest.mark.parametrize("cmd", ["run", "aero", "trim", "rig", "identify", "chute-size", "replay", "plot",
-                                 "reproduce", "convert", "training"])
+@pytest.mark.parametrize("cmd", sorted(COMMANDS))
 def test_help_shows_every_default(cmd):
-    """Every option with a default says it in --help (one vocabulary, defaults visible)."""
+    """Every option with a default says it in --help, as a user would type it (one vocabulary, defaults visible)."""
     import argparse
 
-    from pyjsb_highalpha.cli import _build_parser
+    from pyjsb_highalpha.cli import _build_parser, _sub_parser
+    from pyjsb_highalpha.cli.common import shown_default
 
     parser, _ = _build_parser(cmd)
-    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction)).choices[cmd]
-    text = sub.format_help()
+    sub = _sub_parser(parser, cmd)
+    text = " ".join(sub.format_help().split())
     for act in sub._actions:
-        if act.help in (None, argparse.SUPPRESS) or not act.option_strings:
+        if act.help in (None, argparse.SUPPRESS) or not act.option_strings or isinstance(act, argparse._HelpAction):
             continue
-        if act.default not in (None, False, argparse.SUPPRESS) and not isinstance(act, argparse._HelpAction):
-            assert f"(default: {act.default})" in " ".join(text.split()), (cmd, act.option_strings)
+        shown = shown_default(act.default)
+        if shown is not None and "default" not in act.help.lower():
+            assert f"(default: {shown})" in text, (cmd, act.option_strings)
+
+
+@pytest.mark.parametrize("cmd", sorted(COMMANDS))
+def test_help_shows_no_python_values(cmd, capsys):
+    """Issue 20: `(default: ['Cm'])`, `(default: [])`, `None: $PYJSB_HIGHALPHA_DATA` in --help."""
+    with pytest.raises(SystemExit) as exc:
+        main([cmd, "--help"])
+    assert exc.value.code == 0
+    text = " ".join(capsys.readouterr().out.split())
+    for python in ("['", "[]", "None:", "(default: None", "(default: False", "(default: True", ".0)"):
+        assert python not in text, (cmd, python)
+    expected = {"rig": ["(default: Cm)", "sideslip, deg (default: 0)", "(default: 10000)"],
+                "reproduce": ["or 'all' (default: all)"],
+                "identify-flight": ["(default: 0.25 0.5)"],
+                "convert": ["(default: $PYJSB_HIGHALPHA_DATA if set, else the package's data/)"],
+                "chute-size": ["ft^2 (default: 2000)"]}.get(cmd, [])
+    for piece in expected:
+        assert piece in text, (cmd, piece)
+
+
+def test_shown_default_is_what_a_user_types():
+    from pyjsb_highalpha.cli.common import shown_default
+
+    assert [shown_default(v) for v in (["Cm", "CZ"], [], None, False, True, 0, 0.0, 1e-6, 0.1, 1 / 3,
+                                       Path("figures"), "", "none")] == \
+        ["Cm CZ", None, None, None, None, "0", "0", "1e-06", "0.1", repr(1 / 3), "figures", None, "none"]
+
+
+def _required_arguments(cmd):
+    """The fewest words that satisfy the sub-command's required arguments (values of no meaning)."""
+    from pyjsb_highalpha.cli import _build_parser, _sub_parser
+
+    parser, _ = _build_parser(cmd)
+    sub = _sub_parser(parser, cmd)
+
+    def words(act):
+        n = act.nargs if isinstance(act.nargs, int) else 1
+        value = str(next(iter(act.choices))) if act.choices else "1"
+        return [value] * n
+
+    out, positional = [], []
+    for group in sub._mutually_exclusive_groups:
+        if group.required:
+            act = group._group_actions[0]
+            out += [act.option_strings[0], *words(act)]
+    for act in sub._actions:
+        if act.option_strings and act.required:
+            out += [act.option_strings[0], *words(act)]
+        elif not act.option_strings and act.nargs in (None, "+") and not isinstance(act.nargs, int):
+            positional += ["x.csv"]
+    return positional + out
+
+
+@pytest.mark.parametrize("cmd", sorted(COMMANDS))
+def test_an_unknown_option_is_reported_by_its_sub_command(cmd, capsys):
+    """Issue 20: `pyjsb-highalpha run cobra --bogus` said `pyjsb-highalpha: error: ...` (no sub-command)."""
+    for argv in ([cmd, *_required_arguments(cmd), "--bogus"], [cmd, "--bogus", *_required_arguments(cmd)]):
+        with pytest.raises(SystemExit) as exc:
+            main(argv)
+        assert exc.value.code == 2
+        err = capsys.readouterr().err.splitlines()
+        assert err[-1] == f"pyjsb-highalpha {cmd}: error: unrecognized arguments: --bogus", argv
+        assert err[0].startswith(f"usage: pyjsb-highalpha {cmd} ")
+
+
+def test_an_unknown_option_before_the_sub_command_is_the_programs(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["--bogus", "run", "cobra"])
+    assert exc.value.code == 2
+    assert capsys.readouterr().err.splitlines()[-1] == "pyjsb-highalpha: error: unrecognized arguments: --bogus"
+
+
+def test_the_issues_unknown_option_exits_2_from_the_shell(tmp_path):
+    r = cli("run", "cobra", "--bogus", cwd=tmp_path)
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr.splitlines()[-1] == "pyjsb-highalpha run: error: unrecognized arguments: --bogus"
+    assert list(tmp_path.iterdir()) == []
+
+
+# ---------------------------------------------------------------------------
+# --set PROP=VALUE [PROP=VALUE ...] (issue 20)
+# ---------------------------------------------------------------------------
+@pytest.fixture
+def parsed(monkeypatch):
+    """``parsed(argv)``: the Namespace a sub-command's ``command`` would receive (nothing is run)."""
+    import importlib
+
+    from pyjsb_highalpha.cli import COMMANDS as cmds
+
+    def parse(argv):
+        module = importlib.import_module(f"pyjsb_highalpha.cli.{cmds[argv[0]][0]}")
+        seen = []
+        monkeypatch.setattr(module, "command", lambda args: seen.append(args) or 0)
+        assert main(argv) == 0
+        return seen[0]
+
+    return parse
+
+
+@pytest.mark.parametrize("argv", [
+    ["run", "flat_spin", "--set", "a=1", "b=-2.5"],
+    ["run", "--set", "a=1", "b=-2.5", "flat_spin"],
+    ["run", "--set", "a=1", "--set", "b=-2.5", "flat_spin"],
+    ["run", "--set=a=1", "b=-2.5", "flat_spin", "--quiet"],
+    ["run", "--set", "a=1", "b=-2.5", "--", "flat_spin"],
+    ["run", "--set", "a=1", "--until", "3", "--set", "b=-2.5", "flat_spin"],
+], ids=["after", "before", "repeated", "equals-form", "double-dash", "split"])
+def test_set_takes_several_items_and_stops_at_a_positional(parsed, argv):
+    args = parsed(argv)
+    assert args.set == ["a=1", "b=-2.5"] and args.script == "flat_spin"
+
+
+@pytest.mark.parametrize("argv, dest, value", [
+    (["fly", "--set", "a=1", "b=2", "cobra"], "target", "cobra"),
+    (["bifurcation", "--set", "a=1", "b=2", "fig6"], "spec", "fig6"),
+    (["trim", "--vt-fps", "500", "--h-ft", "1", "--set", "a=1", "b=2", "molniya1"], "aircraft", "molniya1"),
+    (["chute-size", "--cd", "1", "--line-length-ft", "1", "--recover-within-s", "1", "--set", "a=1", "b=2",
+      "flat_spin_chute"], "script", "flat_spin_chute"),
+])
+def test_every_set_option_takes_several_items(parsed, argv, dest, value):
+    args = parsed(argv)
+    assert args.set == ["a=1", "b=2"] and getattr(args, dest) == value
+
+
+def test_set_with_a_word_that_is_not_an_item_says_so(capsys):
+    """A word without `=` right after --set is not taken for the script: one line naming it, exit 2."""
+    for argv in (["run", "--set", "flat_spin", "a=1"], ["run", "--set", "flat_spin"],
+                 ["run", "cobra", "--set", "a=1", "--set", "flat_spin", "b=2"]):
+        assert main(argv) == 2
+        assert capsys.readouterr().err == "pyjsb-highalpha run: error: --set 'flat_spin': expected PROP=VALUE\n"
+    with pytest.raises(SystemExit) as exc:
+        main(["run", "--set"])
+    assert exc.value.code == 2
+    assert capsys.readouterr().err.splitlines()[-1] == \
+        "pyjsb-highalpha run: error: argument --set: expected at least one argument"
+
+
+def test_set_items_reach_the_model(tmp_path):
+    """End to end: both properties of one --set are set, and the positional after them is the script flown."""
+    r = cli("run", "--set", "aero/asymmetry/cn0=0.02", "inertia/xcg-frac-cbar=0.33", "flat_spin", "--until", 0.1,
+            "--record", "aero/asymmetry/cn0", "--record", "inertia/xcg-frac-cbar", "--out", "fs.csv", "--quiet",
+            cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    with open(tmp_path / "fs.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert {float(row["aero/asymmetry/cn0"]) for row in rows} == {0.02}
+    assert {float(row["inertia/xcg-frac-cbar"]) for row in rows} == {0.33}
+    assert float(rows[0]["position/h-sl-ft"]) == pytest.approx(40000, abs=50)     # init_flat_spin, not the Cobra
+
+
+# ---------------------------------------------------------------------------
+# messages: counts as integers, in the number they need (issue 20)
+# ---------------------------------------------------------------------------
+def test_count_words():
+    from pyjsb_highalpha.cli.common import count
+
+    assert [count(1, "file"), count(0, "file"), count(2, "file"), count(44.0, "case"), count(1, "pass", "passes"),
+            count(3, "property", "properties")] == ["1 file", "0 files", "2 files", "44 cases", "1 pass",
+                                                     "3 properties"]
+    with pytest.raises(ValueError):
+        count(2.5, "case")
+
+
+def test_no_cli_message_counts_without_its_number():
+    """No `{n} run(s)` / `{n} pass(es)` and no `{len(...)} things` in a command's messages: they go through count()."""
+    import re
+
+    for path in sorted((ROOT / "pyjsb_highalpha" / "cli").glob("*.py")):
+        text = path.read_text()
+        assert not re.findall(r"\}\s+\w+\((?:e?s)\)", text), path.name           # "{n} run(s)", "{n} pass(es)"
+        # (a grid's size, `16 x 16 cells`, is a dimension, not a count)
+        assert not re.findall(r"(?<! x )\{len\([^{}]*\)(?::[^{}]*)?\}\s+[a-z]+s\b", text), path.name
+
+
+def test_bifurcation_list_counts_its_runs(capsys):
+    assert main(["bifurcation", "--list"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines and not any("(s)" in ln for ln in lines)
+    fig6 = next(ln for ln in lines if ln.startswith("fig6 "))
+    assert " 4 runs " in fig6
+    assert any(" 1 run " in ln for ln in lines)
+    assert len({ln.index(ln.split()[3]) for ln in lines}) == 1          # the titles start in one column
+
+
+def test_aero_reports_one_state_in_the_singular(tmp_path):
+    write_states(tmp_path / "in.csv", [[5, 0, 0, 0, 0, 500, 0, 0, 0, 0, 0.3]])
+    r = cli("aero", "f16ha", "--states", "in.csv", "--out", "out.csv", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("wrote out.csv: 1 state, coefficients CX,")
+
+
+# ---------------------------------------------------------------------------
+# one version (issue 20: pyproject 0.1.0, __version__ 0.2.0)
+# ---------------------------------------------------------------------------
+def test_the_version_is_written_once():
+    import tomllib
+
+    import pyjsb_highalpha
+    from pyjsb_highalpha.core import version
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    assert "version" not in project["project"] and "version" in project["project"]["dynamic"]
+    assert project["tool"]["setuptools"]["dynamic"]["version"] == {"attr": "pyjsb_highalpha.core.version.__version__"}
+    assert pyjsb_highalpha.__version__ == version.__version__
+
+
+def test_a_built_wheel_has_the_packages_version(wheel):
+    import pyjsb_highalpha
+
+    assert wheel.name.startswith(f"pyjsb_highalpha-{pyjsb_highalpha.__version__}-")
+    with zipfile.ZipFile(wheel) as z:
+        meta = z.read(f"pyjsb_highalpha-{pyjsb_highalpha.__version__}.dist-info/METADATA").decode()
+    assert f"\nVersion: {pyjsb_highalpha.__version__}\n" in meta
+
+
+def test_the_installed_metadata_has_the_packages_version():
+    """The installed distribution says what the package says (reinstall `pip install -e .` after a change)."""
+    import importlib.metadata
+
+    import pyjsb_highalpha
+
+    assert importlib.metadata.version("pyjsb-highalpha") == pyjsb_highalpha.__version__
+    r = subprocess.run([sys.executable, "-m", "pyjsb_highalpha", "--version"], capture_output=True, text=True)
+    assert r.stdout.strip() == f"pyjsb-highalpha {pyjsb_highalpha.__version__}"
+
+
+def test_the_docs_name_the_packages_version():
+    """A wheel file or a pinned version named in the README or docs/ is this version."""
+    import re
+
+    import pyjsb_highalpha
+
+    texts = {"README.md": (ROOT / "README.md").read_text()}
+    texts.update({f"docs/{p.name}": p.read_text() for p in (ROOT / "docs").glob("*.md")})
+    found = 0
+    for name, text in texts.items():
+        for v in re.findall(r"pyjsb[_-]highalpha(?:-|==)(\d+\.\d+\.\d+)", text):
+            found += 1
+            assert v == pyjsb_highalpha.__version__, (name, v)
+    assert found >= 1
 
 
 def test_help_is_quick_and_imports_no_subcommand():
@@ -246,12 +488,12 @@ def test_batch_commands_share_one_executor_flag_set():
     """``sweep`` and ``basins`` name executors the same way: ``--workers N`` | ``--dask ...``, exclusive."""
     import argparse
 
-    from pyjsb_highalpha.cli import _build_parser
+    from pyjsb_highalpha.cli import _build_parser, _sub_parser
 
     seen = {}
     for cmd in ("sweep", "basins"):
         parser, _ = _build_parser(cmd)
-        sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction)).choices[cmd]
+        sub = _sub_parser(parser, cmd)
         acts = {s: a for a in sub._actions for s in a.option_strings}
         seen[cmd] = [(acts[f].dest, acts[f].type, acts[f].metavar, acts[f].help, acts[f].default)
                      for f in ("--workers", "--dask")]

@@ -5,7 +5,9 @@ One module per sub-command in this package (``cli/run.py``, ``cli/aero.py``,
 the chosen sub-command's module is imported, so ``--help`` and a run load
 nothing they do not use.  Errors derived from
 :class:`~pyjsb_highalpha.core.errors.HighAlphaError` are printed as one line
-``pyjsb-highalpha <cmd>: error: ...`` with exit status 2.
+``pyjsb-highalpha <cmd>: error: ...`` with exit status 2; so is an unknown
+option (by the sub-command's parser: ``pyjsb-highalpha run: error:
+unrecognized arguments: --bogus``).
 """
 from __future__ import annotations
 
@@ -86,6 +88,11 @@ def _build_parser(chosen):
     return parser, module
 
 
+def _sub_parser(parser, name):
+    """The parser of sub-command ``name`` inside the parser of :func:`_build_parser`."""
+    return next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction)).choices[name]
+
+
 def main(argv=None) -> int:
     """Run the command line.
 
@@ -99,11 +106,20 @@ def main(argv=None) -> int:
     int
         Exit status: 0 success, 1 no command, 2 bad input or failure, 3 a diverged run, 130 interrupted.
     """
+    from pyjsb_highalpha.cli.common import end_item_lists
     from pyjsb_highalpha.core.errors import HighAlphaError
 
     argv = sys.argv[1:] if argv is None else list(argv)
-    parser, module = _build_parser(_chosen(argv))
-    args = parser.parse_args(argv)
+    chosen = _chosen(argv)
+    parser, module = _build_parser(chosen)
+    sub_parser = None if chosen is None else _sub_parser(parser, chosen)
+    if sub_parser is not None:
+        at = argv.index(chosen) + 1
+        argv = argv[:at] + end_item_lists(sub_parser, argv[at:])
+    args, unknown = parser.parse_known_args(argv)
+    if unknown:                # said by the sub-command's parser: `pyjsb-highalpha run: error: ...`
+        before = sub_parser is None or any(a in unknown for a in argv[:argv.index(chosen)])
+        (parser if before else sub_parser).error(f"unrecognized arguments: {' '.join(unknown)}")
     if not args.cmd:
         parser.print_help()
         return 1

@@ -14,28 +14,207 @@ import argparse
 import sys
 from pathlib import Path
 
-__all__ = ["Formatter", "add_set", "add_out", "add_plot", "add_root", "add_aircraft", "add_executor",
+__all__ = ["Formatter", "shown_default", "count", "aligned", "add_set", "end_item_lists",
+           "add_out", "add_plot", "add_root", "add_aircraft", "add_executor",
            "add_deprecated_alias", "settings", "root", "executor", "out_path", "out_folder", "plot_path"]
 
 
-class Formatter(argparse.ArgumentDefaultsHelpFormatter):
-    """Help formatter of every sub-command: shows each option's default (not ``None`` or ``False``)."""
+def shown_default(value) -> str | None:
+    """A default as a user would type it on the command line, or ``None`` when there is nothing to show.
+
+    Parameters
+    ----------
+    value : object
+        The ``default`` of an argparse action.
+
+    Returns
+    -------
+    str or None
+        ``None`` for ``None``, booleans (flags), :data:`argparse.SUPPRESS`, an
+        empty string or an empty list; a list as its items separated by spaces
+        (``["Cm", "CZ"]`` -> ``Cm CZ``); a float in its shortest exact form
+        (``20.0`` -> ``20``, ``0.95``); anything else as ``str``.
+
+    Examples
+    --------
+    >>> shown_default(["Cm"]), shown_default([]), shown_default(2000.0), shown_default([0.25, 0.5])
+    ('Cm', None, '2000', '0.25 0.5')
+    """
+    if value is None or value is argparse.SUPPRESS or isinstance(value, bool):
+        return None
+    if isinstance(value, (list, tuple)):
+        items = [shown_default(v) for v in value]
+        return " ".join(items) if items and None not in items else None
+    if isinstance(value, float):
+        short = format(value, "g")
+        return short if float(short) == value else repr(value)
+    text = str(value)
+    return text or None
+
+
+class Formatter(argparse.HelpFormatter):
+    """Help formatter of every sub-command: each option's default, as a user would type it.
+
+    ``(default: X)`` is appended to an option's help with X from
+    :func:`shown_default`: nothing for ``None``, flags and empty lists, and
+    nothing when the help text already says what the default is (it contains
+    ``default``).  Positional arguments show theirs when they may be left out.
+    """
 
     def _get_help_string(self, action):
-        if action.default in (None, False) or action.default is argparse.SUPPRESS:
-            return action.help
-        return super()._get_help_string(action)
+        text = action.help or ""
+        if "default" in text.lower():
+            return text
+        if not action.option_strings and action.nargs not in (argparse.OPTIONAL, argparse.ZERO_OR_MORE):
+            return text
+        shown = shown_default(action.default)
+        if shown is None:
+            return text
+        return f"{text} (default: {shown.replace('%', '%%')})"
+
+
+class _Items(argparse.Action):
+    """``--opt ITEM [ITEM ...]`` (``nargs="+"``), also repeatable, extending one list of ``KEY=VALUE`` items.
+
+    :func:`end_item_lists` ends such a list at the first word without ``=``,
+    so that a positional argument may follow it; a word without ``=`` right
+    after the option is kept, and the command's parser of the items
+    (:func:`pyjsb_highalpha.core.settings.parse_set`) reports it in one line.
+    """
+
+    def __init__(self, option_strings, dest, **kw):
+        kw.setdefault("nargs", "+")
+        super().__init__(option_strings, dest, **kw)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        setattr(namespace, self.dest, list(getattr(namespace, self.dest, None) or []) + list(values))
 
 
 def add_set(p) -> None:
-    """``--set PROP=VALUE`` (repeatable): a property set after loading, before the run.
+    """``--set PROP=VALUE [PROP=VALUE ...]`` (also repeatable): properties set after loading, before the run.
+
+    ``--set a=1 b=2`` and ``--set a=1 --set b=2`` are the same; the list
+    ends at the first word without ``=`` (a positional argument:
+    ``run --set a=1 cobra`` runs ``cobra``), see :func:`end_item_lists`.
 
     Parameters
     ----------
     p : argparse.ArgumentParser
     """
-    p.add_argument("--set", action="append", metavar="PROP=VALUE", default=None,
-                   help="set a model property after loading (repeatable); the property must exist")
+    p.add_argument("--set", action=_Items, metavar="PROP=VALUE", default=None,
+                   help="set model properties after loading (several after one --set, or --set repeated); "
+                        "each property must exist")
+
+
+def end_item_lists(parser, argv) -> list:
+    """``argv`` with every ``--set``-like list (:func:`add_set`) ended at its first word without ``=``.
+
+    argparse gives an option of ``nargs="+"`` every following word that is
+    not an option, positional arguments included; this rewrites
+    ``--set a=1 b=2 cobra`` as ``--set=a=1 --set=b=2 cobra``, so that
+    ``cobra`` stays the positional argument.  A ``--set`` whose first word
+    has no ``=`` is left as it is (``run --set cobra`` then fails in one
+    line: ``--set 'cobra': expected PROP=VALUE``).  Nothing after ``--`` is
+    touched.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The sub-command's parser (its :func:`add_set`-like options are looked up).
+    argv : sequence of str
+        The arguments.
+
+    Returns
+    -------
+    list of str
+
+    Examples
+    --------
+    >>> p = argparse.ArgumentParser(); add_set(p)
+    >>> end_item_lists(p, ["--set", "a=1", "b=2", "cobra", "--set=c=3", "d=4"])
+    ['--set=a=1', '--set=b=2', 'cobra', '--set=c=3', '--set=d=4']
+    """
+    options = {s for a in parser._actions if isinstance(a, _Items) for s in a.option_strings}
+    argv, out, i = list(argv), [], 0
+    while i < len(argv):
+        word = argv[i]
+        if word == "--":
+            out.extend(argv[i:])
+            break
+        name, eq, first = word.partition("=")
+        if name not in options:
+            out.append(word)
+            i += 1
+            continue
+        items = [first] if eq else []
+        j = i + 1
+        while j < len(argv) and "=" in argv[j] and not argv[j].startswith("-"):
+            items.append(argv[j])
+            j += 1
+        if not items:                       # `--set cobra`: kept, parse_set reports it
+            out.append(word)
+            i += 1
+            continue
+        out.extend(f"{name}={item}" for item in items)
+        i = j
+    return out
+
+
+def count(n, noun: str, plural: str | None = None) -> str:
+    """``n`` and ``noun`` in the number it needs: ``1 file``, ``2 files``, ``0 files``.
+
+    Parameters
+    ----------
+    n : int
+        The count (a whole number; a float holding one is written without ``.0``).
+    noun : str
+        The singular.
+    plural : str, optional
+        The plural (default ``noun + "s"``).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> count(1, "file"), count(3, "file"), count(2.0, "pass", "passes")
+    ('1 file', '3 files', '2 passes')
+    """
+    if n != int(n):
+        raise ValueError(f"count({n!r}): not a whole number")
+    n = int(n)
+    return f"{n} {noun if n == 1 else (plural or noun + 's')}"
+
+
+def aligned(rows, *, gap: int = 2, right=()) -> list[str]:
+    """Rows of text cells as lines whose columns line up: each column but the last padded to its widest cell.
+
+    Parameters
+    ----------
+    rows : sequence of sequence of str
+        The cells, row by row (rows may have different lengths).
+    gap : int
+        Spaces between columns.
+    right : collection of int
+        Columns aligned to the right (numbers); the others to the left.
+
+    Returns
+    -------
+    list of str
+        One line per row, without trailing spaces.
+
+    Examples
+    --------
+    >>> aligned([["fig6", "function", "Equilibria"], ["fig14-ensemble", "ensemble", "Recovery"]])
+    ['fig6            function  Equilibria', 'fig14-ensemble  ensemble  Recovery']
+    """
+    rows = [[str(c) for c in r] for r in rows]
+    n = max((len(r) for r in rows), default=0)
+    widths = [max((len(r[i]) for r in rows if i < len(r)), default=0) for i in range(n)]
+    sep = " " * gap
+    return [sep.join(c.rjust(widths[i]) if i in right else c.ljust(widths[i]) for i, c in enumerate(r)).rstrip()
+            for r in rows]
 
 
 def add_out(p, *, default=None, help="output CSV file", required: bool = False) -> None:

@@ -34,7 +34,7 @@ def add_arguments(p) -> None:
                    help=f"converters to run ({', '.join(CONVERTERS)}); none given: all of them")
     p.add_argument("--data", type=Path, default=None, metavar="DIR",
                    help="raw-data folder holding " + ", ".join(c.data_subdir for c in CONVERTERS.values())
-                        + "; None: $PYJSB_HIGHALPHA_DATA if set, else the package's data/")
+                        + " (default: $PYJSB_HIGHALPHA_DATA if set, else the package's data/)")
     p.add_argument("--check", action="store_true",
                    help="write nothing; exit 1 if a committed file differs from what the converters make")
     common.add_root(p)

@@ -38,7 +38,7 @@ def add_arguments(p) -> None:
     p.add_argument("--model", choices=sorted(MODELS), default="gk",
                    help="frequency-response model of the harmonic fit (gk: p, b, tau, cadot; lag: p, a, tau1, tau2)")
     p.add_argument("--fit", nargs="+", default=None, metavar="PAR",
-                   help="parameters to fit (None: all but cadot, less those given by --fix)")
+                   help="parameters to fit (default: all but cadot, less those given by --fix)")
     p.add_argument("--fix", action="append", default=None, metavar="PAR=VALUE",
                    help="hold a parameter at a value (repeatable)")
     p.add_argument("--history", action="store_true",
@@ -47,7 +47,7 @@ def add_arguments(p) -> None:
     p.add_argument("--pt", default=None, metavar="COL", help="column of C_pt along the record (--history)")
     p.add_argument("--static", default=None, metavar="COL", help="column of C_st along the record (--history)")
     p.add_argument("--time-scale", default=None, metavar="COL|VALUE",
-                   help="column or value of cbar/(2V), s (--history; None: column time-scale-sec or "
+                   help="column or value of cbar/(2V), s (--history; default: column time-scale-sec or "
                         "aero/unsteady/time-scale-sec)")
     p.add_argument("--confidence", type=float, default=0.95, help="level of the confidence intervals")
     common.add_out(p, help="CSV of the estimates (parameter, estimate, stderr, ci_low, ci_high)")

@@ -58,7 +58,7 @@ def add_arguments(p) -> None:
     common.add_deprecated_alias(p, "--altitude-ft", "--h-ft", "h_ft", type=float)
     for s in NAMED_SURFACES:
         p.add_argument(f"--{s}-deg", type=float, default=None, metavar="DEG",
-                       help=f"{s} position held by the rig, deg (None: 0, within the aircraft's limits)")
+                       help=f"{s} position held by the rig, deg (default: 0, or the limit nearest to 0)")
     p.add_argument("--surface", action="append", default=None, metavar="NAME=DEG",
                    help="any surface of the aircraft held at a position, deg (repeatable)")
     p.add_argument("--no-hooks", action="store_true", help="static model (as stock JSBSim)")
