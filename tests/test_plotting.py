@@ -459,7 +459,7 @@ def test_cli_argument_count_errors(tmp_path, capsys):
     assert capsys.readouterr().err.strip() == ("pyjsb-highalpha plot: error: --layout trajectory takes one CSV "
                                                "file, got 2")
     assert main(["plot", str(csv), str(csv), "--labels", "only-one"]) == 2
-    assert capsys.readouterr().err.strip() == "pyjsb-highalpha plot: error: --labels: 1 names for 2 files"
+    assert capsys.readouterr().err.strip() == "pyjsb-highalpha plot: error: --labels: 1 name for 2 files"
     assert not list(tmp_path.glob("*.png"))
 
 

@@ -268,7 +268,17 @@ def test_cli_list_and_unknown_figure(capsys, tmp_path):
     assert main(["reproduce", "--list"]) == 0
     listing = capsys.readouterr().out.splitlines()
     assert [ln.split()[0] for ln in listing] == list(FIGURES)
-    assert listing[1].split()[:3] == ["fig14", "sweep", "flat_spin"]
+    assert listing[1].split()[:2] == ["fig14", "sweep"] and listing[1].split()[-1] == "flat_spin"
+    # issue 20: aligned columns (id, kind, title, script(s)), whatever the lengths of the ids and kinds
+    specs = list(FIGURES.values())
+    starts = [(ln.index(f.kind, len(f.id)), ln.index(f.title, len(f.id) + len(f.kind)))
+              for ln, f in zip(listing, specs)]
+    assert len(set(starts)) == 1, starts
+    kind_at, title_at = starts[0]
+    assert kind_at == max(len(f.id) for f in specs) + 2 and title_at == kind_at + max(len(f.kind) for f in specs) + 2
+    with_script = [(ln, f) for ln, f in zip(listing, specs) if f.script or f.runs]
+    assert len({ln.index(f.script or f.runs[0][1], title_at) for ln, f in with_script}) == 1
+    assert all(ln == ln.rstrip() for ln in listing)
     assert main(["reproduce", "fig99", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err == [f"pyjsb-highalpha reproduce: error: unknown figure(s) fig99 (registered: {', '.join(FIGURES)})"]
@@ -359,7 +369,7 @@ def test_training_metrics_from_memory_without_pandas(tmp_path, monkeypatch, caps
     assert main(["training", "--out", str(out), "--root", str(root), "--force"]) == 0
     assert reads == []
     text = capsys.readouterr().out
-    assert f"wrote {out / 'metrics.csv'}: 1 flights" in text
+    assert f"wrote {out / 'metrics.csv'}: 1 flight (" in text
     tab = read_table(out / "metrics.csv")
     row = dict(zip(tab.header, tab.rows[0]))
     assert row["flight"] == "td10_deep_stall_rocking" and row["status"] == "ran"

@@ -66,7 +66,7 @@ def command(args) -> int:
         states = read_states_csv(args.states, args.aircraft, root=root)
         table = ev.evaluate(states)
         table.to_csv(out)
-        print(f"wrote {out}: {len(table)} states, coefficients {', '.join(COEFFICIENTS)}")
+        print(f"wrote {out}: {common.count(len(table), 'state')}, coefficients {', '.join(COEFFICIENTS)}")
         if xcg is None:
             xcg = float(states["xcg"][0])
     if plot is not None:

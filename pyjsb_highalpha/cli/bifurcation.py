@@ -53,9 +53,11 @@ def command(args) -> int:
     from pyjsb_highalpha.core.errors import InputError
 
     if args.list:
+        rows = []
         for name, path in builtin_specs().items():
             s = load_spec(path)
-            print(f"{name:16s} {len(s.runs)} run(s)  {s.title}")
+            rows.append([name, common.count(len(s.runs), "run"), s.title])
+        print("\n".join(common.aligned(rows)))
         return 0
     if not args.spec:
         raise InputError("give a spec file SPEC.toml (or --list)")
@@ -64,5 +66,5 @@ def command(args) -> int:
     out = common.out_folder(args.out if args.out is not None else Path(f"bifurcation-{spec.name}"))
     progress = None if args.quiet else (lambda m: print(m, file=sys.stderr, flush=True))
     res = run_spec(spec, out, root=getattr(args, "root", None), progress=progress, echo=sys.stdout)
-    print(f"wrote {len(res.files)} files to {out}")
+    print(f"wrote {common.count(len(res.files), 'file')} to {out}")
     return 0

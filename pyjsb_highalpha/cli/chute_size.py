@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import math
 
-from pyjsb_highalpha.cli.common import add_deprecated_alias, add_out, add_root, add_set, out_path, root, settings
+from pyjsb_highalpha.cli.common import (add_deprecated_alias, add_out, add_root, add_set, count, out_path, root,
+                                         settings)
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 
 __all__ = ["add_arguments", "command"]
@@ -132,5 +133,5 @@ def command(args) -> int:
               f"deceleration moment {e.decel_moment_lbfft:.0f} lbf*ft at alpha {e.spin['alpha_deg']:.1f} deg, "
               f"r {math.degrees(e.spin['r_rps']):.1f} deg/s)")
     if out is not None:
-        print(f"wrote {out}: {len(res.runs)} runs")
+        print(f"wrote {out}: {count(len(res.runs), 'run')}")
     return 0 if res.found else 1

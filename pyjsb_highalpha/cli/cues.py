@@ -111,14 +111,16 @@ def command(args) -> int:
                  "yaw_deg": "deg"}
         parts = [f"{k.rsplit('_', 1)[0]} {peak[k]:.3g} {units[k]} ({100 * ratio[k]:.0f} %)" for k in peak]
         st = cues.stroke()
-        print(f"cues of {args.csv}: {len(cues)} frames, largest excursion (of its limit): " + ", ".join(parts))
+        print(f"cues of {args.csv}: {common.count(len(cues), 'frame')}, largest excursion (of its limit): "
+              + ", ".join(parts))
         print(f"actuators {st.min_length_m:.3f}..{st.max_length_m:.3f} m in stroke "
               f"{cues.platform.stroke_min_m:.3f}..{cues.platform.stroke_max_m:.3f} m"
-              + ("" if st.ok else f", {st.frames_out} frames OUT OF STROKE (actuator {st.worst_actuator})")
+              + ("" if st.ok else
+                 f", {common.count(st.frames_out, 'frame')} OUT OF STROKE (actuator {st.worst_actuator})")
               + ("; within every limit" if cues.within_limits else "; LIMITS EXCEEDED"))
         if target is not None:
-            err = f", {errors} send errors ({last})" if errors else ""
-            print(f"sent {sent} motion packets to {target[0]}:{target[1]}{err}")
+            err = f", {common.count(errors, 'send error')} ({last})" if errors else ""
+            print(f"sent {common.count(sent, 'motion packet')} to {target[0]}:{target[1]}{err}")
         for path in (out, plot):
             if path is not None:
                 print(f"wrote {path}")

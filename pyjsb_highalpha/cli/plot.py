@@ -49,7 +49,7 @@ def command(args) -> int:
     int
         0 (errors raise :class:`~pyjsb_highalpha.core.errors.HighAlphaError`).
     """
-    from pyjsb_highalpha.cli.common import plot_path
+    from pyjsb_highalpha.cli.common import count, plot_path
     from pyjsb_highalpha.core.errors import InputError
 
     files = [Path(f) for f in args.files]
@@ -58,7 +58,7 @@ def command(args) -> int:
     if args.layout == "trajectory" and len(files) > 1:
         raise InputError(f"--layout trajectory takes one CSV file, got {len(files)}")
     if args.labels is not None and len(args.labels) != len(files):
-        raise InputError(f"--labels: {len(args.labels)} names for {len(files)} files")
+        raise InputError(f"--labels: {count(len(args.labels), 'name')} for {count(len(files), 'file')}")
     if args.layout == "trajectory":
         from pyjsb_highalpha.io.plots.trajectory import plot_trajectory_3d
 

@@ -96,9 +96,11 @@ def command(args) -> int:
     if out is not None:
         stats.to_csv(out)
     if not args.quiet:
-        err = f", {stats.send_errors} send errors ({stats.last_error})" if stats.send_errors else ""
+        n = common.count
+        err = f", {n(stats.send_errors, 'send error')} ({stats.last_error})" if stats.send_errors else ""
         stop = ", stopped by interrupt" if stats.interrupted else ""
-        print(f"replayed {stats.packets_sent} packets ({stats.rows} rows, {stats.loops} pass(es){stop}, "
+        print(f"replayed {n(stats.packets_sent, 'packet')} ({n(stats.rows, 'row')}, "
+              f"{n(stats.loops, 'pass', 'passes')}{stop}, "
               f"{stats.sim_time_s:.2f} s recorded) of {stats.path} to {stats.host}:{stats.port} "
               f"in {stats.wall_time_s:.2f} s, speed {stats.achieved_speed:.3f}{err}")
         if out is not None:

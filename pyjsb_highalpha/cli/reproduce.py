@@ -69,10 +69,9 @@ def command(args) -> int:
     """
     from pyjsb_highalpha.apps.reproduce import FIGURES, reproduce
 
-    if args.list:
-        for f in FIGURES.values():
-            script = f.script or ", ".join(s for _, s, _ in f.runs)
-            print(f"{f.id:7s} {f.kind:13s} {script:12s} {f.title}")
+    if args.list:                   # id, kind, title, then the script(s) flown (none for most "function" figures)
+        rows = [[f.id, f.kind, f.title, f.script or ", ".join(s for _, s, _ in f.runs)] for f in FIGURES.values()]
+        print("\n".join(common.aligned(rows)))
         return 0
     ids = list(FIGURES) if list(args.figures or ["all"]) == ["all"] else list(args.figures)
     unknown = [f for f in ids if f not in FIGURES]

@@ -78,7 +78,8 @@ def command(args) -> int:
     res.to_csv(out)
     if plot is not None:                      # every file first, then the report
         res.plot(plot, check_finite=res.ok)     # a diverged run is drawn up to the divergence
-    print(f"wrote {out}: {len(res)} samples x {len(res.columns)} properties, "
+    print(f"wrote {out}: {common.count(len(res), 'sample')} x "
+          f"{common.count(len(res.columns), 'property', 'properties')}, "
           f"t = {res.time[0]:.2f}..{res.time[-1]:.2f} s, hooks: {', '.join(h.name for h in sim.hooks) or 'none'}")
     if plot is not None:
         print(f"wrote {plot}")

@@ -56,9 +56,12 @@ def command(args) -> int:
     from pyjsb_highalpha.core.errors import InputError
 
     if args.list:
+        rows = []
         for name in builtin_studies():
             s = load_study(name)
-            print(f"{name:20s} {len(s.cases()):6d} cases  script {s.script or s.aircraft}")
+            n = len(s.cases())
+            rows.append([name, str(n), f"{'case' if n == 1 else 'cases'}  script {s.script or s.aircraft}"])
+        print("\n".join(common.aligned(rows, gap=1, right={1})))
         return 0
     if not args.spec:
         raise InputError("give a study file SPEC.toml (or --list)")

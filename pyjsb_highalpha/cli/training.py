@@ -58,7 +58,7 @@ def command(args) -> int:
     print(format_table(report))
     if any(f.metrics is not None for f in report.flights):
         path = report.to_csv(out / "metrics.csv")
-        print(f"wrote {path}: {len(report.flights)} flights (times to recover from each script's "
+        print(f"wrote {path}: {common.count(len(report.flights), 'flight')} (times to recover from each script's "
               "systems/pilot/recovery-start-s)")
     for f in report.failed:
         print(f"pyjsb-highalpha training: {f.script.name}: {f.status}: {f.error}", file=sys.stderr)
