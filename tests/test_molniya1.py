@@ -246,6 +246,52 @@ def test_simulated_cycle_matches_the_model_cycle(hopf):
     assert np.ptp(sc.p2p) < 0.01 * sc.p2p.mean()               # converged onto the cycle
 
 
+def _sideslip_table(alphas, betas, **surfaces):
+    """Body-axis coefficients (CX, CY, CZ, Cl, Cm, Cn) of molniya1 on an alpha x beta grid, no rates."""
+    from pyjsb_highalpha.analysis.aero import evaluate
+
+    A, B = (g.ravel() for g in np.meshgrid(np.asarray(alphas, float), np.asarray(betas, float), indexing="ij"))
+    n, z = A.size, np.zeros(A.size)
+    cols = {"alpha-deg": A, "beta-deg": B, "p-rad_sec": z, "q-rad_sec": z, "r-rad_sec": z,
+            "vt-fps": np.full(n, 135.0)}
+    cols.update({f"{s}-deg": np.full(n, surfaces.get(s, 0.0)) for s in ("elevator", "aileron", "rudder")})
+    t = evaluate("molniya1", cols)
+    return A, B, {c: np.asarray(t[c]) for c in ("CX", "CY", "CZ", "Cl", "Cm", "Cn")}
+
+
+@pytest.mark.parametrize("surfaces", [{}, {"elevator": -15.0, "aileron": 10.0, "rudder": 10.0}],
+                         ids=["neutral", "deflected"])
+def test_aerodynamics_continuous_across_sideways_flow(surfaces):
+    """|beta| -> 90 deg: JSBSim's alpha is undefined there (it sets alpha = 0), so every term that
+    depends on alpha must have faded out: the coefficients at beta = 89.9 deg equal those at 90 for
+    every alpha (issue 20: CX 0.984 -> 0.391, Cm -0.187 -> +0.064 at alpha 30 before)."""
+    alphas = np.arange(-180.0, 180.0, 15.0)
+    for sign in (+1.0, -1.0):
+        _, _, near = _sideslip_table(alphas, [sign * 89.9], **surfaces)
+        _, _, side = _sideslip_table(alphas, [sign * 90.0], **surfaces)
+        for c in near:
+            assert np.max(np.abs(near[c] - side[c])) < 2e-3, (c, sign, near[c], side[c])
+
+
+def test_force_in_sideways_flow_is_a_drag():
+    """Large sideslip: the aerodynamic force opposes the flow (negative along the velocity), and in
+    broadside flow it is the cross-flow drag alone, along -V: no forward force from the wing's lift
+    (which needs flow in the plane of symmetry) and none from a side-force derivative turned with
+    the wind axes (issue 20: CX = +0.98, a forward force, at alpha 30, beta 89.9 before)."""
+    alphas = np.arange(-180.0, 180.0, 10.0)
+    A, B, c = _sideslip_table(alphas, [45.0, 60.0, 75.0, 85.0, 89.9, -60.0, -89.9])
+    a, b = np.radians(A), np.radians(B)
+    vhat = np.stack([np.cos(a) * np.cos(b), np.sin(b), np.sin(a) * np.cos(b)], axis=1)
+    F = np.stack([c["CX"], c["CY"], c["CZ"]], axis=1)
+    along = np.sum(F * vhat, axis=1)
+    assert np.all(along < -0.1), (A[along >= -0.1], B[along >= -0.1])
+    broad = np.abs(B) > 89.0
+    across = np.linalg.norm(F[broad] - along[broad, None] * vhat[broad], axis=1)
+    assert np.max(across) < 0.01 * np.min(-along[broad])           # the force is along -V there
+    assert np.max(np.abs(c["CX"][broad])) < 0.01 and np.max(np.abs(c["CZ"][broad])) < 0.01
+    assert np.max(np.abs(c["Cm"][broad])) < 0.01                   # no pitching moment without x-z flow
+
+
 def test_bad_input_one_line_errors():
     with pytest.raises(UnknownAircraftError, match=r"molniya2") as e:
         Simulation("molniya2")

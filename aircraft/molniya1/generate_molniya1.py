@@ -48,7 +48,13 @@ from the surfaces' arms.  Fuselage pod: Munk/Raymer Cm_alpha and cross-flow
 normal force; booms, gear and cooling drag in the airframe CD0.
 Lateral-directional derivatives from the same geometry (DATCOM-style fin
 lift, wing dihedral, strip-theory aileron and rudder power, Etkin's wing
-rate derivatives).
+rate derivatives).  Beyond small sideslip the longitudinal components see the flow in the
+plane of symmetry, ``V cos(beta)`` at alpha (independence principle): their forces and
+moments carry ``cos^2(beta)``, their rate terms ``cos(beta)``; the lateral lift of fins
+and pod is ``CYbeta sin(beta) cos(beta)``, the rudder terms carry ``cos^2(beta)``, and the
+broadside force is the cross-flow drag
+``0.5 sin^2(beta)``, so the model is continuous at ``|beta| = 90`` deg (where JSBSim's
+alpha is undefined) and its force in sideways flow opposes the flow.
 """
 from __future__ import annotations
 
@@ -479,6 +485,13 @@ def render_aero(D, thrust) -> str:
   Cnr {lat['Cnr_v']:.4f} - CD_w/4, Cyr {lat['Cyr']:.4f}, Clda {lat['Clda']:.4f}, Cnda -0.2 CL_w Clda (adverse yaw),
   CYdr {lat['CYdr']:.4f}, Cndr {lat['Cndr']:.4f}, Cldr {lat['Cldr']:.4f} (DATCOM fins with tailplane end-plate A x 1.3,
   strip-theory aileron tau_a 0.45, rudder tau_r 0.55; Etkin's wing rate derivatives).
+  Large sideslip (independence principle): the canard, wing, tail and pod forces and moments are those of
+  the flow in the plane of symmetry, V cos(beta) at alpha, so they carry the factor cos^2(beta)
+  (aero/m1/inplane-q), their rate terms cos(beta); the lateral lift of fins and pod is CYbeta sin(beta)
+  cos(beta), the rudder's (a change of the fins' lift) fades with cos^2(beta), and the broadside force is
+  the cross-flow drag 0.5 sin^2(beta).  Every alpha-dependent term is
+  0 at |beta| = 90 deg, where JSBSim's alpha is undefined (set to 0), so the model is continuous there
+  and in sideways flow the force is a drag, against the flow.
 
   Unsteady canard separation (the paper's Molniya-1 model, Goman-Khrabrov eq. 5, lag form):
     tau1 dx/dt_hat + x = x0_c(alpha_c - tau2 alphadot_hat)   (channel canard, state aero/unsteady/canard-dyn)
@@ -531,6 +544,10 @@ def render_aero(D, thrust) -> str:
          f"  <quotient> <product> {P('velocities/p-aero-rad_sec')} {P('metrics/bw-ft')} </product> <product> {V(2.0)} <max> {P('velocities/vt-fps')} {P('aero/guard/vt-min-fps')} </max> </product> </quotient>"))
     c(fn("aero/m1/rhat", "dimensionless yaw rate r b/2V (speed floor as for cbar/2V)",
          f"  <quotient> <product> {P('velocities/r-aero-rad_sec')} {P('metrics/bw-ft')} </product> <product> {V(2.0)} <max> {P('velocities/vt-fps')} {P('aero/guard/vt-min-fps')} </max> </product> </quotient>"))
+    c(fn("aero/m1/cos-beta", "cos(beta): speed ratio V_xz/V of the flow in the plane of symmetry (x-z), 1 at beta = 0, 0 in sideways flow (JSBSim's beta is within -90..90 deg)",
+         f"  <cos> {P('aero/beta-rad')} </cos>"))
+    c(fn("aero/m1/inplane-q", "cos^2(beta): dynamic-pressure ratio of the flow in the plane of symmetry; the canard, wing, tail and pod forces are those of the x-z flow V cos(beta) at alpha (independence principle), so they fade out as the flow turns sideways and every alpha-dependent term is 0 at |beta| = 90 deg (where JSBSim's alpha is undefined)",
+         f"  <pow> {P('aero/m1/cos-beta')} {V(2.0)} </pow>"))
     c(fn("aero/m1/thrust-steady-lbs", "steady thrust of the JSBSim engine and propeller at the current throttle, airspeed and altitude, lbf: table computed by the generator with FGPropulsion::GetSteadyState at every node (automatic mixture); rows V ft/s, columns throttle, tables h ft",
          thrust_table_xml(thrust)))
     c(fn("aero/m1/thrust-balance-lbs", "while simulation/dt = 0 (run_ic, trim): steady minus present propeller thrust, applied by molniya1-trim-thrust.xml; 0 in flight, lbf",
@@ -614,26 +631,27 @@ def render_aero(D, thrust) -> str:
         return fn(f"aero/coefficient/{name}", desc, body, indent="  ")
 
     qS = f"{P('aero/qbar-psf')} {P('metrics/Sw-sqft')}"
+    QIP = P("aero/m1/inplane-q")           # cos^2 beta: the x-z flow of the longitudinal components
     lift = [
-        coef("CL_wing", "wing lift", f"   <product> {qS} {P('aero/m1/wing/cl')} </product>"),
-        coef("CL_canard", f"canard lift, S_c/S = {ratio['canard']:.4f}, eta_c {ETA_C}", f"   <product> {qS} {V(ratio['canard'] * ETA_C)} {P('aero/m1/canard/cl')} </product>"),
-        coef("CL_tail", f"tail lift, S_t/S = {ratio['tail']:.4f}, eta_t {ETA_T}", f"   <product> {qS} {V(ratio['tail'] * ETA_T)} {P('aero/m1/tail/cl')} </product>"),
+        coef("CL_wing", "wing lift on the x-z flow (x cos^2 beta)", f"   <product> {qS} {QIP} {P('aero/m1/wing/cl')} </product>"),
+        coef("CL_canard", f"canard lift on the x-z flow (x cos^2 beta), S_c/S = {ratio['canard']:.4f}, eta_c {ETA_C}", f"   <product> {qS} {QIP} {V(ratio['canard'] * ETA_C)} {P('aero/m1/canard/cl')} </product>"),
+        coef("CL_tail", f"tail lift on the x-z flow (x cos^2 beta), S_t/S = {ratio['tail']:.4f}, eta_t {ETA_T}", f"   <product> {qS} {QIP} {V(ratio['tail'] * ETA_T)} {P('aero/m1/tail/cl')} </product>"),
     ]
     drag = [
-        coef("CD_airframe", f"pod, booms, fixed gear, cooling drag CD0 = {CD0_AIRFRAME} (Raymer) turned with alpha, plus the pod cross-flow drag {CDC_POD} S_plan/S sin^3(alpha) (Hoerner)",
-             f"   <product> {qS} <sum> <product> {V(CD0_AIRFRAME)} <abs> <cos> {P('aero/alpha-rad')} </cos> </abs> </product> <product> {V(CDC_POD * s_plan / S)} <abs> <pow> <sin> {P('aero/alpha-rad')} </sin> {V(3.0)} </pow> </abs> </product> </sum> </product>"),
-        coef("CD_wing", "wing drag", f"   <product> {qS} {P('aero/m1/wing/cd')} </product>"),
-        coef("CD_canard", "canard drag", f"   <product> {qS} {V(ratio['canard'] * ETA_C)} {P('aero/m1/canard/cd')} </product>"),
-        coef("CD_tail", "tail drag", f"   <product> {qS} {V(ratio['tail'] * ETA_T)} {P('aero/m1/tail/cd')} </product>"),
-        coef("CD_beta", "sideslip drag of pod and fins, 0.5 sin^2(beta) (Hoerner cross-flow, side area ~ 0.5 S)", f"   <product> {qS} {V(0.5)} <pow> <sin> {P('aero/beta-rad')} </sin> {V(2.0)} </pow> </product>"),
+        coef("CD_airframe", f"pod, booms, fixed gear, cooling drag CD0 = {CD0_AIRFRAME} (Raymer) turned with alpha, plus the pod cross-flow drag {CDC_POD} S_plan/S sin^3(alpha) (Hoerner), on the x-z flow (x cos^2 beta)",
+             f"   <product> {qS} {QIP} <sum> <product> {V(CD0_AIRFRAME)} <abs> <cos> {P('aero/alpha-rad')} </cos> </abs> </product> <product> {V(CDC_POD * s_plan / S)} <abs> <pow> <sin> {P('aero/alpha-rad')} </sin> {V(3.0)} </pow> </abs> </product> </sum> </product>"),
+        coef("CD_wing", "wing drag on the x-z flow (x cos^2 beta)", f"   <product> {qS} {QIP} {P('aero/m1/wing/cd')} </product>"),
+        coef("CD_canard", "canard drag on the x-z flow (x cos^2 beta)", f"   <product> {qS} {QIP} {V(ratio['canard'] * ETA_C)} {P('aero/m1/canard/cd')} </product>"),
+        coef("CD_tail", "tail drag on the x-z flow (x cos^2 beta)", f"   <product> {qS} {QIP} {V(ratio['tail'] * ETA_T)} {P('aero/m1/tail/cd')} </product>"),
+        coef("CD_beta", "sideslip drag of pod, booms and fins, 0.5 sin^2(beta) (Hoerner cross-flow, side area ~ 0.5 S): the whole drag in sideways flow", f"   <product> {qS} {V(0.5)} <pow> <sin> {P('aero/beta-rad')} </sin> {V(2.0)} </pow> </product>"),
     ]
     qSc = f"{qS} {P('metrics/cbarw-ft')}"
 
     def cm_surface(name, tag, ratio_eta):
         # Cm = [CN (d + xcg) + CA h] S_i/S eta ; CN = CL cos a + CD sin a ; CA = CD cos a - CL sin a
         cl, cd = f"aero/m1/{tag}/cl", f"aero/m1/{tag}/cd"
-        return coef(name, f"{tag} pitching moment about the cg: normal force x arm (d = {D['d'][tag]:+.4f} + xcg) cbar and axial force x height {D['h'][tag]:+.4f} cbar, S_i/S eta = {ratio_eta:.4f}",
-                    f"""   <product> {qSc} {V(ratio_eta)}
+        return coef(name, f"{tag} pitching moment about the cg: normal force x arm (d = {D['d'][tag]:+.4f} + xcg) cbar and axial force x height {D['h'][tag]:+.4f} cbar, S_i/S eta = {ratio_eta:.4f}, on the x-z flow (x cos^2 beta)",
+                    f"""   <product> {qSc} {QIP} {V(ratio_eta)}
     <sum>
      <product> <sum> <product> {P(cl)} <cos> {P('aero/alpha-rad')} </cos> </product> <product> {P(cd)} <sin> {P('aero/alpha-rad')} </sin> </product> </sum>
       <sum> {V(D['d'][tag])} {P('inertia/xcg-frac-cbar')} </sum> </product>
@@ -645,10 +663,10 @@ def render_aero(D, thrust) -> str:
         cm_surface("Cm_wing", "wing", 1.0),
         cm_surface("Cm_canard", "canard", ratio["canard"] * ETA_C),
         cm_surface("Cm_tail", "tail", ratio["tail"] * ETA_T),
-        coef("Cm_sections", f"section pitching moments about the aerodynamic centres (wing {SECTIONS['wing']['cm0']}, canard {SECTIONS['canard']['cm0']} x S_c c_c/(S cbar)), times the attached-flow fraction of each, cos(alpha)",
-             f"   <product> {qSc} <cos> {P('aero/alpha-rad')} </cos> <sum> {V(SECTIONS['wing']['cm0'])} <product> {V(cm_c0)} {P('aero/m1/canard/kx')} </product> </sum> </product>"),
-        coef("Cm_pod", f"fuselage pod: Munk/Raymer Cm_alpha {cma_f:.4f}/rad (K_fus {K_FUS}/deg) as sin cos, plus the cross-flow normal force {CDC_POD} S_plan/S sin|sin| at the plan centroid (arm d {d_f:+.4f} + xcg)",
-             f"""   <product> {qSc}
+        coef("Cm_sections", f"section pitching moments about the aerodynamic centres (wing {SECTIONS['wing']['cm0']}, canard {SECTIONS['canard']['cm0']} x S_c c_c/(S cbar)), times the attached-flow fraction of each, cos(alpha), on the x-z flow (x cos^2 beta)",
+             f"   <product> {qSc} {QIP} <cos> {P('aero/alpha-rad')} </cos> <sum> {V(SECTIONS['wing']['cm0'])} <product> {V(cm_c0)} {P('aero/m1/canard/kx')} </product> </sum> </product>"),
+        coef("Cm_pod", f"fuselage pod: Munk/Raymer Cm_alpha {cma_f:.4f}/rad (K_fus {K_FUS}/deg) as sin cos, plus the cross-flow normal force {CDC_POD} S_plan/S sin|sin| at the plan centroid (arm d {d_f:+.4f} + xcg), on the x-z flow (x cos^2 beta)",
+             f"""   <product> {qSc} {QIP}
     <sum>
      <product> {V(cma_f)} <sin> {P('aero/alpha-rad')} </sin> <cos> {P('aero/alpha-rad')} </cos> </product>
      <product> {V(CDC_POD * s_plan / S)} <sin> {P('aero/alpha-rad')} </sin> <abs> <sin> {P('aero/alpha-rad')} </sin> </abs> <sum> {V(d_f)} {P('inertia/xcg-frac-cbar')} </sum> </product>
@@ -658,27 +676,27 @@ def render_aero(D, thrust) -> str:
     # lateral
     clp_fac = 0.2 + 0.8 * kx(x0(aw + g["i_w"] - sec_w["alpha0"], sec_w["a1"], sec_w["s"], sec_w["a1_rev"]))
     side = [
-        coef("CY_beta", f"side force due to sideslip, CYbeta {lat['CYbeta']:.4f}/rad (fins + pod) on sin(beta)", f"   <product> {qS} {V(lat['CYbeta'])} <sin> {P('aero/beta-rad')} </sin> </product>"),
+        coef("CY_beta", f"side force due to sideslip, CYbeta {lat['CYbeta']:.4f}/rad (fins + pod) on sin(beta) cos(beta): the lateral lift of fins and pod, which vanishes as the flow turns broadside (a flat plate normal to the flow has no lift; the broadside force is the drag CD_beta)", f"   <product> {qS} {V(lat['CYbeta'])} <sin> {P('aero/beta-rad')} </sin> {P('aero/m1/cos-beta')} </product>"),
         coef("CY_r", f"side force due to yaw rate, CYr {lat['Cyr']:.4f}", f"   <product> {qS} {V(lat['Cyr'])} {P('aero/m1/rhat')} </product>"),
         coef("CY_p", f"side force due to roll rate (fins above the cg), CYp {lat['Cyp']:.4f}", f"   <product> {qS} {V(lat['Cyp'])} {P('aero/m1/phat')} </product>"),
-        coef("CY_dr", f"side force due to rudder, CYdr {lat['CYdr']:.4f}/rad", f"   <product> {qS} {V(lat['CYdr'] / r2d)} {P('aero/m1/rudder-deg')} </product>"),
+        coef("CY_dr", f"side force due to rudder, CYdr {lat['CYdr']:.4f}/rad x cos^2(beta) (a change of the fins' lift, none when their flow is broadside)", f"   <product> {qS} {QIP} {V(lat['CYdr'] / r2d)} {P('aero/m1/rudder-deg')} </product>"),
     ]
     qSb = f"{qS} {P('metrics/bw-ft')}"
     roll = [
-        coef("Cl_beta", f"dihedral effect Clbeta {lat['Clbeta']:.4f} {lat['Clbeta_CL']:+.3f} CL_w per rad on sin(beta)",
-             f"   <product> {qSb} <sin> {P('aero/beta-rad')} </sin> <sum> {V(lat['Clbeta'])} <product> {V(lat['Clbeta_CL'])} {P('aero/m1/wing/cl')} </product> </sum> </product>"),
-        coef("Cl_p", f"roll damping Clp {lat['Clp']:.4f} x (0.2 + 0.8 Kx_w): the wing's damping collapses in stall; fins {lat['Clp_v']:.4f}",
-             f"   <product> {qSb} {P('aero/m1/phat')} <sum> {V(lat['Clp_v'])} <product> {V(lat['Clp'])} {table1('aero/alpha-deg', aw, clp_fac, indent='      ')} </product> </sum> </product>"),
-        coef("Cl_r", f"roll due to yaw rate CL_w/4 (Etkin) + fins {lat['Clr_v']:.4f}", f"   <product> {qSb} {P('aero/m1/rhat')} <sum> {V(lat['Clr_v'])} <product> {V(0.25)} {P('aero/m1/wing/cl')} </product> </sum> </product>"),
-        coef("Cl_da", f"aileron power Clda {lat['Clda']:.4f}/rad (strip theory, tau_a 0.45, 55-95 % semi-span), x attached fraction of the wing", f"   <product> {qSb} {V(lat['Clda'] / r2d)} {P('aero/m1/aileron-deg')} {table1('aero/alpha-deg', aw, kx(x0(aw + g['i_w'] - sec_w['alpha0'], sec_w['a1'], sec_w['s'], sec_w['a1_rev'])), indent='      ')} </product>"),
-        coef("Cl_dr", f"roll due to rudder Cldr {lat['Cldr']:.4f}/rad (fins above the cg)", f"   <product> {qSb} {V(lat['Cldr'] / r2d)} {P('aero/m1/rudder-deg')} </product>"),
+        coef("Cl_beta", f"dihedral effect Clbeta {lat['Clbeta']:.4f} {lat['Clbeta_CL']:+.3f} CL_w cos^2(beta) per rad on sin(beta)",
+             f"   <product> {qSb} <sin> {P('aero/beta-rad')} </sin> <sum> {V(lat['Clbeta'])} <product> {V(lat['Clbeta_CL'])} {QIP} {P('aero/m1/wing/cl')} </product> </sum> </product>"),
+        coef("Cl_p", f"roll damping Clp {lat['Clp']:.4f} x (0.2 + 0.8 Kx_w) x cos(beta): the wing's damping collapses in stall and with the chordwise speed V cos(beta); fins {lat['Clp_v']:.4f}",
+             f"   <product> {qSb} {P('aero/m1/phat')} <sum> {V(lat['Clp_v'])} <product> {V(lat['Clp'])} {P('aero/m1/cos-beta')} {table1('aero/alpha-deg', aw, clp_fac, indent='      ')} </product> </sum> </product>"),
+        coef("Cl_r", f"roll due to yaw rate CL_w cos(beta)/4 (Etkin) + fins {lat['Clr_v']:.4f}", f"   <product> {qSb} {P('aero/m1/rhat')} <sum> {V(lat['Clr_v'])} <product> {V(0.25)} {P('aero/m1/cos-beta')} {P('aero/m1/wing/cl')} </product> </sum> </product>"),
+        coef("Cl_da", f"aileron power Clda {lat['Clda']:.4f}/rad (strip theory, tau_a 0.45, 55-95 % semi-span), x attached fraction of the wing, on the x-z flow (x cos^2 beta)", f"   <product> {qSb} {QIP} {V(lat['Clda'] / r2d)} {P('aero/m1/aileron-deg')} {table1('aero/alpha-deg', aw, kx(x0(aw + g['i_w'] - sec_w['alpha0'], sec_w['a1'], sec_w['s'], sec_w['a1_rev'])), indent='      ')} </product>"),
+        coef("Cl_dr", f"roll due to rudder Cldr {lat['Cldr']:.4f}/rad x cos^2(beta) (fins above the cg)", f"   <product> {qSb} {QIP} {V(lat['Cldr'] / r2d)} {P('aero/m1/rudder-deg')} </product>"),
     ]
     yaw = [
         coef("Cn_beta", f"weathercock stability Cnbeta {lat['Cnbeta']:.4f}/rad (twin fins - pod) on sin(beta)", f"   <product> {qSb} {V(lat['Cnbeta'])} <sin> {P('aero/beta-rad')} </sin> </product>"),
-        coef("Cn_p", "yaw due to roll rate -CL_w/8 (Etkin)", f"   <product> {qSb} {P('aero/m1/phat')} {V(-0.125)} {P('aero/m1/wing/cl')} </product>"),
-        coef("Cn_r", f"yaw damping, fins {lat['Cnr_v']:.4f} - CD_w/4 (wing)", f"   <product> {qSb} {P('aero/m1/rhat')} <sum> {V(lat['Cnr_v'])} <product> {V(-0.25)} {P('aero/m1/wing/cd')} </product> </sum> </product>"),
-        coef("Cn_da", "adverse aileron yaw -0.2 CL_w Clda (Etkin)", f"   <product> {qSb} {V(-0.2 * lat['Clda'] / r2d)} {P('aero/m1/wing/cl')} {P('aero/m1/aileron-deg')} </product>"),
-        coef("Cn_dr", f"rudder power Cndr {lat['Cndr']:.4f}/rad", f"   <product> {qSb} {V(lat['Cndr'] / r2d)} {P('aero/m1/rudder-deg')} </product>"),
+        coef("Cn_p", "yaw due to roll rate -CL_w cos(beta)/8 (Etkin)", f"   <product> {qSb} {P('aero/m1/phat')} {V(-0.125)} {P('aero/m1/cos-beta')} {P('aero/m1/wing/cl')} </product>"),
+        coef("Cn_r", f"yaw damping, fins {lat['Cnr_v']:.4f} - CD_w cos(beta)/4 (wing)", f"   <product> {qSb} {P('aero/m1/rhat')} <sum> {V(lat['Cnr_v'])} <product> {V(-0.25)} {P('aero/m1/cos-beta')} {P('aero/m1/wing/cd')} </product> </sum> </product>"),
+        coef("Cn_da", "adverse aileron yaw -0.2 CL_w Clda (Etkin), on the x-z flow (x cos^2 beta)", f"   <product> {qSb} {QIP} {V(-0.2 * lat['Clda'] / r2d)} {P('aero/m1/wing/cl')} {P('aero/m1/aileron-deg')} </product>"),
+        coef("Cn_dr", f"rudder power Cndr {lat['Cndr']:.4f}/rad x cos^2(beta)", f"   <product> {qSb} {QIP} {V(lat['Cndr'] / r2d)} {P('aero/m1/rudder-deg')} </product>"),
     ]
     A(axis("LIFT", lift))
     A(axis("DRAG", drag))

@@ -25,6 +25,13 @@
   Cnr -0.1390 - CD_w/4, Cyr 0.3213, Clda -0.2759, Cnda -0.2 CL_w Clda (adverse yaw),
   CYdr 0.2041, Cndr -0.0883, Cldr 0.0114 (DATCOM fins with tailplane end-plate A x 1.3,
   strip-theory aileron tau_a 0.45, rudder tau_r 0.55; Etkin's wing rate derivatives).
+  Large sideslip (independence principle): the canard, wing, tail and pod forces and moments are those of
+  the flow in the plane of symmetry, V cos(beta) at alpha, so they carry the factor cos^2(beta)
+  (aero/m1/inplane-q), their rate terms cos(beta); the lateral lift of fins and pod is CYbeta sin(beta)
+  cos(beta), the rudder's (a change of the fins' lift) fades with cos^2(beta), and the broadside force is
+  the cross-flow drag 0.5 sin^2(beta).  Every alpha-dependent term is
+  0 at |beta| = 90 deg, where JSBSim's alpha is undefined (set to 0), so the model is continuous there
+  and in sideways flow the force is a drag, against the flow.
 
   Unsteady canard separation (the paper's Molniya-1 model, Goman-Khrabrov eq. 5, lag form):
     tau1 dx/dt_hat + x = x0_c(alpha_c - tau2 alphadot_hat)   (channel canard, state aero/unsteady/canard-dyn)
@@ -102,6 +109,14 @@
   <function name="aero/m1/rhat">
    <description>dimensionless yaw rate r b/2V (speed floor as for cbar/2V)</description>
   <quotient> <product> <property>velocities/r-aero-rad_sec</property> <property>metrics/bw-ft</property> </product> <product> <value>2</value> <max> <property>velocities/vt-fps</property> <property>aero/guard/vt-min-fps</property> </max> </product> </quotient>
+  </function>
+  <function name="aero/m1/cos-beta">
+   <description>cos(beta): speed ratio V_xz/V of the flow in the plane of symmetry (x-z), 1 at beta = 0, 0 in sideways flow (JSBSim's beta is within -90..90 deg)</description>
+  <cos> <property>aero/beta-rad</property> </cos>
+  </function>
+  <function name="aero/m1/inplane-q">
+   <description>cos^2(beta): dynamic-pressure ratio of the flow in the plane of symmetry; the canard, wing, tail and pod forces are those of the x-z flow V cos(beta) at alpha (independence principle), so they fade out as the flow turns sideways and every alpha-dependent term is 0 at |beta| = 90 deg (where JSBSim's alpha is undefined)</description>
+  <pow> <property>aero/m1/cos-beta</property> <value>2</value> </pow>
   </function>
   <function name="aero/m1/thrust-steady-lbs">
    <description>steady thrust of the JSBSim engine and propeller at the current throttle, airspeed and altitude, lbf: table computed by the generator with FGPropulsion::GetSteadyState at every node (automatic mixture); rows V ft/s, columns throttle, tables h ft</description>
@@ -2004,44 +2019,44 @@
   </function>
  <axis name="LIFT">
   <function name="aero/coefficient/CL_wing">
-   <description>wing lift</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>aero/m1/wing/cl</property> </product>
+   <description>wing lift on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>aero/m1/inplane-q</property> <property>aero/m1/wing/cl</property> </product>
   </function>
   <function name="aero/coefficient/CL_canard">
-   <description>canard lift, S_c/S = 0.1392, eta_c 1.0</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <value>0.139209</value> <property>aero/m1/canard/cl</property> </product>
+   <description>canard lift on the x-z flow (x cos^2 beta), S_c/S = 0.1392, eta_c 1.0</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>aero/m1/inplane-q</property> <value>0.139209</value> <property>aero/m1/canard/cl</property> </product>
   </function>
   <function name="aero/coefficient/CL_tail">
-   <description>tail lift, S_t/S = 0.2211, eta_t 0.9</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <value>0.198987</value> <property>aero/m1/tail/cl</property> </product>
+   <description>tail lift on the x-z flow (x cos^2 beta), S_t/S = 0.2211, eta_t 0.9</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>aero/m1/inplane-q</property> <value>0.198987</value> <property>aero/m1/tail/cl</property> </product>
   </function>
  </axis>
  <axis name="DRAG">
   <function name="aero/coefficient/CD_airframe">
-   <description>pod, booms, fixed gear, cooling drag CD0 = 0.0198 (Raymer) turned with alpha, plus the pod cross-flow drag 1.1 S_plan/S sin^3(alpha) (Hoerner)</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <sum> <product> <value>0.0198</value> <abs> <cos> <property>aero/alpha-rad</property> </cos> </abs> </product> <product> <value>0.620627</value> <abs> <pow> <sin> <property>aero/alpha-rad</property> </sin> <value>3</value> </pow> </abs> </product> </sum> </product>
+   <description>pod, booms, fixed gear, cooling drag CD0 = 0.0198 (Raymer) turned with alpha, plus the pod cross-flow drag 1.1 S_plan/S sin^3(alpha) (Hoerner), on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>aero/m1/inplane-q</property> <sum> <product> <value>0.0198</value> <abs> <cos> <property>aero/alpha-rad</property> </cos> </abs> </product> <product> <value>0.620627</value> <abs> <pow> <sin> <property>aero/alpha-rad</property> </sin> <value>3</value> </pow> </abs> </product> </sum> </product>
   </function>
   <function name="aero/coefficient/CD_wing">
-   <description>wing drag</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>aero/m1/wing/cd</property> </product>
+   <description>wing drag on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>aero/m1/inplane-q</property> <property>aero/m1/wing/cd</property> </product>
   </function>
   <function name="aero/coefficient/CD_canard">
-   <description>canard drag</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <value>0.139209</value> <property>aero/m1/canard/cd</property> </product>
+   <description>canard drag on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>aero/m1/inplane-q</property> <value>0.139209</value> <property>aero/m1/canard/cd</property> </product>
   </function>
   <function name="aero/coefficient/CD_tail">
-   <description>tail drag</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <value>0.198987</value> <property>aero/m1/tail/cd</property> </product>
+   <description>tail drag on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>aero/m1/inplane-q</property> <value>0.198987</value> <property>aero/m1/tail/cd</property> </product>
   </function>
   <function name="aero/coefficient/CD_beta">
-   <description>sideslip drag of pod and fins, 0.5 sin^2(beta) (Hoerner cross-flow, side area ~ 0.5 S)</description>
+   <description>sideslip drag of pod, booms and fins, 0.5 sin^2(beta) (Hoerner cross-flow, side area ~ 0.5 S): the whole drag in sideways flow</description>
    <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <value>0.5</value> <pow> <sin> <property>aero/beta-rad</property> </sin> <value>2</value> </pow> </product>
   </function>
  </axis>
  <axis name="SIDE">
   <function name="aero/coefficient/CY_beta">
-   <description>side force due to sideslip, CYbeta -0.3914/rad (fins + pod) on sin(beta)</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <value>-0.391433</value> <sin> <property>aero/beta-rad</property> </sin> </product>
+   <description>side force due to sideslip, CYbeta -0.3914/rad (fins + pod) on sin(beta) cos(beta): the lateral lift of fins and pod, which vanishes as the flow turns broadside (a flat plate normal to the flow has no lift; the broadside force is the drag CD_beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <value>-0.391433</value> <sin> <property>aero/beta-rad</property> </sin> <property>aero/m1/cos-beta</property> </product>
   </function>
   <function name="aero/coefficient/CY_r">
    <description>side force due to yaw rate, CYr 0.3213</description>
@@ -2052,18 +2067,18 @@
    <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <value>-0.0416001</value> <property>aero/m1/phat</property> </product>
   </function>
   <function name="aero/coefficient/CY_dr">
-   <description>side force due to rudder, CYdr 0.2041/rad</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <value>0.00356274</value> <property>aero/m1/rudder-deg</property> </product>
+   <description>side force due to rudder, CYdr 0.2041/rad x cos^2(beta) (a change of the fins' lift, none when their flow is broadside)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>aero/m1/inplane-q</property> <value>0.00356274</value> <property>aero/m1/rudder-deg</property> </product>
   </function>
  </axis>
  <axis name="ROLL">
   <function name="aero/coefficient/Cl_beta">
-   <description>dihedral effect Clbeta -0.1032 -0.050 CL_w per rad on sin(beta)</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <sin> <property>aero/beta-rad</property> </sin> <sum> <value>-0.103153</value> <product> <value>-0.05</value> <property>aero/m1/wing/cl</property> </product> </sum> </product>
+   <description>dihedral effect Clbeta -0.1032 -0.050 CL_w cos^2(beta) per rad on sin(beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <sin> <property>aero/beta-rad</property> </sin> <sum> <value>-0.103153</value> <product> <value>-0.05</value> <property>aero/m1/inplane-q</property> <property>aero/m1/wing/cl</property> </product> </sum> </product>
   </function>
   <function name="aero/coefficient/Cl_p">
-   <description>roll damping Clp -0.6856 x (0.2 + 0.8 Kx_w): the wing's damping collapses in stall; fins -0.0023</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/phat</property> <sum> <value>-0.00233139</value> <product> <value>-0.685587</value>       <table>
+   <description>roll damping Clp -0.6856 x (0.2 + 0.8 Kx_w) x cos(beta): the wing's damping collapses in stall and with the chordwise speed V cos(beta); fins -0.0023</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/phat</property> <sum> <value>-0.00233139</value> <product> <value>-0.685587</value> <property>aero/m1/cos-beta</property>       <table>
        <independentVar lookup="row">aero/alpha-deg</independentVar>
        <tableData>
               -180     0.951563
@@ -2199,12 +2214,12 @@
       </table> </product> </sum> </product>
   </function>
   <function name="aero/coefficient/Cl_r">
-   <description>roll due to yaw rate CL_w/4 (Etkin) + fins 0.0180</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/rhat</property> <sum> <value>0.0180038</value> <product> <value>0.25</value> <property>aero/m1/wing/cl</property> </product> </sum> </product>
+   <description>roll due to yaw rate CL_w cos(beta)/4 (Etkin) + fins 0.0180</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/rhat</property> <sum> <value>0.0180038</value> <product> <value>0.25</value> <property>aero/m1/cos-beta</property> <property>aero/m1/wing/cl</property> </product> </sum> </product>
   </function>
   <function name="aero/coefficient/Cl_da">
-   <description>aileron power Clda -0.2759/rad (strip theory, tau_a 0.45, 55-95 % semi-span), x attached fraction of the wing</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <value>-0.00481522</value> <property>aero/m1/aileron-deg</property>       <table>
+   <description>aileron power Clda -0.2759/rad (strip theory, tau_a 0.45, 55-95 % semi-span), x attached fraction of the wing, on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/inplane-q</property> <value>-0.00481522</value> <property>aero/m1/aileron-deg</property>       <table>
        <independentVar lookup="row">aero/alpha-deg</independentVar>
        <tableData>
               -180     0.939453
@@ -2340,14 +2355,14 @@
       </table> </product>
   </function>
   <function name="aero/coefficient/Cl_dr">
-   <description>roll due to rudder Cldr 0.0114/rad (fins above the cg)</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <value>0.000199666</value> <property>aero/m1/rudder-deg</property> </product>
+   <description>roll due to rudder Cldr 0.0114/rad x cos^2(beta) (fins above the cg)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/inplane-q</property> <value>0.000199666</value> <property>aero/m1/rudder-deg</property> </product>
   </function>
  </axis>
  <axis name="PITCH">
   <function name="aero/coefficient/Cm_wing">
-   <description>wing pitching moment about the cg: normal force x arm (d = -0.2500 + xcg) cbar and axial force x height -0.1895 cbar, S_i/S eta = 1.0000</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/cbarw-ft</property> <value>1</value>
+   <description>wing pitching moment about the cg: normal force x arm (d = -0.2500 + xcg) cbar and axial force x height -0.1895 cbar, S_i/S eta = 1.0000, on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/cbarw-ft</property> <property>aero/m1/inplane-q</property> <value>1</value>
     <sum>
      <product> <sum> <product> <property>aero/m1/wing/cl</property> <cos> <property>aero/alpha-rad</property> </cos> </product> <product> <property>aero/m1/wing/cd</property> <sin> <property>aero/alpha-rad</property> </sin> </product> </sum>
       <sum> <value>-0.25</value> <property>inertia/xcg-frac-cbar</property> </sum> </product>
@@ -2356,8 +2371,8 @@
    </product>
   </function>
   <function name="aero/coefficient/Cm_canard">
-   <description>canard pitching moment about the cg: normal force x arm (d = +1.7345 + xcg) cbar and axial force x height +0.0187 cbar, S_i/S eta = 0.1392</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/cbarw-ft</property> <value>0.139209</value>
+   <description>canard pitching moment about the cg: normal force x arm (d = +1.7345 + xcg) cbar and axial force x height +0.0187 cbar, S_i/S eta = 0.1392, on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/cbarw-ft</property> <property>aero/m1/inplane-q</property> <value>0.139209</value>
     <sum>
      <product> <sum> <product> <property>aero/m1/canard/cl</property> <cos> <property>aero/alpha-rad</property> </cos> </product> <product> <property>aero/m1/canard/cd</property> <sin> <property>aero/alpha-rad</property> </sin> </product> </sum>
       <sum> <value>1.73452</value> <property>inertia/xcg-frac-cbar</property> </sum> </product>
@@ -2366,8 +2381,8 @@
    </product>
   </function>
   <function name="aero/coefficient/Cm_tail">
-   <description>tail pitching moment about the cg: normal force x arm (d = -2.5983 + xcg) cbar and axial force x height +0.6431 cbar, S_i/S eta = 0.1990</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/cbarw-ft</property> <value>0.198987</value>
+   <description>tail pitching moment about the cg: normal force x arm (d = -2.5983 + xcg) cbar and axial force x height +0.6431 cbar, S_i/S eta = 0.1990, on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/cbarw-ft</property> <property>aero/m1/inplane-q</property> <value>0.198987</value>
     <sum>
      <product> <sum> <product> <property>aero/m1/tail/cl</property> <cos> <property>aero/alpha-rad</property> </cos> </product> <product> <property>aero/m1/tail/cd</property> <sin> <property>aero/alpha-rad</property> </sin> </product> </sum>
       <sum> <value>-2.59831</value> <property>inertia/xcg-frac-cbar</property> </sum> </product>
@@ -2376,12 +2391,12 @@
    </product>
   </function>
   <function name="aero/coefficient/Cm_sections">
-   <description>section pitching moments about the aerodynamic centres (wing -0.008, canard -0.01 x S_c c_c/(S cbar)), times the attached-flow fraction of each, cos(alpha)</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/cbarw-ft</property> <cos> <property>aero/alpha-rad</property> </cos> <sum> <value>-0.008</value> <product> <value>-0.000482921</value> <property>aero/m1/canard/kx</property> </product> </sum> </product>
+   <description>section pitching moments about the aerodynamic centres (wing -0.008, canard -0.01 x S_c c_c/(S cbar)), times the attached-flow fraction of each, cos(alpha), on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/cbarw-ft</property> <property>aero/m1/inplane-q</property> <cos> <property>aero/alpha-rad</property> </cos> <sum> <value>-0.008</value> <product> <value>-0.000482921</value> <property>aero/m1/canard/kx</property> </product> </sum> </product>
   </function>
   <function name="aero/coefficient/Cm_pod">
-   <description>fuselage pod: Munk/Raymer Cm_alpha 0.2916/rad (K_fus 0.01/deg) as sin cos, plus the cross-flow normal force 1.1 S_plan/S sin|sin| at the plan centroid (arm d +0.5550 + xcg)</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/cbarw-ft</property>
+   <description>fuselage pod: Munk/Raymer Cm_alpha 0.2916/rad (K_fus 0.01/deg) as sin cos, plus the cross-flow normal force 1.1 S_plan/S sin|sin| at the plan centroid (arm d +0.5550 + xcg), on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/cbarw-ft</property> <property>aero/m1/inplane-q</property>
     <sum>
      <product> <value>0.29157</value> <sin> <property>aero/alpha-rad</property> </sin> <cos> <property>aero/alpha-rad</property> </cos> </product>
      <product> <value>0.620627</value> <sin> <property>aero/alpha-rad</property> </sin> <abs> <sin> <property>aero/alpha-rad</property> </sin> </abs> <sum> <value>0.555045</value> <property>inertia/xcg-frac-cbar</property> </sum> </product>
@@ -2395,20 +2410,20 @@
    <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <value>0.0765913</value> <sin> <property>aero/beta-rad</property> </sin> </product>
   </function>
   <function name="aero/coefficient/Cn_p">
-   <description>yaw due to roll rate -CL_w/8 (Etkin)</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/phat</property> <value>-0.125</value> <property>aero/m1/wing/cl</property> </product>
+   <description>yaw due to roll rate -CL_w cos(beta)/8 (Etkin)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/phat</property> <value>-0.125</value> <property>aero/m1/cos-beta</property> <property>aero/m1/wing/cl</property> </product>
   </function>
   <function name="aero/coefficient/Cn_r">
-   <description>yaw damping, fins -0.1390 - CD_w/4 (wing)</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/rhat</property> <sum> <value>-0.139032</value> <product> <value>-0.25</value> <property>aero/m1/wing/cd</property> </product> </sum> </product>
+   <description>yaw damping, fins -0.1390 - CD_w cos(beta)/4 (wing)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/rhat</property> <sum> <value>-0.139032</value> <product> <value>-0.25</value> <property>aero/m1/cos-beta</property> <property>aero/m1/wing/cd</property> </product> </sum> </product>
   </function>
   <function name="aero/coefficient/Cn_da">
-   <description>adverse aileron yaw -0.2 CL_w Clda (Etkin)</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <value>0.000963044</value> <property>aero/m1/wing/cl</property> <property>aero/m1/aileron-deg</property> </product>
+   <description>adverse aileron yaw -0.2 CL_w Clda (Etkin), on the x-z flow (x cos^2 beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/inplane-q</property> <value>0.000963044</value> <property>aero/m1/wing/cl</property> <property>aero/m1/aileron-deg</property> </product>
   </function>
   <function name="aero/coefficient/Cn_dr">
-   <description>rudder power Cndr -0.0883/rad</description>
-   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <value>-0.00154189</value> <property>aero/m1/rudder-deg</property> </product>
+   <description>rudder power Cndr -0.0883/rad x cos^2(beta)</description>
+   <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property> <property>metrics/bw-ft</property> <property>aero/m1/inplane-q</property> <value>-0.00154189</value> <property>aero/m1/rudder-deg</property> </product>
   </function>
  </axis>
 </aerodynamics>

@@ -442,8 +442,10 @@ def model_cycle(model, elevator_cmd: float, *, until: float = 160.0, window: flo
 def refine_cycle(model, mc: ModelCycle):
     """The periodic orbit through ``mc`` by shooting (:func:`pyjsb_highalpha.analysis.cycles.find_cycle`).
 
-    Fixed-step RK4 (250 steps per period) with forward-difference variational equations:
-    about 5 s on molniya1; gives the Floquet multipliers of the cycle.
+    Fixed-step RK4 (250 steps per period), Broyden updates of the monodromy matrix, Newton
+    tolerance 1e-7 (scaled): the orbit closes to ~1e-7 of the state scales (a looser 1e-6 leaves
+    residuals up to ~2e-6, depending on the Broyden path); about 10 s on molniya1; gives the
+    Floquet multipliers of the cycle.
 
     Parameters
     ----------
@@ -459,7 +461,7 @@ def refine_cycle(model, mc: ModelCycle):
     from pyjsb_highalpha.analysis.cycles import find_cycle
 
     return find_cycle(lambda x, pp: model.f(x, [pp]), mc.x_start, mc.elevator_cmd, mc.stats.period, method="rk4",
-                      steps=250, monodromy="broyden", scale=model.scale, tol=1e-6, max_newton=8, samples=100)
+                      steps=250, monodromy="broyden", scale=model.scale, tol=1e-7, max_newton=8, samples=100)
 
 
 @dataclass
