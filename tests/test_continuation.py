@@ -281,3 +281,75 @@ def test_fold_at_a_table_corner_of_the_planar_system_is_a_fold_not_a_hopf():
     assert sp.p == pytest.approx(1.0, abs=1e-8) and sp.x == pytest.approx([1.0, 0.0], abs=1e-6)
     assert sp.note.startswith("at a table corner")
     assert br.status == "reached p_min"
+
+
+# ------------------------------------------------------------------ the parameter column (issue 20)
+def test_the_parameter_column_never_takes_a_state_name():
+    """A state named ``p`` (an aircraft's roll rate) keeps its column; the parameter gets its own."""
+    f = lambda x, mu: np.array([mu - x[0] ** 2, -x[1]])                    # noqa: E731
+    br = continue_equilibria(f, [1.0, 0.0], 1.0, (0.5, 2.0), state_names=["x", "p"], max_points=20)
+    assert br.parameter_name == "parameter"
+    df = br.to_pandas()
+    assert df.columns.is_unique
+    np.testing.assert_array_equal(df["parameter"], br.p)
+    np.testing.assert_array_equal(df["p"], br.x[:, 1])
+    with pytest.raises(InputError, match=r"parameter_name = 'p' is also the name of another column") as e:
+        continue_equilibria(f, [1.0, 0.0], 1.0, (0.5, 2.0), state_names=["x", "p"], parameter_name="p")
+    assert "\n" not in str(e.value)
+    with pytest.raises(InputError, match=r"'stable'"):
+        continue_equilibria(f, [1.0, 0.0], 1.0, (0.5, 2.0), parameter_name="stable")
+    plain = continue_equilibria(f, [1.0, 0.0], 1.0, (0.5, 2.0), max_points=5)
+    assert plain.parameter_name == "p" and list(plain.to_pandas().columns)[:3] == ["p", "x0", "x1"]
+
+
+def test_the_parameter_column_defaults_to_the_models_parameter():
+    """``f`` a method of a one-parameter model: the column is that parameter's name."""
+    class Model:
+        parameter_names = ("fcs/elevator-cmd-norm",)
+        state_names = ("V", "p")
+
+        def rhs(self, x, u):
+            return np.array([u - x[0], -x[1]])
+
+    m = Model()
+    br = continue_equilibria(m.rhs, [0.1, 0.0], 0.1, (0.0, 1.0), state_names=m.state_names, max_points=10)
+    df = br.to_pandas()
+    assert br.parameter_name == "fcs/elevator-cmd-norm"
+    np.testing.assert_array_equal(df["fcs/elevator-cmd-norm"], br.p)
+    np.testing.assert_array_equal(df["p"], br.x[:, 1])
+    from pyjsb_highalpha.analysis.equilibria import find_equilibria
+
+    eqs = find_equilibria(m.rhs, 0.3, [(-1, 1), (-1, 1)], starts=[[0.0, 0.5]], n_starts=0,
+                          state_names=m.state_names)
+    t = eqs.as_dict()
+    assert t["fcs/elevator-cmd-norm"][0] == 0.3 and t["p"][0] == pytest.approx(0.0, abs=1e-9)
+    assert t["V"][0] == pytest.approx(0.3)
+
+
+def _readme_block(marker):
+    from pyjsb_highalpha import ROOT
+
+    text = (ROOT / "README.md").read_text()
+    blocks = text.split("```python\n")[1:]
+    (code,) = [b.split("```")[0] for b in blocks if marker in b]
+    return code
+
+
+@pytest.mark.slow
+def test_the_readme_continuation_snippet_keeps_its_parameter():
+    """The README's "Qualitative analysis" snippet, run as written: its tables hold the parameter
+    (the tail command, -0.2 at the start) in a column of its own, and the roll rate in ``p``
+    (issue 20: ``p`` held the roll rate, -0.003377..., and no column held the parameter)."""
+    ns: dict = {}
+    exec(compile(_readme_block("continue_equilibria"), "README.md", "exec"), ns)
+    branch, eqs, model = ns["branch"], ns["eqs"], ns["model"]
+    df = branch.to_pandas()
+    assert df.columns.is_unique
+    assert branch.parameter_name == "fcs/elevator-cmd-norm" == list(df.columns)[0]
+    assert df["fcs/elevator-cmd-norm"].iloc[0] == branch.p[0] == -0.2
+    np.testing.assert_array_equal(df["fcs/elevator-cmd-norm"], branch.p)
+    i = list(model.state_names).index("p")
+    np.testing.assert_array_equal(df["p"], branch.x[:, i])                 # the roll rate, kept
+    t = eqs.to_pandas()
+    assert t.columns.is_unique and np.all(t["fcs/elevator-cmd-norm"] == -0.2)
+    np.testing.assert_array_equal(t["p"], [e.x[i] for e in eqs.equilibria])

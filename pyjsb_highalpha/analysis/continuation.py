@@ -66,7 +66,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.linalg import lu_factor, lu_solve
 
-from pyjsb_highalpha.analysis.equilibria import classify, state_labels
+from pyjsb_highalpha.analysis.equilibria import classify, parameter_label, state_labels
 from pyjsb_highalpha.analysis.jacobian import jacobian as fd_jacobian
 from pyjsb_highalpha.analysis.jacobian import REL_CENTRAL, EvaluationError, evaluate, parameter_derivative
 from pyjsb_highalpha.core.errors import InputError
@@ -76,6 +76,8 @@ __all__ = ["SpecialPoint", "EquilibriumBranch", "continue_equilibria", "switch_b
 
 #: special points continue_equilibria can detect
 DETECTABLE = ("fold", "hopf", "branch")
+#: the columns of a branch table besides the parameter and the states
+_BRANCH_COLUMNS = ("stable", "n_unstable", "max_real_eigenvalue")
 _COS_MAX_TURN = 0.5          # reject a step that turns the tangent by more than 60 deg
 _LOCATE_XTOL = 1e-11         # arclength tolerance of the location (scaled units)
 
@@ -145,7 +147,7 @@ class EquilibriumBranch(TableResult):
     state_names : list of str
         Names of the states.
     parameter_name : str
-        Name of the parameter (first column of the table).
+        Name of the parameter (first column of the table; never a state's name).
     status : str
         Why the continuation stopped: ``"reached p_max"``, ``"reached p_min"``,
         ``"left bounds at ..."``, ``"max_points"``, ``"singular Jacobian at ..."``,
@@ -185,7 +187,8 @@ class EquilibriumBranch(TableResult):
         -------
         dict of str to numpy.ndarray
         """
-        out = {self.parameter_name: np.asarray(self.p, float)}
+        out = {parameter_label(None, self.parameter_name, [*self.state_names, *_BRANCH_COLUMNS]):
+               np.asarray(self.p, float)}
         X = np.asarray(self.x, float).reshape(len(self.p), -1)
         for i, name in enumerate(self.state_names):
             out[name] = X[:, i]
@@ -917,10 +920,11 @@ def _assemble(eng, pts, sps, status, names, parameter_name):
 
 
 def _setup(f, x0, p0, p_span, *, step, min_step, max_step, tol, max_newton, bounds, jacobian, state_names,
-           detect, scale, p_scale, scheme, max_points):
+           detect, scale, p_scale, scheme, max_points, parameter_name=None):
     x0, p0, lo, hi = _check_inputs(f, x0, p0, p_span)
     n = x0.size
     names = state_labels(n, state_names)
+    pname = parameter_label(f, parameter_name, [*names, *_BRANCH_COLUMNS])
     sx = np.maximum(np.abs(x0), 1.0) if scale is None else np.broadcast_to(np.asarray(scale, float), (n,)).copy()
     sp = (hi - lo) if p_scale is None else float(p_scale)
     w = np.append(sx, sp)
@@ -946,13 +950,13 @@ def _setup(f, x0, p0, p_span, *, step, min_step, max_step, tol, max_newton, boun
         if b.shape != (n, 2) or np.any(b[:, 1] < b[:, 0]):
             raise InputError(f"bounds must be {n} (lo, hi) pairs (None for unbounded) with lo <= hi")
     eng = _Engine(f, n, w, jacobian, scheme, float(tol), int(max_newton))
-    return eng, x0, p0, lo, hi, names, step, min_step, max_step, b
+    return eng, x0, p0, lo, hi, names, pname, step, min_step, max_step, b
 
 
 def continue_equilibria(f, x0, p0, p_span, *, step=None, max_points=500, min_step=None, max_step=None, tol=1e-9,
                         max_newton=8, direction=+1, bounds=None, jacobian=None, state_names=None,
-                        parameter_name="p", detect=DETECTABLE, locate=True, progress=None, scale=None, p_scale=None,
-                        scheme="forward") -> EquilibriumBranch:
+                        parameter_name=None, detect=DETECTABLE, locate=True, progress=None, scale=None,
+                        p_scale=None, scheme="forward") -> EquilibriumBranch:
     """Continue a branch of equilibria ``f(x, p) = 0`` in ``p`` by pseudo-arclength.
 
     Parameters
@@ -989,8 +993,12 @@ def continue_equilibria(f, x0, p0, p_span, *, step=None, max_points=500, min_ste
         (n, n + 1); default finite differences.
     state_names : sequence of str, optional
         Names of the states (table columns); default ``x0, x1, ...``.
-    parameter_name : str
-        Name of the parameter (first table column).
+    parameter_name : str, optional
+        Name of the parameter (first table column).  Default: the model's
+        parameter when ``f`` is the method of a one-parameter model
+        (``AircraftModel.rhs``: e.g. ``"fcs/elevator-cmd-norm"``), else ``"p"``
+        (``"parameter"`` when a state is named ``p``).  A name that is a state's
+        (or another column's) is refused: the table would lose one of them.
     detect : sequence of str
         Special points to detect: any of :data:`DETECTABLE`.
     locate : bool
@@ -1015,12 +1023,13 @@ def continue_equilibria(f, x0, p0, p_span, *, step=None, max_points=500, min_ste
     Raises
     ------
     InputError
-        Malformed arguments, or Newton from ``x0`` does not converge at ``p0``.
+        Malformed arguments (a ``parameter_name`` that is a state's name among
+        them), or Newton from ``x0`` does not converge at ``p0``.
     """
-    eng, x0, p0, lo, hi, names, step, min_step, max_step, b = _setup(
+    eng, x0, p0, lo, hi, names, parameter_name, step, min_step, max_step, b = _setup(
         f, x0, p0, p_span, step=step, min_step=min_step, max_step=max_step, tol=tol, max_newton=max_newton,
         bounds=bounds, jacobian=jacobian, state_names=state_names, detect=detect, scale=scale, p_scale=p_scale,
-        scheme=scheme, max_points=max_points)
+        scheme=scheme, max_points=max_points, parameter_name=parameter_name)
     direction = 1.0 if direction >= 0 else -1.0
     z0 = np.append(x0, p0) / eng.w
     try:
@@ -1171,10 +1180,10 @@ def switch_branch(f, branch, point, *, p_span=None, step=None, max_points=500, m
     n = point.x.size
     sx = branch.scale[:-1] if branch.scale.size == n + 1 else None
     psc = float(branch.scale[-1]) if branch.scale.size == n + 1 else None
-    eng, x0, p0, lo, hi, names, step, min_step, max_step, b = _setup(
+    eng, x0, p0, lo, hi, names, _, step, min_step, max_step, b = _setup(
         f, point.x, point.p, p_span, step=step, min_step=min_step, max_step=max_step, tol=tol,
         max_newton=max_newton, bounds=bounds, jacobian=jacobian, state_names=branch.state_names, detect=detect,
-        scale=sx, p_scale=psc, scheme=scheme, max_points=max_points)
+        scale=sx, p_scale=psc, scheme=scheme, max_points=max_points, parameter_name=branch.parameter_name)
     zb = np.append(point.x, point.p) / eng.w
     try:
         A, dirs = _branch_tangents(eng, zb)

@@ -42,7 +42,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pyjsb_highalpha.analysis.equilibria import state_labels
+from pyjsb_highalpha.analysis.equilibria import parameter_label, state_labels
 from pyjsb_highalpha.analysis.jacobian import REL_CENTRAL, REL_FORWARD, EvaluationError, evaluate, \
     parameter_derivative
 from pyjsb_highalpha.core.errors import InputError
@@ -544,7 +544,8 @@ class CycleBranch(TableResult):
         -------
         dict of str to numpy.ndarray
         """
-        out = {self.parameter_name: np.asarray(self.p, float), "period": np.asarray(self.period, float)}
+        pname = parameter_label(None, self.parameter_name, _cycle_columns(self.state_names))
+        out = {pname: np.asarray(self.p, float), "period": np.asarray(self.period, float)}
         A = np.asarray(self.amplitude, float).reshape(len(self.p), -1)
         for i, name in enumerate(self.state_names):
             out[f"amplitude_{name}"] = A[:, i]
@@ -612,6 +613,11 @@ class CycleBranch(TableResult):
                      amplitude=np.asarray(self.amplitude[i]).copy(), floquet=np.asarray(self.floquet[i]).copy(),
                      stable=bool(self.stable[i]), x_min=np.asarray(self.x_min[i]).copy(),
                      x_max=np.asarray(self.x_max[i]).copy())
+
+
+def _cycle_columns(state_names):
+    """The columns of a cycle-branch table besides the parameter."""
+    return ["period", *(f"amplitude_{n}" for n in state_names), "stable", "max_floquet_modulus"]
 
 
 # ------------------------------------------------------------ continuation engine
@@ -769,7 +775,7 @@ def _hopf_start(fl, hopf, eps, w, jacobian):
 
 def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=200, min_step=None, max_step=None,
                     tol=1e-8, max_newton=10, direction=+1, detect=CYCLE_KINDS, locate=True, jacobian=None,
-                    state_names=None, parameter_name="p", scale=None, p_scale=None, max_period=None,
+                    state_names=None, parameter_name=None, scale=None, p_scale=None, max_period=None,
                     method="DOP853", rtol=1e-10, atol=1e-12, steps=2000, samples=200, progress=None,
                     scheme="central") -> CycleBranch:
     """Continue a branch of periodic orbits in ``p``, from a Hopf point or from a known cycle.
@@ -809,8 +815,11 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
         ``jacobian(x, p)``: ``df/dx`` or ``[df/dx | df/dp]``.
     state_names : sequence of str, optional
         Names of the states.
-    parameter_name : str
-        Name of the parameter.
+    parameter_name : str, optional
+        Name of the parameter column; default the model's parameter when ``f`` is
+        the method of a one-parameter model, else ``"p"``; a name that is another
+        column of the table is refused
+        (:func:`~pyjsb_highalpha.analysis.equilibria.parameter_label`).
     scale : array_like, optional
         Typical magnitude of each state (default ``max(|x|, 1)`` at the start).
     p_scale : float, optional
@@ -866,6 +875,7 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
         raise InputError(f"the start p = {p_start:g} is outside p_span = ({lo:g}, {hi:g})")
     n = x_start.size
     names = state_labels(n, state_names)
+    parameter_name = parameter_label(f, parameter_name, _cycle_columns(names))
     sx = np.maximum(np.abs(x_start), 1.0) if scale is None else np.broadcast_to(np.asarray(scale, float), (n,))
     w = np.concatenate([sx, [T_start, (hi - lo) if p_scale is None else float(p_scale)]])
     step = 0.05 if step is None else float(step)

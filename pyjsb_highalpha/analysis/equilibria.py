@@ -41,8 +41,10 @@ from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.results import TableResult
 
 __all__ = ["KINDS", "Classification", "classify", "Equilibrium", "EquilibriaResult", "find_equilibria",
-           "leading_eigenvalue", "state_labels"]
+           "leading_eigenvalue", "state_labels", "parameter_label"]
 
+#: the columns of an equilibria table besides the states and the parameter
+_EQ_COLUMNS = ("stable", "n_unstable", "kind", "eig_re", "eig_im", "residual")
 #: the kinds of equilibrium :func:`classify` returns
 KINDS = ("stable node", "stable focus", "saddle", "unstable node", "unstable focus", "saddle-focus",
          "non-hyperbolic")
@@ -163,6 +165,60 @@ def state_labels(n, state_names=None) -> list[str]:
     return names
 
 
+def parameter_label(f, parameter_name, columns, *, where="parameter_name") -> str:
+    """Name of the parameter column of a result table; never the name of another column.
+
+    Parameters
+    ----------
+    f : callable
+        The right-hand side ``f(x, p)``; when it is a method of a model with one
+        parameter (an object with a one-element ``parameter_names``, e.g.
+        :meth:`AircraftModel.rhs <pyjsb_highalpha.analysis.model.AircraftModel.rhs>`)
+        that parameter's name is the default.
+    parameter_name : str or None
+        The name asked for; ``None``: the model's parameter when known, else ``"p"``,
+        or ``"parameter"`` when ``"p"`` is another column (a state named ``p``, the
+        roll rate of an aircraft model).
+    columns : iterable of str
+        The table's other columns (the states by name, ...).
+    where : str
+        Name of the argument in messages.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InputError
+        An explicit ``parameter_name`` that is another column of the table (the
+        parameter would overwrite it, or be lost).
+
+    Examples
+    --------
+    >>> parameter_label(lambda x, p: x, None, ["x", "y"])
+    'p'
+    >>> parameter_label(lambda x, p: x, None, ["V", "alpha", "p", "q"])
+    'parameter'
+    """
+    cols = [str(c) for c in columns]
+    if parameter_name is not None:
+        name = str(parameter_name)
+        if not name:
+            raise InputError(f"{where} must not be empty")
+        if name in cols:
+            raise InputError(f"{where} = {name!r} is also the name of another column of the table "
+                             f"({', '.join(cols)}); give the parameter another name")
+        return name
+    known = getattr(getattr(f, "__self__", None), "parameter_names", None)
+    if isinstance(known, (tuple, list)) and len(known) == 1 and str(known[0]) not in cols:
+        return str(known[0])
+    for name in ("p", "parameter", "parameter_value"):
+        if name not in cols:
+            return name
+    raise InputError(f"no free name for the parameter column among {', '.join(cols)}; give {where}")
+
+
 @dataclass
 class Equilibrium:
     """One equilibrium ``f(x, p) = 0`` with its stability.
@@ -212,6 +268,8 @@ class EquilibriaResult(TableResult):
         Parameter value.
     state_names : list of str
         Names of the states (column names).
+    parameter_name : str
+        Name of the parameter column (:func:`parameter_label`).
     n_starts : int
         Start points tried.
     n_converged : int
@@ -228,6 +286,7 @@ class EquilibriaResult(TableResult):
     equilibria: list = field(default_factory=list)
     p: float = 0.0
     state_names: list = field(default_factory=list)
+    parameter_name: str = "p"
     n_starts: int = 0
     n_converged: int = 0
     n_f_calls: int = 0
@@ -244,7 +303,7 @@ class EquilibriaResult(TableResult):
         return self.equilibria[i]
 
     def as_dict(self) -> dict[str, np.ndarray]:
-        """Columns: one per state (by name), ``p``, ``stable``, ``n_unstable``, ``kind``,
+        """Columns: one per state (by name), the parameter (:attr:`parameter_name`), ``stable``, ``n_unstable``, ``kind``,
         ``eig_re``/``eig_im`` (leading eigenvalue, 1/time), ``residual``.
 
         Returns
@@ -256,7 +315,8 @@ class EquilibriaResult(TableResult):
         X = np.array([e.x for e in eqs]).reshape(len(eqs), n)
         out = {name: X[:, i] for i, name in enumerate(self.state_names)}
         lead = np.array([leading_eigenvalue(e.eigenvalues) for e in eqs], dtype=complex)
-        out["p"] = np.array([e.p for e in eqs], dtype=float)
+        pname = parameter_label(None, self.parameter_name, [*out, *_EQ_COLUMNS])
+        out[pname] = np.array([e.p for e in eqs], dtype=float)
         out["stable"] = np.array([e.stable for e in eqs], dtype=bool)
         out["n_unstable"] = np.array([e.n_unstable for e in eqs], dtype=int)
         kinds = np.empty(len(eqs), dtype=object)
@@ -287,7 +347,8 @@ def _latin_hypercube(n_starts, b, rng):
 
 
 def find_equilibria(f, p, bounds, *, starts=None, n_starts=64, seed=0, tol=1e-9, dedup_tol=1e-6, jacobian=None,
-                    state_names=None, scale=None, ftol=1e-7, max_calls=None) -> EquilibriaResult:
+                    state_names=None, parameter_name=None, scale=None, ftol=1e-7,
+                    max_calls=None) -> EquilibriaResult:
     """All equilibria of ``f(x, p) = 0`` in a box, by multi-start root finding.
 
     Parameters
@@ -317,6 +378,11 @@ def find_equilibria(f, p, bounds, *, starts=None, n_starts=64, seed=0, tol=1e-9,
         differences (:func:`pyjsb_highalpha.analysis.jacobian.jacobian`).
     state_names : sequence of str, optional
         Names of the states (columns of the table); default ``x0, x1, ...``.
+    parameter_name : str, optional
+        Name of the parameter column; default the model's parameter when ``f`` is
+        the method of a one-parameter model, else ``"p"`` (``"parameter"`` when a
+        state is named ``p``); a name that is another column is refused
+        (:func:`parameter_label`).
     scale : array_like, optional
         Typical magnitude of each state (finite-difference steps and
         deduplication distance), default 1.
@@ -337,13 +403,15 @@ def find_equilibria(f, p, bounds, *, starts=None, n_starts=64, seed=0, tol=1e-9,
     Raises
     ------
     InputError
-        Malformed bounds or starts, ``f`` returning the wrong length.
+        Malformed bounds or starts, ``f`` returning the wrong length, a
+        ``parameter_name`` that is another column.
     """
     from scipy.optimize import root
 
     b = _check_bounds(bounds)
     n = b.shape[0]
     names = state_labels(n, state_names)
+    pname = parameter_label(f, parameter_name, [*names, *_EQ_COLUMNS])
     sc = np.ones(n) if scale is None else np.broadcast_to(np.asarray(scale, dtype=float), (n,)).copy()
     if np.any(sc <= 0) or not np.all(np.isfinite(sc)):
         raise InputError("scale must be positive and finite")
@@ -388,7 +456,8 @@ def find_equilibria(f, p, bounds, *, starts=None, n_starts=64, seed=0, tol=1e-9,
         except EvaluationError as exc:
             failures.append(f"start {np.array2string(np.asarray(x0), precision=4)}: {exc.status()}")
     found.sort(key=lambda e: tuple(e.x))
-    return EquilibriaResult(equilibria=found, p=float(p), state_names=names, n_starts=len(P), n_converged=n_conv,
+    return EquilibriaResult(equilibria=found, p=float(p), state_names=names, parameter_name=pname,
+                            n_starts=len(P), n_converged=n_conv,
                             n_f_calls=ncall[0], n_failed=len(failures), failures=failures[:10])
 
 

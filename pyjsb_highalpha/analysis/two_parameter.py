@@ -41,7 +41,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pyjsb_highalpha.analysis.continuation import SpecialPoint, continue_equilibria
-from pyjsb_highalpha.analysis.equilibria import state_labels
+from pyjsb_highalpha.analysis.equilibria import parameter_label, state_labels
 from pyjsb_highalpha.analysis.jacobian import REL_CENTRAL, EvaluationError
 from pyjsb_highalpha.analysis.jacobian import jacobian as fd_jacobian
 from pyjsb_highalpha.core.errors import InputError
@@ -184,9 +184,9 @@ def continue_fold(f2, point, p2_0, p2_span, *, step=None, max_points=300, min_st
     state_names : sequence of str, optional
         Names of the states.
     p1_name : str
-        Name of ``p1``.
+        Name of ``p1`` (a table column: not a state's name).
     p2_name : str
-        Name of ``p2``.
+        Name of ``p2`` (a table column: not a state's name, nor ``p1_name``).
     scale : array_like, optional
         Typical magnitude of each state (default ``max(|x|, 1)``).
     p1_scale : float
@@ -255,9 +255,9 @@ def continue_hopf(f2, point, p2_0, p2_span, *, step=None, max_points=300, min_st
     state_names : sequence of str, optional
         Names of the states.
     p1_name : str
-        Name of ``p1``.
+        Name of ``p1`` (a table column: not a state's name).
     p2_name : str
-        Name of ``p2``.
+        Name of ``p2`` (a table column: not a state's name, nor ``p1_name``).
     scale : array_like, optional
         Typical magnitude of each state (default ``max(|x|, 1)``).
     p1_scale : float
@@ -328,6 +328,8 @@ class _Follower:
             p2_scale, progress, max_corners) -> BifurcationCurve:
         """The curve from the special point at ``p2 = p2_0`` (``omega``: its frequency, Hopf points)."""
         n = self.n
+        p1_name = parameter_label(None, p1_name, [*self.names, "omega"], where="p1_name")
+        parameter_label(None, p2_name, [*self.names, "omega", p1_name], where="p2_name")
         rows, sps, notes = [], [], []
         status = ""
         x_s, p1_s, p2_s, om_s = self.x0, self.p10, float(p2_0), omega
