@@ -94,6 +94,28 @@ def test_fold_of_cycles_of_the_subcritical_hopf_normal_form():
     assert not cb.stable[:k + 1].any() and cb.stable[k + 1:].all()
 
 
+@pytest.mark.parametrize("p_max", [0.3, 0.5, 0.7, 0.123])
+def test_the_branch_lands_once_on_the_end_of_its_span(hopf_point, p_max):
+    """The last step lands exactly on p_max, once (issue 20: a step shortened by the secant only
+    approached the end, and five to seven nearly equal points -- p steps of 1e-3 down to 1e-14 --
+    were emitted before the branch stopped)."""
+    cb = continue_cycles(supercritical, hopf_point, (-0.5, p_max), max_points=60)
+    assert cb.status == "reached p_max"
+    assert cb.p[-1] == p_max
+    dp = np.diff(cb.p)
+    assert np.all(dp > 1e-3 * p_max), dp                         # strictly increasing, no repeated point
+    np.testing.assert_allclose(cb.amplitude[-1, 0], np.sqrt(p_max), atol=1e-6)
+
+
+def test_a_branch_through_a_fold_of_cycles_repeats_no_point():
+    br = continue_equilibria(subcritical, [0.0, 0.0], -0.5, (-0.5, 0.5), step=0.05)
+    (hopf,) = br.points_of("hopf")
+    cb = continue_cycles(subcritical, hopf, (-0.5, 0.5), max_points=80)
+    assert cb.status == "reached p_max" and cb.p[-1] == 0.5
+    steps = np.hypot(np.diff(cb.p), np.diff(cb.amplitude[:, 0]))
+    assert np.min(steps) > 1e-3, steps
+
+
 def test_period_doubling_of_the_moebius_cycle_at_p_zero():
     cy = find_cycle(moebius, [1.05, 0.0, 0.02], -0.5, 6.0, rtol=1e-9)
     assert isinstance(cy, Cycle)

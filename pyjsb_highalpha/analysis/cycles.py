@@ -927,25 +927,29 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
     why = ""
     if progress is not None:
         progress(1, eng.unpack(first.Y)[2])
+    zlo, zhi = lo / w[-1], hi / w[-1]           # the ends of p_span, scaled
+    e_p = np.zeros(n + 2)
+    e_p[-1] = 1.0
     try:
         while len(pts) < max_points:
             pk = pts[-1]
             _, Tk, pk_p = eng.unpack(pk.Y)
-            if (pk_p >= hi and pk.t[-1] > 0) or (pk_p <= lo and pk.t[-1] < 0):
-                status = "reached p_max" if pk_p >= hi else "reached p_min"
+            if (pk.Y[-1] >= zhi and pk.t[-1] > 0) or (pk.Y[-1] <= zlo and pk.t[-1] < 0):
+                status = "reached p_max" if pk.Y[-1] >= zhi else "reached p_min"
                 break
             if Tk > max_period:
                 status = f"period above max_period at p={pk_p:.10g} (T = {Tk:.6g})"
                 break
             try:
                 Y, D, M, its = eng.correct(pk.Y + h * pk.t, pk.t, pk.ref, pk.fref)
-                _, _, pn = eng.unpack(Y)
-                if pn > hi or pn < lo:           # land on the end of p_span: shorten the step by the secant
-                    end = hi if pn > hi else lo
-                    frac = (end / w[-1] - pk.Y[-1]) / (Y[-1] - pk.Y[-1])
-                    hs = h * frac
-                    Y, D, M, its = eng.correct(pk.Y + hs * pk.t, pk.t, pk.ref, pk.fref)
-                    Y[-1] = min(max(Y[-1], lo / w[-1]), hi / w[-1])
+                if Y[-1] > zhi or Y[-1] < zlo:
+                    # crossing the end of p_span: land exactly on it, Newton at fixed p from the secant
+                    # point (a shortened arclength step would only approach the end, ever more slowly)
+                    zend = zhi if Y[-1] > zhi else zlo
+                    Ye = pk.Y + (zend - pk.Y[-1]) / (Y[-1] - pk.Y[-1]) * (Y - pk.Y)
+                    Ye[-1] = zend
+                    Y, D, M, its = eng.correct(Ye, e_p, pk.ref, pk.fref, max_it=2 * eng.max_newton)
+                    Y[-1] = zend
                 new = eng.point(Y, D, pk.t)
                 if float(new.t @ pk.t) < 0.5:
                     raise FloatingPointError("tangent turned")
@@ -985,7 +989,7 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
     except EvaluationError as exc:
         status = exc.status(parameter_name)
     cyc = [pt.cyc for pt in pts]
-    return CycleBranch(p=np.array([c.p for c in cyc]), period=np.array([c.period for c in cyc]),
+    return CycleBranch(p=np.clip(np.array([c.p for c in cyc]), lo, hi), period=np.array([c.period for c in cyc]),
                        amplitude=np.array([c.amplitude for c in cyc]).reshape(len(cyc), n),
                        floquet=np.array([c.floquet for c in cyc], dtype=complex).reshape(len(cyc), n),
                        stable=np.array([c.stable for c in cyc], dtype=bool), special_points=sps, status=status,
