@@ -449,3 +449,89 @@ def test_closed_loop_figure_limiter_on_off_and_override(tmp_path):
                      np.concatenate([ln.get_ydata() for ln in ax.lines[:2]])))       # the limiter-on series
     assert np.allclose(np.array(pts), np.array(sorted(zip(d_on["stick"], d_on["alpha_deg"]))))
     assert list(CLOSED_LOOP_VARIANTS) == ["limiter on", "limiter off", "manual pitch override"]
+
+
+# ------------------------------------------------------------------ bad input and empty results (issue 20)
+def test_cli_refuses_an_out_of_range_setting_before_creating_anything(tmp_path, capsys):
+    from pyjsb_highalpha.cli import main
+
+    out = tmp_path / "b9"
+    assert main(["bifurcation", "fig6", "--set", "inertia/xcg-frac-cbar=9", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err == ("pyjsb-highalpha bifurcation: error: --set inertia/xcg-frac-cbar=9: outside the valid range "
+                   "[0, 1] (fraction of cbar)\n")
+    assert not out.exists()
+    spec = {"model": {"set": {"inertia/xcg-frac-cbar": 1.5}},
+            "run": [{"kind": "equilibria", "name": "a", "parameter": "fcs/elevator-cmd-norm", "value": 0.0}]}
+    with pytest.raises(InputError, match=r"set inertia/xcg-frac-cbar=1.5: outside the valid range \[0, 1\]"):
+        run_spec(spec, tmp_path / "py")
+    assert not (tmp_path / "py").exists()
+
+
+def test_cli_unknown_property_leaves_no_folder(tmp_path, capsys):
+    from pyjsb_highalpha.cli import main
+
+    out = tmp_path / "b5"
+    assert main(["bifurcation", "fig6", "--set", "no/such=1", "--out", f"{out}/"]) == 2
+    assert capsys.readouterr().err == ("pyjsb-highalpha bifurcation: error: --set no/such=1: property 'no/such' "
+                                       "does not exist in model 'f16ha'\n")
+    assert not out.exists()
+
+
+def test_cli_binary_spec_is_one_line(tmp_path, capsys):
+    from pyjsb_highalpha.cli import main
+
+    binary = tmp_path / "ls"
+    binary.write_bytes(b"\x7fELF\x02\x01\x01\x00" + bytes(range(128, 256)))
+    assert main(["bifurcation", str(binary), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert err == f"pyjsb-highalpha bifurcation: error: {binary}: not a TOML spec: not UTF-8 text (byte 0x80 at " \
+                  f"offset 8)\n"
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_run_that_finds_nothing_says_so_and_exits_non_zero(tmp_path, capsys):
+    """An equilibrium search with nothing at its starts: no empty table or diagram, an error line, exit 2."""
+    from pyjsb_highalpha.cli import main
+
+    p = tmp_path / "none.toml"
+    p.write_text('name = "none"\n[model]\naircraft = "f16ha"\n[[run]]\nkind = "equilibria"\nname = "eq"\n'
+                 'parameter = "fcs/elevator-cmd-norm"\nvalue = 1.0\nalphas_deg = [89.0]\nomegas = [9.0]\n')
+    out = tmp_path / "o"
+    assert main(["bifurcation", str(p), "--out", str(out), "--quiet"]) == 2
+    cap = capsys.readouterr()
+    assert "eq: nothing found: no equilibrium found at fcs/elevator-cmd-norm = 1 from 1 start(s)" in cap.out
+    assert cap.out.splitlines()[-1] == f"wrote 0 files to {out}"
+    assert cap.err.startswith("pyjsb-highalpha bifurcation: error: 1 of 1 run(s) found nothing: eq (no equilibrium")
+    assert cap.err.count("\n") == 1
+    assert list(out.iterdir()) == []
+    res = run_spec(p, tmp_path / "py")
+    assert res.empty_runs == ["eq"] and res.rows[0]["points"] == 0
+
+
+def test_tables_carry_integer_columns_as_integers():
+    """Issue 20: `branch 0.0`, `points 43.0` in the CSVs -- the tables hand the CSV writer int arrays."""
+    from types import SimpleNamespace
+
+    from pyjsb_highalpha.apps.bifurcation import ANALYSIS_COLUMNS, BifurcationOutput, branch_columns, parse_spec
+
+    n = 3
+    tab = {"param": np.linspace(0.0, 1.0, n), "V": np.ones(n), **{c: np.zeros(n) for c in ANALYSIS_COLUMNS},
+           "stable": np.array([True, False, False]), "n_unstable": np.array([0, 1, 1]), "direction": -1,
+           "status": "reached p_max", "f_calls": 12,
+           "special_points": [{"kind": "fold", "param": 0.5, **{c: 0.0 for c in ANALYSIS_COLUMNS},
+                               "omega_hopf": float("nan"), "note": ""}]}
+    cols, sps, status = branch_columns([tab, tab], SimpleNamespace(state_names=("V",)), "fcs/elevator-cmd-norm")
+    for c in ("branch", "direction", "n_unstable"):
+        assert cols[c].dtype.kind == "i", c
+    assert cols["stable"].dtype == bool and cols["fcs/elevator-cmd-norm"].dtype.kind == "f"
+    assert sps["branch"].dtype.kind == "i" and sps["kind"].dtype == object
+    assert [status[c].dtype.kind for c in ("branch", "direction", "points")] == ["i", "i", "i"]
+    assert status["points"].tolist() == [3, 3] and status["status"].dtype == object
+    spec = parse_spec({"run": [{"kind": "equilibria", "name": "a", "parameter": "fcs/elevator-cmd-norm",
+                                "value": 0.0}]})
+    out = BifurcationOutput(spec=spec, rows=[{"run": "a", "branch": 0, "points": 43, "status": "ok", "n_fold": 1,
+                                              "n_hopf": 0, "n_branch": 0, "f_calls": 900, "seconds": 1.5}])
+    d = out.as_dict()
+    assert [d[c].dtype.kind for c in ("branch", "points", "n_fold", "f_calls")] == ["i"] * 4
+    assert d["seconds"].dtype.kind == "f" and d["points"][0] == 43

@@ -332,6 +332,7 @@ class AircraftModel:
                  hooks="default", fcs: str = "direct", root=None, h_ft: float = 25000.0,
                  earth_rate: str = "mean"):
         from pyjsb_highalpha.aircraft import AircraftSpec
+        from pyjsb_highalpha.analysis import aero as _aero  # noqa: F401  (declares the cg and its bounds)
         from pyjsb_highalpha.fdm import fcs as _fcs  # noqa: F401  (declares the FCS properties and bounds)
         from pyjsb_highalpha.fdm.loading import load_aircraft
         from pyjsb_highalpha.sim.hooks import make_hooks

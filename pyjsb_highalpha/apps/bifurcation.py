@@ -53,12 +53,12 @@ from typing import Sequence
 
 import numpy as np
 
-from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 from pyjsb_highalpha.core.results import TableResult
 
 __all__ = ["closed_loop_equilibria", "RUN_KINDS", "ModelSpec", "RunSpec", "BifurcationSpec", "BifurcationOutput", "SPEC_DIR",
            "builtin_specs", "load_spec", "parse_spec", "make_model", "find_all_equilibria", "trace_branches",
-           "branch_tables", "run_spec", "ANALYSIS_COLUMNS", "spin_balance", "pitch_potential"]
+           "branch_tables", "run_spec", "ANALYSIS_COLUMNS", "spin_balance", "pitch_potential", "EmptyAnalysisError"]
 
 #: the kinds of run a spec may contain
 RUN_KINDS = ("equilibria", "continuation", "cycles", "two_parameter", "straight_flight")
@@ -73,6 +73,13 @@ _RUN_KEYS = {"kind": str, "name": str, "parameter": str, "parameters": list, "sp
              "alphas_deg": list, "omegas": list, "max_points": int, "step": float, "span2": list, "value2": float,
              "period_guess_s": float, "value": float, "title": str}
 _TOP_KEYS = {"name", "model", "run", "title"}
+#: columns of the summary table (:meth:`BifurcationOutput.as_dict`) and their types
+_SUMMARY = {"run": object, "branch": int, "points": int, "status": object, "n_fold": int, "n_hopf": int,
+            "n_branch": int, "f_calls": int, "seconds": float}
+
+
+class EmptyAnalysisError(HighAlphaError):
+    """A run of a spec found nothing (no equilibrium, no curve): the command line's error, exit status 2."""
 
 
 @dataclass
@@ -206,9 +213,18 @@ class BifurcationOutput(TableResult):
         -------
         dict of str to numpy.ndarray
         """
-        keys = ("run", "branch", "points", "status", "n_fold", "n_hopf", "n_branch", "f_calls", "seconds")
-        return {k: np.array([r.get(k) for r in self.rows], dtype=object if k in ("run", "status") else float)
-                for k in keys}
+        return {k: np.array([r.get(k) for r in self.rows], dtype=t) for k, t in _SUMMARY.items()}
+
+    @property
+    def empty_runs(self) -> list[str]:
+        """Runs that found nothing (no equilibrium, no straight-flight solution, no curve), in spec order.
+
+        Returns
+        -------
+        list of str
+        """
+        found = {r["run"] for r in self.rows if r.get("points", 0) > 0}
+        return [run.name for run in self.spec.runs if run.name not in found]
 
 
 # ---------------------------------------------------------------------------------------------- spec
@@ -352,7 +368,7 @@ def load_spec(spec) -> BifurcationSpec:
     Raises
     ------
     InputError
-        File missing or not TOML, or a spec error (:func:`parse_spec`).
+        File missing, not text or not TOML, or a spec error (:func:`parse_spec`).
     """
     if isinstance(spec, dict):
         return parse_spec(spec)
@@ -364,7 +380,10 @@ def load_spec(spec) -> BifurcationSpec:
     if not path.is_file():
         raise InputError(f"bifurcation spec {str(spec)!r} not found (built-in: {', '.join(builtin_specs())})")
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{path}: not a TOML spec: not UTF-8 text (byte 0x{exc.object[exc.start]:02x} at "
+                         f"offset {exc.start})") from None
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"{path}: not valid TOML: {exc}") from None
     return parse_spec(data, str(path), path.stem)
@@ -529,9 +548,40 @@ def branch_tables(model, traced) -> list[dict]:
     return tabs
 
 
-def _write_branches(tabs, model, out_dir: Path, name: str, pname: str) -> list[Path]:
-    from pyjsb_highalpha.core.csvio import write_csv
+def _column(values) -> np.ndarray:
+    """A table column with its type: integers as int, flags as bool, numbers as float, else objects."""
+    a = np.asarray(values)
+    if a.dtype.kind in "biuf":
+        return a
+    out = np.empty(len(values), dtype=object)
+    out[:] = list(values)
+    return out
 
+
+def _table(cols: dict) -> dict[str, np.ndarray]:
+    return {k: _column(v) for k, v in cols.items()}
+
+
+def branch_columns(tabs, model, pname: str) -> tuple[dict, dict, dict]:
+    """The three CSV tables of a continuation run, typed (integer columns are int arrays).
+
+    Parameters
+    ----------
+    tabs : list of dict
+        From :func:`branch_tables`.
+    model : AircraftModel
+        The model (its state names).
+    pname : str
+        Name of the parameter column.
+
+    Returns
+    -------
+    (dict, dict, dict)
+        The branch points (``branch``, ``direction``, the parameter, the states,
+        :data:`ANALYSIS_COLUMNS`, ``stable``, ``n_unstable``), the special points and the
+        status table (``branch``, ``direction``, ``points``, ``status``); each column a
+        numpy array (``branch``, ``direction``, ``points``, ``n_unstable`` of integers).
+    """
     cols: dict[str, list] = {}
     sp_cols: dict[str, list] = {}
     st_cols: dict[str, list] = {"branch": [], "direction": [], "points": [], "status": []}
@@ -550,11 +600,17 @@ def _write_branches(tabs, model, out_dir: Path, name: str, pname: str) -> list[P
         st_cols["direction"].append(t["direction"])
         st_cols["points"].append(n)
         st_cols["status"].append(t["status"])
+    return _table(cols), _table(sp_cols), _table(st_cols)
+
+
+def _write_branches(tabs, model, out_dir: Path, name: str, pname: str) -> list[Path]:
+    from pyjsb_highalpha.core.csvio import write_csv
+
     files = []
-    for suffix, c in (("", cols), ("-special", sp_cols), ("-status", st_cols)):
+    for suffix, c in zip(("", "-special", "-status"), branch_columns(tabs, model, pname)):
         path = out_dir / f"{name}{suffix}.csv"
         if c:
-            write_csv(path, {k: np.asarray(v, dtype=object) for k, v in c.items()})
+            write_csv(path, c)
             files.append(path)
     return files
 
@@ -578,10 +634,12 @@ def _run_continuation(model, run: RunSpec, out_dir: Path, prefix: str, progress,
     tabs = branch_tables(model, traced)
     name = f"{prefix}{run.name}"
     result.files += _write_branches(tabs, model, out_dir, name, run.parameters[0])
-    fig = plot_branches(tabs, out_dir / f"{name}.png", xlabel=_label(run.parameters[0]),
-                        title=run.title or f"{model.aircraft}: equilibria against {run.parameters[0]}")
-    result.files.append(out_dir / f"{name}.png")
-    result.figures.append(fig)
+    if tabs:                                    # no diagram of nothing: the run is reported empty
+        fig = plot_branches(tabs, out_dir / f"{name}.png", xlabel=_label(run.parameters[0]),
+                            title=run.title or f"{model.aircraft}: equilibria against {run.parameters[0]}",
+                            labels=[f"branch {b}" for b in range(len(tabs))])       # as in the CSVs
+        result.files.append(out_dir / f"{name}.png")
+        result.figures.append(fig)
     result.branches[run.name] = tabs
     dt = time.perf_counter() - t0
     for b, t in enumerate(tabs):
@@ -591,7 +649,9 @@ def _run_continuation(model, run: RunSpec, out_dir: Path, prefix: str, progress,
                             "n_branch": kinds.count("branch"), "f_calls": t["f_calls"],
                             "seconds": dt / max(len(tabs), 1)})
     if not tabs:
-        result.rows.append({"run": run.name, "branch": -1, "points": 0, "status": "no equilibrium found",
+        why = (f"no equilibrium found at {run.parameters[0]} = {run.start:g} from {len(eqs.equilibria)} start(s)"
+               if not eqs.equilibria else "no branch of two or more points")
+        result.rows.append({"run": run.name, "branch": -1, "points": 0, "status": why,
                             "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": model.n_calls - calls0,
                             "seconds": dt})
     return tabs
@@ -602,13 +662,16 @@ def _run_equilibria(model, run: RunSpec, out_dir: Path, prefix: str, result: Bif
 
     res = find_all_equilibria(model, run.start, alphas_deg=run.alphas_deg, omegas=run.omegas)
     cols = res.as_dict()
-    X = np.array([e.x for e in res.equilibria]).reshape(len(res.equilibria), model.n)
-    cols.update({k: np.atleast_1d(v) for k, v in _row_values(model, X).items()})
-    path = out_dir / f"{prefix}{run.name}.csv"
-    write_csv(path, {k: np.asarray(v, dtype=object) for k, v in cols.items()})
-    result.files.append(path)
+    if res.equilibria:
+        X = np.array([e.x for e in res.equilibria]).reshape(len(res.equilibria), model.n)
+        cols.update({k: np.atleast_1d(v) for k, v in _row_values(model, X).items()})
+        path = out_dir / f"{prefix}{run.name}.csv"
+        write_csv(path, _table(cols))
+        result.files.append(path)
     result.branches[run.name] = [cols]
-    result.rows.append({"run": run.name, "branch": 0, "points": len(res), "status": "equilibria",
+    result.rows.append({"run": run.name, "branch": 0 if res.equilibria else -1, "points": len(res),
+                        "status": "equilibria" if res.equilibria else
+                        f"no equilibrium found at {run.parameters[0]} = {run.start:g} from {res.n_starts} start(s)",
                         "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": res.n_f_calls, "seconds": 0.0})
     return res
 
@@ -700,12 +763,15 @@ def _run_straight_flight(model, run: RunSpec, out_dir: Path, prefix: str, result
     values = np.linspace(run.span[0], run.span[1], max(2, run.max_points))
     alphas = run.alphas_deg or (5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0, 70.0)
     d = closed_loop_equilibria(model, values, alphas)
-    path = out_dir / f"{prefix}{run.name}.csv"
-    write_csv(path, d)
-    result.files.append(path)
+    if len(d["stick"]):
+        path = out_dir / f"{prefix}{run.name}.csv"
+        write_csv(path, d)
+        result.files.append(path)
     result.branches[run.name] = [d]
-    result.rows.append({"run": run.name, "branch": 0, "points": len(d["stick"]), "status": "straight flight",
-                        "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": 0, "seconds": 0.0})
+    result.rows.append({"run": run.name, "branch": 0 if len(d["stick"]) else -1, "points": len(d["stick"]),
+                        "status": "straight flight" if len(d["stick"]) else
+                        "no straight-flight equilibrium found", "n_fold": 0, "n_hopf": 0, "n_branch": 0,
+                        "f_calls": 0, "seconds": 0.0})
     return d
 
 
@@ -729,17 +795,27 @@ def _run_cycles(model, run: RunSpec, out_dir: Path, prefix: str, progress, resul
 
             hp = SpecialPoint(kind="hopf", p=sp["param"], x=sp["x"], index=0, omega=sp["omega_hopf"])
             try:
-                cb = continue_cycles(model.rhs, hp, run.span, max_points=min(run.max_points, 60))
+                cb = continue_cycles(model.rhs, hp, run.span, max_points=min(run.max_points, 60),
+                                     state_names=model.state_names, parameter_name=run.parameters[0])
             except (InputError, ValueError, np.linalg.LinAlgError) as exc:
                 if progress:
-                    progress(f"cycle from Hopf at {sp['p']:.4g} failed: {exc}")
+                    progress(f"cycle from Hopf at {sp['param']:.4g} failed: {exc}")
                 continue
+            if progress:
+                progress(f"cycles from the Hopf point at {sp['param']:.6g}: {len(cb)} points, {cb.status}")
             cyc_tabs.append({"param": np.asarray(cb.p), "period_s": np.asarray(cb.period),
                              "amplitude": np.asarray(cb.amplitude), "stable": np.asarray(cb.stable),
                              "hopf_p": np.full(len(cb.p), sp["param"]), "status": cb.status})
     if cyc_tabs:
-        c = {k: np.concatenate([np.asarray(t[k], dtype=object) for t in cyc_tabs])
-             for k in ("hopf_p", "param", "period_s", "amplitude", "stable")}
+        pname = run.parameters[0]
+        c = {"cycle": np.concatenate([np.full(len(t["param"]), i) for i, t in enumerate(cyc_tabs)]),
+             "hopf_" + pname: np.concatenate([t["hopf_p"] for t in cyc_tabs]),
+             pname: np.concatenate([t["param"] for t in cyc_tabs]),
+             "period_s": np.concatenate([t["period_s"] for t in cyc_tabs])}
+        amp = np.concatenate([t["amplitude"] for t in cyc_tabs])
+        for i, nm in enumerate(model.state_names):
+            c[f"amplitude_{nm}"] = amp[:, i]
+        c["stable"] = np.concatenate([t["stable"] for t in cyc_tabs]).astype(bool)
         path = out_dir / f"{prefix}{run.name}-cycles.csv"
         write_csv(path, c)
         result.files.append(path)
@@ -817,7 +893,7 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
             rows.setdefault(k, []).extend(np.asarray(getattr(cv, k)).tolist())
     if rows:
         path = out_dir / f"{prefix}{run.name}.csv"
-        write_csv(path, {k: np.asarray(v, dtype=object) for k, v in rows.items()})
+        write_csv(path, _table(rows))
         result.files.append(path)
         from pyjsb_highalpha.io.plots.bifurcation import plot_two_parameter
 
@@ -826,22 +902,49 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
                            png, xlabel=_label(run.parameters[0]), ylabel=_label(run.parameters[1]),
                            title=f"{prefix}{run.name}: fold and Hopf curves")
         result.files.append(png)
-    result.rows.append({"run": run.name, "branch": 0, "points": sum(len(c.p1) for _, c in curves),
-                        "status": f"{len(curves)} curves: " + "; ".join(f"{k} {len(c.p1)} points, {c.status}"
-                                                                       for k, c in curves), "n_fold": 0, "n_hopf": 0, "n_branch": 0,
-                        "f_calls": 0, "seconds": 0.0})
+    status = (f"{len(curves)} curves: " + "; ".join(f"{k} {len(c.p1)} points, {c.status}" for k, c in curves)
+              if curves else f"no fold or Hopf curve found ({len(eqs.equilibria)} start equilibria, "
+                             f"{len(followed)} special points followed)")
+    result.rows.append({"run": run.name, "branch": 0 if curves else -1, "points": sum(len(c.p1) for _, c in curves),
+                        "status": status, "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": 0, "seconds": 0.0})
     return curves
 
 
-def run_spec(spec, out_dir, *, root=None, progress=None, echo=None, prefix: str | None = None) -> BifurcationOutput:
+def _check_set(settings, where):
+    """Every setting within its declared bounds (the runner's check), one line naming ``where``."""
+    from pyjsb_highalpha.analysis import aero as _aero  # noqa: F401  (declares the cg and its bounds)
+    from pyjsb_highalpha.core import properties as P
+
+    for name, value in settings.items():
+        try:
+            P.check_bounds(name, float(value))
+        except InputError as exc:
+            prop = P.registry().get(name)
+            if prop is None or prop.bounds is None:
+                raise InputError(f"{where} {name}={value:g}: {exc}") from None
+            unit = "" if prop.unit in ("1", "") else f" ({prop.unit})"
+            raise InputError(f"{where} {name}={value:g}: outside the valid range [{prop.bounds[0]:g}, "
+                             f"{prop.bounds[1]:g}]{unit}") from None
+
+
+def run_spec(spec, out_dir, *, set=None, root=None, progress=None, echo=None,
+             prefix: str | None = None) -> BifurcationOutput:
     """Run every run of a spec; write its CSV tables and diagrams into ``out_dir``.
+
+    Everything is checked before ``out_dir`` is created: the spec, every ``set`` value against
+    its declared bounds (the cg within 0..1 cbar, surface commands within -1..1, ...) and every
+    property against the loaded models.  A run that finds nothing (no equilibrium from its start
+    grid, no curve) writes its ``-status.csv`` (why) and no diagram, and is listed in
+    :attr:`BifurcationOutput.empty_runs` (the command line then exits with an error).
 
     Parameters
     ----------
     spec : str, pathlib.Path, dict or BifurcationSpec
         The spec (:func:`load_spec`).
     out_dir : str or pathlib.Path
-        Output folder (created).
+        Output folder (created after the checks).
+    set : mapping of str to float, optional
+        Properties set on the model on top of the spec's ``[model] set`` (``--set``).
     root : path-like, optional
         JSBSim root.
     progress : callable, optional
@@ -854,16 +957,28 @@ def run_spec(spec, out_dir, *, root=None, progress=None, echo=None, prefix: str 
     Returns
     -------
     BifurcationOutput
+
+    Raises
+    ------
+    InputError, UnknownPropertyError
+        A bad spec or setting (one line naming it); nothing is written then.
     """
+    import dataclasses
+
     spec = load_spec(spec)
+    _check_set(spec.model.set, f"{spec.source}: [model] set" if spec.source else "set")
+    extra = {str(k): float(v) for k, v in dict(set or {}).items()}
+    _check_set(extra, "--set")
+    if extra:
+        spec = dataclasses.replace(spec, model=dataclasses.replace(spec.model, set={**spec.model.set, **extra}))
     out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
     prefix = f"{spec.name}-" if prefix is None else prefix
     models = {}
     for run in spec.runs:                       # every model is built (and every property checked) first
         key = run.parameters
         if key not in models:
             models[key] = make_model(spec.model, run.parameters, root=root)
+    out_dir.mkdir(parents=True, exist_ok=True)  # only once everything is known to be valid
     result = BifurcationOutput(spec=spec)
     for run in spec.runs:
         model = models[run.parameters]
@@ -879,7 +994,11 @@ def run_spec(spec, out_dir, *, root=None, progress=None, echo=None, prefix: str 
             _run_two_parameter(model, run, out_dir, prefix, progress, result)
         if echo is not None:
             for r in result.rows:
-                if r["run"] == run.name:
+                if r["run"] != run.name:
+                    continue
+                if r["points"] == 0:
+                    print(f"{run.name}: nothing found: {r['status']}", file=echo)
+                else:
                     print(f"{run.name} branch {r['branch']}: {r['points']} points, {r['n_fold']} folds, "
                           f"{r['n_hopf']} Hopf, {r['status']}", file=echo)
     return result

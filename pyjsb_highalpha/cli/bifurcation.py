@@ -48,8 +48,15 @@ def command(args) -> int:
     -------
     int
         0 (branches that stop early record why in ``<name>-status.csv``).
+
+    Raises
+    ------
+    HighAlphaError
+        A bad spec, setting or output folder (before anything is computed or created), or a run
+        that found nothing (:class:`~pyjsb_highalpha.apps.bifurcation.EmptyAnalysisError`, after
+        the other runs' files are written): one line, exit status 2.
     """
-    from pyjsb_highalpha.apps.bifurcation import builtin_specs, load_spec, run_spec
+    from pyjsb_highalpha.apps.bifurcation import EmptyAnalysisError, builtin_specs, load_spec, run_spec
     from pyjsb_highalpha.core.errors import InputError
 
     if args.list:
@@ -60,9 +67,17 @@ def command(args) -> int:
     if not args.spec:
         raise InputError("give a spec file SPEC.toml (or --list)")
     spec = load_spec(args.spec)
-    spec.model.set.update(common.settings(args))
+    settings = common.settings(args)
     out = common.out_folder(args.out if args.out is not None else Path(f"bifurcation-{spec.name}"))
     progress = None if args.quiet else (lambda m: print(m, file=sys.stderr, flush=True))
-    res = run_spec(spec, out, root=getattr(args, "root", None), progress=progress, echo=sys.stdout)
-    print(f"wrote {len(res.files)} files to {out}")
+    res = run_spec(spec, out, set=settings, root=getattr(args, "root", None), progress=progress, echo=sys.stdout)
+    n = len(res.files)
+    print(f"wrote {n} file{'' if n == 1 else 's'} to {out}")
+    empty = res.empty_runs
+    if empty:
+        why = {r["run"]: r["status"] for r in res.rows if r["run"] in empty}
+        raise EmptyAnalysisError(
+            f"{len(empty)} of {len(spec.runs)} run(s) found nothing: "
+            + "; ".join(f"{name} ({why.get(name, 'nothing found')})" for name in empty)
+            + " -- check the settings and the start grid (alphas_deg, omegas, start)")
     return 0
