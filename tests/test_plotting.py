@@ -575,3 +575,61 @@ def test_asymmetry_loop_draws_the_static_shape_and_both_pitch_branches(tmp_path)
     assert ax.get_title() == "Fig. 9" and ax.get_ylabel() == "Cn_asym / Cn0"
     assert tuple(fig.get_size_inches()) == (6.4, 4.2)
     assert png_size(tmp_path / "loop.png") == (round(fig.dpi * 6.4), round(fig.dpi * 4.2))
+
+
+# ------------------------------------------------------------------ bifurcation and identification figures
+def test_branch_diagram_has_a_key_of_its_line_styles_and_markers():
+    """Issue 20: the bifurcation PNGs had no legend for the line styles and markers."""
+    from pyjsb_highalpha.io.plots.bifurcation import plot_branches
+
+    br = {"param": np.array([0.0, 1.0, 2.0, 3.0]), "alpha_deg": np.array([1.0, 2.0, 3.0, 4.0]),
+          "stable": np.array([True, True, False, False]),
+          "special_points": [{"kind": "hopf", "param": 1.5, "alpha_deg": 2.5},
+                             {"kind": "fold", "param": 3.0, "alpha_deg": 4.0}]}
+    cy = {"param": np.array([1.5, 2.0]), "stable": np.array([False, True]), "alpha_deg_min": np.array([2.0, 1.5]),
+          "alpha_deg_max": np.array([3.0, 3.5])}
+    fig = plot_branches([br, br], quantities=("alpha_deg",), cycles=[cy], labels=["branch 0", "branch 1"],
+                        title="t")
+    (leg,) = fig.legends
+    assert [t.get_text() for t in leg.get_texts()] == ["branch 0", "branch 1", "stable", "unstable", "fold",
+                                                       "Hopf point", "periodic orbits (min, max)", "stable orbit"]
+    h = leg.legend_handles
+    assert [h[2].get_linestyle(), h[3].get_linestyle()] == ["-", "--"]
+    assert (h[4].get_marker(), h[5].get_marker()) == ("s", "o") and h[5].get_markerfacecolor() == "white"
+    assert len(fig.axes[0].lines) == 2 * 2 + 2 * 2 + 2 * 2       # the key adds nothing to the axes' lines
+    fig.draw_without_rendering()
+    lb, ab = leg.get_window_extent(), fig.axes[0].get_tightbbox()
+    assert fig.bbox.y0 <= lb.y0 and lb.y1 < ab.y0                 # below the axes and their labels, inside
+    only = plot_branches([{"param": [0.0, 1.0], "alpha_deg": [1.0, 2.0], "stable": [True, True]}],
+                         quantities=("alpha_deg",))
+    assert [t.get_text() for t in only.legends[0].get_texts()] == ["stable", "unstable"]
+
+
+def test_two_parameter_legend_names_the_curves_and_their_start_points():
+    from pyjsb_highalpha.io.plots.bifurcation import plot_two_parameter
+
+    curves = [{"kind": "fold", "p1": [0.30, 0.31], "p2": [1.0, 0.9], "start": (0.30, 1.0)},
+              {"kind": "hopf", "p1": [0.27, 0.26], "p2": [1.0, 0.7], "start": (0.27, 1.0)}]
+    fig = plot_two_parameter(curves)
+    assert [t.get_text() for t in fig.legends[0].get_texts()] == ["fold curve", "Hopf curve", "fold (start)",
+                                                                  "Hopf point (start)"]
+
+
+@pytest.mark.parametrize("rows", [1, 3, 8])
+def test_flight_fit_title_sits_above_the_column_headings(rows):
+    """Issue 20: the identify-flight figure's title overlapped its column headings."""
+    from pyjsb_highalpha.io.plots.identification import plot_flight_fit
+
+    t = np.linspace(0.0, 10.0, 50)
+    z = np.sin(t)[:, None] * np.ones(rows)
+    title = ("flight.xml (aircraft sid-tripod with the script's run properties, no events): "
+             + ", ".join(f"sid/cm-{k} = {-1.2345 * (i + 1):.4g}" for i, k in enumerate("abcdefghij")))
+    fig = plot_flight_fit(t, z, 0.9 * z, [f"velocities/q{i}-rad_sec" for i in range(rows)], title=title)
+    fig.draw_without_rendering()
+    sup = fig._suptitle.get_window_extent()
+    fb = fig.bbox
+    assert fb.x0 <= sup.x0 and sup.x1 <= fb.x1 and sup.y1 <= fb.y1           # inside the figure
+    for ax in fig.axes[:2]:
+        head = ax.title.get_window_extent()
+        assert sup.y0 > head.y1, (rows, sup, head)                          # above the headings
+    assert fig._suptitle.get_text().count("\n") >= 1                        # the long title is wrapped

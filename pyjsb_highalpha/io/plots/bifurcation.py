@@ -25,9 +25,9 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from pyjsb_highalpha.io.plots.style import checked_image_path, line_style, new_figure, paper_style, save
+from pyjsb_highalpha.io.plots.style import MARGINS_IN, checked_image_path, line_style, new_figure, paper_style, save
 
-__all__ = ["QUANTITY_LABELS", "MARKERS", "stability_runs", "plot_branches", "plot_balance_curves",
+__all__ = ["QUANTITY_LABELS", "MARKERS", "MARKER_LABELS", "stability_runs", "plot_branches", "plot_balance_curves",
            "zero_contours", "plot_potential", "plot_two_parameter",
            "plot_cycles", "plot_closed_loop"]
 
@@ -40,6 +40,53 @@ QUANTITY_LABELS = {"alpha_deg": r"$\alpha$, deg", "beta_deg": r"$\beta$, deg", "
 #: marker of each special-point kind: (marker, filled)
 MARKERS = {"fold": ("s", True), "hopf": ("o", False), "branch": ("x", True), "fold_cycle": ("D", False),
            "period_doubling": ("^", False)}
+#: legend text of each special-point kind
+MARKER_LABELS = {"fold": "fold", "hopf": "Hopf point", "branch": "branch point", "fold_cycle": "fold of cycles",
+                 "period_doubling": "period doubling"}
+#: height of one more row of a figure legend below the axes, in
+_LEGEND_ROW_IN = 0.17
+
+
+def _key(kinds=(), *, stability=True, cycles=False, color="k"):
+    """Proxy artists and texts of the line-style and marker key (not drawn in any axes).
+
+    Parameters
+    ----------
+    kinds : iterable of str
+        Special-point kinds present (in :data:`MARKERS` order in the key).
+    stability : bool
+        Include "stable" (solid) and "unstable" (dashed).
+    cycles : bool
+        Include the periodic-orbit envelopes (dotted, grey dots) and stable orbits (black dots).
+    color : str
+        Colour of the proxies.
+
+    Returns
+    -------
+    (list, list)
+        Handles (:class:`matplotlib.lines.Line2D`) and their texts.
+    """
+    from matplotlib.lines import Line2D
+
+    handles, texts = [], []
+    if stability:
+        handles += [Line2D([], [], color=color, ls="-", lw=1.3), Line2D([], [], color=color, ls="--", lw=0.9)]
+        texts += ["stable", "unstable"]
+    present = set(kinds)
+    for kind in [k for k in MARKERS if k in present] + sorted(present - set(MARKERS)):
+        mk, filled = MARKERS.get(kind, ("*", True))
+        handles.append(Line2D([], [], ls="none", marker=mk, ms=5, color=color, mfc=color if filled else "white",
+                              mec=color))
+        texts.append(MARKER_LABELS.get(kind, kind))
+    if cycles:
+        handles += [Line2D([], [], ls=":", color="tab:gray", marker=".", ms=3),
+                    Line2D([], [], ls="none", marker="o", ms=3, color="k")]
+        texts += ["periodic orbits (min, max)", "stable orbit"]
+    return handles, texts
+
+
+def _legend_rows(n, ncol):
+    return max(1, -(-n // ncol))
 
 
 def stability_runs(stable) -> list[tuple[int, int, bool]]:
@@ -109,13 +156,21 @@ def plot_branches(branches: Sequence[Mapping], out=None, *, quantities: Sequence
     -------
     matplotlib.figure.Figure
         Axis ``k`` shows quantity ``k``; every stability run of every branch is one line
-        (solid = stable, dashed = unstable), followed by the special-point markers.
+        (solid = stable, dashed = unstable), followed by the special-point markers.  The figure
+        legend below the axes (``fig.legends[0]``) has the branch labels (when given), then the
+        key of the line styles and of the markers drawn (stable, unstable, fold, Hopf point, ...,
+        periodic orbits).
     """
     if out is not None:
         checked_image_path(out)
     quantities = list(quantities)
+    kinds = [sp["kind"] for br in branches for sp in (br.get("special_points", ()) or ())
+             if any(q in sp for q in quantities)]
+    n_key = 2 * bool(branches) + len(set(kinds)) + 2 * bool(cycles) + (len(labels) if labels else 0)
+    ncol = 4
+    extra = (_legend_rows(n_key, ncol) - 1) * _LEGEND_ROW_IN
     fig = new_figure(len(quantities), 1, width_in=width_in, row_height_in=row_height_in, title=title,
-                     legend_below=bool(labels))
+                     legend_below=n_key > 0, margins_in={"bottom": MARGINS_IN["bottom"] + extra})
     with paper_style():
         handles = []
         for j, br in enumerate(branches):
@@ -149,9 +204,12 @@ def plot_branches(branches: Sequence[Mapping], out=None, *, quantities: Sequence
         for k, q in enumerate(quantities):
             fig.axes[k].set_ylabel(QUANTITY_LABELS.get(q, q))
         fig.axes[-1].set_xlabel(xlabel)
-        if handles:
-            fig.legend([h for h, _ in handles], [t for _, t in handles], loc="lower center",
-                       ncol=min(4, len(handles)), frameon=False)
+        key_h, key_t = _key(kinds, stability=bool(branches), cycles=bool(cycles), color="k")
+        hs = [h for h, _ in handles] + key_h
+        ts = [t for _, t in handles] + key_t
+        if hs:
+            fig.legend(hs, ts, loc="lower center", ncol=min(ncol, len(hs)), frameon=False,
+                       bbox_to_anchor=(0.5, 0.0), borderaxespad=0.2)
     if out is not None:
         save(fig, out)
     return fig
@@ -326,7 +384,8 @@ def plot_two_parameter(curves: Sequence[Mapping], out=None, *, xlabel: str = "p1
     Returns
     -------
     matplotlib.figure.Figure
-        ``ax.lines[j]`` is curve ``j`` (x = p1, y = p2), in order; the start markers follow.
+        ``ax.lines[j]`` is curve ``j`` (x = p1, y = p2), in order; the start markers follow.  The
+        figure legend names each curve kind and each kind of start point.
     """
     if out is not None:
         checked_image_path(out)
@@ -340,16 +399,19 @@ def plot_two_parameter(curves: Sequence[Mapping], out=None, *, xlabel: str = "p1
             seen.add(kind)
             ax.plot(np.asarray(c["p1"], float), np.asarray(c["p2"], float), color=CURVE_COLORS.get(kind, "k"),
                     ls="-" if kind == "fold" else "--", lw=1.2, label=lab)
+        starts = []
         for c in curves:
             if c.get("start") is not None:
                 mk, filled = MARKERS.get(c["kind"], ("x", True))
                 col = CURVE_COLORS.get(c["kind"], "k")
+                lab = None if c["kind"] in starts else f"{MARKER_LABELS.get(c['kind'], c['kind'])} (start)"
+                starts.append(c["kind"])
                 ax.plot([c["start"][0]], [c["start"][1]], ls="none", marker=mk, ms=5, color=col,
-                        mfc=col if filled else "white")
+                        mfc=col if filled else "white", label=lab)
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
         if curves:
-            fig.legend(loc="lower center", ncol=max(1, len(seen)), frameon=False)
+            fig.legend(loc="lower center", ncol=max(1, len(seen) + len(set(starts))), frameon=False)
     if out is not None:
         save(fig, out)
     return fig

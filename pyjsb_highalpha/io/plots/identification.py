@@ -19,6 +19,10 @@ import numpy as np
 __all__ = ["plot_flight_fit"]
 
 _ROW_H_IN, _WIDTH_IN = 1.55, 10.0
+#: the title's lines, in: height of one line (9 pt and its leading), gap above it; room of the column headings
+_TITLE_LINE_IN, _TITLE_GAP_IN, _HEADINGS_IN = 0.19, 0.08, 0.36
+#: characters per title line (9 pt on the 10 in figure)
+_TITLE_CHARS = 120
 
 
 def _label(name: str) -> str:
@@ -51,14 +55,20 @@ def plot_flight_fit(time_s, measured, model, names: Sequence[str], *, title: str
     -------
     matplotlib.figure.Figure
         Axes ``2 i`` (record line 0, model line 1) and ``2 i + 1`` (residual line 0) for output ``i``.
+        The title (wrapped to lines of at most 120 characters) sits in a top strip of its own,
+        placed in inches from the top edge, above the column headings whatever the number of rows.
     """
+    import textwrap
+
     from matplotlib.figure import Figure
 
     t = np.asarray(time_s, float)
     z = np.asarray(measured, float).reshape(len(t), -1)
     y = np.asarray(model, float).reshape(len(t), -1)
     n = max(1, len(names))
-    left, right, bottom, top, gap_w, gap_h = 0.9, 0.2, 0.5, 0.55 if title else 0.3, 0.8, 0.25
+    lines = textwrap.wrap(title, _TITLE_CHARS) if title else []
+    left, right, bottom, gap_w, gap_h = 0.9, 0.2, 0.5, 0.8, 0.25
+    top = _HEADINGS_IN + (_TITLE_GAP_IN + len(lines) * _TITLE_LINE_IN if lines else 0.0)
     h = bottom + top + n * _ROW_H_IN + (n - 1) * gap_h
     fig = Figure(figsize=(_WIDTH_IN, h), dpi=110)
     axes = fig.subplots(n, 2, squeeze=False, sharex=True)
@@ -81,8 +91,8 @@ def plot_flight_fit(time_s, measured, model, names: Sequence[str], *, title: str
     axes[0][1].set_title("residual (record - model)", fontsize=9)
     for ax in axes[-1]:
         ax.set_xlabel("time, s", fontsize=8)
-    if title:
-        fig.suptitle(title, fontsize=9)
+    if lines:
+        fig.suptitle("\n".join(lines), fontsize=9, y=1.0 - _TITLE_GAP_IN / h, va="top")
     if out is not None:
         from pyjsb_highalpha.io.plots.style import save
 
