@@ -610,6 +610,18 @@ def test_chute_size_cli_bad_input(capsys):
     assert _err_line(capsys).startswith("pyjsb-highalpha chute-size: error: unknown script 'nosuch.xml' (scripts in ")
 
 
+def test_chute_size_of_an_aircraft_without_a_chute_names_the_cause(capsys):
+    """Issue 20: the error blamed `--set systems/chute/fitted=1`, a setting the user never typed."""
+    assert main(["chute-size", "molniya_pitch_oscillation", "--cd", "0.55", "--line-length-ft", "45",
+                 "--recover-within-s", "10"]) == 2
+    err = capsys.readouterr().err
+    assert err == ("pyjsb-highalpha chute-size: error: molniya_pitch_oscillation.xml: its aircraft 'molniya1' has "
+                   "no anti-spin chute (the chute system systems/antispin-chute.xml is not part of molniya1.xml): "
+                   "there is no chute to size\n")
+    assert "--set" not in err
+    cs.check_chute("flat_spin_chute")                  # f16ha carries the chute: no error
+
+
 def test_chute_size_deprecated_flags_still_work(capsys):
     # old spellings: accepted, warned, same destination (the range check then fails on their values)
     assert main(["chute-size", "nosuch", "--cd", "0.5", "--line-length-ft", "40", "--recover-within-s", "10",

@@ -66,6 +66,7 @@ __all__ = [
     "spin_state_before",
     "baseline_spin",
     "script_deploy_time",
+    "check_chute",
     "make_run_case",
 ]
 
@@ -366,6 +367,40 @@ _EXTRA = ["atmosphere/rho-slugs_ft3", "moments/n-aero-lbsft", "inertia/izz-slugs
           "systems/chute/jettisoned", "systems/chute/arm-x-ft",
           "systems/chute/arm-y-ft", "systems/chute/arm-z-ft"]
 _DEPLOY_AT = "systems/chute/deploy-at-s"
+#: the chute inputs a sizing run sets (systems/antispin-chute.xml)
+_CHUTE_INPUTS = ("systems/chute/fitted", "systems/chute/area-sqft", "systems/chute/cd0",
+                 "systems/chute/line-length-ft", _DEPLOY_AT)
+
+
+def check_chute(script, root=None) -> None:
+    """Check that the aircraft of ``script`` carries the anti-spin chute system that a sizing sets.
+
+    Parameters
+    ----------
+    script : str or path-like
+        JSBSim run script (path or name in ``root/scripts``).
+    root : path-like, optional
+        JSBSim root (default: the package's).
+
+    Raises
+    ------
+    InputError
+        The script's aircraft has no chute (none of the ``systems/chute/...`` inputs, or
+        some of them): one line naming the aircraft and what is missing.
+    """
+    from pyjsb_highalpha.fdm.loading import load_script
+
+    fdm, path = load_script(script, root)
+    pm = fdm.get_property_manager()
+    missing = [p for p in _CHUTE_INPUTS if not pm.hasNode(p)]
+    if not missing:
+        return
+    name = fdm.get_model_name()
+    if len(missing) == len(_CHUTE_INPUTS):
+        raise InputError(f"{path.name}: its aircraft {name!r} has no anti-spin chute (the chute system "
+                         f"systems/antispin-chute.xml is not part of {name}.xml): there is no chute to size")
+    raise InputError(f"{path.name}: the chute of aircraft {name!r} lacks {', '.join(missing)} "
+                     f"(systems/antispin-chute.xml): cannot size it")
 
 
 def script_deploy_time(script, settings: Mapping[str, float] | None = None, root=None) -> float | None:
@@ -441,13 +476,15 @@ def make_run_case(script, *, cd0: float, line_length_ft: float, recover_within_s
     Raises
     ------
     InputError
-        The run window ends before ``deploy_at_s + recover_within_s + hold``
-        (checked at once); at a run, the chute never deploys.
+        The script's aircraft has no chute (:func:`check_chute`), the run window ends before
+        ``deploy_at_s + recover_within_s + hold`` (both checked at once); at a run, the chute
+        never deploys.
     """
     from pyjsb_highalpha.core.paths import resolve_root
     from pyjsb_highalpha.sim.runner import Simulation
 
     root = resolve_root(root)
+    check_chute(script, root)
     if deploy_at_s is not None:
         _check_window(script, deploy_at_s, recover_within_s, criteria.hold_s, root)
     base = dict(settings or {})
