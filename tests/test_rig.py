@@ -126,16 +126,46 @@ def test_recorded_samples_do_not_grow_with_one_over_k(tmp_path):
     np.testing.assert_allclose(np.diff(res.time), period / SAMPLES_PER_CYCLE, rtol=1e-9)
     out = res.to_csv(tmp_path / "low_k.csv")
     assert len(read_columns(out)["time-sec"]) == 600
-    # the plan for k = 1e-6: the record stays at 600 samples, the steps grow like 1/k
-    p6 = r.plan(10.0, 2.0, 1e-6, 3)
-    assert p6.n_samples == 600
-    period6 = 2 * math.pi / _omega(1e-6)
-    assert period6 * 120 <= p6.steps_per_cycle < period6 * 120 + SAMPLES_PER_CYCLE     # dt <= 1/120 s, no finer
-    assert p6.n_steps == p6.settle_steps + 3 * p6.steps_per_cycle
+    # the plan for 50 cycles at k = 1e-3: the record stays at 200 samples per cycle, the steps grow like 1/k
+    p50 = r.plan(10.0, 2.0, 1e-3, 50)
+    assert p50.n_samples == 50 * SAMPLES_PER_CYCLE
+    assert period * 120 <= p50.steps_per_cycle < period * 120 + SAMPLES_PER_CYCLE     # dt <= 1/120 s, no finer
+    assert p50.n_steps == p50.settle_steps + 50 * p50.steps_per_cycle <= rig_mod.MAX_STEPS
     h = res.harmonics["Cm"]
     H = _closed_form(1e-3)
     assert h.in_phase_deriv == pytest.approx(H.real, rel=1e-3)
     assert h.out_phase_deriv == pytest.approx(H.imag / 1e-3, rel=0.01)
+
+
+def test_reduced_frequency_and_step_budget_are_bounded(capsys):
+    """Issue 20: `rig --k 1e-6` (the documented bound then) planned 42,676,280 steps (~50 min) without a
+    word.  k is bounded to 1e-3 .. 10 (below: quasi-static) and a plan beyond MAX_STEPS is refused in
+    one line naming its steps, before anything runs."""
+    assert rig_mod.K_RANGE == (1e-3, 10.0) and rig_mod.MAX_STEPS == 2_000_000
+    r = Rig("gk-tripod", root=TROOT, vt_fps=V)
+    with pytest.raises(InputError) as e:
+        r.plan(10.0, 2.0, 1e-6, 3)
+    assert str(e.value) == ("--k 1e-06: must be within [0.001, 10] (below it the loop is quasi-static: the static "
+                            "coefficients, `aero`)")
+    # k = 1e-3 at 10 ft/s on the tripod (cbar 5 ft): 1571 s periods, 188,496 steps per cycle at 1/120 s
+    slow = Rig("gk-tripod", root=TROOT, vt_fps=10.0)
+    ok = slow.plan(10.0, 2.0, 1e-3, 10)
+    assert ok.n_steps <= rig_mod.MAX_STEPS
+    with pytest.raises(InputError) as e:
+        slow.plan(10.0, 2.0, 1e-3, 11)
+    p11 = slow.plan(10.0, 2.0, 1e-3, 11, max_steps=10**8)
+    assert p11.n_steps > rig_mod.MAX_STEPS
+    assert str(e.value) == (f"--k 0.001 --cycles 11: {p11.n_steps:,} integration steps ({p11.simulated_s:.4g} s "
+                            f"simulated at {1e3 * p11.dt_s:.3g} ms) exceed the budget of 2,000,000 steps: raise --k "
+                            f"or --vt-fps, lower --cycles, or raise --max-steps")
+    with pytest.raises(InputError, match="exceed the budget of 100 steps"):
+        r.oscillate(["Cm"], 10.0, 2.0, 0.1, cycles=1, max_steps=100)
+    for argv, start in ((["--k", "1e-6"], "--k 1e-06: must be within [0.001, 10]"),
+                        (["--k", "0.001", "--cycles", "11", "--vt-fps", "10"], "--k 0.001 --cycles 11: "),
+                        (["--k", "0.1", "--max-steps", "0"], "--max-steps 0: must be a whole number >= 1")):
+        assert main(["rig", "gk-tripod", "--root", str(TROOT), *argv]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith(f"pyjsb-highalpha rig: error: {start}") and err.count("\n") == 1, err
 
 
 def test_progress_bar_on_request():
@@ -304,7 +334,7 @@ def test_surface_limits_are_the_aircrafts(capsys):
 @pytest.mark.parametrize("argv, err", [
     (["--coef", "Cq"], "--coef: unknown coefficient(s) Cq (known: CX, CY, CZ, Cl, Cm, Cn, CL, CD)"),
     (["--set", "tripod/nope"], "--set 'tripod/nope': expected PROP=VALUE"),
-    (["--k", "-1"], "--k -1: must be within [1e-06, 10]"),
+    (["--k", "-1"], "--k -1: must be within [0.001, 10]"),
     (["--k", "0.1", "--cycles", "0"], "--cycles 0: must be a whole number from 1 to 50"),
     (["--alpha0-deg", "170", "--amp-deg", "20"], "--alpha0-deg 170 --amp-deg 20: alpha must stay within [-180, 180] deg"),
     (["--mode", "rotary"], "--mode rotary needs --omega-rad-sec W [W ...]"),

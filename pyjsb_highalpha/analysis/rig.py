@@ -37,8 +37,10 @@ Forced oscillation (:meth:`Rig.oscillate`)
     from ``t = -t_settle`` so that the hook transient (from a steady start)
     decays by ``exp(-20)`` = 2e-9: ``t_settle`` = 16 of the largest
     ``tau cbar/2V`` (x 1.25), independent of ``k``.  The work, ``(t_settle + cycles *
-    period)/dt`` steps, grows like 1/k at low ``k`` (k = 1e-4 on f16ha:
-    0.43 million steps); a long run reports progress on standard error.
+    period)/dt`` steps, grows like 1/k at low ``k`` (k = 1e-3 on f16ha at 300 ft/s:
+    43,000 steps, ~3 s); a long run reports progress on standard error, and a plan beyond
+    :data:`MAX_STEPS` (2 million steps, ~2.5 min) is refused.  ``k`` is bounded by
+    :data:`K_RANGE` = 1e-3 .. 10: below 1e-3 the loop is quasi-static.
 
 Steady rotation (:meth:`Rig.rotary`)
     Rotation rate ``W`` about the velocity vector at fixed alpha, beta
@@ -75,7 +77,7 @@ from pyjsb_highalpha.fdm.loading import load_aircraft
 from pyjsb_highalpha.physics.unsteady import ALPHADOT_CMD, ALPHADOT_OVERRIDE, UnsteadyAero, discover_channels
 
 __all__ = ["Rig", "OscillationPlan", "OscillationResult", "RotaryResult", "COEFFICIENTS", "SAMPLES_PER_CYCLE",
-           "MAX_CYCLES", "K_RANGE", "LONG_RUN_STEPS", "held_surfaces"]
+           "MAX_CYCLES", "K_RANGE", "LONG_RUN_STEPS", "MAX_STEPS", "held_surfaces"]
 
 #: coefficient name -> (force/moment property, reference length: None, "cbar" or "b")
 COEFFICIENTS = {
@@ -88,10 +90,17 @@ COEFFICIENTS = {
 SAMPLES_PER_CYCLE = 200
 #: largest number of analysed (recorded) cycles
 MAX_CYCLES = 50
-#: valid reduced frequencies w cbar/(2V)
-K_RANGE = (1e-6, 10.0)
+#: valid reduced frequencies w cbar/(2V).  Below 1e-3 a forced oscillation is quasi-static for every
+#: time constant an aircraft's lags have (k tau < 0.03 for tau <= 30 cbar/2V: a lag's out-of-phase part
+#: b k tau/(1 + (k tau)^2) is below 3 % of its gain b), i.e. the static aerodynamics (``aero``), while
+#: the run costs 1/k steps (k = 1e-3: 43,000 steps, ~3 s on f16ha at 300 ft/s; the bound 1e-6 of
+#: before planned 42.7 million steps, ~50 min)
+K_RANGE = (1e-3, 10.0)
 #: a run of more integration steps than this is "long": progress is reported
 LONG_RUN_STEPS = 50_000
+#: the step budget of one oscillation (about 2.5 min on f16ha, ~14,000 steps/s on a 2-core laptop): a plan
+#: beyond it is refused, naming its steps and simulated time (``max_steps`` / ``--max-steps`` raise it)
+MAX_STEPS = 2_000_000
 
 _SETTLE_TAUS = 16.0       # 16 time constants of the slowest channel: transient x exp(-20) = 2e-9
 _SETTLE_MARGIN = 1.25     # margin: the time scale uses V; tau may rise with alpha
@@ -628,7 +637,7 @@ class Rig:
     # ---------------------------------------------------------- oscillation
     def plan(self, alpha0_deg: float, amp_deg: float, k: float, cycles: int = 3, *,
              steps_per_cycle: int | None = None, samples_per_cycle: int | None = None,
-             settle_cycles: int | None = None) -> OscillationPlan:
+             settle_cycles: int | None = None, max_steps: int = MAX_STEPS) -> OscillationPlan:
         """Check the oscillation's inputs and choose its steps and recording (module docstring).
 
         Parameters
@@ -649,6 +658,8 @@ class Rig:
         settle_cycles : int, optional
             Whole cycles run (not recorded) before the analysed ones; default:
             the settling time of the module docstring, independent of ``k``.
+        max_steps : int
+            Step budget (:data:`MAX_STEPS`): a plan of more integration steps is refused.
 
         Returns
         -------
@@ -657,12 +668,17 @@ class Rig:
         Raises
         ------
         InputError
-            An input outside its range (message names the option).
+            An input outside its range (message names the option), or a plan beyond
+            ``max_steps`` (message: its steps and simulated time, and what to change).
         """
         for name, v, lo, hi in (("--alpha0-deg", alpha0_deg, -180.0, 180.0), ("--amp-deg", amp_deg, 1e-9, 180.0),
                                 ("--k", k, *K_RANGE)):
             if not (math.isfinite(v) and lo <= v <= hi):
-                raise InputError(f"{name} {v:g}: must be within [{lo:g}, {hi:g}]")
+                why = (" (below it the loop is quasi-static: the static coefficients, `aero`)"
+                       if name == "--k" and math.isfinite(v) and v < lo else "")
+                raise InputError(f"{name} {v:g}: must be within [{lo:g}, {hi:g}]{why}")
+        if isinstance(max_steps, bool) or not (isinstance(max_steps, (int, np.integer)) and max_steps >= 1):
+            raise InputError(f"--max-steps {max_steps}: must be a whole number >= 1")
         if abs(alpha0_deg) + amp_deg > 180.0:
             raise InputError(f"--alpha0-deg {alpha0_deg:g} --amp-deg {amp_deg:g}: alpha must stay within "
                              f"[-180, 180] deg")
@@ -688,12 +704,17 @@ class Rig:
         else:
             a0, da = math.radians(alpha0_deg), math.radians(amp_deg)
             settle = math.ceil(self._settle_time((a0 - da, a0, a0 + da)) / dt)
-        return OscillationPlan(float(k), w, period, dt, m, n, int(cycles), settle)
+        plan = OscillationPlan(float(k), w, period, dt, m, n, int(cycles), settle)
+        if plan.n_steps > max_steps:
+            raise InputError(f"--k {k:g} --cycles {cycles}: {plan.n_steps:,} integration steps "
+                             f"({plan.simulated_s:.4g} s simulated at {1e3 * dt:.3g} ms) exceed the budget of "
+                             f"{int(max_steps):,} steps: raise --k or --vt-fps, lower --cycles, or raise --max-steps")
+        return plan
 
     def oscillate(self, coefs, alpha0_deg: float, amp_deg: float, k: float, cycles: int = 3,
                   steps_per_cycle: int | None = None, settle_cycles: int | None = None, *,
                   samples_per_cycle: int | None = None, progress: bool | None = False,
-                  stream=STDERR) -> OscillationResult:
+                  stream=STDERR, max_steps: int = MAX_STEPS) -> OscillationResult:
         """Forced pitch oscillation; see the module docstring.
 
         Parameters
@@ -718,6 +739,8 @@ class Rig:
             terminal, ``False`` never.
         stream : file-like
             Where the progress bar goes (default: the current standard error).
+        max_steps : int
+            Step budget (:meth:`plan`, :data:`MAX_STEPS`).
 
         Returns
         -------
@@ -733,7 +756,7 @@ class Rig:
         """
         coefs = _check_coefs(coefs)
         plan = self.plan(alpha0_deg, amp_deg, k, cycles, steps_per_cycle=steps_per_cycle,
-                         samples_per_cycle=samples_per_cycle, settle_cycles=settle_cycles)
+                         samples_per_cycle=samples_per_cycle, settle_cycles=settle_cycles, max_steps=max_steps)
         w, dt, r = plan.omega_rad_sec, plan.dt_s, plan.decimation
         a0, da = math.radians(alpha0_deg), math.radians(amp_deg)
         n_rec = plan.n_samples

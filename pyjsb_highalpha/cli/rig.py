@@ -3,7 +3,7 @@
 ::
 
     pyjsb-highalpha rig [AIRCRAFT] [--mode oscillation|rotary] [--coef C ...]
-                        [--alpha0-deg A0] [--amp-deg DA] [--k K] [--cycles N] [--samples-per-cycle N]
+                        [--alpha0-deg A0] [--amp-deg DA] [--k K] [--cycles N] [--samples-per-cycle N] [--max-steps N]
                         [--omega-rad-sec W ...] [--beta-deg B] [--vt-fps V] [--h-ft H]
                         [--elevator-deg D] [--aileron-deg D] [--rudder-deg D] [--lef-deg D]
                         [--surface NAME=DEG ...] [--no-hooks] [--set PROP=VALUE ...]
@@ -12,8 +12,10 @@
 Checked before anything runs, each in one line: the output files, the
 ``--set`` items (every property must exist in the model), the surface
 positions (the aircraft's own limits, :class:`~pyjsb_highalpha.aircraft.AircraftSpec`)
-and the oscillation's inputs.  A long run (low ``k``) says how many steps it
-takes and draws a progress bar on a terminal.  The CSV and the figure are
+and the oscillation's inputs (``k`` within 1e-3 .. 10; a run beyond the step
+budget ``--max-steps``, 2 million steps by default, is refused in one line naming
+its steps).  A long run (low ``k``) says how many steps it takes and draws a
+progress bar on a terminal.  The CSV and the figure are
 written before the report is printed.
 """
 from __future__ import annotations
@@ -35,7 +37,7 @@ def add_arguments(p) -> None:
     ----------
     p : argparse.ArgumentParser
     """
-    from pyjsb_highalpha.analysis.rig import COEFFICIENTS, MAX_CYCLES, SAMPLES_PER_CYCLE
+    from pyjsb_highalpha.analysis.rig import COEFFICIENTS, K_RANGE, MAX_CYCLES, MAX_STEPS, SAMPLES_PER_CYCLE
 
     common.add_aircraft(p)
     p.add_argument("--mode", choices=("oscillation", "rotary"), default="oscillation",
@@ -45,9 +47,13 @@ def add_arguments(p) -> None:
     p.add_argument("--alpha0-deg", type=float, default=30.0,
                    help="mean angle of attack, deg (rotary: the angle of attack)")
     p.add_argument("--amp-deg", type=float, default=5.0, help="oscillation amplitude, deg")
-    p.add_argument("--k", type=float, default=0.1, help="reduced frequency w cbar/(2V), 1e-6 .. 10")
+    p.add_argument("--k", type=float, default=0.1,
+                   help=f"reduced frequency w cbar/(2V), {K_RANGE[0]:g} .. {K_RANGE[1]:g} (below: quasi-static)")
     p.add_argument("--cycles", type=int, default=3, help=f"analysed (recorded) cycles, 1 .. {MAX_CYCLES}, after "
                                                           "automatic settling")
+    p.add_argument("--max-steps", type=int, default=MAX_STEPS, metavar="N",
+                   help=f"step budget of an oscillation (default {MAX_STEPS:,}, about 2.5 min on f16ha): a longer "
+                        "run (low k, many cycles, low airspeed) is refused before it starts")
     p.add_argument("--samples-per-cycle", type=int, default=SAMPLES_PER_CYCLE,
                    help="recorded samples per cycle (the hook is integrated at the model's time step or finer)")
     p.add_argument("--omega-rad-sec", type=float, nargs="+", default=None, metavar="W",
@@ -117,12 +123,13 @@ def command(args) -> int:
         res = rig.rotary(args.coef, args.alpha0_deg, args.omega_rad_sec, args.beta_deg)
     else:
         plan = rig.plan(args.alpha0_deg, args.amp_deg, args.k, args.cycles,
-                        samples_per_cycle=args.samples_per_cycle)
+                        samples_per_cycle=args.samples_per_cycle, max_steps=args.max_steps)
         long_run = plan.n_steps > LONG_RUN_STEPS
         if long_run:
             print(f"pyjsb-highalpha rig: {plan.describe()}", file=sys.stderr, flush=True)
         res = rig.oscillate(args.coef, args.alpha0_deg, args.amp_deg, args.k, args.cycles,
-                            samples_per_cycle=args.samples_per_cycle, progress=None if long_run else False)
+                            samples_per_cycle=args.samples_per_cycle, progress=None if long_run else False,
+                            max_steps=args.max_steps)
     if out is not None:
         res.to_csv(out)
     if plot is not None:
