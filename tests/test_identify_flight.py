@@ -537,3 +537,35 @@ def test_cli_typo_is_one_line(sid, capsys):
     assert rc == 2
     assert err == ("pyjsb-highalpha identify-flight: error: --params sid/cm-qq: not a property of model "
                    "'sid-tripod' (a typo?)\n")
+
+
+def test_max_nfev_below_one_is_refused_in_one_line(sid, capsys):
+    """Issue 20: `--max-nfev 0` traced back; the library names max_nfev, the command line its flag."""
+    for bad in (0, -3, 2.5, True):
+        with pytest.raises(InputError) as e:
+            _fit(sid, max_nfev=bad)
+        assert _one_line(e).startswith(f"max_nfev = {bad!r}: must be a whole number >= 1")
+    rc = main(["identify-flight", str(sid["csv"]), "--script", str(sid["script"]), "--root", str(sid["root"]),
+               "--params", "sid/cm-q", "--max-nfev", "0"])
+    assert rc == 2
+    assert capsys.readouterr().err == ("pyjsb-highalpha identify-flight: error: --max-nfev 0: must be a whole number "
+                                       ">= 1 (cost evaluations per minimisation)\n")
+
+
+def test_nan_in_a_window_of_the_csv_file_names_the_file(sid, tmp_path, capsys):
+    """Issue 20: with a time window the NaN error said `dict:` instead of naming the file."""
+    text = sid["csv"].read_text().splitlines()
+    hdr = text[0].split(",")
+    cells = text[121].split(",")                                   # data row 121: t = 2.0 s
+    cells[hdr.index("fcs/elevator-pos-deg")] = "nan"
+    text[121] = ",".join(cells)
+    bad = tmp_path / "nan.csv"
+    bad.write_text("\n".join(text) + "\n")
+    with pytest.raises(InputError) as e:
+        _fit(sid, bad, start_s=1.0, end_s=5.0)
+    msg = _one_line(e)
+    assert msg.startswith(f"{bad}[1..5 s]: control column fcs/elevator-pos-deg is nan at data row 61 (t = 2 s)"), msg
+    rc = main(["identify-flight", str(bad), "--script", str(sid["script"]), "--root", str(sid["root"]),
+               "--params", "sid/cm-q", "--start-s", "1", "--end-s", "5"])
+    err = capsys.readouterr().err
+    assert rc == 2 and str(bad) in err and "dict" not in err

@@ -54,7 +54,8 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from pyjsb_highalpha.analysis.output_error import ModelFailure, NotConvergedError, OutputErrorFit, estimate
+from pyjsb_highalpha.analysis.output_error import (ModelFailure, NotConvergedError, OutputErrorFit, check_fit_options,
+                                                  estimate)
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError, UnknownPropertyError
 from pyjsb_highalpha.core.paths import resolve_root
 from pyjsb_highalpha.core.results import TableResult
@@ -190,7 +191,8 @@ def _csv_columns(path):
     return cols, text
 
 
-def read_flight(source, *, required: Sequence[str] = (), what: Mapping[str, str] | None = None) -> FlightRecord:
+def read_flight(source, *, required: Sequence[str] = (), what: Mapping[str, str] | None = None,
+                name: str | None = None) -> FlightRecord:
     """Read and check a flight record.
 
     Parameters
@@ -201,6 +203,9 @@ def read_flight(source, *, required: Sequence[str] = (), what: Mapping[str, str]
         Columns that must be present and finite.
     what : mapping of str to str, optional
         Column -> its role (``"control"``, ``"output"``), for the messages.
+    name : str, optional
+        What the record is called in messages and in :attr:`FlightRecord.source` (default: the
+        file's name, or the type of the object).
 
     Returns
     -------
@@ -213,7 +218,7 @@ def read_flight(source, *, required: Sequence[str] = (), what: Mapping[str, str]
         (the sample named), a required column missing (named, with its role) or
         NaN/inf (column and sample named).
     """
-    where = _where(source)
+    where = _where(source) if name is None else str(name)
     what = dict(what or {})
     text: dict = {}
     if isinstance(source, (str, Path)):
@@ -959,9 +964,9 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
         determines to 30 % (the others keep their values), and only when the
         whole record still runs with them.  ``()`` fits the whole record at once.
     max_nfev : int
-        Cost evaluations per minimisation.
+        Cost evaluations per minimisation, >= 1.
     max_relax : int
-        Relaxation cycles at most.
+        Relaxation cycles at most, >= 1.
     fd_step : float
         Relative finite-difference step of the sensitivities.
     require_convergence : bool
@@ -985,6 +990,7 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
     ModelFailure
         The model fails (diverges) over the record at the start values.
     """
+    check_fit_options(max_nfev=max_nfev, max_relax=max_relax, fd_step=fd_step)
     params = list(params or [])
     if not params:
         raise InputError("--params: give at least one model property to estimate")
@@ -1054,9 +1060,8 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
                                  f"name them with --outputs")
         what.update({o: "output" for o in outputs if o not in what})
         what.update({c: "initial-state" for c in REQUIRED_STATE if c not in what})
-        rec = read_flight(flight, required=list(dict.fromkeys([*controls, *outputs, *REQUIRED_STATE])), what=what)
-        if start_s is not None or end_s is not None:
-            rec = FlightRecord(rec.time, rec.t0, rec.columns, probe.source)
+        rec = read_flight(flight, required=list(dict.fromkeys([*controls, *outputs, *REQUIRED_STATE])), what=what,
+                          name=probe.source)
     else:
         rec = rec.window(start_s, end_s) if (start_s is not None or end_s is not None) else rec
         outputs = list(outputs or [o for o in DEFAULT_OUTPUTS if o in rec.columns])

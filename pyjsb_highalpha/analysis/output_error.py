@@ -55,7 +55,7 @@ import numpy as np
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 
 __all__ = ["OutputErrorFit", "ModelFailure", "NotConvergedError", "COND_MAX", "NULL_COMPONENT", "estimate",
-           "fisher_covariance", "coloured_covariance", "sensitivities"]
+           "fisher_covariance", "coloured_covariance", "sensitivities", "check_fit_options"]
 
 #: largest condition number of the column-scaled sensitivity matrix of an identifiable set
 #: (the Fisher information's is its square, 1e12)
@@ -338,6 +338,41 @@ def _steps(theta, theta0, typical, fd_step, lo, hi):
     return np.minimum(h, np.where(np.isfinite(hi - lo), 0.25 * (hi - lo), np.inf))
 
 
+def check_fit_options(*, max_nfev=40, max_relax=8, fd_step=1e-3, names=None) -> None:
+    """Check the options of :func:`estimate` (one line naming the option).
+
+    Parameters
+    ----------
+    max_nfev : int
+        Cost evaluations per minimisation, a whole number >= 1.
+    max_relax : int
+        Relaxation cycles, a whole number >= 1.
+    fd_step : float
+        Relative finite-difference step, > 0 and finite.
+    names : mapping of str to str, optional
+        Name of each option in the message (default the Python names; the command line
+        passes its flags, e.g. ``{"max_nfev": "--max-nfev"}``).
+
+    Raises
+    ------
+    InputError
+        An option out of its range.
+    """
+    names = dict(names or {})
+
+    def what(key, v):
+        name = names.get(key, key)
+        return f"{name} {v}" if name.startswith("--") else f"{name} = {v!r}"
+
+    for key, v in (("max_nfev", max_nfev), ("max_relax", max_relax)):
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
+            raise InputError(f"{what(key, v)}: must be a whole number >= 1"
+                             + (" (cost evaluations per minimisation)" if key == "max_nfev" else ""))
+    if isinstance(fd_step, bool) or not (isinstance(fd_step, (int, float, np.floating)) and math.isfinite(fd_step)
+                                         and fd_step > 0):
+        raise InputError(f"{what('fd_step', fd_step)}: must be a positive number")
+
+
 def estimate(predict: Callable, theta0, names: Sequence[str], z, *, lo=None, hi=None, weights=None,
              typical=None, fd_step: float = 1e-3, max_nfev: int = 40, max_relax: int = 8, relax_tol: float = 0.05,
              ftol: float = 1e-8, xtol: float = 1e-8) -> OutputErrorFit:
@@ -383,10 +418,12 @@ def estimate(predict: Callable, theta0, names: Sequence[str], z, *, lo=None, hi=
     ModelFailure
         The model fails at the start values.
     InputError
-        Fewer observations than parameters.
+        Fewer observations than parameters; ``max_nfev`` or ``max_relax`` not a whole number >= 1,
+        ``fd_step`` not positive.
     """
     from scipy.optimize import least_squares
 
+    check_fit_options(max_nfev=max_nfev, max_relax=max_relax, fd_step=fd_step)
     names = tuple(names)
     theta0 = np.asarray(theta0, float)
     z = np.asarray(z, float)

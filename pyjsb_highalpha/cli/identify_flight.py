@@ -64,7 +64,7 @@ def add_arguments(p) -> None:
     p.add_argument("--fix-ic", action="store_true",
                    help="take the initial state from the first sample instead of estimating it")
     p.add_argument("--dt-s", type=float, default=None, metavar="S", help="model time step, s (default: the script's)")
-    p.add_argument("--max-nfev", type=int, default=40, metavar="N", help="cost evaluations per minimisation")
+    p.add_argument("--max-nfev", type=int, default=40, metavar="N", help="cost evaluations per minimisation, >= 1")
     common.add_set(p)
     p.add_argument("--out", type=Path, default=None, metavar="DIR",
                    help="folder for estimates.csv, correlation.csv, fit.csv, report.md, fit.png")
@@ -99,8 +99,12 @@ def command(args) -> int:
         0 (unidentifiable parameters are reported, not an error).
     """
     from pyjsb_highalpha.analysis.identify_flight import identify_flight, parse_bounds
+    from pyjsb_highalpha.analysis.output_error import check_fit_options
     from pyjsb_highalpha.core.errors import InputError
 
+    check_fit_options(max_nfev=args.max_nfev, names={"max_nfev": "--max-nfev"})
+    if args.dt_s is not None and not (args.dt_s > 0 and args.dt_s < float("inf")):
+        raise InputError(f"--dt-s {args.dt_s:g}: must be a positive time step, s")
     bounds = parse_bounds(args.bounds)
     weights = None
     if args.weights:
