@@ -336,3 +336,58 @@ def test_outputs_checked_before_reading_anything(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.startswith(f"pyjsb-highalpha identify: error: --plot {tmp_path / 'fit.bmpx'}: file type '.bmpx' "
                           "not supported") and err.count("\n") == 1
+
+
+# ------------------------------------------------------------------ the README's example (issue 20)
+def _readme_identification_commands():
+    """The README's rig runs (a shell loop over k) and its identify command, as argument lists."""
+    import re
+    import shlex
+
+    from pyjsb_highalpha import ROOT
+
+    text = (ROOT / "README.md").read_text()
+    loop = re.search(r"^for k in ([0-9. ]+); do pyjsb-highalpha (rig [^;\n]+); done$", text, re.M)
+    ident = re.search(r"^pyjsb-highalpha (identify rig_k\*\.csv[^#\n]*)", text, re.M)
+    assert loop and ident, "README lost its rig + identify example"
+    rigs = [[a.replace("$k", k) for a in shlex.split(loop.group(2))] for k in loop.group(1).split()]
+    return rigs, shlex.split(ident.group(1))
+
+
+@pytest.mark.slow
+def test_the_readme_identification_example_identifies(tmp_path, monkeypatch, capsys):
+    """The README's commands, run as written: the rig runs at small amplitude and k around 1/tau
+    determine p, b, tau and cadot (relative standard errors below 10 %, no warning), and tau is the
+    XML's time constant over the cycle's alpha range (issue 20: p = -215 +- 460, flagged)."""
+    import glob
+
+    from pyjsb_highalpha.core.csvio import read_table
+
+    rigs, ident = _readme_identification_commands()
+    monkeypatch.chdir(tmp_path)
+    for argv in rigs:
+        assert main(argv) == 0
+    files = sorted(glob.glob("rig_k*.csv"))
+    assert len(files) == len(rigs) >= 3
+    argv = [a for a in ident if a != "rig_k*.csv"]
+    argv[1:1] = files
+    capsys.readouterr()
+    assert main(argv + ["--out", "estimates.csv"]) == 0
+    cap = capsys.readouterr()
+    assert "warning" not in cap.err and "ill-conditioned" not in cap.err
+    t = read_table(tmp_path / "estimates.csv")
+    rows = {r[t.header.index("parameter")]: (float(r[t.header.index("estimate")]),
+                                               float(r[t.header.index("stderr")])) for r in t.rows}
+    assert set(rows) == {"p", "b", "tau", "cadot"}
+    for name, (est, se) in rows.items():
+        assert se < 0.1 * abs(est), (name, est, se)
+    # the XML's tau(alpha) of the Cm channel over the cycle (alpha0 +- amplitude), as the rig sees it
+    a0 = float(rigs[0][rigs[0].index("--alpha0-deg") + 1])
+    da = float(rigs[0][rigs[0].index("--amp-deg") + 1])
+    r = Rig("f16ha")
+    taus = []
+    for a in np.linspace(a0 - da, a0 + da, 9):
+        r.set_state(math.radians(a))
+        taus.append(r.fdm["aero/unsteady/cm/tau"])
+    assert min(taus) - 0.05 < rows["tau"][0] < max(taus) + 0.05
+    assert rows["b"][0] > 0.1                                   # a real lag: vortex breakdown at 45 deg
