@@ -535,3 +535,37 @@ def test_tables_carry_integer_columns_as_integers():
     d = out.as_dict()
     assert [d[c].dtype.kind for c in ("branch", "points", "n_fold", "f_calls")] == ["i"] * 4
     assert d["seconds"].dtype.kind == "f" and d["points"][0] == 43
+
+
+def test_cycles_run_writes_one_amplitude_column_per_state(tmp_path, monkeypatch):
+    """The cycles CSV of a `kind = "cycles"` run: typed columns, one amplitude per state (the 2-D amplitude
+    column of before could not be written).  The continuation and the cycle branch are stand-ins: this
+    checks the table, the numerics are tests/test_cycles.py's."""
+    from types import SimpleNamespace
+
+    from pyjsb_highalpha.analysis import cycles as cyc_mod
+    from pyjsb_highalpha.apps import bifurcation as bif
+    from pyjsb_highalpha.core.csvio import read_table
+
+    model = SimpleNamespace(state_names=("V", "alpha"), rhs=lambda x, p: x)
+    hopf = {"kind": "hopf", "param": 0.5, "x": np.array([300.0, 0.5]), "omega_hopf": 2.0}
+    monkeypatch.setattr(bif, "_run_continuation", lambda *a, **k: [{"special_points": [hopf]}])
+    seen = {}
+
+    def fake_cycles(f, hp, span, **kw):
+        seen.update(kw, p=hp.p)
+        return cyc_mod.CycleBranch(p=np.array([0.5, 0.6]), period=np.array([3.0, 3.1]),
+                                   amplitude=np.array([[1.0, 0.1], [2.0, 0.2]]), floquet=np.ones((2, 2)),
+                                   stable=np.array([False, True]))
+
+    monkeypatch.setattr(cyc_mod, "continue_cycles", fake_cycles)
+    run = bif.RunSpec(kind="cycles", name="c", parameters=("fcs/elevator-cmd-norm",), span=(0.0, 1.0), start=0.5)
+    res = bif.BifurcationOutput(spec=bif.parse_spec({"run": [{"kind": "cycles", "name": "c", "span": [0, 1],
+                                                               "parameter": "fcs/elevator-cmd-norm"}]}))
+    bif._run_cycles(model, run, tmp_path, "s-", None, res)
+    assert seen["state_names"] == ("V", "alpha") and seen["parameter_name"] == "fcs/elevator-cmd-norm"
+    t = read_table(tmp_path / "s-c-cycles.csv")
+    assert t.header == ["cycle", "hopf_fcs/elevator-cmd-norm", "fcs/elevator-cmd-norm", "period_s", "amplitude_V",
+                        "amplitude_alpha", "stable"]
+    np.testing.assert_allclose(t.floats()[:, 4], [1.0, 2.0])
+    assert [float(r[-1]) for r in t.rows] == [0.0, 1.0]                         # stable: False, True
