@@ -42,7 +42,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pyjsb_highalpha.analysis.equilibria import state_labels
+from pyjsb_highalpha.analysis.equilibria import parameter_label, state_labels
 from pyjsb_highalpha.analysis.jacobian import REL_CENTRAL, REL_FORWARD, EvaluationError, evaluate, \
     parameter_derivative
 from pyjsb_highalpha.core.errors import InputError
@@ -544,7 +544,8 @@ class CycleBranch(TableResult):
         -------
         dict of str to numpy.ndarray
         """
-        out = {self.parameter_name: np.asarray(self.p, float), "period": np.asarray(self.period, float)}
+        pname = parameter_label(None, self.parameter_name, _cycle_columns(self.state_names))
+        out = {pname: np.asarray(self.p, float), "period": np.asarray(self.period, float)}
         A = np.asarray(self.amplitude, float).reshape(len(self.p), -1)
         for i, name in enumerate(self.state_names):
             out[f"amplitude_{name}"] = A[:, i]
@@ -612,6 +613,11 @@ class CycleBranch(TableResult):
                      amplitude=np.asarray(self.amplitude[i]).copy(), floquet=np.asarray(self.floquet[i]).copy(),
                      stable=bool(self.stable[i]), x_min=np.asarray(self.x_min[i]).copy(),
                      x_max=np.asarray(self.x_max[i]).copy())
+
+
+def _cycle_columns(state_names):
+    """The columns of a cycle-branch table besides the parameter."""
+    return ["period", *(f"amplitude_{n}" for n in state_names), "stable", "max_floquet_modulus"]
 
 
 # ------------------------------------------------------------ continuation engine
@@ -769,7 +775,7 @@ def _hopf_start(fl, hopf, eps, w, jacobian):
 
 def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=200, min_step=None, max_step=None,
                     tol=1e-8, max_newton=10, direction=+1, detect=CYCLE_KINDS, locate=True, jacobian=None,
-                    state_names=None, parameter_name="p", scale=None, p_scale=None, max_period=None,
+                    state_names=None, parameter_name=None, scale=None, p_scale=None, max_period=None,
                     method="DOP853", rtol=1e-10, atol=1e-12, steps=2000, samples=200, progress=None,
                     scheme="central") -> CycleBranch:
     """Continue a branch of periodic orbits in ``p``, from a Hopf point or from a known cycle.
@@ -809,8 +815,11 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
         ``jacobian(x, p)``: ``df/dx`` or ``[df/dx | df/dp]``.
     state_names : sequence of str, optional
         Names of the states.
-    parameter_name : str
-        Name of the parameter.
+    parameter_name : str, optional
+        Name of the parameter column; default the model's parameter when ``f`` is
+        the method of a one-parameter model, else ``"p"``; a name that is another
+        column of the table is refused
+        (:func:`~pyjsb_highalpha.analysis.equilibria.parameter_label`).
     scale : array_like, optional
         Typical magnitude of each state (default ``max(|x|, 1)`` at the start).
     p_scale : float, optional
@@ -866,6 +875,7 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
         raise InputError(f"the start p = {p_start:g} is outside p_span = ({lo:g}, {hi:g})")
     n = x_start.size
     names = state_labels(n, state_names)
+    parameter_name = parameter_label(f, parameter_name, _cycle_columns(names))
     sx = np.maximum(np.abs(x_start), 1.0) if scale is None else np.broadcast_to(np.asarray(scale, float), (n,))
     w = np.concatenate([sx, [T_start, (hi - lo) if p_scale is None else float(p_scale)]])
     step = 0.05 if step is None else float(step)
@@ -917,25 +927,29 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
     why = ""
     if progress is not None:
         progress(1, eng.unpack(first.Y)[2])
+    zlo, zhi = lo / w[-1], hi / w[-1]           # the ends of p_span, scaled
+    e_p = np.zeros(n + 2)
+    e_p[-1] = 1.0
     try:
         while len(pts) < max_points:
             pk = pts[-1]
             _, Tk, pk_p = eng.unpack(pk.Y)
-            if (pk_p >= hi and pk.t[-1] > 0) or (pk_p <= lo and pk.t[-1] < 0):
-                status = "reached p_max" if pk_p >= hi else "reached p_min"
+            if (pk.Y[-1] >= zhi and pk.t[-1] > 0) or (pk.Y[-1] <= zlo and pk.t[-1] < 0):
+                status = "reached p_max" if pk.Y[-1] >= zhi else "reached p_min"
                 break
             if Tk > max_period:
                 status = f"period above max_period at p={pk_p:.10g} (T = {Tk:.6g})"
                 break
             try:
                 Y, D, M, its = eng.correct(pk.Y + h * pk.t, pk.t, pk.ref, pk.fref)
-                _, _, pn = eng.unpack(Y)
-                if pn > hi or pn < lo:           # land on the end of p_span: shorten the step by the secant
-                    end = hi if pn > hi else lo
-                    frac = (end / w[-1] - pk.Y[-1]) / (Y[-1] - pk.Y[-1])
-                    hs = h * frac
-                    Y, D, M, its = eng.correct(pk.Y + hs * pk.t, pk.t, pk.ref, pk.fref)
-                    Y[-1] = min(max(Y[-1], lo / w[-1]), hi / w[-1])
+                if Y[-1] > zhi or Y[-1] < zlo:
+                    # crossing the end of p_span: land exactly on it, Newton at fixed p from the secant
+                    # point (a shortened arclength step would only approach the end, ever more slowly)
+                    zend = zhi if Y[-1] > zhi else zlo
+                    Ye = pk.Y + (zend - pk.Y[-1]) / (Y[-1] - pk.Y[-1]) * (Y - pk.Y)
+                    Ye[-1] = zend
+                    Y, D, M, its = eng.correct(Ye, e_p, pk.ref, pk.fref, max_it=2 * eng.max_newton)
+                    Y[-1] = zend
                 new = eng.point(Y, D, pk.t)
                 if float(new.t @ pk.t) < 0.5:
                     raise FloatingPointError("tangent turned")
@@ -975,7 +989,7 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
     except EvaluationError as exc:
         status = exc.status(parameter_name)
     cyc = [pt.cyc for pt in pts]
-    return CycleBranch(p=np.array([c.p for c in cyc]), period=np.array([c.period for c in cyc]),
+    return CycleBranch(p=np.clip(np.array([c.p for c in cyc]), lo, hi), period=np.array([c.period for c in cyc]),
                        amplitude=np.array([c.amplitude for c in cyc]).reshape(len(cyc), n),
                        floquet=np.array([c.floquet for c in cyc], dtype=complex).reshape(len(cyc), n),
                        stable=np.array([c.stable for c in cyc], dtype=bool), special_points=sps, status=status,
