@@ -502,7 +502,7 @@ def test_a_run_that_finds_nothing_says_so_and_exits_non_zero(tmp_path, capsys):
     cap = capsys.readouterr()
     assert "eq: nothing found: no equilibrium found at fcs/elevator-cmd-norm = 1 from 1 start(s)" in cap.out
     assert cap.out.splitlines()[-1] == f"wrote 0 files to {out}"
-    assert cap.err.startswith("pyjsb-highalpha bifurcation: error: 1 of 1 run(s) found nothing: eq (no equilibrium")
+    assert cap.err.startswith("pyjsb-highalpha bifurcation: error: 1 of 1 run found nothing: eq (no equilibrium")
     assert cap.err.count("\n") == 1
     assert list(out.iterdir()) == []
     res = run_spec(p, tmp_path / "py")

@@ -78,7 +78,7 @@ def command(args) -> int:
     if empty:
         why = {r["run"]: r["status"] for r in res.rows if r["run"] in empty}
         raise EmptyAnalysisError(
-            f"{common.count(len(empty), 'run')} of {len(spec.runs)} found nothing: "
+            f"{len(empty)} of {common.count(len(spec.runs), 'run')} found nothing: "
             + "; ".join(f"{name} ({why.get(name, 'nothing found')})" for name in empty)
             + " -- check the settings and the start grid (alphas_deg, omegas, start)")
     return 0
