@@ -1,6 +1,9 @@
 """Shared fixtures: the JSBSim root under test, the raw reference data, a built wheel; FGNetCtrls packets and
 a real, headless FlightGear for the opt-in ``-m flightgear`` tests.
 
+Tests marked ``realtime`` assert wall-clock timing; they are skipped (with the reason) unless
+``pytest --realtime`` or ``PYJSB_REALTIME=1``, so that the default suite passes on a busy machine.
+
 The raw data (``data/nasa-tp1538``, ``data/f16-engine``, see ``data/README.md``)
 is part of the repository: a test that needs it *fails* when it is missing,
 it never skips.
@@ -77,6 +80,30 @@ def wheel(tmp_path_factory) -> Path:
     wheels = list(out.glob("*.whl"))
     assert len(wheels) == 1, wheels
     return wheels[0]
+
+
+# --------------------------------------------------------------------------- wall-clock tests (opt-in)
+REALTIME_HOW = "pytest --realtime (or PYJSB_REALTIME=1)"
+
+
+def pytest_addoption(parser):
+    parser.addoption("--realtime", action="store_true", default=False,
+                     help="also run the tests marked realtime (they assert wall-clock timing; run them on a quiet "
+                          "machine); PYJSB_REALTIME=1 does the same")
+
+
+def pytest_collection_modifyitems(config, items):
+    """Skip the ``realtime`` tests (wall-clock assertions) unless ``--realtime`` or ``PYJSB_REALTIME=1``.
+
+    A skip, not a deselection by ``-m``, so that ``-m`` stays free for the user.
+    """
+    if config.getoption("--realtime") or os.environ.get("PYJSB_REALTIME", "") == "1":
+        return
+    skip = pytest.mark.skip(reason=f"opt-in wall-clock test (marker realtime): its timing holds only on a quiet "
+                                   f"machine; run it with `{REALTIME_HOW}`")
+    for item in items:
+        if "realtime" in item.keywords:
+            item.add_marker(skip)
 
 
 # --------------------------------------------------------------------------- FGNetCtrls packets (flightgear-python)

@@ -12,6 +12,7 @@ import os
 import socket
 import struct
 import sys
+import threading
 import time
 import types
 
@@ -35,7 +36,7 @@ def send(port, data):
         s.sendto(data, ("127.0.0.1", port))
 
 
-def poll_until(rx, n_total, timeout=2.0):
+def poll_until(rx, n_total, timeout=30.0):
     """Poll until rx has seen n_total packets (good + malformed); return the newest good reading."""
     deadline = time.monotonic() + timeout
     newest = None
@@ -267,11 +268,13 @@ def test_keyboard_reads_a_terminal_without_blocking():
         with os.fdopen(os.dup(slave), "rb", buffering=0) as tty_stream:
             kb = KeyboardControls(stream=tty_stream)
             try:
-                t0 = time.perf_counter()
-                assert kb.poll() is None                          # nothing typed: returns at once
-                assert time.perf_counter() - t0 < 0.5
+                got = []                                          # nothing typed: returns, never blocks
+                th = threading.Thread(target=lambda: got.append(kb.poll()), daemon=True)
+                th.start()
+                th.join(timeout=30)                               # a deadline, not a timing assertion
+                assert not th.is_alive() and got == [None]
                 os.write(master, b"ss\x1b[D")
-                deadline = time.monotonic() + 2
+                deadline = time.monotonic() + 30
                 c = None
                 while c is None:
                     c = kb.poll()

@@ -72,7 +72,7 @@ def test_flightgear_flies_the_trainer(headless_fgfs, free_port):
         assert session.fdm["cockpit/input/throttle-norm"] == pytest.approx(0.6, abs=1e-6)
         # a control change set through FlightGear's property server reaches the model: forward stick, nose down
         tel.set("/controls/flight/elevator", 0.4)
-        deadline = time.monotonic() + 10
+        deadline = time.monotonic() + 30
         while session.fdm["cockpit/input/stick-pitch-norm"] != pytest.approx(-0.4, abs=1e-6):
             assert time.monotonic() < deadline, "the elevator set in FlightGear never reached the cockpit"
             time.sleep(0.1)

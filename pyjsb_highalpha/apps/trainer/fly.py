@@ -260,8 +260,8 @@ def fly(session, *, controls=None, duration_s: float | None = None, speed: float
                 st.overruns += 1
                 session.overruns = st.overruns
                 st.max_lag_s = max(st.max_lag_s, pacer.lag)
-            if seg is None:
-                seg = (now, t)
+            if seg is None:                # from the schedule's anchor (the pacer's own clock reading),
+                seg = (pacer.target(t), t)  # so that a stall before `now` cannot shorten the segment
             last = (now, t)
             snap_cue = session.cues.cues
             text = snap_cue.guidance or snap_cue.regime
