@@ -40,6 +40,7 @@ from pyjsb_highalpha.core.errors import HighAlphaError, InputError, UnknownAircr
 from pyjsb_highalpha.fdm.loading import logger, new_fdm
 from pyjsb_highalpha.io import flightgear as fg
 from pyjsb_highalpha.sim.pacing import RealtimePacer
+from pyjsb_highalpha.sim.result import Result
 
 STOCK_ROOT = Path(jsbsim.get_default_root_dir())
 DT = 1.0 / 120.0
@@ -108,6 +109,11 @@ def receiver():
     r = Receiver()
     yield r
     r.close()
+
+
+def replay(*args, aircraft="f16ha", **kw):
+    """:func:`fg.replay` of the stock-f16 test recordings, which name no aircraft: shown with f16ha's travel."""
+    return fg.replay(*args, aircraft=aircraft, **kw)
 
 
 def closed_port() -> int:
@@ -277,6 +283,29 @@ def test_live_output_survives_a_receiver_that_went_away():
     assert cols["simulation/sim-time-sec"][-1] == pytest.approx(240 * DT)
     # JSBSim reports ECONNREFUSED through its logger and carries on
     assert lg.socket_errors > 0   # JSBSim reported the failed sends, and the run went on
+
+
+def test_cli_run_says_once_that_flightgear_is_not_listening(tmp_path, capsys):
+    """Review defect: ``run --fg`` to a port nobody listens on said nothing.  Now one warning line at
+    the end; the run and its CSV are complete (exit 0)."""
+    port = closed_port()
+    out = tmp_path / "cobra.csv"
+    assert main(["run", "cobra", "--until", "0.5", "--fg", f"127.0.0.1:{port}", "--fg-rate-hz", "120",
+                 "--out", str(out), "--quiet"]) == 0
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith(f"pyjsb-highalpha run: warning: FlightGear target 127.0.0.1:{port} "
+                                               "refused ")
+    assert err[0].endswith(f"packet(s): nothing listened there (start FlightGear with --fdm=null "
+                           f"--native-fdm=socket,in,30,,{port},udp first); the run itself is complete")
+    assert len(Result.from_csv(out)) == 61
+    # a receiver that listens: no warning
+    rx = Receiver()
+    try:
+        assert main(["run", "cobra", "--until", "0.5", "--fg", f"127.0.0.1:{rx.port}", "--out", str(out),
+                     "--quiet"]) == 0
+    finally:
+        rx.close()
+    assert capsys.readouterr().err == ""
 
 
 def test_attach_live_output_rejects_bad_input():
@@ -460,7 +489,7 @@ def test_deprecated_surface_limits_keyword_still_works():
 
 
 def test_replay_sends_the_recorded_states(flight, receiver):
-    stats = fg.replay(flight["csv"], "127.0.0.1", receiver.port, speed=60.0)
+    stats = replay(flight["csv"], "127.0.0.1", receiver.port, speed=60.0)
     pkts = decode(receiver.drain(timeout=0.3))
     n = len(flight["cols"]["simulation/sim-time-sec"])
     assert stats.rows == stats.packets_sent == len(pkts) == n and stats.send_errors == 0
@@ -469,7 +498,7 @@ def test_replay_sends_the_recorded_states(flight, receiver):
 
 def test_replay_of_the_minimal_csv(flight, receiver):
     # at most 2000 packets per wall second at speed 100: a row every 0.05 s of recording
-    fg.replay(flight["csv_min"], "localhost", receiver.port, speed=100.0, rate_hz=2000.0)
+    replay(flight["csv_min"], "localhost", receiver.port, speed=100.0, rate_hz=2000.0)
     pkts = decode(receiver.drain(timeout=0.3))
     assert 6.0 / (7 * DT) <= len(pkts) <= 6.0 / (6 * DT) + 2
     check_against_record(pkts, flight["cols"])
@@ -484,7 +513,7 @@ def test_replay_normalises_surfaces_by_the_aircrafts_travel(flight, receiver, tm
     for role in ("elevator", "aileron", "rudder"):
         cols[spec.surfaces[role].position] = frac * spec.surfaces[role].travel_deg
     path = write_csv(tmp_path / "surf.csv", cols)
-    fg.replay(path, "127.0.0.1", receiver.port, speed=100.0, aircraft="f16ha")
+    replay(path, "127.0.0.1", receiver.port, speed=100.0, aircraft="f16ha")
     pkts = decode(receiver.drain(timeout=0.3))
     assert len(pkts) == 5
     for field in ("elevator", "left_aileron", "rudder"):
@@ -492,14 +521,81 @@ def test_replay_normalises_surfaces_by_the_aircrafts_travel(flight, receiver, tm
     np.testing.assert_allclose([p.right_aileron for p in pkts], -frac, rtol=0, atol=1e-7)
     # the same file with explicit travels twice the aircraft's: half the deflection
     twice = {r: 2 * spec.surfaces[r].travel_deg for r in ("elevator", "aileron", "rudder")}
-    fg.replay(path, "127.0.0.1", receiver.port, speed=100.0, aircraft=None, surface_travel_deg=twice)
+    replay(path, "127.0.0.1", receiver.port, speed=100.0, aircraft=None, surface_travel_deg=twice)
     pkts = decode(receiver.drain(timeout=0.3))[5:]     # the receiver keeps every packet: the new ones
     np.testing.assert_allclose([p.elevator for p in pkts], frac / 2, rtol=0, atol=1e-7)
     with pytest.raises(UnknownAircraftError):
-        fg.replay(path, "127.0.0.1", receiver.port, aircraft="no_such_aircraft")
+        replay(path, "127.0.0.1", receiver.port, aircraft="no_such_aircraft")
     with pytest.raises(InputError, match="no elevator travel"):
-        fg.replay(path, "127.0.0.1", receiver.port, aircraft=None)
+        replay(path, "127.0.0.1", receiver.port, aircraft=None, surface_travel_deg={"rudder": 12.0})
+    with pytest.raises(InputError, match=r"names no aircraft \(no '# aircraft: NAME' line"):
+        replay(path, "127.0.0.1", receiver.port, aircraft=None)
     assert len(receiver.drain(timeout=0.1)) == 10         # nothing more sent
+
+
+# --------------------------------------------------------------------------- a recording names its aircraft
+@pytest.fixture(scope="module")
+def molniya_run(tmp_path_factory):
+    """0.5 s of the Molniya-1 script, written by the runner (Result.to_csv)."""
+    from pyjsb_highalpha import Simulation
+
+    res = Simulation.from_script("molniya_pitch_oscillation").run(until=0.5)
+    return res, res.to_csv(tmp_path_factory.mktemp("m1") / "m1.csv")
+
+
+def test_a_run_csv_names_its_aircraft(molniya_run):
+    from pyjsb_highalpha.sim.result import Result
+
+    res, path = molniya_run
+    assert res.aircraft == "molniya1"
+    assert path.read_text().splitlines()[0] == "# aircraft: molniya1"
+    assert fg.recorded_aircraft(path) == "molniya1" and fg.read_recording(path).aircraft == "molniya1"
+    back = Result.from_csv(path)
+    assert back.aircraft == "molniya1" and back.columns == res.columns and np.array_equal(back.data, res.data)
+
+
+def test_replay_uses_the_recorded_aircrafts_travel(flight, molniya_run, receiver, tmp_path):
+    """Review defect: a Molniya-1 recording replayed without --aircraft was normalised by f16ha's travel."""
+    from pyjsb_highalpha.core.csvio import write_csv
+
+    m1, f16 = AircraftSpec.load("molniya1"), AircraftSpec.load("f16ha")
+    cols = {k: flight["cols"][k][:5].copy() for k in fg.REPLAY_REQUIRED_COLUMNS}
+    frac = np.array([-1.0, -0.5, 0.0, 0.5, 1.0])
+    for role in ("elevator", "aileron", "rudder"):
+        cols[m1.surfaces[role].position] = frac * m1.surfaces[role].travel_deg
+    assert m1.surfaces["aileron"].travel_deg != f16.surfaces["aileron"].travel_deg
+    assert m1.surfaces["rudder"].travel_deg != f16.surfaces["rudder"].travel_deg
+    path = write_csv(tmp_path / "m1.csv", cols, metadata={"aircraft": "molniya1"})
+    stats = fg.replay(path, "127.0.0.1", receiver.port, speed=100.0)
+    pkts = decode(receiver.drain(timeout=0.3))
+    assert stats.packets_sent == len(pkts) == 5
+    for field in ("elevator", "left_aileron", "rudder"):
+        np.testing.assert_allclose([p[field] for p in pkts], frac, rtol=0, atol=1e-7, err_msg=field)
+    # the command line, on the runner's own recording of a Molniya-1 flight, without --aircraft
+    res, run_csv = molniya_run
+    assert main(["replay", str(run_csv), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "100", "--quiet"]) == 0
+    pkts = decode(receiver.drain(timeout=0.3))[5:]
+    assert len(pkts) == len(res)
+    np.testing.assert_allclose([p.rudder for p in pkts], res["fcs/rudder-pos-deg"] / m1.surfaces["rudder"].travel_deg,
+                               rtol=1e-6, atol=1e-7)
+
+
+def test_replay_refuses_another_aircraft_than_the_recorded_one(molniya_run, receiver, capsys):
+    _, path = molniya_run
+    with pytest.raises(InputError, match=r"recorded by aircraft molniya1 \(its '# aircraft:' line\), not f16ha"):
+        fg.replay(path, "127.0.0.1", receiver.port, aircraft="f16ha")
+    assert main(["replay", str(path), "--fg", f"127.0.0.1:{receiver.port}", "--aircraft", "f16ha"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("pyjsb-highalpha replay: error: ") and "not f16ha" in err and err.count("\n") == 1
+    assert receiver.drain(timeout=0.1) == []                       # nothing sent
+
+
+def test_cli_replay_of_a_csv_naming_no_aircraft_is_one_line(flight, receiver, capsys):
+    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}"]) == 2
+    err = capsys.readouterr().err
+    assert err == (f"pyjsb-highalpha replay: error: {flight['csv_min']}: names no aircraft (no '# aircraft: NAME' "
+                   "line before the header, as every run writes): give the aircraft that flew it (--aircraft NAME)\n")
+    assert receiver.drain(timeout=0.1) == []
 
 
 class FakeClock:
@@ -525,8 +621,8 @@ def test_replay_schedule_is_exact_and_does_not_drift(flight):
     c = FakeClock(overshoot=0.003)
     sent = []
     speed = 0.6
-    stats = fg.replay(flight["csv"], "127.0.0.1", closed_port(), speed=speed, clock=c.clock, sleep=c.sleep,
-                      on_packet=lambda i, t: sent.append((c.now, t)))
+    stats = replay(flight["csv"], "127.0.0.1", closed_port(), speed=speed, clock=c.clock, sleep=c.sleep,
+                   on_packet=lambda i, t: sent.append((c.now, t)), give_up_s=None)
     wall, t = np.array(sent).T
     assert len(sent) == stats.rows == N_FRAMES + 1
     sched = wall[0] + (t - t[0]) / speed
@@ -546,8 +642,8 @@ def test_replay_resyncs_after_a_stall_instead_of_racing(flight):
         if i == 100:
             c.now += 3.0                # the machine stalls for 3 s
 
-    stats = fg.replay(flight["csv"], "127.0.0.1", closed_port(), speed=1.0, max_lag=1.0, clock=c.clock,
-                      sleep=c.sleep, on_packet=on_packet)
+    stats = replay(flight["csv"], "127.0.0.1", closed_port(), speed=1.0, max_lag=1.0, clock=c.clock,
+                   sleep=c.sleep, on_packet=on_packet, give_up_s=None)
     wall, t = np.array(sent).T
     assert stats.resyncs == 1
     # after the stall the schedule restarts at row 101: later rows keep their recorded spacing
@@ -555,6 +651,36 @@ def test_replay_resyncs_after_a_stall_instead_of_racing(flight):
     assert wall[-1] - wall[0] == pytest.approx(6.0 + 3.0 - DT, abs=1e-9)
 
 
+def test_replay_wall_time_is_counted_from_the_schedules_anchor(flight, monkeypatch):
+    """Review defect (the README's test command failed under load): the replay's wall time was taken
+    after the first packet's encoding and send but the schedule is anchored before them, so a slow
+    first packet (a busy machine) made a correctly paced replay look early: 0.187 s for 6 s at
+    speed 30.  Now both ends are the schedule's own readings: never less than the recorded span / speed."""
+    from pyjsb_highalpha.io.flightgear import player
+
+    c = FakeClock()
+    encode = player.encode_fdm
+    calls = [0]
+
+    def slow_first(**fields):
+        calls[0] += 1
+        if calls[0] == 1:
+            c.now += 0.013                  # the first packet takes 13 ms to build and send
+        return encode(**fields)
+
+    monkeypatch.setattr(player, "encode_fdm", slow_first)
+    sent = []
+    stats = replay(flight["csv"], "127.0.0.1", closed_port(), speed=30.0, clock=c.clock, sleep=c.sleep,
+                   on_packet=lambda i, t: sent.append((c.now, t)), give_up_s=None)
+    assert stats.packets_sent == stats.rows == N_FRAMES + 1
+    assert stats.wall_time_s == pytest.approx(6.0 / 30.0, abs=1e-9)      # 0.187 s before the fix
+    assert stats.achieved_speed == pytest.approx(30.0, rel=1e-9)
+    wall, t = np.array(sent).T
+    assert np.all(wall - 100.0 >= (t - t[0]) / 30.0 - 1e-12)            # no packet early
+    assert stats.resyncs == 0
+
+
+@pytest.mark.realtime
 def test_replay_pacing_against_the_real_clock(flight, receiver, tmp_path):
     """Against the wall clock only what a loaded machine guarantees: no packet before its time
     (counted from the schedule's anchor, the replay's first clock reading), order kept, the whole
@@ -569,7 +695,7 @@ def test_replay_pacing_against_the_real_clock(flight, receiver, tmp_path):
         return readings[-1]
 
     receiver.start()
-    stats = fg.replay(path, "127.0.0.1", receiver.port, speed=speed, clock=clock,
+    stats = replay(path, "127.0.0.1", receiver.port, speed=speed, clock=clock,
                       on_packet=lambda i, t: sent.append((time.perf_counter(), t)))
     packets = receiver.stop()
     assert len(packets) == stats.rows == len(sent) == 121
@@ -587,7 +713,7 @@ def test_replay_loops_on_one_schedule(flight, receiver, tmp_path):
     cols = flight["full"]
     short = {k: v[:121] for k, v in cols.items()}  # 1 s
     path = write_csv(tmp_path / "short.csv", short)
-    stats = fg.replay(path, "127.0.0.1", receiver.port, speed=20.0, loop=True, max_loops=3)
+    stats = replay(path, "127.0.0.1", receiver.port, speed=20.0, loop=True, max_loops=3)
     pkts = decode(receiver.drain(timeout=0.3))
     assert stats.loops == 3 and len(pkts) == stats.packets_sent == 3 * 121
     ms = np.array([p.cur_time_s for p in pkts]).reshape(3, 121)
@@ -601,8 +727,8 @@ def test_replay_loop_passes_are_chained_without_drift(flight, tmp_path):
     short = {k: v[:121] for k, v in flight["full"].items()}
     path = write_csv(tmp_path / "short.csv", short)
     sent = []
-    fg.replay(path, "127.0.0.1", closed_port(), speed=4.0, loop=True, max_loops=3, clock=c.clock, sleep=c.sleep,
-              on_packet=lambda i, t: sent.append(c.now))
+    replay(path, "127.0.0.1", closed_port(), speed=4.0, loop=True, max_loops=3, clock=c.clock, sleep=c.sleep,
+           on_packet=lambda i, t: sent.append(c.now), give_up_s=None)
     wall = np.array(sent).reshape(3, 121)
     period = (1.0 + DT) / 4.0                      # one pass plus one row interval, at speed 4
     np.testing.assert_allclose(wall[1:, 0] - wall[0, 0], [period + 0.001, 2 * period + 0.001], atol=1e-9)
@@ -610,7 +736,7 @@ def test_replay_loop_passes_are_chained_without_drift(flight, tmp_path):
 
 def test_replay_rate_cap(flight, receiver):
     speed, rate = 10.0, 50.0
-    stats = fg.replay(flight["csv"], "127.0.0.1", receiver.port, speed=speed, rate_hz=rate)
+    stats = replay(flight["csv"], "127.0.0.1", receiver.port, speed=speed, rate_hz=rate)
     pkts = decode(receiver.drain(timeout=0.3))
     t = np.array([p.cur_time_s for p in pkts]) / 1000.0
     gaps = np.diff(t)[:-1]  # the last row is always sent
@@ -618,16 +744,97 @@ def test_replay_rate_cap(flight, receiver):
     assert len(pkts) == stats.packets_sent and 28 <= len(pkts) <= 33
 
 
-def test_replay_to_a_receiver_that_went_away(flight):
+def test_replay_to_a_closed_port_counts_the_refusals(flight):
+    """A short replay (0.2 s at speed 30, on a fake clock) to a port nobody listens on: every row is
+    sent, on schedule, and the refusals are counted (the kernel's ECONNREFUSED, real)."""
+    c = FakeClock()
+    stats = replay(flight["csv"], "127.0.0.1", closed_port(), speed=30.0, clock=c.clock, sleep=c.sleep)
+    assert stats.packets_sent == stats.rows and not stats.gave_up
+    assert 0 < stats.refused <= stats.send_errors and "refused" in stats.last_error.lower()
+    assert stats.wall_time_s == pytest.approx(6.0 / 30.0, abs=1e-9)      # paced, not stopped by the errors
+
+
+def test_replay_gives_up_on_a_receiver_that_keeps_refusing(flight):
+    """Review defect: a replay to a closed port sent every row (900 send errors) and exited 0.  Now it
+    stops once the receiver has refused the packets for give_up_s of (fake) wall time."""
+    c = FakeClock()
+    stats = replay(flight["csv"], "127.0.0.1", closed_port(), speed=1.0, clock=c.clock, sleep=c.sleep,
+                   give_up_s=2.0)
+    assert stats.gave_up and stats.refused > 0 and "refused" in stats.last_error.lower()
+    # the first refusal comes back on the second send: 2 s of refusals later the replay stops
+    assert 2.0 <= stats.wall_time_s <= 2.1
+    assert 2.0 / DT <= stats.packets_sent <= 2.1 / DT + 1 < stats.rows
+
+
+def test_replay_gives_up_on_a_receiver_that_went_away(flight):
+    """FlightGear closed during the replay: the refusals start, and 2 s later the replay stops."""
+    c = FakeClock()
+    rx = Receiver()
+    got = []
+
+    def on_packet(i, t):
+        if i == 120:                        # 1 s into the recording the receiver goes away
+            got.extend(rx.drain())
+            rx.close()
+
+    try:
+        stats = replay(flight["csv"], "127.0.0.1", rx.port, speed=1.0, clock=c.clock, sleep=c.sleep,
+                       on_packet=on_packet)
+    finally:
+        rx.close()
+    assert len(got) == 121 and stats.gave_up
+    assert 121 + 2.0 / DT <= stats.packets_sent <= 121 + 2.1 / DT
+    assert 3.0 <= stats.sim_time_s <= 3.1
+
+
+def test_refusal_watch_starts_again_after_a_pause():
+    """A receiver that comes back (no refusal for longer than give_up_s) starts a new count; one that
+    refuses about once a second (ICMP rate limit of another host) is given up after give_up_s."""
+    w = fg.RefusalWatch(2.0)
+    assert [w.refused(t) for t in (0.0, 1.0, 3.5, 4.5, 5.4, 5.5)] == [False, False, False, False, False, True]
+    assert w.count == 6 and w.first_s == 0.0
+    never = fg.RefusalWatch(None)
+    assert not any(never.refused(t) for t in range(100))
+    with pytest.raises(InputError, match=r"^give-up time 0 s: must be a finite number > 0"):
+        fg.RefusalWatch(0.0)
+
+
+def test_cli_replay_to_a_closed_port_fails_in_one_line(flight, capsys):
+    """Review defect: ``replay`` to a closed port printed "900 send errors" and exited 0."""
     port = closed_port()
-    stats = fg.replay(flight["csv"], "127.0.0.1", port, speed=30.0)
-    assert stats.packets_sent == stats.rows
-    assert stats.send_errors > 0 and "refused" in stats.last_error.lower()
-    assert 6.0 / 30.0 - 2e-3 <= stats.wall_time_s < 6.0 / 30.0 + 20.0   # paced, not stopped by the errors
+    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", f"127.0.0.1:{port}",
+                 "--speed", "60"]) == 2
+    cap = capsys.readouterr()
+    assert cap.out == ""
+    err = cap.err
+    assert err.count("\n") == 1 and err.startswith(f"pyjsb-highalpha replay: error: 127.0.0.1:{port} refused ")
+    assert (f"of the {N_FRAMES + 1} packets (Connection refused): nothing listened there for all or part of the "
+            f"replay -- start FlightGear with --fdm=null --native-fdm=socket,in,30,,{port},udp first") in err
+
+
+def test_cli_replay_gives_up_on_a_dead_receiver(flight, capsys, monkeypatch, tmp_path):
+    """A long replay to a closed port stops after 2 s of refusals (fake clock), one line, exit 2,
+    the --out statistics written."""
+    import functools
+
+    from pyjsb_highalpha.io.flightgear import player
+
+    c = FakeClock()
+    monkeypatch.setattr(player, "replay", functools.partial(player.replay, clock=c.clock, sleep=c.sleep))
+    port = closed_port()
+    out = tmp_path / "stats.csv"
+    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", f"127.0.0.1:{port}",
+                 "--loop", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1
+    assert err.startswith(f"pyjsb-highalpha replay: error: 127.0.0.1:{port} refused the packets for 2 s "
+                          "(Connection refused): nothing listens there; stopped after ")
+    row = dict(zip(*[r.split(",") for r in out.read_text().splitlines()[:2]]))
+    assert float(row["gave_up"]) == 1 and 0 < int(float(row["refused"])) < int(float(row["packets_sent"])) < N_FRAMES
 
 
 def test_replay_stats_follow_the_result_protocol(flight, receiver, tmp_path):
-    stats = fg.replay(flight["csv_min"], "127.0.0.1", receiver.port, speed=100.0)
+    stats = replay(flight["csv_min"], "127.0.0.1", receiver.port, speed=100.0)
     d = stats.as_dict()
     assert stats.columns == list(d) and {len(v) for v in d.values()} == {1}
     assert d["packets_sent"][0] == N_FRAMES + 1 and d["path"][0] == str(flight["csv_min"])
@@ -675,7 +882,7 @@ def _cell(c, name, row, value):
 def test_replay_rejects_bad_csv_before_sending(flight, receiver, tmp_path, edit, message):
     path = _bad_csv(tmp_path, flight, edit)
     with pytest.raises(InputError, match=message) as exc:
-        fg.replay(path, "127.0.0.1", receiver.port)
+        replay(path, "127.0.0.1", receiver.port)
     assert "\n" not in str(exc.value) and str(exc.value).startswith(str(path))
     assert receiver.drain(timeout=0.1) == []
 
@@ -709,21 +916,21 @@ def test_replay_rejects_non_numeric_cells_and_bad_arguments(flight, receiver, tm
     bad[j] = "abc"
     (tmp_path / "x.csv").write_text("\n".join([lines[0], lines[1], lines[2], ",".join(bad)]) + "\n")
     with pytest.raises(InputError, match=r"x.csv: row 4, column attitude/theta-deg: 'abc' is not a number"):
-        fg.replay(tmp_path / "x.csv", "127.0.0.1", receiver.port)
+        replay(tmp_path / "x.csv", "127.0.0.1", receiver.port)
     (tmp_path / "y.csv").write_text("\n".join([lines[0], lines[1] + ",7"]) + "\n")
     with pytest.raises(InputError, match=rf"y.csv: row 2 has {len(header) + 1} fields, the header has {len(header)}"):
-        fg.replay(tmp_path / "y.csv", "127.0.0.1", receiver.port)
+        replay(tmp_path / "y.csv", "127.0.0.1", receiver.port)
     with pytest.raises(InputError, match=r"nope.csv: no such file"):
-        fg.replay(tmp_path / "nope.csv", "127.0.0.1", receiver.port)
+        replay(tmp_path / "nope.csv", "127.0.0.1", receiver.port)
     for speed, shown in ((0.0, "0"), (-1.0, "-1"), (float("nan"), "nan"), (float("inf"), "inf")):
         with pytest.raises(InputError, match=rf"^replay speed {shown}: must be a finite number > 0 \("):
-            fg.replay(flight["csv"], "127.0.0.1", receiver.port, speed=speed)
+            replay(flight["csv"], "127.0.0.1", receiver.port, speed=speed)
     with pytest.raises(InputError, match=r"^replay packet rate 0 Hz: must be a finite number > 0"):
-        fg.replay(flight["csv"], "127.0.0.1", receiver.port, rate_hz=0.0)
+        replay(flight["csv"], "127.0.0.1", receiver.port, rate_hz=0.0)
     with pytest.raises(InputError, match="does not resolve"):
-        fg.replay(flight["csv"], "no-such-host.invalid", 5550)
+        replay(flight["csv"], "no-such-host.invalid", 5550)
     with pytest.raises(InputError, match="out of range"):
-        fg.replay(flight["csv"], "127.0.0.1", 0)
+        replay(flight["csv"], "127.0.0.1", 0)
     assert receiver.drain(timeout=0.1) == []
 
 
@@ -732,7 +939,7 @@ def test_binary_file_is_a_one_line_error(receiver, tmp_path):
     path = tmp_path / "flight.png"
     path.write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(range(256)) * 8)
     with pytest.raises(InputError, match=r"flight.png: not a CSV text file") as exc:
-        fg.replay(path, "127.0.0.1", receiver.port)
+        replay(path, "127.0.0.1", receiver.port)
     assert "\n" not in str(exc.value)
     assert receiver.drain(timeout=0.1) == []
 
@@ -782,18 +989,18 @@ def test_pacer_is_not_in_the_flightgear_package():
 
 
 def test_cli_replay(flight, receiver, capsys):
-    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "60"]) == 0
+    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "60"]) == 0
     assert len(receiver.drain(timeout=0.3)) == N_FRAMES + 1
     out = capsys.readouterr().out
     assert out.startswith(f"replayed {N_FRAMES + 1} packets") and out.count("\n") == 1
 
 
 def test_cli_replay_fg_rate_hz_and_its_deprecated_alias(flight, receiver, capsys):
-    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "10",
+    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "10",
                  "--fg-rate-hz", "50"]) == 0
     n_new = len(receiver.drain(timeout=0.3))
     assert capsys.readouterr().err == ""
-    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "10",
+    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "10",
                  "--rate", "50"]) == 0
     n_old = len(receiver.drain(timeout=0.3)) - n_new   # the receiver keeps every packet
     assert 28 <= n_new == n_old <= 33          # 6 s at speed 10 = 0.6 s of wall time at 50 Hz
@@ -807,7 +1014,7 @@ def test_cli_replay_fg_rate_hz_and_its_deprecated_alias(flight, receiver, capsys
     (["--aircraft", "no_such_aircraft"], "unknown aircraft 'no_such_aircraft'"),
 ])
 def test_cli_replay_errors(flight, capsys, args, message):
-    assert main(["replay", str(flight["csv_min"]), *args]) == 2
+    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), *args]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"pyjsb-highalpha replay: error: {message}") and err.count("\n") == 1
 
@@ -815,7 +1022,7 @@ def test_cli_replay_errors(flight, capsys, args, message):
 @pytest.mark.parametrize("speed", ["0", "-1", "nan", "inf"])
 def test_cli_replay_speed_error_names_the_option_and_its_range(flight, receiver, capsys, speed):
     """Review defect: ``--speed 0`` said "replay speed 0.0 Hz"."""
-    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", speed]) == 2
+    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", speed]) == 2
     err = capsys.readouterr().err
     assert err == (f"pyjsb-highalpha replay: error: --speed {speed}: must be a finite number > 0 "
                    "(recorded seconds per wall second, 1 = real time)\n")
@@ -826,7 +1033,7 @@ def test_cli_replay_binary_file(receiver, tmp_path, capsys):
     """Review defect: a binary file gave a UnicodeDecodeError traceback; now one line, exit 2."""
     path = tmp_path / "data.bin"
     path.write_bytes(bytes(range(128, 256)) * 64)
-    assert main(["replay", str(path), "--fg", f"127.0.0.1:{receiver.port}"]) == 2
+    assert main(["replay", "--aircraft", "f16ha", str(path), "--fg", f"127.0.0.1:{receiver.port}"]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"pyjsb-highalpha replay: error: {path}: not a CSV text file") and err.count("\n") == 1
     assert receiver.drain(timeout=0.1) == []
@@ -840,7 +1047,7 @@ def test_cli_replay_non_finite_cell(flight, receiver, tmp_path, capsys, cell):
     row[header.index("velocities/vt-fps")] = cell
     path = tmp_path / "nonfinite.csv"
     path.write_text("\n".join(lines[:5] + [",".join(row)] + lines[6:10]) + "\n")
-    assert main(["replay", str(path), "--fg", f"127.0.0.1:{receiver.port}"]) == 2
+    assert main(["replay", "--aircraft", "f16ha", str(path), "--fg", f"127.0.0.1:{receiver.port}"]) == 2
     assert capsys.readouterr().err == (f"pyjsb-highalpha replay: error: {path}: row 6, column velocities/vt-fps: "
                                        f"value {cell} is not finite\n")
     assert receiver.drain(timeout=0.1) == []
@@ -855,7 +1062,7 @@ def test_cli_replay_non_finite_cell(flight, receiver, tmp_path, capsys, cell):
 def test_cli_replay_checks_out_before_sending(flight, receiver, tmp_path, capsys, out, message):
     """Review defect: an unwritable output is found before the first packet, not after the replay."""
     out = str(tmp_path) if out == "DIR" else (str(tmp_path / out) if not out.startswith("/") else out)
-    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--out", out]) == 2
+    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--out", out]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"pyjsb-highalpha replay: error: --out {out}: {message.format(tmp=tmp_path)}")
     assert err.count("\n") == 1
@@ -864,7 +1071,7 @@ def test_cli_replay_checks_out_before_sending(flight, receiver, tmp_path, capsys
 
 def test_cli_replay_bad_target_is_checked_before_reading_or_writing(flight, tmp_path, capsys):
     out = tmp_path / "stats.csv"
-    assert main(["replay", str(flight["csv_min"]), "--fg", "255.255.255.255:5550", "--out", str(out)]) == 2
+    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", "255.255.255.255:5550", "--out", str(out)]) == 2
     assert capsys.readouterr().err.startswith(
         "pyjsb-highalpha replay: error: FlightGear target '255.255.255.255:5550': cannot send UDP")
     assert not out.exists()
@@ -872,7 +1079,7 @@ def test_cli_replay_bad_target_is_checked_before_reading_or_writing(flight, tmp_
 
 def test_cli_replay_writes_its_statistics(flight, receiver, tmp_path, capsys):
     out = tmp_path / "stats.csv"
-    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "100",
+    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "100",
                  "--out", str(out)]) == 0
     n = len(receiver.drain(timeout=0.3))
     assert n == N_FRAMES + 1
@@ -885,7 +1092,7 @@ def test_cli_replay_writes_its_statistics(flight, receiver, tmp_path, capsys):
 def test_cli_replay_missing_columns(flight, tmp_path, capsys):
     cols = {k: v for k, v in flight["full"].items() if k != "velocities/vt-fps"}
     path = write_csv(tmp_path / "novt.csv", cols)
-    assert main(["replay", str(path), "--fg", "127.0.0.1:5550"]) == 2
+    assert main(["replay", "--aircraft", "f16ha", str(path), "--fg", "127.0.0.1:5550"]) == 2
     err = capsys.readouterr().err
     assert "missing column(s) velocities/vt-fps" in err and err.count("\n") == 1
 
@@ -927,7 +1134,7 @@ def test_real_flightgear_shows_replayed_and_live_positions(flight, tmp_path, hea
 
         def send():
             while not stop.is_set():
-                fg.replay(path, "127.0.0.1", udp, speed=1.0, loop=True, max_loops=5)
+                replay(path, "127.0.0.1", udp, speed=1.0, loop=True, max_loops=5)
 
         th = threading.Thread(target=send, daemon=True)
         th.start()

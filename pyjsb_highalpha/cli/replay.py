@@ -8,7 +8,11 @@
 Every input -- the ``--out`` file, ``--speed``, ``--fg-rate-hz``, the
 ``--fg`` target, the aircraft and the whole CSV -- is checked before the first
 packet is sent; each problem is one line naming the option, file, row or
-column.  ``--rate`` is the deprecated spelling of ``--fg-rate-hz``.
+column.  ``--rate`` is the deprecated spelling of ``--fg-rate-hz``.  The
+aircraft is the one the recording names (its ``# aircraft: NAME`` line);
+``--aircraft`` is for a CSV without it.  A receiver that refuses the packets
+(nothing listening there) is one line and exit status 2; the replay stops
+once it has refused them for 2 s.
 
 :func:`add_live_arguments` adds the FlightGear options of ``run``
 (``--fg``, ``--fg-rate-hz`` with ``--fg-rate`` as deprecated alias, ``--realtime``).
@@ -16,11 +20,13 @@ column.  ``--rate`` is the deprecated spelling of ``--fg-rate-hz``.
 from __future__ import annotations
 
 from pyjsb_highalpha.cli import common
-from pyjsb_highalpha.io.flightgear.target import DEFAULT_RATE_HZ, DEFAULT_TARGET
+from pyjsb_highalpha.io.flightgear.target import DEFAULT_RATE_HZ, DEFAULT_TARGET, receiver_hint
 
 __all__ = ["add_arguments", "command", "add_live_arguments"]
 
-_RECEIVER_HINT = "start FlightGear with --fdm=null --native-fdm=socket,in,30,,PORT,udp"
+_RECEIVER_HINT = receiver_hint("PORT")
+#: ``replay`` stops when the receiver has refused the packets this long, wall s
+_GIVE_UP_S = 2.0
 
 
 def add_live_arguments(p) -> None:
@@ -60,8 +66,9 @@ def add_arguments(p) -> None:
     p.add_argument("--fg-rate-hz", metavar="HZ", type=float, default=None, dest="fg_rate_hz",
                    help="at most HZ packets per wall second, Hz (rows are skipped); without it every row is sent")
     common.add_deprecated_alias(p, "--rate", "--fg-rate-hz", "fg_rate_hz", type=float)
-    p.add_argument("--aircraft", metavar="NAME", default="f16ha",
-                   help="aircraft that flew the recording: its surface travel normalises the surfaces")
+    p.add_argument("--aircraft", metavar="NAME", default=None,
+                   help="aircraft that flew the recording: its surface travel normalises the surfaces "
+                        "(default: the one the recording names in its '# aircraft: NAME' line)")
     common.add_root(p)
     p.add_argument("--lef-as-flaps", action="store_true",
                    help="show the leading-edge flap in FlightGear's flap channel (FGNetFDM has no LEF field)")
@@ -80,9 +87,14 @@ def command(args) -> int:
     Returns
     -------
     int
-        0 (errors are raised as :class:`~pyjsb_highalpha.core.errors.HighAlphaError`).
+        0 (errors are raised as :class:`~pyjsb_highalpha.core.errors.HighAlphaError`,
+        exit status 2).  A receiver that refused packets (nothing listening
+        on the port) is an error too: one line saying how many, after
+        ``--out`` is written; the replay stops once it has refused them for
+        2 s.
     """
     from pyjsb_highalpha.aircraft import AircraftSpec
+    from pyjsb_highalpha.core.errors import HighAlphaError
     from pyjsb_highalpha.io.flightgear.player import replay
     from pyjsb_highalpha.io.flightgear.target import check_rate, check_speed, parse_target
 
@@ -90,11 +102,21 @@ def command(args) -> int:
     speed = check_speed(args.speed, "--speed")
     rate = None if args.fg_rate_hz is None else check_rate(args.fg_rate_hz, "--fg-rate-hz")
     host, port = parse_target(args.fg)
-    spec = AircraftSpec.load(args.aircraft, common.root(args))
-    stats = replay(args.csv, host, port, speed=speed, loop=args.loop, rate_hz=rate, aircraft=spec,
-                   lef_as_flaps=args.lef_as_flaps)
+    root = common.root(args)
+    spec = AircraftSpec.load(args.aircraft, root) if args.aircraft is not None else None
+    stats = replay(args.csv, host, port, speed=speed, loop=args.loop, rate_hz=rate, aircraft=spec, root=root,
+                   lef_as_flaps=args.lef_as_flaps, give_up_s=_GIVE_UP_S)
     if out is not None:
         stats.to_csv(out)
+    if stats.refused:
+        where = f"{stats.host}:{stats.port}"
+        if stats.gave_up:
+            raise HighAlphaError(f"{where} refused the packets for {_GIVE_UP_S:g} s ({stats.last_error}): nothing "
+                                 f"listens there; stopped after {stats.packets_sent} packets ({stats.loops} pass(es)) "
+                                 f"-- {receiver_hint(stats.port)} first")
+        raise HighAlphaError(f"{where} refused {stats.refused} of the {stats.packets_sent} packets "
+                             f"({stats.last_error}): nothing listened there for all or part of the replay "
+                             f"-- {receiver_hint(stats.port)} first")
     if not args.quiet:
         err = f", {stats.send_errors} send errors ({stats.last_error})" if stats.send_errors else ""
         stop = ", stopped by interrupt" if stats.interrupted else ""

@@ -71,10 +71,19 @@ def command(args) -> int:
     check_rate(args.fg_rate_hz, "--fg-rate-hz")
     if args.fg:
         parse_target(args.fg)
+    from pyjsb_highalpha.fdm.loading import logger
+
     sim = Simulation.from_script(script, root=root, hooks=None if args.no_hooks else "default", set=settings,
                                  record=args.record, flightgear=args.fg, fg_rate_hz=args.fg_rate_hz,
                                  realtime=args.realtime)
+    fg_errors = logger().socket_errors        # JSBSim's FlightGear output counts its refused sends (load resets it)
     res = sim.run(until=args.until, progress=not args.quiet and sys.stderr.isatty())
+    refused = logger().socket_errors - fg_errors
+    if args.fg and refused > 0:
+        from pyjsb_highalpha.io.flightgear.target import receiver_hint
+
+        print(f"pyjsb-highalpha run: warning: FlightGear target {args.fg} refused {refused} packet(s): nothing "
+              f"listened there ({receiver_hint(args.fg)} first); the run itself is complete", file=sys.stderr)
     res.to_csv(out)
     if plot is not None:                      # every file first, then the report
         res.plot(plot, check_finite=res.ok)     # a diverged run is drawn up to the divergence

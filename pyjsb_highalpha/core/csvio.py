@@ -10,7 +10,7 @@ from __future__ import annotations
 import csv
 import os
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Mapping
 
@@ -35,12 +35,30 @@ class CsvTable:
         Data rows, blank lines and ``#`` comment lines skipped.
     lines : list of int
         The file line number of each row (1 is the header line of a file without comments).
+    comments : list of str
+        The text of the ``#`` comment lines before the header, ``#`` and
+        surrounding blanks removed (e.g. ``"aircraft: NAME"``).
     """
 
     path: Path
     header: list
     rows: list
     lines: list
+    comments: list = field(default_factory=list)
+
+    def metadata(self) -> dict[str, str]:
+        """The ``key: value`` comment lines before the header, as a dict (see :func:`write_csv`).
+
+        Returns
+        -------
+        dict of str to str
+        """
+        out = {}
+        for c in self.comments:
+            key, sep, value = c.partition(":")
+            if sep and key.strip() and " " not in key.strip():
+                out[key.strip()] = value.strip()
+        return out
 
     def floats(self, error=InputError) -> np.ndarray:
         """All cells as floats; a bad cell names its line and column.
@@ -84,11 +102,15 @@ def read_table(path, *, error=InputError) -> CsvTable:
     path = Path(path)
     if not path.is_file():
         raise error(f"{path}: no such file")
-    header, rows, lines = None, [], []
+    header, rows, lines, comments = None, [], [], []
     try:
         with open(path, newline="") as fh:
             for line, row in enumerate(csv.reader(fh), start=1):
-                if not row or all(not c.strip() for c in row) or row[0].lstrip().startswith("#"):
+                if row and row[0].lstrip().startswith("#"):
+                    if header is None:
+                        comments.append(",".join(row).strip().lstrip("#").strip())
+                    continue
+                if not row or all(not c.strip() for c in row):
                     continue
                 if header is None:
                     header = [c.strip() for c in row]
@@ -105,7 +127,7 @@ def read_table(path, *, error=InputError) -> CsvTable:
         raise error(f"{path}: empty file")
     if not rows:
         raise error(f"{path}: header but no data rows")
-    return CsvTable(path, header, rows, lines)
+    return CsvTable(path, header, rows, lines, comments)
 
 
 def read_columns(path, *, error=InputError) -> dict[str, np.ndarray]:
@@ -146,7 +168,7 @@ def _cell(v) -> str:
     return str(v)
 
 
-def write_csv(path, columns: Mapping[str, Iterable]) -> Path:
+def write_csv(path, columns: Mapping[str, Iterable], *, metadata: Mapping[str, str] | None = None) -> Path:
     """Write named columns as CSV via a temporary file (nothing half-written).
 
     Parameters
@@ -157,6 +179,10 @@ def write_csv(path, columns: Mapping[str, Iterable]) -> Path:
         Column name -> values, all of one length.  Numbers are written with
         ``repr`` (shortest exact float text), booleans as 1/0, ``None`` as an
         empty cell, anything else as ``str``.
+    metadata : mapping of str to str, optional
+        Written before the header as comment lines ``# key: value`` (read
+        back by :meth:`CsvTable.metadata`; ``pandas.read_csv(path,
+        comment="#")`` skips them).  Keys are single words; values one line.
 
     Returns
     -------
@@ -169,9 +195,15 @@ def write_csv(path, columns: Mapping[str, Iterable]) -> Path:
     lengths = {len(c) for c in cols}
     if len(lengths) > 1:
         raise ValueError(f"write_csv {path}: columns of different lengths {sorted(lengths)}")
+    meta = [(str(k).strip(), " ".join(str(v).split())) for k, v in (metadata or {}).items()]
+    for k, _ in meta:
+        if not k or any(c.isspace() or c == ":" for c in k):
+            raise ValueError(f"write_csv {path}: metadata key {k!r} must be one word without ':'")
     fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent if str(path.parent) else ".")
     try:
         with os.fdopen(fd, "w", newline="") as fh:
+            for k, v in meta:
+                fh.write(f"# {k}: {v}\r\n")             # the csv module's own line ending
             w = csv.writer(fh)
             w.writerow(names)
             for row in zip(*cols):

@@ -59,6 +59,11 @@ class Result(TableResult):
         Script path or aircraft name.
     settings : dict
         Properties set for this run (``--set``).
+    aircraft : str
+        The aircraft that flew the run ('' when unknown).  :meth:`to_csv`
+        writes it as the comment line ``# aircraft: NAME`` before the header,
+        :meth:`from_csv` reads it back (a replay normalises the surfaces by
+        that aircraft's travel).
     """
 
     columns: list
@@ -68,6 +73,7 @@ class Result(TableResult):
     error: str = ""
     source: str = ""
     settings: dict = field(default_factory=dict)
+    aircraft: str = ""
 
     def __post_init__(self):
         self.columns = list(self.columns)
@@ -136,6 +142,23 @@ class Result(TableResult):
             return plot_trajectory_3d(self.as_dict(), out, title=title, **kwargs)
         return plot_time_history(self.as_dict(), layout=layout, out=out, title=title, **kwargs)
 
+    def to_csv(self, path) -> Path:
+        """Write the time histories as CSV, atomically; the aircraft as a ``# aircraft: NAME`` line first.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            Output file.
+
+        Returns
+        -------
+        pathlib.Path
+            The file written.
+        """
+        from pyjsb_highalpha.core.csvio import write_csv
+
+        return write_csv(path, self.as_dict(), metadata={"aircraft": self.aircraft} if self.aircraft else None)
+
     @classmethod
     def from_csv(cls, path) -> "Result":
         """Read a CSV written by :meth:`to_csv` (errors name the file and row).
@@ -153,4 +176,5 @@ class Result(TableResult):
         from pyjsb_highalpha.core.csvio import read_table
 
         table = read_table(Path(path), error=DataError)
-        return cls(columns=list(table.header), data=table.floats(DataError), source=str(path))
+        return cls(columns=list(table.header), data=table.floats(DataError), source=str(path),
+                   aircraft=table.metadata().get("aircraft", ""))

@@ -316,5 +316,5 @@ class Simulation:
         self._events.sort(key=lambda e: e.time)
         data = self._rec.array()          # a view: rows already recorded never change, later runs append
         return Result(columns=list(self.columns), data=data, events=list(self._events), status=status,
-                      error=error, source=self.source, settings=dict(self.settings))
+                      error=error, source=self.source, settings=dict(self.settings), aircraft=self.aircraft)
 

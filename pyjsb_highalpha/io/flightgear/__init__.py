@@ -6,7 +6,8 @@ bytes).  The package is split by concept:
 
 :mod:`~pyjsb_highalpha.io.flightgear.target`
     The receiver ``HOST:PORT`` (:func:`parse_target`), packet rate and replay
-    speed checks (:func:`check_rate`, :func:`check_speed`), defaults.
+    speed checks (:func:`check_rate`, :func:`check_speed`), defaults; a
+    receiver that refuses the packets (:class:`RefusalWatch`).
 :mod:`~pyjsb_highalpha.io.flightgear.packet`
     The FGNetFDM v24 fields and units: :func:`fdm_fields` converts recorded
     states (JSBSim properties) to them, surfaces normalised by the aircraft's
@@ -16,7 +17,8 @@ bytes).  The package is split by concept:
     shipped directive (:data:`TEMPLATE`, filled in by
     :func:`live_output_directive`) into an FDM.
 :mod:`~pyjsb_highalpha.io.flightgear.recording`
-    :func:`read_recording`: the replay columns of a recorded CSV, checked.
+    :func:`read_recording`: the replay columns of a recorded CSV, checked;
+    :func:`recorded_aircraft`: the aircraft the recording names.
 :mod:`~pyjsb_highalpha.io.flightgear.player`
     :func:`replay`: one packet per row at the recorded times divided by
     ``speed``; :class:`ReplayStats`.
@@ -49,6 +51,7 @@ _LAZY = {
     "surface_travels": "packet",
     "Recording": "recording",
     "read_recording": "recording",
+    "recorded_aircraft": "recording",
     "ReplayStats": "player",
     "replay": "player",
     "DEFAULT_HOST": "target",
@@ -59,6 +62,10 @@ _LAZY = {
     "check_rate": "target",
     "check_speed": "target",
     "parse_target": "target",
+    "REFUSAL_ERRNOS": "target",
+    "is_refusal": "target",
+    "RefusalWatch": "target",
+    "receiver_hint": "target",
 }
 
 

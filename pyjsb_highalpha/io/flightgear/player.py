@@ -9,9 +9,13 @@ wall time ``(t_i - t_0) / speed`` after the first.  Every target time is
 computed from one anchor, so sleep overshoots never accumulate into a drift.
 
 All input (target, speed, rate, aircraft, CSV columns and values) is checked
-before the first packet leaves.  Sending never stops or slows the replay: UDP
-send errors (``ECONNREFUSED`` after the receiver went away, a full socket
-buffer) are counted in :class:`ReplayStats` and otherwise ignored.
+before the first packet leaves.  Sending never slows the replay: a transient
+UDP send error (a full socket buffer) is counted in :class:`ReplayStats` and
+otherwise ignored.  A receiver that *refuses* the packets (``ECONNREFUSED``:
+nothing listens on the port, or went away; no route to the host) is counted
+too (``ReplayStats.refused``), and once it has refused them for ``give_up_s``
+of wall time the replay stops (``ReplayStats.gave_up``,
+:class:`~pyjsb_highalpha.io.flightgear.target.RefusalWatch`): nobody watches.
 """
 from __future__ import annotations
 
@@ -29,8 +33,9 @@ from pyjsb_highalpha.aircraft import AircraftSpec
 from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.results import TableResult
 from pyjsb_highalpha.io.flightgear.packet import check_encoder, encode_fdm, fdm_fields, surface_columns, surface_travels
-from pyjsb_highalpha.io.flightgear.recording import read_recording
-from pyjsb_highalpha.io.flightgear.target import DEFAULT_RATE_HZ, check_rate, check_speed, parse_target
+from pyjsb_highalpha.io.flightgear.recording import read_recording, recorded_aircraft
+from pyjsb_highalpha.io.flightgear.target import (DEFAULT_RATE_HZ, RefusalWatch, check_rate, check_speed, is_refusal,
+                                                  parse_target)
 
 __all__ = ["ReplayStats", "replay"]
 
@@ -54,7 +59,13 @@ class ReplayStats(TableResult):
     packets_sent : int
         Packets handed to the network (including those whose send failed).
     send_errors : int
-        Sends that failed (receiver gone, buffer full, ...), ignored.
+        Sends that failed (receiver gone, buffer full, ...), refusals included.
+    refused : int
+        Sends the receiver refused (``ECONNREFUSED``: nothing listens on the
+        port; host or network unreachable).
+    gave_up : bool
+        The replay stopped early: the receiver had refused the packets for
+        ``give_up_s`` of wall time.
     loops : int
         Passes over the recording (started).
     sim_span_s : float
@@ -62,7 +73,10 @@ class ReplayStats(TableResult):
     sim_time_s : float
         Recorded time covered by all packets sent (passes chained), s.
     wall_time_s : float
-        Wall time from the first to the last packet, s.
+        Wall time from the first to the last packet, s, each taken when the
+        packet is due and leaves (the schedule's own clock readings, before it
+        is encoded and sent): never less than ``sim_time_s / speed`` -- the
+        pacing never sends early -- however long a send takes.
     resyncs : int
         Times the replay fell more than ``max_lag`` behind its schedule and re-anchored.
     last_error : str
@@ -79,6 +93,8 @@ class ReplayStats(TableResult):
     rows: int
     packets_sent: int = 0
     send_errors: int = 0
+    refused: int = 0
+    gave_up: bool = False
     loops: int = 0
     sim_span_s: float = 0.0
     sim_time_s: float = 0.0
@@ -121,9 +137,9 @@ class ReplayStats(TableResult):
 
 
 def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = False, *,
-           rate_hz: float | None = None, max_loops: int | None = None, aircraft: str | AircraftSpec | None = "f16ha",
+           rate_hz: float | None = None, max_loops: int | None = None, aircraft: str | AircraftSpec | None = None,
            root=None, surface_travel_deg: Mapping[str, float] | None = None, num_engines: int = 1,
-           lef_as_flaps: bool = False, max_lag: float | None = 1.0,
+           lef_as_flaps: bool = False, max_lag: float | None = 1.0, give_up_s: float | None = 2.0,
            on_packet: Callable[[int, float], None] | None = None,
            clock: Callable[[], float] = time.perf_counter, sleep: Callable[[float], None] = time.sleep,
            surface_limits_deg: Mapping[str, float] | None = None) -> ReplayStats:
@@ -134,7 +150,9 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
     last row, on the same schedule (no drift between passes).  A replay that
     falls behind (a slow machine) sends unpaced until it is on time again; if
     it falls more than ``max_lag`` wall seconds behind, it re-anchors its
-    schedule at the current row instead of racing to catch up.
+    schedule at the current row instead of racing to catch up.  A receiver
+    that keeps refusing the packets for ``give_up_s`` stops the replay
+    (``gave_up``).
 
     Parameters
     ----------
@@ -159,7 +177,12 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
         The aircraft that flew the recording: its surface travels
         (:func:`~pyjsb_highalpha.io.flightgear.packet.surface_travels`, deg)
         and position columns normalise recorded deflections to -1..1.
-        ``None``: only ``surface_travel_deg``.
+        ``None`` (default): the aircraft the recording names in its
+        ``# aircraft: NAME`` line (every run and trainer recording has it,
+        :func:`~pyjsb_highalpha.io.flightgear.recording.recorded_aircraft});
+        a recording naming none then needs ``aircraft`` or
+        ``surface_travel_deg``.  An ``aircraft`` other than the one the
+        recording names is refused.
     root : path-like, optional
         JSBSim root of ``aircraft`` (default: the package's own).
     surface_travel_deg : mapping of str to float, optional
@@ -172,6 +195,10 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
     max_lag : float or None
         Re-anchor the schedule when behind by more than this many wall
         seconds, s (``None``: never).
+    give_up_s : float or None
+        Stop when the receiver has refused the packets for this many wall
+        seconds, s (:class:`~pyjsb_highalpha.io.flightgear.target.RefusalWatch`;
+        ``None``: never stop, only count).
     on_packet : callable(row_index, recorded_time), optional
         Called after each packet is sent (recorded time in s).
     clock : callable
@@ -184,13 +211,14 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
     Returns
     -------
     ReplayStats
-        Packets sent, send errors, passes, recorded and wall time.
+        Packets sent, send errors and refusals, passes, recorded and wall time.
 
     Raises
     ------
     InputError
-        Bad target, speed, rate, ``max_loops``, ``max_lag`` or CSV; raised
-        before any packet is sent.
+        Bad target, speed, rate, ``max_loops``, ``max_lag``, ``give_up_s``
+        or CSV; no aircraft known, or another than the recording names;
+        raised before any packet is sent.
     UnknownAircraftError
         ``aircraft`` is not under ``root``.
     """
@@ -205,9 +233,23 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
         raise InputError(f"max_loops = {max_loops!r}: must be >= 1")
     if max_lag is not None and not (math.isfinite(max_lag) and max_lag > 0):
         raise InputError(f"max_lag {max_lag!r} s: must be a finite number > 0, or None")
+    refusals = RefusalWatch(give_up_s)
     addr, port = parse_target((host, port))
     travel: dict[str, float] = {}
     where: dict[str, str] = {}
+    recorded = recorded_aircraft(csv_path)
+    if aircraft is not None:
+        given = aircraft.name if isinstance(aircraft, AircraftSpec) else str(aircraft)
+        if recorded and given != recorded:
+            raise InputError(f"{csv_path}: recorded by aircraft {recorded} (its '# aircraft:' line), not {given}: "
+                             f"the surfaces would be normalised by the wrong travel (leave out --aircraft to use "
+                             f"{recorded}'s)")
+    elif recorded:
+        aircraft = recorded
+    elif not surface_travel_deg:
+        read_recording(csv_path)           # a missing or bad file is reported as such first
+        raise InputError(f"{csv_path}: names no aircraft (no '# aircraft: NAME' line before the header, as every "
+                         f"run writes): give the aircraft that flew it (--aircraft NAME)")
     if aircraft is not None:
         spec = aircraft if isinstance(aircraft, AircraftSpec) else AircraftSpec.load(aircraft, root)
         travel, where = surface_travels(spec), surface_columns(spec)
@@ -226,17 +268,20 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
     stats = ReplayStats(rec.path, addr, port, speed, n, sim_span_s=span)
     anchor: list[float] = []          # [recorded time, wall time] of the schedule's origin
 
-    def wait(te: float) -> None:
+    def wait(te: float) -> float:
+        """Sleep until recorded time ``te`` is due; the wall time the packet leaves (s)."""
         now = clock()
         if not anchor:
             anchor[:] = [te, now]
-            return
+            return now
         delay = anchor[1] + (te - anchor[0]) / speed - now
         if delay > 0.0:
             sleep(delay)
-        elif max_lag is not None and -delay > max_lag:
+            return clock()
+        if max_lag is not None and -delay > max_lag:
             anchor[:] = [te, now]
             stats.resyncs += 1
+        return now
 
     sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     sock.setblocking(False)  # a full buffer drops the packet, never stalls the replay
@@ -253,21 +298,31 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
                 te = float(t[i] - t[0]) + offset  # chained recorded time
                 if min_gap is not None and i != n - 1 and te - last_sent < min_gap:
                     continue
-                wait(te)
+                leaves = wait(te)
                 pkt = encode_fdm(**{name: v[i] for name, v in fields.items()})
+                give_up = False
                 try:
                     sock.send(pkt)
-                except OSError as exc:  # ECONNREFUSED, EAGAIN, ENETUNREACH...: count, carry on
+                except OSError as exc:  # EAGAIN: count, carry on; ECONNREFUSED...: count, give up in time
                     stats.send_errors += 1
                     stats.last_error = exc.strerror or str(exc)
+                    if is_refusal(exc):
+                        give_up = refusals.refused(leaves)
+                        stats.refused = refusals.count
                 stats.packets_sent += 1
                 last_sent = te
-                now = clock()
+                # wall time measured where the schedule is kept (when a packet is due and leaves),
+                # never after the send: a slow first send must not shorten the measured span
                 if first_wall is None:
-                    first_wall, first_t = now, te
-                last_wall, last_t = now, te
+                    first_wall, first_t = leaves, te
+                last_wall, last_t = leaves, te
                 if on_packet is not None:
                     on_packet(i, float(t[i]))
+                if give_up:
+                    stats.gave_up = True
+                    break
+            if stats.gave_up:
+                break
             k += 1
     except KeyboardInterrupt:
         if passes is not None:

@@ -21,7 +21,7 @@ from pyjsb_highalpha.core.properties import CORE
 from pyjsb_highalpha.core.results import require_pandas
 from pyjsb_highalpha.io.flightgear.packet import REPLAY_OPTIONAL_COLUMNS, REPLAY_REQUIRED_COLUMNS
 
-__all__ = ["Recording", "read_recording"]
+__all__ = ["Recording", "read_recording", "recorded_aircraft"]
 
 
 @dataclass
@@ -35,10 +35,13 @@ class Recording:
     columns : dict of str to numpy.ndarray
         Required and available optional columns (JSBSim property names ->
         float64 arrays in the properties' units, one value per row), all finite.
+    aircraft : str
+        The aircraft the file names in its ``# aircraft: NAME`` line ('' when none).
     """
 
     path: Path
     columns: dict[str, np.ndarray] = field(default_factory=dict)
+    aircraft: str = ""
 
     @property
     def time(self) -> np.ndarray:
@@ -59,11 +62,45 @@ class Recording:
         return require_pandas().DataFrame(self.columns)
 
 
+def recorded_aircraft(path) -> str:
+    """The aircraft a recorded CSV names in its ``# aircraft: NAME`` line before the header.
+
+    Every run (:meth:`pyjsb_highalpha.sim.result.Result.to_csv`) and trainer
+    recording writes that line.  Only the leading comment lines are read; a
+    file that cannot be read gives '' here (:func:`read_recording` reports it).
+
+    Parameters
+    ----------
+    path : path-like
+        The CSV file.
+
+    Returns
+    -------
+    str
+        The aircraft name, or '' when the file names none.
+    """
+    try:
+        with open(path, newline="") as fh:
+            for line in fh:
+                text = line.strip()
+                if not text:
+                    continue
+                if not text.startswith("#"):
+                    return ""
+                key, sep, value = text.lstrip("#").partition(":")
+                if sep and key.strip() == "aircraft":
+                    return value.strip()
+    except (OSError, UnicodeDecodeError):
+        return ""
+    return ""
+
+
 def read_recording(path, *, extra_columns: Iterable[str] = ()) -> Recording:
     """Read and check the replay columns of a recorded CSV.
 
-    The first non-comment line (lines starting with ``#`` are skipped) holds
-    the column names (JSBSim property names); every later line one frame.
+    The first non-comment line (lines starting with ``#`` are skipped; a
+    ``# aircraft: NAME`` line before it names the aircraft) holds the column
+    names (JSBSim property names); every later line one frame.
     Columns other than :data:`~pyjsb_highalpha.io.flightgear.packet.REPLAY_REQUIRED_COLUMNS`,
     :data:`~pyjsb_highalpha.io.flightgear.packet.REPLAY_OPTIONAL_COLUMNS` and
     ``extra_columns`` are ignored (they may hold text); an optional column
@@ -134,4 +171,4 @@ def read_recording(path, *, extra_columns: Iterable[str] = ()) -> Recording:
     if bad.size:
         k = int(bad[0])
         raise InputError(f"{path}: row {table.lines[k]}, column {CORE.LAT}: {lat[k]:g} deg is outside [-90, 90]")
-    return Recording(path, columns)
+    return Recording(path, columns, table.metadata().get("aircraft", ""))

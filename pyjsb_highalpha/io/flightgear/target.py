@@ -5,6 +5,8 @@ input).  :func:`parse_target` resolves and checks it, :func:`check_rate`
 and :func:`check_speed` check the packet rate (Hz) and the replay speed
 factor (recorded seconds per wall second) -- all before any packet is sent,
 each with a one-line :class:`~pyjsb_highalpha.core.errors.InputError`.
+:class:`RefusalWatch` tells when a receiver keeps refusing the packets sent
+to it (nothing listens on that port).
 
 >>> parse_target("127.0.0.1:5550")
 ('127.0.0.1', 5550)
@@ -13,6 +15,7 @@ each with a one-line :class:`~pyjsb_highalpha.core.errors.InputError`.
 """
 from __future__ import annotations
 
+import errno
 import math
 import socket
 
@@ -27,6 +30,10 @@ __all__ = [
     "parse_target",
     "check_rate",
     "check_speed",
+    "REFUSAL_ERRNOS",
+    "is_refusal",
+    "RefusalWatch",
+    "receiver_hint",
 ]
 
 #: Default receiver host: FlightGear on the same machine.
@@ -41,14 +48,18 @@ DEFAULT_RATE_HZ = 30.0
 JSBSIM_MAX_RATE_HZ = 1000.0
 
 
-def parse_target(target) -> tuple[str, int]:
-    """Validate a FlightGear receiver ``"HOST:PORT"`` and resolve the host.
+def parse_target(target, what: str = "FlightGear target", example: str = DEFAULT_TARGET) -> tuple[str, int]:
+    """Validate a UDP receiver ``"HOST:PORT"`` (FlightGear by default) and resolve the host.
 
     Parameters
     ----------
     target : str or (str, int)
         ``"HOST:PORT"`` (``HOST`` a name or IPv4 address, ``PORT`` 1..65535),
         or a ``(host, port)`` pair.
+    what : str
+        What the target is, for the messages (``"motion target"``, ``"--udp"``...).
+    example : str
+        A valid target shown when the form is wrong.
 
     Returns
     -------
@@ -76,31 +87,31 @@ def parse_target(target) -> tuple[str, int]:
     else:
         shown = str(target).strip()
         if ":" not in shown:
-            raise InputError(f"FlightGear target {shown!r}: expected HOST:PORT, e.g. {DEFAULT_TARGET}")
+            raise InputError(f"{what} {shown!r}: expected HOST:PORT, e.g. {example}")
         host, port_s = shown.rsplit(":", 1)
         if host.startswith("[") and host.endswith("]"):
             host = host[1:-1]
     host = host.strip()
     if not host:
-        raise InputError(f"FlightGear target {shown!r}: empty host (use {DEFAULT_HOST} for this machine)")
+        raise InputError(f"{what} {shown!r}: empty host (use {DEFAULT_HOST} for this machine)")
     try:
         port = int(port_s.strip())
     except ValueError:
-        raise InputError(f"FlightGear target {shown!r}: port {port_s.strip()!r} is not an integer") from None
+        raise InputError(f"{what} {shown!r}: port {port_s.strip()!r} is not an integer") from None
     if not 1 <= port <= 65535:
-        raise InputError(f"FlightGear target {shown!r}: port {port} is out of range 1..65535")
+        raise InputError(f"{what} {shown!r}: port {port} is out of range 1..65535")
     try:
         infos = socket.getaddrinfo(host, port, socket.AF_INET, socket.SOCK_DGRAM)
     except (socket.gaierror, UnicodeError) as exc:
         reason = getattr(exc, "strerror", None) or str(exc)
-        raise InputError(f"FlightGear target {shown!r}: host {host!r} does not resolve to an IPv4 address "
+        raise InputError(f"{what} {shown!r}: host {host!r} does not resolve to an IPv4 address "
                          f"({reason})") from None
     addr = infos[0][4][0]
     probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     try:
         probe.connect((addr, port))  # UDP connect sends nothing; checks routing and permissions
     except OSError as exc:
-        raise InputError(f"FlightGear target {shown!r}: cannot send UDP to {addr}:{port} "
+        raise InputError(f"{what} {shown!r}: cannot send UDP to {addr}:{port} "
                          f"({exc.strerror or exc})") from None
     finally:
         probe.close()
@@ -175,3 +186,109 @@ def check_speed(speed, what: str = "replay speed") -> float:
     0.5
     """
     return _positive(speed, what, "", "recorded seconds per wall second, 1 = real time")
+
+
+#: socket errors that mean the packets reach no receiver: nothing listens on the port (an ICMP "port
+#: unreachable" reported on the next send of a connected UDP socket), or no route to the host
+REFUSAL_ERRNOS = frozenset({errno.ECONNREFUSED, errno.EHOSTUNREACH, errno.ENETUNREACH, errno.EHOSTDOWN})
+
+
+def is_refusal(exc: OSError) -> bool:
+    """Whether a send error means that no receiver takes the packets (see :data:`REFUSAL_ERRNOS`).
+
+    Parameters
+    ----------
+    exc : OSError
+        The error of a ``send`` on a connected UDP socket.
+
+    Returns
+    -------
+    bool
+        True for a refusal; False for a transient error (a full socket buffer...).
+    """
+    return exc.errno in REFUSAL_ERRNOS
+
+
+class RefusalWatch:
+    """Tell when a UDP receiver keeps refusing the packets: nothing listens there.
+
+    A connected UDP socket reports the receiver's ICMP "port unreachable" as
+    ``ECONNREFUSED`` on a later send (on Linux every other send to a closed
+    local port; about once a second to another host, ICMP being rate
+    limited), so a closed port shows as refusals that keep coming, while a
+    listening receiver never refuses.  :meth:`refused` is called at every
+    refusal; it says *give up* once the refusals have gone on for
+    ``give_up_s`` of wall time, no two of them more than ``give_up_s`` apart
+    (a longer pause starts a new count: the receiver was back).
+
+    >>> w = RefusalWatch(2.0)
+    >>> [w.refused(t) for t in (10.0, 11.0, 11.9, 12.0)]
+    [False, False, False, True]
+    >>> w.count, w.first_s
+    (4, 10.0)
+
+    Parameters
+    ----------
+    give_up_s : float or None
+        How long the refusals must go on, wall s (None: never give up).
+
+    Attributes
+    ----------
+    count : int
+        Refusals seen.
+    first_s : float or None
+        Wall time of the first refusal, s (None: none yet).
+
+    Raises
+    ------
+    InputError
+        ``give_up_s`` not a finite number > 0 (nor None).
+    """
+
+    def __init__(self, give_up_s: float | None = 2.0):
+        if give_up_s is not None:
+            give_up_s = _positive(give_up_s, "give-up time", "s", "seconds of refused packets before giving up")
+        self.give_up_s = give_up_s
+        self.count = 0
+        self.first_s: float | None = None
+        self._since: float | None = None
+        self._last: float | None = None
+
+    def refused(self, now: float) -> bool:
+        """Count one refusal at wall time ``now`` (s); True when it is time to give up.
+
+        Parameters
+        ----------
+        now : float
+            Wall clock, s.
+
+        Returns
+        -------
+        bool
+        """
+        self.count += 1
+        if self.first_s is None:
+            self.first_s = now
+        limit = self.give_up_s
+        if self._since is None or (limit is not None and now - self._last > limit):
+            self._since = now
+        self._last = now
+        return limit is not None and now - self._since >= limit
+
+
+def receiver_hint(target) -> str:
+    """How to start FlightGear as the receiver of ``target``, for messages.
+
+    >>> receiver_hint("127.0.0.1:5550")
+    'start FlightGear with --fdm=null --native-fdm=socket,in,30,,5550,udp'
+
+    Parameters
+    ----------
+    target : str or int
+        ``"HOST:PORT"``, or the port (``"PORT"`` gives the template).
+
+    Returns
+    -------
+    str
+    """
+    return f"start FlightGear with --fdm=null --native-fdm=socket,in,30,,{str(target).rsplit(':', 1)[-1]},udp"
