@@ -350,7 +350,84 @@ def test_cues_command_bad_target_is_one_line(tmp_path, capsys):
     csv = write_csv(tmp_path / "flight.csv", _synthetic_run(10))
     assert main(["cues", str(csv), "--udp", "localhost:99999"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "port 99999 is out of range" in err[0]
+    assert err == ["pyjsb-highalpha cues: error: --udp 'localhost:99999': port 99999 is out of range 1..65535"]
+    # review defect: "FlightGear target 'bad': expected HOST:PORT" for a motion-platform target
+    assert main(["cues", str(csv), "--udp", "bad"]) == 2
+    assert capsys.readouterr().err == "pyjsb-highalpha cues: error: --udp 'bad': expected HOST:PORT, e.g. 127.0.0.1:5700\n"
+
+
+def _closed_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_sender_counts_a_receiver_that_is_not_there():
+    """The sender's socket is connected, so a closed port shows: ECONNREFUSED on the next sends
+    (before, an unconnected sendto never learned of it: 0 errors)."""
+    cmd = MotionCommand(0, 0.0, (0.0,) * 6, (1.8,) * 6)
+    with MotionSender("127.0.0.1", _closed_port()) as tx:
+        ok = [tx.send(cmd) for _ in range(6)]
+    assert ok[0] and not all(ok)
+    assert tx.refused == tx.send_errors == ok.count(False) > 0 and tx.packets_sent == ok.count(True)
+    assert tx.last_error == "Connection refused"
+
+
+def test_cues_command_to_a_closed_port_fails_in_one_line(tmp_path, capsys):
+    """Like ``replay``: a --udp receiver that refuses the packets is one line, exit 2, the --out table written."""
+    from pyjsb_highalpha.cli import main
+    from pyjsb_highalpha.core.csvio import write_csv
+
+    csv = write_csv(tmp_path / "flight.csv", _synthetic_run(240))
+    port = _closed_port()
+    out = tmp_path / "cues.csv"
+    assert main(["cues", str(csv), "--udp", f"127.0.0.1:{port}", "--speed", "1000", "--out", str(out)]) == 2
+    cap = capsys.readouterr()
+    assert cap.out == "" and cap.err.count("\n") == 1
+    assert cap.err.startswith(f"pyjsb-highalpha cues: error: --udp 127.0.0.1:{port} refused ")
+    assert "motion packets (Connection refused): nothing listened there" in cap.err
+    assert cap.err.endswith(f"; wrote {out}\n") and out.is_file()
+
+
+def test_cues_command_gives_up_on_a_dead_receiver():
+    """The stream stops once the receiver has refused the packets for 2 s (fake clock)."""
+    from pyjsb_highalpha.cli.cues import _stream
+
+    class Clock:
+        now = 0.0
+
+        def __call__(self):
+            return self.now
+
+        def sleep(self, s):
+            self.now += s
+
+    c = Clock()
+    cues = motion_cues(_synthetic_run(1200), source="synthetic")          # 10 s of flight
+    sent, errors, refused, last, gave_up = _stream(cues, "127.0.0.1", _closed_port(), 60.0, 1.0,
+                                                   clock=c, sleep=c.sleep)
+    assert gave_up and refused > 0 and last == "Connection refused"
+    assert 2.0 <= c.now <= 2.1 and sent + errors < 600
+
+
+def test_cues_of_a_molniya1_run_out_of_the_box(tmp_path, capsys):
+    """Review defect: ``cues`` failed on a Molniya-1 run (its runs did not record n-pilot-x/y); the
+    aircraft's record extras (aircraft/molniya1/highalpha.xml) now carry them."""
+    from pyjsb_highalpha.cli import main
+    from pyjsb_highalpha.sim.result import Result
+
+    csv = tmp_path / "m1.csv"
+    assert main(["run", "molniya_pitch_oscillation", "--until", "2", "--out", str(csv), "--quiet"]) == 0
+    capsys.readouterr()
+    assert main(["cues", str(csv), "--out", str(tmp_path / "cues.csv")]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"cues of {csv}: 241 frames, largest excursion") and "actuators" in out
+    run = Result.from_csv(csv)
+    cues = Result.from_csv(tmp_path / "cues.csv")
+    # the seat force is the recorded load factor (from the second row: the washout starts settled there)
+    np.testing.assert_allclose(cues["seat_fx_mps2"][1:], G * run["accelerations/n-pilot-x-norm"][1:], rtol=1e-12)
+    np.testing.assert_allclose(cues["seat_fy_mps2"][1:], G * run["accelerations/n-pilot-y-norm"][1:], rtol=1e-12)
+    assert np.ptp(run["accelerations/n-pilot-x-norm"]) > 0.05            # the seat force varies: a real signal
 
 
 def test_live_cueing_frame_by_frame_equals_the_recorded_flight(flights):

@@ -37,6 +37,9 @@
   <data_range alpha-min="-20" alpha-max="40" beta-min="-30" beta-max="30"/>
 
   <record>position/h-agl-ft</record>
+  <!-- the seat's specific force (n-pilot-z-norm is a standard column): motion cues (cues), replay accelerations -->
+  <record>accelerations/n-pilot-x-norm</record>
+  <record>accelerations/n-pilot-y-norm</record>
   <record>aero/m1/canard/alpha-deg</record>
   <record>aero/m1/canard/x</record>
   <record>aero/unsteady/canard/target</record>

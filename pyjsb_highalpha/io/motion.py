@@ -39,6 +39,7 @@ import struct
 from dataclasses import dataclass
 
 from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.io.flightgear.target import is_refusal
 
 __all__ = [
     "PACKET_MAGIC",
@@ -153,6 +154,11 @@ def decode_motion(data: bytes) -> MotionCommand:
 class MotionSender:
     """Send motion packets over UDP to one receiver; send errors are counted, never raised.
 
+    The socket is connected to the receiver (UDP ``connect`` sends nothing),
+    so that a receiver that is not there shows: the ICMP "port unreachable"
+    it causes comes back as ``ECONNREFUSED`` on a later send, counted in
+    :attr:`refused` (an unconnected socket never learns of it).
+
     Parameters
     ----------
     host : str
@@ -166,16 +172,31 @@ class MotionSender:
     packets_sent : int
         Packets handed to the network.
     send_errors : int
-        Packets the socket refused (e.g. no receiver: ICMP port unreachable).
+        Sends that failed (refusals included).
+    refused : int
+        Sends the receiver refused (nothing listens on the port, or no route
+        to it: :func:`~pyjsb_highalpha.io.flightgear.target.is_refusal`).
     last_error : str
         Message of the last send error ('' when none).
+
+    Raises
+    ------
+    InputError
+        The address cannot be sent to (no route, a broadcast address...).
     """
 
     def __init__(self, host: str, port: int):
         self.host, self.port = host, int(port)
         self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        try:
+            self._sock.connect((self.host, self.port))
+        except OSError as exc:
+            self._sock.close()
+            raise InputError(f"motion target {self.host}:{self.port}: cannot send UDP there "
+                             f"({exc.strerror or exc})") from None
         self.packets_sent = 0
         self.send_errors = 0
+        self.refused = 0
         self.last_error = ""
 
     def send(self, cmd: MotionCommand) -> bool:
@@ -193,9 +214,10 @@ class MotionSender:
         """
         data = encode_motion(cmd)
         try:
-            self._sock.sendto(data, (self.host, self.port))
+            self._sock.send(data)
         except OSError as exc:
             self.send_errors += 1
+            self.refused += is_refusal(exc)
             self.last_error = exc.strerror or str(exc)
             return False
         self.packets_sent += 1

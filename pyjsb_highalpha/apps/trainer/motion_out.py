@@ -7,7 +7,9 @@ go through the classical washout and the six-actuator platform of
 resulting pose and actuator lengths are sent as one motion packet
 (:mod:`pyjsb_highalpha.io.motion`, documented in ``docs/motion.md``).  A frozen
 flight sends nothing, so the platform holds its last pose; a reset or a newly
-loaded flight restarts the filters from neutral.
+loaded flight restarts the filters from neutral.  A receiver that refuses the
+packets (nothing listens on the port) is reported once, as a notice of the
+session (one line); the flight goes on.
 """
 from __future__ import annotations
 
@@ -41,6 +43,8 @@ class LiveMotionOutput:
         The UDP sender (its ``packets_sent``, ``send_errors``, ``last_error``).
     flags_seen : int
         OR of every frame's limit flags (bit 0 excursion, bit 1 actuator stroke).
+    warned : bool
+        The refusing receiver has been reported.
     """
 
     def __init__(self, session, host: str, port: int):
@@ -51,6 +55,7 @@ class LiveMotionOutput:
         self._t_last = None
         self.frames = 0
         self.flags_seen = 0
+        self.warned = False
 
     def __call__(self, session) -> None:
         """Cue one flown frame and send it.
@@ -69,6 +74,11 @@ class LiveMotionOutput:
         self.flags_seen |= flags
         self.sender.send(MotionCommand(self.frames, t, tuple(pose), tuple(legs), flags))
         self.frames += 1
+        if self.sender.refused and not self.warned:
+            self.warned = True
+            s = self.sender
+            session.notice(f"motion target {s.host}:{s.port} refuses the packets ({s.last_error}): nothing listens "
+                           "there (is the platform's receiver running?); flying on")
 
     def summary(self) -> str:
         """One line: packets sent, send errors, limit flags seen.
@@ -80,5 +90,6 @@ class LiveMotionOutput:
         s = self.sender
         lim = {0: "within limits", 1: "excursion limit reached", 2: "actuator stroke reached"}.get(
             self.flags_seen, "excursion and stroke limits reached")
-        err = f", {s.send_errors} send errors ({s.last_error})" if s.send_errors else ""
+        err = (f", {s.send_errors} send errors ({s.refused} refused: {s.last_error})" if s.refused
+               else f", {s.send_errors} send errors ({s.last_error})" if s.send_errors else "")
         return f"motion: {s.packets_sent} packets to {s.host}:{s.port}{err}; {lim}"
