@@ -1,7 +1,9 @@
 """The piloted trainer (issue 14): real-time pacing, latency, instructor commands, cues, recording, cockpit.
 
-The pacing test flies 20 s against the real clock (the one long test of this
-file); everything else steps the session as fast as it goes.
+The pacing is tested with an injected fake clock (20 s of flight, exact
+figures, whatever the load of the machine); the same 20 s against the real
+clock is opt-in (marker ``realtime``: ``pytest --realtime``).  Everything else
+steps the session as fast as it goes.
 """
 from __future__ import annotations
 
@@ -57,6 +59,87 @@ def sink():
 
 
 # --------------------------------------------------------------------------- real time
+class FakeClock:
+    """A wall clock that moves only when slept on (plus ``overshoot`` per sleep) or told to."""
+
+    def __init__(self, overshoot=0.0):
+        self.now = 1000.0
+        self.overshoot = overshoot
+
+    def __call__(self):
+        return self.now
+
+    def sleep(self, s):
+        assert s >= 0
+        self.now += s + self.overshoot
+
+
+class FakeControls:
+    """A control source (the loop's interface) whose reading every ``every`` frames costs ``cost_s`` of clock."""
+
+    name = "fake"
+
+    def __init__(self, clock, cost_s, every=4):
+        self.clock, self.cost_s, self.every = clock, cost_s, every
+        self.received = self.malformed = 0
+        self._n = 0
+
+    def poll(self):
+        from pyjsb_highalpha.io.controls import ControlInputs
+
+        self.clock.now += self.cost_s               # the frame's work: read the controls, step, send
+        self._n += 1
+        if self._n % self.every:
+            return None
+        self.received += 1
+        return ControlInputs(stick_pitch=0.0, stick_roll=0.0, pedal=0.0, throttle=None)
+
+
+def test_pacing_holds_real_time_over_20_s_on_a_fake_clock(sink):
+    """20 s of f16ha with all hooks, FGNetFDM out at 30 Hz, a control reading every 4 frames: the loop
+    paces every frame to its due time from one anchor, so the wall time is the simulated time plus one
+    sleep overshoot (0.5 ms), not 2400 of them, and every frame costs its work time (0.3 ms) nothing."""
+    session = TrainerSession("f16ha", flightgear=f"127.0.0.1:{sink.port}", fg_rate_hz=30)
+    c = FakeClock(overshoot=0.0005)
+    controls = FakeControls(c, 0.0003)
+    got = []
+    stats = fly(session, controls=controls, duration_s=20.0, clock=c, sleep=c.sleep,
+                on_frame=lambda s: got.extend(sink.drain()))
+    got += sink.drain()
+    assert stats.frames == 2400 and stats.sim_s == pytest.approx(20.0 - session.dt_s, abs=1e-6)
+    assert stats.wall_s == pytest.approx(stats.sim_s + 0.0005, abs=1e-9)
+    assert stats.pacing_error == pytest.approx(0.0005 / stats.sim_s, rel=1e-6)
+    assert stats.overruns == 0 and stats.resyncs == 0 and stats.max_lag_s == 0.0
+    assert stats.controls_received == 600 and stats.controls_malformed == 0
+    assert len(got) >= 600                                        # 30 Hz of simulation time over 20 s
+    t_ms = [fdm_struct.parse(p).cur_time_s for p in got]
+    assert t_ms == sorted(t_ms)
+
+
+def test_pacing_is_measured_from_the_schedules_anchor():
+    """A stall between the pacer's anchoring reading and the loop's own (a busy machine) made the
+    flight look faster than real time (pacing error -5 % for a 50 ms stall over 1 s); the segment
+    now starts at the pacer's anchor, so the error is the stall's real cost only: none."""
+    class StallingClock(FakeClock):
+        calls = 0
+
+        def __call__(self):
+            self.calls += 1
+            if self.calls == 2:                 # right after the first frame's anchoring reading
+                self.now += 0.05
+            return self.now
+
+    c = StallingClock()
+    session = TrainerSession("f16ha", hooks=None)
+    stats = fly(session, duration_s=1.0, clock=c, sleep=c.sleep)
+    assert stats.frames == 120
+    assert stats.wall_s == pytest.approx(stats.sim_s, abs=1e-9)
+    assert stats.pacing_error == pytest.approx(0.0, abs=1e-9)
+    assert stats.overruns == 5                    # frames 2..6 (due within 50 ms of the first) are late
+
+
+@pytest.mark.realtime
+@pytest.mark.slow
 def test_pacing_holds_real_time_over_20_s(sink, fg_packet):
     """20 s of f16ha with all hooks, FGNetFDM out at 30 Hz and FGNetCtrls in at 30 Hz: within 1 % of real time."""
     session = TrainerSession("f16ha", flightgear=f"127.0.0.1:{sink.port}", fg_rate_hz=30)
@@ -330,8 +413,7 @@ def test_a_held_pro_spin_gives_the_spin_left_cue():
 
 # --------------------------------------------------------------------------- recording
 def test_recording_round_trips_through_replay_and_metrics(tmp_path, sink):
-    s = TrainerSession("cobra", record_dir=tmp_path)
-    s.command("record-start")
+    s = TrainerSession("cobra", record_dir=tmp_path)            # records from the initial state
     for _ in range(360):
         s.step()
     s.command("cn0", 0.02)
@@ -381,7 +463,6 @@ def test_a_recording_longer_than_a_block_keeps_every_frame(tmp_path):
     """The trainer records through the runner's block recorder: 1100 frames (two full blocks of 512 and a
     part) come back in order and equal the batch runner's flight."""
     s = TrainerSession("cobra", record_dir=tmp_path)
-    s.command("record-start")
     for _ in range(1100):
         s.step()
     s.command("record-stop")
@@ -392,14 +473,67 @@ def test_a_recording_longer_than_a_block_keeps_every_frame(tmp_path):
     for col in ("aero/alpha-deg", "velocities/q-rad_sec", "aero/unsteady/cm-dyn"):
         np.testing.assert_allclose(rec[col], ref[col], rtol=1e-9, atol=1e-12, err_msg=col)
 
-def test_recording_folder_not_writable_is_one_line_and_the_flight_goes_on(tmp_path):
+def test_record_dir_records_the_session_from_its_start(tmp_path):
+    """Review defect: TrainerSession(record_dir=...) recorded nothing until record-start, while
+    ``fly --record DIR`` records from the start.  Now record_dir means "record this session"."""
+    s = TrainerSession("cobra", record_dir=tmp_path)
+    assert s.snapshot()["recording"] is True
+    for _ in range(120):
+        s.step()
+    s.close()
+    csvs = sorted(tmp_path.glob("trainer_cobra_*.csv"))
+    assert csvs == [s.last_recording] and csvs[0].with_suffix(".md").is_file()
+    rec = Result.from_csv(csvs[0])
+    assert len(rec) == 121 and rec.time[0] == 0.0 and rec.aircraft == "f16ha"
+    # without record_dir nothing is recorded until the instructor's record-start
+    quiet = TrainerSession("cobra")
+    for _ in range(10):
+        quiet.step()
+    quiet.close()
+    assert quiet.last_recording is None and quiet.snapshot()["recording"] is False
+
+
+def test_a_reset_writes_the_recording_and_starts_the_next(tmp_path):
+    """A recorded session goes on recording across a reset: one file per flight, none overwritten
+    (two in the same second get a -2 suffix); the instructor's record-stop ends it."""
+    s = TrainerSession("cobra", record_dir=tmp_path)
+    for _ in range(60):
+        s.step()
+    s.command("reset")
+    s.step()
+    first = s.last_recording
+    assert first is not None and len(Result.from_csv(first)) == 61
+    for _ in range(29):
+        s.step()
+    s.command("record-stop")
+    s.step()
+    second = s.last_recording
+    assert second != first and len(Result.from_csv(second)) == 31 and Result.from_csv(second).time[0] == 0.0
+    s.command("reset")
+    s.step()
+    s.close()
+    assert s.last_recording == second and len(list(tmp_path.glob("*.csv"))) == 2   # stopped: not restarted
+
+
+def test_record_dir_that_cannot_be_made_is_refused_before_flying(tmp_path):
     blocker = tmp_path / "file.txt"
     blocker.write_text("x")
-    s = TrainerSession("f16ha", hooks=None, record_dir=blocker / "rec")
+    with pytest.raises(InputError, match=rf"^record_dir {blocker / 'rec'}: {blocker} is a file, not a folder$"):
+        TrainerSession("f16ha", hooks=None, record_dir=blocker / "rec")
+    with pytest.raises(InputError, match=rf"^record_dir {tmp_path / 'a' / 'b'}: folder {tmp_path / 'a'} does not exist$"):
+        TrainerSession("f16ha", hooks=None, record_dir=tmp_path / "a" / "b")
+    assert not (tmp_path / "a").exists()
+
+
+def test_recording_folder_not_writable_is_one_line_and_the_flight_goes_on(tmp_path, monkeypatch):
+    """The instructor's record-start into the default ./trainer-recordings, which cannot be made: a notice."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "trainer-recordings").write_text("x")           # a file where the folder would go
+    s = TrainerSession("f16ha", hooks=None)
     s.command("record-start")
     assert s.step() is True
     assert s.snapshot()["recording"] is False
-    assert len(s.notices) == 1 and s.notices[0].startswith(f"recording folder {blocker / 'rec'} cannot be written")
+    assert len(s.notices) == 1 and s.notices[0].startswith("recording folder trainer-recordings cannot be written")
     assert s.notices[0].endswith("not recording, the flight goes on")
     for _ in range(10):
         assert s.step() is True
@@ -416,6 +550,65 @@ def test_cli_fly_records_a_flight(tmp_path, capsys):
     rec = Result.from_csv(csvs[0])
     assert len(rec) == 61 and np.all(rec["aero/asymmetry/cn0"] == 0.01)
     assert "Settings: aero/asymmetry/cn0=0.01" in csvs[0].with_suffix(".md").read_text()
+
+
+@pytest.mark.parametrize("record, message", [
+    ("/proc/x", "--record /proc/x: folder /proc is not writable"),
+    ("{tmp}/no/such", "--record {tmp}/no/such: folder {tmp}/no does not exist"),
+    ("{tmp}/file.txt", "--record {tmp}/file.txt: is a file, give a folder"),
+])
+def test_cli_fly_refuses_a_record_folder_it_cannot_write(tmp_path, capsys, record, message):
+    """Review defect: ``fly --record /proc/x`` flew and exited 0 without recording, and ``fly --record``
+    made missing parents while ``run --out`` refuses them.  Now one line, exit 2, before flying."""
+    (tmp_path / "file.txt").write_text("x")
+    record, message = record.format(tmp=tmp_path), message.format(tmp=tmp_path)
+    assert main(["fly", "cobra", "--duration", "0.1", "--record", record]) == 2
+    err = capsys.readouterr().err
+    assert err == f"pyjsb-highalpha fly: error: {message}\n"
+    assert not (tmp_path / "no").exists()
+
+
+def test_cli_fly_bad_flight_leaves_no_record_folder(tmp_path, capsys):
+    assert main(["fly", "nosuch", "--record", str(tmp_path / "rec")]) == 2
+    assert capsys.readouterr().err.startswith("pyjsb-highalpha fly: error: 'nosuch' is neither a script")
+    assert not (tmp_path / "rec").exists()
+
+
+def test_cli_fly_target_errors_name_the_option(capsys):
+    """Review defect: ``fly --motion bad`` said "FlightGear target 'bad' ..."."""
+    assert main(["fly", "cobra", "--duration", "0.1", "--motion", "bad"]) == 2
+    assert capsys.readouterr().err == ("pyjsb-highalpha fly: error: motion target 'bad': expected HOST:PORT, "
+                                       "e.g. 127.0.0.1:5700\n")
+    assert main(["fly", "cobra", "--duration", "0.1", "--fg-props", "bad"]) == 2
+    assert capsys.readouterr().err == ("pyjsb-highalpha fly: error: FlightGear property server 'bad': expected "
+                                       "HOST:PORT, e.g. 127.0.0.1:5501\n")
+    assert main(["fly", "cobra", "--duration", "0.1", "--fg", "bad"]) == 2
+    assert capsys.readouterr().err == ("pyjsb-highalpha fly: error: FlightGear target 'bad': expected HOST:PORT, "
+                                       "e.g. 127.0.0.1:5550\n")
+
+
+def _closed_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_cli_fly_says_once_that_nobody_receives(capsys):
+    """Review defect: ``fly --fg`` and ``--motion`` to a port nobody listens on said nothing.  Now one
+    warning line each (the flight goes on, exit 0)."""
+    fg_port, motion_port = _closed_port(), _closed_port()
+    assert main(["fly", "cobra", "--duration", "0.5", "--fg", f"127.0.0.1:{fg_port}", "--fg-rate-hz", "120",
+                 "--motion", f"127.0.0.1:{motion_port}"]) == 0
+    lines = capsys.readouterr().err.splitlines()
+    fg_lines = [ln for ln in lines if "refuses the packets" in ln and "FlightGear" in ln]
+    assert fg_lines == [f"FlightGear target 127.0.0.1:{fg_port} refuses the packets: nothing listens there (start "
+                        f"FlightGear with --fdm=null --native-fdm=socket,in,30,,{fg_port},udp); flying on"]
+    motion_lines = [ln for ln in lines if ln.startswith("motion target")]
+    assert motion_lines == [f"motion target 127.0.0.1:{motion_port} refuses the packets (Connection refused): "
+                            "nothing listens there (is the platform's receiver running?); flying on"]
+    summary = [ln for ln in lines if ln.startswith("motion: ")]
+    assert len(summary) == 1 and "refused: Connection refused" in summary[0]
+    assert lines[-1].startswith("flew 60 frames")
 
 
 def test_cli_fly_errors(capsys):
@@ -559,10 +752,15 @@ def test_fly_motion_streams_the_washout_of_the_flown_frames():
     th.start()
     try:
         assert main(["fly", "cobra", "--duration", "1.0", "--motion", f"127.0.0.1:{rx.getsockname()[1]}"]) == 0
-        time.sleep(0.2)
     finally:
         stop.set()
         th.join()
+        rx.setblocking(False)
+        while True:                     # what the listener had not read yet (a busy machine)
+            try:
+                got.append(rx.recv(4096))
+            except BlockingIOError:
+                break
         rx.close()
     rows = [struct.unpack(PACKET_FORMAT, g) for g in got]
     assert len(rows) == 120 and [r[3] for r in rows] == list(range(120))          # frame counter

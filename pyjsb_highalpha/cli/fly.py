@@ -47,7 +47,7 @@ def add_arguments(p) -> None:
                    help="serve the instructor station (web page) on this local port")
     p.add_argument("--record", metavar="DIR", type=Path, default=None,
                    help="record the flight from the start into DIR (CSV + description; also the instructor's "
-                        "recording folder)")
+                        "recording folder; created when absent, its parent must exist)")
     p.add_argument("--motion", metavar="HOST:PORT", default=None,
                    help="motion platform: stream washout cues and actuator lengths there every frame (docs/motion.md)")
     p.add_argument("--duration", metavar="S", type=float, default=None,
@@ -80,19 +80,27 @@ def command(args) -> int:
     if args.fg is not None:
         parse_target(args.fg)
         check_rate(args.fg_rate_hz, "--fg-rate-hz")
-    props = parse_target(args.fg_props) if args.fg_props is not None else None
-    motion_to = parse_target(args.motion) if args.motion is not None else None
+    props = (parse_target(args.fg_props, "FlightGear property server", example="127.0.0.1:5501")
+             if args.fg_props is not None else None)
+    motion_to = (parse_target(args.motion, "motion target", example="127.0.0.1:5700")
+                 if args.motion is not None else None)
+    if args.record is not None:                                       # as run --out: the parent must exist
+        common.out_folder(args.record, "--record")
     if args.duration is not None and not (args.duration > 0 and args.duration < float("inf")):
         raise InputError(f"--duration {args.duration:g}: must be a finite number of seconds > 0")
     if args.instructor is not None and not 1 <= args.instructor <= 65535:
         raise InputError(f"--instructor {args.instructor}: port out of range 1..65535")
-    session = TrainerSession(args.target, root=common.root(args), set=common.settings(args),
-                             record_dir=args.record, flightgear=args.fg, fg_rate_hz=args.fg_rate_hz,
-                             stream=sys.stderr)
+    controls = open_controls(args.controls, stream=sys.stderr)     # a port in use, no joystick: nothing made yet
+    try:
+        session = TrainerSession(args.target, root=common.root(args), set=common.settings(args),
+                                 record_dir=args.record, flightgear=args.fg, fg_rate_hz=args.fg_rate_hz,
+                                 stream=sys.stderr)
+    except BaseException:
+        controls.close()
+        raise
     duration = args.duration
     if duration is None and session.script is not None:
         duration = max(session.sim.end_time - session.t_s, session.dt_s)
-    controls = open_controls(args.controls, stream=sys.stderr)
     server = None
     try:
         if args.instructor is not None:
@@ -108,8 +116,6 @@ def command(args) -> int:
                 print(f"instructor station on port {args.instructor}: {exc.strerror or exc}; flying without it",
                       file=sys.stderr, flush=True)
                 server = None
-        if args.record is not None:
-            session.command("record-start")
         messages = FGScreenMessages(*props) if props is not None else None
         motion = None
         if motion_to is not None:

@@ -42,7 +42,10 @@ from pyjsb_highalpha.core.errors import DivergenceError, HighAlphaError, InputEr
 from pyjsb_highalpha.core.paths import resolve_root
 from pyjsb_highalpha.apps.trainer.cues import CueTracker, Thresholds
 
-__all__ = ["TrainerSession", "COMMANDS", "HISTORY_CHANNELS", "COCKPIT", "COCKPIT_RECORD"]
+__all__ = ["TrainerSession", "COMMANDS", "HISTORY_CHANNELS", "COCKPIT", "COCKPIT_RECORD", "DEFAULT_RECORD_DIR"]
+
+#: where the instructor's record-start records when the session was given no ``record_dir``
+DEFAULT_RECORD_DIR = "trainer-recordings"
 
 _OWNER = "trainer"
 _RAD2DEG = 180.0 / math.pi
@@ -126,10 +129,16 @@ class TrainerSession:
     set : mapping, optional
         Properties set after loading (``--set``), reapplied at every reset.
     record_dir : path-like, optional
-        Folder for recordings (:meth:`command` ``record-start``/``record-stop``);
-        default ``./trainer-recordings``.
+        Record this session into this folder (as ``fly --record DIR``): the
+        recording starts with the initial state; the instructor's
+        ``record-stop``/``record-start`` stop and restart it there.  The
+        folder may not exist yet, but its parent must (checked now).
+        ``None``: nothing is recorded until ``record-start``, which records
+        into ``./trainer-recordings``.  A reset or a newly loaded flight
+        writes the running recording and starts a new one.
     flightgear : str, optional
-        ``"HOST:PORT"``: stream FGNetFDM packets (the visual).
+        ``"HOST:PORT"``: stream FGNetFDM packets (the visual).  A target that
+        refuses them (nothing listens there) is one notice; the flight goes on.
     fg_rate_hz : float
         FGNetFDM packet rate, Hz of simulation time.
     dt : float, optional
@@ -140,6 +149,12 @@ class TrainerSession:
         Samples per second of simulation time kept in the history.
     stream : file or None
         Where one-line notices go (a recording folder that cannot be written...).
+
+    Raises
+    ------
+    InputError
+        A bad target, or a ``record_dir`` that cannot be made or written
+        (one line, before anything flies).
 
     Attributes
     ----------
@@ -162,7 +177,11 @@ class TrainerSession:
         self.root = resolve_root(root)
         self._hooks_arg = hooks
         self._settings = dict(set or {})
-        self.record_dir = Path(record_dir) if record_dir is not None else Path("trainer-recordings")
+        if record_dir is not None:
+            from pyjsb_highalpha.core.outputs import check_folder
+
+            check_folder(record_dir, what="record_dir")
+        self.record_dir = Path(record_dir) if record_dir is not None else Path(DEFAULT_RECORD_DIR)
         self._fg = flightgear
         self._fg_rate = fg_rate_hz
         self._dt_arg = dt
@@ -180,7 +199,15 @@ class TrainerSession:
         self._last_recording: Path | None = None
         self._inputs = None
         self._engage_pending = False
+        from pyjsb_highalpha.fdm.loading import logger
+
+        self._lg = logger()                  # JSBSim's FlightGear output counts its refused sends here
+        self._fg_errors = 0                  # the count after the last frame (a load resets it)
+        self._fg_warned = flightgear is None
         self._load(target)
+        if record_dir is not None:
+            self._record_start()
+            self._sample(force=True)
 
     # ------------------------------------------------------------------ loading
     def flights(self) -> list[str]:
@@ -292,6 +319,7 @@ class TrainerSession:
         self._steps = [(h.advance, h.write_outputs, h) for h in sim.hooks]
         self._checked = [h for h in sim.hooks if not h.checks_itself]
         self._t0 = self._get("t")
+        self._fg_errors = self._lg.socket_errors            # loading resets the count
         self._error = ""
         self._engage_pending = False
         if self.piloted:
@@ -444,6 +472,14 @@ class TrainerSession:
             self._diverged(f"{self.flight}: JSBSim {type(exc).__name__}: {exc}")
             return False
         self._frame += 1
+        n = self._lg.socket_errors
+        if not self._fg_warned and n > self._fg_errors:
+            self._fg_warned = True
+            from pyjsb_highalpha.io.flightgear.target import receiver_hint
+
+            self.notice(f"FlightGear target {self._fg} refuses the packets: nothing listens there "
+                        f"({receiver_hint(self._fg)}); flying on")
+        self._fg_errors = n
         if self._engage_pending:
             self._engage()
         if self._recording is not None:
@@ -639,11 +675,14 @@ class TrainerSession:
         self.frozen = False
 
     def _reload(self, target):
-        if self._recording is not None:
+        recording = self._recording is not None
+        if recording:                        # this flight's recording written; the next one starts with it
             self._record_stop()
         frozen = self.frozen
         self._load(target)
         self.frozen = frozen and not self._error
+        if recording:
+            self._record_start()
 
     def notice(self, text: str) -> None:
         """Report one line (kept in :attr:`notices`, printed on the stream).
@@ -662,7 +701,7 @@ class TrainerSession:
         if self._recording is not None:
             return
         try:
-            self.record_dir.mkdir(parents=True, exist_ok=True)
+            self.record_dir.mkdir(exist_ok=True)             # its parent must exist (checked for record_dir)
             probe = self.record_dir / f".probe-{os.getpid()}"
             probe.write_text("")
             probe.unlink()
@@ -691,10 +730,15 @@ class TrainerSession:
         from pyjsb_highalpha.sim.result import Event, Result
 
         stem = f"trainer_{self.flight}_{self._rec_wall}"
+        n = 1
+        while (self.record_dir / f"{stem}.csv").exists() or (self.record_dir / f"{stem}.md").exists():
+            n += 1                                        # two recordings in one second (a reset): never overwrite
+            stem = f"trainer_{self.flight}_{self._rec_wall}-{n}"
         csv = self.record_dir / f"{stem}.csv"
         events = [Event(t, n, "instructor command") for t, n in self._rec_events]
         res = Result(columns=list(self.columns), data=rows, events=events,
-                     source=str(self.script or self.flight), settings=dict(self._settings))
+                     source=str(self.script or self.flight), settings=dict(self._settings),
+                     aircraft=self.sim.aircraft)
         try:
             res.to_csv(csv)
             self._write_description(self.record_dir / f"{stem}.md", res, csv)
