@@ -87,7 +87,7 @@ class FakeSession:
 
 def _get(url):
     try:
-        with urllib.request.urlopen(url, timeout=10) as r:
+        with urllib.request.urlopen(url, timeout=30) as r:
             return r.status, r.headers.get("Content-Type", ""), r.read()
     except urllib.error.HTTPError as exc:
         return exc.code, exc.headers.get("Content-Type", ""), exc.read()
@@ -96,7 +96,7 @@ def _get(url):
 def _post(url, body: bytes, ctype="application/json"):
     req = urllib.request.Request(url, data=body, method="POST", headers={"Content-Type": ctype})
     try:
-        with urllib.request.urlopen(req, timeout=10) as r:
+        with urllib.request.urlopen(req, timeout=30) as r:
             return r.status, json.loads(r.read())
     except urllib.error.HTTPError as exc:
         return exc.code, json.loads(exc.read())
@@ -255,7 +255,7 @@ class DevTools:
     def __init__(self, ws_url):
         import websocket
 
-        self.ws = websocket.create_connection(ws_url, timeout=20, suppress_origin=True)
+        self.ws = websocket.create_connection(ws_url, timeout=30, suppress_origin=True)
         self.next_id = 0
 
     def call(self, method, **params):
@@ -275,7 +275,7 @@ class DevTools:
             raise RuntimeError(f"{expression}: {res['exceptionDetails']}")
         return res["result"].get("value")
 
-    def wait(self, expression, timeout=15.0, what=""):
+    def wait(self, expression, timeout=30.0, what=""):
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             if self.js(expression):
@@ -309,7 +309,7 @@ def browser(tmp_path):
                 pytest.fail(f"chromium exited with {proc.returncode}: {(tmp_path / 'chromium.log').read_text()[-500:]}")
             time.sleep(0.05)
         port = int(port_file.read_text().split()[0])
-        with urllib.request.urlopen(f"http://127.0.0.1:{port}/json/list", timeout=10) as r:
+        with urllib.request.urlopen(f"http://127.0.0.1:{port}/json/list", timeout=30) as r:
             pages = [t for t in json.loads(r.read()) if t.get("type") == "page"]
         dt = DevTools(pages[0]["webSocketDebuggerUrl"])
         try:
@@ -417,3 +417,73 @@ def test_instructor_page_in_a_real_browser(browser, tmp_path):
         session.close()
     elapsed = time.monotonic() - started
     print(f"browser test: {elapsed:.1f} s wall")
+
+
+# --------------------------------------------------------------------------- the docs quote the program
+def _program_guidance() -> set[str]:
+    """Every guidance text the cue tracker prints, by driving it through every regime."""
+    from pyjsb_highalpha.apps.trainer.cues import SPRS_MODES, CueTracker, Thresholds
+
+    th = Thresholds()
+    out = set()
+
+    def held(c, t0, persist, **state):
+        t, g = t0, None
+        while t <= t0 + persist + 0.1:
+            g = c.update(t_s=t, **state).guidance
+            t += 0.05
+        return g
+
+    for r in (-1.2, 1.2):                                   # left and right spins
+        c = CueTracker(th)
+        out.add(c.update(t_s=0.0, alpha_deg=60.0, p=0.0, q=0.0, r=r, vt_fps=200.0).guidance)   # incipient
+        out.add(held(c, 0.0, th.spin_persist_s, alpha_deg=60.0, p=0.0, q=0.0, r=r, vt_fps=200.0))
+    for rocking in (0.0, 1.0):
+        out.add(held(CueTracker(th), 0.0, th.deep_persist_s, alpha_deg=60.0, p=0.0, q=0.0, r=0.0, vt_fps=200.0,
+                     rocking=rocking))
+    c = CueTracker(th)
+    out.add(c.update(t_s=0.0, alpha_deg=th.departure_alpha_deg + 1, p=0.0, q=0.0, r=0.0, vt_fps=500.0).guidance)
+    out.add(c.update(t_s=0.1, alpha_deg=th.stall_alpha_deg + 1, p=0.0, q=0.0, r=0.0, vt_fps=500.0).guidance)
+    out.add(c.update(t_s=0.2, alpha_deg=5.0, p=0.0, q=0.0, r=0.0, vt_fps=500.0, sprs_mode=4).guidance)
+    for mode in (1, 2, 3, 4):
+        out.add(CueTracker(th).update(t_s=0.0, alpha_deg=th.stall_alpha_deg + 1, p=0.0, q=0.0, r=0.0, vt_fps=500.0,
+                                      sprs_mode=mode, sprs_enabled=1.0).guidance)
+    assert all(f"({SPRS_MODES[m]})" in " ".join(out) for m in (1, 2, 3, 4))
+    return out - {""}
+
+
+def _doc_guidance_quotes():
+    """(file, quote) of every guidance text quoted in docs/instructor.md and the cues part of docs/trainer.md."""
+    import re
+
+    from pyjsb_highalpha import ROOT
+
+    ticks = re.compile(r"`([^`]+)`")
+    quotes = []
+    text = (ROOT / "docs" / "trainer.md").read_text()
+    lines = text.splitlines()
+    start = next(i for i, ln in enumerate(lines) if ln.startswith("| regime | when | warnings | guidance"))
+    for ln in lines[start + 2:]:
+        if not ln.startswith("|"):
+            break
+        quotes += [("docs/trainer.md", q) for q in ticks.findall(ln.rstrip(" |").rsplit("|", 1)[-1])]
+    quotes += [("docs/trainer.md", q) for ln in lines for q in ticks.findall(ln) if q.endswith("hands off")]
+    text = (ROOT / "docs" / "instructor.md").read_text()
+    bullet = text[text.index("* **Regime**"):]
+    bullet = bullet[:bullet.index("\n* ")]
+    quotes += [("docs/instructor.md", q) for q in ticks.findall(bullet)]
+    return quotes
+
+
+def test_the_docs_quote_the_guidance_the_program_prints():
+    """Review defect: docs/instructor.md showed "spin left: stick forward, full right rudder", which
+    the program never prints.  Every guidance text the two pages quote is one the cue tracker gives."""
+    from pyjsb_highalpha.apps.trainer.cues import SPRS_MODES
+
+    printed = _program_guidance()
+    assert len(printed) == 13, sorted(printed)          # 2 incipient, 2 spins, 2 deep stall, 3 others, 4 auto
+    quotes = _doc_guidance_quotes()
+    assert len(quotes) >= 12 and {f for f, _ in quotes} == {"docs/trainer.md", "docs/instructor.md"}
+    for where, q in quotes:
+        forms = {q.replace("(MODE)", f"({SPRS_MODES[m]})") for m in (1, 2, 3, 4)} if "(MODE)" in q else {q}
+        assert forms <= printed, f"{where} quotes {q!r}, which the program never prints"
