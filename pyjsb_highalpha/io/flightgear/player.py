@@ -179,7 +179,7 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
         and position columns normalise recorded deflections to -1..1.
         ``None`` (default): the aircraft the recording names in its
         ``# aircraft: NAME`` line (every run and trainer recording has it,
-        :func:`~pyjsb_highalpha.io.flightgear.recording.recorded_aircraft});
+        :func:`~pyjsb_highalpha.io.flightgear.recording.recorded_aircraft`);
         a recording naming none then needs ``aircraft`` or
         ``surface_travel_deg``.  An ``aircraft`` other than the one the
         recording names is refused.
