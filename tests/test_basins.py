@@ -3,15 +3,14 @@ from __future__ import annotations
 
 import json
 import math
-import re
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from pyjsb_highalpha.batch.basins import (ATTRACTORS, Axis, BasinSpec, basin_from_dict, builtin_basins,
-                                          classify_attractor, load_basin, oscillation, parse_executor, run_basin)
-from pyjsb_highalpha.batch.executors import LocalExecutor, SerialExecutor
+                                          classify_attractor, load_basin, oscillation, run_basin)
+from pyjsb_highalpha.batch.executors import LocalExecutor, make_executor
 from pyjsb_highalpha.cli import main
 from pyjsb_highalpha.core.errors import InputError, UnknownPropertyError
 
@@ -115,11 +114,14 @@ def test_unknown_property_fails_before_any_case(tmp_path):
         run_basin(spec, tmp_path / "m2", progress=None)
 
 
-def test_executor_names():
-    assert isinstance(parse_executor("serial"), SerialExecutor)
-    assert isinstance(parse_executor("local:2"), LocalExecutor)
-    with pytest.raises(InputError, match=r"^--executor local:two: give serial, local\[:N\], dask\[:N\] or "):
-        parse_executor("local:two")
+def test_run_basin_takes_an_executor_not_a_word():
+    """One executor vocabulary: ``make_executor(workers=N)`` / ``make_executor(dask=...)``; the old words are gone."""
+    spec = basin_from_dict({"aircraft": "f16ha", "until": 1.0, "window_s": 0.5,
+                            "x": {"state": "alpha", "values": [4.0]}, "y": {"state": "q", "values": [0.0]}})
+    with pytest.raises(InputError, match=r"^run_basin: executor = 'local:2': give an Executor "
+                                         r"\(pyjsb_highalpha.batch.make_executor\(workers=N\)"):
+        run_basin(spec, progress=None, executor="local:2")
+    assert isinstance(make_executor(workers=2), LocalExecutor)
 
 
 def test_builtin_slices_load_and_check_against_the_model():
@@ -262,7 +264,7 @@ def test_cli_basins(tmp_path, capsys):
     f.write_text('name = "tiny"\naircraft = "f16ha"\nuntil = 1.0\nwindow_s = 0.5\n[x]\nstate = "alpha"\n'
                  'values = [4.0, 8.0]\n[y]\nstate = "V"\nvalues = [450.0]\n[ic]\n"ic/h-sl-ft" = 15000.0\n')
     out = tmp_path / "o"
-    assert main(["basins", str(f), "--out", str(out), "--executor", "serial"]) == 0
+    assert main(["basins", str(f), "--out", str(out)]) == 0
     line = capsys.readouterr().out.strip()
     assert line.startswith("basin map tiny: 2 x 1 cells: ")
     import pandas as pd
@@ -270,10 +272,10 @@ def test_cli_basins(tmp_path, capsys):
     df = pd.read_csv(out / "basins.csv")
     assert df["alpha0_deg"].tolist() == [4.0, 8.0] and df["V0_ft_s"].tolist() == [450.0, 450.0]
     assert (out / "basins.png").exists()
-    assert main(["basins", str(f), "--out", str(tmp_path / "p"), "--executor", "cores"]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert err == ["pyjsb-highalpha basins: error: --executor cores: give serial, local[:N], dask[:N] or "
-                   "tcp://HOST:PORT"]
+    with pytest.raises(SystemExit) as e:              # the old --executor is gone (pre-1.0: no alias)
+        main(["basins", str(f), "--out", str(tmp_path / "p"), "--executor", "serial"])
+    assert e.value.code == 2 and "unrecognized arguments: --executor serial" in capsys.readouterr().err
+    assert not (tmp_path / "p").exists()
 
 
 def test_script_mode_sets_the_axes_then_the_fixed_ic(tmp_path):
@@ -292,9 +294,6 @@ def test_script_mode_sets_the_axes_then_the_fixed_ic(tmp_path):
 
 
 # --------------------------------------------------------------------------- one executor vocabulary
-_WARN_LOCAL2 = "pyjsb-highalpha basins: warning: --executor is deprecated, use --workers 2"
-
-
 def _tiny_file(tmp_path):
     f = tmp_path / "tiny.toml"
     f.write_text('name = "tiny"\naircraft = "f16ha"\nuntil = 1.0\nwindow_s = 0.5\n[x]\nstate = "alpha"\n'
@@ -302,118 +301,32 @@ def _tiny_file(tmp_path):
     return f
 
 
-def _basins_args(*argv):
-    from pyjsb_highalpha.cli import _build_parser
-
-    parser, _ = _build_parser("basins")
-    return parser.parse_args(["basins", "tiny.toml", *argv])
-
-
-def test_workers_and_the_deprecated_executor_fly_the_same_map(tmp_path, capsys):
-    """``--workers 2`` and the old ``--executor local:2``: the same executor, the same map; the old one warns."""
+def test_workers_fly_the_serial_map(tmp_path, capsys):
+    """``--workers 2``: two local processes, the same map as this process."""
     import pandas as pd
 
-    from pyjsb_highalpha.cli import common
-
-    new = common.executor(_basins_args("--workers", "2"))
-    assert capsys.readouterr().err == ""
-    old = common.executor(_basins_args("--executor", "local:2"))
-    assert capsys.readouterr().err == _WARN_LOCAL2 + "\n"
-    assert type(new) is LocalExecutor and type(old) is LocalExecutor and new.workers == old.workers == 2
     f = _tiny_file(tmp_path)
+    assert main(["basins", str(f), "--out", str(tmp_path / "serial")]) == 0
+    cap_serial = capsys.readouterr()
     assert main(["basins", str(f), "--out", str(tmp_path / "new"), "--workers", "2"]) == 0
-    cap_new = capsys.readouterr()
-    assert main(["basins", str(f), "--out", str(tmp_path / "old"), "--executor", "local:2"]) == 0
-    cap_old = capsys.readouterr()
-    assert "deprecated" not in cap_new.err
-    assert cap_old.err.splitlines()[0] == _WARN_LOCAL2
-    for cap in (cap_new, cap_old):             # both flew on two local processes
-        assert cap.out.startswith("basin map tiny: 2 x 1 cells: ") and " on local processes (2 workers), " in cap.out
-    a, b = pd.read_csv(tmp_path / "new" / "basins.csv"), pd.read_csv(tmp_path / "old" / "basins.csv")
+    cap = capsys.readouterr()
+    assert cap.out.startswith("basin map tiny: 2 x 1 cells: ") and " on local processes (2 workers), " in cap.out
+    assert " on serial (1 worker), " in cap_serial.out
+    a, b = pd.read_csv(tmp_path / "new" / "basins.csv"), pd.read_csv(tmp_path / "serial" / "basins.csv")
     assert a["status"].tolist() == ["ok", "ok"] and a["alpha0_deg"].tolist() == [4.0, 8.0]
     pd.testing.assert_frame_equal(a, b)
 
 
-@pytest.mark.parametrize("old, new, use", [
-    ("serial", [], "neither --workers nor --dask (serial is the default)"),
-    ("local:3", ["--workers", "3"], "--workers 3"),
-    ("dask:4", ["--dask", "local:4"], "--dask local:4"),
-    ("dask", ["--dask", "local"], "--dask local"),
-    ("tcp://sched:8786", ["--dask", "tcp://sched:8786"], "--dask tcp://sched:8786"),
-])
-def test_the_deprecated_executor_maps_onto_workers_and_dask(old, new, use, capsys):
-    from pyjsb_highalpha.cli import common
-
-    a = common.executor(_basins_args("--executor", old))
-    assert capsys.readouterr().err == f"pyjsb-highalpha basins: warning: --executor is deprecated, use {use}\n"
-    b = common.executor(_basins_args(*new))
-    assert type(a) is type(b) and a.workers == b.workers
-    assert getattr(a, "address", None) == getattr(b, "address", None)
-    p = parse_executor(old)                    # the public Python spelling: the same mapping
-    assert type(p) is type(a) and p.workers == a.workers and getattr(p, "address", None) == getattr(a, "address", None)
-
-
-def test_executor_flags_is_the_one_mapping():
-    import os
-
-    from pyjsb_highalpha.batch.basins import executor_flags
-
-    assert executor_flags(None) == executor_flags("serial") == (None, None)
-    assert executor_flags("local:2") == (2, None) and executor_flags("local") == (os.cpu_count() or 1, None)
-    assert executor_flags("dask:4") == (None, "local:4") and executor_flags("dask") == (None, "local")
-    assert executor_flags("tcp://h:8786") == (None, "tcp://h:8786")
-    assert parse_executor("local").workers == (os.cpu_count() or 1)
-    for bad in ("local:0", "dask:-1", "cores", "serial:2"):
-        with pytest.raises(InputError, match=rf"^--executor {re.escape(bad)}: give serial, local\[:N\], dask\[:N\] "
-                                             r"or tcp://HOST:PORT$"):
-            executor_flags(bad)
-
-
-@pytest.mark.parametrize("argv, later, first", [
-    (["--executor", "local:2", "--workers", "2"], "--workers", "--executor"),
-    (["--workers", "2", "--executor", "local:2"], "--executor", "--workers"),
-    (["--executor", "x", "--dask", "local:2"], "--dask", "--executor"),
-])
-def test_executor_together_with_workers_or_dask_is_an_error(tmp_path, capsys, argv, later, first):
-    out = tmp_path / "o"
-    with pytest.raises(SystemExit) as e:
-        main(["basins", str(_tiny_file(tmp_path)), "--out", str(out), *argv])
-    assert e.value.code == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert err[-1] == f"pyjsb-highalpha basins: error: argument {later}: not allowed with argument {first}"
-    assert not out.exists()
-    # a Namespace built in Python, past argparse: the same refusal, naming both
-    from argparse import Namespace
-
-    from pyjsb_highalpha.cli import common
-
-    with pytest.raises(InputError, match=r"^--executor local:2 \(deprecated\) and --workers: give --workers or "
-                                         r"--dask only$"):
-        common.executor(Namespace(workers=2, dask=None, executor="local:2"))
-
-
-@pytest.mark.parametrize("bad", ["cores", "local:0", "dask:x"])
-def test_a_bad_deprecated_executor_is_one_line_before_any_case(tmp_path, capsys, bad):
-    out = tmp_path / "o"
-    assert main(["basins", str(_tiny_file(tmp_path)), "--out", str(out), "--executor", bad]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert err == [f"pyjsb-highalpha basins: error: --executor {bad}: give serial, local[:N], dask[:N] or "
-                   "tcp://HOST:PORT"]
-    assert not (out / "cases").exists()
-
-
 def test_basins_takes_the_shared_scheduler_timeout(tmp_path, capsys):
-    """``--timeout-s`` comes with the shared executor flags: an unreachable scheduler is one line, fast."""
-    import time
-
+    """``--timeout-s`` comes with the shared executor flags: an unreachable scheduler is one line, before any case
+    and before the folder is made."""
     out = tmp_path / "o"
-    t0 = time.time()
     assert main(["basins", str(_tiny_file(tmp_path)), "--out", str(out), "--dask", "tcp://127.0.0.1:9",
                  "--timeout-s", "1"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith(
         "pyjsb-highalpha basins: error: --dask tcp://127.0.0.1:9: cannot reach the scheduler within 1 s"), err
-    assert time.time() - t0 < 30 and not (out / "cases").exists()
+    assert not out.exists()                              # nothing flown, no folder left behind
     for cmd in ("basins", "sweep"):
         assert main([cmd, str(_tiny_file(tmp_path)) if cmd == "basins" else "fig14_ensemble", "--out",
                      str(tmp_path / cmd), "--workers", "1", "--timeout-s", "0"]) == 2

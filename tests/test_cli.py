@@ -257,9 +257,7 @@ def test_batch_commands_share_one_executor_flag_set():
                      for f in ("--workers", "--dask")]
         group = next(g for g in sub._mutually_exclusive_groups if acts["--workers"] in g._group_actions)
         assert acts["--dask"] in group._group_actions
-        assert ("--executor" in acts) == (cmd == "basins")           # basins' old spelling, hidden
-        if cmd == "basins":
-            assert acts["--executor"].help == argparse.SUPPRESS and acts["--executor"] in group._group_actions
+        assert "--executor" not in acts                              # one vocabulary: basins' old spelling is gone
     assert seen["sweep"] == seen["basins"] == [
         ("workers", int, "N", "run on N local worker processes", None),
         ("dask", None, "local[:N]|tcp://HOST:PORT",

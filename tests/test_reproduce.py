@@ -199,7 +199,7 @@ def test_sweep_measures_known_recovery_times_and_survives_a_failure(c172_script)
         assert res.first_failure("conventional only") == pytest.approx(0.1)
     x, y = res.curve("with pitch rocking")
     assert list(x) == VALUES and np.isnan(y[4])
-    assert "14.0/14.0 cases" in stream.getvalue()
+    assert "14/14 cases" in stream.getvalue()
 
 
 def test_describe_failures_reads_the_rows():

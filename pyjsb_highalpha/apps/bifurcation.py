@@ -46,7 +46,6 @@ file, the run and the key; nothing is computed before the whole spec is checked.
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
@@ -363,11 +362,9 @@ def load_spec(spec) -> BifurcationSpec:
         path = builtin_specs()[str(spec)]
     if not path.is_file():
         raise InputError(f"bifurcation spec {str(spec)!r} not found (built-in: {', '.join(builtin_specs())})")
-    try:
-        data = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML: {exc}") from None
-    return parse_spec(data, str(path), path.stem)
+    from pyjsb_highalpha.core.tomlio import read_toml
+
+    return parse_spec(read_toml(path), str(path), path.stem)      # binary / invalid TOML: one line
 
 
 def make_model(model: ModelSpec, parameters: Sequence[str], *, root=None):

@@ -89,12 +89,11 @@ from pyjsb_highalpha.batch.spec import check_keys, read_spec_file
 from pyjsb_highalpha.batch.study import Study
 from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.progress import STDERR
-from pyjsb_highalpha.batch.executors import executor_flags
 from pyjsb_highalpha.core.results import TableResult, column
 
 __all__ = ["STATES", "ATTRACTORS", "BASIN_METRICS", "KEYS", "Axis", "Release", "BasinSpec", "AttractorClass",
            "oscillation", "classify_attractor", "BasinRunner", "BasinMap", "basin_from_dict", "load_basin",
-           "builtin_basins", "run_basin", "register_basin_metrics", "executor_flags", "parse_executor"]
+           "builtin_basins", "run_basin", "register_basin_metrics"]
 
 #: state name -> (ic/ property, unit, meaning) of an axis
 STATES: dict[str, tuple[str, str, str]] = {
@@ -240,7 +239,7 @@ class BasinSpec:
         d = asdict(self)
         d["x"]["values"] = list(self.x.values)
         d["y"]["values"] = list(self.y.values)
-        return d
+        return _normal(d)
 
     def spec_hash(self) -> str:
         """SHA-256 (16 hex characters) of :meth:`to_dict`.
@@ -268,6 +267,19 @@ class BasinSpec:
                      set=fixed, grid={self.x.prop: list(self.x.values), self.y.prop: list(self.y.values)},
                      metrics=BASIN_METRICS, until=float(self.until), dt=self.dt, root=self.root,
                      runner=BasinRunner(self.window_s, self.release, dict(self.ic) if self.script else {}))
+
+
+def _normal(v):
+    """Numbers as floats (``-0.0`` as ``0.0``), recursively: ``until = 25`` and ``25.0`` hash alike."""
+    if isinstance(v, bool) or v is None or isinstance(v, str):
+        return v
+    if isinstance(v, (int, float, np.integer, np.floating)):
+        return float(v) + 0.0
+    if isinstance(v, dict):
+        return {k: _normal(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_normal(x) for x in v]
+    return v
 
 
 def _axis(d, which: str, where: str) -> Axis:
@@ -857,33 +869,8 @@ def _check_release(spec: BasinSpec) -> None:
         del fdm
 
 
-def parse_executor(text: str | None):
-    """The executor named by an ``--executor`` text (:func:`executor_flags`, then ``make_executor``).
-
-    Parameters
-    ----------
-    text : str or None
-        ``serial`` (or None), ``local`` / ``local:N`` (N local processes),
-        ``dask`` / ``dask:N`` (a Dask LocalCluster of N workers) or
-        ``tcp://HOST:PORT`` (a running Dask scheduler).
-
-    Returns
-    -------
-    pyjsb_highalpha.batch.executors.Executor
-
-    Raises
-    ------
-    InputError
-        Any other text, a worker count that is not a positive integer.
-    """
-    from pyjsb_highalpha.batch.executors import make_executor
-
-    workers, dask = executor_flags(text)
-    return make_executor(workers, dask)
-
-
 def run_basin(spec: BasinSpec | str, out=None, *, executor=None, resume: bool = False, progress=STDERR,
-              root=None) -> BasinMap:
+              root=None, max_cases: int | None = None) -> BasinMap:
     """Fly a basin map through :func:`pyjsb_highalpha.batch.run.run_study` and classify every cell.
 
     Parameters
@@ -893,14 +880,19 @@ def run_basin(spec: BasinSpec | str, out=None, *, executor=None, resume: bool = 
     out : str or pathlib.Path, optional
         Results folder (the batch store: ``study.json``, ``cases/``, the table;
         plus ``basin.json``, the basin spec and its hash).
-    executor : Executor or str, optional
-        Where the cases run (an executor, or a :func:`parse_executor` text; default serial).
+    executor : Executor, optional
+        Where the cases run (default serial): the executors of every batch
+        command, :func:`pyjsb_highalpha.batch.executors.make_executor`
+        (``make_executor(workers=2)`` for two local processes,
+        ``make_executor(dask="local:2")`` for a Dask LocalCluster).
     resume : bool
         Fly only the cases without a record in ``out``.
     progress : file or None
         Progress stream.
     root : path-like, optional
         JSBSim root (default: each worker's installed package).
+    max_cases : int, optional
+        The largest map flown (default :data:`pyjsb_highalpha.batch.run.MAX_CASES` cells).
 
     Returns
     -------
@@ -912,18 +904,24 @@ def run_basin(spec: BasinSpec | str, out=None, *, executor=None, resume: bool = 
         A bad spec, an unknown property (one line, before any case runs), a
         folder holding another map's results.
     """
-    from pyjsb_highalpha.batch.run import run_study
+    from pyjsb_highalpha.batch.executors import Executor, SerialExecutor
+    from pyjsb_highalpha.batch.run import check_size, run_study
     from pyjsb_highalpha.core.paths import portable_root
 
     if not isinstance(spec, BasinSpec):
         spec = load_basin(spec)
     if root is not None:
         spec = replace(spec, root=portable_root(root))
-    if executor is None or isinstance(executor, str):
-        executor = parse_executor(executor)
+    if executor is None:
+        executor = SerialExecutor()
+    if not isinstance(executor, Executor):
+        raise InputError(f"run_basin: executor = {executor!r}: give an Executor "
+                         f"(pyjsb_highalpha.batch.make_executor(workers=N) or make_executor(dask=...))")
     register_basin_metrics()
     study = spec.study()
+    check_size(study, max_cases)
     _check_release(spec)
+    created = False
     if out is not None:
         from pyjsb_highalpha.batch.store import ResultStore, _atomic_write
 
@@ -938,11 +936,20 @@ def run_basin(spec: BasinSpec | str, out=None, *, executor=None, resume: bool = 
                 raise InputError(f"--out {out}: holds the results of another basin map (basin.json hash {old}, "
                                  f"this map {spec.spec_hash()}); give another folder")
         ResultStore(out, study).check(resume)            # a foreign folder fails before anything is written
+        executor.check()                                 # so does an unreachable scheduler
+        created = not out.exists()
         out.mkdir(parents=True, exist_ok=True)
         if not meta.exists():
             _atomic_write(meta, json.dumps({"hash": spec.spec_hash(), "spec": spec.to_dict()}, indent=1,
                                            default=list))
-    res = run_study(study, executor=executor, out=out, resume=resume, progress=progress)
+    try:
+        res = run_study(study, executor=executor, out=out, resume=resume, progress=progress, max_cases=max_cases)
+    except BaseException:
+        if created and not any((out / "cases").glob("c*.json")):     # nothing flown into the folder made here
+            import shutil
+
+            shutil.rmtree(out, ignore_errors=True)
+        raise
     nx, ny = len(spec.x.values), len(spec.y.values)
     labels = np.full((ny, nx), "failed", dtype=object)
     for rec in res.records:

@@ -4,17 +4,34 @@ Every executor has the same two-call interface used by
 :func:`pyjsb_highalpha.batch.run.run_study` (one code path):
 ``start()`` (connect / spawn; raises a one-line :class:`InputError` when the
 cluster cannot be reached) and ``map_unordered(fn, items)`` yielding
-``fn(item)`` results as they finish; ``close()`` releases the workers.
+``fn(item)`` results as they finish; ``close()`` releases the workers
+(``close(kill=True)``: at once, without waiting for the cases in flight).
 
 * :class:`SerialExecutor` -- this process, in order;
 * :class:`LocalExecutor` -- ``N`` worker processes of this machine
   (:class:`concurrent.futures.ProcessPoolExecutor`, ``spawn``: every worker a
   fresh interpreter);
 * :class:`DaskExecutor` -- ``dask.distributed``: a ``LocalCluster`` of ``N``
-  single-threaded worker processes (``local[:N]``), or a running scheduler
-  (``tcp://HOST:PORT``).
+  single-threaded worker processes (``local[:N]``, optionally on named
+  scheduler and dashboard ports), or a running scheduler (``tcp://HOST:PORT``).
 
-:func:`make_executor` builds one from the command-line words.
+:func:`make_executor` builds one from the command-line words; it is the one
+vocabulary of every batch command and function: ``workers=N`` (``--workers N``)
+means N local processes, ``dask="local[:N]"`` (``--dask local[:N]``) a Dask
+``LocalCluster``, ``dask="tcp://HOST:PORT"`` a running scheduler.
+
+Worker processes of this machine (local processes and the LocalCluster's)
+ignore Ctrl-C (the driver stops them) and die with the driver, even when it is
+killed with ``SIGKILL`` (Linux: ``PR_SET_PDEATHSIG``; elsewhere a watchdog
+thread).  A case whose worker dies raises :class:`WorkerLost` in
+``map_unordered`` (or goes to ``on_error``), never a result of the case.
+
+Starting worker processes from the top level of a script that has no
+``if __name__ == "__main__":`` guard is refused before any process starts (each
+spawned worker re-imports the script, which would start workers again): one
+line on standard error, exit status 2.
+
+Limits: at most :data:`MAX_WORKERS_PER_CORE` local workers per core.
 
 Examples
 --------
@@ -29,12 +46,14 @@ pyjsb_highalpha.core.errors.InputError: --dask udp://x: give local, local:N or t
 from __future__ import annotations
 
 import os
+import sys
+from pathlib import Path
 from typing import Callable, Iterable, Iterator
 
-from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 
-__all__ = ["WORKER_CONFIG", "Executor", "SerialExecutor", "LocalExecutor", "DaskExecutor", "make_executor",
-           "executor_flags"]
+__all__ = ["WORKER_CONFIG", "MAX_WORKERS_PER_CORE", "WorkerLost", "Executor", "SerialExecutor", "LocalExecutor",
+           "DaskExecutor", "make_executor", "max_workers", "is_worker_loss", "check_main_guard", "dask_setup"]
 
 #: dask configuration of the LocalCluster's workers (set the same on the workers of a cluster you start:
 #: ``DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False dask worker ...``)
@@ -42,6 +61,190 @@ WORKER_CONFIG = {"distributed.worker.profile.enabled": False,
                  "distributed.admin.system-monitor.interval": "2s",
                  "distributed.admin.tick.interval": "1s",
                  "distributed.worker.memory.monitor-interval": "1s"}
+
+#: local worker processes allowed per core (``--workers``, ``--dask local:N``): a flight is CPU-bound, more
+#: processes than cores only share the cores (and each costs ~100 MB)
+MAX_WORKERS_PER_CORE = 4
+
+#: exception type names (any module) that mean a case was lost with its worker or its connection
+_LOSS_NAMES = {"BrokenProcessPool", "BrokenExecutor", "KilledWorker", "CommClosedError", "StreamClosedError",
+               "CancelledError", "FutureCancelledError", "WorkerLost"}
+
+
+class WorkerLost(HighAlphaError):
+    """A case was lost with its worker (the process died, the cluster lost it): not a result of the case."""
+
+
+def is_worker_loss(exc: BaseException) -> bool:
+    """Whether ``exc`` says a case was lost with its worker (not a failure of the case itself).
+
+    Parameters
+    ----------
+    exc : BaseException
+        The exception a future raised.
+
+    Returns
+    -------
+    bool
+        True for :class:`WorkerLost`, ``BrokenProcessPool``,
+        ``distributed.KilledWorker``, closed comms and cancelled futures.
+    """
+    return any(t.__name__ in _LOSS_NAMES for t in type(exc).__mro__)
+
+
+def max_workers() -> int:
+    """The largest number of local worker processes accepted on this machine.
+
+    Returns
+    -------
+    int
+        :data:`MAX_WORKERS_PER_CORE` x ``os.cpu_count()``.
+    """
+    return MAX_WORKERS_PER_CORE * (os.cpu_count() or 1)
+
+
+def _check_count(n, flag: str) -> int:
+    if isinstance(n, bool):
+        raise InputError(f"{flag}: {n!r} is not a number of workers")
+    try:
+        k = int(n)
+    except (TypeError, ValueError):
+        raise InputError(f"{flag}: {n!r} is not a number of workers") from None
+    if k != n and not (isinstance(n, str) and str(k) == n.strip()):
+        raise InputError(f"{flag}: {n!r} is not a whole number of workers")
+    if k < 1:
+        raise InputError(f"{flag}: must be at least 1 worker")
+    if k > max_workers():
+        raise InputError(f"{flag}: at most {max_workers()} local workers on this machine "
+                         f"({MAX_WORKERS_PER_CORE} per core, {os.cpu_count() or 1} cores); a flight is CPU-bound, "
+                         f"use a cluster (--dask tcp://HOST:PORT) for more")
+    return k
+
+
+# --------------------------------------------------------------------------- the __main__ guard
+GUARD_MESSAGE = ("{where} starts worker processes at the top level of the script: put that code under "
+                 "`if __name__ == \"__main__\":` (every worker process re-imports the script)")
+
+
+def _unguarded_main_call() -> str | None:
+    """``"FILE line N"`` when this call comes from module-level code of ``__main__`` that a spawned child re-runs.
+
+    Mirrors :mod:`multiprocessing.spawn`: a child re-imports the parent's main
+    module (by name, or from its file) unless it is a package's ``__main__``;
+    code at its top level outside ``if __name__ == "__main__":`` runs again in
+    every child.
+    """
+    import ast
+
+    main = sys.modules.get("__main__")
+    path = getattr(main, "__file__", None)
+    if main is None or not path:
+        return None                                  # interactive, -c, a notebook: nothing re-imported
+    name = getattr(getattr(main, "__spec__", None), "name", None)
+    if name is not None and (name == "__main__" or name.endswith(".__main__")):
+        return None                                  # python -m pkg: spawn does not re-run it
+    f = sys._getframe(1)
+    while f is not None and not (f.f_code.co_name == "<module>" and f.f_globals is vars(main)):
+        f = f.f_back
+    if f is None:
+        return None
+    try:
+        if os.path.abspath(f.f_code.co_filename) != os.path.abspath(path):
+            return None
+        tree = ast.parse(Path(path).read_text(), path)
+    except (OSError, SyntaxError, UnicodeDecodeError, ValueError):
+        return None
+    line = f.f_lineno
+    for node in tree.body:
+        if node.lineno <= line <= (node.end_lineno or node.lineno):
+            if isinstance(node, ast.If) and any(isinstance(n, ast.Name) and n.id == "__name__"
+                                                for n in ast.walk(node.test)):
+                return None
+            return f"{path} line {line}"
+    return None
+
+
+def check_main_guard() -> None:
+    """Refuse to start worker processes from unguarded top-level code of a script (before any process starts).
+
+    Called by :meth:`LocalExecutor.start` and :meth:`DaskExecutor.start`
+    (LocalCluster).  Without the guard every spawned worker would re-run the
+    script and start workers of its own (multiprocessing: "An attempt has been
+    made to start a new process before the current process has finished its
+    bootstrapping phase"; Dask: "Nanny failed to start").
+
+    Raises
+    ------
+    SystemExit
+        Status 2, after one line on standard error naming the script and line
+        (in a spawned child that is still importing the script: the same line,
+        without starting anything).
+    """
+    import multiprocessing as mp
+
+    where = None
+    if getattr(mp.current_process(), "_inheriting", False):           # a child re-running the script
+        where = getattr(sys.modules.get("__main__"), "__file__", None) or "this script"
+    else:
+        where = _unguarded_main_call()
+    if where is not None:
+        print("pyjsb-highalpha: error: " + GUARD_MESSAGE.format(where=where), file=sys.stderr)
+        raise SystemExit(2)
+
+
+# --------------------------------------------------------------------------- dying with the driver
+def _die_with_parent(parent_pid: int) -> None:
+    """Make this worker process die with ``parent_pid`` (Linux: ``PR_SET_PDEATHSIG``; else a watchdog thread)."""
+    import signal
+
+    armed = False
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            armed = libc.prctl(1, int(signal.SIGKILL), 0, 0, 0) == 0         # 1 = PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            armed = False
+    if os.getppid() != parent_pid:                   # the driver died before the signal was armed
+        os._exit(1)
+    if not armed:
+        import threading
+        import time
+
+        def watch():
+            while os.getppid() == parent_pid:
+                time.sleep(1.0)
+            os._exit(1)
+
+        threading.Thread(target=watch, name="pyjsb-highalpha-parent-watch", daemon=True).start()
+
+
+def _worker_init(parent_pid: int) -> None:
+    """Initializer of every local worker process: ignore Ctrl-C (the driver stops the workers), die with the driver."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _die_with_parent(parent_pid)
+
+
+def dask_setup(worker=None) -> None:
+    """Dask preload hook of the LocalCluster's workers (``preload=["pyjsb_highalpha.batch.executors"]``).
+
+    Ignores Ctrl-C in the worker process: the terminal sends SIGINT to the whole
+    process group, and the driver stops its cluster itself (without this every
+    worker prints its own traceback).
+
+    Parameters
+    ----------
+    worker : distributed.Worker, optional
+        The worker (unused).
+    """
+    import signal
+    import threading
+
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 class Executor:
@@ -71,6 +274,9 @@ class Executor:
     def start(self) -> None:
         """Get the workers ready (no-op for serial)."""
 
+    def check(self) -> None:
+        """Check that the executor can start, before anything is written (no-op but for a remote scheduler)."""
+
     def map_unordered(self, fn: Callable, items: Iterable, on_error: Callable | None = None) -> Iterator:
         """Yield ``fn(item)`` for every item, in completion order.
 
@@ -82,7 +288,8 @@ class Executor:
             Its arguments, one call each.
         on_error : callable, optional
             ``on_error(item, exc)`` gives the result of an item whose call
-            raised or whose worker died (default: the exception propagates).
+            raised or whose worker died (``exc`` a :class:`WorkerLost`); default:
+            the exception propagates.
 
         Yields
         ------
@@ -98,15 +305,21 @@ class Executor:
                 r = on_error(it, exc)
             yield r
 
-    def close(self) -> None:
-        """Release the workers."""
+    def close(self, kill: bool = False) -> None:
+        """Release the workers.
+
+        Parameters
+        ----------
+        kill : bool
+            Stop them at once (interrupted run) instead of letting the cases in flight finish.
+        """
 
     def __enter__(self):
         self.start()
         return self
 
     def __exit__(self, *exc):
-        self.close()
+        self.close(kill=exc[0] is not None)
 
 
 class SerialExecutor(Executor):
@@ -116,28 +329,39 @@ class SerialExecutor(Executor):
 class LocalExecutor(Executor):
     """Run the cases in ``workers`` local processes (``spawn`` start method).
 
+    The workers ignore Ctrl-C and die with this process (even on ``SIGKILL``).
+    A worker that dies (crash, out of memory, killed) breaks the pool: the cases
+    it held are lost (:class:`WorkerLost`), the pool is restarted and the other
+    cases go on.
+
     Parameters
     ----------
     workers : int
-        Number of worker processes (default: the machine's cores).
+        Number of worker processes (default: the machine's cores; at most :func:`max_workers`).
     """
 
     kind = "local processes"
 
     def __init__(self, workers: int | None = None):
-        n = (os.cpu_count() or 1) if workers is None else int(workers)
-        if n < 1:
-            raise InputError(f"--workers {workers}: must be at least 1")
+        n = (os.cpu_count() or 1) if workers is None else _check_count(workers, f"--workers {workers}")
         super().__init__(n)
         self._pool = None
 
     def start(self) -> None:
-        """Start the process pool."""
+        """Start the process pool.
+
+        Raises
+        ------
+        SystemExit
+            Called from unguarded top-level code of a script (:func:`check_main_guard`).
+        """
         import multiprocessing as mp
         from concurrent.futures import ProcessPoolExecutor
 
         if self._pool is None:
-            self._pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"))
+            check_main_guard()
+            self._pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"),
+                                             initializer=_worker_init, initargs=(os.getpid(),))
 
     def map_unordered(self, fn: Callable, items: Iterable, on_error: Callable | None = None) -> Iterator:
         """Yield ``fn(item)`` for every item as the processes finish them.
@@ -149,7 +373,9 @@ class LocalExecutor(Executor):
         items : iterable
             Its arguments.
         on_error : callable, optional
-            ``on_error(item, exc)`` for an item whose call raised.
+            ``on_error(item, exc)`` for an item whose call raised, or whose worker
+            died (``exc`` a :class:`WorkerLost`; the pool is restarted and the
+            remaining items go on).
 
         Yields
         ------
@@ -157,13 +383,11 @@ class LocalExecutor(Executor):
 
         Raises
         ------
-        HighAlphaError
-            A worker process died (the pool is unusable; finished results were yielded; rerun with resume).
+        WorkerLost
+            A worker process died and there is no ``on_error``.
         """
         from concurrent.futures import FIRST_COMPLETED, wait
         from concurrent.futures.process import BrokenProcessPool
-
-        from pyjsb_highalpha.core.errors import HighAlphaError
 
         self.start()
         todo = iter(items)
@@ -175,28 +399,56 @@ class LocalExecutor(Executor):
                 if len(running) >= 2 * self.workers:
                     break
 
+        def lost(it):
+            exc = WorkerLost("a worker process died (crashed, out of memory or killed)")
+            if on_error is None:
+                raise exc
+            return on_error(it, exc)
+
         fill()
         while running:
             done, _ = wait(running, return_when=FIRST_COMPLETED)
+            broken = False
             for f in done:
                 it = running.pop(f)
                 try:
                     r = f.result()
                 except BrokenProcessPool:
-                    raise HighAlphaError("a worker process died (crash or killed); the finished cases are "
-                                         "recorded, rerun with --resume") from None
+                    broken = True
+                    r = lost(it)
                 except Exception as exc:
                     if on_error is None:
                         raise
                     r = on_error(it, exc)
                 yield r
+            if broken:                         # the pool is unusable: every case it held is lost, start anew
+                held = list(running.values())
+                running.clear()
+                self.close(kill=True)
+                self.start()
+                for it in held:
+                    yield lost(it)
             fill()
 
-    def close(self) -> None:
-        """Shut the pool down (cancelling queued work)."""
-        if self._pool is not None:
-            self._pool.shutdown(wait=True, cancel_futures=True)
-            self._pool = None
+    def close(self, kill: bool = False) -> None:
+        """Shut the pool down (cancelling queued work).
+
+        Parameters
+        ----------
+        kill : bool
+            Terminate the worker processes at once (interrupted run) instead of
+            waiting for the cases they are flying.
+        """
+        pool, self._pool = self._pool, None
+        if pool is None:
+            return
+        if kill:
+            for proc in list((getattr(pool, "_processes", None) or {}).values()):
+                try:
+                    proc.kill()
+                except (OSError, ValueError, AttributeError):
+                    pass
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 class DaskExecutor(Executor):
@@ -208,31 +460,99 @@ class DaskExecutor(Executor):
         ``tcp://HOST:PORT`` of a running scheduler; ``None`` starts a
         ``LocalCluster`` of ``workers`` single-threaded processes.
     workers : int, optional
-        LocalCluster size (default: the machine's cores).
+        LocalCluster size (default: the machine's cores; at most :func:`max_workers`).
     timeout_s : float
         How long to try to reach the scheduler, s.
+    scheduler_port : int, optional
+        LocalCluster: the port its scheduler listens on (``127.0.0.1``; default: any free port).
+    dashboard_port : int, optional
+        LocalCluster: serve the Dask dashboard on ``http://127.0.0.1:PORT/status``
+        (needs ``bokeh``; default: no dashboard).
     """
 
     kind = "dask"
 
-    def __init__(self, address: str | None = None, workers: int | None = None, timeout_s: float = 10.0):
-        n = (os.cpu_count() or 1) if workers is None else int(workers)
-        if n < 1:
-            raise InputError(f"--dask local:{workers}: must be at least 1 worker")
+    def __init__(self, address: str | None = None, workers: int | None = None, timeout_s: float = 10.0, *,
+                 scheduler_port: int | None = None, dashboard_port: int | None = None):
+        if address is None:
+            n = (os.cpu_count() or 1) if workers is None else _check_count(workers, f"--dask local:{workers}")
+        else:
+            n = 1
+            if workers is not None:
+                raise InputError(f"--dask {address}: the workers are the scheduler's (give no count)")
+            if scheduler_port is not None or dashboard_port is not None:
+                raise InputError(f"--dask {address}: --scheduler-port / --dashboard-port name the ports of a "
+                                 f"LocalCluster (--dask local[:N]); a running scheduler has its own")
         super().__init__(n)
+        self.scheduler_port = _port(scheduler_port, "--scheduler-port")
+        self.dashboard_port = _port(dashboard_port, "--dashboard-port")
+        if self.scheduler_port is not None and self.scheduler_port == self.dashboard_port:
+            raise InputError(f"--scheduler-port {self.scheduler_port} and --dashboard-port "
+                             f"{self.dashboard_port}: give two different ports")
         self.address, self.timeout_s = address, float(timeout_s)
         self.client = None
         self.cluster = None
 
     def describe(self) -> str:
-        """One-line description (scheduler or LocalCluster, workers).
+        """One-line description (scheduler or LocalCluster, workers, named ports).
 
         Returns
         -------
         str
         """
         where = self.address or "LocalCluster"
-        return f"dask {where} ({self.workers} worker{'s' if self.workers != 1 else ''})"
+        ports = ""
+        if self.address is None and self.scheduler_port is not None:
+            ports += f", scheduler tcp://127.0.0.1:{self.scheduler_port}"
+        if self.address is None and self.dashboard_port is not None:
+            ports += f", dashboard http://127.0.0.1:{self.dashboard_port}/status"
+        return f"dask {where} ({self.workers} worker{'s' if self.workers != 1 else ''}{ports})"
+
+    def _import(self):
+        try:
+            from distributed import Client, LocalCluster
+        except ImportError:
+            raise InputError("--dask needs dask.distributed: pip install 'pyjsb-highalpha[sweep]'") from None
+        return Client, LocalCluster
+
+    def check(self) -> None:
+        """Check, before anything is written, that dask is installed, the named ports are free, the scheduler reachable.
+
+        Raises
+        ------
+        InputError
+            One line: what and where.
+        """
+        Client, _ = self._import()
+        if self.address is None:
+            if self.dashboard_port is not None:
+                try:
+                    import bokeh  # noqa: F401
+                except ImportError:
+                    raise InputError(f"--dashboard-port {self.dashboard_port}: the Dask dashboard needs bokeh: "
+                                     f"pip install bokeh") from None
+            for port, flag in ((self.scheduler_port, "--scheduler-port"), (self.dashboard_port, "--dashboard-port")):
+                if port:
+                    _check_port_free(port, flag)
+            return
+        if self.client is None:
+            client = self._connect(Client)
+            client.close()
+
+    def _connect(self, Client):
+        import logging
+
+        quiet = logging.getLogger("distributed")
+        level = quiet.level
+        quiet.setLevel(logging.CRITICAL)          # the connection attempts' log lines: the one-line error says it
+        try:
+            return Client(self.address, timeout=f"{self.timeout_s}s")
+        except (OSError, TimeoutError, ValueError) as exc:
+            msg = " ".join(str(exc).split())[:200]
+            raise InputError(f"--dask {self.address}: cannot reach the scheduler within "
+                             f"{self.timeout_s:g} s ({type(exc).__name__}: {msg})") from None
+        finally:
+            quiet.setLevel(level)
 
     def start(self) -> None:
         """Start the LocalCluster or connect to the scheduler.
@@ -240,30 +560,33 @@ class DaskExecutor(Executor):
         Raises
         ------
         InputError
-            dask.distributed not installed, or the scheduler not reachable within ``timeout_s``.
+            dask.distributed not installed, a named port taken, or the scheduler
+            not reachable within ``timeout_s``.
+        SystemExit
+            LocalCluster started from unguarded top-level code of a script (:func:`check_main_guard`).
         """
         if self.client is not None:
             return
-        try:
-            from distributed import Client, LocalCluster
-        except ImportError:
-            raise InputError("--dask needs dask.distributed: pip install 'pyjsb-highalpha[sweep]'") from None
+        Client, LocalCluster = self._import()
         if self.address is None:
             import dask
 
+            check_main_guard()
+            self.check()
+            dash = None if self.dashboard_port is None else f"127.0.0.1:{self.dashboard_port}"
             # the workers' statistical profiler samples the running thread's stack every 10 ms: with a
             # CPU-bound, Python-driven flight loop it costs ~10 % of the case (measured, bench_sweep.py)
-            with dask.config.set(WORKER_CONFIG):
-                self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                            dashboard_address=None)
+            try:
+                with dask.config.set(WORKER_CONFIG):
+                    self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
+                                                host="127.0.0.1", scheduler_port=self.scheduler_port or 0,
+                                                dashboard_address=dash, preload=[__name__])
+            except OSError as exc:
+                raise InputError(f"--dask local:{self.workers}: cannot start the LocalCluster "
+                                 f"({type(exc).__name__}: {' '.join(str(exc).split())[:200]})") from None
             self.client = Client(self.cluster)
         else:
-            try:
-                self.client = Client(self.address, timeout=f"{self.timeout_s}s")
-            except (OSError, TimeoutError) as exc:
-                msg = " ".join(str(exc).split())[:200]
-                raise InputError(f"--dask {self.address}: cannot reach the scheduler within "
-                                 f"{self.timeout_s:g} s ({type(exc).__name__}: {msg})") from None
+            self.client = self._connect(Client)
             self.workers = max(1, len(self.client.scheduler_info().get("workers", {})))
 
     def map_unordered(self, fn: Callable, items: Iterable, on_error: Callable | None = None) -> Iterator:
@@ -276,8 +599,9 @@ class DaskExecutor(Executor):
         items : iterable
             Its arguments.
         on_error : callable, optional
-            ``on_error(item, exc)`` for an item whose call raised or whose workers died
-            (``distributed.KilledWorker``).
+            ``on_error(item, exc)`` for an item whose call raised, or whose worker
+            was lost (``exc`` a :class:`WorkerLost`: ``distributed.KilledWorker``,
+            a closed connection, a cancelled future).
 
         Yields
         ------
@@ -289,41 +613,118 @@ class DaskExecutor(Executor):
         items = list(items)
         futures = [self.client.submit(fn, it, pure=False) for it in items]
         index = {f.key: i for i, f in enumerate(futures)}
+        interrupted = False
         try:
             for f in as_completed(futures):
                 try:
                     r = f.result()
                 except Exception as exc:
+                    if is_worker_loss(exc):
+                        exc = WorkerLost(f"worker lost: {type(exc).__name__}: {' '.join(str(exc).split())[:300]}")
                     if on_error is None:
-                        raise
+                        raise exc from None
                     r = on_error(items[index[f.key]], exc)
                 yield r
                 f.release()
+        except KeyboardInterrupt:
+            interrupted = True                  # close(kill=True) stops the workers: no per-task cancellation noise
+            raise
         finally:
-            for f in futures:
-                f.cancel()
+            if not interrupted:
+                for f in futures:
+                    f.cancel()
 
-    def close(self) -> None:
-        """Close the client (and the LocalCluster it started)."""
-        if self.client is not None:
-            self.client.close()
-            self.client = None
-        if self.cluster is not None:
-            self.cluster.close()
-            self.cluster = None
+    def close(self, kill: bool = False) -> None:
+        """Close the client (and the LocalCluster it started).
+
+        Parameters
+        ----------
+        kill : bool
+            Interrupted run: stop at once (the workers are terminated with the cluster).
+        """
+        import logging
+
+        log = logging.getLogger("distributed")
+        level = log.level
+        if kill:
+            log.setLevel(logging.CRITICAL)            # the workers' "connection closed" while stopping them
+        try:
+            if kill and self.cluster is not None:     # the workers first: their cases are not waited for
+                self._kill_workers()
+                self.cluster.close(timeout=5)
+                self.cluster = None
+            if self.client is not None:
+                self.client.close()
+                self.client = None
+            if self.cluster is not None:
+                self.cluster.close()
+                self.cluster = None
+        finally:
+            log.setLevel(level)
 
 
-def make_executor(workers: int | None = None, dask: str | None = None, *, timeout_s: float = 10.0) -> Executor:
-    """The executor named by the command line.
+    def _kill_workers(self) -> None:
+        """SIGKILL the LocalCluster's worker processes (an interrupted run: no graceful per-task shutdown)."""
+        import signal
+
+        for nanny in list(getattr(self.cluster, "workers", {}).values()):
+            proc = getattr(getattr(nanny, "process", None), "process", None)
+            pid = getattr(proc, "pid", None)
+            if pid:
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except OSError:
+                    pass
+
+
+def _port(port, flag: str) -> int | None:
+    if port is None:
+        return None
+    if isinstance(port, bool) or not isinstance(port, int) or not 1 <= port <= 65535:
+        raise InputError(f"{flag} {port}: give a TCP port 1-65535")
+    return port
+
+
+def _check_port_free(port: int, flag: str) -> None:
+    import socket
+
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            s.bind(("127.0.0.1", port))
+        except OSError as exc:
+            raise InputError(f"{flag} {port}: port {port} on 127.0.0.1 is not free ({exc.strerror or exc})") \
+                from None
+
+
+def _tcp_address(d: str) -> str:
+    """Check ``tcp://HOST:PORT`` (a host, an integer port 1-65535)."""
+    rest = d[len("tcp://"):]
+    host, sep, port = rest.rpartition(":")
+    if not sep or not host or not port:
+        raise InputError(f"--dask {d}: give tcp://HOST:PORT")
+    if not port.isdigit() or not 1 <= int(port) <= 65535:
+        raise InputError(f"--dask {d}: port {port!r} is not a TCP port (1-65535)")
+    return d
+
+
+def make_executor(workers: int | None = None, dask: str | None = None, *, timeout_s: float = 10.0,
+                  scheduler_port: int | None = None, dashboard_port: int | None = None) -> Executor:
+    """The executor named by the command line: the one executor vocabulary of the batch commands.
 
     Parameters
     ----------
     workers : int, optional
-        ``--workers N``: N local processes (1 still uses one worker process).
+        ``--workers N``: N local processes (1 still uses one worker process;
+        at most :func:`max_workers`).
     dask : str, optional
-        ``--dask local``, ``local:N`` or ``tcp://HOST:PORT``.
+        ``--dask local`` (a Dask LocalCluster, one worker per core), ``local:N``
+        (N workers) or ``tcp://HOST:PORT`` (a running scheduler).
     timeout_s : float
         Scheduler connection timeout, s.
+    scheduler_port, dashboard_port : int, optional
+        ``--scheduler-port`` / ``--dashboard-port`` of a ``--dask local[:N]`` cluster
+        (default: any free scheduler port, no dashboard).
 
     Returns
     -------
@@ -333,69 +734,30 @@ def make_executor(workers: int | None = None, dask: str | None = None, *, timeou
     Raises
     ------
     InputError
-        Both given, or a ``--dask`` value of another form.
+        Both given, a ``--dask`` value of another form, a bad worker count or port.
+
+    Examples
+    --------
+    >>> make_executor(workers=2).describe(), make_executor(dask="local:2", scheduler_port=8786).describe()
+    ('local processes (2 workers)', 'dask LocalCluster (2 workers, scheduler tcp://127.0.0.1:8786)')
     """
     if workers is not None and dask is not None:
         raise InputError("give either --workers or --dask, not both")
+    if dask is None and (scheduler_port is not None or dashboard_port is not None):
+        raise InputError("--scheduler-port / --dashboard-port name the ports of a LocalCluster: give --dask local[:N]")
     if dask is not None:
         d = str(dask).strip()
+        ports = dict(scheduler_port=scheduler_port, dashboard_port=dashboard_port)
         if d == "local":
-            return DaskExecutor(None, None, timeout_s)
+            return DaskExecutor(None, None, timeout_s, **ports)
         if d.startswith("local:"):
-            try:
-                n = int(d.split(":", 1)[1])
-            except ValueError:
-                raise InputError(f"--dask {d}: the worker count must be an integer") from None
-            return DaskExecutor(None, n, timeout_s)
-        if d.startswith("tcp://") and ":" in d[6:]:
-            return DaskExecutor(d, None, timeout_s)
+            n = d.split(":", 1)[1]
+            if not n.strip().isdigit():
+                raise InputError(f"--dask {d}: the worker count must be a positive integer")
+            return DaskExecutor(None, int(n), timeout_s, **ports)
+        if d.startswith("tcp://"):
+            return DaskExecutor(_tcp_address(d), None, timeout_s, **ports)
         raise InputError(f"--dask {d}: give local, local:N or tcp://HOST:PORT")
     if workers is not None:
         return LocalExecutor(workers)
     return SerialExecutor()
-
-
-def executor_flags(text: str | None) -> tuple:
-    """The ``--workers`` / ``--dask`` equivalent of an ``--executor`` text (the one reading of that vocabulary).
-
-    ``basins --executor`` (deprecated) and
-    :func:`pyjsb_highalpha.batch.basins.parse_executor` both go through this
-    mapping onto the words of :func:`make_executor`, which every batch
-    command shares.
-
-    Parameters
-    ----------
-    text : str or None
-        ``serial`` (or None), ``local`` / ``local:N`` (N local processes;
-        ``local``: one per core), ``dask`` / ``dask:N`` (a Dask LocalCluster of
-        N workers; ``dask``: one per core) or ``tcp://HOST:PORT`` (a running
-        Dask scheduler).
-
-    Returns
-    -------
-    tuple of (int or None, str or None)
-        ``(workers, dask)``: ``(None, None)`` serial, ``(N, None)`` for
-        ``--workers N``, ``(None, "local[:N]")`` or ``(None, "tcp://HOST:PORT")``
-        for ``--dask``.
-
-    Raises
-    ------
-    InputError
-        Any other text, a worker count that is not a positive integer.
-
-    Examples
-    --------
-    >>> executor_flags("local:2"), executor_flags("dask:4"), executor_flags("serial")
-    ((2, None), (None, 'local:4'), (None, None))
-    """
-    if text is None or str(text).strip() == "serial":
-        return None, None
-    s = str(text).strip()
-    if s.startswith("tcp://"):
-        return None, s
-    kind, _, n = s.partition(":")
-    if kind in ("local", "dask") and (n == "" or n.isdigit() and int(n) >= 1):
-        if kind == "local":
-            return (int(n) if n else (os.cpu_count() or 1)), None
-        return None, (f"local:{int(n)}" if n else "local")
-    raise InputError(f"--executor {s}: give serial, local[:N], dask[:N] or tcp://HOST:PORT")

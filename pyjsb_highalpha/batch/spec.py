@@ -61,6 +61,8 @@ __all__ = ["KEYS", "load_study", "study_from_dict", "builtin_studies", "builtin_
 KEYS = ("name", "script", "aircraft", "ic", "set", "design", "variants", "replicates", "perturb", "metrics",
         "seed", "until", "dt", "root", "seed_property", "recovery_start_s")
 _DESIGN_KEYS = ("kind", "grid", "ranges", "samples")
+#: most values of one {start, stop, num} grid axis (the whole study is limited by ``run.MAX_CASES``)
+_MAX_NUM = 1_000_000
 _VARIANT_KEYS = ("name", "set")
 
 _STUDIES = Path(__file__).resolve().parent / "studies"
@@ -94,16 +96,27 @@ def _table(v, what: str, where: str) -> dict:
     return v
 
 
+def _number(v, what: str) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+        raise InputError(f"{what} = {v!r} is not a finite number")
+    return float(v)
+
+
 def _values(v, prop: str, where: str) -> list[float]:
     if isinstance(v, dict):
         check_keys(v, ("start", "stop", "num"), f"{where}grid {prop}: ")
-        try:
-            num = v["num"]
-            if isinstance(num, bool) or not isinstance(num, int):
-                raise InputError(f"{where}grid {prop}: num = {num!r} is not an integer")
-            return [float(x) for x in np.round(np.linspace(float(v["start"]), float(v["stop"]), num), 10)]
-        except KeyError as exc:
-            raise InputError(f"{where}grid {prop}: missing {exc.args[0]!r} (give start, stop, num)") from None
+        for k in ("start", "stop", "num"):
+            if k not in v:
+                raise InputError(f"{where}grid {prop}: missing {k!r} (give start, stop, num)")
+        num = v["num"]
+        if isinstance(num, bool) or not isinstance(num, int) or num < 1:
+            raise InputError(f"{where}grid {prop}: num = {num!r} is not a positive integer")
+        start = _number(v["start"], f"{where}grid {prop}: start")
+        stop = _number(v["stop"], f"{where}grid {prop}: stop")
+        if num > _MAX_NUM:
+            raise InputError(f"{where}grid {prop}: num = {num} values is more than {_MAX_NUM}; a study of that "
+                             f"size is a cluster job: split it")
+        return [float(x) for x in np.round(np.linspace(start, stop, num), 10)]
     if not isinstance(v, list):
         raise InputError(f"{where}grid {prop}: give a list of values or {{start, stop, num}}")
     return v
@@ -133,8 +146,11 @@ def study_from_dict(d: dict, where: str = "") -> Study:
     design = _table(d.get("design", {}), "design", pre)
     check_keys(design, _DESIGN_KEYS, f"{pre}design: ")
     grid = {k: _values(v, k, pre) for k, v in _table(design.get("grid", {}), "design.grid", pre).items()}
-    ranges = {k: tuple(v) if isinstance(v, list) else v
-              for k, v in _table(design.get("ranges", {}), "design.ranges", pre).items()}
+    ranges = {}
+    for k, v in _table(design.get("ranges", {}), "design.ranges", pre).items():
+        if not isinstance(v, list) or len(v) != 2:
+            raise InputError(f"{pre}range {k} = {v!r}: give [low, high]")
+        ranges[k] = tuple(_number(x, f"{pre}range {k}") for x in v)
     kind = design.get("kind", "grid" if not ranges else "lhs")
     variants = []
     for v in d.get("variants", []):
@@ -219,20 +235,17 @@ def read_spec_file(path, folder: Path, missing) -> tuple[dict, str]:
     Raises
     ------
     InputError
-        No such file, or invalid TOML (one line naming the file).
+        No such file, a binary file, or invalid TOML (one line naming the file,
+        :func:`pyjsb_highalpha.core.tomlio.read_toml`).
     """
-    import tomllib
+    from pyjsb_highalpha.core.tomlio import read_toml
 
     p = Path(path)
     if not p.exists() and (folder / f"{path}.toml").exists():
         p = folder / f"{path}.toml"
     if not p.is_file():
         raise InputError(f"{path}: {missing()}")
-    try:
-        d = tomllib.loads(p.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{p}: invalid TOML: {exc}") from None
-    return d, str(p.name if p.parent == folder else p)
+    return read_toml(p), str(p.name if p.parent == folder else p)
 
 
 def builtin_studies() -> list[str]:

@@ -29,6 +29,7 @@ import tempfile
 from pathlib import Path
 
 from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.core.outputs import file_mode
 
 __all__ = ["ResultStore", "read_results", "PARQUET", "CSV"]
 
@@ -44,7 +45,7 @@ def _atomic_write(path: Path, text: str) -> None:
             fh.write(text)
             fh.flush()
             os.fsync(fh.fileno())
-        os.chmod(tmp, 0o644)
+        os.chmod(tmp, file_mode())          # mkstemp makes 0600: every output file gets the mode open() gives
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -130,9 +131,29 @@ class ResultStore:
         meta = self.folder / "study.json"
         if not meta.exists():
             _atomic_write(meta, json.dumps({"spec_hash": self.hash, "study": self.study.to_dict()}, indent=1))
-        for stale in self.cases_dir.glob(".*.tmp"):          # a killed writer's temporary file
-            stale.unlink(missing_ok=True)
+        self.remove_stale()
         return n
+
+    def remove_stale(self) -> list[Path]:
+        """Delete what a killed run left behind: temporary files (a record, ``study.json``, the table) and
+        unreadable case records (their cases are flown again).
+
+        Returns
+        -------
+        list of pathlib.Path
+            The files removed.
+        """
+        gone = []
+        stale = list(self.cases_dir.glob(".*.tmp")) + list(self.folder.glob(".*.tmp")) + \
+            list(self.folder.glob(f"{CSV}.*.tmp"))
+        stale += [p for p in self.cases_dir.glob("c*.json") if _read_record(p) is None]
+        for p in stale:
+            try:
+                p.unlink()
+                gone.append(p)
+            except FileNotFoundError:
+                pass
+        return gone
 
     def done_ids(self) -> set[str]:
         """Ids of the cases with a record.
@@ -143,7 +164,7 @@ class ResultStore:
         """
         if not self.cases_dir.is_dir():
             return set()
-        return {p.stem for p in self.cases_dir.glob("c*.json")}
+        return {p.stem for p in self.cases_dir.glob("c*.json") if _read_record(p) is not None}
 
     def write(self, record: dict) -> Path:
         """Write one case's record atomically.
@@ -168,9 +189,7 @@ class ResultStore:
         -------
         list of dict
         """
-        out = []
-        for p in sorted(self.cases_dir.glob("c*.json")):
-            out.append(json.loads(p.read_text()))
+        out = [r for r in (_read_record(p) for p in sorted(self.cases_dir.glob("c*.json"))) if r is not None]
         return sorted(out, key=lambda r: r["index"])
 
     def consolidate(self) -> Path:
@@ -204,12 +223,24 @@ class ResultStore:
         os.close(fd)
         try:
             pq.write_table(table, tmp)
+            os.chmod(tmp, file_mode())
             os.replace(tmp, path)
         except BaseException:
             if os.path.exists(tmp):
                 os.unlink(tmp)
             raise
         return path
+
+
+def _read_record(path: Path) -> dict | None:
+    """A case record, or None when the file is not one (empty, truncated, not JSON, no case_id / index)."""
+    try:
+        r = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+    if not isinstance(r, dict) or r.get("case_id") != path.stem or not isinstance(r.get("index"), int):
+        return None
+    return r
 
 
 def _mixed(values) -> bool:
@@ -237,7 +268,7 @@ def read_results(folder):
     folder = Path(folder)
     if (folder / PARQUET).exists():
         return pd.read_parquet(folder / PARQUET)
-    rows = [json.loads(p.read_text()) for p in sorted((folder / "cases").glob("c*.json"))]
+    rows = [r for r in (_read_record(p) for p in sorted((folder / "cases").glob("c*.json"))) if r is not None]
     if not rows:
         raise InputError(f"{folder}: no study results")
     return pd.DataFrame(rows).sort_values("index").reset_index(drop=True)

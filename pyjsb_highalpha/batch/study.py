@@ -130,6 +130,11 @@ class Case:
     recovery_start_s: float | None = None
 
 
+def _opt_float(v):
+    """A spec number as the hash sees it: ``None`` kept, else a float (``-0.0`` as ``0.0``)."""
+    return None if v is None else float(v) + 0.0
+
+
 def _finite(v, where: str) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise InputError(f"{where}: {v!r} is not a number")
@@ -284,8 +289,21 @@ class Study:
                     _finite(v, f"{n}: variant {lab!r} {k}")
         if not self.metrics:
             raise InputError(f"{n}: no metrics to record")
-        if not self.points():
+        if not self.size():
             raise InputError(f"{n}: empty design")
+
+    def size(self) -> int:
+        """Number of cases, counted without making them (points x variants x replicates).
+
+        Returns
+        -------
+        int
+        """
+        if self.design == "grid":
+            points = math.prod(len(v) for v in self.grid.values())
+        else:
+            points = int(self.samples)
+        return points * max(1, len(self.variants)) * int(self.replicates)
 
     # ------------------------------------------------------------------
     def points(self) -> list[dict]:
@@ -373,22 +391,26 @@ class Study:
     def to_dict(self) -> dict:
         """The study's definition as plain data (what the spec hash covers; not the runner).
 
+        Every number is normalised (a float, ``-0.0`` as ``0.0``; integers for the
+        counts and the seed), so ``until = 4`` and ``until = 4.0`` are the same study.
+
         Returns
         -------
         dict
         """
         return {
             "name": self.name, "script": str(self.script), "aircraft": self.aircraft,
-            "ic": {k: float(v) for k, v in self.ic.items()}, "set": {k: float(v) for k, v in self.set.items()},
-            "design": self.design, "grid": {k: [float(x) for x in v] for k, v in self.grid.items()},
-            "ranges": {k: [float(x) for x in v] for k, v in self.ranges.items()}, "samples": int(self.samples),
-            "variants": [[lab, {k: (dict(v) if isinstance(v, Mapping) else float(v)) for k, v in ov.items()}]
+            "ic": {k: _opt_float(v) for k, v in self.ic.items()},
+            "set": {k: _opt_float(v) for k, v in self.set.items()},
+            "design": self.design, "grid": {k: [_opt_float(x) for x in v] for k, v in self.grid.items()},
+            "ranges": {k: [_opt_float(x) for x in v] for k, v in self.ranges.items()}, "samples": int(self.samples),
+            "variants": [[lab, {k: (dict(v) if isinstance(v, Mapping) else _opt_float(v)) for k, v in ov.items()}]
                          for lab, ov in self.variants],
             "replicates": int(self.replicates),
-            "perturb": {k: [p[0], float(p[1]), float(p[2])] for k, p in self.perturb.items()},
-            "metrics": list(self.metrics), "seed": int(self.seed), "until": self.until, "dt": self.dt,
-            "root": self.root, "seed_property": self.seed_property,
-            "recovery_start_s": self.recovery_start_s,
+            "perturb": {k: [p[0], _opt_float(p[1]), _opt_float(p[2])] for k, p in self.perturb.items()},
+            "metrics": list(self.metrics), "seed": int(self.seed), "until": _opt_float(self.until),
+            "dt": _opt_float(self.dt), "root": self.root, "seed_property": self.seed_property,
+            "recovery_start_s": _opt_float(self.recovery_start_s),
         }
 
     def spec_hash(self) -> str:

@@ -14,8 +14,12 @@ Examples (README)::
     pyjsb-highalpha basins my_slice.toml --out runs/ --dask local:4 --resume
     pyjsb-highalpha basins --list
 
-The executor flags are those of ``sweep`` (:func:`pyjsb_highalpha.cli.common.add_executor`);
-the old ``--executor serial|local[:N]|dask[:N]|tcp://HOST:PORT`` still works, deprecated.
+The executor flags are those of ``sweep`` (:func:`pyjsb_highalpha.cli.common.add_executor`).
+
+Exit status: 0 every cell flown (whatever attractor it reached, ``diverged``
+included: a classification); 3 some cells failed (raised) or were lost with
+their workers (reasons printed, one line each, counted); 2 bad input, or no
+cell was flown; 130 interrupted.
 """
 from __future__ import annotations
 
@@ -38,8 +42,11 @@ def add_arguments(parser) -> None:
                         help="basin spec file, or the name of a built-in slice (--list)")
     parser.add_argument("--out", type=Path, metavar="DIR",
                         help="results folder (default: ./basins-<map name>)")
-    common.add_executor(parser, deprecated_executor=True)
+    common.add_executor(parser)
     parser.add_argument("--resume", action="store_true", help="fly only the cases without a record in --out")
+    from pyjsb_highalpha.cli.sweep import add_max_cases
+
+    add_max_cases(parser)
     parser.add_argument("--plot", type=Path, metavar="FILE", help="image of the map (default: DIR/basins.png)")
     parser.add_argument("--list", action="store_true", help="list the built-in basin slices and exit")
 
@@ -55,9 +62,13 @@ def command(args) -> int:
     Returns
     -------
     int
-        0 (failed cases are recorded, labelled ``failed`` and counted in the summary).
+        0, 3, 2 or 130 (see the module docstring).
     """
+    import sys
+
     from pyjsb_highalpha.batch.basins import builtin_basins, load_basin, run_basin
+    from pyjsb_highalpha.batch.run import StudyInterrupted
+    from pyjsb_highalpha.cli.sweep import EXIT_ALL_FAILED, EXIT_SOME_FAILED
     from pyjsb_highalpha.core.errors import InputError
 
     if args.list:
@@ -74,8 +85,19 @@ def command(args) -> int:
     from pyjsb_highalpha.io.plots.style import checked_image_path
 
     image = checked_image_path(args.plot, "--plot") if args.plot is not None else Path(out) / "basins.png"
-    m = run_basin(spec, out, executor=executor, resume=args.resume)
+    try:
+        m = run_basin(spec, out, executor=executor, resume=args.resume, max_cases=args.max_cases)
+    except StudyInterrupted as exc:
+        print(f"pyjsb-highalpha basins: {exc}", file=sys.stderr)
+        return 130
     m.to_csv(Path(out) / "basins.csv")
     m.plot(image)
     print(m.summary())
-    return 0
+    sr = m.study_result
+    bad = [r for r in sr.records if r.get("status") == "error"]
+    if not bad and not sr.lost:
+        return 0
+    for line in sr.failure_lines(statuses=("error", "lost")):
+        print(f"pyjsb-highalpha basins: {line}", file=sys.stderr)
+    flown = sum(1 for r in sr.records if r.get("status") != "error")
+    return EXIT_ALL_FAILED if flown == 0 else EXIT_SOME_FAILED

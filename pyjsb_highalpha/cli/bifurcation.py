@@ -64,5 +64,5 @@ def command(args) -> int:
     out = common.out_folder(args.out if args.out is not None else Path(f"bifurcation-{spec.name}"))
     progress = None if args.quiet else (lambda m: print(m, file=sys.stderr, flush=True))
     res = run_spec(spec, out, root=getattr(args, "root", None), progress=progress, echo=sys.stdout)
-    print(f"wrote {len(res.files)} files to {out}")
+    print(f"wrote {len(res.files)} file{'' if len(res.files) == 1 else 's'} to {out}")
     return 0

@@ -92,53 +92,37 @@ def add_aircraft(p, *, default="f16ha") -> None:
         p.add_argument("aircraft", nargs="?", default=default, help="aircraft name under ROOT/aircraft")
 
 
-def add_executor(p, *, deprecated_executor: bool = False):
+def add_executor(p):
     """Where a batch of cases runs: ``--workers N`` | ``--dask local[:N]|tcp://HOST:PORT`` (neither: this process).
 
     The one executor vocabulary of the batch commands (``sweep``, ``basins``,
-    ``reproduce``), with ``--timeout-s S`` (how long to try to reach a Dask
-    scheduler, s; default 10); :func:`executor` turns the parsed flags into
-    the executor.
+    ``reproduce``) and of :func:`pyjsb_highalpha.batch.executors.make_executor`:
+    ``--workers N`` is N local processes, ``--dask local[:N]`` a Dask
+    LocalCluster (``--scheduler-port P`` / ``--dashboard-port Q`` name its ports),
+    ``--dask tcp://HOST:PORT`` a running scheduler, reached within ``--timeout-s S``
+    (s; default 10).  :func:`executor` turns the parsed flags into the executor.
 
     Parameters
     ----------
     p : argparse.ArgumentParser
         The sub-command's parser.
-    deprecated_executor : bool
-        Also accept ``basins``' old ``--executor serial|local[:N]|dask[:N]|tcp://HOST:PORT``
-        (hidden from ``--help``; warns with its replacement; exclusive with
-        ``--workers`` / ``--dask``).  ``serial`` is neither flag,
-        ``local[:N]`` is ``--workers N`` (N default: one per core),
-        ``dask[:N]`` is ``--dask local[:N]``, ``tcp://...`` is ``--dask tcp://...``
-        (:func:`pyjsb_highalpha.batch.executors.executor_flags`).
 
     Returns
     -------
     argparse._MutuallyExclusiveGroup
-        The group of the flags.
+        The group of ``--workers`` and ``--dask``.
     """
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, metavar="N", help="run on N local worker processes")
     where.add_argument("--dask", metavar="local[:N]|tcp://HOST:PORT",
                        help="run on dask.distributed: a LocalCluster of N processes, or a running scheduler")
-    if deprecated_executor:
-        add_deprecated_alias(where, "--executor", _executor_replacement, "executor",
-                             metavar="serial|local[:N]|dask[:N]|tcp://HOST:PORT")
+    p.add_argument("--scheduler-port", type=int, metavar="P",
+                   help="--dask local[:N]: the port of its scheduler on 127.0.0.1 (default: any free port)")
+    p.add_argument("--dashboard-port", type=int, metavar="Q",
+                   help="--dask local[:N]: serve the Dask dashboard on http://127.0.0.1:Q/status (needs bokeh)")
     p.add_argument("--timeout-s", type=float, default=10.0, metavar="S",
                    help="how long to try to reach a Dask scheduler, s")
     return where
-
-
-def _executor_replacement(text) -> str:
-    """The new flags meaning ``--executor TEXT`` (raises InputError for a text of no meaning)."""
-    from pyjsb_highalpha.batch.executors import executor_flags
-
-    workers, dask = executor_flags(text)
-    if workers is not None:
-        return f"--workers {workers}"
-    if dask is not None:
-        return f"--dask {dask}"
-    return "neither --workers nor --dask (serial is the default)"
 
 
 class _Deprecated(argparse.Action):
@@ -219,7 +203,7 @@ def executor(args):
     Parameters
     ----------
     args : argparse.Namespace
-        ``workers``, ``dask``, optionally the deprecated ``executor`` text and
+        ``workers``, ``dask``, ``scheduler_port``, ``dashboard_port`` and
         ``timeout_s`` (scheduler connection timeout, s; default 10 s).
 
     Returns
@@ -230,8 +214,8 @@ def executor(args):
     Raises
     ------
     InputError
-        A flag of no meaning, ``--executor`` together with ``--workers`` / ``--dask``,
-        or a ``--timeout-s`` that is not positive.
+        A flag of no meaning, a port without ``--dask local[:N]``, or a
+        ``--timeout-s`` that is not positive.
     """
     from pyjsb_highalpha.batch.executors import make_executor
     from pyjsb_highalpha.core.errors import InputError
@@ -239,16 +223,9 @@ def executor(args):
     timeout = getattr(args, "timeout_s", 10.0)
     if not timeout > 0:
         raise InputError(f"--timeout-s {timeout:g}: must be positive")
-    workers, dask = getattr(args, "workers", None), getattr(args, "dask", None)
-    old = getattr(args, "executor", None)
-    if old is not None:
-        if workers is not None or dask is not None:
-            raise InputError(f"--executor {old} (deprecated) and --{'workers' if workers is not None else 'dask'}: "
-                             "give --workers or --dask only")
-        from pyjsb_highalpha.batch.executors import executor_flags
-
-        workers, dask = executor_flags(old)
-    return make_executor(workers, dask, timeout_s=timeout)
+    return make_executor(getattr(args, "workers", None), getattr(args, "dask", None), timeout_s=timeout,
+                         scheduler_port=getattr(args, "scheduler_port", None),
+                         dashboard_port=getattr(args, "dashboard_port", None))
 
 
 def out_path(path, what="--out", suffixes=(".csv",)):

@@ -9,7 +9,9 @@ The study, ensemble and basin-map figures run their cases on the executor of
 the batch commands (``--workers N`` | ``--dask local[:N]|tcp://HOST:PORT``,
 :func:`pyjsb_highalpha.cli.common.add_executor`); with neither flag each
 figure keeps its own default (local processes, one per core).  The other
-figures run in this process whatever the flags.
+figures run in this process whatever the flags.  The flags, the output folder
+and the cluster (``--dask tcp://...`` reachable) are checked before anything
+runs; a run that fails before writing a result removes the folder it created.
 
 Example (README)::
 
@@ -80,7 +82,12 @@ def command(args) -> int:
         raise InputError(f"unknown figure(s) {', '.join(unknown)} (registered: {', '.join(FIGURES)})")
     out = common.out_folder(args.out)            # before any run
     executor = _executor(args)                   # a malformed --dask is reported before any run too
-    outs = reproduce(ids, out, echo=sys.stdout, root=root(args), executor=executor)
+    if executor is not None:
+        executor.check()                         # ... and an unreachable scheduler, before the folder is made
+    from pyjsb_highalpha.core.outputs import removed_on_failure
+
+    with removed_on_failure(out):                # a run that fails before writing a result leaves no folder
+        outs = reproduce(ids, out, echo=sys.stdout, root=root(args), executor=executor)
     for o in outs:
         print(f"{o.id}: {', '.join(str(p) for p in o.images)} (caption {o.caption_file})")
         print(f"  {o.caption}")

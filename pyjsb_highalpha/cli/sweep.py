@@ -2,9 +2,15 @@
 
 Every case's record is written to ``--out DIR`` as it finishes; the
 consolidated table (``results.parquet``, or ``results.csv`` without pyarrow)
-at the end; ``--resume`` runs only the cases without a record.  The spec,
-the output folder and the cluster are checked before any case runs.
-Guide: docs/sweeps.md.
+at the end; ``--resume`` runs only the cases without a record.  The spec
+(every design value against the model and its declared bounds), the size
+(``--max-cases``), the output folder and the cluster are checked before any
+case runs and before the folder is created.  Guide: docs/sweeps.md.
+
+Exit status: 0 every case recorded ``ok``; 3 some cases failed, diverged or
+were lost with their workers (their distinct reasons are printed, one line
+each, counted); 2 bad input, or no case succeeded; 130 interrupted (the
+records kept are counted; ``--resume`` continues).
 
 Examples (README)::
 
@@ -14,11 +20,31 @@ Examples (README)::
 """
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 from pyjsb_highalpha.cli import common
 
-__all__ = ["add_arguments", "command"]
+__all__ = ["add_arguments", "command", "add_max_cases", "report_failures", "EXIT_SOME_FAILED", "EXIT_ALL_FAILED"]
+
+#: exit status when some cases failed, diverged or were lost (the others are recorded ok)
+EXIT_SOME_FAILED = 3
+#: exit status when no case of the run succeeded (as for bad input: nothing usable came out)
+EXIT_ALL_FAILED = 2
+
+
+def add_max_cases(parser) -> None:
+    """``--max-cases N``: fly a study larger than :data:`pyjsb_highalpha.batch.run.MAX_CASES`.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+    """
+    from pyjsb_highalpha.batch.run import MAX_CASES
+
+    parser.add_argument("--max-cases", type=int, metavar="N",
+                        help=f"fly up to N cases (default limit {MAX_CASES}: a larger study is refused before "
+                             f"flying)")
 
 
 def add_arguments(parser) -> None:
@@ -35,7 +61,35 @@ def add_arguments(parser) -> None:
     parser.add_argument("--out", type=Path, metavar="DIR",
                         help="results folder (default: ./sweep-<study name>)")
     parser.add_argument("--resume", action="store_true", help="run only the cases without a record in --out")
+    add_max_cases(parser)
     parser.add_argument("--list", action="store_true", help="list the built-in studies and exit")
+
+
+def report_failures(res, cmd: str, stream=None) -> int:
+    """Print the distinct failure reasons of a study run (one line each, counted) and give the exit status.
+
+    Parameters
+    ----------
+    res : pyjsb_highalpha.batch.run.StudyResult
+        The run.
+    cmd : str
+        The sub-command, for the lines' prefix.
+    stream : file, optional
+        Where to print (default standard error).
+
+    Returns
+    -------
+    int
+        0 all ok, :data:`EXIT_SOME_FAILED` some failed or lost,
+        :data:`EXIT_ALL_FAILED` none succeeded.
+    """
+    stream = sys.stderr if stream is None else stream
+    if res.ok:
+        return 0
+    for line in res.failure_lines():
+        print(f"pyjsb-highalpha {cmd}: {line}", file=stream)
+    n_ok = sum(1 for r in res.records if r.get("status") == "ok")
+    return EXIT_ALL_FAILED if n_ok == 0 else EXIT_SOME_FAILED
 
 
 def command(args) -> int:
@@ -49,22 +103,27 @@ def command(args) -> int:
     Returns
     -------
     int
-        0 (failed cases are recorded and counted in the summary).
+        0 every case ok; 3 some cases failed or were lost; 2 none succeeded;
+        130 interrupted (see the module docstring).
     """
+    from pyjsb_highalpha.batch.run import StudyInterrupted, run_study
     from pyjsb_highalpha.batch.spec import builtin_studies, load_study
-    from pyjsb_highalpha.batch.run import run_study
     from pyjsb_highalpha.core.errors import InputError
 
     if args.list:
         for name in builtin_studies():
             s = load_study(name)
-            print(f"{name:20s} {len(s.cases()):6d} cases  script {s.script or s.aircraft}")
+            print(f"{name:20s} {s.size():6d} cases  script {s.script or s.aircraft}")
         return 0
     if not args.spec:
         raise InputError("give a study file SPEC.toml (or --list)")
     study = load_study(args.spec)
     out = common.out_folder(args.out if args.out is not None else Path(f"sweep-{study.name}"))
     executor = common.executor(args)
-    res = run_study(study, executor=executor, out=out, resume=args.resume)
+    try:
+        res = run_study(study, executor=executor, out=out, resume=args.resume, max_cases=args.max_cases)
+    except StudyInterrupted as exc:
+        print(f"pyjsb-highalpha sweep: {exc}", file=sys.stderr)
+        return 130
     print(res.summary())
-    return 0
+    return report_failures(res, "sweep")

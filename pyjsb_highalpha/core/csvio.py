@@ -176,9 +176,9 @@ def write_csv(path, columns: Mapping[str, Iterable]) -> Path:
             w.writerow(names)
             for row in zip(*cols):
                 w.writerow([_cell(v) for v in row])
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)     # mkstemp makes 0600; a CSV is an ordinary file
+        from pyjsb_highalpha.core.outputs import file_mode
+
+        os.chmod(tmp, file_mode())        # mkstemp makes 0600; a CSV is an ordinary file
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

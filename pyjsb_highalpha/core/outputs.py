@@ -7,15 +7,43 @@ minute of simulation, not with a traceback after it.
 from __future__ import annotations
 
 import os
+from contextlib import contextmanager
 from pathlib import Path
 
 from pyjsb_highalpha.core.errors import InputError
 
-__all__ = ["IMAGE_SUFFIXES", "check_output", "check_folder", "plot_path"]
+__all__ = ["IMAGE_SUFFIXES", "METADATA_FILES", "check_output", "check_folder", "plot_path", "file_mode",
+           "removed_on_failure"]
+
+#: files a batch run writes into its folder before any result (they alone do not make the folder worth keeping)
+METADATA_FILES = ("study.json", "basin.json")
 
 #: image types matplotlib writes without extra packages
 IMAGE_SUFFIXES = (".png", ".pdf", ".svg", ".svgz", ".jpg", ".jpeg", ".tif", ".tiff", ".eps", ".ps", ".webp",
                   ".pgf", ".raw", ".rgba")
+
+
+def file_mode() -> int:
+    """The permission bits of a new output file: ``0o666`` less the process's umask, as a plain ``open()`` gives.
+
+    Writers that go through a temporary file (``tempfile.mkstemp`` makes it
+    ``0o600``) set this mode before renaming it into place, so every output file
+    of a run -- CSV, JSON record, Parquet table, caption -- has the same mode.
+
+    Returns
+    -------
+    int
+
+    Examples
+    --------
+    >>> import os
+    >>> old = os.umask(0o022); m = file_mode(); _ = os.umask(old)
+    >>> oct(m)
+    '0o644'
+    """
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return 0o666 & ~mask
 
 
 def check_output(path, *, what: str = "--out", suffixes=None) -> Path:
@@ -132,3 +160,34 @@ def check_folder(path, what: str = "--out") -> Path:
     if _is_pseudo(target) or not os.access(target, os.W_OK | os.X_OK):
         raise InputError(f"{what} {p}: folder {target} is not writable")
     return p
+
+
+@contextmanager
+def removed_on_failure(path):
+    """Remove the folder ``path`` when the block fails, if the block created it and wrote no result into it.
+
+    A command that fails early (an unreachable cluster, a bad spec found late,
+    Ctrl-C before the first result) leaves no empty folder behind; a folder that
+    existed before, or holds any file other than :data:`METADATA_FILES`, is kept.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The output folder.
+
+    Yields
+    ------
+    pathlib.Path
+        ``path``.
+    """
+    p = Path(path)
+    existed = p.exists()
+    try:
+        yield p
+    except BaseException:
+        if not existed and p.is_dir() and not any(f.is_file() and f.name not in METADATA_FILES
+                                                  for f in p.rglob("*")):
+            import shutil
+
+            shutil.rmtree(p, ignore_errors=True)
+        raise

@@ -93,7 +93,9 @@ class Progress:
         eta = (self.total - done) / rate if rate > 0 else math.nan
         bar = "#" * int(30 * frac)
         eta_txt = f"  ETA {eta:.0f} s" if math.isfinite(eta) and frac < 1 else ""
-        self.stream.write(f"\r{self.label} [{bar:<30}] {done:.1f}/{self.total:.1f} {self.unit}  "
+        count = self.unit != "s" and float(self.total).is_integer() and float(done).is_integer()
+        amount = f"{done:.0f}/{self.total:.0f}" if count else f"{done:.1f}/{self.total:.1f}"   # 44/96 cases, 1.5/60.0 s
+        self.stream.write(f"\r{self.label} [{bar:<30}] {amount} {self.unit}  "
                           f"{rate:.3g} {self.unit}/s{eta_txt}   ")
         self.stream.flush()
 
