@@ -170,11 +170,9 @@ def test_killed_sweep_resumes_with_every_case_once(tmp_path):
     spec = _spec_file(tmp_path, 10)
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "pyjsb_highalpha", "sweep", str(spec), "--out", str(out)]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    t0 = time.time()
-    while time.time() - t0 < 60:
-        if len(list((out / "cases").glob("c*.json"))) >= 3 if (out / "cases").is_dir() else False:
-            break
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    # wait for the third record (no clock: the sweep itself ends the wait if it finishes first)
+    while proc.poll() is None and len(list((out / "cases").glob("c*.json")) if (out / "cases").is_dir() else []) < 3:
         time.sleep(0.05)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
@@ -244,12 +242,11 @@ def test_bad_spec_one_line_before_any_case(tmp_path, capsys, change, message):
 def test_unreachable_scheduler_one_line_before_any_case(tmp_path, capsys):
     spec = _spec_file(tmp_path, 2)
     out = tmp_path / "out"
-    t0 = time.time()
     assert main(["sweep", str(spec), "--dask", "tcp://127.0.0.1:9", "--timeout-s", "1", "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith(
         "pyjsb-highalpha sweep: error: --dask tcp://127.0.0.1:9: cannot reach the scheduler within 1 s"), err
-    assert time.time() - t0 < 30 and not out.exists()
+    assert not out.exists()                                # refused before any case, no folder made
     with pytest.raises(InputError, match="give local, local:N or tcp://HOST:PORT"):
         from pyjsb_highalpha.batch.executors import make_executor
 

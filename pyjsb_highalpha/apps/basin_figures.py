@@ -57,8 +57,9 @@ def basin_figure(spec, out_dir, basin: str, *, runner=None, progress=STDERR, roo
         JSBSim root (default: the package's, resolved by each worker).
     echo : file, optional
         Where to print the cells per attractor.
-    executor : Executor or str, optional
-        Where the cases run (default: local processes, one per core; serial with ``runner``).
+    executor : Executor, optional
+        Where the cases run (:func:`pyjsb_highalpha.batch.executors.make_executor`; default: local
+        processes, one per core; serial with ``runner``).
 
     Returns
     -------

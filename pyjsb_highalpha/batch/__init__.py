@@ -14,11 +14,11 @@ Command line: ``pyjsb-highalpha sweep SPEC.toml`` (:mod:`pyjsb_highalpha.cli.swe
 """
 from __future__ import annotations
 
-from pyjsb_highalpha.batch.executors import DaskExecutor, LocalExecutor, SerialExecutor, make_executor
-from pyjsb_highalpha.batch.run import StudyResult, run_case, run_study
+from pyjsb_highalpha.batch.executors import DaskExecutor, LocalExecutor, SerialExecutor, WorkerLost, make_executor
+from pyjsb_highalpha.batch.run import StudyInterrupted, StudyResult, run_case, run_study
 from pyjsb_highalpha.batch.spec import load_study
 from pyjsb_highalpha.batch.store import read_results
 from pyjsb_highalpha.batch.study import Case, Study
 
 __all__ = ["Study", "Case", "load_study", "run_study", "run_case", "StudyResult", "read_results",
-           "SerialExecutor", "LocalExecutor", "DaskExecutor", "make_executor"]
+           "SerialExecutor", "LocalExecutor", "DaskExecutor", "make_executor", "WorkerLost", "StudyInterrupted"]

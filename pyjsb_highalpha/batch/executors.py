@@ -535,9 +535,9 @@ class DaskExecutor(Executor):
                 if port:
                     _check_port_free(port, flag)
             return
-        if self.client is None:
-            client = self._connect(Client)
-            client.close()
+        if self.client is None:                      # connected once: start() keeps this client
+            self.client = self._connect(Client)
+            self.workers = max(1, len(self.client.scheduler_info().get("workers", {})))
 
     def _connect(self, Client):
         import logging

@@ -54,7 +54,7 @@ RETRIES = 2
 
 
 class StudyInterrupted(KeyboardInterrupt):
-    """Ctrl-C during :func:`run_study`; its message says how many cases were kept (``interrupted: N/M cases kept...``)."""
+    """Ctrl-C during :func:`run_study`; the message says how many cases were kept (``interrupted: N/M cases kept``)."""
 
 
 def _fly(case: Case):

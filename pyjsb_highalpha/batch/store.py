@@ -9,7 +9,11 @@ Layout of ``DIR``::
                         pyarrow is not installed
 
 A folder whose ``study.json`` carries another spec hash is refused: its
-results are never mixed or overwritten.
+results are never mixed or overwritten.  Opening a folder removes what a killed
+run left behind: temporary files (``.results.parquet.*.tmp``, ``cases/.c*.tmp``...)
+and unreadable case records (empty, truncated), whose cases are then flown again.
+Every file gets the mode a plain ``open()`` gives (``0o666`` less the umask,
+:func:`pyjsb_highalpha.core.outputs.file_mode`).
 
 Examples
 --------

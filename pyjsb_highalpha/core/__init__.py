@@ -1,8 +1,8 @@
-"""Layer 0, the base: errors, paths, the property registry, CSV I/O, tables, settings, criteria, results, progress.
+"""Layer 0, the base: errors, paths, property registry, CSV and TOML I/O, tables, settings, criteria, results, progress.
 
 Imports nothing else of the package.  Modules: :mod:`~.errors`, :mod:`~.paths`,
 :mod:`~.properties`, :mod:`~.csvio`, :mod:`~.tables`, :mod:`~.settings`,
-:mod:`~.criteria`, :mod:`~.results`, :mod:`~.outputs`, :mod:`~.progress`.
+:mod:`~.criteria`, :mod:`~.results`, :mod:`~.outputs`, :mod:`~.progress`, :mod:`~.tomlio`.
 """
 
 from __future__ import annotations
