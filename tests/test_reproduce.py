@@ -483,7 +483,7 @@ def test_cli_reproduce_bad_executor_flag_is_reported_before_running(tmp_path, ca
         "pyjsb-highalpha reproduce: error: --dask cores: give local, local:N or tcp://HOST:PORT"]
     assert main(["reproduce", "fig19", "--out", str(tmp_path / "o"), "--workers", "0"]) == 2
     assert capsys.readouterr().err.strip().splitlines() == [
-        "pyjsb-highalpha reproduce: error: --workers 0: must be at least 1"]
+        "pyjsb-highalpha reproduce: error: --workers 0: must be at least 1 worker"]
 
 
 def _figure_without_executor(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):

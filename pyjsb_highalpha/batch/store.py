@@ -113,8 +113,8 @@ class ResultStore:
         elif n_done or (self.folder / PARQUET).exists() or (self.folder / CSV).exists():
             raise InputError(f"--out {self.folder}: holds results without a study.json; give another folder")
         if n_done and not resume:
-            raise InputError(f"--out {self.folder}: already holds {n_done} results of this study; use --resume "
-                             f"or another folder")
+            raise InputError(f"--out {self.folder}: already holds {n_done} result{'' if n_done == 1 else 's'} of "
+                             f"this study; use --resume or another folder")
         return n_done
 
     def open(self, resume: bool) -> int:
