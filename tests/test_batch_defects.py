@@ -124,6 +124,7 @@ print(res.summary())
 '''
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("how", ["workers=2", 'dask="local:2"'])
 def test_a_script_without_the_main_guard_gets_one_line_naming_the_guard(tmp_path, how):
     script = tmp_path / "snippet.py"
@@ -190,6 +191,7 @@ def _alive(pid: int, start: str) -> bool:
     return f[19] == start and f[0] != "Z"
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc (Linux)")
 @pytest.mark.parametrize("how", [["--workers", "2"], ["--dask", "local:2"]])
 def test_sigkill_of_the_driver_takes_the_pool_and_the_resource_tracker_with_it(tmp_path, how):
@@ -303,6 +305,7 @@ def test_a_local_worker_killed_mid_case_loses_no_record(tmp_path):
     assert all("worker" not in (r["error"] or "") for r in res.records)
 
 
+@pytest.mark.slow
 def test_dask_killed_worker_with_no_allowed_failures_is_retried_not_stored(tmp_path, monkeypatch):
     """``DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES=0``: the first death is a KilledWorker for its task."""
     import dask
@@ -463,6 +466,7 @@ def test_port_flags_need_a_local_cluster_and_the_dashboard_needs_bokeh(tmp_path,
     assert not (tmp_path / "o").exists()
 
 
+@pytest.mark.slow
 # --------------------------------------------------------------------------- 10. Ctrl-C
 @pytest.mark.parametrize("how", [["--dask", "local:2"], ["--workers", "2"]])
 def test_ctrl_c_is_one_line_with_the_cases_kept(tmp_path, how):
