@@ -485,8 +485,8 @@ def test_cli_binary_spec_is_one_line(tmp_path, capsys):
     binary.write_bytes(b"\x7fELF\x02\x01\x01\x00" + bytes(range(128, 256)))
     assert main(["bifurcation", str(binary), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
-    assert err == f"pyjsb-highalpha bifurcation: error: {binary}: not a TOML spec: not UTF-8 text (byte 0x80 at " \
-                  f"offset 8)\n"
+    assert err == f"pyjsb-highalpha bifurcation: error: {binary}: not a TOML text file (binary or not UTF-8: " \
+                  f"byte 0x80 at offset 8)\n"
     assert not (tmp_path / "o").exists()
 
 

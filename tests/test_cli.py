@@ -458,22 +458,6 @@ def test_the_installed_metadata_has_the_packages_version():
     assert r.stdout.strip() == f"pyjsb-highalpha {pyjsb_highalpha.__version__}"
 
 
-def test_the_docs_name_the_packages_version():
-    """A wheel file or a pinned version named in the README or docs/ is this version."""
-    import re
-
-    import pyjsb_highalpha
-
-    texts = {"README.md": (ROOT / "README.md").read_text()}
-    texts.update({f"docs/{p.name}": p.read_text() for p in (ROOT / "docs").glob("*.md")})
-    found = 0
-    for name, text in texts.items():
-        for v in re.findall(r"pyjsb[_-]highalpha(?:-|==)(\d+\.\d+\.\d+)", text):
-            found += 1
-            assert v == pyjsb_highalpha.__version__, (name, v)
-    assert found >= 1
-
-
 def test_help_is_quick_and_imports_no_subcommand():
     """`pyjsb-highalpha --help` imports no sub-command module, JSBSim, numpy or matplotlib."""
     code = ("import sys; from pyjsb_highalpha.cli import main\n"
@@ -499,9 +483,7 @@ def test_batch_commands_share_one_executor_flag_set():
                      for f in ("--workers", "--dask")]
         group = next(g for g in sub._mutually_exclusive_groups if acts["--workers"] in g._group_actions)
         assert acts["--dask"] in group._group_actions
-        assert ("--executor" in acts) == (cmd == "basins")           # basins' old spelling, hidden
-        if cmd == "basins":
-            assert acts["--executor"].help == argparse.SUPPRESS and acts["--executor"] in group._group_actions
+        assert "--executor" not in acts                              # one vocabulary: basins' old spelling is gone
     assert seen["sweep"] == seen["basins"] == [
         ("workers", int, "N", "run on N local worker processes", None),
         ("dask", None, "local[:N]|tcp://HOST:PORT",

@@ -199,7 +199,7 @@ def test_sweep_measures_known_recovery_times_and_survives_a_failure(c172_script)
         assert res.first_failure("conventional only") == pytest.approx(0.1)
     x, y = res.curve("with pitch rocking")
     assert list(x) == VALUES and np.isnan(y[4])
-    assert "14.0/14.0 cases" in stream.getvalue()
+    assert "14/14 cases" in stream.getvalue()
 
 
 def test_describe_failures_reads_the_rows():
@@ -493,7 +493,7 @@ def test_cli_reproduce_bad_executor_flag_is_reported_before_running(tmp_path, ca
         "pyjsb-highalpha reproduce: error: --dask cores: give local, local:N or tcp://HOST:PORT"]
     assert main(["reproduce", "fig19", "--out", str(tmp_path / "o"), "--workers", "0"]) == 2
     assert capsys.readouterr().err.strip().splitlines() == [
-        "pyjsb-highalpha reproduce: error: --workers 0: must be at least 1"]
+        "pyjsb-highalpha reproduce: error: --workers 0: must be at least 1 worker"]
 
 
 def _figure_without_executor(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
