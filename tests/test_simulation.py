@@ -80,7 +80,10 @@ def test_hook_state_is_recorded_and_second_order():
 
 
 def test_divergence_stops_the_run_and_keeps_the_data():
-    res = ball(1 / 120, [NanHook()]).run(until=2.0)
+    from pyjsb_highalpha.core.errors import DivergenceWarning
+
+    with pytest.warns(DivergenceWarning, match="ball: hook 'nan'"):
+        res = ball(1 / 120, [NanHook()]).run(until=2.0)
     assert res.status == "diverged"
     assert "nan" in res.error and "test/hook/x" in res.error and "t = 0.5" in res.error
     assert 0.45 < res.time[-1] < 0.56 and res.events[-1].name == "diverged"
@@ -177,7 +180,11 @@ def test_a_jsbsim_failure_in_a_script_is_a_failed_run_not_a_traceback(tmp_path):
     path.write_text('<?xml version="1.0"?><runscript name="bad"><use aircraft="ball" initialize="reset00"/>'
                     '<run start="0" end="1" dt="0.01"><event name="trim"><condition>simulation/sim-time-sec ge 0.5'
                     '</condition><set name="simulation/do_simple_trim" value="1"/></event></run></runscript>')
-    res = Simulation.from_script(path, root=STOCK, hooks=None).run()
+    from pyjsb_highalpha.core.errors import DivergenceWarning, RunWarning
+
+    with pytest.warns(RunWarning, match="run failed: .*TrimFailureError") as w:
+        res = Simulation.from_script(path, root=STOCK, hooks=None).run()
+    assert not any(issubclass(x.category, DivergenceWarning) for x in w)    # failed, not diverged
     assert res.status == "failed" and not res.ok
     assert "JSBSim TrimFailureError" in res.error and res.events[-1].name == "failed"
     assert 0.49 < res.time[-1] < 0.52                      # the data up to the failure are kept
@@ -262,3 +269,277 @@ def test_root_is_resolved_when_called(monkeypatch, tmp_path):
         Simulation("f16ha")
     with pytest.raises(UnknownScriptError, match=str(tmp_path / "scripts")):
         Simulation.from_script("cobra")
+
+
+# ---------------------------------------------------------------------------
+# issue 20: settings win over the script, the first row is the trimmed state, loud divergence,
+# hooks=["default", ...], bounds that do not depend on imports, run --quiet/--list/Ctrl-C
+# ---------------------------------------------------------------------------
+XCG = "inertia/xcg-frac-cbar"
+
+
+def _cobra_peak(**set_):
+    sim = Simulation.from_script("cobra", set=set_)
+    res = sim.run()
+    return float(np.max(res["aero/alpha-deg"])), res, sim
+
+
+def _separate_trim(xcg, init="init_cobra", settings=None):
+    """An entry trimmed on its own: f16ha, ``init``, cg ``xcg``, JSBSim's longitudinal trim, no hooks."""
+    from pyjsb_highalpha.core.paths import ROOT
+    from pyjsb_highalpha.fdm.loading import load_aircraft
+
+    fdm = load_aircraft("f16ha", ROOT, 1 / 120)
+    fdm.load_ic(init, True)
+    fdm[XCG] = xcg
+    for k, v in (settings or {}).items():
+        fdm[k] = v
+    fdm.run_ic()
+    fdm["simulation/do_simple_trim"] = 0
+    return fdm
+
+
+def test_a_setting_wins_over_the_scripts_initialisation_event():
+    """cobra.xml sets the cg to 0.35 in its t = 0 trim event: the user's cg replaces it there (issue 20).
+
+    Before, every cg gave the 0.35 flight (peak alpha 90.395 deg).
+    """
+    script = Path(Simulation.from_script("cobra", hooks=None).script)
+    before = script.read_bytes()
+    p30, r30, s30 = _cobra_peak(**{XCG: 0.30})
+    p33, _, _ = _cobra_peak(**{XCG: 0.33})
+    p35, r35, _ = _cobra_peak(**{XCG: 0.35})
+    plain, r0, _ = _cobra_peak()
+    assert s30.replaced == (("trim", XCG),) and r30.settings == {XCG: 0.30}
+    assert p35 == plain and np.array_equal(r35.data, r0.data)       # the script's own value: the same flight
+    assert p30 < 60.0 < p33 < 85.0 < p35                                # the header: ~57 deg at 0.30
+    assert script.read_bytes() == before                               # a copy was loaded, the file is as it was
+    # the trim was done at the user's cg: the first row is the trim at 0.30
+    assert r30["aero/alpha-deg"][0] == pytest.approx(_separate_trim(0.30)["aero/alpha-deg"], abs=1e-9)
+
+
+def test_a_setting_that_a_later_event_overrides_is_refused(tmp_path):
+    with pytest.raises(InputError, match=r"fcs/throttle-cmd-norm=0\.5: script cobra.xml sets fcs/throttle-cmd-norm "
+                                         r"in its event 'pull' \(line \d+, at t = 2 s\), which would override"):
+        Simulation.from_script("cobra", set={"fcs/throttle-cmd-norm": 0.5})
+    r = _cli("run", "cobra", "--set", "fcs/throttle-cmd-norm=0.5", "--quiet", cwd=tmp_path)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "event 'pull'" in r.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_batch_case_gets_the_same_settings_rule():
+    """Sweep cases go through Simulation: a cg grid on the Cobra is not flat, and check_study refuses a conflict."""
+    from pyjsb_highalpha.batch.run import check_study, run_case
+    from pyjsb_highalpha.batch.study import Case
+    from pyjsb_highalpha.batch.spec import study_from_dict
+
+    peaks = [run_case(Case(index=i, id=f"c{i:05d}", seed=0, variant="", replicate=0, params={XCG: x},
+                           script="cobra", metrics=("peak_alpha_deg",)))["peak_alpha_deg"]
+             for i, x in enumerate((0.30, 0.35))]
+    assert peaks[0] < 60.0 < 85.0 < peaks[1]
+    study = study_from_dict({"name": "s", "script": "cobra", "metrics": ["peak_alpha_deg"],
+                             "design": {"kind": "grid", "grid": {"fcs/throttle-cmd-norm": [0.5]}}})
+    with pytest.raises(InputError, match="s: fcs/throttle-cmd-norm=0.5: script cobra.xml sets"):
+        check_study(study)
+
+
+def test_the_first_row_is_the_state_after_the_initialisation_events():
+    """Row 0 is the trimmed state (it was the initialisation file's alpha 4.0, then 1.73 at the first step)."""
+    res = Simulation.from_script("cobra").run(until=0.5)
+    a = res["aero/alpha-deg"]
+    trim = _separate_trim(0.35)
+    assert res.time[0] == 0.0 and res.time[1] == pytest.approx(1 / 120, abs=1e-9)
+    assert a[0] == pytest.approx(trim["aero/alpha-deg"], abs=1e-9)
+    assert res["fcs/elevator-pos-deg"][0] == pytest.approx(trim["fcs/elevator-pos-deg"], abs=1e-8)
+    assert abs(a[1] - a[0]) < 1e-5                       # trimmed: one 1/120 s step moves alpha by < 1e-5 deg
+    assert res["velocities/vt-fps"][0] == pytest.approx(trim["velocities/vt-fps"], rel=1e-12)
+    assert [(e.time, e.name) for e in res.events][:1] == [(0.0, "trim")]
+
+
+def test_the_first_row_of_the_flat_spin_is_an_equilibrium_with_the_hooks():
+    """The flat spin's entry trims at alpha 16.9 deg, where the unsteady states are not zero: the trim runs before
+    the hooks start (static model = the full model's steady state), so the run starts in equilibrium.
+
+    Before, row 0 was the initialisation file's alpha 7.0 and the trim held the hook states of alpha 7 (a
+    spurious increment): alpha 16.953 after the trim, then drifting.
+    """
+    res = Simulation.from_script("flat_spin").run(until=0.5)
+    a = res["aero/alpha-deg"]
+    trim = _separate_trim(0.30, "init_flat_spin", {"fcs/direct-mode": 1.0, "aero/asymmetry/cn0": 0.07,
+                                                   "aero/asymmetry/shape": 1.0})
+    assert 16.0 < a[0] == pytest.approx(trim["aero/alpha-deg"], abs=1e-9)
+    assert abs(res["aero/unsteady/cz-dyn"][0]) > 1e-4           # the hook starts at its (non-zero) target
+    assert np.max(np.abs(np.diff(a[:13]))) < 1e-4          # steady until the FCS switches to augmented at 0.1 s
+
+
+def test_a_failing_initialisation_event_is_one_line(tmp_path):
+    path = tmp_path / "bad_trim0.xml"
+    path.write_text('<?xml version="1.0"?><runscript name="bad"><use aircraft="ball" initialize="reset00"/>'
+                    '<run start="0" end="1" dt="0.01"><event name="trim"><condition>simulation/sim-time-sec ge 0'
+                    '</condition><set name="simulation/do_simple_trim" value="1"/></event></run></runscript>')
+    from pyjsb_highalpha.core.errors import HighAlphaError
+
+    with pytest.raises(HighAlphaError, match="events at its start time 0 s failed: JSBSim TrimFailureError"):
+        Simulation.from_script(path, root=STOCK, hooks=None)
+
+
+class CobraNan(SineHook):
+    name = "bad"
+
+    def derivatives(self, x, u):
+        return [math.nan]
+
+
+def test_a_diverged_run_warns_and_can_raise():
+    from pyjsb_highalpha.core.errors import DivergenceError, DivergenceWarning
+
+    assert issubclass(DivergenceWarning, RuntimeWarning)
+    with pytest.warns(DivergenceWarning, match=r"run diverged: .*cobra.xml: hook 'bad': state test/hook/x = nan"):
+        res = Simulation.from_script("cobra", hooks=[CobraNan()]).run()
+    assert res.status == "diverged" and "test/hook/x = nan" in res.error and len(res) == 2
+    with pytest.raises(DivergenceError, match="test/hook/x = nan"):
+        res.raise_for_status()
+    ok = Simulation.from_script("cobra", hooks=None).run(until=0.1)
+    assert ok.raise_for_status() is ok
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        quiet = Simulation.from_script("cobra", hooks=[CobraNan()]).run(warn=False)     # a sweep reads status
+    assert quiet.status == "diverged"
+
+
+def test_run_cli_reports_a_failed_run_in_one_line_and_exit_3(tmp_path):
+    path = tmp_path / "late_trim.xml"
+    path.write_text('<?xml version="1.0"?><runscript name="late"><use aircraft="ball" initialize="reset00"/>'
+                    '<run start="0" end="1" dt="0.01"><event name="trim"><condition>simulation/sim-time-sec ge 0.5'
+                    '</condition><set name="simulation/do_simple_trim" value="1"/></event></run></runscript>')
+    r = _cli("run", str(path), "--root", str(STOCK), "--no-hooks", "--quiet", "--out", "late.csv", cwd=tmp_path)
+    assert r.returncode == 3 and r.stderr.count("\n") == 1, r.stderr      # no warning line besides the error
+    assert "error:" in r.stderr and "TrimFailureError" in r.stderr and (tmp_path / "late.csv").is_file()
+
+
+def test_hooks_default_plus_mine():
+    """hooks=["default", Mine()] keeps the unsteady hook (a list without "default" replaces the defaults)."""
+    plain = Simulation.from_script("cobra")
+    both = Simulation.from_script("cobra", hooks=["default", SineHook()])
+    mine = Simulation.from_script("cobra", hooks=[SineHook])
+    assert [h.name for h in both.hooks] == ["unsteady", "sine"] and [h.name for h in mine.hooks] == ["sine"]
+    peak = {k: float(np.max(s.run()["aero/alpha-deg"])) for k, s in (("plain", plain), ("both", both),
+                                                                       ("mine", mine))}
+    assert peak["both"] == peak["plain"] > 90.0 > 89.0 > peak["mine"]
+    from pyjsb_highalpha.physics.unsteady import UnsteadyAero
+
+    own = Simulation.from_script("cobra", hooks=["default", UnsteadyAero(channels=["cm"])])
+    assert [(h.name, h.channels) for h in own.hooks] == [("unsteady", ("cm",))]
+    for bad, msg in ((["defualt"], "item 0 is 'defualt'"), (["default", 3], "item 1 is 3"), ("all", "'all'")):
+        with pytest.raises(InputError, match=msg):
+            Simulation.from_script("cobra", hooks=bad)
+
+
+def test_a_registered_hook_applies_by_default():
+    from pyjsb_highalpha.core.errors import HookError
+    from pyjsb_highalpha.sim import hooks as H
+
+    class Registered(SineHook):
+        name = "registered"
+
+    H.register_hook(Registered)
+    try:
+        sim = Simulation.from_script("cobra")
+        assert [h.name for h in sim.hooks] == ["unsteady", "registered"]
+        assert "test/hook/x" in sim.columns
+    finally:
+        H.HOOK_TYPES.remove(Registered)
+    with pytest.raises(HookError, match="not a Hook subclass"):
+        H.register_hook(object)
+
+
+#: out-of-range settings a user can give flat_spin, and the module that declares each property
+_BAD_SETTINGS = {"systems/sprs/rocking-inhibit": 5.0, "systems/sprs/rocking-start-s": -5.0,
+                 "systems/sprs/enabled": 2.0, XCG: 5.0, "aero/asymmetry/cn0": 5.0, "aero/asymmetry/shape": 7.0,
+                 "systems/chute/cd0": 9.0, "aero/unsteady/enabled": 3.0}
+_PROBE = """
+import sys
+{imports}
+from pyjsb_highalpha import Simulation
+for name, value in {bad!r}.items():
+    try:
+        Simulation.from_script("flat_spin", set={{name: value}}, hooks=None)
+        print(name, "ACCEPTED")
+    except Exception as exc:
+        print(name, type(exc).__name__, exc)
+"""
+
+
+def test_bounds_do_not_depend_on_what_was_imported():
+    """In a fresh process every switch and the cg are checked, with or without apps.reproduce (issue 20)."""
+    outs = []
+    for imports in ("", "import pyjsb_highalpha.apps.reproduce, pyjsb_highalpha.apps.training, "
+                        "pyjsb_highalpha.apps.trainer.session, pyjsb_highalpha.analysis.aero"):
+        r = subprocess.run([sys.executable, "-c", _PROBE.format(imports=imports, bad=_BAD_SETTINGS)],
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        outs.append(r.stdout.splitlines())
+    assert outs[0] == outs[1]
+    assert len(outs[0]) == len(_BAD_SETTINGS)
+    for line in outs[0]:
+        assert " InputError " in line and "is outside its valid range" in line, line
+    from pyjsb_highalpha.apps import reproduce
+    from pyjsb_highalpha.fdm import fcs
+
+    assert reproduce.ROCK_INHIBIT == fcs.ROCK_INHIBIT.name and P.get(fcs.ROCK_INHIBIT.name).owner == "sprs"
+
+
+@pytest.mark.parametrize("setting", ["systems/sprs/rocking-inhibit=5", "inertia/xcg-frac-cbar=5"])
+def test_run_refuses_an_out_of_range_switch_or_cg(tmp_path, setting):
+    r = _cli("run", "flat_spin", "--set", setting, "--quiet", cwd=tmp_path)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "is outside its valid range [0, 1]" in r.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_run_quiet_prints_only_what_it_wrote(tmp_path):
+    r = _cli("run", "cobra", "--until", "3", "--quiet", cwd=tmp_path)
+    assert r.returncode == 0 and r.stderr == ""
+    assert r.stdout.splitlines() == [r.stdout.splitlines()[0]] and r.stdout.startswith("wrote cobra.csv: 361 samples")
+    loud = _cli("run", "cobra", "--until", "3", cwd=tmp_path)
+    assert "event t =    2.008 s  pull" in loud.stdout
+
+
+def test_run_list_shows_every_script_with_its_description(tmp_path):
+    from pyjsb_highalpha.core.paths import ROOT
+    from pyjsb_highalpha.fdm.scripts import read_script
+
+    r = _cli("run", "--list", cwd=tmp_path)
+    assert r.returncode == 0 and r.stderr == ""
+    rows = {ln.split()[0]: ln for ln in r.stdout.splitlines()}
+    assert {"cobra", "flat_spin", "molniya_pitch_oscillation", "training/td01_spin_correct_recovery.xml"} <= set(rows)
+    assert read_script(ROOT / "scripts" / "cobra.xml").description[:40] in rows["cobra"]
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_ctrl_c_keeps_what_was_flown(tmp_path, monkeypatch, capsys):
+    """Ctrl-C on run --realtime writes the CSV of what was flown (atomically), says so, exits 130."""
+    from pyjsb_highalpha.cli import main
+    from pyjsb_highalpha.sim import pacing
+
+    def wait(self, t):
+        if t >= 1.0 - 1e-6:                 # a Ctrl-C one simulated second into the flight
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(pacing.RealtimePacer, "wait", wait)
+    out = tmp_path / "cobra.csv"
+    rc = main(["run", "cobra", "--realtime", "--out", str(out), "--quiet"])
+    err = capsys.readouterr().err
+    assert rc == 130
+    assert err.count("\n") == 1 and "interrupted at t = 1.00 s: wrote what was flown to" in err
+    back = Result.from_csv(out)
+    assert back.time[0] == 0.0 and back.time[-1] == pytest.approx(1.0, abs=1 / 120)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cobra.csv"]          # no temporary file left
+
+
+def test_run_out_in_a_missing_folder_is_refused_clearly(tmp_path):
+    r = _cli("run", "cobra", "--out", "no/such/cobra.csv", cwd=tmp_path)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    assert "folder no/such does not exist (run creates no folders" in r.stderr
+    assert list(tmp_path.iterdir()) == []

@@ -30,6 +30,7 @@ from pyjsb_highalpha.core.csvio import read_table
 from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.results import TableResult
 from pyjsb_highalpha.core.settings import check_settings
+from pyjsb_highalpha.fdm.airframe import XCG
 from pyjsb_highalpha.fdm.loading import load_aircraft
 
 __all__ = ["COEFFICIENTS", "SURFACE_OVERRIDE", "XCG", "IC", "state_columns", "AeroEvaluator", "AeroTable",
@@ -38,8 +39,6 @@ __all__ = ["COEFFICIENTS", "SURFACE_OVERRIDE", "XCG", "IC", "state_columns", "Ae
 COEFFICIENTS = ("CX", "CY", "CZ", "Cl", "Cm", "Cn")
 
 SURFACE_OVERRIDE = P.declare("aero/surface-override", "1", "1: aerodynamics use aero/override/* surfaces", (0, 1), "aero")
-XCG = P.declare("inertia/xcg-frac-cbar", "fraction of cbar",
-                "centre of gravity aft of the MAC leading edge (aero moment reference)", (0.0, 1.0), "aero")
 IC = {name: P.declare(f"ic/{name}", unit, f"initial condition {name}", owner="jsbsim")
       for name, unit in (("vt-fps", "ft/s"), ("alpha-deg", "deg"), ("beta-deg", "deg"), ("p-rad_sec", "rad/s"),
                          ("q-rad_sec", "rad/s"), ("r-rad_sec", "rad/s"), ("h-sl-ft", "ft"), ("u-fps", "ft/s"),

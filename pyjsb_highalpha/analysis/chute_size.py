@@ -461,7 +461,7 @@ def make_run_case(script, *, cd0: float, line_length_ft: float, recover_within_s
         s["systems/chute/area-sqft"] = float(area)
         sim = Simulation.from_script(script, root=root, set=s, record=_EXTRA)
         until = None if deploy_at_s is None else deploy_at_s + recover_within_s + criteria.hold_s
-        res = sim.run(until=until)
+        res = sim.run(until=until, warn=False)
         dep = res["systems/chute/deployed"] >= 0.5
         if not np.any(dep):
             fin = res.final

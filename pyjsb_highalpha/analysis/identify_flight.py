@@ -643,7 +643,7 @@ class FlightModel:
         replay.bind(sim.fdm)
         replay.start()
         sim.hooks.append(replay)
-        res = sim.run(until=min(t0 + t_rel[-1] + dt, sim.end_time))
+        res = sim.run(until=min(t0 + t_rel[-1] + dt, sim.end_time), warn=False)
         self.runs += 1
         self.last = sim
         data = res.as_dict()

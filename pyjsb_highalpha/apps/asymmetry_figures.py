@@ -23,15 +23,11 @@ import numpy as np
 
 from pyjsb_highalpha.apps._figures import figure_doc, finish
 from pyjsb_highalpha.core.progress import STDERR
-from pyjsb_highalpha.core.properties import declare
 from pyjsb_highalpha.core.results import TableResult
-from pyjsb_highalpha.physics.unsteady import ASYM_CN0
+from pyjsb_highalpha.fdm.airframe import ASYM_CN0, ASYM_SHAPE
 
 __all__ = ["AsymmetryLoop", "asymmetry_loop", "zero_crossings", "fig9", "fig10", "LOOP", "ASYM_SHAPE"]
 
-#: the shape selector the aircraft declares (f16ha: 0 original, 1 Su-27-like, 2 X-31-like)
-ASYM_SHAPE = declare("aero/asymmetry/shape", "1", "yaw-asymmetry shape selector of the aircraft (f16ha: 0 original, "
-                     "1 Su-27-like, 2 X-31-like)", (0.0, 2.0), "asymmetry-figures")
 
 #: the stated motion of the figures: (alpha0 deg, amplitude deg, reduced frequency k, V ft/s, cn0)
 LOOP = (55.0, 35.0, 0.02, 300.0, 0.1)

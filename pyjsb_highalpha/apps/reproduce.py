@@ -81,7 +81,7 @@ from pyjsb_highalpha.core.criteria import failing_from
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 from pyjsb_highalpha.core.paths import find_script, portable_root, resolve_root
 from pyjsb_highalpha.core.progress import STDERR, Progress
-from pyjsb_highalpha.core.properties import declare
+from pyjsb_highalpha.fdm import fcs as _fcs
 from pyjsb_highalpha.core.results import TableResult, column
 from pyjsb_highalpha.core.tables import load_table
 
@@ -111,12 +111,9 @@ __all__ = [
     "reproduce",
 ]
 
-#: properties of systems/spin-recovery.xml that the variants set (bounds checked by the runner's --set)
-ROCK_INHIBIT = str(declare("systems/sprs/rocking-inhibit", "1", "1 = no pitch rocking at all (spin-recovery.xml)",
-                           (0.0, 1.0), owner="reproduce"))
-ROCK_START = str(declare("systems/sprs/rocking-start-s", "s",
-                         "scheduled pitch rocking start time, -1 = none (spin-recovery.xml)", (-1.0, 1.0e6),
-                         owner="reproduce"))
+#: properties of systems/spin-recovery.xml that the variants set (declared in fdm/fcs.py: every run checks them)
+ROCK_INHIBIT = _fcs.ROCK_INHIBIT.name
+ROCK_START = _fcs.ROCK_START.name
 #: the yaw-asymmetry amplitude swept by Fig. 14
 CN0 = "aero/asymmetry/cn0"
 #: symbolic override value: replaced by the figure's recovery action time, s
@@ -656,7 +653,7 @@ def default_runner(script: Path, overrides: Mapping[str, float]):
     """
     from pyjsb_highalpha.sim.runner import Simulation
 
-    return Simulation.from_script(script, set=dict(overrides)).run()
+    return Simulation.from_script(script, set=dict(overrides)).run(warn=False)
 
 
 def _diverged(res) -> str:

@@ -232,7 +232,7 @@ def run_training(out=DEFAULT_OUT, *, root=None, force: bool = False, only: str |
             t0 = time.perf_counter()
             try:
                 sim = Simulation.from_script(script, root=root, hooks=hooks, record=RECORD)
-                res = sim.run()
+                res = sim.run(warn=False)
                 res.to_csv(dest)
                 status, err = ("ran", "") if res.ok else ("diverged", res.error)
             except HighAlphaError as exc:

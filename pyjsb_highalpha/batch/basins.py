@@ -648,13 +648,13 @@ class BasinRunner:
                     for k, v in rel.set.items():
                         sim[k] = v
                     break
-                res = sim.run(until=min(end, sim.time + rel.check_s))
+                res = sim.run(until=min(end, sim.time + rel.check_s), warn=False)
                 if not res.ok:
                     break
             if res is None or (res.ok and sim.time < end - 0.5 * sim.dt):
-                res = sim.run(until=end)
+                res = sim.run(until=end, warn=False)
         else:
-            res = sim.run(until=end)
+            res = sim.run(until=end, warn=False)
         res.basin_class = classify_attractor(res, window_s=min(self.window_s, max(res.time[-1] - res.time[0],
                                                                                   1e-9)))
         res.basin_release_s = released

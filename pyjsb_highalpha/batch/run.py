@@ -46,7 +46,7 @@ def _fly(case: Case):
     else:
         sim = Simulation(case.aircraft, root=case.root, dt=case.dt or 1 / 120, set=dict(case.params),
                          ic=dict(case.ic))
-    return sim.run(until=case.until)
+    return sim.run(until=case.until, warn=False)        # the record carries the status
 
 
 def _one_line(exc: BaseException) -> str:
@@ -133,9 +133,14 @@ def check_study(study: Study, cases=None) -> list[Case]:
         return cases
     from pyjsb_highalpha.core.settings import check_settings
     from pyjsb_highalpha.fdm.loading import load_aircraft, load_script
+    from pyjsb_highalpha.fdm.scripts import check_script_settings, read_script
+    from pyjsb_highalpha.sim.hooks import builtin_hook_types
 
+    builtin_hook_types()             # their modules declare the chute's and the unsteady model's bounds
+    info = None
     if study.script:
-        fdm, _ = load_script(study.script, study.root, study.dt)
+        fdm, path = load_script(study.script, study.root, study.dt)
+        info = read_script(path)     # a property a later script event sets is refused, as by Simulation
     else:
         fdm = load_aircraft(study.aircraft, study.root, study.dt or 1 / 120)
     try:
@@ -146,6 +151,8 @@ def check_study(study: Study, cases=None) -> list[Case]:
                 continue
             seen.add(key)
             check_settings(fdm, c.params, where=f"{study.name}:")
+            if info is not None:
+                check_script_settings(info, c.params, where=f"{study.name}:")
         if study.ic:
             check_settings(fdm, study.ic, where=f"{study.name}: ic")
         pm = fdm.get_property_manager()

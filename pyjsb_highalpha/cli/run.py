@@ -5,10 +5,13 @@
     pyjsb-highalpha run [SCRIPT] [--out FILE.csv] [--plot FILE.png] [--no-hooks]
                         [--set PROP=VALUE ...] [--until S] [--record PROP ...]
                         [--fg HOST:PORT] [--fg-rate-hz HZ] [--realtime] [--quiet]
+    pyjsb-highalpha run --list
 
-Every output is checked before the run starts; the CSV and the figure are
-written before the report is printed.  Exit status 3 when the run diverged
-(the data up to there are written).
+Every output is checked before the run starts (``--out`` in a folder that
+does not exist is refused: ``run`` creates no folders); the CSV and the figure
+are written before the report is printed.  Exit status 3 when the run diverged
+or JSBSim stopped it (the data up to there are written), 130 when interrupted
+with Ctrl-C (what was flown is written).
 """
 from __future__ import annotations
 
@@ -17,7 +20,12 @@ from pathlib import Path
 
 from pyjsb_highalpha.cli import common
 
-__all__ = ["add_arguments", "command"]
+__all__ = ["add_arguments", "command", "list_scripts"]
+
+_SETTINGS_RULE = ("--set is applied after the script is loaded: it replaces the script's <run> properties and, "
+                  "where the script's initialisation events (those at its start time, e.g. the Cobra's trim) set "
+                  "the same property, the script's value there (the trim is done at your value); a property that "
+                  "a later event sets is refused, naming the event.")
 
 
 def add_arguments(p) -> None:
@@ -27,9 +35,12 @@ def add_arguments(p) -> None:
     ----------
     p : argparse.ArgumentParser
     """
+    p.epilog = _SETTINGS_RULE
     p.add_argument("script", nargs="?", default="cobra",
-                   help="JSBSim run script: a path or a name in the package's scripts/")
-    common.add_out(p, help="CSV of the recorded time histories (default: SCRIPT.csv in the current folder)")
+                   help="JSBSim run script: a path or a name in the package's scripts/ (see --list)")
+    p.add_argument("--list", action="store_true", help="list the scripts with their descriptions and exit")
+    common.add_out(p, help="CSV of the recorded time histories (default: SCRIPT.csv in the current folder; "
+                           "its folder must exist)")
     common.add_plot(p, help="figure of the paper-style time-history panels (.png added when no ending)")
     p.add_argument("--no-hooks", action="store_true",
                    help="plain JSBSim: quasi-steady aerodynamics, no chute line dynamics")
@@ -39,8 +50,49 @@ def add_arguments(p) -> None:
     from pyjsb_highalpha.cli.replay import add_live_arguments
 
     add_live_arguments(p)           # --fg HOST:PORT, --fg-rate-hz HZ (--fg-rate deprecated), --realtime
-    p.add_argument("--quiet", action="store_true", help="no progress bar, no metrics")
+    p.add_argument("--quiet", action="store_true", help="print only the files written: no progress bar, "
+                                                         "no events, no metrics")
     common.add_root(p)
+
+
+def list_scripts(root) -> list[tuple[str, str]]:
+    """The scripts under ``root/scripts`` (its sub-folders too) with their one-line descriptions.
+
+    Parameters
+    ----------
+    root : pathlib.Path
+        JSBSim root.
+
+    Returns
+    -------
+    list of (str, str)
+        ``(name, description)``: the name as ``run`` takes it (``cobra``,
+        ``training/td01_spin_correct_recovery.xml``), in name order.
+    """
+    from pyjsb_highalpha.core.errors import ModelLoadError
+    from pyjsb_highalpha.fdm.scripts import read_script
+
+    base = Path(root) / "scripts"
+    out = []
+    for path in sorted(base.rglob("*.xml")) if base.is_dir() else []:
+        rel = path.relative_to(base)
+        name = path.stem if len(rel.parts) == 1 else rel.as_posix()
+        try:
+            desc = read_script(path).description
+        except ModelLoadError:
+            continue                        # not a run script (an output directives file, ...)
+        out.append((name, desc))
+    return out
+
+
+def _check_out(out: Path) -> Path:
+    parent = out.parent if str(out.parent) else Path(".")
+    if not out.is_dir() and not parent.exists():
+        from pyjsb_highalpha.core.errors import InputError
+
+        raise InputError(f"--out {out}: folder {parent} does not exist (run creates no folders: "
+                         f"make it first, e.g. mkdir -p {parent})")
+    return common.out_path(out)
 
 
 def command(args) -> int:
@@ -53,16 +105,27 @@ def command(args) -> int:
     Returns
     -------
     int
-        0, or 3 when the run diverged.
+        0; 3 when the run diverged or JSBSim stopped it; 130 when interrupted.
     """
     from pyjsb_highalpha.core.errors import InputError
     from pyjsb_highalpha.core.paths import find_script
     from pyjsb_highalpha.sim.runner import Simulation
 
-    settings = common.settings(args)
     root = common.root(args)
+    if args.list:
+        import shutil
+
+        rows = list_scripts(root)
+        width = max((len(n) for n, _ in rows), default=0)
+        room = max(shutil.get_terminal_size((120, 24)).columns - width - 2, 30)
+        for name, desc in rows:                 # one line each; on a terminal long ones are cut at a word
+            if len(desc) > room and sys.stdout.isatty():
+                desc = desc[:room - 3].rsplit(" ", 1)[0] + "..."
+            print(f"{name:<{width}}  {desc}".rstrip())
+        return 0
+    settings = common.settings(args)
     script = find_script(args.script, root)            # unknown script: one line, before anything else
-    out = common.out_path(args.out if args.out is not None else Path(script.stem + ".csv"))
+    out = _check_out(args.out if args.out is not None else Path(script.stem + ".csv"))
     plot = common.plot_path(args.plot)
     if args.until is not None and not args.until > 0:
         raise InputError(f"--until {args.until:g}: must be a positive time, s")
@@ -74,7 +137,15 @@ def command(args) -> int:
     sim = Simulation.from_script(script, root=root, hooks=None if args.no_hooks else "default", set=settings,
                                  record=args.record, flightgear=args.fg, fg_rate_hz=args.fg_rate_hz,
                                  realtime=args.realtime)
-    res = sim.run(until=args.until, progress=not args.quiet and sys.stderr.isatty())
+    try:
+        res = sim.run(until=args.until, progress=not args.quiet and sys.stderr.isatty(), warn=False)
+    except KeyboardInterrupt:                 # keep what was flown, as fly keeps its recording
+        res = sim.result()
+        res.to_csv(out)                       # atomic: a second Ctrl-C leaves the old file or the new one
+        t = res.time[-1] if len(res) else float("nan")
+        print(f"pyjsb-highalpha run: interrupted at t = {t:.2f} s: wrote what was flown to {out} "
+              f"({len(res)} samples)", file=sys.stderr)
+        return 130
     res.to_csv(out)
     if plot is not None:                      # every file first, then the report
         res.plot(plot, check_finite=res.ok)     # a diverged run is drawn up to the divergence
@@ -82,12 +153,15 @@ def command(args) -> int:
           f"t = {res.time[0]:.2f}..{res.time[-1]:.2f} s, hooks: {', '.join(h.name for h in sim.hooks) or 'none'}")
     if plot is not None:
         print(f"wrote {plot}")
-    for ev in res.events:
-        print(f"  event t = {ev.time:8.3f} s  {ev.name}")
-    if not args.quiet and len(res) >= 2:
-        from pyjsb_highalpha.analysis.metrics import flight_metrics, format_metrics
+    if not args.quiet:
+        for event, prop in sim.replaced:
+            print(f"  --set {prop}={settings[prop]:g} replaces the script's value in its event {event!r}")
+        for ev in res.events:
+            print(f"  event t = {ev.time:8.3f} s  {ev.name}")
+        if len(res) >= 2:
+            from pyjsb_highalpha.analysis.metrics import flight_metrics, format_metrics
 
-        print(format_metrics(flight_metrics(res)))
+            print(format_metrics(flight_metrics(res)))
     if not res.ok:
         print(f"pyjsb-highalpha run: error: {res.error} (recorded data up to there written to {out})",
               file=sys.stderr)

@@ -2,7 +2,9 @@
 
 Every error a user can provoke with bad input derives from
 :class:`HighAlphaError`; the command line prints its message on one line and
-exits with status 2.
+exits with status 2.  A run that stops early returns its result with the
+reason in ``status``/``error`` and warns with a :class:`RunWarning`
+(:class:`DivergenceWarning` when it diverged).
 """
 from __future__ import annotations
 
@@ -17,6 +19,8 @@ __all__ = [
     "HookError",
     "DivergenceError",
     "TrimError",
+    "RunWarning",
+    "DivergenceWarning",
 ]
 
 
@@ -85,3 +89,11 @@ class DivergenceError(HighAlphaError):
 
 class TrimError(HighAlphaError):
     """No trimmed flight condition was found."""
+
+
+class RunWarning(RuntimeWarning):
+    """A run ended before its end time: ``Result.status`` is not ``"completed"`` (the message is ``Result.error``)."""
+
+
+class DivergenceWarning(RunWarning):
+    """A run diverged (``Result.status == "diverged"``): NaN/inf in a state, or a hook's error."""

@@ -231,7 +231,9 @@ def check_bounds(name: str, value: float) -> None:
         lo, hi = p.bounds
         if not (lo <= value <= hi):
             unit = "" if p.unit in ("1", "") else f" {p.unit}"
-            raise InputError(f"{name} = {value:g}{unit} is outside its valid range [{lo:g}{unit}, {hi:g}{unit}]")
+            if " " in p.unit:            # a phrase ("fraction of cbar"): said once, after the range
+                raise InputError(f"{name} = {value:g} is outside its valid range [{lo:g}, {hi:g}] ({p.unit})")
+            raise InputError(f"{name} = {value:g}{unit} is outside its valid range [{lo:g}, {hi:g}]{unit}")
 
 
 def _core(name, unit, meaning, bounds=None):

@@ -1,5 +1,8 @@
 """Flight-control system properties (systems/fcs-highalpha.xml) and their limits.
 
+The spin prevention and recovery system's user switches (``systems/spin-recovery.xml``) are
+declared here too, so that every run checks their bounds, whatever else was imported.
+
 The FCS itself is JSBSim XML (``systems/fcs-highalpha.xml`` with the aircraft
 parameters in ``aircraft/f16ha/Systems/fcs-f16ha-params.xml``); this module
 declares, once, the properties the Python side reads or writes (pilot inputs,
@@ -42,6 +45,9 @@ __all__ = [
     "ENGINE_THRUST",
     "GEAR_CMD",
     "GEAR_POS",
+    "SPRS_ENABLED",
+    "ROCK_INHIBIT",
+    "ROCK_START",
 ]
 
 
@@ -87,3 +93,11 @@ ENGINE_THRUST = _d("propulsion/engine/thrust-lbs", "lbf", "engine thrust along b
 # landing gear
 GEAR_CMD = _d("gear/gear-cmd-norm", "1", "landing gear command, 1 = down", (0.0, 1.0))
 GEAR_POS = _d("gear/gear-pos-norm", "1", "landing gear position, 1 = down and locked", (0.0, 1.0))
+
+# spin prevention and recovery system (systems/spin-recovery.xml): the switches a run sets
+SPRS_ENABLED = declare("systems/sprs/enabled", "1", "1: the automatic spin prevention/recovery system is on "
+                       "(systems/spin-recovery.xml)", (0.0, 1.0), owner="sprs")
+ROCK_INHIBIT = declare("systems/sprs/rocking-inhibit", "1", "1 = no pitch rocking at all (spin-recovery.xml)",
+                       (0.0, 1.0), owner="sprs")
+ROCK_START = declare("systems/sprs/rocking-start-s", "s",
+                     "scheduled pitch rocking start time, -1 = none (spin-recovery.xml)", (-1.0, 1.0e6), owner="sprs")

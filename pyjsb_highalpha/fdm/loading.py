@@ -6,7 +6,9 @@ that a failure can be reported in one line naming the file and the reason.
 """
 from __future__ import annotations
 
+import contextlib
 import re
+import tempfile
 import threading
 from pathlib import Path
 
@@ -14,6 +16,9 @@ import jsbsim
 
 from pyjsb_highalpha.core.errors import ModelLoadError
 from pyjsb_highalpha.core.paths import find_aircraft, find_script, resolve_root
+# every model loaded here gets its settings checked against these declarations, whatever else was imported
+from pyjsb_highalpha.fdm import airframe as _airframe  # noqa: F401  (cg, yaw asymmetry)
+from pyjsb_highalpha.fdm import fcs as _fcs  # noqa: F401  (FCS and SPRS switches)
 
 __all__ = ["CollectingLogger", "new_fdm", "load_aircraft", "load_script", "logger", "quiet_after_load"]
 
@@ -228,7 +233,8 @@ def load_aircraft(name: str, root=None, dt: float | None = None) -> jsbsim.FGFDM
     return fdm
 
 
-def load_script(script, root=None, dt: float | None = None) -> tuple[jsbsim.FGFDMExec, Path]:
+def load_script(script, root=None, dt: float | None = None, *, text: bytes | None = None
+                ) -> tuple[jsbsim.FGFDMExec, Path]:
     """Load a JSBSim run script (path or name in ``root/scripts``) into a new FDM.
 
     Parameters
@@ -239,11 +245,16 @@ def load_script(script, root=None, dt: float | None = None) -> tuple[jsbsim.FGFD
         JSBSim root (default :data:`pyjsb_highalpha.ROOT`).
     dt : float, optional
         Time step, s (default: the script's own).
+    text : bytes, optional
+        Load this XML instead of the file's own (an edited copy of the script,
+        :func:`pyjsb_highalpha.fdm.scripts.settings_plan`): it is written to a
+        temporary folder under the script's file name, loaded, and removed; the
+        file on disk is not touched and messages name it.
 
     Returns
     -------
     (jsbsim.FGFDMExec, pathlib.Path)
-        The loaded model and the script's path.
+        The loaded model and the script's path (the file's, also when ``text`` is given).
 
     Raises
     ------
@@ -257,10 +268,16 @@ def load_script(script, root=None, dt: float | None = None) -> tuple[jsbsim.FGFD
     lg = logger()
     lg.clear()
     fdm = new_fdm(root)
-    try:
-        ok = fdm.load_script(str(path), 0.0 if dt is None else dt)
-    except Exception as exc:
-        raise _fail(f"cannot load script {path}", lg, exc) from None
+    with contextlib.ExitStack() as stack:
+        load_from = path
+        if text is not None:
+            folder = Path(stack.enter_context(tempfile.TemporaryDirectory(prefix="pyjsb-highalpha-script-")))
+            load_from = folder / path.name
+            load_from.write_bytes(text)
+        try:
+            ok = fdm.load_script(str(load_from), 0.0 if dt is None else dt)
+        except Exception as exc:
+            raise _fail(f"cannot load script {path}", lg, exc) from None
     if not ok:
         raise _fail(f"cannot load script {path}", lg)
     quiet_after_load(fdm)

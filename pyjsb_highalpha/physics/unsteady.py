@@ -70,6 +70,7 @@ from typing import Sequence
 from pyjsb_highalpha.core.errors import DivergenceError, HookError, UnknownPropertyError
 from pyjsb_highalpha.sim.hooks import Hook, register_hook
 from pyjsb_highalpha.core.properties import CORE, bind, declare
+from pyjsb_highalpha.fdm.airframe import ASYM_CN0
 
 __all__ = ["UnsteadyAero", "discover_channels", "exp_step", "PREFIX",
            "ENABLED", "HOOK_ACTIVE", "TIME_SCALE", "ALPHA_MIN", "ALPHA_MAX",
@@ -90,7 +91,6 @@ ALPHADOT_OVERRIDE = declare("aero/unsteady/alphadot-override", "1",
 ALPHADOT_CMD = declare("aero/unsteady/alphadot-cmd-rad_sec", "rad/s", "prescribed alphadot (virtual rig)", None, _OWNER)
 ALPHADOT = declare("aero/unsteady/alphadot-rad_sec", "rad/s", "alphadot used by the unsteady terms", None, _OWNER)
 ALPHADOT_HAT = declare("aero/unsteady/alphadot-hat", "1", "dimensionless alphadot * cbar/(2V)", None, _OWNER)
-ASYM_CN0 = declare("aero/asymmetry/cn0", "1", "amplitude of the yaw asymmetry Cn_asym = cn0 * x_a", (0.0, 0.15), _OWNER)
 
 #: states below this magnitude with every target exactly 0 are set to 0 and the hook idles
 IDLE_EPS = 1e-12

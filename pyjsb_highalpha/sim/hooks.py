@@ -32,16 +32,27 @@ For a frame from ``t_n`` to ``t_n + dt`` the runner
 
 The same :meth:`Hook.derivatives` serves equilibrium analysis: the full-model
 right-hand side is JSBSim's accelerations plus each hook's ``f(x, u)``.
+
+Which hooks a run gets (``hooks=`` of :class:`pyjsb_highalpha.Simulation`)
+--------------------------------------------------------------------------
+``"default"``: every registered hook type whose :meth:`Hook.applies` is true
+for the model (the built-ins, entry points of group :data:`ENTRY_POINT_GROUP`,
+classes decorated with :func:`register_hook`); ``None``: none; a list: exactly
+those, where the item ``"default"`` stands for the default hooks (``hooks=
+["default", Mine()]`` is the defaults plus ``Mine``; a default hook whose type
+the list also gives is left out, so ``["default", UnsteadyAero(...)]`` replaces
+the default unsteady hook).  A list without ``"default"`` replaces the
+defaults.  See ``docs/hooks.md`` for a worked example.
 """
 from __future__ import annotations
 
 import math
 from typing import Sequence
 
-from pyjsb_highalpha.core.errors import DivergenceError
+from pyjsb_highalpha.core.errors import DivergenceError, HookError, InputError
 
-__all__ = ["Hook", "HOOK_TYPES", "ENTRY_POINT_GROUP", "BUILTIN_HOOKS", "register_hook", "hook_types", "reset_registry",
-           "default_hooks", "make_hooks"]
+__all__ = ["Hook", "HOOK_TYPES", "ENTRY_POINT_GROUP", "BUILTIN_HOOKS", "DEFAULT", "register_hook", "hook_types",
+           "builtin_hook_types", "reset_registry", "default_hooks", "make_hooks"]
 
 
 class Hook:
@@ -69,18 +80,23 @@ class Hook:
     # --- binding -----------------------------------------------------------
     @classmethod
     def applies(cls, fdm) -> bool:
-        """Whether the loaded model declares what this hook needs (default hooks).
+        """Whether a registered hook is one of the default hooks of the loaded model.
+
+        The base class says yes for every model: a registered hook runs in every
+        default run.  Override it when the hook needs properties that not every
+        model has (the built-in unsteady hook applies when the model declares an
+        unsteady channel), so that other models run without it.
 
         Parameters
         ----------
         fdm : jsbsim.FGFDMExec
-            A loaded model.
+            A loaded model (after the run's settings, before the initial condition).
 
         Returns
         -------
         bool
         """
-        return False
+        return True
 
     def bind(self, fdm) -> None:
         """Resolve property nodes on ``fdm``; raise on unknown properties.
@@ -139,7 +155,13 @@ class Hook:
 
     # --- stepping (runner side) -------------------------------------------
     def start(self) -> None:
-        """Initialise ``self.x`` and ``self.u`` and publish them (runner calls once)."""
+        """Initialise ``self.x`` and ``self.u`` and publish them (the runner calls it once).
+
+        Called after the initial condition and, for a script, after the
+        script's initialisation events (those at its start time, e.g. a trim,
+        which therefore run without the hooks): the states start in steady
+        motion at the state the run starts from, its first recorded row.
+        """
         self.u = self.read_inputs()
         self.x = list(self.initial_state())
         self.write_outputs(self.x)
@@ -192,6 +214,10 @@ _loaded = False
 def register_hook(cls: type[Hook]) -> type[Hook]:
     """Class decorator: make ``cls`` one of the default hooks.
 
+    A registered hook runs in every run with ``hooks="default"`` (or a list
+    holding ``"default"``) on a model for which its :meth:`Hook.applies` is true:
+    every model unless the class overrides it.
+
     Parameters
     ----------
     cls : type
@@ -201,7 +227,15 @@ def register_hook(cls: type[Hook]) -> type[Hook]:
     -------
     type
         ``cls`` itself.
+
+    Raises
+    ------
+    HookError
+        ``cls`` is not a :class:`Hook` subclass.
     """
+    if not (isinstance(cls, type) and issubclass(cls, Hook)):
+        raise HookError(f"register_hook({cls!r}): not a Hook subclass (decorate a class derived from "
+                        f"pyjsb_highalpha.sim.hooks.Hook)")
     if cls not in HOOK_TYPES:
         HOOK_TYPES.append(cls)
     return cls
@@ -231,8 +265,6 @@ def hook_types() -> list[type[Hook]]:
     if not _loaded:
         from importlib.metadata import entry_points
 
-        from pyjsb_highalpha.core.errors import HookError
-
         specs = [(s.split(":")[1], s) for s in BUILTIN_HOOKS]
         specs += [(ep.name, ep.value) for ep in entry_points(group=ENTRY_POINT_GROUP)]
         for name, spec in specs:
@@ -245,6 +277,20 @@ def hook_types() -> list[type[Hook]]:
             register_hook(cls)
         _loaded = True
     return list(HOOK_TYPES)
+
+
+def builtin_hook_types() -> list[type[Hook]]:
+    """The package's own hook types (:data:`BUILTIN_HOOKS`), imported.
+
+    Importing them declares their properties (the chute's, the unsteady
+    model's), so that a run's settings are checked against their bounds even
+    when the run has no hooks.
+
+    Returns
+    -------
+    list of type
+    """
+    return [_load_path(s) for s in BUILTIN_HOOKS]
 
 
 def reset_registry() -> None:
@@ -270,14 +316,19 @@ def default_hooks(fdm) -> list[Hook]:
     return [cls() for cls in hook_types() if cls.applies(fdm)]
 
 
+#: the item of a ``hooks=`` list that stands for the default hooks
+DEFAULT = "default"
+
+
 def make_hooks(spec, fdm) -> list[Hook]:
     """Turn the ``hooks=`` argument of the runner into bound hook instances.
 
     Parameters
     ----------
-    spec : "default", None or sequence of Hook instances or classes
+    spec : "default", None or sequence of Hook instances, Hook classes and "default"
         ``"default"`` -> :func:`default_hooks`; ``None`` -> no hooks; a
-        sequence -> those.
+        sequence -> those, the item ``"default"`` standing for the default
+        hooks of a type the sequence does not give itself (module docstring).
     fdm : jsbsim.FGFDMExec
         The model to bind to.
 
@@ -285,15 +336,37 @@ def make_hooks(spec, fdm) -> list[Hook]:
     -------
     list of Hook
         Bound hooks.
+
+    Raises
+    ------
+    InputError
+        A string other than ``"default"``, or an item that is neither a hook nor a hook class.
     """
     if spec is None:
         hooks = []
     elif isinstance(spec, str):
-        if spec != "default":
-            raise ValueError(f"hooks must be 'default', None or a list of hooks, not {spec!r}")
+        if spec != DEFAULT:
+            raise InputError(f"hooks={spec!r}: give 'default', None or a list of hooks")
         hooks = default_hooks(fdm)
     else:
-        hooks = [h() if isinstance(h, type) else h for h in spec]
+        items = list(spec)
+        given = []
+        for i, h in enumerate(items):
+            if isinstance(h, str):
+                if h != DEFAULT:
+                    raise InputError(f"hooks= item {i} is {h!r}: the only name a hooks list takes is 'default'")
+            elif isinstance(h, type) and issubclass(h, Hook):
+                given.append(h)
+            elif isinstance(h, Hook):
+                given.append(type(h))
+            else:
+                raise InputError(f"hooks= item {i} is {h!r}: give Hook instances or classes, or 'default'")
+        hooks = []
+        for h in items:
+            if isinstance(h, str):
+                hooks += [d for d in default_hooks(fdm) if type(d) not in given]
+            else:
+                hooks.append(h() if isinstance(h, type) else h)
     for h in hooks:
         h.bind(fdm)
     return hooks

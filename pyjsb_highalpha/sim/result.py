@@ -51,8 +51,11 @@ class Result(TableResult):
     events : list of Event
         Script events (with their exact times) and a ``"diverged"`` event, in time order.
     status : str
-        ``"completed"``, ``"diverged"`` (NaN, a state out of range, a hook's error) or
-        ``"failed"`` (JSBSim stopped the run, e.g. a script's trim event failed).
+        ``"completed"``, ``"diverged"`` (NaN, a state out of range, a hook's error),
+        ``"failed"`` (JSBSim stopped the run, e.g. a script's trim event failed) or
+        ``"interrupted"`` (:meth:`Simulation.result` after a ``KeyboardInterrupt``).
+        A run that does not complete also warns (:class:`~pyjsb_highalpha.core.errors.RunWarning`);
+        :meth:`raise_for_status` raises instead.
     error : str
         The message ('' when completed).
     source : str
@@ -101,6 +104,29 @@ class Result(TableResult):
     def ok(self) -> bool:
         """True when the run completed (did not diverge)."""
         return self.status == "completed"
+
+    def raise_for_status(self) -> "Result":
+        """Raise unless the run completed; return the result itself when it did.
+
+        Returns
+        -------
+        Result
+            ``self``, so that ``res = sim.run().raise_for_status()`` reads naturally.
+
+        Raises
+        ------
+        DivergenceError
+            ``status == "diverged"`` (the message is :attr:`error`).
+        HighAlphaError
+            ``status`` ``"failed"`` or ``"interrupted"``.
+        """
+        from pyjsb_highalpha.core.errors import DivergenceError, HighAlphaError
+
+        if self.status == "completed":
+            return self
+        if self.status == "diverged":
+            raise DivergenceError(self.error or f"{self.source}: run diverged")
+        raise HighAlphaError(self.error or f"{self.source}: run {self.status}")
 
     def as_dict(self) -> dict[str, np.ndarray]:
         """Columns as a mapping name -> array (what plotting and metrics accept).

@@ -11,6 +11,21 @@ hook advances its states over the same step with inputs sampled at both ends
 (Heun, second order in the hook state; the airframe/hook coupling is first
 order), publishes them, and the recorder samples every recorded property.
 
+Start of a script run: the settings (``set=``) are applied after loading (the
+settings rule of :mod:`pyjsb_highalpha.fdm.scripts`: a setting replaces the
+script's value in its initialisation events and is refused when a later event
+sets the same property), the initial condition is run, and the script's
+**initialisation events** (those that fire at its start time: Cobra's trim) are
+executed by JSBSim in a frame of :data:`INIT_STEP` (1 ns, so the airframe does
+not move), the clock set back to the start time and every property evaluated
+once more with the integration suspended (as ``run_ic`` ends).  Then the hooks
+are bound and started, in steady motion at that state.  A trim there is thus
+done without the hooks, on the static model, which is the full model's steady
+state (a Goman-Khrabrov state at its target adds nothing).  The first recorded
+row is that state: the one the run starts from (a trim's result, not the
+initialisation file's guess).  Stock JSBSim runs those events in its first
+frame, at ``t = dt``.
+
 The result is a :class:`~pyjsb_highalpha.sim.result.Result`; the command line
 is :mod:`pyjsb_highalpha.cli.run`.
 """
@@ -23,18 +38,23 @@ from typing import Mapping, Sequence
 
 
 from pyjsb_highalpha.core import properties as P
-from pyjsb_highalpha.core.errors import DivergenceError, HighAlphaError, InputError, UnknownAircraftError, \
-    UnknownPropertyError
-from pyjsb_highalpha.core.paths import resolve_root
+from pyjsb_highalpha.core.errors import DivergenceError, DivergenceWarning, HighAlphaError, InputError, \
+    RunWarning, UnknownAircraftError, UnknownPropertyError
+from pyjsb_highalpha.core.paths import find_script, resolve_root
 from pyjsb_highalpha.core.progress import Progress
 from pyjsb_highalpha.core.settings import apply_settings
-from pyjsb_highalpha.fdm import fcs as _fcs  # noqa: F401  (declares the FCS properties: --set checks their bounds)
+# fdm.loading imports the fdm modules that declare the properties a run sets (fcs, airframe): --set / set=
+# checks their bounds whatever else was imported; builtin_hook_types() adds the hooks' own
 from pyjsb_highalpha.fdm.loading import load_aircraft, load_script, logger
-from pyjsb_highalpha.sim.hooks import Hook, make_hooks
+from pyjsb_highalpha.fdm.scripts import read_script, settings_plan
+from pyjsb_highalpha.sim.hooks import Hook, builtin_hook_types, make_hooks
 from pyjsb_highalpha.sim.recorder import Recorder
 from pyjsb_highalpha.sim.result import Event, Result
 
-__all__ = ["RECORDED", "Simulation", "Event", "Result", "apply_settings"]
+__all__ = ["RECORDED", "INIT_STEP", "Simulation", "Event", "Result", "apply_settings"]
+
+#: length of the frame in which a script's initialisation events run before the first recorded row, s
+INIT_STEP = 1e-9
 
 C = P.CORE
 #: properties every run records, in this order (then hook states, then the aircraft's
@@ -71,11 +91,16 @@ class Simulation:
     dt : float
         Time step, s (default 1/120).  Scripts give their own ``dt``; this
         overrides it when given to :meth:`from_script`.
-    hooks : "default", None or sequence of Hook
+    hooks : "default", None or sequence of Hook, Hook classes and "default"
         ``"default"``: every registered hook that applies to the model;
-        ``None``: plain JSBSim (quasi-steady aerodynamics).
+        ``None``: plain JSBSim (quasi-steady aerodynamics); a list: those hooks,
+        ``"default"`` in it standing for the default hooks (``["default", Mine()]``);
+        a list without ``"default"`` replaces the defaults (``docs/hooks.md``).
     set : mapping, optional
-        Properties set after loading, before the initial condition is run.
+        Properties set after loading, before the initial condition is run.  For
+        a script, a property that the script's initialisation events set gets
+        your value there too (so e.g. a trim at t = 0 is done at your cg); one
+        that a later event sets is refused (:class:`InputError` naming the event).
     ic : mapping, optional
         ``ic/...`` properties (aircraft mode), e.g. ``{"ic/vt-fps": 500}``.
     record : sequence of str, optional
@@ -90,6 +115,12 @@ class Simulation:
         Deprecated spelling of ``fg_rate_hz``.
     **kwargs
         Any other keyword is rejected with ``TypeError``.
+
+    Attributes
+    ----------
+    replaced : tuple of (str, str)
+        ``(event, property)`` of the script's initialisation-event ``<set>``
+        elements whose value ``set=`` replaced.
     """
 
     def __init__(self, aircraft: str = "f16ha", *, root=None, dt: float | None = 1 / 120, hooks="default",
@@ -108,12 +139,19 @@ class Simulation:
         self.root = resolve_root(root)
         self.script = _script
         self.settings = dict(set or {})
+        self.replaced: tuple = ()
+        builtin_hook_types()            # the hooks' modules declare their properties: the settings are checked
+        self._events: list[Event] = []
+        self._status, self._error = "completed", ""
         if _script is not None:
-            self.fdm, self.script = load_script(_script, self.root, dt)
+            path = find_script(_script, self.root)
+            self._info = read_script(path)
+            for name, value in self.settings.items():     # a value out of range first: the plainer error
+                P.check_bounds(name, float(value))
+            plan = settings_plan(self._info, self.settings)     # a conflict with a later event: refused now
+            self.fdm, self.script = load_script(path, self.root, dt, text=plan.text)
+            self.replaced = plan.replaced
             self.source = str(self.script)
-            from pyjsb_highalpha.fdm.scripts import read_script
-
-            self._info = read_script(self.script)
             self.aircraft = self._info.aircraft
         else:
             self.fdm = load_aircraft(aircraft, self.root, dt)
@@ -142,8 +180,10 @@ class Simulation:
             raise HighAlphaError(f"{self.source}: initial condition failed: {exc}") from None
         if ok is False:
             raise HighAlphaError(f"{self.source}: initial condition failed")
+        if self._info is not None:
+            self._run_initial_events()
         self.hooks: list[Hook] = make_hooks(hooks, self.fdm)
-        for h in self.hooks:
+        for h in self.hooks:            # steady motion at the state the run starts from
             h.start()
         names = list(RECORDED)
         for h in self.hooks:
@@ -163,8 +203,43 @@ class Simulation:
         self._nodes = [pm.get_node(n, False) if pm.hasNode(n) else self._nan for n in names]
         self._time = pm.get_node("simulation/sim-time-sec", False)
         self._rec = Recorder(len(names))
-        self._events: list[Event] = []
         self._record()
+
+    def _run_initial_events(self) -> None:
+        """Run the script's events that fire at its start time, without moving the airframe (module docstring).
+
+        Raises
+        ------
+        HighAlphaError
+            JSBSim failed in them (a trim that finds no trimmed state, ...).
+        """
+        fdm, start = self.fdm, self._info.start
+        t0 = start - INIT_STEP
+        while t0 + INIT_STEP < start:            # the frame ends exactly at the start time
+            t0 = math.nextafter(t0, math.inf)
+        lg = logger()
+        fired = lg.collect_events()
+        fdm.set_sim_time(t0)
+        fdm.set_dt(INIT_STEP)
+        try:
+            fdm.run()
+        except RuntimeError as exc:              # JSBSim's own failures (the trim event, ...)
+            if not type(exc).__module__.startswith(("jsbsim", "_jsbsim")):
+                raise
+            raise HighAlphaError(f"{self.source}: the script's events at its start time {start:g} s failed: "
+                                 f"JSBSim {type(exc).__name__}: {' '.join(str(exc).split())}") from None
+        finally:
+            fdm.set_dt(self.dt)
+            fdm.set_sim_time(start)
+            lg.stop_events()
+        self._events += [Event(start, name, "script event") for _, name in fired]
+        # one frame with the integration suspended, as run_ic ends: every derived property (the unsteady
+        # targets the hooks start from) is evaluated at this state, which does not move
+        fdm.suspend_integration()
+        try:
+            fdm.run()
+        finally:
+            fdm.resume_integration()
 
     @classmethod
     def from_script(cls, path, *, root=None, hooks="default", dt: float | None = None, **kwargs) -> "Simulation":
@@ -176,8 +251,8 @@ class Simulation:
             Script path, or a name in ``root/scripts`` (``"cobra"``).
         root : path-like, optional
             JSBSim root (default :data:`pyjsb_highalpha.ROOT`).
-        hooks : "default", None or sequence of Hook
-            As for :class:`Simulation`.
+        hooks : "default", None or sequence of Hook, Hook classes and "default"
+            As for :class:`Simulation` (``["default", Mine()]``: the defaults plus yours).
         dt : float, optional
             Time step, s; ``None`` keeps the script's own.
         **kwargs
@@ -218,7 +293,7 @@ class Simulation:
             if not math.isfinite(v) and node is not self._nan:
                 raise DivergenceError(f"{self.source}: {name} = {v} at t = {t:.4f} s", where=name, time=t, value=v)
 
-    def run(self, until: float | None = None, *, progress: bool = False) -> Result:
+    def run(self, until: float | None = None, *, progress: bool = False, warn: bool = True) -> Result:
         """Run to the script's end (or to ``until`` seconds of simulation time).
 
         Parameters
@@ -228,19 +303,34 @@ class Simulation:
             beyond a script's end time.  Required in aircraft mode.
         progress : bool
             Draw a progress bar on standard error.
+        warn : bool
+            Warn when the run does not complete (default); ``False`` for a
+            caller that reads ``status`` itself (a sweep).
 
         Returns
         -------
         Result
-            On divergence (NaN, a hook error) the run stops and the result
-            holds what was recorded so far with ``status == "diverged"`` and
-            the message in ``error``.  ``events`` holds the script events of
-            this run only.
+            Everything recorded since the start (earlier runs of this
+            simulation included) and the script events.  A run that stops early
+            returns too, with ``status`` ``"diverged"`` (NaN/inf, a hook's
+            error) or ``"failed"`` (JSBSim stopped it, e.g. a trim event
+            failed), the message in ``error`` and the record up to there
+            (:meth:`Result.raise_for_status` turns it into an exception).
 
         Raises
         ------
         InputError
             ``until`` not after the current time, beyond the script's end, or missing in aircraft mode.
+        KeyboardInterrupt
+            Re-raised after the record is closed: :meth:`result` holds what was
+            flown (``status == "interrupted"``).
+
+        Warns
+        -----
+        DivergenceWarning
+            The run diverged (``status == "diverged"``), naming the error.
+        RunWarning
+            JSBSim stopped the run (``status == "failed"``).
         """
         now = self.time
         if until is not None:
@@ -304,17 +394,45 @@ class Simulation:
                 raise
             status, error = "failed", f"{self.source}: JSBSim {type(exc).__name__}: {exc} at t = {t:.4f} s"
             self._events.append(Event(t, "failed", error))
+        except KeyboardInterrupt:                    # kept: Simulation.result() holds what was flown
+            rows = self._rec.array()
+            t = float(rows[-1, 0]) if len(rows) else now
+            status, error = "interrupted", f"{self.source}: interrupted at t = {t:.4f} s"
+            self._events.append(Event(t, "interrupted", error))
         finally:
             bar.close()
             lg.stop_events()
         for et, name in fired:
             self._events.append(Event(et, name, "script event"))
         if self.script is not None:
-            for name, et in self._info.events:          # read once, when the script was loaded
-                if math.isfinite(et) and now - 1e-9 < et <= t + 1e-9 and not any(e.name == name for e in self._events):
-                    self._events.append(Event(et, name, "time-triggered script event (no notify)"))
+            for ev in self._info.events:          # read once, when the script was loaded
+                et = ev.time
+                if math.isfinite(et) and now - 1e-9 < et <= t + 1e-9 and not any(e.name == ev.name
+                                                                                 for e in self._events):
+                    self._events.append(Event(et, ev.name, "time-triggered script event (no notify)"))
         self._events.sort(key=lambda e: e.time)
+        self._status, self._error = status, error
+        if status == "interrupted":
+            raise KeyboardInterrupt
+        if status != "completed" and warn:
+            cls = DivergenceWarning if status == "diverged" else RunWarning
+            what = error if error.startswith(self.source) else f"{self.source}: {error}"
+            warnings.warn(f"run {status}: {what} (the result holds the record up to there; see Result.status, "
+                          f"Result.error)", cls, stacklevel=2)
+        return self.result()
+
+    def result(self) -> Result:
+        """Everything recorded so far, as returned by the last :meth:`run`.
+
+        After a :class:`KeyboardInterrupt` in :meth:`run` this is what was flown
+        up to the interruption, with ``status == "interrupted"``.
+
+        Returns
+        -------
+        Result
+            ``status`` and ``error`` of the last run (``"completed"`` before any run).
+        """
         data = self._rec.array()          # a view: rows already recorded never change, later runs append
-        return Result(columns=list(self.columns), data=data, events=list(self._events), status=status,
-                      error=error, source=self.source, settings=dict(self.settings))
+        return Result(columns=list(self.columns), data=data, events=list(self._events), status=self._status,
+                      error=self._error, source=self.source, settings=dict(self.settings))
 

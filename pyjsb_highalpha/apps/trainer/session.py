@@ -40,6 +40,7 @@ from pathlib import Path
 from pyjsb_highalpha.core import properties as P
 from pyjsb_highalpha.core.errors import DivergenceError, HighAlphaError, InputError, UnknownAircraftError
 from pyjsb_highalpha.core.paths import resolve_root
+from pyjsb_highalpha.fdm.fcs import SPRS_ENABLED
 from pyjsb_highalpha.apps.trainer.cues import CueTracker, Thresholds
 
 __all__ = ["TrainerSession", "COMMANDS", "HISTORY_CHANNELS", "COCKPIT", "COCKPIT_RECORD"]
@@ -86,8 +87,7 @@ COCKPIT_RECORD: tuple[str, ...] = tuple(str(p) for p in (
     COCKPIT.STICK_PITCH_MM, COCKPIT.STICK_ROLL_MM, COCKPIT.PEDAL_MM, COCKPIT.THROTTLE,
     COCKPIT.STICK_PITCH_FORCE, COCKPIT.STICK_ROLL_FORCE, COCKPIT.PEDAL_FORCE))
 
-_SPRS_ENABLED = _d("systems/sprs/enabled", "1", "1: the automatic spin prevention/recovery system is on "
-                   "(systems/spin-recovery.xml)", (0.0, 1.0))
+_SPRS_ENABLED = SPRS_ENABLED
 _CHUTE_STATE_NAMES = {0: "armed", 1: "ejecting", 2: "inflating", 3: "full", 4: "jettisoned"}
 
 #: instructor commands -> what value they take
