@@ -32,7 +32,7 @@
            jsbsim - -root=. - -script=scripts/flat_spin_chute.xml
 -->
 <runscript name="flat_spin_chute">
-  <description>Flat spin from the flat_spin.xml entry (Cn0 = 0.10, cg 0.35, 40,000 ft) recovered by a 616 ft^2 anti-spin chute deployed at 30 s, jettisoned after recovery</description>
+  <description>Flat spin from the flat_spin.xml entry (Su-27-like asymmetry at Cn0 = 0.12, cg 0.35, 40,000 ft) recovered by a 616 ft^2 anti-spin chute deployed at 30 s, jettisoned after recovery</description>
   <use aircraft="f16ha" initialize="init_flat_spin"/>
   <run start="0.0" end="70.0" dt="0.0083333333333">
     <property value="1"> fcs/direct-mode </property>

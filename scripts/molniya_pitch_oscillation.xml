@@ -2,20 +2,21 @@
 <!--
   molniya_pitch_oscillation.xml - the paper's Molniya-1 flight of Fig. 23: a slow deceleration
   with aft stick into alpha 18-22 deg, self-sustained pitch oscillations caused by the lag of the
-  canard's flow separation, and recovery by pushing the stick (90 s).
+  canard's flow separation, and recovery by pushing the stick (100 s).
 
   Configuration: molniya1 at its default cg, 1,000 m, 70 m/s (init_cruise), trimmed by pyjsb-highalpha's
   trim (elevator 1.54 deg = pitch trim 0.1026 of the +15 deg travel, throttle 0.763).  The pilot holds
   the wings level (systems/pilot/wings-level, Systems/molniya1-fcs.xml).
-    t = 5 s    power 0.55 and the aft stick ramped slowly (35 s) to systems/pilot/pull-stick-norm
-               (-0.55 by default: total elevator -10.4 deg, the trim alpha ~ 18.7 deg, above
+    t = 5 s    power 0.55 and the aft stick ramped slowly (30 s) to systems/pilot/pull-stick-norm
+               (-0.52 by default: total elevator -10.4 deg, the static trim alpha ~ 18.4 deg, above
                alpha_sens): the aircraft decelerates from 70 m/s to ~40 m/s and alpha rises into
-               the canard stall; t = 30 s power 0.80 for level flight near the stall.
+               the canard stall; t = 25 s power ramped (3 s) to 0.80 for level flight near the stall.
     alpha 17.5 with the Goman-Khrabrov canard state (the default hook): pitch oscillations grow to a
                steady limit cycle (period ~2.5 s) that warns the pilot; the quasi-steady model
                (stock JSBSim, or aero/unsteady/enabled = 0) settles at the trim alpha instead.
-    t = 70 s   the pilot pushes (elevator command to systems/pilot/push-stick-norm, -0.10 by
-               default, in 1 s): alpha falls below the onset and the oscillation stops.
+    t = 85 s   (systems/pilot/push-time-s) the pilot pushes (elevator command to
+               systems/pilot/push-stick-norm, -0.10 by default, in 1 s): alpha falls below the
+               onset and the oscillation stops (alpha ~5.4 deg from 95 s).
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/molniya_pitch_oscillation.xml
   (without the Python hook the aerodynamics are quasi-steady: no oscillation).
 -->
