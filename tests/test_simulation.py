@@ -316,6 +316,14 @@ def test_a_setting_wins_over_the_scripts_initialisation_event():
     assert script.read_bytes() == before                               # a copy was loaded, the file is as it was
     # the trim was done at the user's cg: the first row is the trim at 0.30
     assert r30["aero/alpha-deg"][0] == pytest.approx(_separate_trim(0.30)["aero/alpha-deg"], abs=1e-9)
+    with pytest.raises(InputError, match=r"inertia/xcg-frac-cbar = 5 is outside its valid range \[0, 1\]"):
+        Simulation.from_script("cobra", set={XCG: 5.0})
+
+
+def test_run_set_reaches_the_cobra(tmp_path):
+    r = _cli("run", "cobra", "--set", f"{XCG}=0.30", "--out", "c30.csv", cwd=tmp_path)
+    assert r.returncode == 0 and f"--set {XCG}=0.3 replaces the script's value in its event 'trim'" in r.stdout
+    assert float(np.max(Result.from_csv(tmp_path / "c30.csv")["aero/alpha-deg"])) < 60.0
 
 
 def test_a_setting_that_a_later_event_overrides_is_refused(tmp_path):

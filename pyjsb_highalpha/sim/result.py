@@ -47,7 +47,8 @@ class Result(TableResult):
     columns : list of str
         Recorded JSBSim property names (the CSV header).
     data : numpy.ndarray, shape (n_samples, n_columns)
-        The samples, one row per frame (the initial condition first).
+        The samples, one row per frame; the first is the state the run starts from (for a script,
+        after its initialisation events: a trim's result).
     events : list of Event
         Script events (with their exact times) and a ``"diverged"`` event, in time order.
     status : str

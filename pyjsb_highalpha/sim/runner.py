@@ -14,17 +14,23 @@ order), publishes them, and the recorder samples every recorded property.
 Start of a script run: the settings (``set=``) are applied after loading (the
 settings rule of :mod:`pyjsb_highalpha.fdm.scripts`: a setting replaces the
 script's value in its initialisation events and is refused when a later event
-sets the same property), the initial condition is run, and the script's
-**initialisation events** (those that fire at its start time: Cobra's trim) are
-executed by JSBSim in a frame of :data:`INIT_STEP` (1 ns, so the airframe does
-not move), the clock set back to the start time and every property evaluated
-once more with the integration suspended (as ``run_ic`` ends).  Then the hooks
-are bound and started, in steady motion at that state.  A trim there is thus
-done without the hooks, on the static model, which is the full model's steady
-state (a Goman-Khrabrov state at its target adds nothing).  The first recorded
+sets the same property), the initial condition is run, and, when the script has
+**initialisation events** (a plain time test at its start time: Cobra's trim),
+JSBSim executes them (with any other event whose condition holds) in a frame of
+:data:`INIT_STEP` (1 ns, so the airframe does not move) that ends at the start
+time.  Then the hooks are bound, a second such
+frame evaluates the properties they start from (the unsteady targets; it is run
+without hooks too, so that every run of a script starts the same way) and they
+are started, in steady motion at that state.  A trim there is thus done
+without the hooks, on the static model, which is the full model's steady state
+(a Goman-Khrabrov state at its target adds nothing).  (A frame with the
+integration suspended would do the evaluation too, but the XML's ``dt = 0``
+conventions set the engine and the actuators to their commands: a take-off
+would start at full thrust.)  The first recorded
 row is that state: the one the run starts from (a trim's result, not the
 initialisation file's guess).  Stock JSBSim runs those events in its first
-frame, at ``t = dt``.
+frame, at ``t = dt``.  A script without initialisation events starts as an
+aircraft does: from the initial condition, the hooks bound after ``run_ic``.
 
 The result is a :class:`~pyjsb_highalpha.sim.result.Result`; the command line
 is :mod:`pyjsb_highalpha.cli.run`.
@@ -180,9 +186,12 @@ class Simulation:
             raise HighAlphaError(f"{self.source}: initial condition failed: {exc}") from None
         if ok is False:
             raise HighAlphaError(f"{self.source}: initial condition failed")
-        if self._info is not None:
-            self._run_initial_events()
+        init = self._info is not None and any(ev.initial for ev in self._info.events)
+        if init:
+            self._init_frame()           # the script's initialisation events (a trim: without the hooks)
         self.hooks: list[Hook] = make_hooks(hooks, self.fdm)
+        if init:                         # with the hooks bound: evaluates what they start from (their targets);
+            self._init_frame()           # run without hooks too, so that hooks=None starts the same way
         for h in self.hooks:            # steady motion at the state the run starts from
             h.start()
         names = list(RECORDED)
@@ -205,8 +214,11 @@ class Simulation:
         self._rec = Recorder(len(names))
         self._record()
 
-    def _run_initial_events(self) -> None:
-        """Run the script's events that fire at its start time, without moving the airframe (module docstring).
+    def _init_frame(self) -> None:
+        """One JSBSim frame of :data:`INIT_STEP` that ends at the script's start time (module docstring).
+
+        The script's events whose condition holds fire in it (the first call: the
+        initialisation events); the airframe moves by 1 ns of flight.
 
         Raises
         ------
@@ -233,13 +245,6 @@ class Simulation:
             fdm.set_sim_time(start)
             lg.stop_events()
         self._events += [Event(start, name, "script event") for _, name in fired]
-        # one frame with the integration suspended, as run_ic ends: every derived property (the unsteady
-        # targets the hooks start from) is evaluated at this state, which does not move
-        fdm.suspend_integration()
-        try:
-            fdm.run()
-        finally:
-            fdm.resume_integration()
 
     @classmethod
     def from_script(cls, path, *, root=None, hooks="default", dt: float | None = None, **kwargs) -> "Simulation":
