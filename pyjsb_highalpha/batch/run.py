@@ -65,7 +65,7 @@ def _fly(case: Case):
     else:
         sim = Simulation(case.aircraft, root=case.root, dt=case.dt or 1 / 120, set=dict(case.params),
                          ic=dict(case.ic))
-    return sim.run(until=case.until)
+    return sim.run(until=case.until, warn=False)        # the record carries the status
 
 
 def _one_line(exc: BaseException) -> str:
@@ -186,10 +186,10 @@ def check_study(study: Study, cases=None) -> list[Case]:
     from pyjsb_highalpha.core import properties as P
     from pyjsb_highalpha.core.settings import check_settings
     from pyjsb_highalpha.fdm.loading import load_aircraft, load_script
-    from pyjsb_highalpha.sim import runner as _runner  # noqa: F401  (declares the FCS properties and bounds)
-    from pyjsb_highalpha.sim.hooks import hook_types
+    from pyjsb_highalpha.fdm.scripts import check_script_settings, read_script
+    from pyjsb_highalpha.sim.hooks import builtin_hook_types
 
-    hook_types()                   # the hooks' modules declare their properties' bounds, as on the workers
+    builtin_hook_types()             # their modules declare the chute's and the unsteady model's bounds
     n = study.name
     for k, vals in study.grid.items():              # each design value against its declared bounds, named
         for v in vals:
@@ -201,9 +201,10 @@ def check_study(study: Study, cases=None) -> list[Case]:
         if dist == "uniform":
             for v in (a, b):
                 _in_bounds(P, k, float(v), f"{n}: perturbation uniform [{float(a):g}, {float(b):g}] of {k}:")
-
+    info = None
     if study.script:
-        fdm, _ = load_script(study.script, study.root, study.dt)
+        fdm, path = load_script(study.script, study.root, study.dt)
+        info = read_script(path)     # a property a later script event sets is refused, as by Simulation
     else:
         fdm = load_aircraft(study.aircraft, study.root, study.dt or 1 / 120)
     try:
@@ -214,6 +215,8 @@ def check_study(study: Study, cases=None) -> list[Case]:
                 continue
             seen.add(key)
             check_settings(fdm, c.params, where=f"{study.name}:")
+            if info is not None:
+                check_script_settings(info, c.params, where=f"{study.name}:")
         if study.ic:
             check_settings(fdm, study.ic, where=f"{study.name}: ic")
         pm = fdm.get_property_manager()
