@@ -382,6 +382,28 @@ def test_set_items_reach_the_model(tmp_path):
     assert float(rows[0]["position/h-sl-ft"]) == pytest.approx(40000, abs=50)     # init_flat_spin, not the Cobra
 
 
+def test_a_run_csv_reads_with_pandas(tmp_path):
+    """Review defect: a '# aircraft:' line before the header made pandas.read_csv fail (ParserError).
+    The run CSV is plain CSV: pandas gives the recorded columns, one row per frame, the values written."""
+    pd = pytest.importorskip("pandas")
+    import numpy as np
+
+    from pyjsb_highalpha.core.csvio import read_columns
+    from pyjsb_highalpha.sim.runner import RECORDED
+
+    r = cli("run", "cobra", "--until", 0.1, "--record", "aero/asymmetry/cn0", "--out", "c.csv", "--quiet",
+            cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    frame = pd.read_csv(tmp_path / "c.csv")
+    cols = read_columns(tmp_path / "c.csv")
+    assert list(frame.columns) == list(cols) and list(frame.columns[:len(RECORDED)]) == list(RECORDED)
+    assert "aero/asymmetry/cn0" in frame.columns and "fcs/lef-pos-deg" in frame.columns     # f16ha's extras
+    assert len(frame) == len(cols["simulation/sim-time-sec"]) > 10
+    assert frame["simulation/sim-time-sec"].iloc[-1] == pytest.approx(0.1)
+    for k, v in cols.items():
+        assert frame[k].dtype == float and np.array_equal(frame[k].to_numpy(), v, equal_nan=True), k
+
+
 # ---------------------------------------------------------------------------
 # messages: counts as integers, in the number they need (issue 20)
 # ---------------------------------------------------------------------------

@@ -62,3 +62,19 @@ def test_a_table_result_of_integer_cells_writes_integers(tmp_path):
 
     assert read_table(Counts().to_csv(tmp_path / "c.csv")).rows == [["0", "0.0"], ["1", "1.5"], ["2", "2.0"]]
     assert str(Counts().to_pandas()["case"].dtype) == "int64"
+
+
+def test_comment_lines_are_read_past_and_never_written(tmp_path):
+    """Run CSVs are plain CSV (the header first: pandas, csv.DictReader, spreadsheets read them as they are);
+    a file from elsewhere with '#' comment lines before or among the rows still reads."""
+    from pyjsb_highalpha.sim.result import Result
+
+    res = Result(columns=["simulation/sim-time-sec", "aero/alpha-deg"], data=np.array([[0.0, 4.0], [0.5, 5.0]]),
+                 aircraft="molniya1")
+    path = res.to_csv(tmp_path / "run.csv")
+    assert path.read_text().splitlines() == ["simulation/sim-time-sec,aero/alpha-deg", "0.0,4.0", "0.5,5.0"]
+    other = tmp_path / "other.csv"
+    other.write_text("# exported by another program\n# aircraft: molniya1\n\nt,x\n0,1\n# a note\n1,2\n")
+    table = read_table(other)
+    assert table.header == ["t", "x"] and table.rows == [["0", "1"], ["1", "2"]] and table.lines == [5, 7]
+    assert list(read_columns(other)["x"]) == [1.0, 2.0]

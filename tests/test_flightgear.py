@@ -528,12 +528,12 @@ def test_replay_normalises_surfaces_by_the_aircrafts_travel(flight, receiver, tm
         replay(path, "127.0.0.1", receiver.port, aircraft="no_such_aircraft")
     with pytest.raises(InputError, match="no elevator travel"):
         replay(path, "127.0.0.1", receiver.port, aircraft=None, surface_travel_deg={"rudder": 12.0})
-    with pytest.raises(InputError, match=r"names no aircraft \(no '# aircraft: NAME' line"):
+    with pytest.raises(InputError, match=r"cannot tell the aircraft from the recorded columns"):
         replay(path, "127.0.0.1", receiver.port, aircraft=None)
     assert len(receiver.drain(timeout=0.1)) == 10         # nothing more sent
 
 
-# --------------------------------------------------------------------------- a recording names its aircraft
+# --------------------------------------------------------------------------- the columns tell the aircraft
 @pytest.fixture(scope="module")
 def molniya_run(tmp_path_factory):
     """0.5 s of the Molniya-1 script, written by the runner (Result.to_csv)."""
@@ -543,21 +543,65 @@ def molniya_run(tmp_path_factory):
     return res, res.to_csv(tmp_path_factory.mktemp("m1") / "m1.csv")
 
 
-def test_a_run_csv_names_its_aircraft(molniya_run):
-    from pyjsb_highalpha.sim.result import Result
-
+def test_a_run_csv_is_plain_csv(molniya_run):
+    """Review defect: a '# aircraft:' line before the header broke pandas.read_csv and csv.DictReader."""
+    pd = pytest.importorskip("pandas")
     res, path = molniya_run
-    assert res.aircraft == "molniya1"
-    assert path.read_text().splitlines()[0] == "# aircraft: molniya1"
-    assert fg.recorded_aircraft(path) == "molniya1" and fg.read_recording(path).aircraft == "molniya1"
+    assert res.aircraft == "molniya1"                                 # known in memory, not written
+    assert path.read_text().splitlines()[0] == ",".join(res.columns)   # the header is the first line
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert list(rows[0]) == res.columns and len(rows) == len(res)
+    frame = pd.read_csv(path)
+    assert list(frame.columns) == res.columns
+    np.testing.assert_array_equal(frame.to_numpy(), res.data)
     back = Result.from_csv(path)
-    assert back.aircraft == "molniya1" and back.columns == res.columns and np.array_equal(back.data, res.data)
+    assert back.columns == res.columns and np.array_equal(back.data, res.data) and back.aircraft == ""
 
 
-def test_replay_uses_the_recorded_aircrafts_travel(flight, molniya_run, receiver, tmp_path):
-    """Review defect: a Molniya-1 recording replayed without --aircraft was normalised by f16ha's travel."""
-    from pyjsb_highalpha.core.csvio import write_csv
+def test_every_run_records_its_aircrafts_signature():
+    """The inference's premise: each script's run records the whole signature of its aircraft, and the
+    signature is only what the model itself declares (f16ha's recovery-start-s exists only in some scripts)."""
+    from pyjsb_highalpha import Simulation
+    from pyjsb_highalpha.core.paths import list_scripts
 
+    f16 = fg.aircraft_signature("f16ha")
+    assert "fcs/lef-pos-deg" in f16 and "systems/sprs/mode" in f16
+    assert "systems/pilot/recovery-start-s" in AircraftSpec.load("f16ha").record
+    assert "systems/pilot/recovery-start-s" not in f16
+    m1 = fg.aircraft_signature("molniya1")
+    assert "aero/m1/canard/x" in m1 and not set(m1) <= set(f16) and not set(f16) <= set(m1)
+    for name in list_scripts():
+        sim = Simulation.from_script(name)
+        assert set(fg.aircraft_signature(sim.aircraft)) <= set(sim.columns), name
+        assert fg.infer_aircraft(sim.columns).name == sim.aircraft, name
+    assert fg.aircraft_signature("no_such_aircraft") == ()
+
+
+def test_infer_aircraft_rule(monkeypatch):
+    """The rule on made-up signatures: the only candidate; of several, the one containing all the others'
+    (strict superset); otherwise none.  An aircraft without a signature is never inferred."""
+    from pyjsb_highalpha.io.flightgear import recording
+
+    sigs = {"a": ("x",), "b": ("x", "y"), "c": ("z",), "d": (), "e": ("w",), "e2": ("w",)}
+    monkeypatch.setattr(recording, "list_aircraft", lambda root=None: sorted(sigs))
+    monkeypatch.setattr(recording, "aircraft_signature", lambda name, root=None: sigs[name])
+    infer = recording.infer_aircraft
+    assert infer(["t", "x"]).name == "a"
+    assert infer(["t", "x", "y"]).name == "b" and infer(["y", "x"]).candidates == ("a", "b")
+    m = infer(["x", "y", "z"])                  # b and c: neither contains the other
+    assert m.name == "" and m.candidates == ("a", "b", "c")
+    assert "fit several aircraft (a, b, c" in m.why_not("r.csv", None)
+    assert infer(["w"]).name == "" and infer(["w"]).candidates == ("e", "e2")       # equal signatures: ambiguous
+    m = infer(["t"])
+    assert m.name == "" and m.candidates == () and set(m.missing) == {"a", "b", "c", "e", "e2"}
+    assert m.why_not("r.csv", None).startswith("r.csv: cannot tell the aircraft from the recorded columns")
+    assert "--aircraft NAME; in Python, aircraft=NAME" in m.why_not("r.csv", None)
+
+
+def test_replay_infers_the_aircraft_from_the_recorded_columns(flight, molniya_run, receiver, tmp_path, capsys):
+    """Review defect: a Molniya-1 recording replayed without --aircraft was normalised by f16ha's travel.
+    Now the recorded columns tell the aircraft: molniya1's travel, no --aircraft needed."""
     m1, f16 = AircraftSpec.load("molniya1"), AircraftSpec.load("f16ha")
     cols = {k: flight["cols"][k][:5].copy() for k in fg.REPLAY_REQUIRED_COLUMNS}
     frac = np.array([-1.0, -0.5, 0.0, 0.5, 1.0])
@@ -565,37 +609,74 @@ def test_replay_uses_the_recorded_aircrafts_travel(flight, molniya_run, receiver
         cols[m1.surfaces[role].position] = frac * m1.surfaces[role].travel_deg
     assert m1.surfaces["aileron"].travel_deg != f16.surfaces["aileron"].travel_deg
     assert m1.surfaces["rudder"].travel_deg != f16.surfaces["rudder"].travel_deg
-    path = write_csv(tmp_path / "m1.csv", cols, metadata={"aircraft": "molniya1"})
+    for c in fg.aircraft_signature("molniya1"):          # what every molniya1 run records beside the states
+        cols[c] = np.zeros(5)
+    path = write_csv(tmp_path / "m1.csv", cols)
     stats = fg.replay(path, "127.0.0.1", receiver.port, speed=100.0)
     pkts = decode(receiver.drain(timeout=0.3))
     assert stats.packets_sent == len(pkts) == 5
+    assert (stats.aircraft, stats.aircraft_from) == ("molniya1", "recorded columns")
     for field in ("elevator", "left_aileron", "rudder"):
         np.testing.assert_allclose([p[field] for p in pkts], frac, rtol=0, atol=1e-7, err_msg=field)
     # the command line, on the runner's own recording of a Molniya-1 flight, without --aircraft
     res, run_csv = molniya_run
-    assert main(["replay", str(run_csv), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "100", "--quiet"]) == 0
+    assert main(["replay", str(run_csv), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "100"]) == 0
+    assert f"of {run_csv}, aircraft molniya1 (from the recorded columns), to 127.0.0.1:" in capsys.readouterr().out
     pkts = decode(receiver.drain(timeout=0.3))[5:]
     assert len(pkts) == len(res)
     np.testing.assert_allclose([p.rudder for p in pkts], res["fcs/rudder-pos-deg"] / m1.surfaces["rudder"].travel_deg,
                                rtol=1e-6, atol=1e-7)
+    # a recording of the previous format (a '# aircraft:' comment line before the header) still replays
+    old = tmp_path / "old.csv"
+    old.write_text("# aircraft: molniya1\n" + run_csv.read_text())
+    stats = fg.replay(old, "127.0.0.1", receiver.port, speed=100.0)
+    assert stats.packets_sent == len(res) and stats.aircraft == "molniya1"
 
 
-def test_replay_refuses_another_aircraft_than_the_recorded_one(molniya_run, receiver, capsys):
+def test_replay_refuses_an_aircraft_the_columns_contradict(molniya_run, receiver, capsys):
     _, path = molniya_run
-    with pytest.raises(InputError, match=r"recorded by aircraft molniya1 \(its '# aircraft:' line\), not f16ha"):
+    with pytest.raises(InputError, match=r"the recorded columns are those of molniya1, not of f16ha \(no "
+                                         r"fcs/lef-pos-deg, .*which every run of f16ha records\)"):
         fg.replay(path, "127.0.0.1", receiver.port, aircraft="f16ha")
     assert main(["replay", str(path), "--fg", f"127.0.0.1:{receiver.port}", "--aircraft", "f16ha"]) == 2
     err = capsys.readouterr().err
-    assert err.startswith("pyjsb-highalpha replay: error: ") and "not f16ha" in err and err.count("\n") == 1
+    assert err.startswith("pyjsb-highalpha replay: error: ") and "not of f16ha" in err and err.count("\n") == 1
+    assert "leave out --aircraft to use molniya1's" in err
     assert receiver.drain(timeout=0.1) == []                       # nothing sent
+    # the aircraft the columns tell, given: accepted, and said so
+    stats = fg.replay(path, "127.0.0.1", receiver.port, aircraft="molniya1", speed=100.0)
+    assert (stats.aircraft, stats.aircraft_from) == ("molniya1", "given")
 
 
-def test_cli_replay_of_a_csv_naming_no_aircraft_is_one_line(flight, receiver, capsys):
+def test_the_molniya1_docs_replay_command_works_as_written(molniya_run, receiver, capsys):
+    """docs/molniya1.md's replay command (no --aircraft) on a molniya1 run replays it as molniya1."""
+    import re
+    import shlex
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "molniya1.md").read_text()
+    cmds = re.findall(r"`(pyjsb-highalpha replay [^`]*)`", text)
+    assert cmds and all("--aircraft" not in c for c in cmds)
+    _, path = molniya_run
+    for cmd in cmds:
+        args = [str(path) if a.endswith(".csv") else a.replace("127.0.0.1:5550", f"127.0.0.1:{receiver.port}")
+                for a in shlex.split(cmd)[1:]]
+        assert main([*args, "--speed", "100"]) == 0, cmd
+        assert "aircraft molniya1 (from the recorded columns)" in capsys.readouterr().out
+
+
+def test_cli_replay_of_standard_columns_only_needs_the_aircraft(flight, receiver, capsys):
+    """Only the standard columns (another program's CSV): no aircraft can be told; refused, one line."""
     assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}"]) == 2
     err = capsys.readouterr().err
-    assert err == (f"pyjsb-highalpha replay: error: {flight['csv_min']}: names no aircraft (no '# aircraft: NAME' "
-                   "line before the header, as every run writes): give the aircraft that flew it (--aircraft NAME)\n")
+    assert err.startswith(f"pyjsb-highalpha replay: error: {flight['csv_min']}: cannot tell the aircraft from the "
+                          f"recorded columns (no aircraft under ")
+    assert "f16ha lacks " in err and "molniya1 lacks " in err
+    assert err.endswith("give the aircraft that flew it (--aircraft NAME; in Python, aircraft=NAME)\n")
+    assert err.count("\n") == 1
     assert receiver.drain(timeout=0.1) == []
+    assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "100",
+                 "--aircraft", "f16ha"]) == 0
+    assert ", aircraft f16ha (--aircraft), to " in capsys.readouterr().out
 
 
 class FakeClock:

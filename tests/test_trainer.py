@@ -450,6 +450,9 @@ def test_recording_round_trips_through_replay_and_metrics(tmp_path, sink):
     done.set()
     th.join(timeout=5)
     assert stats.packets_sent == len(rec) == len(got)
+    # plain CSV (the header first), and the aircraft told by its columns, not by a comment line
+    assert csv.read_text().split("\n", 1)[0] == ",".join(rec.columns)
+    assert (stats.aircraft, stats.aircraft_from) == ("f16ha", "recorded columns")
     last = fdm_struct.parse(got[-1])
     assert last.alpha_rad == pytest.approx(math.radians(rec["aero/alpha-deg"][-1]), rel=1e-6)
     # metrics of the file = metrics of the recorded arrays
@@ -484,7 +487,8 @@ def test_record_dir_records_the_session_from_its_start(tmp_path):
     csvs = sorted(tmp_path.glob("trainer_cobra_*.csv"))
     assert csvs == [s.last_recording] and csvs[0].with_suffix(".md").is_file()
     rec = Result.from_csv(csvs[0])
-    assert len(rec) == 121 and rec.time[0] == 0.0 and rec.aircraft == "f16ha"
+    assert len(rec) == 121 and rec.time[0] == 0.0
+    assert fg.infer_aircraft(csvs[0]).name == "f16ha"                 # told by the recorded columns
     # without record_dir nothing is recorded until the instructor's record-start
     quiet = TrainerSession("cobra")
     for _ in range(10):

@@ -9,8 +9,11 @@ Every input -- the ``--out`` file, ``--speed``, ``--fg-rate-hz``, the
 ``--fg`` target, the aircraft and the whole CSV -- is checked before the first
 packet is sent; each problem is one line naming the option, file, row or
 column.  ``--rate`` is the deprecated spelling of ``--fg-rate-hz``.  The
-aircraft is the one the recording names (its ``# aircraft: NAME`` line);
-``--aircraft`` is for a CSV without it.  A receiver that refuses the packets
+aircraft (whose surface travel normalises the surfaces) is told by the
+recorded columns: the one aircraft under the root whose recorded extras are
+all there (:func:`~pyjsb_highalpha.io.flightgear.recording.infer_aircraft`);
+``--aircraft`` is for a CSV whose columns tell none (another program's), and
+is refused when the columns tell another.  A receiver that refuses the packets
 (nothing listening there) is one line and exit status 2; the replay stops
 once it has refused them for 2 s.
 
@@ -68,12 +71,18 @@ def add_arguments(p) -> None:
     common.add_deprecated_alias(p, "--rate", "--fg-rate-hz", "fg_rate_hz", type=float)
     p.add_argument("--aircraft", metavar="NAME", default=None,
                    help="aircraft that flew the recording: its surface travel normalises the surfaces "
-                        "(default: the one the recording names in its '# aircraft: NAME' line)")
+                        "(default: told by the recorded columns, the aircraft whose recorded extras are all there)")
     common.add_root(p)
     p.add_argument("--lef-as-flaps", action="store_true",
                    help="show the leading-edge flap in FlightGear's flap channel (FGNetFDM has no LEF field)")
     common.add_out(p, help="CSV of the replay statistics (one row: packets, send errors, achieved speed, ...)")
     p.add_argument("--quiet", action="store_true", help="print nothing on success")
+
+
+def _aircraft(stats) -> str:
+    """``aircraft NAME (from the recorded columns)`` or ``aircraft NAME (--aircraft)``."""
+    how = "from the recorded columns" if stats.aircraft_from == "recorded columns" else "--aircraft"
+    return f"aircraft {stats.aircraft} ({how})"
 
 
 def command(args) -> int:
@@ -123,7 +132,7 @@ def command(args) -> int:
         stop = ", stopped by interrupt" if stats.interrupted else ""
         print(f"replayed {n(stats.packets_sent, 'packet')} ({n(stats.rows, 'row')}, "
               f"{n(stats.loops, 'pass', 'passes')}{stop}, "
-              f"{stats.sim_time_s:.2f} s recorded) of {stats.path} to {stats.host}:{stats.port} "
+              f"{stats.sim_time_s:.2f} s recorded) of {stats.path}, {_aircraft(stats)}, to {stats.host}:{stats.port} "
               f"in {stats.wall_time_s:.2f} s, speed {stats.achieved_speed:.3f}{err}")
         if out is not None:
             print(f"wrote {out}")

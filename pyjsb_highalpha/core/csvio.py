@@ -1,16 +1,20 @@
 """CSV files of named columns: one reader and one writer for the package.
 
 Columns are named by their header (JSBSim property names for time
-histories, ``alpha-deg`` etc. for state tables).  Reading reports the file and
-line of every problem; writing goes through a temporary file renamed into
-place, so an interrupted or failed write never leaves half a file.
+histories, ``alpha-deg`` etc. for state tables).  The files written are plain
+CSV: the header row first, no comment lines, so that any CSV reader
+(``pandas.read_csv``, ``csv.DictReader``, a spreadsheet) reads them as they
+are.  Reading tolerates ``#`` comment lines (skipped: files from elsewhere may
+have them) and reports the file and line of every problem; writing goes
+through a temporary file renamed into place, so an interrupted or failed
+write never leaves half a file.
 """
 from __future__ import annotations
 
 import csv
 import os
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Mapping
 
@@ -34,31 +38,14 @@ class CsvTable:
     rows : list of list of str
         Data rows, blank lines and ``#`` comment lines skipped.
     lines : list of int
-        The file line number of each row (1 is the header line of a file without comments).
-    comments : list of str
-        The text of the ``#`` comment lines before the header, ``#`` and
-        surrounding blanks removed (e.g. ``"aircraft: NAME"``).
+        The file line number of each row (1 is the header line of a file
+        without comment or blank lines before it).
     """
 
     path: Path
     header: list
     rows: list
     lines: list
-    comments: list = field(default_factory=list)
-
-    def metadata(self) -> dict[str, str]:
-        """The ``key: value`` comment lines before the header, as a dict (see :func:`write_csv`).
-
-        Returns
-        -------
-        dict of str to str
-        """
-        out = {}
-        for c in self.comments:
-            key, sep, value = c.partition(":")
-            if sep and key.strip() and " " not in key.strip():
-                out[key.strip()] = value.strip()
-        return out
 
     def floats(self, error=InputError) -> np.ndarray:
         """All cells as floats; a bad cell names its line and column.
@@ -102,13 +89,11 @@ def read_table(path, *, error=InputError) -> CsvTable:
     path = Path(path)
     if not path.is_file():
         raise error(f"{path}: no such file")
-    header, rows, lines, comments = None, [], [], []
+    header, rows, lines = None, [], []
     try:
         with open(path, newline="") as fh:
             for line, row in enumerate(csv.reader(fh), start=1):
-                if row and row[0].lstrip().startswith("#"):
-                    if header is None:
-                        comments.append(",".join(row).strip().lstrip("#").strip())
+                if row and row[0].lstrip().startswith("#"):   # another program's comment line: skipped
                     continue
                 if not row or all(not c.strip() for c in row):
                     continue
@@ -127,7 +112,7 @@ def read_table(path, *, error=InputError) -> CsvTable:
         raise error(f"{path}: empty file")
     if not rows:
         raise error(f"{path}: header but no data rows")
-    return CsvTable(path, header, rows, lines, comments)
+    return CsvTable(path, header, rows, lines)
 
 
 def read_columns(path, *, error=InputError) -> dict[str, np.ndarray]:
@@ -172,8 +157,11 @@ def _cell(v) -> str:
     return str(v)
 
 
-def write_csv(path, columns: Mapping[str, Iterable], *, metadata: Mapping[str, str] | None = None) -> Path:
-    """Write named columns as CSV via a temporary file (nothing half-written).
+def write_csv(path, columns: Mapping[str, Iterable]) -> Path:
+    """Write named columns as plain CSV via a temporary file (nothing half-written).
+
+    The header row comes first and nothing else precedes it (no comment
+    lines): every CSV reader reads the file as it is.
 
     Parameters
     ----------
@@ -189,10 +177,6 @@ def write_csv(path, columns: Mapping[str, Iterable], *, metadata: Mapping[str, s
         A table whose column means a count or an index carries integer dtype
         (:func:`pyjsb_highalpha.core.results.column` gives one for all-``int``
         cells).
-    metadata : mapping of str to str, optional
-        Written before the header as comment lines ``# key: value`` (read
-        back by :meth:`CsvTable.metadata`; ``pandas.read_csv(path,
-        comment="#")`` skips them).  Keys are single words; values one line.
 
     Returns
     -------
@@ -205,15 +189,9 @@ def write_csv(path, columns: Mapping[str, Iterable], *, metadata: Mapping[str, s
     lengths = {len(c) for c in cols}
     if len(lengths) > 1:
         raise ValueError(f"write_csv {path}: columns of different lengths {sorted(lengths)}")
-    meta = [(str(k).strip(), " ".join(str(v).split())) for k, v in (metadata or {}).items()]
-    for k, _ in meta:
-        if not k or any(c.isspace() or c == ":" for c in k):
-            raise ValueError(f"write_csv {path}: metadata key {k!r} must be one word without ':'")
     fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent if str(path.parent) else ".")
     try:
         with os.fdopen(fd, "w", newline="") as fh:
-            for k, v in meta:
-                fh.write(f"# {k}: {v}\r\n")             # the csv module's own line ending
             w = csv.writer(fh)
             w.writerow(names)
             for row in zip(*cols):

@@ -60,10 +60,12 @@ class Result(TableResult):
     settings : dict
         Properties set for this run (``--set``).
     aircraft : str
-        The aircraft that flew the run ('' when unknown).  :meth:`to_csv`
-        writes it as the comment line ``# aircraft: NAME`` before the header,
-        :meth:`from_csv` reads it back (a replay normalises the surfaces by
-        that aircraft's travel).
+        The aircraft that flew the run ('' when unknown, e.g. read by
+        :meth:`from_csv`).  The CSV does not name it (:meth:`to_csv` writes
+        plain CSV); its columns tell it: every run records the aircraft's
+        :attr:`~pyjsb_highalpha.aircraft.AircraftSpec.record` extras, from
+        which a replay infers the aircraft
+        (:func:`pyjsb_highalpha.io.flightgear.recording.infer_aircraft`).
     """
 
     columns: list
@@ -142,23 +144,6 @@ class Result(TableResult):
             return plot_trajectory_3d(self.as_dict(), out, title=title, **kwargs)
         return plot_time_history(self.as_dict(), layout=layout, out=out, title=title, **kwargs)
 
-    def to_csv(self, path) -> Path:
-        """Write the time histories as CSV, atomically; the aircraft as a ``# aircraft: NAME`` line first.
-
-        Parameters
-        ----------
-        path : str or pathlib.Path
-            Output file.
-
-        Returns
-        -------
-        pathlib.Path
-            The file written.
-        """
-        from pyjsb_highalpha.core.csvio import write_csv
-
-        return write_csv(path, self.as_dict(), metadata={"aircraft": self.aircraft} if self.aircraft else None)
-
     @classmethod
     def from_csv(cls, path) -> "Result":
         """Read a CSV written by :meth:`to_csv` (errors name the file and row).
@@ -176,5 +161,4 @@ class Result(TableResult):
         from pyjsb_highalpha.core.csvio import read_table
 
         table = read_table(Path(path), error=DataError)
-        return cls(columns=list(table.header), data=table.floats(DataError), source=str(path),
-                   aircraft=table.metadata().get("aircraft", ""))
+        return cls(columns=list(table.header), data=table.floats(DataError), source=str(path))

@@ -18,7 +18,8 @@ bytes).  The package is split by concept:
     :func:`live_output_directive`) into an FDM.
 :mod:`~pyjsb_highalpha.io.flightgear.recording`
     :func:`read_recording`: the replay columns of a recorded CSV, checked;
-    :func:`recorded_aircraft`: the aircraft the recording names.
+    :func:`infer_aircraft`: the aircraft that flew it, told by its columns
+    (:func:`aircraft_signature`: the extras every run of an aircraft records).
 :mod:`~pyjsb_highalpha.io.flightgear.player`
     :func:`replay`: one packet per row at the recorded times divided by
     ``speed``; :class:`ReplayStats`.
@@ -51,7 +52,10 @@ _LAZY = {
     "surface_travels": "packet",
     "Recording": "recording",
     "read_recording": "recording",
-    "recorded_aircraft": "recording",
+    "recorded_columns": "recording",
+    "aircraft_signature": "recording",
+    "infer_aircraft": "recording",
+    "AircraftMatch": "recording",
     "ReplayStats": "player",
     "replay": "player",
     "DEFAULT_HOST": "target",

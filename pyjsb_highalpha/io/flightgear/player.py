@@ -33,7 +33,8 @@ from pyjsb_highalpha.aircraft import AircraftSpec
 from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.results import TableResult
 from pyjsb_highalpha.io.flightgear.packet import check_encoder, encode_fdm, fdm_fields, surface_columns, surface_travels
-from pyjsb_highalpha.io.flightgear.recording import read_recording, recorded_aircraft
+from pyjsb_highalpha.io.flightgear.recording import (aircraft_signature, infer_aircraft, read_recording,
+                                                     recorded_columns)
 from pyjsb_highalpha.io.flightgear.target import (DEFAULT_RATE_HZ, RefusalWatch, check_rate, check_speed, is_refusal,
                                                   parse_target)
 
@@ -84,6 +85,13 @@ class ReplayStats(TableResult):
     interrupted : bool
         An endless loop (``loop=True``, no ``max_loops``) was stopped by
         KeyboardInterrupt, its normal end.
+    aircraft : str
+        The aircraft whose surface travel normalised the surfaces ('' when
+        only ``surface_travel_deg`` did).
+    aircraft_from : str
+        How it was known: ``"recorded columns"`` (inferred,
+        :func:`~pyjsb_highalpha.io.flightgear.recording.infer_aircraft`),
+        ``"given"`` (``aircraft=``, ``--aircraft``), or ''.
     """
 
     path: Path
@@ -102,6 +110,8 @@ class ReplayStats(TableResult):
     resyncs: int = 0
     last_error: str = ""
     interrupted: bool = False
+    aircraft: str = ""
+    aircraft_from: str = ""
 
     @property
     def achieved_speed(self) -> float:
@@ -134,6 +144,39 @@ class ReplayStats(TableResult):
         for k, v in self.to_dict().items():
             out[k] = np.array([v], dtype=object) if isinstance(v, str) else np.array([v])
         return out
+
+
+def _which_aircraft(csv_path, aircraft, root, *, needed: bool) -> tuple[AircraftSpec | None, str]:
+    """The aircraft whose travel normalises the surfaces, and how it is known (``"given"``, ``"recorded columns"``).
+
+    Refused in one line: no ``aircraft`` given while one is ``needed`` and the
+    columns tell none (or several); a given aircraft the columns contradict
+    (its recorded extras are not all there while another aircraft's are).
+    """
+    columns = recorded_columns(csv_path)
+    if columns is None:
+        read_recording(csv_path)           # a missing or unreadable file is reported as such first
+        columns = []
+    match = infer_aircraft(columns, root)
+    if aircraft is not None:
+        spec = aircraft if isinstance(aircraft, AircraftSpec) else AircraftSpec.load(aircraft, root)
+        if match.candidates and spec.name not in match.candidates:
+            have = set(columns)
+            lacks = [c for c in aircraft_signature(spec.name, root) if c not in have]
+            why = (f"no {', '.join(lacks[:3])}{' ...' if len(lacks) > 3 else ''}, which every run of "
+                   f"{spec.name} records" if lacks else f"{spec.name} records no extra column to be told by")
+            fits = match.name or " or ".join(match.candidates)
+            instead = (f"leave out --aircraft to use {match.name}'s" if match.name else
+                       "give the one that flew it, --aircraft NAME")
+            raise InputError(f"{csv_path}: the recorded columns are those of {fits}, not of {spec.name} ({why}): "
+                             f"the surfaces would be normalised by the wrong travel ({instead})")
+        return spec, "given"
+    if match.name:
+        return AircraftSpec.load(match.name, root), "recorded columns"
+    if needed:
+        read_recording(csv_path)           # a bad file is reported as such first
+        raise InputError(match.why_not(csv_path, root))
+    return None, ""
 
 
 def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = False, *,
@@ -177,12 +220,13 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
         The aircraft that flew the recording: its surface travels
         (:func:`~pyjsb_highalpha.io.flightgear.packet.surface_travels`, deg)
         and position columns normalise recorded deflections to -1..1.
-        ``None`` (default): the aircraft the recording names in its
-        ``# aircraft: NAME`` line (every run and trainer recording has it,
-        :func:`~pyjsb_highalpha.io.flightgear.recording.recorded_aircraft`);
-        a recording naming none then needs ``aircraft`` or
-        ``surface_travel_deg``.  An ``aircraft`` other than the one the
-        recording names is refused.
+        ``None`` (default): inferred from the recorded columns (every run
+        and trainer recording of an aircraft records its extras,
+        :func:`~pyjsb_highalpha.io.flightgear.recording.infer_aircraft`); a
+        recording whose columns tell no aircraft, or several, then needs
+        ``aircraft`` or ``surface_travel_deg``.  An ``aircraft`` whose extras
+        the recording lacks while another's are all there is refused.
+        ``ReplayStats.aircraft`` and ``aircraft_from`` say which was used.
     root : path-like, optional
         JSBSim root of ``aircraft`` (default: the package's own).
     surface_travel_deg : mapping of str to float, optional
@@ -217,8 +261,9 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
     ------
     InputError
         Bad target, speed, rate, ``max_loops``, ``max_lag``, ``give_up_s``
-        or CSV; no aircraft known, or another than the recording names;
-        raised before any packet is sent.
+        or CSV; no aircraft given and none (or several) told by the columns,
+        or an ``aircraft`` the columns contradict; raised before any packet
+        is sent.
     UnknownAircraftError
         ``aircraft`` is not under ``root``.
     """
@@ -237,21 +282,8 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
     addr, port = parse_target((host, port))
     travel: dict[str, float] = {}
     where: dict[str, str] = {}
-    recorded = recorded_aircraft(csv_path)
-    if aircraft is not None:
-        given = aircraft.name if isinstance(aircraft, AircraftSpec) else str(aircraft)
-        if recorded and given != recorded:
-            raise InputError(f"{csv_path}: recorded by aircraft {recorded} (its '# aircraft:' line), not {given}: "
-                             f"the surfaces would be normalised by the wrong travel (leave out --aircraft to use "
-                             f"{recorded}'s)")
-    elif recorded:
-        aircraft = recorded
-    elif not surface_travel_deg:
-        read_recording(csv_path)           # a missing or bad file is reported as such first
-        raise InputError(f"{csv_path}: names no aircraft (no '# aircraft: NAME' line before the header, as every "
-                         f"run writes): give the aircraft that flew it (--aircraft NAME)")
-    if aircraft is not None:
-        spec = aircraft if isinstance(aircraft, AircraftSpec) else AircraftSpec.load(aircraft, root)
+    spec, known_from = _which_aircraft(csv_path, aircraft, root, needed=not surface_travel_deg)
+    if spec is not None:
         travel, where = surface_travels(spec), surface_columns(spec)
     travel.update(surface_travel_deg or {})
     rec = read_recording(csv_path, extra_columns=where.values())
@@ -265,7 +297,8 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
     period = span + (step if step > 0 else 1.0 / (rate_hz or DEFAULT_RATE_HZ))
     passes = (None if max_loops is None else int(max_loops)) if loop else 1
 
-    stats = ReplayStats(rec.path, addr, port, speed, n, sim_span_s=span)
+    stats = ReplayStats(rec.path, addr, port, speed, n, sim_span_s=span,
+                        aircraft=spec.name if spec is not None else "", aircraft_from=known_from)
     anchor: list[float] = []          # [recorded time, wall time] of the schedule's origin
 
     def wait(te: float) -> float:
