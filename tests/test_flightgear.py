@@ -911,7 +911,34 @@ def test_cli_replay_gives_up_on_a_dead_receiver(flight, capsys, monkeypatch, tmp
     assert err.startswith(f"pyjsb-highalpha replay: error: 127.0.0.1:{port} refused the packets for 2 s "
                           "(Connection refused): nothing listens there; stopped after ")
     row = dict(zip(*[r.split(",") for r in out.read_text().splitlines()[:2]]))
-    assert float(row["gave_up"]) == 1 and 0 < int(float(row["refused"])) < int(float(row["packets_sent"])) < N_FRAMES
+    # the flags and counters are written as integers (review defect: gave_up 1.0)
+    assert (row["gave_up"], row["interrupted"], row["loops"], row["resyncs"]) == ("1", "0", "1", "0")
+    assert 0 < int(row["refused"]) < int(row["packets_sent"]) < N_FRAMES and row["port"] == str(port)
+    assert row["aircraft"] == "f16ha" and row["aircraft_from"] == "given"
+    pd = pytest.importorskip("pandas")
+    frame = pd.read_csv(out)
+    ints = ("port", "rows", "packets_sent", "send_errors", "refused", "gave_up", "loops", "resyncs", "interrupted")
+    assert {k: str(frame[k].dtype) for k in ints} == dict.fromkeys(ints, "int64")
+    assert str(frame["speed"].dtype) == str(frame["wall_time_s"].dtype) == "float64"
+
+
+def test_replay_stats_columns_have_their_fields_types(tmp_path):
+    """Each ReplayStats column has its field's declared dtype whatever the value's Python type: a count
+    held as a float (43.0) is written 43, a flag held as 1.0 is written 1, a speed given as 2 is 2.0."""
+    stats = fg.ReplayStats(Path("r.csv"), "127.0.0.1", 5550, 2, 43, packets_sent=43.0, refused=np.float64(3),
+                           gave_up=1.0, loops=np.int32(1), wall_time_s=1)
+    d = stats.as_dict()
+    assert {k: d[k].dtype.kind for k in ("port", "rows", "packets_sent", "refused", "loops", "resyncs")} == \
+        dict.fromkeys(("port", "rows", "packets_sent", "refused", "loops", "resyncs"), "i")
+    assert d["gave_up"].dtype == bool and d["interrupted"].dtype == bool
+    assert d["speed"].dtype == d["wall_time_s"].dtype == d["achieved_speed"].dtype == float
+    table = read_table(stats.to_csv(tmp_path / "s.csv"))
+    row = dict(zip(table.header, table.rows[0]))
+    assert (row["packets_sent"], row["refused"], row["gave_up"], row["loops"], row["speed"], row["wall_time_s"]) == \
+        ("43", "3", "1", "1", "2.0", "1.0")
+    stats.packets_sent = 4.5
+    with pytest.raises(ValueError, match=r"ReplayStats.packets_sent = 4.5: a count must be a whole number"):
+        stats.as_dict()
 
 
 def test_replay_stats_follow_the_result_protocol(flight, receiver, tmp_path):

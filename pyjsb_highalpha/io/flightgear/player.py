@@ -23,7 +23,7 @@ import math
 import socket
 import time
 import warnings
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Callable, Mapping
 
@@ -134,16 +134,42 @@ class ReplayStats(TableResult):
     def as_dict(self) -> dict[str, np.ndarray]:
         """The statistics as a table of one row, ``{name: 1-element array}`` (the CSV columns).
 
+        Each column has the dtype of its field's declared type, whatever the
+        Python type of the value: counters (``port``, ``rows``,
+        ``packets_sent``, ``send_errors``, ``refused``, ``loops``,
+        ``resyncs``) int64, the flags (``gave_up``, ``interrupted``) bool,
+        times and speeds float64, text object.  The CSV therefore writes a
+        counter as ``43`` and a flag as ``1``/``0``, never ``43.0`` or ``1.0``.
+
         Returns
         -------
         dict of str to numpy.ndarray
-            The :meth:`to_dict` entries, each as an array of length 1
-            (``path``, ``host`` and ``last_error`` as object arrays).
+            The :meth:`to_dict` entries, each as an array of length 1.
+
+        Raises
+        ------
+        ValueError
+            A counter holds a value that is not a whole number.
         """
         out = {}
         for k, v in self.to_dict().items():
-            out[k] = np.array([v], dtype=object) if isinstance(v, str) else np.array([v])
+            kind = _STATS_DTYPES.get(k, "float")
+            if kind == "int":
+                if v != int(v):
+                    raise ValueError(f"ReplayStats.{k} = {v!r}: a count must be a whole number")
+                out[k] = np.array([int(v)], dtype=np.int64)
+            elif kind == "bool":
+                out[k] = np.array([bool(v)], dtype=bool)
+            elif kind == "float":
+                out[k] = np.array([float(v)], dtype=float)
+            else:
+                out[k] = np.array([str(v)], dtype=object)
         return out
+
+
+#: the column type of every ReplayStats field (from its annotation; ``achieved_speed`` is a float)
+_STATS_DTYPES = {f.name: {"int": "int", "bool": "bool", "float": "float"}.get(str(f.type), "text")
+                 for f in fields(ReplayStats)}
 
 
 def _which_aircraft(csv_path, aircraft, root, *, needed: bool) -> tuple[AircraftSpec | None, str]:
