@@ -234,6 +234,24 @@ def test_sweep_figure_and_caption_computed_from_the_sweep(tmp_path, c172_script)
     assert "with pitch rocking: not recovered" not in lines
 
 
+def test_every_figure_output_has_the_one_output_mode(tmp_path, c172_script):
+    """Review defect: the caption was forced to 0644 while the CSV (and a plain open()) follow the umask.
+    Under umask 027 every file of a figure -- caption, sweep CSV, image -- is 0640 (core.outputs.file_mode)."""
+    import os
+    import stat
+
+    old = os.umask(0o027)
+    try:
+        spec = replace(FIGURES["fig14"], script=str(c172_script), recovery_start_s=20.0)
+        run_figure(spec, tmp_path, runner=synthetic_runner(), progress=None, sweep_values=VALUES)
+    finally:
+        os.umask(old)
+    modes = {p.name: oct(stat.S_IMODE(p.stat().st_mode)) for p in tmp_path.iterdir() if p.is_file()
+             and p != c172_script}
+    assert {"fig14.md", "fig14-sweep.csv"} <= set(modes) and any(n.endswith(".png") for n in modes)
+    assert set(modes.values()) == {"0o640"}, modes
+
+
 def test_registry_covers_the_paper_figures():
     assert {"fig13", "fig14", "fig16", "fig17", "fig18", "fig19"} <= set(FIGURES)
     assert FIGURES["fig17"].script == "deep_stall" and FIGURES["fig18"].script == "flat_spin"

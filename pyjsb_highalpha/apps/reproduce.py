@@ -1454,11 +1454,13 @@ def _write_text(path: Path, text: str) -> None:
     import os
     import tempfile
 
+    from pyjsb_highalpha.core.outputs import file_mode
+
     fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
     try:
         with os.fdopen(fd, "w") as fh:
             fh.write(text)
-        os.chmod(tmp, 0o644)
+        os.chmod(tmp, file_mode())        # mkstemp makes 0600: the one output mode, 0666 less the umask
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
