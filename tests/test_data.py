@@ -2,8 +2,9 @@
 
 Every file the README lists is present, parseable and of the documented size;
 the converters find ``data/`` by default (checkout, ``$PYJSB_HIGHALPHA_DATA``,
-an explicit folder, a wheel install), ``convert --check`` covers the aero and
-the engine XML, and no test or file depends on a folder outside the repository.
+an explicit folder, a wheel install), ``convert --check`` covers every
+generator script of the repository (f16ha aero, engine, molniya1), and no test
+or file depends on a folder outside the repository.
 """
 from __future__ import annotations
 
@@ -207,26 +208,55 @@ def _copy_root(dest: Path) -> Path:
     return dest
 
 
-def test_check_covers_aero_and_engine():
+#: every generated file, by converter
+GENERATED = {"aero": ["aircraft/f16ha/f16ha-aero.xml"],
+             "engine": ["engine/f100-f16ha.xml", "aircraft/f16ha/Systems/f100-engine.xml"],
+             "molniya1": ["aircraft/molniya1/molniya1.xml", "aircraft/molniya1/molniya1-aero.xml",
+                          "aircraft/molniya1/propulsion.xml", "aircraft/molniya1/Engines/molniya1-prop.xml",
+                          "aircraft/molniya1/molniya1-trim-thrust.xml"]}
+N_GENERATED = sum(map(len, GENERATED.values()))
+
+
+def test_check_covers_every_converter():
     res = convert.run_converters(check=True)
     got = {(c.converter, c.path.relative_to(ROOT).as_posix(), c.status) for c in res}
-    assert got == {("aero", "aircraft/f16ha/f16ha-aero.xml", "current"),
-                   ("engine", "engine/f100-f16ha.xml", "current"),
-                   ("engine", "aircraft/f16ha/Systems/f100-engine.xml", "current")}
+    assert got == {(n, f, "current") for n, files in GENERATED.items() for f in files}
+
+
+def test_every_generator_script_is_a_converter():
+    """Review defect: convert --check did not run aircraft/molniya1/generate_molniya1.py (only a test did).
+    Every Python file beside the XML (aircraft/, engine/, systems/) is a registered converter's script or a
+    module one of them imports, and ``convert --check`` lists each converter with each of its files."""
+    scripts = {c.script for c in convert.CONVERTERS.values()}
+    sources = {s: (ROOT / s).read_text() for s in scripts}
+    found = sorted(p.relative_to(ROOT).as_posix() for sub in ("aircraft", "engine", "systems")
+                   for p in (ROOT / sub).rglob("*.py") if "__pycache__" not in p.parts)
+    assert "aircraft/molniya1/generate_molniya1.py" in found
+    for rel in found:
+        if rel in scripts:
+            continue
+        assert any(f"import {Path(rel).stem}" in src or f'"{Path(rel).name}"' in src for src in sources.values()), \
+            f"{rel}: a generator no converter runs (register it in pyjsb_highalpha.fdm.convert.CONVERTERS)"
+    r = subprocess.run([sys.executable, "-m", "pyjsb_highalpha", "convert", "--check"], capture_output=True,
+                       text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines() == [f"{n}: {f} is up to date" for n, files in GENERATED.items() for f in files]
+    assert r.stderr == ""                                 # JSBSim (molniya1's thrust table) prints nothing
+    assert set(GENERATED) == set(convert.CONVERTERS)
 
 
 @pytest.mark.parametrize("stale", ["engine/f100-f16ha.xml", "aircraft/f16ha/Systems/f100-engine.xml",
-                                   "aircraft/f16ha/f16ha-aero.xml"])
+                                   "aircraft/f16ha/f16ha-aero.xml", "aircraft/molniya1/Engines/molniya1-prop.xml"])
 def test_convert_check_finds_a_stale_file_and_convert_repairs_it(tmp_path, stale):
     root = _copy_root(tmp_path / "root")
     original = (root / stale).read_bytes()
     (root / stale).write_bytes(original.replace(b"</fileheader>", b"</fileheader>\n<!-- edited -->", 1))
     r = subprocess.run([sys.executable, "-m", "pyjsb_highalpha", "convert", "--check", "--root", str(root)],
                        capture_output=True, text=True, timeout=300)
-    name = "aero" if stale.endswith("-aero.xml") else "engine"
+    name = next(n for n, files in GENERATED.items() if stale in files)
     assert r.returncode == 1
     assert r.stderr.strip().splitlines() == [f"{name}: {stale} is out of date: run `pyjsb-highalpha convert {name}`"]
-    assert r.stdout.count("is up to date") == 2
+    assert r.stdout.count("is up to date") == N_GENERATED - 1
     r = subprocess.run([sys.executable, "-m", "pyjsb_highalpha", "convert", "--root", str(root)],
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
@@ -238,7 +268,7 @@ def test_regeneration_is_byte_identical_through_the_module(tmp_path):
     root = _copy_root(tmp_path / "root")
     before = {p: p.read_bytes() for p in root.rglob("*.xml")}
     res = convert.run_converters(root=root)
-    assert {c.status for c in res} == {"wrote"} and len(res) == 3
+    assert {c.status for c in res} == {"wrote"} and len(res) == N_GENERATED
     after = {p: p.read_bytes() for p in root.rglob("*.xml")}
     assert after == before
 
@@ -248,7 +278,7 @@ def test_converters_run_as_scripts_with_check():
         r = subprocess.run([sys.executable, str(ROOT / conv.script), "--check"], capture_output=True, text=True,
                            timeout=300)
         assert r.returncode == 0, (conv.script, r.stderr)
-        files = convert.load_converter(name).outputs(DATA_DIR / conv.data_subdir)
+        files = convert.load_converter(name).outputs(DATA_DIR / conv.data_subdir if conv.data_subdir else None)
         assert r.stdout.splitlines() == [f"{ROOT / rel} is up to date" for rel in files]
         assert r.stderr == ""
 
@@ -280,7 +310,7 @@ def test_data_error_writes_nothing(tmp_path):
 
 
 def test_unknown_converter():
-    with pytest.raises(InputError, match=r"unknown converter 'bogus' \(known: aero, engine\)"):
+    with pytest.raises(InputError, match=r"unknown converter 'bogus' \(known: aero, engine, molniya1\)"):
         convert.run_converters(["aero", "bogus"], check=True)
 
 
@@ -358,4 +388,16 @@ def test_convert_check_from_an_unpacked_wheel(wheel, tmp_path):
     lines = r.stdout.splitlines()
     assert Path(lines[0]).is_relative_to(site)
     assert Path(lines[1]) == site / "pyjsb_highalpha" / "jsbsim_root" / "data"
-    assert sum("is up to date" in ln for ln in lines[2:]) == 3
+    assert sum("is up to date" in ln for ln in lines[2:]) == N_GENERATED
+
+
+def test_written_xml_has_the_one_output_mode(tmp_path):
+    """convert wrote every file 0644 whatever the umask; now the one output mode (0666 less the umask)."""
+    import stat
+
+    old = os.umask(0o027)
+    try:
+        p = convert.write_atomic(tmp_path / "x.xml", "<x/>")
+    finally:
+        os.umask(old)
+    assert oct(stat.S_IMODE(p.stat().st_mode)) == "0o640"

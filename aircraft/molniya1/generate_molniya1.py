@@ -4,6 +4,7 @@
 Usage::
 
     python aircraft/molniya1/generate_molniya1.py [--check]
+    pyjsb-highalpha convert molniya1 [--check]        # the same, with the other converters
 
 Writes, beside this script, from the numbers of :data:`GEOMETRY`,
 :data:`SECTIONS`, :data:`MASS_ITEMS` and :data:`PROP` below (each with its
@@ -19,10 +20,14 @@ source or reasoning):
 * ``molniya1-trim-thrust.xml`` -- the steady-state thrust table used while the
   integration is suspended (trim, ``run_ic``); it is computed by flying the
   other files in JSBSim itself (``FGPropulsion::GetSteadyState``), so it is
-  generated last, and needs the ``jsbsim`` Python module.
+  generated last, and needs the ``jsbsim`` Python module.  The other files are
+  flown from a scratch copy of the JSBSim root, so a render never reads the
+  committed files (a stale propeller file cannot leak into the table) and never
+  touches them.
 
 ``--check`` regenerates into memory and exits 1 when a committed file differs
-(``tests/test_molniya1.py`` runs it).  The method and every source are in
+(``pyjsb-highalpha convert --check`` runs it with the other converters;
+:func:`outputs` is the converter protocol of ``pyjsb_highalpha.fdm.convert``).  The method and every source are in
 ``docs/molniya1.md``; every generated file repeats them in its ``<fileheader>``.
 
 Method (references at :data:`REFERENCES`)
@@ -60,12 +65,16 @@ from __future__ import annotations
 
 import argparse
 import math
+import shutil
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
+#: the folder of the generated files, relative to the JSBSim root
+FOLDER = "aircraft/molniya1"
 FT = 0.3048
 KG_LB = 2.20462262
 D2R = math.pi / 180.0
@@ -832,6 +841,9 @@ def steady_thrust_table(root: Path):
     """Steady thrust (lbf) of the JSBSim engine + propeller on the TT_* grid (needs jsbsim)."""
     import jsbsim
 
+    from pyjsb_highalpha.fdm.loading import logger
+
+    logger()                                      # JSBSim's banner and messages to the package's quiet logger
     f = jsbsim.FGFDMExec(str(root), None)
     f.set_debug_level(0)
     if not f.load_model("molniya1"):
@@ -905,20 +917,70 @@ def render_trim_thrust() -> str:
 """
 
 
-def outputs(root: Path | None = None, *, with_thrust: bool = True) -> dict:
-    """The generated files: name -> text (the steady-thrust table needs the others on disk)."""
+def _scratch_root(dest: Path, files: dict) -> Path:
+    """A JSBSim root in ``dest`` flying ``files`` over a copy of this folder (engine/, systems/ linked)."""
+    ac = dest / FOLDER
+    shutil.copytree(HERE, ac, ignore=shutil.ignore_patterns("__pycache__", "*.py", "*.tmp"))
+    for n, t in files.items():
+        (ac / n).parent.mkdir(parents=True, exist_ok=True)
+        (ac / n).write_text(t, encoding="utf-8")
+    root = HERE.parent.parent
+    for sub in ("engine", "systems"):
+        if (root / sub).is_dir():
+            try:
+                (dest / sub).symlink_to(root / sub, target_is_directory=True)
+            except OSError:                       # no symbolic links here: a copy
+                shutil.copytree(root / sub, dest / sub)
+    return dest
+
+
+def render_files() -> dict[str, str]:
+    """The generated files: name (relative to this folder) -> text.
+
+    The steady-thrust table is computed last, by flying the other generated
+    files in a scratch copy of the JSBSim root (the balance force it feeds is
+    not ``thrust-lbs``, so the table does not depend on itself).
+    """
     D = derived()
     zero = np.zeros((len(TT_H), len(TT_V), len(TT_THR)))
     out = {"molniya1.xml": render_top(D), "molniya1-aero.xml": render_aero(D, zero), "propulsion.xml": render_propulsion(),
            "Engines/molniya1-prop.xml": render_prop(), "molniya1-trim-thrust.xml": render_trim_thrust()}
-    if with_thrust:
-        # the steady thrust does not depend on the table itself (the balance force is not thrust-lbs)
-        root = root or HERE.parent.parent
-        out["molniya1-aero.xml"] = render_aero(D, steady_thrust_table(root))
+    with tempfile.TemporaryDirectory(prefix="molniya1-") as tmp:
+        table = steady_thrust_table(_scratch_root(Path(tmp), out))
+    out["molniya1-aero.xml"] = render_aero(D, table)
     return out
 
 
+def outputs(data_dir=None) -> dict:
+    """Every file this generator writes, relative to the JSBSim root, with its content.
+
+    The converter protocol of ``pyjsb_highalpha.fdm.convert`` (``pyjsb-highalpha
+    convert molniya1``).
+
+    Parameters
+    ----------
+    data_dir : path-like, optional
+        Unused: the numbers of the build-up are in this file, with their sources.
+
+    Returns
+    -------
+    dict of str to bytes
+    """
+    return {f"{FOLDER}/{n}": t.encode("utf-8") for n, t in render_files().items()}
+
+
 def main(argv=None) -> int:
+    """Command line of the script; returns the exit status (0 done/current, 1 stale, 2 error).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Arguments (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+    """
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--check", action="store_true", help="exit 1 when a committed file differs")
     ap.add_argument("--summary", action="store_true", help="print the derived numbers")
@@ -932,17 +994,29 @@ def main(argv=None) -> int:
         J = np.array([0.0, 0.4, 0.8, 1.0, 1.2, 1.4, 1.6])
         print("prop J", J, *prop_coefficients(np.maximum(J, 0.02)))
         return 0
-    if args.check:
-        stale = [n for n, t in outputs().items() if not (HERE / n).is_file() or (HERE / n).read_text() != t]
-        if stale:
-            print(f"stale: {', '.join(stale)} (re-run {Path(__file__).name})", file=sys.stderr)
-            return 1
-        return 0
-    for n, t in outputs(with_thrust=False).items():      # stage 1: a zero thrust table, so that JSBSim loads it
-        (HERE / n).parent.mkdir(parents=True, exist_ok=True)
-        (HERE / n).write_text(t)
-    D = derived()
-    (HERE / "molniya1-aero.xml").write_text(render_aero(D, steady_thrust_table(HERE.parent.parent)))
+    from pyjsb_highalpha.core.errors import HighAlphaError
+    from pyjsb_highalpha.fdm.convert import write_atomic
+
+    root = HERE.parent.parent
+    try:
+        files = outputs()                         # everything rendered before anything is written
+        if args.check:
+            stale = 0
+            for rel, content in files.items():
+                path = root / rel
+                if path.is_file() and path.read_bytes() == content:
+                    print(f"{path} is up to date")
+                else:
+                    print(f"{path} is out of date: re-run {Path(__file__).name}", file=sys.stderr)
+                    stale += 1
+            return 1 if stale else 0
+        for rel, content in files.items():
+            (root / rel).parent.mkdir(parents=True, exist_ok=True)
+            write_atomic(root / rel, content)
+            print(f"wrote {root / rel}")
+    except (HighAlphaError, RuntimeError) as exc:
+        print(f"generate_molniya1: error: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -29,7 +29,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "replay": ("replay", "replay a recorded CSV to FlightGear (FGNetFDM v24)"),
     "plot": ("plot", "paper-style figures from a recorded CSV"),
     "reproduce": ("reproduce", "regenerate the paper's figures from scripts"),
-    "convert": ("convert", "regenerate the aircraft/engine XML from the raw data"),
+    "convert": ("convert", "regenerate (or --check) every generated aircraft/engine XML"),
     "training": ("training", "regenerate the training database's recorded CSVs"),
     "sweep": ("sweep", "run a study (TOML) on local cores or a Dask cluster, resumable"),
     "bifurcation": ("bifurcation", "equilibria, continuation, Hopf points and cycles of an aircraft from a TOML spec"),

@@ -1,22 +1,27 @@
-"""Re-run the committed converters that turn the raw data into JSBSim XML.
+"""Re-run the committed converters that generate the JSBSim XML.
 
-The converters live beside the XML they generate and read the raw tables from
-the repository's ``data/`` folder (:data:`pyjsb_highalpha.core.paths.DATA_DIR`,
-or ``$PYJSB_HIGHALPHA_DATA``, or a folder given explicitly; sources and layout
-in ``data/README.md``):
+Every generator script of the repository is a converter here: it lives
+beside the XML it generates and reads the raw tables from the repository's
+``data/`` folder (:data:`pyjsb_highalpha.core.paths.DATA_DIR`, or
+``$PYJSB_HIGHALPHA_DATA``, or a folder given explicitly; sources and layout in
+``data/README.md``), or carries its numbers itself:
 
 * ``aircraft/f16ha/generate_aero.py``: ``data/nasa-tp1538`` -> ``aircraft/f16ha/f16ha-aero.xml``;
 * ``engine/generate_f100.py``: ``data/f16-engine`` -> ``engine/f100-f16ha.xml`` and
-  ``aircraft/f16ha/Systems/f100-engine.xml``.
+  ``aircraft/f16ha/Systems/f100-engine.xml``;
+* ``aircraft/molniya1/generate_molniya1.py``: the component build-up in the
+  script (no raw data) -> ``aircraft/molniya1/molniya1.xml``, ``molniya1-aero.xml``,
+  ``propulsion.xml``, ``Engines/molniya1-prop.xml``, ``molniya1-trim-thrust.xml``.
 
 Each converter is a plain script (``python engine/generate_f100.py --check``
 works) and an importable module with ``outputs(data_dir) -> {relative path:
-bytes}``; this module loads it by path from the JSBSim root (a checkout, or
-the copy a wheel installs, which also carries ``data/``) and either writes the
-files (atomically) or compares them with the committed ones.
+bytes}`` (``data_dir`` is ``None`` for a converter without raw data); this
+module loads it by path from the JSBSim root (a checkout, or the copy a wheel
+installs, which also carries ``data/``) and either writes the files
+(atomically) or compares them with the committed ones.
 
 >>> sorted(CONVERTERS)
-['aero', 'engine']
+['aero', 'engine', 'molniya1']
 """
 from __future__ import annotations
 
@@ -43,15 +48,16 @@ class Converter:
         Name on the command line (``pyjsb-highalpha convert NAME``).
     script : str
         The script, relative to the JSBSim root.
-    data_subdir : str
-        Raw-data sub-folder it reads (in :data:`~pyjsb_highalpha.core.paths.DATA_DIR`).
+    data_subdir : str or None
+        Raw-data sub-folder it reads (in :data:`~pyjsb_highalpha.core.paths.DATA_DIR`);
+        ``None``: it reads none (its numbers are in the script).
     description : str
         What it converts, one line.
     """
 
     name: str
     script: str
-    data_subdir: str
+    data_subdir: str | None
     description: str
 
 
@@ -61,6 +67,8 @@ CONVERTERS: dict[str, Converter] = {
                       "NASA TP-1538 wind-tunnel tables -> f16ha aerodynamics"),
     "engine": Converter("engine", "engine/generate_f100.py", "f16-engine",
                         "Stevens & Lewis F-16 engine tables -> f100 engine and engine system"),
+    "molniya1": Converter("molniya1", "aircraft/molniya1/generate_molniya1.py", None,
+                          "component build-up -> molniya1 airframe, aerodynamics, propulsion, propeller, trim thrust"),
 }
 
 
@@ -146,7 +154,8 @@ def render(name: str, data=None, root=None) -> dict[Path, bytes]:
         A key of :data:`CONVERTERS`.
     data : path-like, optional
         Raw-data folder holding the converter's sub-folder, or that sub-folder itself
-        (default :data:`~pyjsb_highalpha.core.paths.DATA_DIR`).
+        (default :data:`~pyjsb_highalpha.core.paths.DATA_DIR`); unused by a
+        converter without raw data.
     root : path-like, optional
         JSBSim root holding the converter and its outputs.
 
@@ -161,7 +170,7 @@ def render(name: str, data=None, root=None) -> dict[Path, bytes]:
         Raw data missing or malformed (one line naming the folder or file).
     """
     conv = _converter(name)
-    folder = find_data(conv.data_subdir, data)
+    folder = find_data(conv.data_subdir, data) if conv.data_subdir else None
     mod = load_converter(name, root)
     base = resolve_root(root)
     return {base / rel: content for rel, content in mod.outputs(folder).items()}
@@ -186,6 +195,8 @@ def write_atomic(path, content: bytes) -> Path:
     InputError
         The file cannot be written (one line naming it).
     """
+    from pyjsb_highalpha.core.outputs import file_mode
+
     path = Path(path)
     data = content.encode("utf-8") if isinstance(content, str) else content
     try:
@@ -195,7 +206,7 @@ def write_atomic(path, content: bytes) -> Path:
     try:
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
-        os.chmod(tmp, 0o644)
+        os.chmod(tmp, file_mode())         # mkstemp makes 0600: the one output mode, 0666 less the umask
         os.replace(tmp, path)
     except OSError as exc:
         Path(tmp).unlink(missing_ok=True)
