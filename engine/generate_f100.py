@@ -61,6 +61,10 @@ __all__ = [
     "main",
 ]
 
+#: what ``pyjsb-highalpha convert`` finds this converter as (pyjsb_highalpha.fdm.convert.converters)
+CONVERTER = {"name": "engine", "data": "f16-engine",
+             "description": "Stevens & Lewis F-16 engine tables -> f100 engine and engine system"}
+
 #: raw-data sub-folder read (``data/f16-engine``)
 DATA_SUBDIR = "f16-engine"
 #: the files written, relative to the JSBSim root: (engine file, engine system)

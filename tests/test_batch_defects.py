@@ -628,6 +628,7 @@ def test_progress_and_messages_count_in_integers(tmp_path, monkeypatch, capsys):
 
     class _Res:
         files = [tmp_path / "one.csv"]
+        empty_runs: list = []
 
     monkeypatch.setattr(bif, "run_spec", lambda *a, **k: _Res())
     assert main(["bifurcation", "fig6", "--out", str(tmp_path / "b"), "--quiet"]) == 0

@@ -227,7 +227,7 @@ def test_every_generator_script_is_a_converter():
     """Review defect: convert --check did not run aircraft/molniya1/generate_molniya1.py (only a test did).
     Every Python file beside the XML (aircraft/, engine/, systems/) is a registered converter's script or a
     module one of them imports, and ``convert --check`` lists each converter with each of its files."""
-    scripts = {c.script for c in convert.CONVERTERS.values()}
+    scripts = {c.script for c in convert.converters().values()}
     sources = {s: (ROOT / s).read_text() for s in scripts}
     found = sorted(p.relative_to(ROOT).as_posix() for sub in ("aircraft", "engine", "systems")
                    for p in (ROOT / sub).rglob("*.py") if "__pycache__" not in p.parts)
@@ -236,13 +236,13 @@ def test_every_generator_script_is_a_converter():
         if rel in scripts:
             continue
         assert any(f"import {Path(rel).stem}" in src or f'"{Path(rel).name}"' in src for src in sources.values()), \
-            f"{rel}: a generator no converter runs (register it in pyjsb_highalpha.fdm.convert.CONVERTERS)"
+            f"{rel}: a generator no converter runs (declare CONVERTER = {...} in it: pyjsb_highalpha.fdm.convert.converters)"
     r = subprocess.run([sys.executable, "-m", "pyjsb_highalpha", "convert", "--check"], capture_output=True,
                        text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert r.stdout.splitlines() == [f"{n}: {f} is up to date" for n, files in GENERATED.items() for f in files]
     assert r.stderr == ""                                 # JSBSim (molniya1's thrust table) prints nothing
-    assert set(GENERATED) == set(convert.CONVERTERS)
+    assert set(GENERATED) == set(convert.converters())
 
 
 @pytest.mark.parametrize("stale", ["engine/f100-f16ha.xml", "aircraft/f16ha/Systems/f100-engine.xml",
@@ -274,7 +274,7 @@ def test_regeneration_is_byte_identical_through_the_module(tmp_path):
 
 
 def test_converters_run_as_scripts_with_check():
-    for name, conv in convert.CONVERTERS.items():
+    for name, conv in convert.converters().items():
         r = subprocess.run([sys.executable, str(ROOT / conv.script), "--check"], capture_output=True, text=True,
                            timeout=300)
         assert r.returncode == 0, (conv.script, r.stderr)
@@ -315,8 +315,25 @@ def test_unknown_converter():
 
 
 def test_missing_converter_script(tmp_path):
-    with pytest.raises(DataError, match=r"converter engine: script .*generate_f100\.py not found"):
+    """A root without the script has no such converter (converters are found in the root's own files)."""
+    with pytest.raises(InputError, match=rf"unknown converter 'engine' \(known: none in {tmp_path}\)"):
         convert.load_converter("engine", tmp_path)
+
+
+def test_a_converter_is_found_in_its_own_folder(tmp_path):
+    """A new aircraft brings its converter: a CONVERTER declaration in a script beside its XML."""
+    gen = tmp_path / "aircraft" / "newplane" / "generate_newplane.py"
+    gen.parent.mkdir(parents=True)
+    gen.write_text('CONVERTER = {"name": "newplane", "data": None, "description": "build-up"}\n'
+                   'def outputs(data_dir=None):\n    return {"aircraft/newplane/x.xml": b"<x/>"}\n')
+    assert list(convert.converters(tmp_path)) == ["newplane"]
+    assert convert.converters(tmp_path)["newplane"].script == "aircraft/newplane/generate_newplane.py"
+    res = convert.run_converters(root=tmp_path)
+    assert [(c.converter, c.status) for c in res] == [("newplane", "wrote")]
+    assert (tmp_path / "aircraft/newplane/x.xml").read_bytes() == b"<x/>"
+    (gen.parent / "other.py").write_text('CONVERTER = {"name": "newplane", "description": "again"}\n')
+    with pytest.raises(DataError, match="declared twice"):
+        convert.converters(tmp_path)
 
 
 def test_write_atomic_unwritable(tmp_path):
@@ -369,7 +386,7 @@ def test_wheel_carries_the_raw_data(wheel):
     assert {n for n in names if n.startswith(f"{base}/f16-engine/")} == {f"{base}/f16-engine/{f}"
                                                                         for f in ENGINE_FILES}
     assert f"{base}/README.md" in names
-    for conv in convert.CONVERTERS.values():
+    for conv in convert.converters().values():
         assert f"pyjsb_highalpha/jsbsim_root/{conv.script}" in names
 
 

@@ -295,7 +295,7 @@ def test_cli_run_says_once_that_flightgear_is_not_listening(tmp_path, capsys):
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 1 and err[0].startswith(f"pyjsb-highalpha run: warning: FlightGear target 127.0.0.1:{port} "
                                                "refused ")
-    assert err[0].endswith(f"packet(s): nothing listened there (start FlightGear with --fdm=null "
+    assert err[0].endswith(f"packets: nothing listened there (start FlightGear with --fdm=null "
                            f"--native-fdm=socket,in,30,,{port},udp first); the run itself is complete")
     assert len(Result.from_csv(out)) == 61
     # a receiver that listens: no warning

@@ -139,13 +139,13 @@ def test_recorded_samples_do_not_grow_with_one_over_k(tmp_path):
 
 def test_reduced_frequency_and_step_budget_are_bounded(capsys):
     """Issue 20: `rig --k 1e-6` (the documented bound then) planned 42,676,280 steps (~50 min) without a
-    word.  k is bounded to 1e-3 .. 10 (below: quasi-static) and a plan beyond MAX_STEPS is refused in
+    word.  k is bounded to 1e-4 .. 10 (below: quasi-static) and a plan beyond MAX_STEPS is refused in
     one line naming its steps, before anything runs."""
-    assert rig_mod.K_RANGE == (1e-3, 10.0) and rig_mod.MAX_STEPS == 2_000_000
+    assert rig_mod.K_RANGE == (1e-4, 10.0) and rig_mod.MAX_STEPS == 2_000_000
     r = Rig("gk-tripod", root=TROOT, vt_fps=V)
     with pytest.raises(InputError) as e:
         r.plan(10.0, 2.0, 1e-6, 3)
-    assert str(e.value) == ("--k 1e-06: must be within [0.001, 10] (below it the loop is quasi-static: the static "
+    assert str(e.value) == ("--k 1e-06: must be within [0.0001, 10] (below it the loop is quasi-static: the static "
                             "coefficients, `aero`)")
     # k = 1e-3 at 10 ft/s on the tripod (cbar 5 ft): 1571 s periods, 188,496 steps per cycle at 1/120 s
     slow = Rig("gk-tripod", root=TROOT, vt_fps=10.0)
@@ -160,7 +160,7 @@ def test_reduced_frequency_and_step_budget_are_bounded(capsys):
                             f"or --vt-fps, lower --cycles, or raise --max-steps")
     with pytest.raises(InputError, match="exceed the budget of 100 steps"):
         r.oscillate(["Cm"], 10.0, 2.0, 0.1, cycles=1, max_steps=100)
-    for argv, start in ((["--k", "1e-6"], "--k 1e-06: must be within [0.001, 10]"),
+    for argv, start in ((["--k", "1e-6"], "--k 1e-06: must be within [0.0001, 10]"),
                         (["--k", "0.001", "--cycles", "11", "--vt-fps", "10"], "--k 0.001 --cycles 11: "),
                         (["--k", "0.1", "--max-steps", "0"], "--max-steps 0: must be a whole number >= 1")):
         assert main(["rig", "gk-tripod", "--root", str(TROOT), *argv]) == 2
@@ -334,7 +334,7 @@ def test_surface_limits_are_the_aircrafts(capsys):
 @pytest.mark.parametrize("argv, err", [
     (["--coef", "Cq"], "--coef: unknown coefficient(s) Cq (known: CX, CY, CZ, Cl, Cm, Cn, CL, CD)"),
     (["--set", "tripod/nope"], "--set 'tripod/nope': expected PROP=VALUE"),
-    (["--k", "-1"], "--k -1: must be within [0.001, 10]"),
+    (["--k", "-1"], "--k -1: must be within [0.0001, 10]"),
     (["--k", "0.1", "--cycles", "0"], "--cycles 0: must be a whole number from 1 to 50"),
     (["--alpha0-deg", "170", "--amp-deg", "20"], "--alpha0-deg 170 --amp-deg 20: alpha must stay within [-180, 180] deg"),
     (["--mode", "rotary"], "--mode rotary needs --omega-rad-sec W [W ...]"),

@@ -95,6 +95,10 @@ from pyjsb_highalpha.fdm.xmlbuild import (as_named, element, fileheader, fmt, fu
 
 __all__ = ["DATA_SUBDIR", "OUTPUT", "RawData", "Tables", "build", "render", "outputs", "default_data_dir", "main"]
 
+#: what ``pyjsb-highalpha convert`` finds this converter as (pyjsb_highalpha.fdm.convert.converters)
+CONVERTER = {"name": "aero", "data": "nasa-tp1538",
+             "description": "NASA TP-1538 wind-tunnel tables -> f16ha aerodynamics"}
+
 HERE = Path(__file__).resolve().parent
 #: the JSBSim root this converter belongs to (``aircraft/f16ha/..``)
 JSBSIM_ROOT = HERE.parents[1]

@@ -72,6 +72,10 @@ from pathlib import Path
 
 import numpy as np
 
+#: what ``pyjsb-highalpha convert`` finds this converter as (pyjsb_highalpha.fdm.convert.converters)
+CONVERTER = {"name": "molniya1", "data": None,
+             "description": "component build-up -> molniya1 airframe, aerodynamics, propulsion, propeller, trim thrust"}
+
 HERE = Path(__file__).resolve().parent
 #: the folder of the generated files, relative to the JSBSim root
 FOLDER = "aircraft/molniya1"

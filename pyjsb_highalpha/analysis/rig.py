@@ -40,7 +40,8 @@ Forced oscillation (:meth:`Rig.oscillate`)
     period)/dt`` steps, grows like 1/k at low ``k`` (k = 1e-3 on f16ha at 300 ft/s:
     43,000 steps, ~3 s); a long run reports progress on standard error, and a plan beyond
     :data:`MAX_STEPS` (2 million steps, ~2.5 min) is refused.  ``k`` is bounded by
-    :data:`K_RANGE` = 1e-3 .. 10: below 1e-3 the loop is quasi-static.
+    :data:`K_RANGE` = 1e-4 .. 10: below 1e-4 a lag with tau <= 30 puts less than 0.3 % of
+    the loop out of phase (quasi-static), and the step budget bounds the cost above it.
 
 Steady rotation (:meth:`Rig.rotary`)
     Rotation rate ``W`` about the velocity vector at fixed alpha, beta
@@ -90,12 +91,12 @@ COEFFICIENTS = {
 SAMPLES_PER_CYCLE = 200
 #: largest number of analysed (recorded) cycles
 MAX_CYCLES = 50
-#: valid reduced frequencies w cbar/(2V).  Below 1e-3 a forced oscillation is quasi-static for every
-#: time constant an aircraft's lags have (k tau < 0.03 for tau <= 30 cbar/2V: a lag's out-of-phase part
-#: b k tau/(1 + (k tau)^2) is below 3 % of its gain b), i.e. the static aerodynamics (``aero``), while
-#: the run costs 1/k steps (k = 1e-3: 43,000 steps, ~3 s on f16ha at 300 ft/s; the bound 1e-6 of
-#: before planned 42.7 million steps, ~50 min)
-K_RANGE = (1e-3, 10.0)
+#: valid reduced frequencies w cbar/(2V).  Below 1e-4 a forced oscillation is quasi-static for every
+#: time constant an aircraft's lags have (k tau < 0.003 for tau <= 30 cbar/2V: a lag's out-of-phase part
+#: b k tau/(1 + (k tau)^2) is below 0.3 % of its gain b), i.e. the static aerodynamics (``aero``), while
+#: the run costs 1/k steps (k = 1e-3: 43,000 steps, ~3 s on f16ha at 300 ft/s; 1e-4: 428,000 steps,
+#: ~30 s; the bound 1e-6 of before planned 42.7 million steps, ~50 min); :data:`MAX_STEPS` bounds it
+K_RANGE = (1e-4, 10.0)
 #: a run of more integration steps than this is "long": progress is reported
 LONG_RUN_STEPS = 50_000
 #: the step budget of one oscillation (about 2.5 min on f16ha, ~14,000 steps/s on a 2-core laptop): a plan

@@ -1,17 +1,16 @@
 """``pyjsb-highalpha convert``: regenerate (or check) the XML made from the raw data.
 
-Runs the committed converters (:data:`pyjsb_highalpha.fdm.convert.CONVERTERS`:
-every generator script of the repository) on the raw tables of ``data/``
+Runs the committed converters (:func:`pyjsb_highalpha.fdm.convert.converters`:
+every generator script of the JSBSim root) on the raw tables of ``data/``
 (the repository's, or the copy a wheel installs; ``--data DIR`` for another;
-molniya1's build-up carries its own numbers).  ``--check`` regenerates every file in
+a component build-up carries its own numbers).  ``--check`` regenerates every file in
 memory and exits 1 when a committed file differs from it, 0 when all are
 current; nothing is written.
 
 Examples::
 
-    pyjsb-highalpha convert --check        # every generated XML (aero, engine, molniya1) current?
+    pyjsb-highalpha convert --check        # every generated XML current?
     pyjsb-highalpha convert aero           # rewrite aircraft/f16ha/f16ha-aero.xml
-    pyjsb-highalpha convert molniya1       # rewrite the molniya1 files from its component build-up
 """
 from __future__ import annotations
 
@@ -30,12 +29,13 @@ def add_arguments(p) -> None:
     ----------
     p : argparse.ArgumentParser
     """
-    from pyjsb_highalpha.fdm.convert import CONVERTERS
+    from pyjsb_highalpha.fdm.convert import converters
 
+    known = converters()
     p.add_argument("which", nargs="*", metavar="NAME", default=[],
-                   help=f"converters to run ({', '.join(CONVERTERS)}); none given: all of them")
+                   help=f"converters to run ({', '.join(known)}); none given: all of them")
     p.add_argument("--data", type=Path, default=None, metavar="DIR",
-                   help="raw-data folder holding " + ", ".join(c.data_subdir for c in CONVERTERS.values()
+                   help="raw-data folder holding " + ", ".join(c.data_subdir for c in known.values()
                                                                 if c.data_subdir)
                         + " (default: $PYJSB_HIGHALPHA_DATA if set, else the package's data/)")
     p.add_argument("--check", action="store_true",

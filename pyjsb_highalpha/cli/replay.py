@@ -121,7 +121,8 @@ def command(args) -> int:
         where = f"{stats.host}:{stats.port}"
         if stats.gave_up:
             raise HighAlphaError(f"{where} refused the packets for {_GIVE_UP_S:g} s ({stats.last_error}): nothing "
-                                 f"listens there; stopped after {stats.packets_sent} packets ({stats.loops} pass(es)) "
+                                 f"listens there; stopped after {common.count(stats.packets_sent, 'packet')} "
+                                 f"({common.count(stats.loops, 'pass', 'passes')}) "
                                  f"-- {receiver_hint(stats.port)} first")
         raise HighAlphaError(f"{where} refused {stats.refused} of the {stats.packets_sent} packets "
                              f"({stats.last_error}): nothing listened there for all or part of the replay "

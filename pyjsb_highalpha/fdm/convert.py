@@ -1,17 +1,20 @@
 """Re-run the committed converters that generate the JSBSim XML.
 
-Every generator script of the repository is a converter here: it lives
-beside the XML it generates and reads the raw tables from the repository's
-``data/`` folder (:data:`pyjsb_highalpha.core.paths.DATA_DIR`, or
-``$PYJSB_HIGHALPHA_DATA``, or a folder given explicitly; sources and layout in
-``data/README.md``), or carries its numbers itself:
+Every generator script of the JSBSim root is a converter here: it lives beside
+the XML it generates (``aircraft/<name>/``, ``engine/``, ``systems/``) and reads
+the raw tables from the repository's ``data/`` folder
+(:data:`pyjsb_highalpha.core.paths.DATA_DIR`, or ``$PYJSB_HIGHALPHA_DATA``, or a
+folder given explicitly; sources and layout in ``data/README.md``), or carries
+its numbers itself.  A script is a converter when it assigns, at its top level,
 
-* ``aircraft/f16ha/generate_aero.py``: ``data/nasa-tp1538`` -> ``aircraft/f16ha/f16ha-aero.xml``;
-* ``engine/generate_f100.py``: ``data/f16-engine`` -> ``engine/f100-f16ha.xml`` and
-  ``aircraft/f16ha/Systems/f100-engine.xml``;
-* ``aircraft/molniya1/generate_molniya1.py``: the component build-up in the
-  script (no raw data) -> ``aircraft/molniya1/molniya1.xml``, ``molniya1-aero.xml``,
-  ``propulsion.xml``, ``Engines/molniya1-prop.xml``, ``molniya1-trim-thrust.xml``.
+.. code-block:: python
+
+    CONVERTER = {"name": "aero", "data": "nasa-tp1538",
+                 "description": "NASA TP-1538 wind-tunnel tables -> f16ha aerodynamics"}
+
+(``"data": None`` for a converter without raw data); :func:`converters` finds
+them by reading the scripts (nothing is imported), so a new aircraft brings its
+converter in its own folder and no Python module of the package names it.
 
 Each converter is a plain script (``python engine/generate_f100.py --check``
 works) and an importable module with ``outputs(data_dir) -> {relative path:
@@ -20,11 +23,12 @@ module loads it by path from the JSBSim root (a checkout, or the copy a wheel
 installs, which also carries ``data/``) and either writes the files
 (atomically) or compares them with the committed ones.
 
->>> sorted(CONVERTERS)
-['aero', 'engine', 'molniya1']
+>>> {"aero", "engine"} <= set(converters())       # the f16ha aerodynamics and the F100 engine, among others
+True
 """
 from __future__ import annotations
 
+import ast
 import importlib.util
 import os
 import sys
@@ -35,7 +39,7 @@ from pathlib import Path
 from pyjsb_highalpha.core.errors import DataError, InputError
 from pyjsb_highalpha.core.paths import find_data, resolve_root
 
-__all__ = ["Converter", "CONVERTERS", "Conversion", "load_converter", "render", "run_converters", "write_atomic"]
+__all__ = ["Converter", "converters", "Conversion", "load_converter", "render", "run_converters", "write_atomic"]
 
 
 @dataclass(frozen=True)
@@ -61,15 +65,62 @@ class Converter:
     description: str
 
 
-#: The converters by name, in the order ``convert`` runs them.
-CONVERTERS: dict[str, Converter] = {
-    "aero": Converter("aero", "aircraft/f16ha/generate_aero.py", "nasa-tp1538",
-                      "NASA TP-1538 wind-tunnel tables -> f16ha aerodynamics"),
-    "engine": Converter("engine", "engine/generate_f100.py", "f16-engine",
-                        "Stevens & Lewis F-16 engine tables -> f100 engine and engine system"),
-    "molniya1": Converter("molniya1", "aircraft/molniya1/generate_molniya1.py", None,
-                          "component build-up -> molniya1 airframe, aerodynamics, propulsion, propeller, trim thrust"),
-}
+#: folders of a JSBSim root searched for converter scripts
+SEARCHED = ("aircraft", "engine", "systems")
+
+
+def _declared(path: Path):
+    """The ``CONVERTER = {...}`` literal of a script, or ``None`` (not a converter / not Python)."""
+    try:
+        tree = ast.parse(path.read_text(encoding="utf-8"), str(path))
+    except (OSError, UnicodeDecodeError, SyntaxError):
+        return None
+    for node in tree.body:
+        if (isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name)
+                and node.targets[0].id == "CONVERTER"):
+            try:
+                return ast.literal_eval(node.value)
+            except ValueError:
+                raise DataError(f"{path}: CONVERTER must be a literal dict (name, data, description)") from None
+    return None
+
+
+def converters(root=None) -> dict[str, Converter]:
+    """The converters of a JSBSim root, by name, in the order ``convert`` runs them (by name).
+
+    Parameters
+    ----------
+    root : path-like, optional
+        JSBSim root (default :data:`pyjsb_highalpha.core.paths.ROOT`).
+
+    Returns
+    -------
+    dict of str to Converter
+
+    Raises
+    ------
+    DataError
+        A malformed ``CONVERTER`` declaration, or two scripts with one name.
+    """
+    base = resolve_root(root)
+    found: dict[str, Converter] = {}
+    for sub in SEARCHED:
+        for path in sorted((base / sub).rglob("*.py")):
+            if "__pycache__" in path.parts:
+                continue
+            decl = _declared(path)
+            if decl is None:
+                continue
+            rel = path.relative_to(base).as_posix()
+            try:
+                conv = Converter(str(decl["name"]), rel, decl.get("data"), str(decl["description"]))
+            except (KeyError, TypeError):
+                raise DataError(f"{path}: CONVERTER needs 'name' and 'description' (and 'data': a data/ "
+                                f"sub-folder or None)") from None
+            if conv.name in found:
+                raise DataError(f"converter {conv.name!r} declared twice: {found[conv.name].script} and {rel}")
+            found[conv.name] = conv
+    return dict(sorted(found.items()))
 
 
 @dataclass(frozen=True)
@@ -100,11 +151,13 @@ class Conversion:
         return self.status != "stale"
 
 
-def _converter(name: str) -> Converter:
+def _converter(name: str, root=None) -> Converter:
+    known = converters(root)
     try:
-        return CONVERTERS[name]
+        return known[name]
     except KeyError:
-        raise InputError(f"unknown converter {name!r} (known: {', '.join(CONVERTERS)})") from None
+        raise InputError(f"unknown converter {name!r} (known: "
+                         f"{', '.join(known) or f'none in {resolve_root(root)}'})") from None
 
 
 def load_converter(name: str, root=None):
@@ -113,7 +166,7 @@ def load_converter(name: str, root=None):
     Parameters
     ----------
     name : str
-        A key of :data:`CONVERTERS`.
+        A converter's name (:func:`converters`).
     root : path-like, optional
         JSBSim root (default :data:`pyjsb_highalpha.core.paths.ROOT`).
 
@@ -129,7 +182,7 @@ def load_converter(name: str, root=None):
     DataError
         The script is not in ``root``.
     """
-    conv = _converter(name)
+    conv = _converter(name, root)
     path = resolve_root(root) / conv.script
     if not path.is_file():
         raise DataError(f"converter {name}: script {path} not found")
@@ -151,7 +204,7 @@ def render(name: str, data=None, root=None) -> dict[Path, bytes]:
     Parameters
     ----------
     name : str
-        A key of :data:`CONVERTERS`.
+        A converter's name (:func:`converters`).
     data : path-like, optional
         Raw-data folder holding the converter's sub-folder, or that sub-folder itself
         (default :data:`~pyjsb_highalpha.core.paths.DATA_DIR`); unused by a
@@ -169,7 +222,7 @@ def render(name: str, data=None, root=None) -> dict[Path, bytes]:
     DataError
         Raw data missing or malformed (one line naming the folder or file).
     """
-    conv = _converter(name)
+    conv = _converter(name, root)
     folder = find_data(conv.data_subdir, data) if conv.data_subdir else None
     mod = load_converter(name, root)
     base = resolve_root(root)
@@ -223,7 +276,7 @@ def run_converters(which=None, *, data_dir=None, check: bool = False, root=None)
     Parameters
     ----------
     which : iterable of str, optional
-        Converter names (default: all of :data:`CONVERTERS`).
+        Converter names (default: all of :func:`converters`).
     data_dir : path-like, optional
         Raw-data folder (default :data:`~pyjsb_highalpha.core.paths.DATA_DIR`).
     check : bool
@@ -243,9 +296,9 @@ def run_converters(which=None, *, data_dir=None, check: bool = False, root=None)
     DataError
         Raw data or a converter script missing or malformed.
     """
-    names = list(CONVERTERS) if not which else list(which)
+    names = list(converters(root)) if not which else list(which)
     for n in names:
-        _converter(n)
+        _converter(n, root)
     rendered = [(n, render(n, data_dir, root)) for n in names]
     out = []
     for n, files in rendered:
