@@ -38,7 +38,7 @@
   magnitude needs only V_a.  A slack line (V_a . p > 0, the attachment point
   running towards the canopy) carries no tension.
   Line direction p:
-   * systems/chute/hook-active = 1 (pyjsb_highalpha.parachute.ChuteHook):
+   * systems/chute/hook-active = 1 (pyjsb_highalpha.physics.parachute.ChuteHook):
      p = (systems/chute/line-x, -y, -z), integrated by the hook from the
      static-line equation dp/dt = -[(p x V_p) x p]/l_p (paper eq. 1);
    * otherwise (stock JSBSim fallback): p = -V_a/|V_a|, the line streaming
@@ -91,7 +91,7 @@
        (p rotates as -omega x p in body axes) -->
   <property value="0">systems/chute/eject-inertial</property>
 
-  <!-- ===== hook interface (pyjsb_highalpha.parachute) ===== -->
+  <!-- ===== hook interface (pyjsb_highalpha.physics.parachute) ===== -->
   <property value="0">systems/chute/hook-active</property>
   <property value="-1">systems/chute/line-x</property>
   <property value="0">systems/chute/line-y</property>

@@ -477,14 +477,6 @@ def test_surfaces_in_deg_need_a_travel():
     assert f["rudder"][1] == -0.25 and f["nose_wheel"][1] == -0.25
 
 
-def test_deprecated_surface_limits_keyword_still_works():
-    row = {c: np.zeros(1) for c in fg.REPLAY_REQUIRED_COLUMNS}
-    row["fcs/elevator-pos-deg"] = np.array([4.0])
-    with pytest.warns(DeprecationWarning, match="surface_travel_deg"):
-        f = fg.fdm_fields(row, surface_limits_deg={"elevator": 8.0})
-    assert f["elevator"][0] == 0.5
-
-
 # --------------------------------------------------------------------------- replay
 
 
@@ -1103,16 +1095,12 @@ def test_cli_replay(flight, receiver, capsys):
     assert out.startswith(f"replayed {N_FRAMES + 1} packets") and out.count("\n") == 1
 
 
-def test_cli_replay_fg_rate_hz_and_its_deprecated_alias(flight, receiver, capsys):
+def test_cli_replay_fg_rate_hz(flight, receiver, capsys):
     assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "10",
                  "--fg-rate-hz", "50"]) == 0
     n_new = len(receiver.drain(timeout=0.3))
     assert capsys.readouterr().err == ""
-    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "10",
-                 "--rate", "50"]) == 0
-    n_old = len(receiver.drain(timeout=0.3)) - n_new   # the receiver keeps every packet
-    assert 28 <= n_new == n_old <= 33          # 6 s at speed 10 = 0.6 s of wall time at 50 Hz
-    assert "--rate is deprecated, use --fg-rate-hz" in capsys.readouterr().err
+    assert 28 <= n_new <= 33                   # 6 s at speed 10 = 0.6 s of wall time at 50 Hz
 
 
 @pytest.mark.parametrize("args, message", [
@@ -1215,8 +1203,6 @@ def test_live_arguments_for_run(capsys):
     a = p.parse_args(["--fg", "127.0.0.1:5550", "--fg-rate-hz", "60", "--realtime"])
     assert (a.fg, a.fg_rate_hz, a.realtime) == ("127.0.0.1:5550", 60.0, True)
     assert capsys.readouterr().err == ""
-    a = p.parse_args(["--fg-rate", "40"])             # the old spelling: still works, says what to use
-    assert a.fg_rate_hz == 40.0 and "--fg-rate is deprecated, use --fg-rate-hz" in capsys.readouterr().err
     a = p.parse_args([])
     assert a.fg is None and a.realtime is False and a.fg_rate_hz == fg.DEFAULT_RATE_HZ  # off by default
 

@@ -243,15 +243,6 @@ def test_recovery_action_origin_is_stated_and_shared(tmp_path):
         "  recovery action at      30.00 s (script decl.xml)"
 
 
-def test_deprecated_aliases_warn_and_agree(tmp_path):
-    d = spin_history(dt=0.5)
-    with pytest.warns(DeprecationWarning, match="metrics.load_table is deprecated"):
-        tab = mt.load_table(d)
-    assert list(tab) == list(load_table(d))
-    with pytest.warns(DeprecationWarning, match=r"held_intervals\(time, cond\) is deprecated"):
-        assert mt.held_intervals(None, [0, 1, 1, 0, 1]) == [(1, 2), (4, 4)]
-
-
 def test_bad_input_is_one_clear_error(tmp_path):
     d = spin_history(dt=0.5)
     del d["velocities/r-rad_sec"], d["attitude/psi-deg"]

@@ -622,18 +622,6 @@ def test_chute_size_of_an_aircraft_without_a_chute_names_the_cause(capsys):
     cs.check_chute("flat_spin_chute")                  # f16ha carries the chute: no error
 
 
-def test_chute_size_deprecated_flags_still_work(capsys):
-    # old spellings: accepted, warned, same destination (the range check then fails on their values)
-    assert main(["chute-size", "nosuch", "--cd", "0.5", "--line-length-ft", "40", "--recover-within-s", "10",
-                 "--area-min", "500", "--area-max", "100", "--tol-sqft", "3", "--r-max-dps", "5"]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert err == ["pyjsb-highalpha chute-size: warning: --area-min is deprecated, use --area-min-ft2",
-                   "pyjsb-highalpha chute-size: warning: --area-max is deprecated, use --area-max-ft2",
-                   "pyjsb-highalpha chute-size: warning: --tol-sqft is deprecated, use --tol-ft2",
-                   "pyjsb-highalpha chute-size: warning: --r-max-dps is deprecated, use --r-max-deg-s",
-                   "pyjsb-highalpha chute-size: error: --area-min-ft2 500 / --area-max-ft2 100: need 0 < min < max"]
-
-
 def test_chute_size_checks_out_before_simulating(capsys, monkeypatch, tmp_path):
     def boom(*a, **k):
         raise AssertionError("simulated before checking --out")

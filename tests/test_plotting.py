@@ -387,15 +387,6 @@ def test_importing_the_plotting_layer_does_not_import_matplotlib():
     assert r.stdout.strip() == "False"
 
 
-def test_old_private_style_names_are_deprecated_aliases():
-    import pyjsb_highalpha.io.plots as plots
-
-    with pytest.warns(DeprecationWarning, match="_LINE_STYLES is deprecated; use .*LINE_STYLES"):
-        assert plots._LINE_STYLES is LINE_STYLES
-    with pytest.warns(DeprecationWarning, match="_STYLE is deprecated"):
-        assert plots._STYLE is STYLE
-
-
 # --------------------------------------------------------------------------- command line
 def test_cli_writes_valid_pngs_and_reports_them(tmp_path, capsys):
     csv = write_csv(tmp_path / "run.csv", history())

@@ -195,8 +195,6 @@ def test_sweep_measures_known_recovery_times_and_survives_a_failure(c172_script)
     assert res.failures("conventional only") == [0.1, 0.125, 0.15]
     assert res.failed_from("with pitch rocking") is None and res.failures("with pitch rocking") == []
     assert res.errors("with pitch rocking") == [0.1]
-    with pytest.warns(DeprecationWarning, match="first_failure is deprecated"):
-        assert res.first_failure("conventional only") == pytest.approx(0.1)
     x, y = res.curve("with pitch rocking")
     assert list(x) == VALUES and np.isnan(y[4])
     assert "14/14 cases" in stream.getvalue()

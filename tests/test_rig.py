@@ -241,7 +241,7 @@ def test_kinematics_and_coefficients_read_back_through_jsbsim():
     assert cD == pytest.approx(-cz * math.sin(a), rel=1e-12)
 
 
-def test_h_ft_sets_the_density_and_the_old_spelling_still_works(capsys):
+def test_h_ft_sets_the_density(capsys):
     lo = Rig("gk-tripod", root=TROOT, vt_fps=V, h_ft=0.0)
     hi = Rig("gk-tripod", root=TROOT, vt_fps=V, h_ft=30000.0)
     for r in (lo, hi):
@@ -249,13 +249,8 @@ def test_h_ft_sets_the_density_and_the_old_spelling_still_works(capsys):
     rho0, rho1 = lo.fdm["atmosphere/rho-slugs_ft3"], hi.fdm["atmosphere/rho-slugs_ft3"]
     assert rho1 / rho0 == pytest.approx(0.374, rel=0.01)                       # standard atmosphere, 30 000 ft
     assert hi.fdm["aero/qbar-psf"] == pytest.approx(0.5 * rho1 * V ** 2, rel=1e-9)
-    with pytest.warns(DeprecationWarning, match="altitude_ft"):
-        old = Rig("gk-tripod", root=TROOT, vt_fps=V, altitude_ft=30000.0)
-    old.set_state(0.1)
-    assert old.fdm["atmosphere/rho-slugs_ft3"] == rho1
-    assert main(["rig", "gk-tripod", "--root", str(TROOT), "--altitude-ft", "30000", "--k", "1", "--cycles", "1"]) == 0
-    err = capsys.readouterr().err
-    assert err == "pyjsb-highalpha rig: warning: --altitude-ft is deprecated, use --h-ft\n"
+    assert main(["rig", "gk-tripod", "--root", str(TROOT), "--h-ft", "30000", "--k", "1", "--cycles", "1"]) == 0
+    assert capsys.readouterr().err == ""
 
 
 def test_rotary_mode_body_rates(tmp_path, capsys):

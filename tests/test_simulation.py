@@ -244,21 +244,6 @@ def test_a_bad_hook_entry_point_is_a_clear_error(monkeypatch):
         H.reset_registry()
 
 
-def test_old_module_paths_are_deprecated_aliases():
-    """The 0.1 module paths (README: ``from pyjsb_highalpha.aero import evaluate``) still work, with a warning."""
-    import importlib
-
-    code = ("import warnings; warnings.simplefilter('error', DeprecationWarning)\n"
-            "try:\n    import pyjsb_highalpha.aero\nexcept DeprecationWarning as w:\n    print(w)\n")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert r.stdout.strip() == "pyjsb_highalpha.aero is deprecated; use pyjsb_highalpha.analysis.aero"
-    with pytest.warns(DeprecationWarning):
-        old = importlib.import_module("pyjsb_highalpha.simulation")
-    import pyjsb_highalpha.sim.runner as new
-
-    assert old is new and old.Simulation is Simulation and new.__spec__.name == "pyjsb_highalpha.sim.runner"
-
-
 def test_root_is_resolved_when_called(monkeypatch, tmp_path):
     """Changing pyjsb_highalpha.core.paths.ROOT reaches every default root (no root=ROOT captured at import)."""
     from pyjsb_highalpha.core import paths

@@ -87,24 +87,6 @@ def state_columns(aircraft: str = "f16ha", root=None) -> dict:
     return cols
 
 
-def __getattr__(name):
-    if name == "STATE_COLUMNS":       # deprecated: the columns depend on the aircraft
-        import warnings
-
-        warnings.warn("pyjsb_highalpha.analysis.aero.STATE_COLUMNS is deprecated; use state_columns(aircraft)",
-                      DeprecationWarning, stacklevel=2)
-        return state_columns()
-    if name == "SURFACE_OVERRIDES":
-        import warnings
-
-        from pyjsb_highalpha.aircraft import AircraftSpec
-
-        warnings.warn("SURFACE_OVERRIDES is deprecated; use AircraftSpec.load(aircraft).surfaces[name].override",
-                      DeprecationWarning, stacklevel=2)
-        return {n: s.override for n, s in AircraftSpec.load("f16ha").surfaces.items()}
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
 @dataclass
 class AeroTable(TableResult):
     """States and the coefficients evaluated at them.

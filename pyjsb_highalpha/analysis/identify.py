@@ -71,8 +71,6 @@ TIME_COLUMNS = ("time-sec", TIME)
 #: accepted time-scale columns of a time history (cbar/2V, s)
 TIME_SCALE_COLUMNS = ("time-scale-sec", "aero/unsteady/time-scale-sec")
 
-_MODELS = MODELS           # old private name
-
 
 @dataclass
 class FitResult(TableResult):

@@ -51,7 +51,6 @@ turns.
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Mapping
@@ -60,7 +59,6 @@ import numpy as np
 
 from pyjsb_highalpha.core import tables as _tables
 from pyjsb_highalpha.core.criteria import first_held, time_to_recover
-from pyjsb_highalpha.core.criteria import held_intervals as _runs
 from pyjsb_highalpha.core.errors import InputError, ModelLoadError
 from pyjsb_highalpha.core.results import TableResult
 from pyjsb_highalpha.core.tables import TIME, require_columns
@@ -73,9 +71,7 @@ __all__ = [
     "DeepStallCriterion",
     "NormalBand",
     "FlightMetrics",
-    "load_table",
     "require_columns",
-    "held_intervals",
     "time_above",
     "recovery_start_from_script",
     "flight_metrics",
@@ -95,44 +91,6 @@ RECOVERY_PROP = "systems/pilot/recovery-start-s"
 MIN_AIRSPEED_FPS = 50.0
 
 _RAD2DEG = 180.0 / math.pi
-
-
-# --------------------------------------------------------------------------- deprecated aliases
-def load_table(source) -> dict[str, np.ndarray]:
-    """Deprecated alias of :func:`pyjsb_highalpha.core.tables.load_table`.
-
-    Parameters
-    ----------
-    source : str, pathlib.Path, pandas.DataFrame, Mapping or result object
-        The time history.
-
-    Returns
-    -------
-    dict of str to numpy.ndarray
-    """
-    warnings.warn("pyjsb_highalpha.analysis.metrics.load_table is deprecated; use "
-                  "pyjsb_highalpha.core.tables.load_table", DeprecationWarning, stacklevel=2)
-    return _tables.load_table(source)
-
-
-def held_intervals(time, cond) -> list[tuple[int, int]]:
-    """Deprecated alias of :func:`pyjsb_highalpha.core.criteria.held_intervals` (``time`` is unused).
-
-    Parameters
-    ----------
-    time : array_like
-        Sample times, s (ignored; kept for the old signature).
-    cond : array_like of bool
-        The condition at each sample.
-
-    Returns
-    -------
-    list of (int, int)
-        ``(first, last)`` index pairs of the runs of true samples, inclusive.
-    """
-    warnings.warn("pyjsb_highalpha.analysis.metrics.held_intervals(time, cond) is deprecated; use "
-                  "pyjsb_highalpha.core.criteria.held_intervals(cond)", DeprecationWarning, stacklevel=2)
-    return _runs(cond)
 
 
 # --------------------------------------------------------------------------- criteria

@@ -59,7 +59,6 @@ and ``trim`` use.
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -67,7 +66,7 @@ import numpy as np
 from pyjsb_highalpha.aircraft import AircraftSpec
 from pyjsb_highalpha.analysis.aero import IC as _IC
 from pyjsb_highalpha.analysis.aero import SURFACE_OVERRIDE
-from pyjsb_highalpha.analysis.harmonics import Harmonic, first_harmonic
+from pyjsb_highalpha.analysis.harmonics import first_harmonic as _first_harmonic
 from pyjsb_highalpha.core.errors import InputError, UnknownPropertyError
 from pyjsb_highalpha.core.paths import resolve_root
 from pyjsb_highalpha.core.progress import STDERR, Progress
@@ -105,14 +104,6 @@ MAX_STEPS = 2_000_000
 
 _SETTLE_TAUS = 16.0       # 16 time constants of the slowest channel: transient x exp(-20) = 2e-9
 _SETTLE_MARGIN = 1.25     # margin: the time scale uses V; tau may rise with alpha
-
-
-def __getattr__(name):
-    if name in ("Harmonic", "first_harmonic"):
-        warnings.warn(f"pyjsb_highalpha.analysis.rig.{name} moved to pyjsb_highalpha.analysis.harmonics.{name}",
-                      DeprecationWarning, stacklevel=2)
-        return {"Harmonic": Harmonic, "first_harmonic": first_harmonic}[name]
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 # ---------------------------------------------------------------- surfaces
@@ -488,8 +479,6 @@ class Rig:
     hooks : bool
         Drive the unsteady hook (default) or evaluate the model as stock
         JSBSim would (static coefficients).
-    altitude_ft : float, optional
-        Deprecated spelling of ``h_ft``.
 
     Raises
     ------
@@ -520,10 +509,7 @@ class Rig:
     """
 
     def __init__(self, aircraft: str, *, root=None, vt_fps: float = 300.0, h_ft: float = 10000.0,
-                 sets=None, surfaces=None, hooks: bool = True, altitude_ft: float | None = None):
-        if altitude_ft is not None:
-            warnings.warn("Rig(altitude_ft=...) is deprecated; use h_ft", DeprecationWarning, stacklevel=2)
-            h_ft = altitude_ft
+                 sets=None, surfaces=None, hooks: bool = True):
         if not (math.isfinite(vt_fps) and vt_fps > 0.0):
             raise InputError(f"airspeed V = {vt_fps} ft/s must be positive")
         check_bounds(CORE.VT.name, vt_fps)
@@ -798,7 +784,7 @@ class Rig:
                                 self.time_scale, w, T, A, Q, {c: C[:, i].copy() for i, c in enumerate(coefs)},
                                 plan=plan)
         for i, c in enumerate(coefs):
-            res.harmonics[c] = first_harmonic(T, C[:, i], w, da, k)
+            res.harmonics[c] = _first_harmonic(T, C[:, i], w, da, k)
         return res
 
     # --------------------------------------------------------------- rotary

@@ -68,7 +68,6 @@ from __future__ import annotations
 
 import math
 import string
-import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
@@ -107,7 +106,6 @@ __all__ = [
     "STUDY_LAYOUTS",
     "run_study_figure",
     "sweep_recovery_time",
-    "plot_sweep",
     "reproduce",
 ]
 
@@ -318,23 +316,6 @@ class SweepResult(TableResult):
         """
         rows = [r for r in self._rows(variant) if not r["error"]]
         return failing_from([r["value"] for r in rows], [not r["recovered"] for r in rows])
-
-    def first_failure(self, variant: str) -> float | None:
-        """Deprecated: the name hid isolated failures; use :meth:`failed_from` or :meth:`failures`.
-
-        Parameters
-        ----------
-        variant : str
-            Variant label.
-
-        Returns
-        -------
-        float or None
-            :meth:`failed_from`.
-        """
-        warnings.warn("SweepResult.first_failure is deprecated; use failed_from() (every value from there on "
-                      "fails) or failures() (every failing value)", DeprecationWarning, stacklevel=2)
-        return self.failed_from(variant)
 
     def describe(self, variant: str, name: str = "Cn0") -> str:
         """:func:`describe_failures` of one variant.
@@ -827,32 +808,6 @@ def sweep_recovery_time(script, values: Sequence[float], variants, *, prop: str 
     if bar is not None:
         bar.close()
     return SweepResult(prop, rows, t_rec)
-
-
-def plot_sweep(sweep: SweepResult, out=None, *, title: str | None = None, xlabel: str = "$C_{n0}$",
-               record_s: float | None = None):
-    """Deprecated: use :meth:`SweepResult.plot` (:func:`pyjsb_highalpha.io.plots.sweep.plot_sweep`).
-
-    Parameters
-    ----------
-    sweep : SweepResult
-        The sweep.
-    out : str or pathlib.Path, optional
-        Image file.
-    title : str, optional
-        Title.
-    xlabel : str
-        Label of the swept value.
-    record_s : float, optional
-        Height of the "not recovered" marks, s.
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-    """
-    warnings.warn("pyjsb_highalpha.apps.reproduce.plot_sweep is deprecated; use SweepResult.plot()",
-                  DeprecationWarning, stacklevel=2)
-    return sweep.plot(out, title=title, xlabel=xlabel, top_s=record_s)
 
 
 def _cell(v) -> str:

@@ -15,7 +15,7 @@ import argparse
 import importlib
 import sys
 
-__all__ = ["main", "COMMANDS", "parse_set"]
+__all__ = ["main", "COMMANDS"]
 
 #: sub-command -> (module in pyjsb_highalpha.cli, one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -39,27 +39,6 @@ COMMANDS: dict[str, tuple[str, str]] = {
 }
 
 
-def parse_set(items):
-    """Deprecated alias of :func:`pyjsb_highalpha.core.settings.parse_set`.
-
-    Parameters
-    ----------
-    items : iterable of str
-        ``PROP=VALUE`` items.
-
-    Returns
-    -------
-    dict of str to float
-    """
-    import warnings
-
-    from pyjsb_highalpha.core.settings import parse_set as _ps
-
-    warnings.warn("pyjsb_highalpha.cli.parse_set is deprecated; use pyjsb_highalpha.core.settings.parse_set",
-                  DeprecationWarning, stacklevel=2)
-    return _ps(items)
-
-
 def _chosen(argv) -> str | None:
     for a in argv:
         if a in COMMANDS:
@@ -81,7 +60,7 @@ def _build_parser(chosen):
     module = None
     for name, (mod, help_) in COMMANDS.items():
         p = sub.add_parser(name, help=help_, description=help_, formatter_class=Formatter,
-                           prog=f"pyjsb-highalpha {name}")
+                           prog=f"pyjsb-highalpha {name}", allow_abbrev=False)   # one spelling per option
         if name == chosen:
             module = importlib.import_module(f"pyjsb_highalpha.cli.{mod}")
             module.add_arguments(p)

@@ -14,8 +14,7 @@ from __future__ import annotations
 
 import math
 
-from pyjsb_highalpha.cli.common import (add_deprecated_alias, add_out, add_root, add_set, count, out_path, root,
-                                         settings)
+from pyjsb_highalpha.cli.common import add_out, add_root, add_set, count, out_path, root, settings
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 
 __all__ = ["add_arguments", "command"]
@@ -47,10 +46,6 @@ def add_arguments(p) -> None:
     add_set(p)
     add_root(p)
     add_out(p, help="CSV of every run (area_sqft, recovered, recovery_time_s from the deployment, ...)")
-    add_deprecated_alias(p, "--area-min", "--area-min-ft2", "area_min_ft2", type=float)
-    add_deprecated_alias(p, "--area-max", "--area-max-ft2", "area_max_ft2", type=float)
-    add_deprecated_alias(p, "--tol-sqft", "--tol-ft2", "tol_ft2", type=float)
-    add_deprecated_alias(p, "--r-max-dps", "--r-max-deg-s", "r_max_deg_s", type=float)
 
 
 def _positive(args, name, flag):

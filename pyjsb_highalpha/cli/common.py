@@ -4,9 +4,7 @@ Every sub-command builds its parser from these helpers, so ``--set``,
 ``--out``, ``--plot``, ``--root``, ``--h-ft``, ``--xcg``, the FlightGear
 options and the executor flags of the batch commands (``--workers N`` |
 ``--dask local[:N]|tcp://HOST:PORT``, :func:`add_executor`) read the same
-everywhere.  Renamed flags keep their old spelling as a
-deprecated alias (:func:`add_deprecated_alias`), which still works and says
-what to use instead.
+everywhere.
 """
 from __future__ import annotations
 
@@ -16,7 +14,7 @@ from pathlib import Path
 
 __all__ = ["Formatter", "shown_default", "count", "aligned", "add_set", "end_item_lists",
            "add_out", "add_plot", "add_root", "add_aircraft", "add_executor",
-           "add_deprecated_alias", "settings", "root", "executor", "out_path", "out_folder", "plot_path"]
+           "settings", "root", "executor", "out_path", "out_folder", "plot_path"]
 
 
 def shown_default(value) -> str | None:
@@ -302,46 +300,6 @@ def add_executor(p):
     p.add_argument("--timeout-s", type=float, default=10.0, metavar="S",
                    help="how long to try to reach a Dask scheduler, s")
     return where
-
-
-class _Deprecated(argparse.Action):
-    def __init__(self, option_strings, dest, new=None, **kw):
-        self.new = new
-        super().__init__(option_strings, dest, **kw)
-
-    def __call__(self, parser, namespace, values, option_string=None):
-        new = self.new
-        if callable(new):
-            from pyjsb_highalpha.core.errors import HighAlphaError
-
-            try:
-                new = new(values)
-            except HighAlphaError:          # a value of no meaning: kept as given, the command reports it
-                setattr(namespace, self.dest, values)
-                return
-        print(f"{parser.prog}: warning: {option_string} is deprecated, use {new}", file=sys.stderr)
-        setattr(namespace, self.dest, values)
-
-
-def add_deprecated_alias(p, old: str, new, dest: str, **kw) -> None:
-    """Accept ``old`` as a deprecated spelling of ``new`` (same ``dest``), hidden from ``--help``.
-
-    Parameters
-    ----------
-    p : argparse.ArgumentParser
-    old : str
-        Old option string.
-    new : str or callable
-        New option string; or ``new(value) -> str``, the replacement of one
-        value (shown in the warning; when it raises a ``HighAlphaError`` the
-        value is stored without a warning and the command reports the error).
-    dest : str
-        Destination attribute shared with ``new``.
-    **kw
-        ``type``, ``nargs`` ... as for ``new``.
-    """
-    p.add_argument(old, dest=dest, action=_Deprecated, new=new, help=argparse.SUPPRESS, default=argparse.SUPPRESS,
-                   **kw)
 
 
 def settings(args) -> dict:

@@ -8,8 +8,7 @@
 Every input -- the ``--out`` file, ``--speed``, ``--fg-rate-hz``, the
 ``--fg`` target, the aircraft and the whole CSV -- is checked before the first
 packet is sent; each problem is one line naming the option, file, row or
-column.  ``--rate`` is the deprecated spelling of ``--fg-rate-hz``.  The
-aircraft (whose surface travel normalises the surfaces) is told by the
+column.  The aircraft (whose surface travel normalises the surfaces) is told by the
 recorded columns: the one aircraft under the root whose recorded extras are
 all there (:func:`~pyjsb_highalpha.io.flightgear.recording.infer_aircraft`);
 ``--aircraft`` is for a CSV whose columns tell none (another program's), and
@@ -18,7 +17,7 @@ is refused when the columns tell another.  A receiver that refuses the packets
 once it has refused them for 2 s.
 
 :func:`add_live_arguments` adds the FlightGear options of ``run``
-(``--fg``, ``--fg-rate-hz`` with ``--fg-rate`` as deprecated alias, ``--realtime``).
+(``--fg``, ``--fg-rate-hz``, ``--realtime``).
 """
 from __future__ import annotations
 
@@ -35,8 +34,6 @@ _GIVE_UP_S = 2.0
 def add_live_arguments(p) -> None:
     """FlightGear options of ``run``: ``--fg HOST:PORT``, ``--fg-rate-hz HZ``, ``--realtime``.
 
-    ``--fg-rate`` stays as a deprecated alias of ``--fg-rate-hz``.
-
     Parameters
     ----------
     p : argparse.ArgumentParser
@@ -47,7 +44,6 @@ def add_live_arguments(p) -> None:
                    help=f"stream FGNetFDM v24 packets over UDP to FlightGear at HOST:PORT ({_RECEIVER_HINT})")
     g.add_argument("--fg-rate-hz", metavar="HZ", type=float, default=DEFAULT_RATE_HZ, dest="fg_rate_hz",
                    help="FlightGear packets per second of simulation time, Hz")
-    common.add_deprecated_alias(g, "--fg-rate", "--fg-rate-hz", "fg_rate_hz", type=float)
     g.add_argument("--realtime", action="store_true",
                    help="pace the run to the wall clock (true speed in FlightGear)")
 
@@ -68,7 +64,6 @@ def add_arguments(p) -> None:
     p.add_argument("--loop", action="store_true", help="replay over and over until interrupted (Ctrl-C)")
     p.add_argument("--fg-rate-hz", metavar="HZ", type=float, default=None, dest="fg_rate_hz",
                    help="at most HZ packets per wall second, Hz (rows are skipped); without it every row is sent")
-    common.add_deprecated_alias(p, "--rate", "--fg-rate-hz", "fg_rate_hz", type=float)
     p.add_argument("--aircraft", metavar="NAME", default=None,
                    help="aircraft that flew the recording: its surface travel normalises the surfaces "
                         "(default: told by the recorded columns, the aircraft whose recorded extras are all there)")

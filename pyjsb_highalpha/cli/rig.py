@@ -61,7 +61,6 @@ def add_arguments(p) -> None:
     p.add_argument("--beta-deg", type=float, default=0.0, help="rotary mode: sideslip, deg")
     p.add_argument("--vt-fps", type=float, default=300.0, help="airspeed, ft/s")
     p.add_argument("--h-ft", type=float, default=10000.0, help="altitude, ft (density and qbar only)")
-    common.add_deprecated_alias(p, "--altitude-ft", "--h-ft", "h_ft", type=float)
     for s in NAMED_SURFACES:
         p.add_argument(f"--{s}-deg", type=float, default=None, metavar="DEG",
                        help=f"{s} position held by the rig, deg (default: 0, or the limit nearest to 0)")

@@ -49,7 +49,7 @@ def add_arguments(p) -> None:
     p.add_argument("--record", action="append", metavar="PROP", help="record an extra property (repeatable)")
     from pyjsb_highalpha.cli.replay import add_live_arguments
 
-    add_live_arguments(p)           # --fg HOST:PORT, --fg-rate-hz HZ (--fg-rate deprecated), --realtime
+    add_live_arguments(p)           # --fg HOST:PORT, --fg-rate-hz HZ, --realtime
     p.add_argument("--quiet", action="store_true", help="print only the files written: no progress bar, "
                                                          "no events, no metrics")
     common.add_root(p)

@@ -8,4 +8,4 @@ importing the package) for the distribution's metadata, and
 
 __all__ = ["__version__"]
 
-__version__ = "0.2.0"
+__version__ = "1.0.0"

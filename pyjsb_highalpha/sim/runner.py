@@ -117,8 +117,6 @@ class Simulation:
         FlightGear packet rate, Hz.
     realtime : bool
         Pace the run to the wall clock.
-    fg_rate : float, optional
-        Deprecated spelling of ``fg_rate_hz``.
     **kwargs
         Any other keyword is rejected with ``TypeError``.
 
@@ -132,12 +130,9 @@ class Simulation:
     def __init__(self, aircraft: str = "f16ha", *, root=None, dt: float | None = 1 / 120, hooks="default",
                  set: Mapping[str, float] | None = None, ic: Mapping[str, float] | None = None,
                  record: Sequence[str] | None = None, flightgear: str | None = None, fg_rate_hz: float = 30.0,
-                 realtime: bool = False, fg_rate: float | None = None, _script: Path | None = None, **kwargs):
+                 realtime: bool = False, _script: Path | None = None, **kwargs):
         if kwargs:
             raise TypeError(f"Simulation() got unexpected keyword argument(s): {', '.join(kwargs)}")
-        if fg_rate is not None:
-            warnings.warn("Simulation(fg_rate=) is deprecated; use fg_rate_hz=", DeprecationWarning, stacklevel=2)
-            fg_rate_hz = fg_rate
         if dt is None and _script is None:
             dt = 1 / 120
         if dt is not None and not (0 < dt <= 0.1):

@@ -9,7 +9,7 @@
   rad/s, then centres the controls. Expected: out of the spin within seconds.
   Measured (default hooks): recovered: alpha below 20 deg 7.6 s after the action, no spin detected, normal band after 21.3 s, 8,147 ft lost.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/training/td01_spin_correct_recovery.xml
-  Recorded CSVs and metrics: python -m pyjsb_highalpha.training (scripts/training/README.md).
+  Recorded CSVs and metrics: pyjsb-highalpha training (scripts/training/README.md).
 -->
 <runscript name="td01_spin_correct_recovery">
   <description>Left spin entry with yaw asymmetry Cn0 = 0.05 at cg 0.35 from 40,000 ft (pro-spin controls from 2 s). At 10 s the pilot applies the correct recovery: stick to neutral (manual override kept), full right pedal against the spin and full left aileron (with the spin, which for the F-16 yaws against it), held until alpha is below 20 deg and the yaw rate below 0.3 rad/s, then centres the controls. Expected: out of the spin within seconds.</description>

@@ -6,7 +6,7 @@
   Expected: a developed left spin with large altitude loss; no recovery.
   Measured (default hooks): developed left spin (detected 10.9 s), 86 deg/s, 14.5 turns, not recovered, 15,311 ft lost.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/training/td02_spin_prospin_held.xml
-  Recorded CSVs and metrics: python -m pyjsb_highalpha.training (scripts/training/README.md).
+  Recorded CSVs and metrics: pyjsb-highalpha training (scripts/training/README.md).
 -->
 <runscript name="td02_spin_prospin_held">
   <description>Same entry as td01 (Cn0 = 0.05, cg 0.35, 40,000 ft), but the pilot keeps the pro-spin controls (full aft stick, full left pedal) for the whole flight. Expected: a developed left spin with large altitude loss; no recovery.</description>

@@ -7,7 +7,7 @@
   and with a much larger altitude loss, if at all within the record.
   Measured (default hooks): spin detected 10.9 s; recovered 21.9 s after the late action (30 s), 15,534 ft lost.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/training/td03_spin_late_release.xml
-  Recorded CSVs and metrics: python -m pyjsb_highalpha.training (scripts/training/README.md).
+  Recorded CSVs and metrics: pyjsb-highalpha training (scripts/training/README.md).
 -->
 <runscript name="td03_spin_late_release">
   <description>Same entry as td01, but the pilot holds the pro-spin controls until 30 s, letting the spin develop, before the correct recovery (stick neutral, anti-spin rudder, aileron with the spin). Expected: recovery later than in td01 and with a much larger altitude loss, if at all within the record.</description>

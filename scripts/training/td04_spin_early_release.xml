@@ -7,7 +7,7 @@
   Expected: the spin continues or re-develops.
   Measured (default hooks): the spin re-develops (detected 24.8 s), 86 deg/s, 10.5 turns, not recovered.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/training/td04_spin_early_release.xml
-  Recorded CSVs and metrics: python -m pyjsb_highalpha.training (scripts/training/README.md).
+  Recorded CSVs and metrics: pyjsb-highalpha training (scripts/training/README.md).
 -->
 <runscript name="td04_spin_early_release">
   <description>Same entry and the same correct recovery at 10 s as td01, but the pilot centres rudder and aileron again after only 3 s, before the rotation has stopped, with the stick back to full aft (a reflex pull as the nose drops). Expected: the spin continues or re-develops.</description>

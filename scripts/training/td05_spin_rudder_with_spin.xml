@@ -6,7 +6,7 @@
   sustained (pro-spin yawing moment), no recovery.
   Measured (default hooks): spin sustained (detected 14.0 s), 67 deg/s, 11.1 turns, not recovered.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/training/td05_spin_rudder_with_spin.xml
-  Recorded CSVs and metrics: python -m pyjsb_highalpha.training (scripts/training/README.md).
+  Recorded CSVs and metrics: pyjsb-highalpha training (scripts/training/README.md).
 -->
 <runscript name="td05_spin_rudder_with_spin">
   <description>Same entry as td01; at 10 s the pilot centres the stick but holds the rudder with the spin (full left pedal) and neutral aileron. Expected: the spin is sustained (pro-spin yawing moment), no recovery.</description>

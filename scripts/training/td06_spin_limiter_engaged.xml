@@ -8,7 +8,7 @@
   it; recovery slower than td01 or none.
   Measured (default hooks): the rotation stops but the aircraft is left in a deep stall (alpha ~48 deg at 60 s), not recovered.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/training/td06_spin_limiter_engaged.xml
-  Recorded CSVs and metrics: python -m pyjsb_highalpha.training (scripts/training/README.md).
+  Recorded CSVs and metrics: pyjsb-highalpha training (scripts/training/README.md).
 -->
 <runscript name="td06_spin_limiter_engaged">
   <description>Same entry as td01; at 10 s the pilot applies anti-spin rudder and aileron with the spin and pushes the stick fully forward, but releases the manual pitch override, so the augmented FCS with its AoA/g limiter and pitch-rate feedback owns the tail. Expected: the tail is not held where the pilot wants it; recovery slower than td01 or none.</description>

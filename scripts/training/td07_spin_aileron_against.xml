@@ -8,7 +8,7 @@
   slower recovery than td01, or none.
   Measured (default hooks): spin sustained (detected 10.9 s), 69 deg/s, 12.1 turns, not recovered.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/training/td07_spin_aileron_against.xml
-  Recorded CSVs and metrics: python -m pyjsb_highalpha.training (scripts/training/README.md).
+  Recorded CSVs and metrics: pyjsb-highalpha training (scripts/training/README.md).
 -->
 <runscript name="td07_spin_aileron_against">
   <description>Same entry as td01; at 10 s the pilot centres the stick and applies anti-spin rudder but the aileron against the spin (full right aileron), the instinctive 'pick up the low wing' input. For the F-16 the aileron's adverse (here proverse above 25 deg alpha) yaw then adds to the spin. Expected: slower recovery than td01, or none.</description>

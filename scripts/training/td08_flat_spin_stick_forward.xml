@@ -9,7 +9,7 @@
   nearly vanish above 55 deg alpha).
   Measured (default hooks, after the issue-12 spin aerodynamics): flat spin sustained 45 s against the anti-spin controls, 86 deg/s, 16.6 turns, not recovered.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/training/td08_flat_spin_stick_forward.xml
-  Recorded CSVs and metrics: python -m pyjsb_highalpha.training (scripts/training/README.md).
+  Recorded CSVs and metrics: pyjsb-highalpha training (scripts/training/README.md).
 -->
 <runscript name="td08_flat_spin_stick_forward">
   <description>Flat spin with the yaw asymmetry of scripts/flat_spin.xml (Su-27-like shape, Cn0 = 0.07) at the nominal cg 0.30 (the departure of scripts/flat_spin.xml); once the spin is developed, at 30 s, the pilot applies the textbook recovery with full forward stick (tail +25 deg) held, anti-spin rudder and aileron with the spin. Expected: the flat spin is sustained against full anti-spin controls (rudder and aileron power nearly vanish above 55 deg alpha).</description>

@@ -7,7 +7,7 @@
   40-75 deg, for the whole flight.
   Measured (default hooks): deep stall from 12.0 s, alpha 38-77 deg to the end, not recovered.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/training/td09_deep_stall_stick_forward.xml
-  Recorded CSVs and metrics: python -m pyjsb_highalpha.training (scripts/training/README.md).
+  Recorded CSVs and metrics: pyjsb-highalpha training (scripts/training/README.md).
 -->
 <runscript name="td09_deep_stall_stick_forward">
   <description>Aft-cg (0.40 cbar) departure from 25,000 ft into a deep stall (the entry of scripts/deep_stall.xml); the pilot holds full forward stick with the override from 12 s and waits. Expected: locked in the deep stall, alpha 40-75 deg, for the whole flight.</description>

@@ -7,7 +7,7 @@
   the deep stall within a few oscillations.
   Measured (default hooks): alpha below 20 deg 5.8 s after the rocking starts, normal band after 7.9 s.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/training/td10_deep_stall_rocking.xml
-  Recorded CSVs and metrics: python -m pyjsb_highalpha.training (scripts/training/README.md).
+  Recorded CSVs and metrics: pyjsb-highalpha training (scripts/training/README.md).
 -->
 <runscript name="td10_deep_stall_rocking">
   <description>Same deep-stall entry as td09; at 25 s the pilot centres the stick and rocks the pitch in phase with the pitch rate (manual override on, systems/sprs/rocking-cmd = 1) until alpha is below 20 deg. Expected: out of the deep stall within a few oscillations.</description>

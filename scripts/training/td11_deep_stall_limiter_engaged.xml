@@ -7,7 +7,7 @@
   limiter cannot break the deep stall.
   Measured (default hooks): still trapped; a slow left spin develops (detected 43.4 s, 46 deg/s), not recovered.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/training/td11_deep_stall_limiter_engaged.xml
-  Recorded CSVs and metrics: python -m pyjsb_highalpha.training (scripts/training/README.md).
+  Recorded CSVs and metrics: pyjsb-highalpha training (scripts/training/README.md).
 -->
 <runscript name="td11_deep_stall_limiter_engaged">
   <description>Same deep-stall entry as td09; at 25 s the pilot releases the manual override and centres the stick, leaving the tail to the augmented FCS and its AoA limiter (which commands nose-down). Expected: still trapped, the limiter cannot break the deep stall.</description>

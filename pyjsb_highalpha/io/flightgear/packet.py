@@ -27,7 +27,6 @@ the simulation time in ms.
 from __future__ import annotations
 
 import math
-import warnings
 from typing import Mapping
 
 import numpy as np
@@ -189,8 +188,7 @@ def _isa_sigma(h_ft: np.ndarray) -> np.ndarray:
 
 def fdm_fields(columns: Mapping[str, np.ndarray], *, surface_travel_deg: Mapping[str, float] | None = None,
                surface_columns: Mapping[str, str] | None = None, num_engines: int = 1,
-               lef_as_flaps: bool = False, surface_limits_deg: Mapping[str, float] | None = None
-               ) -> dict[str, np.ndarray]:
+               lef_as_flaps: bool = False) -> dict[str, np.ndarray]:
     """Convert recorded states (JSBSim names and units) to FGNetFDM v24 fields.
 
     Parameters
@@ -219,8 +217,6 @@ def fdm_fields(columns: Mapping[str, np.ndarray], *, surface_travel_deg: Mapping
         no leading-edge-flap field and JSBSim's live output sends the
         trailing-edge flap there (0 for ``f16ha``), so this is off by default
         to make replay and live output look the same.
-    surface_limits_deg : mapping of str to float, optional
-        Deprecated spelling of ``surface_travel_deg``.
 
     Returns
     -------
@@ -284,10 +280,6 @@ def fdm_fields(columns: Mapping[str, np.ndarray], *, surface_travel_deg: Mapping
     >>> float(f["lat_rad"][0]) == math.pi / 4, float(f["elevator"][0])
     (True, -0.5)
     """
-    if surface_limits_deg is not None:
-        warnings.warn("fdm_fields(surface_limits_deg=) is deprecated; use surface_travel_deg=", DeprecationWarning,
-                      stacklevel=2)
-        surface_travel_deg = {**surface_limits_deg, **(surface_travel_deg or {})}
     travel: dict[str, float] = {}
     for k, v in (surface_travel_deg or {}).items():
         try:
@@ -449,8 +441,8 @@ def _struct():
         try:
             from flightgear_python.fdm_v24 import fdm_struct
         except ImportError:
-            raise InputError("FGNetFDM packets need the flightgear-python package: "
-                             "pip install 'pyjsb-highalpha[flightgear]'") from None
+            raise InputError("FGNetFDM packets need the flightgear-python package (a dependency of "
+                             "pyjsb-highalpha): pip install flightgear-python") from None
         names = [sc.name for sc in fdm_struct.subcons if sc.name and sc.name != "version"]
         defaults = {}
         for name in names:

@@ -22,7 +22,6 @@ from __future__ import annotations
 import math
 import socket
 import time
-import warnings
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Callable, Mapping
@@ -210,8 +209,7 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
            root=None, surface_travel_deg: Mapping[str, float] | None = None, num_engines: int = 1,
            lef_as_flaps: bool = False, max_lag: float | None = 1.0, give_up_s: float | None = 2.0,
            on_packet: Callable[[int, float], None] | None = None,
-           clock: Callable[[], float] = time.perf_counter, sleep: Callable[[float], None] = time.sleep,
-           surface_limits_deg: Mapping[str, float] | None = None) -> ReplayStats:
+           clock: Callable[[], float] = time.perf_counter, sleep: Callable[[float], None] = time.sleep) -> ReplayStats:
     """Send a recorded CSV to FlightGear as FGNetFDM v24 packets, paced to the wall clock.
 
     Row ``i`` is sent at wall time ``(t_i - t_0) / speed`` after the first;
@@ -275,8 +273,6 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
         Monotonic wall clock, s (injectable for tests).
     sleep : callable
         Sleep function taking seconds (injectable for tests).
-    surface_limits_deg : mapping of str to float, optional
-        Deprecated spelling of ``surface_travel_deg``.
 
     Returns
     -------
@@ -293,10 +289,6 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
     UnknownAircraftError
         ``aircraft`` is not under ``root``.
     """
-    if surface_limits_deg is not None:
-        warnings.warn("replay(surface_limits_deg=) is deprecated; use surface_travel_deg=", DeprecationWarning,
-                      stacklevel=2)
-        surface_travel_deg = {**surface_limits_deg, **(surface_travel_deg or {})}
     speed = check_speed(speed)
     if rate_hz is not None:
         rate_hz = check_rate(rate_hz, "replay packet rate")

@@ -49,8 +49,6 @@ paper|compact|compare|trajectory --out FILE.png`` (:mod:`pyjsb_highalpha.cli.plo
 """
 from __future__ import annotations
 
-import warnings
-
 from pyjsb_highalpha.io.plots.sources import Source, load_sources
 from pyjsb_highalpha.io.plots.style import (LINE_STYLES, MARGINS_IN, STYLE, checked_image_path, line_style,
                                             new_figure, paper_style, save)
@@ -69,15 +67,3 @@ __all__ = [
     # trajectory
     "TRAJECTORY_COLUMNS", "ATTITUDE_COLUMNS", "geodetic_to_local_ft", "plot_trajectory_3d",
 ]
-
-#: deprecated private names of the old ``io.plots._all`` module -> public name
-_DEPRECATED = {"_STYLE": "STYLE", "_LINE_STYLES": "LINE_STYLES"}
-
-
-def __getattr__(name):
-    if name in _DEPRECATED:
-        new = _DEPRECATED[name]
-        warnings.warn(f"pyjsb_highalpha.io.plots.{name} is deprecated; use pyjsb_highalpha.io.plots.{new}",
-                      DeprecationWarning, stacklevel=2)
-        return globals()[new]
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   chute-tripod: minimal test aircraft for the anti-spin parachute
-  (systems/antispin-chute.xml, pyjsb_highalpha.parachute).  No aerodynamics,
+  (systems/antispin-chute.xml, pyjsb_highalpha.physics.parachute).  No aerodynamics,
   no engine: metrics, weight and Izz like f16ha (cbar 11.32 ft, 20,500 lbf; Ixx and Iyy
   huge, so that a yaw rotation stays a pure yaw rotation), the f16ha
   chute force (chute.xml is a link to aircraft/f16ha/chute.xml) and the shared

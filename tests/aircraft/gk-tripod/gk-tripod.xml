@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   gk-tripod: a minimal test aircraft for the Goman-Khrabrov unsteady
-  aerodynamics hook (pyjsb_highalpha.unsteady).  No engine, no gear, no FCS:
+  aerodynamics hook (pyjsb_highalpha.physics.unsteady).  No engine, no gear, no FCS:
   metrics, mass and three aerodynamic channels declared through properties
   exactly as a full aircraft declares them (docs/unsteady.md):
 
@@ -71,7 +71,7 @@
  </ground_reactions>
 
  <aerodynamics>
-  <!-- ===== hook interface (pyjsb_highalpha.unsteady) ===== -->
+  <!-- ===== hook interface (pyjsb_highalpha.physics.unsteady) ===== -->
   <property value="1">aero/unsteady/enabled</property>
   <property value="0">aero/unsteady/hook-active</property>
   <property value="0">aero/unsteady/alphadot-override</property>
