@@ -16,7 +16,7 @@ ELEV = 0.5
 
 @pytest.fixture(scope="module")
 def model():
-    return AircraftModel("f16ha", set={"aero/asymmetry/cn0": CN0})
+    return AircraftModel("f16ha", settings={"aero/asymmetry/cn0": CN0})
 
 
 def _sim_state(sim):
@@ -53,7 +53,7 @@ def test_f_agrees_with_one_jsbsim_step(model, psi):
     f0[:8] += math.cos(psi) * er
     d = model.ic(x, ELEV)
     d["ic"]["ic/psi-true-rad"] = psi
-    sim = Simulation("f16ha", ic=d["ic"], dt=1e-4, set={"aero/asymmetry/cn0": CN0, "fcs/direct-mode": 1.0,
+    sim = Simulation("f16ha", ic=d["ic"], dt=1e-4, settings={"aero/asymmetry/cn0": CN0, "fcs/direct-mode": 1.0,
                                                          "fcs/elevator-cmd-norm": ELEV})
     sim["aero/unsteady/alphadot-override"] = 1.0
     sim["aero/unsteady/alphadot-cmd-rad_sec"] = model.last_alphadot
@@ -166,7 +166,7 @@ def test_altitude_state_and_density():
 
 @pytest.fixture(scope="module")
 def closed():
-    return AircraftModel("f16ha", set={"fcs/direct-mode": 0.0, "aero/asymmetry/cn0": CN0}, fcs="closed", hooks=None)
+    return AircraftModel("f16ha", settings={"fcs/direct-mode": 0.0, "aero/asymmetry/cn0": CN0}, fcs="closed", hooks=None)
 
 
 def test_closed_loop_f_agrees_with_one_step_of_the_augmented_aircraft(closed):
@@ -198,7 +198,7 @@ def test_closed_loop_f_agrees_with_one_step_of_the_augmented_aircraft(closed):
     closed.f(x, ELEV)
     d = closed.ic(x, ELEV)
     sim = Simulation("f16ha", ic=d["ic"], dt=1e-4, hooks=[],
-                     set={"fcs/direct-mode": 0.0, "aero/asymmetry/cn0": CN0, "fcs/elevator-cmd-norm": ELEV,
+                     settings={"fcs/direct-mode": 0.0, "aero/asymmetry/cn0": CN0, "fcs/elevator-cmd-norm": ELEV,
                           "fcs/pitch/state-hold": 1.0, "fcs/pitch/stick-trim-norm": 0.0})
     sim.fdm["fcs/pitch/integrator-deg"] = d["fcs_states"]["fcs/pitch/integrator-deg"]
     sim.fdm["fcs/pitch/alphadot-hold-deg_sec"] = math.degrees(closed.last_alphadot)   # the limiter's lead
@@ -245,7 +245,7 @@ def test_closed_loop_limiter_holds_aft_stick_equilibria_at_its_alpha(closed):
         assert math.degrees(x[1]) == pytest.approx(lim, abs=1e-6)
         assert closed.f(x, stick)[-1] == pytest.approx(0.0, abs=1e-8)
         assert fdm["fcs/pitch/error-g"] == pytest.approx(0.0, abs=1e-8)
-    mpo = AircraftModel("f16ha", set={"fcs/direct-mode": 0.0, "aero/asymmetry/cn0": CN0, "fcs/pitch-override": 1.0},
+    mpo = AircraftModel("f16ha", settings={"fcs/direct-mode": 0.0, "aero/asymmetry/cn0": CN0, "fcs/pitch-override": 1.0},
                         fcs="closed", hooks=None)
     y = _straight(mpo, -0.5)
     a_open = [math.degrees(y[1]), math.degrees(_straight(mpo, -0.6, y)[1])]

@@ -92,8 +92,8 @@ def test_spec_errors_are_one_line(tmp_path):
     with pytest.raises(InputError, match=r"^x: values must increase$"):
         basin_from_dict({**base, "x": {"state": "alpha", "values": [10.0, 5.0]}})
     with pytest.raises(InputError, match=r"^release: condition 'alpha below 20': write PROPERTY OP NUMBER"):
-        basin_from_dict({**base, "release": {"when": ["alpha below 20"], "set": {"fcs/direct-mode": 0.0}}})
-    with pytest.raises(InputError, match=r"^ic/alpha-deg is an axis and also fixed in \[ic\]/\[set\]$"):
+        basin_from_dict({**base, "release": {"when": ["alpha below 20"], "settings": {"fcs/direct-mode": 0.0}}})
+    with pytest.raises(InputError, match=r"^ic/alpha-deg is an axis and also fixed in \[ic\]/\[settings\]$"):
         basin_from_dict({**base, "ic": {"ic/alpha-deg": 3.0}})
 
 
@@ -108,7 +108,7 @@ def test_unknown_property_fails_before_any_case(tmp_path):
     spec = replace(spec, x=Axis("alpha", "ic/alpha-deg", "deg", (5.0,)),
                    release=basin_from_dict({"aircraft": "f16ha", "x": {"state": "alpha", "values": [1.0]},
                                             "y": {"state": "q", "values": [0.0]},
-                                            "release": {"when": ["aero/no-such < 1"], "set": {"fcs/direct-mode": 0.0}}
+                                            "release": {"when": ["aero/no-such < 1"], "settings": {"fcs/direct-mode": 0.0}}
                                             }).release)
     with pytest.raises(InputError, match=r"release condition aero/no-such < 1: property 'aero/no-such' does not exist"):
         run_basin(spec, tmp_path / "m2", progress=None)
@@ -141,9 +141,9 @@ def _well_alpha(spec):
     from pyjsb_highalpha.analysis.aero import cm_alpha_family
 
     el = AircraftSpec.load(spec.aircraft).surface("elevator")
-    tail = el.max_deg * spec.set["fcs/elevator-cmd-norm"]
+    tail = el.max_deg * spec.settings["fcs/elevator-cmd-norm"]
     alpha = np.arange(30.0, 85.01, 0.5)
-    cm = cm_alpha_family(spec.aircraft, xcg=spec.set["inertia/xcg-frac-cbar"], elevators=[tail],
+    cm = cm_alpha_family(spec.aircraft, xcg=spec.settings["inertia/xcg-frac-cbar"], elevators=[tail],
                          alpha=alpha).as_dict()["Cm"]
     down = np.flatnonzero((cm[:-1] > 0) & (cm[1:] <= 0))          # Cm + -> -: a stable trim
     if down.size == 0:
@@ -171,7 +171,7 @@ def test_inside_the_deep_stall_well_ends_deep_stall_and_the_trim_ends_normal(tmp
     at_trim = BasinSpec("trim", Axis("alpha", "ic/alpha-deg", "deg", (tr.alpha_deg,)),
                         Axis("q", "ic/q-rad_sec", "rad/s", (0.0,)), aircraft=ds.aircraft, until=6.0, window_s=3.0,
                         ic={"ic/h-sl-ft": h, "ic/vt-fps": v, "ic/gamma-deg": 0.0},
-                        set={"fcs/throttle-cmd-norm": tr.throttle,
+                        settings={"fcs/throttle-cmd-norm": tr.throttle,
                              "inertia/xcg-frac-cbar": AircraftSpec.load(ds.aircraft).default_xcg})
     m2 = run_basin(at_trim, progress=None)
     assert m2.labels.tolist() == [["normal"]]

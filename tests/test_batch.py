@@ -118,7 +118,7 @@ def test_a_failing_case_is_recorded_and_the_others_complete(tmp_path):
             raise RuntimeError(f"trim failed at cn0 = {case.params[CN0]:g}")
         from pyjsb_highalpha.sim.runner import Simulation
 
-        return Simulation.from_script("cobra", set=case.params).run(until=3.0)
+        return Simulation.from_script("cobra", settings=case.params).run(until=3.0)
 
     study = _cobra(runner=runner)
     res = run_study(study, out=tmp_path / "out", progress=None)
@@ -210,7 +210,7 @@ def test_a_folder_of_another_study_is_refused_and_kept(tmp_path, capsys):
     ({"seed": 1.5}, "seed 1.5 is not an integer"),
     ({"seed": "3"}, "seed '3' is not an integer"),
     ({"grid": []}, "empty design: grid aero/asymmetry/cn0 has no values"),
-    ({"set": {"aero/asymmetry/cnO": 0.1}}, "property 'aero/asymmetry/cnO' does not exist in model"),
+    ({"settings": {"aero/asymmetry/cnO": 0.1}}, "property 'aero/asymmetry/cnO' does not exist in model"),
 ])
 def test_bad_spec_one_line_before_any_case(tmp_path, capsys, change, message):
     d = {"name": "bad", "script": "cobra", "until": 2.0, "metrics": ["final_state"],

@@ -294,7 +294,7 @@ class _KillOnce:
         if case.id in self.ids and not mark.exists():
             mark.write_text(str(os.getpid()))
             os.kill(os.getpid(), signal.SIGKILL)
-        return Simulation.from_script("cobra", set=dict(case.params)).run(until=case.until)
+        return Simulation.from_script("cobra", settings=dict(case.params)).run(until=case.until)
 
 
 def test_a_local_worker_killed_mid_case_loses_no_record(tmp_path):
@@ -361,8 +361,8 @@ def test_until_4_and_until_4_0_are_the_same_study(tmp_path):
     sa, sb = load_study(a), load_study(b)
     assert (sa.until, sb.until) == (4, 4.0) and type(sa.until) is int
     assert sa.spec_hash() == sb.spec_hash()
-    s0 = Study("z", script="cobra", grid={CN0: [0.0]}, metrics=("peak_alpha_deg",), set={"atmosphere/delta-T": 0})
-    s1 = Study("z", script="cobra", grid={CN0: [-0.0]}, metrics=("peak_alpha_deg",), set={"atmosphere/delta-T": -0.0})
+    s0 = Study("z", script="cobra", grid={CN0: [0.0]}, metrics=("peak_alpha_deg",), settings={"atmosphere/delta-T": 0})
+    s1 = Study("z", script="cobra", grid={CN0: [-0.0]}, metrics=("peak_alpha_deg",), settings={"atmosphere/delta-T": -0.0})
     assert s0.spec_hash() == s1.spec_hash()
     out = tmp_path / "o"                                 # --resume accepts the same study written with 1.0
     run_study(Study("n", script="cobra", until=1, grid={CN0: [0.0, 0.1]}, metrics=("peak_alpha_deg",)), out=out,
@@ -382,8 +382,8 @@ def test_a_basin_spec_hash_normalises_numbers():
     b = basin_from_dict({**d, "until": 10.0, "window_s": 2.0, "x": {"state": "alpha", "values": [10.0, 50.0]}})
     assert a.spec_hash() == b.spec_hash()
     # a BasinSpec built in Python with integer seconds is the same map as one with floats
-    assert replace(a, until=10, window_s=2, set={"fcs/direct-mode": 1}).spec_hash() == \
-        replace(a, until=10.0, window_s=2.0, set={"fcs/direct-mode": 1.0}).spec_hash()
+    assert replace(a, until=10, window_s=2, settings={"fcs/direct-mode": 1}).spec_hash() == \
+        replace(a, until=10.0, window_s=2.0, settings={"fcs/direct-mode": 1.0}).spec_hash()
 
 
 # --------------------------------------------------------------------------- 8. one file mode

@@ -59,7 +59,7 @@ class AltitudeHold(Hook):
 
 def _simulate(model, x, settings, until):
     d = model.ic(x)
-    sim = Simulation("f16ha", ic=d["ic"], set={**settings, "fcs/direct-mode": 1.0},
+    sim = Simulation("f16ha", ic=d["ic"], settings={**settings, "fcs/direct-mode": 1.0},
                      hooks=[UnsteadyAero(), AltitudeHold(model.h_ft)])
     return sim.run(until=until)
 
@@ -75,7 +75,7 @@ def predicted():
     """Every equilibrium found in :data:`CASES`, with its model and settings."""
     out = []
     for controls, param, value, alphas, omegas in CASES:
-        m = AircraftModel("f16ha", set=controls, parameters=(param,), h_ft=H_FT)
+        m = AircraftModel("f16ha", settings=controls, parameters=(param,), h_ft=H_FT)
         res = find_all_equilibria(m, value, alphas_deg=alphas, omegas=omegas)
         m.set_parameters(value)
         out += [(m, {**controls, param: value}, e) for e in res.equilibria]
@@ -125,7 +125,7 @@ def test_predicted_unstable_focus_is_left_by_simulation(predicted):
 
 def test_spin_equilibria_lie_on_both_balance_curves():
     """A spin equilibrium of the full model zeroes both balance residuals of the reduced steady-spin problem."""
-    full = AircraftModel("f16ha", set=ANTI_SPIN, parameters=("aero/asymmetry/cn0",), h_ft=H_FT)
+    full = AircraftModel("f16ha", settings=ANTI_SPIN, parameters=("aero/asymmetry/cn0",), h_ft=H_FT)
     res = find_all_equilibria(full, 0.12, alphas_deg=(55.0, 65.0), omegas=(-1.5, -1.0))
     spins = [e for e in res.equilibria if full.spin_rate(e.x) < -0.5]
     assert spins
@@ -144,7 +144,7 @@ def test_spin_equilibria_lie_on_both_balance_curves():
 
 def test_continuation_in_cg_finds_the_stable_spin_and_its_ends():
     """The slow-spin branch at full nose-down tail: stable between a fold and a Hopf point (or corner)."""
-    m = AircraftModel("f16ha", set={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",), h_ft=H_FT)
+    m = AircraftModel("f16ha", settings={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",), h_ft=H_FT)
     res = find_all_equilibria(m, 0.285, alphas_deg=(55.0, 60.0), omegas=(-1.0,))
     st = [e for e in res.equilibria if e.stable]
     if not st:
@@ -189,7 +189,7 @@ def test_limit_cycle_matches_simulation():
     from pyjsb_highalpha.analysis.cycles import find_cycle
     from scipy.optimize import root
 
-    m = AircraftModel("f16ha", set={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",), h_ft=H_FT)
+    m = AircraftModel("f16ha", settings={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",), h_ft=H_FT)
     res = find_all_equilibria(m, 0.285, alphas_deg=(55.0, 60.0), omegas=(-1.0,))
     st = [e for e in res.equilibria if e.stable]
     if not st:
@@ -206,7 +206,7 @@ def test_limit_cycle_matches_simulation():
     ab3 = {f"simulation/integrator/{k}": 4.0 for k in ("rate/rotational", "rate/translational",
                                                          "position/rotational", "position/translational")}
     d = m.ic(x)
-    sim = Simulation("f16ha", ic=d["ic"], dt=1 / 480, set={"fcs/elevator-cmd-norm": 1.0, "fcs/direct-mode": 1.0,
+    sim = Simulation("f16ha", ic=d["ic"], dt=1 / 480, settings={"fcs/elevator-cmd-norm": 1.0, "fcs/direct-mode": 1.0,
                                                            "inertia/xcg-frac-cbar": pv, **ab3},
                      hooks=[UnsteadyAero(), AltitudeHold(H_FT)])
     r = sim.run(until=120.0)
@@ -245,7 +245,7 @@ def test_deep_stall_is_a_stable_cycle_found_from_the_simulated_attractor(predict
     x[1] += math.radians(0.2)
     ab3 = {f"simulation/integrator/{k}": 4.0 for k in ("rate/rotational", "rate/translational",
                                                          "position/rotational", "position/translational")}
-    sim = Simulation("f16ha", ic=m.ic(x)["ic"], dt=1 / 960, set={**settings, "fcs/direct-mode": 1.0, **ab3},
+    sim = Simulation("f16ha", ic=m.ic(x)["ic"], dt=1 / 960, settings={**settings, "fcs/direct-mode": 1.0, **ab3},
                      hooks=[UnsteadyAero(), AltitudeHold(m.h_ft)])
     r = sim.run(until=100.0)
     assert r.status == "completed", r.error
@@ -316,7 +316,7 @@ def test_cli_runs_a_small_spec(tmp_path):
     from pyjsb_highalpha.cli import main
 
     p = tmp_path / "small.toml"
-    p.write_text('name = "small"\n[model]\naircraft = "f16ha"\nset = { "fcs/elevator-cmd-norm" = 1.0 }\n'
+    p.write_text('name = "small"\n[model]\naircraft = "f16ha"\nsettings = { "fcs/elevator-cmd-norm" = 1.0 }\n'
                  '[[run]]\nkind = "continuation"\nname = "cg"\nparameter = "inertia/xcg-frac-cbar"\n'
                  'span = [0.27, 0.30]\nstart = 0.285\nalphas_deg = [55.0, 60.0]\nomegas = [-1.0]\nmax_points = 40\n')
     out = tmp_path / "out"
@@ -363,7 +363,7 @@ def test_two_parameter_curves_start_on_the_one_parameter_points(tmp_path):
     """Fold and Hopf curves in (cg, elevator) start where the cg continuation at full tail found them."""
     from pyjsb_highalpha.core.csvio import read_table
 
-    spec = {"name": "two", "model": {"aircraft": "f16ha", "set": {"fcs/elevator-cmd-norm": 1.0}},
+    spec = {"name": "two", "model": {"aircraft": "f16ha", "settings": {"fcs/elevator-cmd-norm": 1.0}},
             "run": [{"kind": "two_parameter", "name": "cg-el",
                      "parameters": ["inertia/xcg-frac-cbar", "fcs/elevator-cmd-norm"], "span": [0.26, 0.30],
                      "start": 0.285, "value2": 1.0, "span2": [0.5, 1.0], "alphas_deg": [55.0, 60.0],
@@ -374,7 +374,7 @@ def test_two_parameter_curves_start_on_the_one_parameter_points(tmp_path):
     assert set(cols["kind"]) <= {"fold", "hopf"} and cols["kind"]
     p2 = np.array(cols["p2"], float)
     assert np.min(p2) < 1.0 - 1e-3                     # the curves leave the full-tail line
-    m = AircraftModel("f16ha", set={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",),
+    m = AircraftModel("f16ha", settings={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",),
                       h_ft=H_FT)
     st = [e for e in find_all_equilibria(m, 0.285, alphas_deg=(55.0, 60.0), omegas=(-1.0,)).equilibria]
     sps = [sp["param"] for t_ in branch_tables(m, trace_branches(m, 0.285, (0.26, 0.30), [e.x for e in st],
@@ -461,9 +461,9 @@ def test_cli_refuses_an_out_of_range_setting_before_creating_anything(tmp_path, 
     assert err == ("pyjsb-highalpha bifurcation: error: --set inertia/xcg-frac-cbar=9: outside the valid range "
                    "[0, 1] (fraction of cbar)\n")
     assert not out.exists()
-    spec = {"model": {"set": {"inertia/xcg-frac-cbar": 1.5}},
+    spec = {"model": {"settings": {"inertia/xcg-frac-cbar": 1.5}},
             "run": [{"kind": "equilibria", "name": "a", "parameter": "fcs/elevator-cmd-norm", "value": 0.0}]}
-    with pytest.raises(InputError, match=r"set inertia/xcg-frac-cbar=1.5: outside the valid range \[0, 1\]"):
+    with pytest.raises(InputError, match=r"settings inertia/xcg-frac-cbar=1.5: outside the valid range \[0, 1\]"):
         run_spec(spec, tmp_path / "py")
     assert not (tmp_path / "py").exists()
 

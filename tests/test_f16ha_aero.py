@@ -112,7 +112,7 @@ def nasa(nasa_dir):
 @pytest.fixture(scope="module")
 def ev(root):
     # the static build-up: the unsteady increments switched off (they are exactly 0 without the hook anyway)
-    return AeroEvaluator("f16ha", root=root, set={"aero/unsteady/enabled": 0})
+    return AeroEvaluator("f16ha", root=root, settings={"aero/unsteady/enabled": 0})
 
 
 def _jsbsim(ev, s):

@@ -271,7 +271,7 @@ def sid(tmp_path_factory):
     (root / "scripts").mkdir()
     script = root / "scripts" / "sid.xml"
     script.write_text(_script_xml())
-    res = Simulation.from_script(script, root=root, set=TRUTH).run()
+    res = Simulation.from_script(script, root=root, settings=TRUTH).run()
     assert res.status == "completed", res.error
     clean = {k: np.array(v) for k, v in res.as_dict().items()}
     noisy = dict(clean)
@@ -299,7 +299,7 @@ def test_replayed_controls_reproduce_the_record(sid):
     ac, dt, props = script_model(sid["script"])
     assert (ac, props) == ("sid-tripod", {"sid/cm-b": 0.2})
     m = FlightModel(rec, list(TRUTH), list(DEFAULT_OUTPUTS), controls, switches, aircraft=ac, dt=dt,
-                    root=sid["root"], set=props)
+                    root=sid["root"], settings=props)
     y = m.predict(list(TRUTH.values()))
     z = np.column_stack([rec.columns[o] for o in DEFAULT_OUTPUTS])
     assert np.abs(z).max(axis=0).min() > 1e-3                 # every output moves
@@ -307,7 +307,7 @@ def test_replayed_controls_reproduce_the_record(sid):
     # a window starting mid-flight (hook state taken from the recorded aero/unsteady/cm-dyn)
     w = rec.window(4.0, 8.0)
     mw = FlightModel(w, list(TRUTH), list(DEFAULT_OUTPUTS), controls, switches, aircraft=ac, dt=dt,
-                     root=sid["root"], set=props)
+                     root=sid["root"], settings=props)
     zw = np.column_stack([w.columns[o] for o in DEFAULT_OUTPUTS])
     err = np.abs(mw.predict(list(TRUTH.values())) - zw).max(axis=0)
     assert np.all(err < 0.05 * np.array(list(NOISE.values()))), err
@@ -344,7 +344,7 @@ def test_standard_errors_shrink_as_the_record_gets_longer(sid, full_fit):
 def test_parameter_without_effect_is_named_unidentifiable(sid):
     rec = read_flight(sid["noisy"]).head(5.0)
     params = ["sid/cm-alpha", "sid/cm-de", "sid/cl-p", "sid/cn-beta", "sid/unused"]
-    f = identify_flight(rec, script=sid["script"], root=sid["root"], params=params, set=TRUTH,
+    f = identify_flight(rec, script=sid["script"], root=sid["root"], params=params, settings=TRUTH,
                         outputs=["aero/alpha-deg", "aero/beta-deg", "velocities/p-rad_sec", "velocities/q-rad_sec",
                                  "velocities/r-rad_sec"], estimate_ic=False, horizons=())
     assert list(f.unidentifiable) == ["sid/unused"]

@@ -103,7 +103,7 @@ def test_trim_at_cruise_and_its_modes():
     assert 2.0 < r.alpha_deg < 6.0 and 0.3 < r.throttle < 1.0
     # the throttle acts at dt = 0: the thrust is the engine's steady thrust, equal to the drag here
     assert 250.0 < r.thrust_lbs < 500.0
-    m = AircraftModel("molniya1", fcs="direct", h_ft=r.h_ft, set={"fcs/throttle-cmd-norm": r.throttle})
+    m = AircraftModel("molniya1", fcs="direct", h_ft=r.h_ft, settings={"fcs/throttle-cmd-norm": r.throttle})
     p = [r.elevator_deg / 15.0]
     x = m.state(V=r.vt_fps, alpha_deg=r.alpha_deg, params=p)
     assert np.abs(m.f(x, p)[:8]).max() < 1e-3
@@ -172,20 +172,20 @@ def test_sustained_oscillation_and_recovery_by_pushing(flight, push_time):
 
 
 def test_no_oscillation_with_the_static_model(push_time):
-    off = mf.pitch_oscillation_flight(set={"aero/unsteady/enabled": 0.0})
+    off = mf.pitch_oscillation_flight(settings={"aero/unsteady/enabled": 0.0})
     t, a = off["simulation/sim-time-sec"], off["aero/alpha-deg"]
     win = (t > push_time - 25.0) & (t < push_time)
     assert np.ptp(a[win]) < 0.5 and 17.0 < a[win].mean() < 20.0
 
 
 def test_enabled_zero_is_exactly_the_static_model():
-    on = Simulation.from_script(mf.SCRIPT, set={"aero/unsteady/enabled": 0.0}).run(until=40.0)
+    on = Simulation.from_script(mf.SCRIPT, settings={"aero/unsteady/enabled": 0.0}).run(until=40.0)
     plain = Simulation.from_script(mf.SCRIPT, hooks=None).run(until=40.0)
     assert np.array_equal(on["aero/alpha-deg"], plain["aero/alpha-deg"])
 
 
 def test_no_oscillation_below_the_onset(push_time):
-    below = mf.pitch_oscillation_flight(set={"systems/pilot/pull-stick-norm": -0.35})
+    below = mf.pitch_oscillation_flight(settings={"systems/pilot/pull-stick-norm": -0.35})
     t, a = below["simulation/sim-time-sec"], below["aero/alpha-deg"]
     win = (t > push_time - 25.0) & (t < push_time)
     assert np.ptp(a[win]) < 0.5 and 14.0 < a[win].mean() < 17.0
@@ -297,7 +297,7 @@ def test_bad_input_one_line_errors():
         Simulation("molniya2")
     assert "\n" not in str(e.value)
     with pytest.raises(UnknownPropertyError, match=r"aero/m1/no-such-thing") as e:
-        Simulation("molniya1", set={"aero/m1/no-such-thing": 1.0})
+        Simulation("molniya1", settings={"aero/m1/no-such-thing": 1.0})
     assert "\n" not in str(e.value)
     from pyjsb_highalpha.analysis.aero import evaluate
 

@@ -445,7 +445,7 @@ def test_zero_airspeed_gives_no_nan(troot):
 
 def sim(troot, ic, sets, until):
     s = Simulation("chute-tripod", root=troot, ic={"ic/h-sl-ft": 10000.0, **ic},
-                   set={"systems/chute/fitted": 1.0, **sets},
+                   settings={"systems/chute/fitted": 1.0, **sets},
                    record=FORCE + MOMENT + DIR + ["systems/chute/state", "systems/chute/attach-u-fps",
                                                   "systems/chute/attach-v-fps", "systems/chute/attach-w-fps",
                                                   "systems/chute/arm-x-ft", "systems/chute/arm-y-ft",
@@ -508,12 +508,12 @@ def test_hook_force_pulls_towards_canopy_and_moment_is_r_cross_f(troot):
 def test_hook_rejects_bad_parameters(troot):
     with pytest.raises(InputError, match="aft of the centre of gravity"):
         Simulation("chute-tripod", root=troot, ic={"ic/h-sl-ft": 10000.0, "ic/u-fps": 300.0},
-                   set={"systems/chute/fitted": 1.0, "systems/chute/attach-x-in": 300.0})
+                   settings={"systems/chute/fitted": 1.0, "systems/chute/attach-x-in": 300.0})
     # zero area or line length: refused with the property named (declared bounds or the hook)
     for name in ("systems/chute/area-sqft", "systems/chute/line-length-ft"):
         with pytest.raises(InputError, match=name):
             Simulation("chute-tripod", root=troot, ic={"ic/u-fps": 300.0},
-                       set={"systems/chute/fitted": 1.0, name: 0.0})
+                       settings={"systems/chute/fitted": 1.0, name: 0.0})
     fdm = tripod(troot)
     h = pc.ChuteHook()
     h.bind(fdm)
@@ -744,6 +744,6 @@ def test_f16ha_flat_spin_recovered_by_the_chute():
     assert abs(res.final["aero/alpha-deg"]) < 15 and abs(res.final["velocities/r-rad_sec"]) < 0.1
     assert res["position/h-sl-ft"].min() > 20000.0
     # without the chute, pro-spin controls held: still spinning
-    bare = Simulation.from_script(script, set={"systems/chute/fitted": 0.0}).run(until=50.0)
+    bare = Simulation.from_script(script, settings={"systems/chute/fitted": 0.0}).run(until=50.0)
     late = bare.time > 35
     assert np.all(bare["velocities/r-rad_sec"][late] < -0.5) and np.all(bare["aero/alpha-deg"][late] > 40)

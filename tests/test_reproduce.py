@@ -54,17 +54,17 @@ def c172_script(tmp_path):
 
 
 class JSBSimRunner:
-    """Plain-JSBSim runner on the stock root; records the core columns and the overrides it got."""
+    """Plain-JSBSim runner on the stock root; records the core columns and the settings it got."""
 
     def __init__(self):
         self.calls = []
 
-    def __call__(self, script, overrides):
-        self.calls.append(dict(overrides))
+    def __call__(self, script, settings):
+        self.calls.append(dict(settings))
         fdm = jsbsim.FGFDMExec(str(STOCK_ROOT))
         fdm.set_debug_level(0)
         assert fdm.load_script(str(script))
-        for k, v in overrides.items():
+        for k, v in settings.items():
             fdm[k] = v
         fdm.run_ic()
         rows = []
@@ -84,7 +84,7 @@ def _figures_registry():
 
 def test_time_history_figure_and_track_from_a_real_jsbsim_run(tmp_path, c172_script):
     runner = JSBSimRunner()
-    spec = replace(FIGURES["fig19"], script=str(c172_script), overrides={"atmosphere/delta-T": 5.0})
+    spec = replace(FIGURES["fig19"], script=str(c172_script), settings={"atmosphere/delta-T": 5.0})
     out = run_figure(spec, tmp_path / "figs", runner=runner)
     assert runner.calls == [{"atmosphere/delta-T": 5.0}]
     assert [p.name for p in out.images] == ["fig19.png", "fig19-track.png"] and all(p.is_file() for p in out.images)

@@ -67,7 +67,7 @@ def test_first_harmonic_rejects_a_partial_period_and_bad_samples():
 def test_harmonics_of_the_linear_channel_match_the_closed_form(k):
     """Re H and Im H/k of eqs. 4-5 through JSBSim + hook, also when the record is decimated (k = 0.005)."""
     cadot = 0.7
-    res = Rig("gk-tripod", root=TROOT, vt_fps=V, sets={"tripod/lin/cadot": cadot}).oscillate(["Cm"], 10.0, 2.0, k,
+    res = Rig("gk-tripod", root=TROOT, vt_fps=V, settings={"tripod/lin/cadot": cadot}).oscillate(["Cm"], 10.0, 2.0, k,
                                                                                               cycles=2)
     H = _closed_form(k, cadot)
     h = res.harmonics["Cm"]
@@ -283,7 +283,7 @@ def test_rotary_mode_body_rates(tmp_path, capsys):
 
 
 def test_set_and_no_hooks():
-    a = Rig("gk-tripod", root=TROOT, vt_fps=V, sets={"aero/unsteady/lin/tau": 3.0}).oscillate(["Cm"], 10, 2, 0.2, cycles=1)
+    a = Rig("gk-tripod", root=TROOT, vt_fps=V, settings={"aero/unsteady/lin/tau": 3.0}).oscillate(["Cm"], 10, 2, 0.2, cycles=1)
     b = Rig("gk-tripod", root=TROOT, vt_fps=V).oscillate(["Cm"], 10, 2, 0.2, cycles=1)
     s = Rig("gk-tripod", root=TROOT, vt_fps=V, hooks=False).oscillate(["Cm"], 10, 2, 0.2, cycles=1)
     k, da = 0.2, math.radians(2)
@@ -298,7 +298,7 @@ def test_set_and_no_hooks():
 def test_misspelled_set_property_fails_before_running(capsys):
     with pytest.raises(UnknownPropertyError, match=r"^--set tripod/nope=1: property 'tripod/nope' does not exist "
                                                    r"in model 'gk-tripod'$"):
-        Rig("gk-tripod", root=TROOT, vt_fps=V, sets={"tripod/nope": 1.0})
+        Rig("gk-tripod", root=TROOT, vt_fps=V, settings={"tripod/nope": 1.0})
     assert main(["rig", "gk-tripod", "--root", str(TROOT), "--set", "tripod/nope=1"]) == 2
     cap = capsys.readouterr()
     assert cap.out == ""                                          # nothing ran, nothing reported

@@ -37,7 +37,7 @@ def run(name, **settings):
     key = (str(name), tuple(sorted(settings.items())))
     if key not in _cache:
         path = name if isinstance(name, Path) else SCRIPTS / f"{name}.xml"
-        _cache[key] = Simulation.from_script(path, set=settings, record=RECORD).run()
+        _cache[key] = Simulation.from_script(path, settings=settings, record=RECORD).run()
     return _cache[key]
 
 
@@ -148,7 +148,7 @@ def test_flat_spin_configuration(flat_spin):
 
 def test_flat_spin_asymmetry_can_be_overridden():
     """The run properties give way to --set (the Fig. 14 sweep relies on it); runs 1 s only."""
-    res = Simulation.from_script(SCRIPTS / "flat_spin.xml", set={"aero/asymmetry/cn0": 0.03},
+    res = Simulation.from_script(SCRIPTS / "flat_spin.xml", settings={"aero/asymmetry/cn0": 0.03},
                                  record=["aero/asymmetry/cn0"]).run(until=1.0)
     assert np.all(res["aero/asymmetry/cn0"] == pytest.approx(0.03))
 

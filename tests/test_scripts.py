@@ -57,8 +57,8 @@ def test_the_settings_rule_on_the_cobra():
     info = read_script(ROOT / "scripts" / "cobra.xml")
     trim = next(ev for ev in info.events if ev.name == "trim")
     pull = next(ev for ev in info.events if ev.name == "pull")
-    assert trim.initial and trim.time == 0.0 and "inertia/xcg-frac-cbar" in trim.sets
-    assert not pull.initial and pull.time == 2.0 and "fcs/throttle-cmd-norm" in pull.sets
+    assert trim.initial and trim.time == 0.0 and "inertia/xcg-frac-cbar" in trim.set_properties
+    assert not pull.initial and pull.time == 2.0 and "fcs/throttle-cmd-norm" in pull.set_properties
     assert settings_plan(info, {"aero/asymmetry/cn0": 0.1}).text is None          # nothing to replace: the file
     plan = settings_plan(info, {"inertia/xcg-frac-cbar": 0.3})
     assert plan.replaced == (("trim", "inertia/xcg-frac-cbar"),)

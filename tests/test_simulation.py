@@ -91,7 +91,7 @@ def test_divergence_stops_the_run_and_keeps_the_data():
 
 def test_settings_must_exist():
     with pytest.raises(UnknownPropertyError, match="does/not-exist"):
-        Simulation("ball", root=STOCK, set={"does/not-exist": 1.0}, hooks=None)
+        Simulation("ball", root=STOCK, settings={"does/not-exist": 1.0}, hooks=None)
 
 
 def test_unknown_and_malformed_scripts(tmp_path):
@@ -264,7 +264,7 @@ XCG = "inertia/xcg-frac-cbar"
 
 
 def _cobra_peak(**set_):
-    sim = Simulation.from_script("cobra", set=set_)
+    sim = Simulation.from_script("cobra", settings=set_)
     res = sim.run()
     return float(np.max(res["aero/alpha-deg"])), res, sim
 
@@ -302,7 +302,7 @@ def test_a_setting_wins_over_the_scripts_initialisation_event():
     # the trim was done at the user's cg: the first row is the trim at 0.30
     assert r30["aero/alpha-deg"][0] == pytest.approx(_separate_trim(0.30)["aero/alpha-deg"], abs=1e-9)
     with pytest.raises(InputError, match=r"inertia/xcg-frac-cbar = 5 is outside its valid range \[0, 1\]"):
-        Simulation.from_script("cobra", set={XCG: 5.0})
+        Simulation.from_script("cobra", settings={XCG: 5.0})
 
 
 def test_run_set_reaches_the_cobra(tmp_path):
@@ -314,7 +314,7 @@ def test_run_set_reaches_the_cobra(tmp_path):
 def test_a_setting_that_a_later_event_overrides_is_refused(tmp_path):
     with pytest.raises(InputError, match=r"fcs/throttle-cmd-norm=0\.5: script cobra.xml sets fcs/throttle-cmd-norm "
                                          r"in its event 'pull' \(line \d+, at t = 2 s\), which would override"):
-        Simulation.from_script("cobra", set={"fcs/throttle-cmd-norm": 0.5})
+        Simulation.from_script("cobra", settings={"fcs/throttle-cmd-norm": 0.5})
     r = _cli("run", "cobra", "--set", "fcs/throttle-cmd-norm=0.5", "--quiet", cwd=tmp_path)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "event 'pull'" in r.stderr
     assert list(tmp_path.iterdir()) == []
@@ -458,7 +458,7 @@ import sys
 from pyjsb_highalpha import Simulation
 for name, value in {bad!r}.items():
     try:
-        Simulation.from_script("flat_spin", set={{name: value}}, hooks=None)
+        Simulation.from_script("flat_spin", settings={{name: value}}, hooks=None)
         print(name, "ACCEPTED")
     except Exception as exc:
         print(name, type(exc).__name__, exc)

@@ -78,9 +78,9 @@ CBAR = 11.32
 @pytest.fixture(scope="module")
 def cz_runs():
     sets = {"aero/unsteady/cz/k2": -0.3, "aero/unsteady/cz/k3": 3.0}
-    on = Rig("f16ha", vt_fps=V, sets=sets).oscillate(["CZ"], 45.0, 30.0, K, cycles=1)
-    off = Rig("f16ha", vt_fps=V, sets={**sets, "aero/unsteady/enabled": 0}).oscillate(["CZ"], 45.0, 30.0, K, cycles=1)
-    lin = Rig("f16ha", vt_fps=V, sets={"aero/unsteady/cz/k2": 0, "aero/unsteady/cz/k3": 0}).oscillate(
+    on = Rig("f16ha", vt_fps=V, settings=sets).oscillate(["CZ"], 45.0, 30.0, K, cycles=1)
+    off = Rig("f16ha", vt_fps=V, settings={**sets, "aero/unsteady/enabled": 0}).oscillate(["CZ"], 45.0, 30.0, K, cycles=1)
+    lin = Rig("f16ha", vt_fps=V, settings={"aero/unsteady/cz/k2": 0, "aero/unsteady/cz/k3": 0}).oscillate(
         ["CZ"], 45.0, 30.0, K, cycles=1)
     return sets, on, off, lin
 
@@ -109,7 +109,7 @@ def test_tau_follows_its_alpha_nodes():
         for a in (10.0, 40.0, 67.5, 90.0, 120.0):
             r.set_state(math.radians(a))
             assert r.fdm[f"aero/unsteady/{ch}/tau"] == pytest.approx(design.tau0(ch, a), rel=1e-9), (ch, a)
-    r = Rig("f16ha", vt_fps=V, sets={"aero/unsteady/cm/tau-scale": 2.0})
+    r = Rig("f16ha", vt_fps=V, settings={"aero/unsteady/cm/tau-scale": 2.0})
     r.set_state(math.radians(80.0))
     assert r.fdm["aero/unsteady/cm/tau"] == pytest.approx(2.0 * design.tau0("cm", 80.0))
 
@@ -148,7 +148,7 @@ def test_asymmetry_shape_sign_changes_and_hysteresis(shape):
 def test_asymmetry_shape_amplitude_scales_with_cn0():
     vals = {}
     for cn0 in (0.0, 0.05, 0.1):
-        r = Rig("f16ha", vt_fps=V, hooks=False, sets={"aero/asymmetry/cn0": cn0, "aero/asymmetry/shape": 1})
+        r = Rig("f16ha", vt_fps=V, hooks=False, settings={"aero/asymmetry/cn0": cn0, "aero/asymmetry/shape": 1})
         r.set_state(math.radians(70.0))
         vals[cn0] = r.coefficients(["Cn"])[0]
     assert vals[0.1] - vals[0.0] == pytest.approx(0.1 * design.asym_shape(70.0, 1), abs=1e-12)
@@ -160,7 +160,7 @@ def test_rotary_increments_are_the_documented_curves():
     om = np.array([-1.5, -0.8, -0.3, 0.0, 0.3, 0.8, 1.5])
     for a in (20.0, 45.0, 70.0):
         on = Rig("f16ha", vt_fps=V).rotary(["Cn", "Cl", "Cm"], a, om)
-        off = Rig("f16ha", vt_fps=V, sets={"aero/rotary/enabled": 0}).rotary(["Cn", "Cl", "Cm"], a, om)
+        off = Rig("f16ha", vt_fps=V, settings={"aero/rotary/enabled": 0}).rotary(["Cn", "Cl", "Cm"], a, om)
         stock = Rig("f16ha", vt_fps=V, hooks=False).rotary(["Cn", "Cl", "Cm"], a, om)
         w = np.clip(on.omega_hat, -design.OMEGA_HAT_MAX, design.OMEGA_HAT_MAX)
         wr = design.rotary_window(a)
@@ -173,7 +173,7 @@ def test_rotary_increments_are_the_documented_curves():
         np.testing.assert_allclose(on.values["Cm"] - off.values["Cm"], wr * rot["cm"]["a2"] * w ** 2, atol=1e-9)
         assert np.all(np.isfinite(stock.values["Cn"]))
         # without the hook the quasi-steady NASA model: no rotary increment
-        stock_off = Rig("f16ha", vt_fps=V, hooks=False, sets={"aero/rotary/enabled": 0}).rotary(["Cn"], a, om)
+        stock_off = Rig("f16ha", vt_fps=V, hooks=False, settings={"aero/rotary/enabled": 0}).rotary(["Cn"], a, om)
         np.testing.assert_allclose(stock.values["Cn"], stock_off.values["Cn"], atol=1e-15)
     # at flat-spin alpha the yawing moment opposes the rotation, increasingly with the rate
     res = Rig("f16ha", vt_fps=V).rotary(["Cn"], 70.0, om)
@@ -225,7 +225,7 @@ def test_rocking_grows_pitch_and_roll_oscillation_before_the_exit(flat_spin):
     assert grown_q >= 1.5 * before_q, (before_q, grown_q)
     assert grown_p >= 1.5 * before_p, (before_p, grown_p)
     # without rocking the oscillation does not grow and the spin goes on
-    calm = Simulation.from_script(ROOT / "scripts" / "flat_spin.xml", set={"systems/sprs/rocking-inhibit": 1.0}).run()
+    calm = Simulation.from_script(ROOT / "scripts" / "flat_spin.xml", settings={"systems/sprs/rocking-inhibit": 1.0}).run()
     starts = np.arange(60.0, 90.0, 0.5)
     assert max(_amp(calm, s, s + 5.0, Q) for s in starts) < 1.5 * _amp(calm, 50.0, 60.0, Q)
     assert np.all(calm[A][calm.time > 60.0] > 45.0)

@@ -431,7 +431,7 @@ def test_recording_round_trips_through_replay_and_metrics(tmp_path, sink):
     for col in ("cockpit/stick-pitch-mm", "cockpit/pedal-mm", "systems/sprs/mode", "aero/asymmetry/cn0"):
         assert col in rec.columns
     # the trainer flies exactly as the batch runner
-    ref = Simulation.from_script("cobra", set=s.settings).run(until=481 * s.dt_s - 1e-9 - s.dt_s)
+    ref = Simulation.from_script("cobra", settings=s.settings).run(until=481 * s.dt_s - 1e-9 - s.dt_s)
     n = 361
     for col in ("aero/alpha-deg", "velocities/q-rad_sec", "position/h-sl-ft"):
         assert np.array_equal(rec[col][:n], ref[col][:n]), col
@@ -472,7 +472,7 @@ def test_a_recording_longer_than_a_block_keeps_every_frame(tmp_path):
     s.step()
     rec = Result.from_csv(s.last_recording)
     assert len(rec) == 1101 and np.allclose(np.diff(rec.time), s.dt_s, rtol=0, atol=1e-9)
-    ref = Simulation.from_script("cobra", set=s.settings).run(until=1100 * s.dt_s + 1e-9)
+    ref = Simulation.from_script("cobra", settings=s.settings).run(until=1100 * s.dt_s + 1e-9)
     for col in ("aero/alpha-deg", "velocities/q-rad_sec", "aero/unsteady/cm-dyn"):
         np.testing.assert_allclose(rec[col], ref[col], rtol=1e-9, atol=1e-12, err_msg=col)
 
@@ -648,7 +648,7 @@ def test_scripted_flight_records_inceptor_positions_from_the_commands():
             "systems/pilot/elevator-cmd-norm", "fcs/rudder-cmd-norm", "fcs/aileron-cmd-norm"]
     rocking = {"systems/pilot/elevator-rock-amp-norm": 0.6, "systems/pilot/elevator-rock-start-s": 12.5,
                "systems/pilot/elevator-rock-period-s": 2.0, "systems/pilot/elevator-rock-cycles": 4.0}
-    sim = Simulation.from_script("deep_stall", record=cols, set=rocking)     # rocking by a pilot programme
+    sim = Simulation.from_script("deep_stall", record=cols, settings=rocking)     # rocking by a pilot programme
     r = sim.run(until=22.0)
     f = sim.fdm
     aft, fwd = f["cockpit/params/stick-pitch-aft-mm"], f["cockpit/params/stick-pitch-fwd-mm"]

@@ -25,7 +25,7 @@ T_AERO = CBAR / (2 * V)                           # cbar/2V of the tripod at V =
 
 
 def rig(**sets):
-    return Rig("gk-tripod", root=TROOT, vt_fps=V, sets=sets)
+    return Rig("gk-tripod", root=TROOT, vt_fps=V, settings=sets)
 
 
 # ------------------------------------------------------------------ discovery
@@ -357,7 +357,7 @@ def design_root(tmp_path_factory):
 
 
 def drig(root, hooks=True, **sets):
-    return Rig("gk-design", root=root, vt_fps=300.0, sets=sets, hooks=hooks)
+    return Rig("gk-design", root=root, vt_fps=300.0, settings=sets, hooks=hooks)
 
 
 def test_design_declares_channels_and_elements_are_parentless(design_root):

@@ -208,19 +208,19 @@ class AeroEvaluator:
         Aircraft name under ``root/aircraft``.
     root : path-like, optional
         JSBSim root (default :data:`pyjsb_highalpha.ROOT`).
-    set : mapping, optional
+    settings : mapping, optional
         Extra properties to set before every evaluation (e.g.
         ``{"aero/unsteady/enabled": 0}``); each must exist in the model.
     """
 
-    def __init__(self, aircraft: str = "f16ha", *, root=None, set: Mapping[str, float] | None = None):
+    def __init__(self, aircraft: str = "f16ha", *, root=None, settings: Mapping[str, float] | None = None):
         from pyjsb_highalpha.aircraft import AircraftSpec
 
         self.aircraft = aircraft
         self.spec = AircraftSpec.load(aircraft, root)
         self.columns = state_columns(aircraft, root)
         self.fdm = load_aircraft(aircraft, root)
-        self.extra = dict(set or {})
+        self.extra = dict(settings or {})
         check_settings(self.fdm, self.extra)         # a misspelled property fails here, before any evaluation
         for s in self.spec.surfaces.values():
             P.declare(s.override, "deg", f"{s.name} position used when aero/surface-override = 1", owner="aero")
@@ -389,7 +389,7 @@ class AeroEvaluator:
         return AeroTable(states=cols, coefficients=out, used=used, terms=term_vals, aircraft=self.aircraft)
 
 
-def evaluate(aircraft: str, states, *, root=None, terms: bool = False, set=None) -> AeroTable:
+def evaluate(aircraft: str, states, *, root=None, terms: bool = False, settings=None) -> AeroTable:
     """Evaluate coefficients of ``aircraft`` at ``states``.
 
     Parameters
@@ -402,7 +402,7 @@ def evaluate(aircraft: str, states, *, root=None, terms: bool = False, set=None)
         JSBSim root.
     terms : bool
         Also return every ``aero/coefficient/...`` term.
-    set : mapping, optional
+    settings : mapping, optional
         Properties set before every evaluation (each must exist in the model).
 
     Returns
@@ -417,14 +417,14 @@ def evaluate(aircraft: str, states, *, root=None, terms: bool = False, set=None)
     >>> bool(t["CZ"][0] < 0)          # positive lift at 10 deg: CZ negative
     True
     """
-    ev = AeroEvaluator(aircraft, root=root, set=set)
+    ev = AeroEvaluator(aircraft, root=root, settings=settings)
     if isinstance(states, (str, Path)):
         states = read_states_csv(states, aircraft, root=root)
     return ev.evaluate(states, terms=terms)
 
 
 def cm_alpha_family(aircraft="f16ha", *, xcg=None, elevators=None, alpha=None, lef_deg=None, root=None,
-                    set=None) -> AeroTable:
+                    settings=None) -> AeroTable:
     """Static Cm(alpha) for a family of pitch-control deflections (beta = 0, no rates).
 
     Parameters
@@ -442,7 +442,7 @@ def cm_alpha_family(aircraft="f16ha", *, xcg=None, elevators=None, alpha=None, l
         schedule at low Mach (qbar/ps = 0).
     root : path-like, optional
         JSBSim root.
-    set : mapping, optional
+    settings : mapping, optional
         Properties set before every evaluation.
 
     Returns
@@ -471,7 +471,7 @@ def cm_alpha_family(aircraft="f16ha", *, xcg=None, elevators=None, alpha=None, l
         for k, v in row.items():
             states.setdefault(k, []).append(np.broadcast_to(np.asarray(v, float), (n,)))
     states = {k: np.concatenate(v) for k, v in states.items()}
-    return evaluate(aircraft, states, root=root, set=set)
+    return evaluate(aircraft, states, root=root, settings=settings)
 
 
 def extension_sweep(aircraft="f16ha", *, root=None, betas=(0.0, 20.0, 60.0), alphas=(0.0, 30.0, 60.0, 150.0),

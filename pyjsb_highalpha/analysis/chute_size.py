@@ -496,7 +496,7 @@ def make_run_case(script, *, cd0: float, line_length_ft: float, recover_within_s
     def run_case(area: float) -> RecoveryOutcome:
         s = dict(base)
         s["systems/chute/area-sqft"] = float(area)
-        sim = Simulation.from_script(script, root=root, set=s, record=_EXTRA)
+        sim = Simulation.from_script(script, root=root, settings=s, record=_EXTRA)
         until = None if deploy_at_s is None else deploy_at_s + recover_within_s + criteria.hold_s
         res = sim.run(until=until, warn=False)
         dep = res["systems/chute/deployed"] >= 0.5
@@ -588,7 +588,7 @@ def baseline_spin(script, deploy_at_s: float, settings: Mapping[str, float] | No
 
     s = dict(settings or {})
     s["systems/chute/fitted"] = 0.0
-    sim = Simulation.from_script(script, root=resolve_root(root), set=s, record=_EXTRA)
+    sim = Simulation.from_script(script, root=resolve_root(root), settings=s, record=_EXTRA)
     res = sim.run(until=deploy_at_s)
     fin = res.final
     spin, n_aero = spin_state_before(res, deploy_at_s, window_s)

@@ -553,7 +553,7 @@ class FlightModel:
         JSBSim root.
     dt : float, optional
         Model time step, s (default: the script's, or 1/120 s).
-    set : mapping of str to float, optional
+    settings : mapping of str to float, optional
         Further properties set before the initial condition (start values of the parameters included).
     hooks : "default", None or sequence of Hook
         The model's hooks (the replay hook is added).
@@ -561,7 +561,7 @@ class FlightModel:
 
     def __init__(self, record: FlightRecord, params: Sequence[str], outputs: Sequence[str],
                  controls: Mapping[str, str], switches: Mapping[str, float], *, script=None, aircraft=None,
-                 root=None, dt=None, set=None, hooks="default"):
+                 root=None, dt=None, settings=None, hooks="default"):
         self.record = record
         self.params = list(params)
         self.outputs = list(outputs)
@@ -571,7 +571,7 @@ class FlightModel:
         self.aircraft = aircraft
         self.root = resolve_root(root)
         self.dt = dt
-        self.base = dict(set or {})
+        self.base = dict(settings or {})
         self.hooks = hooks
         self.ic = {IC_COLUMNS[c]: float(record.columns[c][0]) for c in IC_COLUMNS if c in record.columns}
         self.runs = 0
@@ -595,7 +595,7 @@ class FlightModel:
         from pyjsb_highalpha.sim.runner import Simulation
 
         u0 = [float(self.record.columns[c][0]) for c in self.controls]
-        kw = dict(root=self.root, set=self._settings(theta, u0), record=list(self.outputs), hooks=self.hooks)
+        kw = dict(root=self.root, settings=self._settings(theta, u0), record=list(self.outputs), hooks=self.hooks)
         if self.script is not None:
             return Simulation.from_script(self.script, dt=self.dt, **kw)
         return Simulation(self.aircraft, dt=self.dt if self.dt is not None else 1 / 120, **kw)
@@ -905,7 +905,7 @@ class FlightFit(TableResult):
 
 
 def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, outputs=None, weights=None,
-                    controls=None, root=None, dt=None, set=None, hooks="default", start=None, estimate_ic=True,
+                    controls=None, root=None, dt=None, settings=None, hooks="default", start=None, estimate_ic=True,
                     start_s=None, end_s=None, script_events: bool = False, horizons=(0.25, 0.5),
                     max_nfev: int = 40, max_relax: int = 8, fd_step: float = 1e-3,
                     require_convergence: bool = True) -> FlightFit:
@@ -937,12 +937,12 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
         JSBSim root (default :data:`pyjsb_highalpha.ROOT`).
     dt : float, optional
         Model time step, s (default: the script's, or 1/120 s).
-    set : mapping of str to float, optional
+    settings : mapping of str to float, optional
         Properties set before the initial condition (``--set``): fixed model changes.
     hooks : "default", None or sequence of Hook
         The model's hooks.
     start : mapping of str to float, optional
-        Start values of parameters (default: the model's value after ``set``).
+        Start values of parameters (default: the model's value after ``settings``).
     estimate_ic : bool or sequence of str
         Estimate the initial values of the fitted outputs that are states
         (:data:`IC_COLUMNS`) as nuisance parameters ``ic/...``, starting from
@@ -1034,12 +1034,12 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
 
         try:
             spec = AircraftSpec.load(model_name, root)
-            overrides = {s.override: s.name for s in spec.surfaces.values()}
+            override_props = {s.override: s.name for s in spec.surfaces.values()}
         except (UnknownAircraftError, ModelLoadError):
-            overrides = {}
-        if any(p in overrides for p in controls.values()):
+            override_props = {}
+        if any(p in override_props for p in controls.values()):
             switches = {SURFACE_SWITCH: 1.0}
-            lost = [f"{n} ({o})" for o, n in overrides.items() if o not in controls.values()]
+            lost = [f"{n} ({o})" for o, n in override_props.items() if o not in controls.values()]
             if lost:
                 raise InputError(f"controls drive the surface overrides but not {', '.join(lost)}: with "
                                  f"{SURFACE_SWITCH} = 1 every surface needs a control column")
@@ -1094,9 +1094,9 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
         ic_params = []
     n_phys = len(params)
     params = params + ic_params
-    base.update(set or {})
+    base.update(settings or {})
     model = FlightModel(rec, params, outputs, controls, switches, script=script, aircraft=aircraft, root=root,
-                        dt=dt, set=base, hooks=hooks)
+                        dt=dt, settings=base, hooks=hooks)
     sim = model.probe()
     pm = sim.fdm.get_property_manager()
     absent = [p for p in params[:n_phys] if not pm.hasNode(p)]
@@ -1139,7 +1139,7 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
         if len(sub.time) * len(outputs) < 10 * len(params):
             continue
         sub_model = FlightModel(sub, params, outputs, controls, switches, script=script, aircraft=aircraft,
-                                root=root, dt=dt, set=base, hooks=hooks)
+                                root=root, dt=dt, settings=base, hooks=hooks)
         zs = np.column_stack([sub.columns[o] for o in outputs])
         try:
             f = estimate(sub_model.predict, theta, params, zs, lo=lo, hi=hi, weights=w, typical=typical,

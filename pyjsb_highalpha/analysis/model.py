@@ -103,7 +103,7 @@ Controls (``fcs``)
     the FCS gives them while ``simulation/dt`` = 0 (docs/fcs.md): actuators and
     the flap at their (clipped) command -- their steady state; the yaw-rate
     low-pass at its input (steady state; the washed-out rate is then 0).
-    ``fcs/direct-mode`` is left as the model or ``set`` has it.
+    ``fcs/direct-mode`` is left as the model or ``settings`` has it.
 
     **The pitch integrator is an explicit state** when the FCS has one
     (``fcs/pitch/integrator-deg`` with the analysis input
@@ -115,7 +115,7 @@ Controls (``fcs``)
     the augmented tail ``feedback + integrator`` (instead of tracking so that
     the tail equals the DIRECT command); flights (dt > 0) are unaffected.
     Each evaluation writes the state to ``fcs/pitch/integrator-deg``.  The
-    trim stick is held at 0 (or the ``set`` value), so the stick parameter
+    trim stick is held at 0 (or the ``settings`` value), so the stick parameter
     commands ``n_cmd = cos(theta) cos(phi) - stick * fcs/pitch/stick-gain-g``.
     Its derivative is the FCS's own integrator input, read from the
     evaluation: ``I' = -k_i clip(e, +-L)`` (``k_i`` =
@@ -276,7 +276,7 @@ class AircraftModel:
     ----------
     aircraft : str
         Aircraft name under ``root/aircraft``.
-    set : mapping, optional
+    settings : mapping, optional
         Properties set after loading and before the hooks bind (each must exist),
         e.g. ``{"inertia/xcg-frac-cbar": 0.40, "fcs/rudder-cmd-norm": -1}``.  A
         surface command given here is held fixed (routed to the override in
@@ -327,7 +327,7 @@ class AircraftModel:
         Calls of :meth:`f` so far.
     """
 
-    def __init__(self, aircraft: str = "f16ha", *, set: Mapping[str, float] | None = None,
+    def __init__(self, aircraft: str = "f16ha", *, settings: Mapping[str, float] | None = None,
                  states: Sequence[str] = DEFAULT_STATES, parameters: Sequence[str] = ("fcs/elevator-cmd-norm",),
                  hooks="default", fcs: str = "direct", root=None, h_ft: float = 25000.0,
                  earth_rate: str = "mean"):
@@ -358,7 +358,7 @@ class AircraftModel:
         missing = [n for n in self.parameter_names if not pm.hasNode(n)]
         if missing:
             raise UnknownPropertyError(f"parameter(s) {', '.join(missing)} not in model {aircraft!r}")
-        settings = dict(set or {})
+        settings = dict(settings or {})
         # surface commands: routed through the override inputs in "direct"
         self._surf_cmd = {s.command: s for s in self.spec.surfaces.values() if s.command}
         self._cmd = {s.command: 0.0 for s in self._surf_cmd.values()}
@@ -1086,7 +1086,7 @@ class AircraftModel:
         Returns
         -------
         dict
-            ``{"ic": {...}, "set": {...}, "hook_states": {name: value}}``, plus ``"fcs_states":
+            ``{"ic": {...}, "settings": {...}, "hook_states": {name: value}}``, plus ``"fcs_states":
             {"fcs/pitch/integrator-deg": I}`` when the integrator is a state (to start a simulation
             there: set it with ``fcs/pitch/state-hold`` = 1 and ``fcs/pitch/stick-trim-norm`` before
             ``run_ic``).
@@ -1103,7 +1103,7 @@ class AircraftModel:
         hs = {}
         for hk, sl in self._hook_slices:
             hs.update(dict(zip(hk.state_names, x[sl].tolist())))
-        out = {"ic": ic, "set": st, "hook_states": hs}
+        out = {"ic": ic, "settings": st, "hook_states": hs}
         if self._integ:
             out["fcs_states"] = {PITCH_INTEGRATOR: float(x[self._i_integ])}
         return out

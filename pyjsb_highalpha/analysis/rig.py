@@ -468,7 +468,7 @@ class Rig:
         Airspeed, ft/s (> 0).
     h_ft : float
         Altitude, ft (sets density and qbar only).
-    sets : mapping of str to float, optional
+    settings : mapping of str to float, optional
         ``PROP: value`` applied after loading (``--set``); each property must
         exist (:func:`~pyjsb_highalpha.core.settings.apply_settings`), checked
         before anything runs.
@@ -485,7 +485,7 @@ class Rig:
     UnknownAircraftError
         No such aircraft.
     UnknownPropertyError
-        A property of ``sets`` the model does not have.
+        A property of ``settings`` the model does not have.
     InputError
         Airspeed, altitude or a surface position out of range; a surface the
         aircraft does not have or cannot hold.
@@ -509,7 +509,7 @@ class Rig:
     """
 
     def __init__(self, aircraft: str, *, root=None, vt_fps: float = 300.0, h_ft: float = 10000.0,
-                 sets=None, surfaces=None, hooks: bool = True):
+                 settings=None, surfaces=None, hooks: bool = True):
         if not (math.isfinite(vt_fps) and vt_fps > 0.0):
             raise InputError(f"airspeed V = {vt_fps} ft/s must be positive")
         check_bounds(CORE.VT.name, vt_fps)
@@ -534,7 +534,7 @@ class Rig:
                                                    f"model {aircraft!r}")
                     fdm[prop] = value
         self.surfaces = held
-        apply_settings(fdm, dict(sets or {}), where="--set")
+        apply_settings(fdm, dict(settings or {}), where="--set")
         self._ic = dict(zip(_IC, bind(fdm, list(_IC.values()), who="rig")))
         self._ic["h-sl-ft"].set_double_value(h_ft)
         for n in ("theta-deg", "phi-deg", "psi-true-deg"):

@@ -120,7 +120,7 @@ class TrimResult(TableResult):
 
 
 def trim(aircraft: str = "f16ha", *, vt_fps: float, h_ft: float, gamma_deg: float = 0.0, xcg: float | None = None,
-         root=None, set=None) -> TrimResult:
+         root=None, settings=None) -> TrimResult:
     """Trim wings-level flight; :class:`TrimError` when no trim exists.
 
     Parameters
@@ -137,7 +137,7 @@ def trim(aircraft: str = "f16ha", *, vt_fps: float, h_ft: float, gamma_deg: floa
         Centre of gravity, fraction of cbar (default: the aircraft's default cg).
     root : path-like, optional
         JSBSim root.
-    set : mapping, optional
+    settings : mapping, optional
         Properties set after loading (each must exist).
 
     Returns
@@ -163,7 +163,7 @@ def trim(aircraft: str = "f16ha", *, vt_fps: float, h_ft: float, gamma_deg: floa
         if not (math.isfinite(v) and lo <= v <= hi):
             raise InputError(f"{name} = {v:g} is outside [{lo:g}, {hi:g}]")
     fdm = load_aircraft(aircraft, root)
-    apply_settings(fdm, dict(set or {}))
+    apply_settings(fdm, dict(settings or {}))
     pm = fdm.get_property_manager()
     P.declare(spec.thrust, "lbf", "engine thrust along body x", owner="fcs")
     udot, wdot, qdot, ps, thrust = P.bind(fdm, [_UDOT, _WDOT, _QDOT, _PS, spec.thrust], who="trim")

@@ -176,7 +176,7 @@ def asymmetry_loop(shape: int, *, alpha0_deg: float = LOOP[0], amp_deg: float = 
 
     def cn(c, hooks):
         r = Rig("f16ha", root=root, vt_fps=vt_fps, hooks=hooks,
-                sets={ASYM_CN0.name: c, ASYM_SHAPE.name: float(shape)})
+                settings={ASYM_CN0.name: c, ASYM_SHAPE.name: float(shape)})
         return r.oscillate(["Cn"], alpha0_deg, amp_deg, k, cycles=1)
 
     on, base = cn(cn0, True), cn(0.0, True)

@@ -13,7 +13,7 @@ Spec (every key optional unless marked)::
     h_ft = 25000.0                       # frozen altitude, ft
     fcs = "direct"                       # or "closed"
     hooks = "default"                    # or "none"
-    set = { "inertia/xcg-frac-cbar" = 0.40 }
+    settings = { "inertia/xcg-frac-cbar" = 0.40 }
 
     [[run]]
     kind = "continuation"                # required: equilibria | continuation | cycles | two_parameter
@@ -67,7 +67,7 @@ SPEC_DIR = Path(__file__).parent / "bifurcations"
 ANALYSIS_COLUMNS = ("V_fps", "alpha_deg", "beta_deg", "p_rad_s", "q_rad_s", "r_rad_s", "phi_deg", "theta_deg",
                     "omega_rad_s", "omega_deg_s")
 
-_MODEL_KEYS = {"aircraft": str, "h_ft": float, "fcs": str, "hooks": str, "set": dict}
+_MODEL_KEYS = {"aircraft": str, "h_ft": float, "fcs": str, "hooks": str, "settings": dict}
 _RUN_KEYS = {"kind": str, "name": str, "parameter": str, "parameters": list, "span": list, "start": float,
              "alphas_deg": list, "omegas": list, "max_points": int, "step": float, "span2": list, "value2": float,
              "period_guess_s": float, "value": float, "title": str}
@@ -95,7 +95,7 @@ class ModelSpec:
         ``"direct"`` or ``"closed"``.
     hooks : str
         ``"default"`` or ``"none"``.
-    set : dict
+    settings : dict
         Properties set on the model.
     """
 
@@ -103,7 +103,7 @@ class ModelSpec:
     h_ft: float = 25000.0
     fcs: str = "direct"
     hooks: str = "default"
-    set: dict = field(default_factory=dict)
+    settings: dict = field(default_factory=dict)
 
 
 @dataclass
@@ -290,8 +290,9 @@ def parse_spec(data: dict, source: str = "spec", default_name: str = "bifurcatio
     if bad:
         raise InputError(f"{source}: [model]: unknown key {bad[0]!r} (expected: {', '.join(_MODEL_KEYS)})")
     mk = {k: _typed(f"{source}: [model]", k, v, _MODEL_KEYS[k]) for k, v in m.items()}
-    if "set" in mk:
-        mk["set"] = {str(k): float(_typed(f"{source}: [model] set", k, v, float)) for k, v in mk["set"].items()}
+    if "settings" in mk:
+        mk["settings"] = {str(k): float(_typed(f"{source}: [model] settings", k, v, float))
+                          for k, v in mk["settings"].items()}
     model = ModelSpec(**mk)
     if model.fcs not in ("direct", "closed"):
         raise InputError(f"{source}: [model]: fcs = {model.fcs!r} must be 'direct' or 'closed'")
@@ -401,7 +402,7 @@ def make_model(model: ModelSpec, parameters: Sequence[str], *, root=None):
     """
     from pyjsb_highalpha.analysis.model import AircraftModel
 
-    return AircraftModel(model.aircraft, set=model.set, parameters=tuple(parameters),
+    return AircraftModel(model.aircraft, settings=model.settings, parameters=tuple(parameters),
                          hooks=None if model.hooks == "none" else "default", fcs=model.fcs, root=root,
                          h_ft=model.h_ft)
 
@@ -921,11 +922,11 @@ def _check_set(settings, where):
                              f"{prop.bounds[1]:g}]{unit}") from None
 
 
-def run_spec(spec, out_dir, *, set=None, root=None, progress=None, echo=None,
+def run_spec(spec, out_dir, *, settings=None, root=None, progress=None, echo=None,
              prefix: str | None = None) -> BifurcationOutput:
     """Run every run of a spec; write its CSV tables and diagrams into ``out_dir``.
 
-    Everything is checked before ``out_dir`` is created: the spec, every ``set`` value against
+    Everything is checked before ``out_dir`` is created: the spec, every ``settings`` value against
     its declared bounds (the cg within 0..1 cbar, surface commands within -1..1, ...) and every
     property against the loaded models.  A run that finds nothing (no equilibrium from its start
     grid, no curve) writes its ``-status.csv`` (why) and no diagram, and is listed in
@@ -937,8 +938,8 @@ def run_spec(spec, out_dir, *, set=None, root=None, progress=None, echo=None,
         The spec (:func:`load_spec`).
     out_dir : str or pathlib.Path
         Output folder (created after the checks).
-    set : mapping of str to float, optional
-        Properties set on the model on top of the spec's ``[model] set`` (``--set``).
+    settings : mapping of str to float, optional
+        Properties set on the model on top of the spec's ``[model] settings`` (``--set``).
     root : path-like, optional
         JSBSim root.
     progress : callable, optional
@@ -960,11 +961,11 @@ def run_spec(spec, out_dir, *, set=None, root=None, progress=None, echo=None,
     import dataclasses
 
     spec = load_spec(spec)
-    _check_set(spec.model.set, f"{spec.source}: [model] set" if spec.source else "set")
-    extra = {str(k): float(v) for k, v in dict(set or {}).items()}
+    _check_set(spec.model.settings, f"{spec.source}: [model] settings" if spec.source else "settings")
+    extra = {str(k): float(v) for k, v in dict(settings or {}).items()}
     _check_set(extra, "--set")
     if extra:
-        spec = dataclasses.replace(spec, model=dataclasses.replace(spec.model, set={**spec.model.set, **extra}))
+        spec = dataclasses.replace(spec, model=dataclasses.replace(spec.model, settings={**spec.model.settings, **extra}))
     out_dir = Path(out_dir)
     prefix = f"{spec.name}-" if prefix is None else prefix
     models = {}

@@ -139,14 +139,14 @@ def cycle_stats(t, x, t0: float, t1: float) -> CycleStats:
     return CycleStats(*cols)
 
 
-def pitch_oscillation_flight(*, root=None, set=None, hooks="default", dt=None):
+def pitch_oscillation_flight(*, root=None, settings=None, hooks="default", dt=None):
     """Fly ``scripts/molniya_pitch_oscillation.xml`` (the paper's Fig. 23 flight).
 
     Parameters
     ----------
     root : path-like, optional
         JSBSim root.
-    set : mapping, optional
+    settings : mapping, optional
         Properties set after loading (``aero/unsteady/enabled``, ``systems/pilot/pull-stick-norm``, ...).
     hooks : "default" or None
         ``None``: plain JSBSim (the quasi-steady model, as stock ``jsbsim``).
@@ -159,7 +159,7 @@ def pitch_oscillation_flight(*, root=None, set=None, hooks="default", dt=None):
     """
     from pyjsb_highalpha import Simulation
 
-    return Simulation.from_script(SCRIPT, root=root, set=dict(set or {}), hooks=hooks, dt=dt).run()
+    return Simulation.from_script(SCRIPT, root=root, settings=dict(settings or {}), hooks=hooks, dt=dt).run()
 
 
 def _deg(cmd, root=None):
@@ -199,7 +199,7 @@ def _trim(root=None):
 
 
 def fixed_elevator_flight(elevator_cmd: float, *, until: float = 120.0, dt: float = 1.0 / 480.0, root=None,
-                          hooks="default", set=None):
+                          hooks="default", settings=None):
     """Fly molniya1 at a fixed elevator command from the start state of :data:`ANALYSIS`.
 
     The throttle is that of the trim at ``ANALYSIS["vt_fps"]`` (the analysis model's), the
@@ -219,7 +219,7 @@ def fixed_elevator_flight(elevator_cmd: float, *, until: float = 120.0, dt: floa
         JSBSim root.
     hooks : "default" or None
         Python hooks.
-    set : mapping, optional
+    settings : mapping, optional
         More properties.
 
     Returns
@@ -232,10 +232,10 @@ def fixed_elevator_flight(elevator_cmd: float, *, until: float = 120.0, dt: floa
     V, a = ANALYSIS["start"]
     ar = math.radians(a)
     s = {"propulsion/set-running": -1, "fcs/throttle-cmd-norm": thr, "fcs/elevator-cmd-norm": float(elevator_cmd),
-         **dict(set or {})}
+         **dict(settings or {})}
     ic = {"ic/h-sl-ft": ANALYSIS["h_ft"], "ic/u-fps": V * math.cos(ar), "ic/w-fps": V * math.sin(ar),
           "ic/theta-deg": a}
-    sim = Simulation(AIRCRAFT, root=root, dt=dt, hooks=hooks, set=s, ic=ic)
+    sim = Simulation(AIRCRAFT, root=root, dt=dt, hooks=hooks, settings=s, ic=ic)
     sim.fdm.get_propulsion().get_steady_state()
     return sim.run(until=until)
 
@@ -267,7 +267,7 @@ def analysis_model(*, unsteady: bool = True, root=None, parameter: str = "fcs/el
 
     thr = _trim(root).throttle
     m = AircraftModel(AIRCRAFT, fcs="closed", h_ft=ANALYSIS["h_ft"], parameters=(parameter,), root=root,
-                      set={"propulsion/set-running": -1, "fcs/throttle-cmd-norm": thr,
+                      settings={"propulsion/set-running": -1, "fcs/throttle-cmd-norm": thr,
                            "aero/unsteady/enabled": 1.0 if unsteady else 0.0})
     V, a = ANALYSIS["start"]
     p0 = _cmd(_trim(root).elevator_deg, root)
@@ -532,7 +532,7 @@ def rig_loop(alpha0_deg: float, *, root=None, cycles: int = 1) -> RigLoop:
 
     def run(enabled):
         r = Rig(AIRCRAFT, root=root, vt_fps=V, h_ft=h, surfaces={"elevator": el},
-                sets={"aero/unsteady/enabled": enabled})
+                settings={"aero/unsteady/enabled": enabled})
         return r.oscillate(["Cm"], alpha0_deg, amp, k, cycles=cycles)
 
     on, st = run(1.0), run(0.0)
@@ -576,7 +576,7 @@ def fig23(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
     from pyjsb_highalpha.io.plots.pitch_oscillation import plot_flight_comparison
 
     on = pitch_oscillation_flight(root=root)
-    off = pitch_oscillation_flight(root=root, set={"aero/unsteady/enabled": 0.0})
+    off = pitch_oscillation_flight(root=root, settings={"aero/unsteady/enabled": 0.0})
     push = _script_value("systems/pilot/push-time-s", root)
     t = on["simulation/sim-time-sec"]
     st = cycle_stats(t, on["aero/alpha-deg"], push - 25.0, push)

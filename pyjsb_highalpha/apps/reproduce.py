@@ -59,10 +59,10 @@ Variants switch pitch rocking through the spin-recovery system's properties:
 ``systems/sprs/rocking-start-s`` = T (rocking from T until alpha falls below
 ``systems/sprs/exit-alpha-deg``).
 
-Runs go through a *runner*, ``runner(script_path, overrides) -> source``
+Runs go through a *runner*, ``runner(script_path, settings) -> source``
 returning anything :func:`pyjsb_highalpha.core.tables.load_table` reads; the
 default runs ``pyjsb_highalpha.Simulation.from_script(path).run()`` with the
-overrides applied before the run.  Tests inject their own.
+settings applied before the run.  Tests inject their own.
 """
 from __future__ import annotations
 
@@ -149,7 +149,7 @@ class FigureSpec:
         of each variant), ``{hold_s}``; ``None`` values print as ``n/a``.
     metrics : tuple of str
         :class:`FlightMetrics` fields tabulated under the caption.
-    overrides : mapping
+    settings : mapping
         Properties set before the run (all variants).
     variants : tuple of (label, mapping)
         For ``compare`` and ``sweep``: the runs to overlay / the curves.
@@ -184,7 +184,7 @@ class FigureSpec:
     layout: str
     caption: str
     metrics: tuple[str, ...] = ()
-    overrides: Mapping[str, float] = field(default_factory=dict)
+    settings: Mapping[str, float] = field(default_factory=dict)
     variants: tuple[tuple[str, Mapping[str, object]], ...] = ()
     sweep_property: str = CN0
     sweep_values: tuple[float, ...] = ()
@@ -468,7 +468,7 @@ def _builtin_figures() -> list[FigureSpec]:
             "rocking, the tail driven in phase with the pitch rate. Time to recover, from the recovery action: "
             "{ttr_by_variant}.",
             ("spin_rate_deg_s", "spin_turns", "time_to_recover_s", "altitude_loss_ft", "final_state"),
-            overrides={CN0: 0.07, "aero/asymmetry/shape": 1.0},
+            settings={CN0: 0.07, "aero/asymmetry/shape": 1.0},
             variants=(("conventional only", _NO_ROCK), ("with pitch rocking", _ROCK))),
         FigureSpec(
             "fig14", "Time to recover from the flat spin against yaw asymmetry", "flat_spin", "sweep", "",
@@ -616,14 +616,14 @@ reset_figures()
 
 
 # --------------------------------------------------------------------------- running
-def default_runner(script: Path, overrides: Mapping[str, float]):
-    """Run ``script`` through :class:`pyjsb_highalpha.sim.runner.Simulation` with ``overrides`` set before the run.
+def default_runner(script: Path, settings: Mapping[str, float]):
+    """Run ``script`` through :class:`pyjsb_highalpha.sim.runner.Simulation` with ``settings`` set before the run.
 
     Parameters
     ----------
     script : pathlib.Path
         JSBSim run script.
-    overrides : mapping of str to float
+    settings : mapping of str to float
         Properties set after loading (checked like ``--set``).
 
     Returns
@@ -634,7 +634,7 @@ def default_runner(script: Path, overrides: Mapping[str, float]):
     """
     from pyjsb_highalpha.sim.runner import Simulation
 
-    return Simulation.from_script(script, set=dict(overrides)).run(warn=False)
+    return Simulation.from_script(script, settings=dict(settings)).run(warn=False)
 
 
 def _diverged(res) -> str:
@@ -644,9 +644,9 @@ def _diverged(res) -> str:
     return ""
 
 
-def _resolve(overrides: Mapping[str, object], t_rec: float | None, fig_id: str) -> dict[str, float]:
+def _resolve(settings: Mapping[str, object], t_rec: float | None, fig_id: str) -> dict[str, float]:
     out = {}
-    for k, v in overrides.items():
+    for k, v in settings.items():
         if v == AT_RECOVERY:
             if t_rec is None:
                 raise InputError(f"{fig_id}: variant needs the recovery time, but the script declares no "
@@ -736,7 +736,7 @@ def describe_failures(values: Sequence[float], failed: Sequence[bool], name: str
 
 def sweep_recovery_time(script, values: Sequence[float], variants, *, prop: str = CN0,
                         runner: Runner | None = None, recovery_start_s: float | None = None,
-                        overrides: Mapping[str, float] | None = None, progress=STDERR,
+                        settings: Mapping[str, float] | None = None, progress=STDERR,
                         root=None, csv_dir: Path | None = None) -> SweepResult:
     """Time to recover for each value of ``prop`` and each variant.
 
@@ -746,16 +746,16 @@ def sweep_recovery_time(script, values: Sequence[float], variants, *, prop: str 
         Scenario script (``flat_spin`` for the paper's Fig. 14).
     values : sequence of float
         Values of ``prop`` (e.g. Cn0 from 0 to 0.15).
-    variants : sequence of (label, overrides)
+    variants : sequence of (label, settings)
         One curve each; an override value :data:`AT_RECOVERY` is replaced by
         the recovery time.
     prop : str
         Swept property.
     runner : callable, optional
-        ``runner(script_path, overrides) -> source`` (default :func:`default_runner`).
+        ``runner(script_path, settings) -> source`` (default :func:`default_runner`).
     recovery_start_s : float, optional
         Recovery action time, s (default: declared by the script).
-    overrides : mapping, optional
+    settings : mapping, optional
         Properties set in every run.
     progress : file or None
         Progress bar stream (:class:`pyjsb_highalpha.core.progress.Progress`;
@@ -789,7 +789,7 @@ def sweep_recovery_time(script, values: Sequence[float], variants, *, prop: str 
         row = dict(variant=label, value=v, recovered=False, time_to_recover_s=None, spin_rate_deg_s=None,
                    final_state="", error="")
         try:
-            res = runner(path, {**(overrides or {}), **_resolve(ov, t_rec, "sweep"), prop: v})
+            res = runner(path, {**(settings or {}), **_resolve(ov, t_rec, "sweep"), prop: v})
             if _diverged(res):
                 raise HighAlphaError(_diverged(res))
             m = flight_metrics(res, recovery_start_s=t_rec)
@@ -839,9 +839,9 @@ def _write_run(res, path: Path) -> Path:
     return write_csv(path, load_table(res))
 
 
-def _run_one(runner, path, overrides, fig_id):
+def _run_one(runner, path, settings, fig_id):
     try:
-        return runner(path, overrides)
+        return runner(path, settings)
     except (HighAlphaError, KeyboardInterrupt):
         raise
     except Exception as exc:                   # JSBSim errors (trim failure, ...): one line
@@ -965,7 +965,7 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
         t_rec = None
         for i, ((label, _, every), path) in enumerate(zip(spec.runs, paths)):
             t_run = recovery_start_from_script(path)
-            res = _run_one(runner, path, dict(spec.overrides), spec.id)
+            res = _run_one(runner, path, dict(spec.settings), spec.id)
             m = flight_metrics(res, recovery_start_s=t_run)
             if _diverged(res):
                 m.notes.append(f"run stopped early: {_diverged(res)}")
@@ -995,7 +995,7 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
         if spec.kind == "sweep":
             sweep = sweep_recovery_time(path, sweep_values if sweep_values is not None else spec.sweep_values,
                                         spec.variants, prop=spec.sweep_property, runner=runner,
-                                        recovery_start_s=t_rec, overrides=spec.overrides, progress=progress,
+                                        recovery_start_s=t_rec, settings=spec.settings, progress=progress,
                                         root=root)
             figs.append(sweep.plot(image, title=spec.title))
             csvs.append(sweep.to_csv(out_dir / f"{spec.id}-sweep.csv"))
@@ -1012,7 +1012,7 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
             runs = spec.variants if spec.kind == "compare" else (("run", {}),)
             results = []
             for i, (label, ov) in enumerate(runs):
-                res = _run_one(runner, path, {**spec.overrides, **_resolve(ov, t_rec, spec.id)}, spec.id)
+                res = _run_one(runner, path, {**spec.settings, **_resolve(ov, t_rec, spec.id)}, spec.id)
                 m = flight_metrics(res, recovery_start_s=t_rec)
                 if _diverged(res):
                     m.notes.append(f"run stopped early: {_diverged(res)}")
@@ -1046,7 +1046,7 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
     caption = _caption(spec.caption, values)
     for lab, m in metrics.items():
         caption += "".join(f" ({lab}: {n}.)" for n in m.notes if n.startswith("run stopped"))
-    over = ", ".join(f"{k} = {v:g}" for k, v in spec.overrides.items()) or "none"
+    over = ", ".join(f"{k} = {v:g}" for k, v in spec.settings.items()) or "none"
     pics = "\n\n".join(f"![{p.stem}]({p.name})" for p in images)
     text = (f"# {spec.id}: {spec.title}\n\n{pics}\n\n{caption}\n\n{table}\n\n"
             f"Script{'s' if spec.kind == 'tracks' else ''}: {script_text}; overrides: {over}; "
@@ -1069,7 +1069,7 @@ def _takes_executor(func) -> bool:
 
 
 class _CaseRunner:
-    """Adapts a figure runner ``runner(script_path, overrides)`` to a study runner ``runner(case)``."""
+    """Adapts a figure runner ``runner(script_path, settings)`` to a study runner ``runner(case)``."""
 
     def __init__(self, runner, path):
         self.runner, self.path = runner, path
@@ -1139,7 +1139,7 @@ def run_ensemble(spec: FigureSpec | str, out_dir, *, runner: Runner | None = Non
         case's record), ``<id>-stats.csv`` (median, quartiles, fraction per
         variant and value), and the study's results folder ``<id>-study/``.
     runner : callable, optional
-        ``runner(script_path, overrides) -> source`` (tests); given, the cases run serially in this process.
+        ``runner(script_path, settings) -> source`` (tests); given, the cases run serially in this process.
     progress : file or None
         Progress stream.
     root : path-like, optional
@@ -1311,7 +1311,7 @@ def run_study_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None =
         case's record), ``<id>-stats.csv`` (the caption's numbers as a table)
         and the study's results folder ``<id>-study/`` (regenerated).
     runner : callable, optional
-        ``runner(script_path, overrides) -> source`` (tests); given, the cases run serially in this process.
+        ``runner(script_path, settings) -> source`` (tests); given, the cases run serially in this process.
     progress : file or None
         Progress stream.
     root : path-like, optional

@@ -29,11 +29,11 @@ Spec (TOML, :func:`load_basin`; guide and built-in slices: docs/basins.md)::
     values = [-0.5, 0.0, 0.5]
     [ic]                          # fixed initial conditions (ic/ properties)
     "ic/h-sl-ft" = 25000.0
-    [set]                         # fixed controls and settings, every case
+    [settings]                    # fixed controls and settings, every case
     "fcs/elevator-cmd-norm" = 1.0
     [release]                     # optional: once every condition holds, set these (a recovery protocol)
     when = ["aero/alpha-deg < 20"]
-    set = {"fcs/direct-mode" = 0.0}
+    settings = {"fcs/direct-mode" = 0.0}
 
 The axes' values are set before the fixed ``[ic]`` properties (both before
 JSBSim's ``run_ic``), so a fixed ``ic/gamma-deg`` keeps the flight-path angle
@@ -115,9 +115,9 @@ BASIN_METRICS = ("basin", "basin_alpha_deg", "basin_alpha_amplitude_deg", "basin
                  "basin_r_rad_sec", "basin_speed_fps", "basin_period_s", "basin_release_s", "start_alpha_deg",
                  "start_theta_deg", "start_q_rad_sec", "start_r_rad_sec", "start_speed_fps", "final_time_s")
 #: top-level keys of a basin spec
-KEYS = ("name", "aircraft", "script", "until", "dt", "window_s", "root", "x", "y", "ic", "set", "release")
+KEYS = ("name", "aircraft", "script", "until", "dt", "window_s", "root", "x", "y", "ic", "settings", "release")
 _AXIS_KEYS = ("state", "property", "start", "stop", "num", "values")
-_RELEASE_KEYS = ("when", "set")
+_RELEASE_KEYS = ("when", "settings")
 _OPS = {"<": np.less, "<=": np.less_equal, ">": np.greater, ">=": np.greater_equal}
 _COND = re.compile(r"^\s*([A-Za-z0-9_./\-\[\]]+)\s*(<=|>=|<|>)\s*([-+0-9.eE]+)\s*$")
 _BASINS = Path(__file__).resolve().parent / "studies" / "basins"
@@ -161,14 +161,14 @@ class Release:
     ----------
     when : tuple of (str, str, float)
         Conditions ``(property, operator, value)``, operator one of ``<``, ``<=``, ``>``, ``>=``.
-    set : dict of str to float
+    settings : dict of str to float
         Properties set when they all hold (property units).
     check_s : float
         Interval at which the conditions are tested, s (the release comes at most this late).
     """
 
     when: tuple
-    set: dict
+    settings: dict
     check_s: float = 0.1
 
     def holds(self, sim) -> bool:
@@ -206,7 +206,7 @@ class BasinSpec:
         Last part of the flight that is classified, s.
     ic : dict of str to float
         Fixed initial conditions (``ic/...``), set after the axes' values.
-    set : dict of str to float
+    settings : dict of str to float
         Fixed controls and settings, every case.
     release : Release or None
         Optional one-shot recovery protocol.
@@ -224,7 +224,7 @@ class BasinSpec:
     until: float = 30.0
     window_s: float = 6.0
     ic: dict = field(default_factory=dict)
-    set: dict = field(default_factory=dict)
+    settings: dict = field(default_factory=dict)
     release: Release | None = None
     dt: float | None = None
     root: str | None = None
@@ -258,13 +258,13 @@ class BasinSpec:
         pyjsb_highalpha.batch.study.Study
             Cases in x-major order (case ``i`` is cell ``(i // ny, i % ny)``), run by :class:`BasinRunner`.
         """
-        fixed = dict(self.set)
+        fixed = dict(self.settings)
         ic = dict(self.ic)
         if self.script:              # a script sets its own initial condition: fixed ic/ go in as settings
             fixed.update(ic)
             ic = {}
         return Study(self.name, script=self.script, aircraft="" if self.script else self.aircraft, ic=ic,
-                     set=fixed, grid={self.x.prop: list(self.x.values), self.y.prop: list(self.y.values)},
+                     settings=fixed, grid={self.x.prop: list(self.x.values), self.y.prop: list(self.y.values)},
                      metrics=BASIN_METRICS, until=float(self.until), dt=self.dt, root=self.root,
                      runner=BasinRunner(self.window_s, self.release, dict(self.ic) if self.script else {}))
 
@@ -333,7 +333,7 @@ def _props(d, what: str, where: str) -> dict:
 
 def _release(d, where: str) -> Release:
     if not isinstance(d, dict):
-        raise InputError(f"{where}release must be a table (when = [...], set = {{...}})")
+        raise InputError(f"{where}release must be a table (when = [...], settings = {{...}})")
     check_keys(d, _RELEASE_KEYS, f"{where}release: ")
     when = d.get("when", [])
     if isinstance(when, str):
@@ -349,10 +349,10 @@ def _release(d, where: str) -> Release:
             conds.append((m.group(1), m.group(2), float(m.group(3))))
         except ValueError:
             raise InputError(f"{where}release: condition {c!r}: {m.group(3)!r} is not a number") from None
-    sets = _props(d.get("set", {}), "release set", where)
-    if not sets:
-        raise InputError(f"{where}release: set has no properties")
-    return Release(tuple(conds), sets)
+    settings = _props(d.get("settings", {}), "release settings", where)
+    if not settings:
+        raise InputError(f"{where}release: settings has no properties")
+    return Release(tuple(conds), settings)
 
 
 def basin_from_dict(d: dict, where: str = "") -> BasinSpec:
@@ -396,10 +396,10 @@ def basin_from_dict(d: dict, where: str = "") -> BasinSpec:
         raise InputError(f"{pre}x and y are the same property {x.prop!r}")
     if bool(d.get("aircraft")) == bool(d.get("script")):
         raise InputError(f"{pre}give aircraft = NAME or script = NAME (one of them)")
-    ic, sets = _props(d.get("ic", {}), "ic", pre), _props(d.get("set", {}), "set", pre)
+    ic, settings = _props(d.get("ic", {}), "ic", pre), _props(d.get("settings", {}), "settings", pre)
     for a in (x, y):
-        if a.prop in ic or a.prop in sets:
-            raise InputError(f"{pre}{a.prop} is an axis and also fixed in [ic]/[set]")
+        if a.prop in ic or a.prop in settings:
+            raise InputError(f"{pre}{a.prop} is an axis and also fixed in [ic]/[settings]")
     until = _num(d.get("until", 30.0), f"{pre}until")
     window = _num(d.get("window_s", 6.0), f"{pre}window_s")
     if until <= 0 or not 0 < window <= until:
@@ -409,7 +409,7 @@ def basin_from_dict(d: dict, where: str = "") -> BasinSpec:
         raise InputError(f"{pre}dt = {dt!r} s: must be in (0, 0.1]")
     name = str(d.get("name") or (Path(where).stem if where else "basins"))
     return BasinSpec(name, x, y, aircraft=str(d.get("aircraft", "")), script=str(d.get("script", "")),
-                     until=until, window_s=window, ic=ic, set=sets,
+                     until=until, window_s=window, ic=ic, settings=settings,
                      release=_release(d["release"], pre) if "release" in d else None,
                      dt=None if dt is None else float(dt), root=d.get("root"))
 
@@ -645,9 +645,9 @@ class BasinRunner:
         if case.script:               # the axes first, then the fixed ic/ (as in aircraft mode)
             settings = {k: v for k, v in case.params.items() if k not in self.script_ic}
             settings.update(self.script_ic)
-            sim = Simulation.from_script(case.script, root=case.root, dt=case.dt, set=settings)
+            sim = Simulation.from_script(case.script, root=case.root, dt=case.dt, settings=settings)
         else:
-            sim = Simulation(case.aircraft, root=case.root, dt=case.dt or 1 / 120, set=dict(case.params),
+            sim = Simulation(case.aircraft, root=case.root, dt=case.dt or 1 / 120, settings=dict(case.params),
                              ic=dict(case.ic))
         end = case.until if case.until is not None else sim.end_time
         released = math.nan
@@ -657,7 +657,7 @@ class BasinRunner:
             while sim.time < end - 0.5 * sim.dt:
                 if rel.holds(sim):
                     released = sim.time
-                    for k, v in rel.set.items():
+                    for k, v in rel.settings.items():
                         sim[k] = v
                     break
                 res = sim.run(until=min(end, sim.time + rel.check_s), warn=False)
@@ -864,7 +864,7 @@ def _check_release(spec: BasinSpec) -> None:
             if not pm.hasNode(prop):
                 raise InputError(f"{spec.name}: release condition {prop} {op} {v:g}: property {prop!r} does not "
                                  f"exist in the model")
-        check_settings(fdm, spec.release.set, where=f"{spec.name}: release set")
+        check_settings(fdm, spec.release.settings, where=f"{spec.name}: release settings")
     finally:
         del fdm
 

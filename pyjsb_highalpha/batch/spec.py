@@ -12,7 +12,7 @@ Example (the built-in ``fig14_ensemble.toml``, shortened)::
     # root = "/opt/jsbsim-root"   # optional: a root on the workers (default: their installed package)
     # seed_property = "atmosphere/randomseed"   # optional: receives each case's seed
 
-    [set]                         # every case
+    [settings]                    # every case
     "systems/pilot/rocking-time-s" = 1000.0
 
     [design]
@@ -24,10 +24,10 @@ Example (the built-in ``fig14_ensemble.toml``, shortened)::
 
     [[variants]]
     name = "conventional"
-    set = {"systems/sprs/rocking-inhibit" = 1.0}
+    settings = {"systems/sprs/rocking-inhibit" = 1.0}
     [[variants]]
     name = "rocking"
-    set = {"systems/sprs/rocking-start-s" = {same_as = "systems/pilot/recovery-start-s"}}
+    settings = {"systems/sprs/rocking-start-s" = {same_as = "systems/pilot/recovery-start-s"}}
 
     [perturb]                     # per replicate, from the case's seed
     "systems/pilot/recovery-start-s" = {uniform = [28.0, 32.0]}
@@ -43,7 +43,7 @@ Examples
 >>> study_from_dict({"name": "x", "script": "cobra", "metric": ["a"]}, "x.toml")
 Traceback (most recent call last):
 ...
-pyjsb_highalpha.core.errors.InputError: x.toml: unknown key 'metric' (keys: name, script, aircraft, ic, set, design, variants, replicates, perturb, metrics, seed, until, dt, root, seed_property, recovery_start_s)
+pyjsb_highalpha.core.errors.InputError: x.toml: unknown key 'metric' (keys: name, script, aircraft, ic, settings, design, variants, replicates, perturb, metrics, seed, until, dt, root, seed_property, recovery_start_s)
 """
 from __future__ import annotations
 
@@ -58,12 +58,12 @@ __all__ = ["KEYS", "load_study", "study_from_dict", "builtin_studies", "builtin_
            "read_spec_file"]
 
 #: top-level keys of a study file
-KEYS = ("name", "script", "aircraft", "ic", "set", "design", "variants", "replicates", "perturb", "metrics",
+KEYS = ("name", "script", "aircraft", "ic", "settings", "design", "variants", "replicates", "perturb", "metrics",
         "seed", "until", "dt", "root", "seed_property", "recovery_start_s")
 _DESIGN_KEYS = ("kind", "grid", "ranges", "samples")
 #: most values of one {start, stop, num} grid axis (the whole study is limited by ``run.MAX_CASES``)
 _MAX_NUM = 1_000_000
-_VARIANT_KEYS = ("name", "set")
+_VARIANT_KEYS = ("name", "settings")
 
 _STUDIES = Path(__file__).resolve().parent / "studies"
 
@@ -158,7 +158,7 @@ def study_from_dict(d: dict, where: str = "") -> Study:
         check_keys(v, _VARIANT_KEYS, f"{pre}variant: ")
         if "name" not in v:
             raise InputError(f"{pre}a variant without a name")
-        variants.append((str(v["name"]), dict(_table(v.get("set", {}), f"variant {v['name']} set", pre))))
+        variants.append((str(v["name"]), dict(_table(v.get("settings", {}), f"variant {v['name']} settings", pre))))
     perturb = {}
     for k, p in _table(d.get("perturb", {}), "perturb", pre).items():
         p = _table(p, f"perturb {k}", pre)
@@ -175,7 +175,7 @@ def study_from_dict(d: dict, where: str = "") -> Study:
     try:
         study = Study(
             name=str(name), script=str(d.get("script", "")), aircraft=str(d.get("aircraft", "")),
-            ic=dict(_table(d.get("ic", {}), "ic", pre)), set=dict(_table(d.get("set", {}), "set", pre)),
+            ic=dict(_table(d.get("ic", {}), "ic", pre)), settings=dict(_table(d.get("settings", {}), "settings", pre)),
             design=kind, grid=grid, ranges=ranges, samples=design.get("samples", 0), variants=tuple(variants),
             replicates=d.get("replicates", 1), perturb=perturb, metrics=tuple(metrics), seed=d.get("seed", 0),
             until=d.get("until"), dt=d.get("dt"), root=d.get("root"), seed_property=str(d.get("seed_property", "")),

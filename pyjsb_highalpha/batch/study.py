@@ -158,7 +158,7 @@ class Study:
         Aircraft name for aircraft mode (with ``ic`` and ``until``).
     ic : mapping of str to float
         Initial condition ``ic/...`` properties (aircraft mode).
-    set : mapping of str to float
+    settings : mapping of str to float
         Properties set in every case.
     design : {"grid", "random", "lhs"}
         Design kind.
@@ -200,7 +200,7 @@ class Study:
     script: str = ""
     aircraft: str = ""
     ic: Mapping[str, float] = field(default_factory=dict)
-    set: Mapping[str, float] = field(default_factory=dict)
+    settings: Mapping[str, float] = field(default_factory=dict)
     design: str = "grid"
     grid: Mapping[str, Sequence[float]] = field(default_factory=dict)
     ranges: Mapping[str, tuple] = field(default_factory=dict)
@@ -248,7 +248,7 @@ class Study:
             raise InputError(f"{n}: give a script, or an aircraft with ic and until")
         if self.aircraft and not self.script and self.until is None and self.runner is None:
             raise InputError(f"{n}: aircraft mode needs until (s)")
-        for k, v in {**self.set, **self.ic}.items():
+        for k, v in {**self.settings, **self.ic}.items():
             _finite(v, f"{n}: {k}")
         if self.design == "grid":
             if self.ranges:
@@ -345,7 +345,7 @@ class Study:
             for label, ov in variants:
                 for rep in range(int(self.replicates)):
                     seed = case_seed(self.seed, i)
-                    params = {k: float(v) for k, v in self.set.items()}
+                    params = {k: float(v) for k, v in self.settings.items()}
                     if self.seed_property:
                         params[self.seed_property] = float(seed % 2**31)
                     params.update(point)
@@ -382,7 +382,7 @@ class Study:
         -------
         list of str
         """
-        names = list(self.set) + ([self.seed_property] if self.seed_property else []) + list(self.grid) + list(self.ranges) + list(self.perturb)
+        names = list(self.settings) + ([self.seed_property] if self.seed_property else []) + list(self.grid) + list(self.ranges) + list(self.perturb)
         for _, ov in self.variants:
             names += list(ov)
             names += [v["same_as"] for v in ov.values() if isinstance(v, Mapping)]
@@ -401,7 +401,7 @@ class Study:
         return {
             "name": self.name, "script": str(self.script), "aircraft": self.aircraft,
             "ic": {k: _opt_float(v) for k, v in self.ic.items()},
-            "set": {k: _opt_float(v) for k, v in self.set.items()},
+            "settings": {k: _opt_float(v) for k, v in self.settings.items()},
             "design": self.design, "grid": {k: [_opt_float(x) for x in v] for k, v in self.grid.items()},
             "ranges": {k: [_opt_float(x) for x in v] for k, v in self.ranges.items()}, "samples": int(self.samples),
             "variants": [[lab, {k: (dict(v) if isinstance(v, Mapping) else _opt_float(v)) for k, v in ov.items()}]

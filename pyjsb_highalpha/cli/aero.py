@@ -60,7 +60,7 @@ def command(args) -> int:
     ext = common.plot_path(args.plot_extension, "--plot-extension")
     if args.xcg is not None and not 0.0 <= args.xcg <= 1.0:
         raise InputError(f"--xcg {args.xcg:g}: must be a fraction of cbar in [0, 1]")
-    ev = AeroEvaluator(args.aircraft, root=root, set=extra)      # unknown aircraft or --set property: fails here
+    ev = AeroEvaluator(args.aircraft, root=root, settings=extra)      # unknown aircraft or --set property: fails here
     xcg = args.xcg
     if args.states:
         states = read_states_csv(args.states, args.aircraft, root=root)
@@ -70,7 +70,7 @@ def command(args) -> int:
         if xcg is None:
             xcg = float(states["xcg"][0])
     if plot is not None:
-        fam = cm_alpha_family(args.aircraft, xcg=xcg, set=extra, root=root)
+        fam = cm_alpha_family(args.aircraft, xcg=xcg, settings=extra, root=root)
         plot_cm_alpha(fam.as_dict(), plot)
         print(f"wrote {plot}")
     if ext is not None:

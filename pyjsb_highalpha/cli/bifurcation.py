@@ -72,7 +72,7 @@ def command(args) -> int:
     settings = common.settings(args)
     out = common.out_folder(args.out if args.out is not None else Path(f"bifurcation-{spec.name}"))
     progress = None if args.quiet else (lambda m: print(m, file=sys.stderr, flush=True))
-    res = run_spec(spec, out, set=settings, root=getattr(args, "root", None), progress=progress, echo=sys.stdout)
+    res = run_spec(spec, out, settings=settings, root=getattr(args, "root", None), progress=progress, echo=sys.stdout)
     print(f"wrote {common.count(len(res.files), 'file')} to {out}")
     empty = res.empty_runs
     if empty:

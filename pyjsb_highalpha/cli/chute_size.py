@@ -81,13 +81,13 @@ def command(args) -> int:
         raise InputError(f"--area-min-ft2 {args.area_min_ft2:g} / --area-max-ft2 {args.area_max_ft2:g}: "
                          "need 0 < min < max")
     out = out_path(args.out)                     # checked before any simulation
-    sets = settings(args)
+    props = settings(args)
     jroot = root(args)
     crit = cs.RecoveryCriteria(args.alpha_max_deg, math.radians(args.r_max_deg_s), args.hold_s)
     run_case = cs.make_run_case(args.script, cd0=args.cd, line_length_ft=args.line_length_ft,
                                 recover_within_s=args.recover_within_s, deploy_at_s=args.deploy_at_s,
-                                criteria=crit, settings=sets, root=jroot)
-    deploy = args.deploy_at_s if args.deploy_at_s is not None else cs.script_deploy_time(args.script, sets, jroot)
+                                criteria=crit, settings=props, root=jroot)
+    deploy = args.deploy_at_s if args.deploy_at_s is not None else cs.script_deploy_time(args.script, props, jroot)
     res = cs.size_chute(run_case, area_min=args.area_min_ft2, area_max=args.area_max_ft2, tol_sqft=args.tol_ft2)
     note = None
     if deploy is None:
@@ -95,7 +95,7 @@ def command(args) -> int:
                 "(systems/chute/deploy-at-s); give one with --deploy-at-s")
     else:
         try:
-            spin, n_aero, izz, arm = cs.baseline_spin(args.script, deploy, sets, jroot, args.estimate_window_s)
+            spin, n_aero, izz, arm = cs.baseline_spin(args.script, deploy, props, jroot, args.estimate_window_s)
             res.estimate = cs.steady_state_estimate(spin, cd0=args.cd, line_length_ft=args.line_length_ft,
                                                     recover_within_s=args.recover_within_s, izz_slugft2=izz,
                                                     aero_yaw_moment_lbfft=n_aero, r_p_ft=arm, root=jroot)

@@ -92,7 +92,7 @@ def command(args) -> int:
         raise InputError(f"--instructor {args.instructor}: port out of range 1..65535")
     controls = open_controls(args.controls, stream=sys.stderr)     # a port in use, no joystick: nothing made yet
     try:
-        session = TrainerSession(args.target, root=common.root(args), set=common.settings(args),
+        session = TrainerSession(args.target, root=common.root(args), settings=common.settings(args),
                                  record_dir=args.record, flightgear=args.fg, fg_rate_hz=args.fg_rate_hz,
                                  stream=sys.stderr)
     except BaseException:

@@ -119,7 +119,7 @@ def command(args) -> int:
     out = common.out_folder(args.out) if args.out is not None else None
     fit = identify_flight(args.flight, script=args.script, aircraft=args.aircraft, params=args.params,
                           bounds=bounds, outputs=args.outputs, weights=weights, controls=controls,
-                          root=common.root(args), dt=args.dt_s, set=common.settings(args),
+                          root=common.root(args), dt=args.dt_s, settings=common.settings(args),
                           estimate_ic=not args.fix_ic, max_nfev=args.max_nfev, start_s=args.start_s,
                           end_s=args.end_s, script_events=args.with_events, horizons=args.horizons)
     print(fit.report(), end="")

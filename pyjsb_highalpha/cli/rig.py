@@ -116,7 +116,7 @@ def command(args) -> int:
     spec = AircraftSpec.load(args.aircraft, root)           # unknown aircraft: one line
     surfaces, where = _surfaces(args)
     held_surfaces(spec, surfaces, where=where)              # limits named by the option, before loading
-    rig = Rig(args.aircraft, root=root, vt_fps=args.vt_fps, h_ft=args.h_ft, sets=settings, surfaces=surfaces,
+    rig = Rig(args.aircraft, root=root, vt_fps=args.vt_fps, h_ft=args.h_ft, settings=settings, surfaces=surfaces,
               hooks=not args.no_hooks)
     if args.mode == "rotary":
         res = rig.rotary(args.coef, args.alpha0_deg, args.omega_rad_sec, args.beta_deg)

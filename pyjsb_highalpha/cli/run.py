@@ -136,7 +136,7 @@ def command(args) -> int:
         parse_target(args.fg)
     from pyjsb_highalpha.fdm.loading import logger
 
-    sim = Simulation.from_script(script, root=root, hooks=None if args.no_hooks else "default", set=settings,
+    sim = Simulation.from_script(script, root=root, hooks=None if args.no_hooks else "default", settings=settings,
                                  record=args.record, flightgear=args.fg, fg_rate_hz=args.fg_rate_hz,
                                  realtime=args.realtime)
     fg_errors = logger().socket_errors        # JSBSim's FlightGear output counts its refused sends (load resets it)

@@ -45,7 +45,7 @@ def command(args) -> int:
 
     out = common.out_path(args.out)
     res = trim(args.aircraft, vt_fps=args.vt_fps, h_ft=args.h_ft, gamma_deg=args.gamma_deg, xcg=args.xcg,
-               set=common.settings(args), root=common.root(args))
+               settings=common.settings(args), root=common.root(args))
     if out is not None:
         res.to_csv(out)
     print(res.to_json() if args.json else res)

@@ -1,7 +1,7 @@
 """Per-run property settings: ``--set PROP=VALUE`` parsing and applying them to a model.
 
 Every sub-command that takes ``--set`` and every Python entry point that takes
-``set=`` go through :func:`parse_set` and :func:`apply_settings`, so a
+``settings=`` go through :func:`parse_set` and :func:`apply_settings`, so a
 misspelled property fails the same way everywhere: one line naming it,
 before anything is computed.
 """

@@ -1,6 +1,6 @@
 """Airframe configuration properties a run sets: the cg position and the yaw asymmetry.
 
-Declared here, in the layer every run imports, so that ``--set`` / ``set=``
+Declared here, in the layer every run imports, so that ``--set`` / ``settings=``
 checks their bounds whatever else was imported (the runner imports this
 module).  The aircraft XML defines them (``aircraft/<name>/<name>.xml``,
 ``<name>-aero.xml``); the aerodynamic moments are taken about the cg at

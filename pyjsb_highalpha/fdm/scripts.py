@@ -10,7 +10,7 @@ by other conditions and not notified are listed with ``time = nan`` in
 
 Settings and the script's own ``<set>`` elements (:func:`settings_plan`)
 ------------------------------------------------------------------------
-A user's setting (``--set PROP=VALUE``, ``set={...}``) is applied after the
+A user's setting (``--set PROP=VALUE``, ``settings={...}``) is applied after the
 script is loaded, so it replaces the script's ``<run>`` properties
 (``<property value=...>``) and the initialisation file's values.  Where the
 script's own events ``<set>`` the same property:
@@ -52,7 +52,7 @@ class ScriptEvent:
         ``name=`` attribute ('' when none).
     time : float
         Trigger time when the condition is a plain time test, s; else nan.
-    sets : tuple of str
+    set_properties : tuple of str
         Properties its ``<set>`` elements write, in document order.
     initial : bool
         An initialisation event: a plain time test at or before the run's
@@ -63,7 +63,7 @@ class ScriptEvent:
 
     name: str
     time: float
-    sets: tuple
+    set_properties: tuple
     initial: bool
     line: int
 
@@ -154,9 +154,9 @@ def read_script(path) -> ScriptInfo:
     events = []
     for ev in run.iter("event"):
         t = _event_time(ev)
-        sets = tuple((s.get("name") or "").strip() for s in ev.findall("set"))
+        set_properties = tuple((s.get("name") or "").strip() for s in ev.findall("set"))
         initial = math.isfinite(t) and t <= start + 1e-12 and _delay(ev) == 0.0
-        events.append(ScriptEvent(ev.get("name", ""), t, sets, initial, ev.sourceline or 0))
+        events.append(ScriptEvent(ev.get("name", ""), t, set_properties, initial, ev.sourceline or 0))
     desc = root.findtext("description") or ""
     return ScriptInfo(path=path, name=root.get("name", path.stem), aircraft=use.get("aircraft", ""),
                       start=start, end=float(run.get("end", "nan")),
@@ -241,7 +241,7 @@ def check_script_settings(info: ScriptInfo, settings: Mapping[str, float], *, wh
     replaced = []
     for name, value in settings.items():
         for ev in info.events:
-            if name not in ev.sets:
+            if name not in ev.set_properties:
                 continue
             if not ev.initial:
                 raise InputError(f"{where} {name}={float(value):g}: script {info.path.name} sets {name} in its "

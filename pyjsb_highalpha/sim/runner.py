@@ -11,7 +11,7 @@ hook advances its states over the same step with inputs sampled at both ends
 (Heun, second order in the hook state; the airframe/hook coupling is first
 order), publishes them, and the recorder samples every recorded property.
 
-Start of a script run: the settings (``set=``) are applied after loading (the
+Start of a script run: the settings (``settings=``) are applied after loading (the
 settings rule of :mod:`pyjsb_highalpha.fdm.scripts`: a setting replaces the
 script's value in its initialisation events and is refused when a later event
 sets the same property), the initial condition is run, and, when the script has
@@ -49,7 +49,7 @@ from pyjsb_highalpha.core.errors import DivergenceError, DivergenceWarning, High
 from pyjsb_highalpha.core.paths import find_script, resolve_root
 from pyjsb_highalpha.core.progress import Progress
 from pyjsb_highalpha.core.settings import apply_settings
-# fdm.loading imports the fdm modules that declare the properties a run sets (fcs, airframe): --set / set=
+# fdm.loading imports the fdm modules that declare the properties a run sets (fcs, airframe): --set / settings=
 # checks their bounds whatever else was imported; builtin_hook_types() adds the hooks' own
 from pyjsb_highalpha.fdm.loading import load_aircraft, load_script, logger
 from pyjsb_highalpha.fdm.scripts import read_script, settings_plan
@@ -102,7 +102,7 @@ class Simulation:
         ``None``: plain JSBSim (quasi-steady aerodynamics); a list: those hooks,
         ``"default"`` in it standing for the default hooks (``["default", Mine()]``);
         a list without ``"default"`` replaces the defaults (``docs/hooks.md``).
-    set : mapping, optional
+    settings : mapping, optional
         Properties set after loading, before the initial condition is run.  For
         a script, a property that the script's initialisation events set gets
         your value there too (so e.g. a trim at t = 0 is done at your cg); one
@@ -124,11 +124,11 @@ class Simulation:
     ----------
     replaced : tuple of (str, str)
         ``(event, property)`` of the script's initialisation-event ``<set>``
-        elements whose value ``set=`` replaced.
+        elements whose value ``settings=`` replaced.
     """
 
     def __init__(self, aircraft: str = "f16ha", *, root=None, dt: float | None = 1 / 120, hooks="default",
-                 set: Mapping[str, float] | None = None, ic: Mapping[str, float] | None = None,
+                 settings: Mapping[str, float] | None = None, ic: Mapping[str, float] | None = None,
                  record: Sequence[str] | None = None, flightgear: str | None = None, fg_rate_hz: float = 30.0,
                  realtime: bool = False, _script: Path | None = None, **kwargs):
         if kwargs:
@@ -139,7 +139,7 @@ class Simulation:
             raise InputError(f"dt = {dt} s: must be in (0, 0.1]")
         self.root = resolve_root(root)
         self.script = _script
-        self.settings = dict(set or {})
+        self.settings = dict(settings or {})
         self.replaced: tuple = ()
         builtin_hook_types()            # the hooks' modules declare their properties: the settings are checked
         self._events: list[Event] = []
@@ -256,7 +256,7 @@ class Simulation:
         dt : float, optional
             Time step, s; ``None`` keeps the script's own.
         **kwargs
-            Any other :class:`Simulation` keyword (``set``, ``record``, ``flightgear``, ``realtime``...).
+            Any other :class:`Simulation` keyword (``settings``, ``record``, ``flightgear``, ``realtime``...).
 
         Returns
         -------

@@ -126,7 +126,7 @@ class TrainerSession:
         JSBSim root (default: the package's, resolved when called).
     hooks : "default" or None
         As for :class:`~pyjsb_highalpha.sim.runner.Simulation`.
-    set : mapping, optional
+    settings : mapping, optional
         Properties set after loading (``--set``), reapplied at every reset.
     record_dir : path-like, optional
         Record this session into this folder (as ``fly --record DIR``): the
@@ -165,18 +165,18 @@ class TrainerSession:
     notices : list of str
         Every one-line notice so far (also printed on ``stream``).
     settings : dict
-        The properties set at load (``set`` plus ``systems/chute/fitted = 1``
-        for an aircraft with an anti-spin chute, unless ``set`` says otherwise).
+        The properties set at load (``settings`` plus ``systems/chute/fitted = 1``
+        for an aircraft with an anti-spin chute, unless ``settings`` says otherwise).
     sim : Simulation
         The running model (its ``fdm`` and ``hooks``).
     """
 
-    def __init__(self, target, *, root=None, hooks="default", set=None, record_dir=None, flightgear=None,
+    def __init__(self, target, *, root=None, hooks="default", settings=None, record_dir=None, flightgear=None,
                  fg_rate_hz: float = 30.0, dt: float | None = None, history_s: float = 120.0,
                  history_rate_hz: float = 30.0, stream=None):
         self.root = resolve_root(root)
         self._hooks_arg = hooks
-        self._settings = dict(set or {})
+        self._settings = dict(settings or {})
         if record_dir is not None:
             from pyjsb_highalpha.core.outputs import check_folder
 
@@ -275,7 +275,7 @@ class TrainerSession:
                 tmp = self._aircraft_script(where)
                 where = tmp
             sim = Simulation.from_script(where, root=self.root, hooks=self._prefit(where, settings),
-                                         dt=self._dt_arg, set=settings, flightgear=self._fg,
+                                         dt=self._dt_arg, settings=settings, flightgear=self._fg,
                                          fg_rate_hz=self._fg_rate)
         finally:
             if tmp is not None:
