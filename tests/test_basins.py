@@ -30,7 +30,7 @@ def test_spin_direction_follows_the_sign_of_the_body_yaw_rate():
     right = classify_attractor(_record(70.0, r=+1.5, v=200.0))
     left = classify_attractor(_record(70.0, r=-1.5, v=200.0))
     assert (right.label, left.label) == ("right spin", "left spin")
-    assert right.r_rad_sec == pytest.approx(1.5) and left.r_rad_sec == pytest.approx(-1.5)
+    assert right.r_rad_s == pytest.approx(1.5) and left.r_rad_s == pytest.approx(-1.5)
 
 
 def test_an_oscillating_spin_is_a_spin_with_its_period():
@@ -175,7 +175,7 @@ def test_inside_the_deep_stall_well_ends_deep_stall_and_the_trim_ends_normal(tmp
                              "inertia/xcg-frac-cbar": AircraftSpec.load(ds.aircraft).default_xcg})
     m2 = run_basin(at_trim, progress=None)
     assert m2.labels.tolist() == [["normal"]]
-    assert abs(m2.records[0]["basin_q_rad_sec"]) < 0.05
+    assert abs(m2.records[0]["basin_q_rad_s"]) < 0.05
 
 
 def _tiny(until=1.0):

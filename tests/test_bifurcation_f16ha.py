@@ -531,10 +531,10 @@ def test_tables_carry_integer_columns_as_integers():
     spec = parse_spec({"run": [{"kind": "equilibria", "name": "a", "parameter": "fcs/elevator-cmd-norm",
                                 "value": 0.0}]})
     out = BifurcationOutput(spec=spec, rows=[{"run": "a", "branch": 0, "points": 43, "status": "ok", "n_fold": 1,
-                                              "n_hopf": 0, "n_branch": 0, "f_calls": 900, "seconds": 1.5}])
+                                              "n_hopf": 0, "n_branch": 0, "f_calls": 900, "wall_time_s": 1.5}])
     d = out.as_dict()
     assert [d[c].dtype.kind for c in ("branch", "points", "n_fold", "f_calls")] == ["i"] * 4
-    assert d["seconds"].dtype.kind == "f" and d["points"][0] == 43
+    assert d["wall_time_s"].dtype.kind == "f" and d["points"][0] == 43
 
 
 def test_cycles_run_writes_one_amplitude_column_per_state(tmp_path, monkeypatch):

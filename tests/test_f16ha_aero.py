@@ -116,7 +116,7 @@ def ev(root):
 
 
 def _jsbsim(ev, s):
-    ev.set_state(alpha_deg=s["alpha"], beta_deg=s["beta"], p_rad_sec=s["p"], q_rad_sec=s["q"], r_rad_sec=s["r"],
+    ev.set_state(alpha_deg=s["alpha"], beta_deg=s["beta"], p_rad_s=s["p"], q_rad_s=s["q"], r_rad_s=s["r"],
                  vt_fps=s["V"], elevator_deg=s["dh"], aileron_deg=s["da"], rudder_deg=s["dr"], lef_deg=s["lef"],
                  xcg=s["xcg"], h_ft=s.get("h", 10000.0))
     used = ev.used()
@@ -182,7 +182,7 @@ def test_each_input_switches_only_its_terms(ev, nasa):
 
 def test_low_speed_guard_keeps_rate_terms_finite(ev):
     for v in (30.0, 5.0, 1.0):
-        ev.set_state(alpha_deg=60, q_rad_sec=1.0, p_rad_sec=1.0, r_rad_sec=1.0, vt_fps=v)
+        ev.set_state(alpha_deg=60, q_rad_s=1.0, p_rad_s=1.0, r_rad_s=1.0, vt_fps=v)
         terms = ev.terms()
         assert all(np.isfinite(x) for x in terms.values())
         # guarded kc = cbar/(2*30): the nondimensional rate term stays bounded
@@ -274,7 +274,7 @@ def test_one_function_per_axis_with_every_contribution_named_and_described(root,
                                               (-60.0, 40.0, 0.2, -1.0, 0.3), (150.0, 70.0, 0.0, 0.4, -0.6)])
 def test_axis_sums_of_the_named_terms_are_the_forces_to_the_bit(ev, root, alpha, beta, q, p, r):
     """Summing the terms from 0 in file order gives the axis function and JSBSim's force exactly."""
-    ev.set_state(alpha_deg=alpha, beta_deg=beta, q_rad_sec=q, p_rad_sec=p, r_rad_sec=r, vt_fps=420.0,
+    ev.set_state(alpha_deg=alpha, beta_deg=beta, q_rad_s=q, p_rad_s=p, r_rad_s=r, vt_fps=420.0,
                  elevator_deg=-7.0, aileron_deg=6.0, rudder_deg=-9.0, lef_deg=12.0, xcg=0.33)
     fdm = ev.fdm
     for ax, names in _axis_terms(root).items():

@@ -277,15 +277,15 @@ def _xml_defaults():
 def test_criteria_defaults_match_the_onboard_system():
     x = _xml_defaults()
     s, ds, nb = SpinCriterion(), DeepStallCriterion(), NormalBand()
-    assert (s.alpha_min_deg, s.yaw_rate_min_rad_sec, s.speed_max_fps, s.persist_s) == (
+    assert (s.alpha_min_deg, s.yaw_rate_min_rad_s, s.speed_max_fps, s.persist_s) == (
         x["systems/sprs/spin-alpha-deg"], x["systems/sprs/spin-yaw-rate-rad_sec"],
         x["systems/sprs/trapped-speed-fps"], x["systems/sprs/spin-persist-s"])
-    assert (ds.alpha_min_deg, ds.yaw_rate_max_rad_sec, ds.pitch_rate_max_rad_sec, ds.speed_max_fps,
+    assert (ds.alpha_min_deg, ds.yaw_rate_max_rad_s, ds.pitch_rate_max_rad_s, ds.speed_max_fps,
             ds.persist_s) == (x["systems/sprs/deep-stall-alpha-deg"], x["systems/sprs/spin-yaw-rate-rad_sec"],
                               x["systems/sprs/deep-stall-pitch-rate-rad_sec"], x["systems/sprs/trapped-speed-fps"],
                               x["systems/sprs/deep-stall-persist-s"])
-    assert (nb.alpha_min_deg, nb.alpha_max_deg, nb.roll_rate_max_rad_sec, nb.pitch_rate_max_rad_sec,
-            nb.yaw_rate_max_rad_sec, nb.hold_s) == (
+    assert (nb.alpha_min_deg, nb.alpha_max_deg, nb.roll_rate_max_rad_s, nb.pitch_rate_max_rad_s,
+            nb.yaw_rate_max_rad_s, nb.hold_s) == (
         x["systems/sprs/normal-alpha-min-deg"], x["systems/sprs/normal-alpha-max-deg"],
         x["systems/sprs/normal-roll-rate-rad_sec"], x["systems/sprs/normal-pitch-rate-rad_sec"],
         x["systems/sprs/normal-yaw-rate-rad_sec"], x["systems/sprs/recover-persist-s"])

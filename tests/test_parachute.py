@@ -275,7 +275,7 @@ def test_steady_line_bad_input():
     with pytest.raises(InputError, match="^airspeed of the attachment point V_c \\+ omega x r_p is zero: line "
                                          "direction undefined$"):
         pc.steady_line_direction(np.zeros(3), np.zeros(3), RP_F16, 30.0, exact=True)
-    with pytest.raises(InputError, match=r"^omega_rps: expected a 3-vector, got shape \(2,\)$"):
+    with pytest.raises(InputError, match=r"^omega_rad_s: expected a 3-vector, got shape \(2,\)$"):
         pc.steady_line_direction([1, 2], vc, RP_F16, 30.0)
 
 
@@ -304,8 +304,8 @@ def test_steady_spin_loads_flat_spin_are_anti_spin():
 
 
 @pytest.mark.parametrize("kw,match", [
-    (dict(area_sqft=0.0), "^area_sqft = 0: must be a positive number$"),
-    (dict(area_sqft=-5.0), "^area_sqft = -5: must be a positive number$"),
+    (dict(area_ft2=0.0), "^area_ft2 = 0: must be a positive number$"),
+    (dict(area_ft2=-5.0), "^area_ft2 = -5: must be a positive number$"),
     (dict(line_length_ft=0.0), "^line_length_ft = 0: must be a positive number$"),
     (dict(line_length_ft=-1.0), "^line_length_ft = -1: must be a positive number$"),
     (dict(cd=-0.1), "^cd = -0.1: must be >= 0$"), (dict(vt_fps=0.0), "^vt_fps = 0: must be a positive number$"),
@@ -313,8 +313,8 @@ def test_steady_spin_loads_flat_spin_are_anti_spin():
                                     r"\(needs r_p,x < 0\)$"),
 ])
 def test_steady_spin_bad_input(kw, match):
-    args = dict(alpha_deg=70.0, beta_deg=0.0, vt_fps=250.0, omega_rps=[0, 0, 2.0], rho_slug_ft3=0.0015,
-                area_sqft=300.0, cd=0.5, line_length_ft=45.0)
+    args = dict(alpha_deg=70.0, beta_deg=0.0, vt_fps=250.0, omega_rad_s=[0, 0, 2.0], rho_slug_ft3=0.0015,
+                area_ft2=300.0, cd=0.5, line_length_ft=45.0)
     args.update(kw)
     with pytest.raises(InputError, match=match):
         pc.steady_spin_chute_moments(**args)
@@ -544,7 +544,7 @@ def test_recovery_time_definition():
     t = np.arange(0, 10, 0.01)
     alpha = np.where(t < 4.0, 80.0, 10.0)
     r = np.where(t < 5.0, 2.0, 0.05)
-    crit = cs.RecoveryCriteria(alpha_max_deg=30.0, r_max_rps=0.2, hold_s=2.0)
+    crit = cs.RecoveryCriteria(alpha_max_deg=30.0, r_max_rad_s=0.2, hold_s=2.0)
     assert cs.recovery_time(t, alpha, r, 1.0, crit) == pytest.approx(4.0, abs=1e-9)
     # a brief excursion inside the hold resets the clock
     r2 = r.copy()
@@ -563,34 +563,34 @@ def test_bisection_finds_threshold_with_a_fake_run():
         calls.append(area)
         return cs.RecoveryOutcome(area, area >= threshold, 3.0 if area >= threshold else math.nan, 10.0)
 
-    res = cs.size_chute(fake, area_min=20.0, area_max=2000.0, tol_sqft=1.0)
-    assert res.found and threshold <= res.area_sqft <= threshold + 1.0
-    assert res.not_recovering_sqft < threshold and res.area_sqft - res.not_recovering_sqft <= 1.0
+    res = cs.size_chute(fake, area_min_ft2=20.0, area_max_ft2=2000.0, tol_ft2=1.0)
+    assert res.found and threshold <= res.area_ft2 <= threshold + 1.0
+    assert res.not_recovering_ft2 < threshold and res.area_ft2 - res.not_recovering_ft2 <= 1.0
     assert len(calls) == len(res.runs) <= 2 + math.ceil(math.log2(1980.0))
-    assert list(res.to_pandas()["area_sqft"]) == calls
-    none = cs.size_chute(lambda a: cs.RecoveryOutcome(a, False, math.nan, 10.0), area_min=20, area_max=100)
+    assert list(res.to_pandas()["area_ft2"]) == calls
+    none = cs.size_chute(lambda a: cs.RecoveryOutcome(a, False, math.nan, 10.0), area_min_ft2=20, area_max_ft2=100)
     assert not none.found and len(none.runs) == 1
-    with pytest.raises(InputError, match=r"^area range \[100.0, 50.0\] ft\^2: need 0 < area-min < area-max$"):
-        cs.size_chute(fake, area_min=100.0, area_max=50.0)
-    with pytest.raises(InputError, match=r"^area range \[0.0, 50.0\] ft\^2: need 0 < area-min < area-max$"):
-        cs.size_chute(fake, area_min=0.0, area_max=50.0)
+    with pytest.raises(InputError, match=r"^area range \[100.0, 50.0\] ft\^2: need 0 < area_min_ft2 < area_max_ft2$"):
+        cs.size_chute(fake, area_min_ft2=100.0, area_max_ft2=50.0)
+    with pytest.raises(InputError, match=r"^area range \[0.0, 50.0\] ft\^2: need 0 < area_min_ft2 < area_max_ft2$"):
+        cs.size_chute(fake, area_min_ft2=0.0, area_max_ft2=50.0)
     # the runs table: one row per simulation, in order, through the result protocol
     tab = res.as_dict()
-    assert res.columns == ["area_sqft", "recovered", "recovery_time_s", "deploy_time_s", "status"]
-    assert tab["area_sqft"].tolist() == calls and tab["recovered"].tolist() == [r.recovered for r in res.runs]
+    assert res.columns == ["area_ft2", "recovered", "recovery_time_s", "deploy_time_s", "status"]
+    assert tab["area_ft2"].tolist() == calls and tab["recovered"].tolist() == [r.recovered for r in res.runs]
 
 
 def test_steady_state_estimate_balances_yaw_moment():
-    spin = dict(alpha_deg=80.0, beta_deg=0.0, vt_fps=250.0, p_rps=0.2, q_rps=0.0, r_rps=2.5, rho_slug_ft3=0.0015)
+    spin = dict(alpha_deg=80.0, beta_deg=0.0, vt_fps=250.0, p_rad_s=0.2, q_rad_s=0.0, r_rad_s=2.5, rho_slug_ft3=0.0015)
     est = cs.steady_state_estimate(spin, cd0=0.55, line_length_ft=45.0, recover_within_s=10.0, izz_slugft2=63100.0,
                                    aero_yaw_moment_lbfft=5000.0)
     cd = 0.55 * float(pc.wake_factor(80.0))
-    at = pc.steady_spin_chute_moments(80.0, 0.0, 250.0, (0.2, 0.0, 2.5), 0.0015, est.area_sqft, cd, 45.0)
+    at = pc.steady_spin_chute_moments(80.0, 0.0, 250.0, (0.2, 0.0, 2.5), 0.0015, est.area_ft2, cd, 45.0)
     assert -at.yaw_moment_lbfft == pytest.approx(5000.0 + 63100.0 * 2.5 / 10.0, rel=1e-9)
     # an aerodynamic moment against the spin does not reduce the need below the deceleration term
     est2 = cs.steady_state_estimate(spin, cd0=0.55, line_length_ft=45.0, recover_within_s=10.0,
                                     izz_slugft2=63100.0, aero_yaw_moment_lbfft=-5000.0)
-    assert est2.area_sqft == pytest.approx(est.area_sqft * 63100 * 0.25 / (5000 + 63100 * 0.25), rel=1e-9)
+    assert est2.area_ft2 == pytest.approx(est.area_ft2 * 63100 * 0.25 / (5000 + 63100 * 0.25), rel=1e-9)
 
 
 def _err_line(capsys):
@@ -676,16 +676,16 @@ def test_chute_size_end_to_end_on_the_tripod(troot, tmp_path, capsys, monkeypatc
     # axis (roll and pitch inertias huge): only the chute's yaw damping slows it.  "Recovered":
     # |r| < 0.5 rad/s for 2 s within 5 s of deployment (alpha is not aerodynamic here).
     script = troot / "scripts" / "tripod_spin.xml"
-    crit = cs.RecoveryCriteria(alpha_max_deg=180.0, r_max_rps=0.5)
+    crit = cs.RecoveryCriteria(alpha_max_deg=180.0, r_max_rad_s=0.5)
     run_case = cs.make_run_case(script, cd0=0.55, line_length_ft=45.0, recover_within_s=5.0, deploy_at_s=2.0,
                                 criteria=crit, root=troot)
-    res = cs.size_chute(run_case, area_min=5.0, area_max=2000.0, tol_sqft=10.0)
+    res = cs.size_chute(run_case, area_min_ft2=5.0, area_max_ft2=2000.0, tol_ft2=10.0)
     assert res.found and all(r.status == "completed" for r in res.runs)
-    ok = [r.area_sqft for r in res.runs if r.recovered]
-    bad = [r.area_sqft for r in res.runs if not r.recovered]
-    assert max(bad) < min(ok) and res.area_sqft - res.not_recovering_sqft <= 10.0
+    ok = [r.area_ft2 for r in res.runs if r.recovered]
+    bad = [r.area_ft2 for r in res.runs if not r.recovered]
+    assert max(bad) < min(ok) and res.area_ft2 - res.not_recovering_ft2 <= 10.0
     # recovery is faster with a bigger canopy
-    times = sorted((r.area_sqft, r.recovery_time_s) for r in res.runs if r.recovered)
+    times = sorted((r.area_ft2, r.recovery_time_s) for r in res.runs if r.recovered)
     assert all(a[1] >= b[1] for a, b in zip(times, times[1:]))
     out = tmp_path / "runs.csv"
     # chute-size --out writes through the package's CSV writer: no pandas needed (it used to need it)
@@ -696,14 +696,14 @@ def test_chute_size_end_to_end_on_the_tripod(troot, tmp_path, capsys, monkeypatc
                "--root", str(troot), "--out", str(out)])
     text = capsys.readouterr().out
     assert rc == 0
-    assert f"smallest recovering area: {res.area_sqft:.1f} ft^2" in text.splitlines()[len(res.runs)]
+    assert f"smallest recovering area: {res.area_ft2:.1f} ft^2" in text.splitlines()[len(res.runs)]
     first = res.runs[0]
-    assert text.splitlines()[0] == (f"  S = {first.area_sqft:8.1f} ft^2  recovers  recovery "
+    assert text.splitlines()[0] == (f"  S = {first.area_ft2:8.1f} ft^2  recovers  recovery "
                                     f"{first.recovery_time_s:6.2f} s after the deployment at 2.00 s  (completed)")
     written = read_table(out)
     assert written.header == res.columns
     cols = {n: [row[j] for row in written.rows] for j, n in enumerate(written.header)}
-    assert [float(a) for a in cols["area_sqft"]] == [r.area_sqft for r in res.runs]
+    assert [float(a) for a in cols["area_ft2"]] == [r.area_ft2 for r in res.runs]
     np.testing.assert_allclose([float(x) for x in cols["recovery_time_s"]], [r.recovery_time_s for r in res.runs],
                                rtol=1e-12)
     assert cols["recovered"] == ["1" if r.recovered else "0" for r in res.runs]
@@ -712,7 +712,7 @@ def test_chute_size_end_to_end_on_the_tripod(troot, tmp_path, capsys, monkeypatc
     # steady-state estimate: stop 1.5 rad/s within 5 s at the initial deceleration (pure yaw:
     # no aerodynamic moment).  Same order as the simulated area, larger (the criterion stops at 0.5 rad/s).
     est = float(text.split("steady-state estimate: ")[1].split(" ft^2")[0])
-    assert res.area_sqft < est < 4 * res.area_sqft
+    assert res.area_ft2 < est < 4 * res.area_ft2
     print(text)
 
 

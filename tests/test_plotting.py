@@ -469,7 +469,7 @@ def _rig_loop(alpha0, amp=4.0, n=240, phase=0.6):
     from types import SimpleNamespace
 
     wt = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
-    return SimpleNamespace(alpha0_deg=alpha0, alpha_deg=alpha0 + amp * np.sin(wt), q_rad_sec=np.cos(wt) * 0.1,
+    return SimpleNamespace(alpha0_deg=alpha0, alpha_deg=alpha0 + amp * np.sin(wt), q_rad_s=np.cos(wt) * 0.1,
                            cm=-0.01 * amp * np.sin(wt - phase), cm_static=-0.01 * amp * np.sin(wt),
                            out_of_phase=-12.41 if alpha0 < 15 else 8.83, out_of_phase_static=-4.73)
 
@@ -486,7 +486,7 @@ def test_rig_loops_draw_each_loop_with_its_static_curve_and_direction_arrow(tmp_
         np.testing.assert_array_equal(ax.lines[0].get_ydata(), lp.cm_static)
         np.testing.assert_array_equal(ax.lines[1].get_ydata(), lp.cm)
         assert [ln.get_label() for ln in ax.lines] == list(MODEL_LABELS)
-        j = int(np.argmax(lp.q_rad_sec))                   # the arrow starts at the largest pitch rate
+        j = int(np.argmax(lp.q_rad_s))                   # the arrow starts at the largest pitch rate
         arrow = ax.texts[0]
         assert arrow.xyann == (lp.alpha_deg[j], lp.cm[j]) and arrow.xy == (lp.alpha_deg[j + 3], lp.cm[j + 3])
     assert fig.axes[0].get_title() == "alpha = 13 +- 4 deg (below alpha_sens)\nCm out-of-phase -12.4/rad (static -4.7)"

@@ -256,7 +256,7 @@ def test_h_ft_sets_the_density(capsys):
 def test_rotary_mode_body_rates(tmp_path, capsys):
     out = tmp_path / "rot.csv"
     rc = main(["rig", "gk-tripod", "--root", str(TROOT), "--mode", "rotary", "--coef", "Cm", "Cl",
-               "--alpha0-deg", "30", "--beta-deg", "5", "--omega-rad-sec", "-0.5", "0", "0.5", "1.0", "--out", str(out)])
+               "--alpha0-deg", "30", "--beta-deg", "5", "--omega-rad-s", "-0.5", "0", "0.5", "1.0", "--out", str(out)])
     assert rc == 0
     assert "W b/2V" in capsys.readouterr().out
     col = read_columns(out)
@@ -332,7 +332,7 @@ def test_surface_limits_are_the_aircrafts(capsys):
     (["--k", "-1"], "--k -1: must be within [0.0001, 10]"),
     (["--k", "0.1", "--cycles", "0"], "--cycles 0: must be a whole number from 1 to 50"),
     (["--alpha0-deg", "170", "--amp-deg", "20"], "--alpha0-deg 170 --amp-deg 20: alpha must stay within [-180, 180] deg"),
-    (["--mode", "rotary"], "--mode rotary needs --omega-rad-sec W [W ...]"),
+    (["--mode", "rotary"], "--mode rotary needs --omega-rad-s W [W ...]"),
     (["--vt-fps", "0"], "airspeed V = 0.0 ft/s must be positive"),
     (["--elevator-deg", "5"], "--elevator-deg 5: aircraft 'gk-tripod' has no surface 'elevator' "
                               "(surfaces: none declared in aircraft/gk-tripod/highalpha.xml)"),

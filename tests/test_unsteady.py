@@ -458,7 +458,7 @@ def test_asymmetry_static_sign_change(design_root):
 def test_asymmetry_dynamic_hysteresis(design_root):
     cn0 = 0.1
     res = drig(design_root, **{"aero/asymmetry/cn0": cn0}).oscillate(["Cn"], 50.0, 20.0, 0.05, cycles=1)
-    a, cn, q = res.alpha_deg, res.values["Cn"], res.q_rad_sec
+    a, cn, q = res.alpha_deg, res.values["Cn"], res.q_rad_s
     assert abs(res.loop_area("Cn")) > 0.01
     up, down = q > 0, q < 0
     # the zero crossing from + to - (pattern switch) happens later on pitch-up than on pitch-down

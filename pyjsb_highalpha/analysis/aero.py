@@ -243,7 +243,7 @@ class AeroEvaluator:
         pm = self.fdm.get_property_manager()
         return {n.split("/")[-1]: pm.get_node(n, False) for n in names}
 
-    def set_state(self, *, alpha_deg, beta_deg=0.0, p_rad_sec=0.0, q_rad_sec=0.0, r_rad_sec=0.0,
+    def set_state(self, *, alpha_deg, beta_deg=0.0, p_rad_s=0.0, q_rad_s=0.0, r_rad_s=0.0,
                   vt_fps=500.0, xcg=None, h_ft=10000.0, surfaces: Mapping[str, float] | None = None,
                   **surface_deg) -> None:
         """Put the model in a state and evaluate every JSBSim model once.
@@ -252,7 +252,7 @@ class AeroEvaluator:
         ----------
         alpha_deg, beta_deg : float
             Angle of attack and sideslip, deg.
-        p_rad_sec, q_rad_sec, r_rad_sec : float
+        p_rad_s, q_rad_s, r_rad_s : float
             Body rates, rad/s.
         vt_fps : float
             True airspeed, ft/s.
@@ -283,9 +283,9 @@ class AeroEvaluator:
         f["ic/u-fps"] = vt_fps * math.cos(a) * math.cos(b)
         f["ic/v-fps"] = vt_fps * math.sin(b)
         f["ic/w-fps"] = vt_fps * math.sin(a) * math.cos(b)
-        f["ic/p-rad_sec"] = p_rad_sec
-        f["ic/q-rad_sec"] = q_rad_sec
-        f["ic/r-rad_sec"] = r_rad_sec
+        f["ic/p-rad_sec"] = p_rad_s
+        f["ic/q-rad_sec"] = q_rad_s
+        f["ic/r-rad_sec"] = r_rad_s
         self._override.set_double_value(1.0)
         for name, node in self._ov.items():
             node.set_double_value(float(defl.get(name, 0.0)))
@@ -376,8 +376,8 @@ class AeroEvaluator:
         surf = [(name, f"{name}-deg") for name in self.spec.surfaces]
         for i in range(n):
             row = {c: _check_value(spec_cols, c, float(cols[c][i]), f"row {i + 1}") for c in spec_cols}
-            self.set_state(alpha_deg=row["alpha-deg"], beta_deg=row["beta-deg"], p_rad_sec=row["p-rad_sec"],
-                           q_rad_sec=row["q-rad_sec"], r_rad_sec=row["r-rad_sec"], vt_fps=row["vt-fps"],
+            self.set_state(alpha_deg=row["alpha-deg"], beta_deg=row["beta-deg"], p_rad_s=row["p-rad_sec"],
+                           q_rad_s=row["q-rad_sec"], r_rad_s=row["r-rad_sec"], vt_fps=row["vt-fps"],
                            surfaces={s: row[c] for s, c in surf}, xcg=row["xcg"], h_ft=row["h-ft"])
             for k, v in self.coefficients().items():
                 out[k][i] = v

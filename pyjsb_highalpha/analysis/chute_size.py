@@ -23,8 +23,8 @@ it must not exceed ``T``.  (Defaults: 30 deg, 10 deg/s, 2 s.)  Each run lasts
 ``TD + T + hold``.
 
 Recovery is taken as monotonic in S (a larger canopy gives larger anti-spin
-moments); the area is found by bisection between ``area_min`` and
-``area_max`` to ``tol_sqft``: the reported area recovers, the area
+moments); the area is found by bisection between ``area_min_ft2`` and
+``area_max_ft2`` to ``tol_ft2``: the reported area recovers, the area
 ``tol`` smaller does not.
 
 Steady-state estimate (reported beside): in the spin just before deployment
@@ -79,30 +79,30 @@ class RecoveryCriteria:
     ----------
     alpha_max_deg : float
         Band on the angle of attack, deg.
-    r_max_rps : float
+    r_max_rad_s : float
         Band on the body yaw rate, rad/s.
     hold_s : float
         Time both must stay in the band, s.
     """
 
     alpha_max_deg: float = 30.0
-    r_max_rps: float = math.radians(10.0)
+    r_max_rad_s: float = math.radians(10.0)
     hold_s: float = 2.0
 
     def __post_init__(self):
-        for name in ("alpha_max_deg", "r_max_rps", "hold_s"):
+        for name in ("alpha_max_deg", "r_max_rad_s", "hold_s"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
                 raise InputError(f"recovery criterion {name} = {v}: must be a positive number")
 
-    def in_band(self, alpha_deg, r_rps) -> np.ndarray:
+    def in_band(self, alpha_deg, r_rad_s) -> np.ndarray:
         """Whether each sample is in the band ``|alpha| <= alpha_max``, ``|r| <= r_max`` (non-finite: out).
 
         Parameters
         ----------
         alpha_deg : array_like
             Angle of attack, deg.
-        r_rps : array_like
+        r_rad_s : array_like
             Body yaw rate, rad/s.
 
         Returns
@@ -115,9 +115,9 @@ class RecoveryCriteria:
         [True, False, False]
         """
         a = np.asarray(alpha_deg, dtype=float)
-        r = np.asarray(r_rps, dtype=float)
+        r = np.asarray(r_rad_s, dtype=float)
         with np.errstate(invalid="ignore"):
-            return (np.abs(a) <= self.alpha_max_deg) & (np.abs(r) <= self.r_max_rps) & np.isfinite(a) \
+            return (np.abs(a) <= self.alpha_max_deg) & (np.abs(r) <= self.r_max_rad_s) & np.isfinite(a) \
                 & np.isfinite(r)
 
 
@@ -127,7 +127,7 @@ class RecoveryOutcome:
 
     Attributes
     ----------
-    area_sqft : float
+    area_ft2 : float
         Canopy area, ft^2.
     recovered : bool
         Recovered within the stated time.
@@ -140,7 +140,7 @@ class RecoveryOutcome:
         Run status (``"completed"`` / ``"diverged"``).
     """
 
-    area_sqft: float
+    area_ft2: float
     recovered: bool
     recovery_time_s: float
     deploy_time_s: float
@@ -153,9 +153,9 @@ class SteadyEstimate:
 
     Attributes
     ----------
-    area_sqft : float
+    area_ft2 : float
         Estimated area, ft^2 (``nan`` if the chute gives no anti-spin yaw).
-    yaw_moment_per_sqft : float
+    yaw_moment_per_ft2 : float
         Chute yawing moment per ft^2 of canopy, lbf*ft/ft^2 (signed).
     aero_yaw_moment_lbfft : float
         Aerodynamic yawing moment in the spin, lbf*ft.
@@ -165,8 +165,8 @@ class SteadyEstimate:
         The spin state used (alpha_deg, beta_deg, vt_fps, p, q, r rad/s, rho).
     """
 
-    area_sqft: float
-    yaw_moment_per_sqft: float
+    area_ft2: float
+    yaw_moment_per_ft2: float
     aero_yaw_moment_lbfft: float
     decel_moment_lbfft: float
     spin: dict = field(default_factory=dict)
@@ -178,28 +178,28 @@ class SizingResult(TableResult):
 
     Attributes
     ----------
-    area_sqft : float
-        Smallest recovering area found (``nan`` if even ``area_max`` fails).
-    not_recovering_sqft : float
-        Largest area known not to recover (``nan`` if ``area_min`` recovers).
+    area_ft2 : float
+        Smallest recovering area found (``nan`` if even ``area_max_ft2`` fails).
+    not_recovering_ft2 : float
+        Largest area known not to recover (``nan`` if ``area_min_ft2`` recovers).
     runs : list of RecoveryOutcome
         Every simulation, in order.
     estimate : SteadyEstimate or None
         The steady-state estimate, when computed.
     """
 
-    area_sqft: float
-    not_recovering_sqft: float
+    area_ft2: float
+    not_recovering_ft2: float
     runs: list
     estimate: SteadyEstimate | None = None
 
     @property
     def found(self) -> bool:
         """Whether some area in the range recovers."""
-        return math.isfinite(self.area_sqft)
+        return math.isfinite(self.area_ft2)
 
     def as_dict(self) -> dict[str, np.ndarray]:
-        """The runs: ``area_sqft`` (ft^2), ``recovered``, ``recovery_time_s`` (s, from the
+        """The runs: ``area_ft2`` (ft^2), ``recovered``, ``recovery_time_s`` (s, from the
         deployment), ``deploy_time_s`` (s), ``status``.
 
         Returns
@@ -211,12 +211,12 @@ class SizingResult(TableResult):
         out = {}
         for n in names:
             vals = [r[n] for r in rows]
-            out[n] = np.array(vals, dtype=float) if n in ("area_sqft", "recovery_time_s", "deploy_time_s") \
+            out[n] = np.array(vals, dtype=float) if n in ("area_ft2", "recovery_time_s", "deploy_time_s") \
                 else np.array(vals, dtype=object)
         return out
 
 
-def recovery_time(time, alpha_deg, r_rps, deploy_time_s, criteria: RecoveryCriteria = RecoveryCriteria()) -> float:
+def recovery_time(time, alpha_deg, r_rad_s, deploy_time_s, criteria: RecoveryCriteria = RecoveryCriteria()) -> float:
     """Time from the deployment until alpha and r enter the band for good.
 
     :func:`pyjsb_highalpha.core.criteria.time_to_recover` with the band
@@ -229,7 +229,7 @@ def recovery_time(time, alpha_deg, r_rps, deploy_time_s, criteria: RecoveryCrite
         Sample times, s, increasing.
     alpha_deg : array_like
         Angle of attack, deg (same length).
-    r_rps : array_like
+    r_rad_s : array_like
         Body yaw rate, rad/s (same length).
     deploy_time_s : float
         Deployment time (the recovery action), s.
@@ -251,25 +251,25 @@ def recovery_time(time, alpha_deg, r_rps, deploy_time_s, criteria: RecoveryCrite
     """
     t = np.asarray(time, dtype=float)
     a = np.asarray(alpha_deg, dtype=float)
-    r = np.asarray(r_rps, dtype=float)
+    r = np.asarray(r_rad_s, dtype=float)
     if not (t.shape == a.shape == r.shape) or t.ndim != 1:
         raise InputError("recovery_time: time, alpha and r must be 1-D arrays of the same length")
     return time_to_recover(t, criteria.in_band(a, r), float(deploy_time_s), criteria.hold_s)
 
 
-def size_chute(run_case: Callable[[float], RecoveryOutcome], *, area_min: float, area_max: float,
-               tol_sqft: float = 5.0, max_runs: int = 30) -> SizingResult:
+def size_chute(run_case: Callable[[float], RecoveryOutcome], *, area_min_ft2: float, area_max_ft2: float,
+               tol_ft2: float = 5.0, max_runs: int = 30) -> SizingResult:
     """Smallest recovering area by bisection.
 
     Parameters
     ----------
     run_case : callable
-        ``run_case(area_sqft) -> RecoveryOutcome``.
-    area_min : float
+        ``run_case(area_ft2) -> RecoveryOutcome``.
+    area_min_ft2 : float
         Smallest area tried, ft^2 (> 0).
-    area_max : float
-        Largest area tried, ft^2 (> ``area_min``).
-    tol_sqft : float
+    area_max_ft2 : float
+        Largest area tried, ft^2 (> ``area_min_ft2``).
+    tol_ft2 : float
         Stop when the bracket is narrower than this, ft^2.
     max_runs : int
         Safety limit on the number of simulations.
@@ -277,13 +277,13 @@ def size_chute(run_case: Callable[[float], RecoveryOutcome], *, area_min: float,
     Returns
     -------
     SizingResult
-        ``area_sqft`` is the smallest area known to recover; ``nan`` if
-        ``area_max`` does not (then ``not_recovering_sqft = area_max``).
+        ``area_ft2`` is the smallest area known to recover; ``nan`` if
+        ``area_max_ft2`` does not (then ``not_recovering_ft2 = area_max_ft2``).
     """
-    if not (math.isfinite(area_min) and math.isfinite(area_max) and 0 < area_min < area_max):
-        raise InputError(f"area range [{area_min}, {area_max}] ft^2: need 0 < area-min < area-max")
-    if not (math.isfinite(tol_sqft) and tol_sqft > 0):
-        raise InputError(f"tol_sqft = {tol_sqft}: must be > 0")
+    if not (math.isfinite(area_min_ft2) and math.isfinite(area_max_ft2) and 0 < area_min_ft2 < area_max_ft2):
+        raise InputError(f"area range [{area_min_ft2}, {area_max_ft2}] ft^2: need 0 < area_min_ft2 < area_max_ft2")
+    if not (math.isfinite(tol_ft2) and tol_ft2 > 0):
+        raise InputError(f"tol_ft2 = {tol_ft2}: must be > 0")
     runs: list[RecoveryOutcome] = []
 
     def run(a):
@@ -291,12 +291,12 @@ def size_chute(run_case: Callable[[float], RecoveryOutcome], *, area_min: float,
         runs.append(out)
         return out.recovered
 
-    if not run(area_max):
-        return SizingResult(math.nan, area_max, runs)
-    if run(area_min):
-        return SizingResult(area_min, math.nan, runs)
-    lo, hi = area_min, area_max
-    while hi - lo > tol_sqft and len(runs) < max_runs:
+    if not run(area_max_ft2):
+        return SizingResult(math.nan, area_max_ft2, runs)
+    if run(area_min_ft2):
+        return SizingResult(area_min_ft2, math.nan, runs)
+    lo, hi = area_min_ft2, area_max_ft2
+    while hi - lo > tol_ft2 and len(runs) < max_runs:
         mid = 0.5 * (lo + hi)
         if run(mid):
             hi = mid
@@ -313,7 +313,7 @@ def steady_state_estimate(spin: Mapping[str, float], *, cd0: float, line_length_
     Parameters
     ----------
     spin : mapping
-        ``alpha_deg, beta_deg`` (deg), ``vt_fps`` (ft/s), ``p_rps, q_rps, r_rps`` (rad/s),
+        ``alpha_deg, beta_deg`` (deg), ``vt_fps`` (ft/s), ``p_rad_s, q_rad_s, r_rad_s`` (rad/s),
         ``rho_slug_ft3`` (slug/ft^3).
     cd0 : float
         Free-stream canopy drag coefficient (the wake factor of the chute
@@ -343,10 +343,10 @@ def steady_state_estimate(spin: Mapping[str, float], *, cd0: float, line_length_
     t = float(recover_within_s)
     if not (math.isfinite(t) and t > 0):
         raise InputError(f"recover_within_s = {t}: must be > 0")
-    r = float(spin["r_rps"])
+    r = float(spin["r_rad_s"])
     cd = float(cd0) * float(wake_factor(spin["alpha_deg"], root=root))
     loads = steady_spin_chute_moments(spin["alpha_deg"], spin["beta_deg"], spin["vt_fps"],
-                                      (spin["p_rps"], spin["q_rps"], r), spin["rho_slug_ft3"], 1.0, cd,
+                                      (spin["p_rad_s"], spin["q_rad_s"], r), spin["rho_slug_ft3"], 1.0, cd,
                                       line_length_ft, r_p_ft, aircraft=aircraft, root=root)
     n1 = loads.yaw_moment_lbfft
     sgn = 1.0 if r >= 0 else -1.0
@@ -359,7 +359,7 @@ def steady_state_estimate(spin: Mapping[str, float], *, cd0: float, line_length_
 
 _SPIN_PROPS = {
     "alpha_deg": "aero/alpha-deg", "beta_deg": "aero/beta-deg", "vt_fps": "velocities/vt-fps",
-    "p_rps": "velocities/p-rad_sec", "q_rps": "velocities/q-rad_sec", "r_rps": "velocities/r-rad_sec",
+    "p_rad_s": "velocities/p-rad_sec", "q_rad_s": "velocities/q-rad_sec", "r_rad_s": "velocities/r-rad_sec",
     "rho_slug_ft3": "atmosphere/rho-slugs_ft3",
 }
 _EXTRA = ["atmosphere/rho-slugs_ft3", "moments/n-aero-lbsft", "inertia/izz-slugs_ft2", "systems/chute/state",
@@ -471,7 +471,7 @@ def make_run_case(script, *, cd0: float, line_length_ft: float, recover_within_s
     Returns
     -------
     callable
-        ``run_case(area_sqft) -> RecoveryOutcome``, measured from the run in memory.
+        ``run_case(area_ft2) -> RecoveryOutcome``, measured from the run in memory.
 
     Raises
     ------
@@ -540,7 +540,7 @@ def spin_state_before(result, deploy_time_s: float, window_s: float = 5.0):
     Returns
     -------
     spin : dict
-        ``alpha_deg, beta_deg`` (deg), ``vt_fps`` (ft/s), ``p_rps, q_rps, r_rps`` (rad/s),
+        ``alpha_deg, beta_deg`` (deg), ``vt_fps`` (ft/s), ``p_rad_s, q_rad_s, r_rad_s`` (rad/s),
         ``rho_slug_ft3`` (slug/ft^3).
     n_aero : float
         Mean aerodynamic yawing moment, lbf*ft.

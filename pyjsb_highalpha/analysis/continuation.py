@@ -457,8 +457,8 @@ def _illinois(g, a, ga, b, gb, xtol=_LOCATE_XTOL, maxit=80):
 class _Locator:
     """Points between two branch points k and k+1, parametrised by the arclength s from k."""
 
-    def __init__(self, eng, pk, h, scheme="central"):
-        self.eng, self.pk, self.h = eng, pk, h
+    def __init__(self, eng, pk, ds, scheme="central"):
+        self.eng, self.pk, self.ds = eng, pk, ds
         self.scheme = scheme
         self.cache = {}
 
@@ -528,8 +528,8 @@ def _kink_at(eng, z, floor=1e-8, rel_dev=0.05):
     return False
 
 
-def _test_function(kind, loc, pk, pk1, h):
-    """(g, g(0), g(h)) for the location of ``kind`` between pk and pk1, or None."""
+def _test_function(kind, loc, pk, pk1, ds):
+    """(g, g(0), g(ds)) for the location of ``kind`` between pk and pk1, or None."""
     if kind == "fold":
         def g(s):
             pt = loc.point(s)
@@ -552,7 +552,7 @@ def _test_function(kind, loc, pk, pk1, h):
         return None
     lam_u = cand[np.argmin(cand.real)]
     lam_o = other[np.argmin(np.abs(other - lam_u))]
-    track = {0.0: lam_o, h: lam_u} if gaining else {0.0: lam_u, h: lam_o}
+    track = {0.0: lam_o, ds: lam_u} if gaining else {0.0: lam_u, ds: lam_o}
 
     def g(s):
         pt = loc.point(s)
@@ -568,11 +568,11 @@ def _test_function(kind, loc, pk, pk1, h):
         lam = up[np.argmin(np.abs(up - ref))]
         track[s] = lam
         return float(lam.real)
-    return g, float(track[0.0].real), float(track[h].real)
+    return g, float(track[0.0].real), float(track[ds].real)
 
 
-def _locate(eng, kind, pk, pk1, h, index):
-    """Locate a special point of ``kind`` between pk (s=0) and pk1 (s=h).
+def _locate(eng, kind, pk, pk1, ds, index):
+    """Locate a special point of ``kind`` between pk (s=0) and pk1 (s=ds).
 
     Illinois on the test function with central-difference Jacobians; when the
     located point sits on a corner (one-sided Jacobians differ) the location is
@@ -582,16 +582,16 @@ def _locate(eng, kind, pk, pk1, h, index):
     """
     note = ""
     for scheme in ("central", "sharp"):
-        loc = _Locator(eng, pk, h, scheme=scheme)
+        loc = _Locator(eng, pk, ds, scheme=scheme)
         loc.cache[0.0] = pk
-        loc.cache[h] = pk1
-        tf = _test_function(kind, loc, pk, pk1, h)
+        loc.cache[ds] = pk1
+        tf = _test_function(kind, loc, pk, pk1, ds)
         if tf is None:
             return None
         g, g0, g1 = tf
         if not (np.isfinite(g0) and np.isfinite(g1)) or g0 * g1 > 0:
             return None
-        res = _illinois(g, 0.0, g0, h, g1)
+        res = _illinois(g, 0.0, g0, ds, g1)
         if res is None:
             return None
         s, gs, (a, ga), (b, gb) = res
@@ -618,9 +618,9 @@ def _locate(eng, kind, pk, pk1, h, index):
             # omega at that crossing; otherwise it is kept as located (the count test between the two
             # branch points found a complex pair crossing; a jump of the tracked eigenvalue may also come
             # from the tracking switching pairs)
-            sharp = _Locator(eng, pk, h, scheme="sharp")
-            dlt = max(1e-4 * abs(h), 10.0 * abs(a - b), 1e-7)
-            pa, pb = sharp.point(max(s - dlt, 0.0)), sharp.point(min(s + dlt, h))
+            sharp = _Locator(eng, pk, ds, scheme="sharp")
+            dlt = max(1e-4 * abs(ds), 10.0 * abs(a - b), 1e-7)
+            pa, pb = sharp.point(max(s - dlt, 0.0)), sharp.point(min(s + dlt, ds))
             if pa is not None and pb is not None:
                 events = _corner_crossings(pa.Jx, pb.Jx)
                 cplx = [e for e in events if e[0] == "complex"]

@@ -719,10 +719,10 @@ def _cycle_special(eng, kind, pt, index, note=""):
                         tangent=ty / np.linalg.norm(ty))
 
 
-def _locate_cycle(eng, kind, pk, pk1, h, index):
+def _locate_cycle(eng, kind, pk, pk1, ds, index):
     from pyjsb_highalpha.analysis.continuation import _illinois
 
-    cache = {0.0: pk, h: pk1}
+    cache = {0.0: pk, ds: pk1}
 
     def pt_at(s):
         if s not in cache:
@@ -739,10 +739,10 @@ def _locate_cycle(eng, kind, pk, pk1, h, index):
             return None
         return float(pt.t[-1]) if kind == "fold_cycle" else _pd_test(pt.mu)
 
-    g0, g1 = g(0.0), g(h)
+    g0, g1 = g(0.0), g(ds)
     if g0 is None or g1 is None or g0 * g1 > 0:
         return None
-    res = _illinois(g, 0.0, g0, h, g1, xtol=1e-10, maxit=40)
+    res = _illinois(g, 0.0, g0, ds, g1, xtol=1e-10, maxit=40)
     if res is None:
         return None
     pt = pt_at(res[0])

@@ -105,7 +105,7 @@ class SpinCriterion:
     ----------
     alpha_min_deg : float
         Alpha above this, deg.
-    yaw_rate_min_rad_sec : float
+    yaw_rate_min_rad_s : float
         |r| above this, rad/s.
     speed_max_fps : float
         Airspeed below this, ft/s.
@@ -114,7 +114,7 @@ class SpinCriterion:
     """
 
     alpha_min_deg: float = 35.0
-    yaw_rate_min_rad_sec: float = 0.5
+    yaw_rate_min_rad_s: float = 0.5
     speed_max_fps: float = 400.0
     persist_s: float = 3.0
 
@@ -130,7 +130,7 @@ class SpinCriterion:
         -------
         numpy.ndarray of bool
         """
-        return (t[ALPHA] > self.alpha_min_deg) & (np.abs(t[R]) > self.yaw_rate_min_rad_sec) \
+        return (t[ALPHA] > self.alpha_min_deg) & (np.abs(t[R]) > self.yaw_rate_min_rad_s) \
             & (t[VT] < self.speed_max_fps)
 
 
@@ -144,9 +144,9 @@ class DeepStallCriterion:
     ----------
     alpha_min_deg : float
         Alpha above this, deg.
-    yaw_rate_max_rad_sec : float
+    yaw_rate_max_rad_s : float
         |r| below this, rad/s.
-    pitch_rate_max_rad_sec : float
+    pitch_rate_max_rad_s : float
         |q| below this, rad/s.
     speed_max_fps : float
         Airspeed below this, ft/s.
@@ -155,8 +155,8 @@ class DeepStallCriterion:
     """
 
     alpha_min_deg: float = 45.0
-    yaw_rate_max_rad_sec: float = 0.5
-    pitch_rate_max_rad_sec: float = 0.35
+    yaw_rate_max_rad_s: float = 0.5
+    pitch_rate_max_rad_s: float = 0.35
     speed_max_fps: float = 400.0
     persist_s: float = 3.0
 
@@ -172,8 +172,8 @@ class DeepStallCriterion:
         -------
         numpy.ndarray of bool
         """
-        return (t[ALPHA] > self.alpha_min_deg) & (np.abs(t[R]) < self.yaw_rate_max_rad_sec) \
-            & (np.abs(t[Q]) < self.pitch_rate_max_rad_sec) & (t[VT] < self.speed_max_fps)
+        return (t[ALPHA] > self.alpha_min_deg) & (np.abs(t[R]) < self.yaw_rate_max_rad_s) \
+            & (np.abs(t[Q]) < self.pitch_rate_max_rad_s) & (t[VT] < self.speed_max_fps)
 
 
 @dataclass(frozen=True)
@@ -187,7 +187,7 @@ class NormalBand:
     ----------
     alpha_min_deg, alpha_max_deg : float
         Alpha band, deg.
-    roll_rate_max_rad_sec, pitch_rate_max_rad_sec, yaw_rate_max_rad_sec : float
+    roll_rate_max_rad_s, pitch_rate_max_rad_s, yaw_rate_max_rad_s : float
         Limits on |p|, |q|, |r|, rad/s.
     hold_s : float
         Time the band must hold, s.
@@ -195,9 +195,9 @@ class NormalBand:
 
     alpha_min_deg: float = -10.0
     alpha_max_deg: float = 20.0
-    roll_rate_max_rad_sec: float = 0.35
-    pitch_rate_max_rad_sec: float = 0.35
-    yaw_rate_max_rad_sec: float = 0.175
+    roll_rate_max_rad_s: float = 0.35
+    pitch_rate_max_rad_s: float = 0.35
+    yaw_rate_max_rad_s: float = 0.175
     hold_s: float = 2.0
 
     def holds(self, t: Mapping[str, np.ndarray]) -> np.ndarray:
@@ -214,8 +214,8 @@ class NormalBand:
         """
         a = t[ALPHA]
         return (a >= self.alpha_min_deg) & (a <= self.alpha_max_deg) \
-            & (np.abs(t[P]) <= self.roll_rate_max_rad_sec) & (np.abs(t[Q]) <= self.pitch_rate_max_rad_sec) \
-            & (np.abs(t[R]) <= self.yaw_rate_max_rad_sec)
+            & (np.abs(t[P]) <= self.roll_rate_max_rad_s) & (np.abs(t[Q]) <= self.pitch_rate_max_rad_s) \
+            & (np.abs(t[R]) <= self.yaw_rate_max_rad_s)
 
 
 def time_above(time, x, threshold: float, where=None) -> float:

@@ -489,10 +489,10 @@ class AircraftModel:
         self._p_last = key
 
     # ------------------------------------------------------------------ state
-    def _set_ic(self, x, h):
+    def _set_ic(self, x, h_ft):
         V, a, b, p, q, r, phi, th = x[:8]
         ca, cb = math.cos(a), math.cos(b)
-        vals = (V * ca * cb, V * math.sin(b), V * math.sin(a) * cb, p, q, r, phi, th, 0.0, h)
+        vals = (V * ca * cb, V * math.sin(b), V * math.sin(a) * cb, p, q, r, phi, th, 0.0, h_ft)
         for node, v in zip(self._n_ic, vals):
             node.set_double_value(v)
 

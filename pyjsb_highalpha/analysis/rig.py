@@ -161,7 +161,7 @@ class OscillationPlan:
     ----------
     k : float
         Reduced frequency ``w cbar/(2V)``.
-    omega_rad_sec : float
+    omega_rad_s : float
         Circular frequency ``w``, rad/s.
     period_s : float
         ``2 pi/w``, s.
@@ -178,7 +178,7 @@ class OscillationPlan:
     """
 
     k: float
-    omega_rad_sec: float
+    omega_rad_s: float
     period_s: float
     dt_s: float
     steps_per_cycle: int
@@ -249,15 +249,15 @@ class OscillationResult(TableResult):
         Reduced frequency ``w cbar/(2V)``.
     vt_fps : float
         Airspeed, ft/s.
-    time_scale_sec : float
+    time_scale_s : float
         ``cbar/(2V)``, s.
-    omega_rad_sec : float
+    omega_rad_s : float
         Circular frequency ``w``, rad/s.
     time : numpy.ndarray
         Time from the start of the first analysed cycle, s (uniform, whole cycles, end excluded).
     alpha_deg : numpy.ndarray
         Prescribed angle of attack, deg.
-    q_rad_sec : numpy.ndarray
+    q_rad_s : numpy.ndarray
         Pitch rate = alphadot, rad/s.
     values : dict of str to numpy.ndarray
         Coefficient time histories (dimensionless).
@@ -273,11 +273,11 @@ class OscillationResult(TableResult):
     amp_deg: float
     k: float
     vt_fps: float
-    time_scale_sec: float
-    omega_rad_sec: float
+    time_scale_s: float
+    omega_rad_s: float
     time: np.ndarray
     alpha_deg: np.ndarray
-    q_rad_sec: np.ndarray
+    q_rad_s: np.ndarray
     values: dict = field(default_factory=dict)
     harmonics: dict = field(default_factory=dict)
     plan: OscillationPlan | None = None
@@ -289,19 +289,19 @@ class OscillationResult(TableResult):
         -------
         dict of str to numpy.ndarray
         """
-        cols = {"time-sec": self.time, "alpha-deg": self.alpha_deg, "q-rad_sec": self.q_rad_sec}
+        cols = {"time-sec": self.time, "alpha-deg": self.alpha_deg, "q-rad_sec": self.q_rad_s}
         cols.update(self.values)
         n = len(self.time)
         cols["k"] = np.full(n, self.k)
         cols["vt-fps"] = np.full(n, self.vt_fps)
-        cols["time-scale-sec"] = np.full(n, self.time_scale_sec)
+        cols["time-scale-sec"] = np.full(n, self.time_scale_s)
         return cols
 
     @property
     def cycles(self) -> int:
         """Number of whole analysed cycles in the record."""
         dt = self.time[1] - self.time[0]
-        return max(1, round(self.omega_rad_sec * len(self.time) * dt / (2 * math.pi)))
+        return max(1, round(self.omega_rad_s * len(self.time) * dt / (2 * math.pi)))
 
     def loop_area(self, coef: str) -> float:
         """Area enclosed by the loop ``C(alpha)`` per cycle, rad (> 0 counter-clockwise).
@@ -335,7 +335,7 @@ class OscillationResult(TableResult):
         str
         """
         lines = [f"{self.aircraft}: alpha = {self.alpha0_deg:g} + {self.amp_deg:g} sin(wt) deg, k = {self.k:g}, "
-                 f"V = {self.vt_fps:g} ft/s, w = {self.omega_rad_sec:.4g} rad/s"]
+                 f"V = {self.vt_fps:g} ft/s, w = {self.omega_rad_s:.4g} rad/s"]
         if self.plan is not None:
             lines.append(f"  {self.plan.describe()}")
         for c in self.coefs:
@@ -384,7 +384,7 @@ class RotaryResult(TableResult):
         Angle of attack and sideslip, deg.
     vt_fps : float
         Airspeed, ft/s.
-    omega_rad_sec : numpy.ndarray
+    omega_rad_s : numpy.ndarray
         Rotation rates about the velocity vector, rad/s.
     omega_hat : numpy.ndarray
         ``W b/(2V)``.
@@ -397,7 +397,7 @@ class RotaryResult(TableResult):
     alpha_deg: float
     beta_deg: float
     vt_fps: float
-    omega_rad_sec: np.ndarray
+    omega_rad_s: np.ndarray
     omega_hat: np.ndarray
     values: dict = field(default_factory=dict)
 
@@ -408,9 +408,9 @@ class RotaryResult(TableResult):
         -------
         dict of str to numpy.ndarray
         """
-        n = len(self.omega_rad_sec)
+        n = len(self.omega_rad_s)
         a, b = math.radians(self.alpha_deg), math.radians(self.beta_deg)
-        w = self.omega_rad_sec
+        w = self.omega_rad_s
         cols = {"omega-rad_sec": w, "omega-hat": self.omega_hat,
                 "alpha-deg": np.full(n, self.alpha_deg), "beta-deg": np.full(n, self.beta_deg),
                 "p-rad_sec": w * math.cos(a) * math.cos(b), "q-rad_sec": w * math.sin(b),
@@ -427,7 +427,7 @@ class RotaryResult(TableResult):
         """
         lines = [f"{self.aircraft}: rotary, alpha = {self.alpha_deg:g} deg, beta = {self.beta_deg:g} deg, "
                  f"V = {self.vt_fps:g} ft/s"]
-        for i, w in enumerate(self.omega_rad_sec):
+        for i, w in enumerate(self.omega_rad_s):
             vals = "  ".join(f"{c} {self.values[c][i]:+.5f}" for c in self.coefs)
             lines.append(f"  W = {w:+.4f} rad/s (W b/2V = {self.omega_hat[i]:+.4f}): {vals}")
         return "\n".join(lines)
@@ -744,7 +744,7 @@ class Rig:
         coefs = _check_coefs(coefs)
         plan = self.plan(alpha0_deg, amp_deg, k, cycles, steps_per_cycle=steps_per_cycle,
                          samples_per_cycle=samples_per_cycle, settle_cycles=settle_cycles, max_steps=max_steps)
-        w, dt, r = plan.omega_rad_sec, plan.dt_s, plan.decimation
+        w, dt, r = plan.omega_rad_s, plan.dt_s, plan.decimation
         a0, da = math.radians(alpha0_deg), math.radians(amp_deg)
         n_rec = plan.n_samples
         dt_rec = plan.period_s / plan.samples_per_cycle
@@ -809,7 +809,7 @@ class Rig:
         coefs = _check_coefs(coefs)
         om = np.atleast_1d(np.asarray(omegas, float))
         if not np.all(np.isfinite(om)) or om.size == 0:
-            raise InputError("--omega-rad-sec: give one or more finite rates, rad/s")
+            raise InputError("--omega-rad-s: give one or more finite rates, rad/s")
         if not (math.isfinite(alpha_deg) and -180 <= alpha_deg <= 180):
             raise InputError(f"--alpha0-deg {alpha_deg:g}: must be within [-180, 180]")
         if not (math.isfinite(beta_deg) and -90 <= beta_deg <= 90):

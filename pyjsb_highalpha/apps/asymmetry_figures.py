@@ -47,7 +47,7 @@ class AsymmetryLoop(TableResult):
         Airspeed, ft/s.
     alpha_deg : numpy.ndarray
         Prescribed alpha, deg.
-    q_rad_sec : numpy.ndarray
+    q_rad_s : numpy.ndarray
         Pitch rate (= alphadot), rad/s; > 0 on pitch-up.
     x : numpy.ndarray
         ``Cn_asym / cn0`` with the unsteady hook (the lagged state x_a).
@@ -59,7 +59,7 @@ class AsymmetryLoop(TableResult):
     k: float
     vt_fps: float
     alpha_deg: np.ndarray
-    q_rad_sec: np.ndarray
+    q_rad_s: np.ndarray
     x: np.ndarray
     static: np.ndarray
 
@@ -70,8 +70,8 @@ class AsymmetryLoop(TableResult):
         -------
         dict of str to numpy.ndarray
         """
-        return {"alpha-deg": self.alpha_deg, "q-rad_sec": self.q_rad_sec,
-                "branch": np.where(self.q_rad_sec > 0, "pitch-up", "pitch-down").astype(object),
+        return {"alpha-deg": self.alpha_deg, "q-rad_sec": self.q_rad_s,
+                "branch": np.where(self.q_rad_s > 0, "pitch-up", "pitch-down").astype(object),
                 "cn-asym-norm": self.x, "cn-asym-static-norm": self.static}
 
     def branch(self, up: bool) -> tuple[np.ndarray, np.ndarray]:
@@ -87,7 +87,7 @@ class AsymmetryLoop(TableResult):
         tuple of numpy.ndarray
             ``(alpha_deg, x)``.
         """
-        m = self.q_rad_sec > 0 if up else self.q_rad_sec < 0
+        m = self.q_rad_s > 0 if up else self.q_rad_s < 0
         o = np.argsort(self.alpha_deg[m])
         return self.alpha_deg[m][o], self.x[m][o]
 
@@ -181,7 +181,7 @@ def asymmetry_loop(shape: int, *, alpha0_deg: float = LOOP[0], amp_deg: float = 
 
     on, base = cn(cn0, True), cn(0.0, True)
     st, st0 = cn(cn0, False), cn(0.0, False)
-    return AsymmetryLoop(int(shape), float(k), float(vt_fps), on.alpha_deg, on.q_rad_sec,
+    return AsymmetryLoop(int(shape), float(k), float(vt_fps), on.alpha_deg, on.q_rad_s,
                          (on.values["Cn"] - base.values["Cn"]) / cn0, (st.values["Cn"] - st0.values["Cn"]) / cn0)
 
 
@@ -191,7 +191,7 @@ def _figure(spec, out_dir, shape, name, root, echo):
     up_a, up_x = loop.branch(True)
     dn_a, dn_x = loop.branch(False)
     o = np.argsort(loop.alpha_deg)
-    rate = float(np.degrees(np.abs(loop.q_rad_sec).max()))
+    rate = float(np.degrees(np.abs(loop.q_rad_s).max()))
     image = Path(out_dir) / f"{spec.id}.png"
     fig = loop.plot(image, title=f"{spec.title}\nalpha = {a0:g} +- {amp:g} deg, k = {k:g}, V = {V:g} ft/s, peak "
                                  f"pitch rate {rate:.0f} deg/s")

@@ -81,8 +81,8 @@ def basin_figure(spec, out_dir, basin: str, *, runner=None, progress=STDERR, roo
     for lab in ("deep stall", "left spin", "right spin"):
         sub = df[df["attractor"] == lab]
         if len(sub):
-            col = {"alpha": "basin_alpha_deg", "q": "basin_q_rad_sec", "r": "basin_r_rad_sec",
-                   "p": "basin_p_rad_sec", "V": "basin_speed_fps"}
+            col = {"alpha": "basin_alpha_deg", "q": "basin_q_rad_s", "r": "basin_r_rad_s",
+                   "p": "basin_p_rad_s", "V": "basin_speed_fps"}
             cx, cy = col.get(m.x.name), col.get(m.y.name)
             if cx and cy:
                 points.append((float(sub[cx].mean()), float(sub[cy].mean()), lab))
@@ -97,7 +97,7 @@ def basin_figure(spec, out_dir, basin: str, *, runner=None, progress=STDERR, roo
         if lab in counts:
             sub = df[df["attractor"] == lab]
             parts.append(f"{lab}: {counts[lab]} of {n} cells ({_extent(m, lab)}; mean final alpha "
-                         f"{sub['basin_alpha_deg'].mean():.1f} deg, mean r {sub['basin_r_rad_sec'].mean():+.2f} rad/s, "
+                         f"{sub['basin_alpha_deg'].mean():.1f} deg, mean r {sub['basin_r_rad_s'].mean():+.2f} rad/s, "
                          f"mean airspeed {sub['basin_speed_fps'].mean():.0f} ft/s)")
     rel = df["basin_release_s"].astype(float)
     s = m.spec

@@ -74,7 +74,7 @@ _RUN_KEYS = {"kind": str, "name": str, "parameter": str, "parameters": list, "sp
 _TOP_KEYS = {"name", "model", "run", "title"}
 #: columns of the summary table (:meth:`BifurcationOutput.as_dict`) and their types
 _SUMMARY = {"run": object, "branch": int, "points": int, "status": object, "n_fold": int, "n_hopf": int,
-            "n_branch": int, "f_calls": int, "seconds": float}
+            "n_branch": int, "f_calls": int, "wall_time_s": float}
 
 
 class EmptyAnalysisError(HighAlphaError):
@@ -642,13 +642,13 @@ def _run_continuation(model, run: RunSpec, out_dir: Path, prefix: str, progress,
         result.rows.append({"run": run.name, "branch": b, "points": len(t["param"]), "status": t["status"],
                             "n_fold": kinds.count("fold"), "n_hopf": kinds.count("hopf"),
                             "n_branch": kinds.count("branch"), "f_calls": t["f_calls"],
-                            "seconds": dt / max(len(tabs), 1)})
+                            "wall_time_s": dt / max(len(tabs), 1)})
     if not tabs:
         why = (f"no equilibrium found at {run.parameters[0]} = {run.start:g} from {len(eqs.equilibria)} start(s)"
                if not eqs.equilibria else "no branch of two or more points")
         result.rows.append({"run": run.name, "branch": -1, "points": 0, "status": why,
                             "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": model.n_calls - calls0,
-                            "seconds": dt})
+                            "wall_time_s": dt})
     return tabs
 
 
@@ -667,7 +667,7 @@ def _run_equilibria(model, run: RunSpec, out_dir: Path, prefix: str, result: Bif
     result.rows.append({"run": run.name, "branch": 0 if res.equilibria else -1, "points": len(res),
                         "status": "equilibria" if res.equilibria else
                         f"no equilibrium found at {run.parameters[0]} = {run.start:g} from {res.n_starts} start(s)",
-                        "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": res.n_f_calls, "seconds": 0.0})
+                        "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": res.n_f_calls, "wall_time_s": 0.0})
     return res
 
 
@@ -766,7 +766,7 @@ def _run_straight_flight(model, run: RunSpec, out_dir: Path, prefix: str, result
     result.rows.append({"run": run.name, "branch": 0 if len(d["stick"]) else -1, "points": len(d["stick"]),
                         "status": "straight flight" if len(d["stick"]) else
                         "no straight-flight equilibrium found", "n_fold": 0, "n_hopf": 0, "n_branch": 0,
-                        "f_calls": 0, "seconds": 0.0})
+                        "f_calls": 0, "wall_time_s": 0.0})
     return d
 
 
@@ -778,7 +778,7 @@ def _run_cycles(model, run: RunSpec, out_dir: Path, prefix: str, progress, resul
     except ImportError:
         result.rows.append({"run": run.name, "branch": -1, "points": 0,
                             "status": "cycles not available (pyjsb_highalpha.analysis.cycles missing)",
-                            "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": 0, "seconds": 0.0})
+                            "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": 0, "wall_time_s": 0.0})
         return []
     tabs = _run_continuation(model, run, out_dir, prefix, progress, result)
     cyc_tabs = []
@@ -839,7 +839,7 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
     except ImportError:
         result.rows.append({"run": run.name, "branch": -1, "points": 0,
                             "status": "two-parameter continuation not available", "n_fold": 0, "n_hopf": 0,
-                            "n_branch": 0, "f_calls": 0, "seconds": 0.0})
+                            "n_branch": 0, "f_calls": 0, "wall_time_s": 0.0})
         return []
     p2 = run.value2 if run.value2 is not None else float(model.fdm[run.parameters[1]])
     f1 = lambda x, p: model.rhs(x, (p, p2))     # noqa: E731
@@ -901,7 +901,7 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
               if curves else f"no fold or Hopf curve found ({len(eqs.equilibria)} start equilibria, "
                              f"{len(followed)} special points followed)")
     result.rows.append({"run": run.name, "branch": 0 if curves else -1, "points": sum(len(c.p1) for _, c in curves),
-                        "status": status, "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": 0, "seconds": 0.0})
+                        "status": status, "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": 0, "wall_time_s": 0.0})
     return curves
 
 

@@ -474,7 +474,7 @@ class RigLoop(TableResult):
         Mean angle of attack, deg.
     alpha_deg : numpy.ndarray
         Prescribed alpha, deg.
-    q_rad_sec : numpy.ndarray
+    q_rad_s : numpy.ndarray
         Pitch rate (= alphadot), rad/s.
     cm : numpy.ndarray
         Cm with the hook.
@@ -488,7 +488,7 @@ class RigLoop(TableResult):
 
     alpha0_deg: float
     alpha_deg: np.ndarray
-    q_rad_sec: np.ndarray
+    q_rad_s: np.ndarray
     cm: np.ndarray
     cm_static: np.ndarray
     out_of_phase: float
@@ -501,7 +501,7 @@ class RigLoop(TableResult):
         -------
         dict of str to numpy.ndarray
         """
-        return {"alpha-deg": self.alpha_deg, "q-rad_sec": self.q_rad_sec, "Cm": self.cm, "Cm-static": self.cm_static}
+        return {"alpha-deg": self.alpha_deg, "q-rad_sec": self.q_rad_s, "Cm": self.cm, "Cm-static": self.cm_static}
 
     @property
     def area(self) -> float:
@@ -536,7 +536,7 @@ def rig_loop(alpha0_deg: float, *, root=None, cycles: int = 1) -> RigLoop:
         return r.oscillate(["Cm"], alpha0_deg, amp, k, cycles=cycles)
 
     on, st = run(1.0), run(0.0)
-    return RigLoop(float(alpha0_deg), on.alpha_deg, on.q_rad_sec, on.values["Cm"], st.values["Cm"],
+    return RigLoop(float(alpha0_deg), on.alpha_deg, on.q_rad_s, on.values["Cm"], st.values["Cm"],
                    float(on.harmonics["Cm"].out_phase_deriv), float(st.harmonics["Cm"].out_phase_deriv))
 
 

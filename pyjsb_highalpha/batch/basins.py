@@ -111,9 +111,9 @@ STATES: dict[str, tuple[str, str, str]] = {
 #: attractor labels, in legend order
 ATTRACTORS = ("normal", "deep stall", "left spin", "right spin", "cycle", "other", "diverged", "failed")
 #: per-case metrics of a basin study (registered in :data:`pyjsb_highalpha.batch.metrics.METRICS`)
-BASIN_METRICS = ("basin", "basin_alpha_deg", "basin_alpha_amplitude_deg", "basin_p_rad_sec", "basin_q_rad_sec",
-                 "basin_r_rad_sec", "basin_speed_fps", "basin_period_s", "basin_release_s", "start_alpha_deg",
-                 "start_theta_deg", "start_q_rad_sec", "start_r_rad_sec", "start_speed_fps", "final_time_s")
+BASIN_METRICS = ("basin", "basin_alpha_deg", "basin_alpha_amplitude_deg", "basin_p_rad_s", "basin_q_rad_s",
+                 "basin_r_rad_s", "basin_speed_fps", "basin_period_s", "basin_release_s", "start_alpha_deg",
+                 "start_theta_deg", "start_q_rad_s", "start_r_rad_s", "start_speed_fps", "final_time_s")
 #: top-level keys of a basin spec
 KEYS = ("name", "aircraft", "script", "until", "dt", "window_s", "root", "x", "y", "ic", "settings", "release")
 _AXIS_KEYS = ("state", "property", "start", "stop", "num", "values")
@@ -462,7 +462,7 @@ class AttractorClass:
         Mean alpha over the window, deg.
     alpha_amplitude_deg : float
         Half the peak-to-peak alpha over the window, deg.
-    p_rad_sec, q_rad_sec, r_rad_sec : float
+    p_rad_s, q_rad_s, r_rad_s : float
         Mean body rates over the window, rad/s (r > 0: nose right).
     speed_fps : float
         Mean airspeed over the window, ft/s.
@@ -473,9 +473,9 @@ class AttractorClass:
     label: str
     alpha_deg: float = math.nan
     alpha_amplitude_deg: float = math.nan
-    p_rad_sec: float = math.nan
-    q_rad_sec: float = math.nan
-    r_rad_sec: float = math.nan
+    p_rad_s: float = math.nan
+    q_rad_s: float = math.nan
+    r_rad_s: float = math.nan
     speed_fps: float = math.nan
     period_s: float = math.nan
 
@@ -594,10 +594,10 @@ def classify_attractor(source, *, window_s: float = 6.0, status: str = "ok", spi
             period = per
             break
     a, r, v = m[_ALPHA], m[_R], m[_VT]
-    if a > spin.alpha_min_deg and abs(r) > spin.yaw_rate_min_rad_sec and v < spin.speed_max_fps:
+    if a > spin.alpha_min_deg and abs(r) > spin.yaw_rate_min_rad_s and v < spin.speed_max_fps:
         label = "right spin" if r > 0 else "left spin"
-    elif a > deep_stall.alpha_min_deg and abs(r) < deep_stall.yaw_rate_max_rad_sec \
-            and abs(m[_Q]) < deep_stall.pitch_rate_max_rad_sec and v < deep_stall.speed_max_fps:
+    elif a > deep_stall.alpha_min_deg and abs(r) < deep_stall.yaw_rate_max_rad_s \
+            and abs(m[_Q]) < deep_stall.pitch_rate_max_rad_s and v < deep_stall.speed_max_fps:
         label = "deep stall"
     elif bool(np.all(normal_band.holds({k: v_[time >= time[-1] - normal_band.hold_s] for k, v_ in t.items()}))):
         label = "normal"
@@ -715,13 +715,13 @@ def _final_time(result, fm):
 def register_basin_metrics() -> None:
     """Register :data:`BASIN_METRICS` in the batch metric registry (done on import; idempotent)."""
     for name, f in (("basin", "label"), ("basin_alpha_deg", "alpha_deg"),
-                    ("basin_alpha_amplitude_deg", "alpha_amplitude_deg"), ("basin_p_rad_sec", "p_rad_sec"),
-                    ("basin_q_rad_sec", "q_rad_sec"), ("basin_r_rad_sec", "r_rad_sec"),
+                    ("basin_alpha_amplitude_deg", "alpha_amplitude_deg"), ("basin_p_rad_s", "p_rad_s"),
+                    ("basin_q_rad_s", "q_rad_s"), ("basin_r_rad_s", "r_rad_s"),
                     ("basin_speed_fps", "speed_fps"), ("basin_period_s", "period_s")):
         register_metric(name, _field(f), f"attractor reached: AttractorClass.{f}")
     register_metric("basin_release_s", _release_time, "time of the release protocol, s (None: not released)")
     for name, col in (("start_alpha_deg", _ALPHA), ("start_theta_deg", "attitude/theta-deg"),
-                      ("start_q_rad_sec", _Q), ("start_r_rad_sec", _R),
+                      ("start_q_rad_s", _Q), ("start_r_rad_s", _R),
                       ("start_speed_fps", _VT)):
         register_metric(name, _Start(col), f"flown initial {col}")
     register_metric("final_time_s", _final_time, "simulation time of the last row, s")

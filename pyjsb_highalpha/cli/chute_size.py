@@ -45,7 +45,7 @@ def add_arguments(p) -> None:
                    help="steady-state estimate: average the spin over this long before deployment, s")
     add_set(p)
     add_root(p)
-    add_out(p, help="CSV of every run (area_sqft, recovered, recovery_time_s from the deployment, ...)")
+    add_out(p, help="CSV of every run (area_ft2, recovered, recovery_time_s from the deployment, ...)")
 
 
 def _positive(args, name, flag):
@@ -88,7 +88,7 @@ def command(args) -> int:
                                 recover_within_s=args.recover_within_s, deploy_at_s=args.deploy_at_s,
                                 criteria=crit, settings=props, root=jroot)
     deploy = args.deploy_at_s if args.deploy_at_s is not None else cs.script_deploy_time(args.script, props, jroot)
-    res = cs.size_chute(run_case, area_min=args.area_min_ft2, area_max=args.area_max_ft2, tol_sqft=args.tol_ft2)
+    res = cs.size_chute(run_case, area_min_ft2=args.area_min_ft2, area_max_ft2=args.area_max_ft2, tol_ft2=args.tol_ft2)
     note = None
     if deploy is None:
         note = ("steady-state estimate not available: the script sets no deployment time "
@@ -106,27 +106,27 @@ def command(args) -> int:
     for r in res.runs:
         rt = (f"{r.recovery_time_s:6.2f} s after the deployment at {r.deploy_time_s:.2f} s"
               if math.isfinite(r.recovery_time_s) else f"never (deployed at {r.deploy_time_s:.2f} s)")
-        print(f"  S = {r.area_sqft:8.1f} ft^2  {'recovers' if r.recovered else 'fails   '}  recovery {rt}"
+        print(f"  S = {r.area_ft2:8.1f} ft^2  {'recovers' if r.recovered else 'fails   '}  recovery {rt}"
               f"  ({r.status})")
     if res.found:
-        d = 2.0 * math.sqrt(res.area_sqft / math.pi)
-        print(f"smallest recovering area: {res.area_sqft:.1f} ft^2 (nominal diameter {d:.1f} ft), "
+        d = 2.0 * math.sqrt(res.area_ft2 / math.pi)
+        print(f"smallest recovering area: {res.area_ft2:.1f} ft^2 (nominal diameter {d:.1f} ft), "
               f"within {args.recover_within_s:g} s of the deployment; "
-              + ("the smallest area tried recovers" if not math.isfinite(res.not_recovering_sqft)
-                 else f"not recovering at {res.not_recovering_sqft:.1f} ft^2"))
+              + ("the smallest area tried recovers" if not math.isfinite(res.not_recovering_ft2)
+                 else f"not recovering at {res.not_recovering_ft2:.1f} ft^2"))
     else:
         print(f"no area up to {args.area_max_ft2:g} ft^2 recovers within {args.recover_within_s:g} s "
               "of the deployment")
     if note:
         print(note)
-    elif res.estimate is not None and not math.isfinite(res.estimate.area_sqft):
+    elif res.estimate is not None and not math.isfinite(res.estimate.area_ft2):
         print("steady-state estimate: the chute gives no anti-spin yawing moment in the mean spin state")
     elif res.estimate is not None:
         e = res.estimate
-        print(f"steady-state estimate: {e.area_sqft:.1f} ft^2 (chute yaw moment {e.yaw_moment_per_sqft:.1f} "
+        print(f"steady-state estimate: {e.area_ft2:.1f} ft^2 (chute yaw moment {e.yaw_moment_per_ft2:.1f} "
               f"lbf*ft per ft^2, aero yaw moment {e.aero_yaw_moment_lbfft:.0f} lbf*ft, "
               f"deceleration moment {e.decel_moment_lbfft:.0f} lbf*ft at alpha {e.spin['alpha_deg']:.1f} deg, "
-              f"r {math.degrees(e.spin['r_rps']):.1f} deg/s)")
+              f"r {math.degrees(e.spin['r_rad_s']):.1f} deg/s)")
     if out is not None:
         print(f"wrote {out}: {count(len(res.runs), 'run')}")
     return 0 if res.found else 1

@@ -4,7 +4,7 @@
 
     pyjsb-highalpha rig [AIRCRAFT] [--mode oscillation|rotary] [--coef C ...]
                         [--alpha0-deg A0] [--amp-deg DA] [--k K] [--cycles N] [--samples-per-cycle N] [--max-steps N]
-                        [--omega-rad-sec W ...] [--beta-deg B] [--vt-fps V] [--h-ft H]
+                        [--omega-rad-s W ...] [--beta-deg B] [--vt-fps V] [--h-ft H]
                         [--elevator-deg D] [--aileron-deg D] [--rudder-deg D] [--lef-deg D]
                         [--surface NAME=DEG ...] [--no-hooks] [--set PROP=VALUE ...]
                         [--out FILE.csv] [--plot FILE.png] [--root DIR]
@@ -56,7 +56,7 @@ def add_arguments(p) -> None:
                         "run (low k, many cycles, low airspeed) is refused before it starts")
     p.add_argument("--samples-per-cycle", type=int, default=SAMPLES_PER_CYCLE,
                    help="recorded samples per cycle (the hook is integrated at the model's time step or finer)")
-    p.add_argument("--omega-rad-sec", type=float, nargs="+", default=None, metavar="W",
+    p.add_argument("--omega-rad-s", type=float, nargs="+", default=None, metavar="W",
                    help="rotary mode: rotation rates about the velocity vector, rad/s")
     p.add_argument("--beta-deg", type=float, default=0.0, help="rotary mode: sideslip, deg")
     p.add_argument("--vt-fps", type=float, default=300.0, help="airspeed, ft/s")
@@ -111,15 +111,15 @@ def command(args) -> int:
     plot = common.plot_path(args.plot)
     settings = common.settings(args)
     root = common.root(args)
-    if args.mode == "rotary" and not args.omega_rad_sec:
-        raise InputError("--mode rotary needs --omega-rad-sec W [W ...]")
+    if args.mode == "rotary" and not args.omega_rad_s:
+        raise InputError("--mode rotary needs --omega-rad-s W [W ...]")
     spec = AircraftSpec.load(args.aircraft, root)           # unknown aircraft: one line
     surfaces, where = _surfaces(args)
     held_surfaces(spec, surfaces, where=where)              # limits named by the option, before loading
     rig = Rig(args.aircraft, root=root, vt_fps=args.vt_fps, h_ft=args.h_ft, settings=settings, surfaces=surfaces,
               hooks=not args.no_hooks)
     if args.mode == "rotary":
-        res = rig.rotary(args.coef, args.alpha0_deg, args.omega_rad_sec, args.beta_deg)
+        res = rig.rotary(args.coef, args.alpha0_deg, args.omega_rad_s, args.beta_deg)
     else:
         plan = rig.plan(args.alpha0_deg, args.amp_deg, args.k, args.cycles,
                         samples_per_cycle=args.samples_per_cycle, max_steps=args.max_steps)

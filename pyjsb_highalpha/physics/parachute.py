@@ -227,7 +227,7 @@ def _positive(x, what: str) -> float:
     return v
 
 
-def line_rate(p, v_attach_fps, omega_rps, l_p_ft) -> np.ndarray:
+def line_rate(p, v_attach_fps, omega_rad_s, l_p_ft) -> np.ndarray:
     """Right-hand side of the static-line equation, paper eq. 1, literally.
 
     ``dp/dt = -[(p x V_p) x p] / l_p`` with ``V_p = V_a + omega x (l_p p)``.
@@ -238,7 +238,7 @@ def line_rate(p, v_attach_fps, omega_rps, l_p_ft) -> np.ndarray:
         Line unit vector, body axes.
     v_attach_fps : array_like (3,)
         Airspeed of the attachment point ``V_a = V_c + omega x r_p``, ft/s.
-    omega_rps : array_like (3,)
+    omega_rad_s : array_like (3,)
         Body rotation rate (p, q, r), rad/s.
     l_p_ft : float
         Line length, ft.
@@ -249,15 +249,15 @@ def line_rate(p, v_attach_fps, omega_rps, l_p_ft) -> np.ndarray:
         dp/dt, 1/s.
     """
     p = np.asarray(p, dtype=float)
-    w = np.asarray(omega_rps, dtype=float)
+    w = np.asarray(omega_rad_s, dtype=float)
     vp = np.asarray(v_attach_fps, dtype=float) + np.cross(w, l_p_ft * p)
     return -np.cross(np.cross(p, vp), p) / l_p_ft
 
 
-def _rotate(px, py, pz, wx, wy, wz, h):
-    # exact solution of dp/dt = -omega x p over h (Rodrigues, angle -|omega| h)
+def _rotate(px, py, pz, wx, wy, wz, dt):
+    # exact solution of dp/dt = -omega x p over dt (Rodrigues, angle -|omega| dt)
     wn = math.sqrt(wx * wx + wy * wy + wz * wz)
-    phi = wn * h
+    phi = wn * dt
     if phi < 1.0e-15:
         return px, py, pz
     kx, ky, kz = wx / wn, wy / wn, wz / wn
@@ -269,23 +269,23 @@ def _rotate(px, py, pz, wx, wy, wz, h):
     return px * c + cx * s + kx * g, py * c + cy * s + ky * g, pz * c + cz * s + kz * g
 
 
-def line_step(px, py, pz, vax, vay, vaz, wx, wy, wz, l_p, h):
-    """Advance the unit line vector by ``h`` seconds under constant ``V_a``, ``omega``.
+def line_step(px, py, pz, vax, vay, vaz, wx, wy, wz, l_p, dt):
+    """Advance the unit line vector by ``dt`` seconds under constant ``V_a``, ``omega``.
 
     Strang splitting of eq. 1 into its two exactly solvable parts,
     rotation ``dp/dt = -omega x p`` (half step, Rodrigues) -- relaxation
     ``dp/dt = -(V_a - (V_a.p)p)/l_p`` (full step) -- rotation (half step).
     The relaxation keeps p in the plane of p and ``q = -V_a/|V_a|`` and turns
-    the angle theta between them as ``tan(theta/2) = tan(theta0/2) exp(-|V_a| h/l_p)``,
-    written without trigonometry:  with ``c = p.q``, ``E = exp(-|V_a| h/l_p)``,
+    the angle theta between them as ``tan(theta/2) = tan(theta0/2) exp(-|V_a| dt/l_p)``,
+    written without trigonometry:  with ``c = p.q``, ``E = exp(-|V_a| dt/l_p)``,
     ``D = (1+c) + E^2 (1-c)``::
 
         p' = q ((1+c) - E^2 (1-c))/D + (p - c q) 2E/D
 
     Each part maps the unit sphere onto itself exactly (``|p'| = 1`` to
     round-off, renormalised), is unconditionally stable for any
-    ``h |V_a|/l_p``, and has no singularity (D >= min(2E^2, 2) > 0); with
-    ``V_a = 0`` the relaxation is the identity.  Second order in ``h``.
+    ``dt |V_a|/l_p``, and has no singularity (D >= min(2E^2, 2) > 0); with
+    ``V_a = 0`` the relaxation is the identity.  Second order in ``dt``.
 
     Parameters
     ----------
@@ -297,7 +297,7 @@ def line_step(px, py, pz, vax, vay, vaz, wx, wy, wz, l_p, h):
         Body rates, rad/s.
     l_p : float
         Line length, ft (> 0).
-    h : float
+    dt : float
         Time step, s.
 
     Returns
@@ -307,10 +307,10 @@ def line_step(px, py, pz, vax, vay, vaz, wx, wy, wz, l_p, h):
     """
     # the two half-step rotations share axis and angle: computed once, inlined (hot path)
     wn = math.sqrt(wx * wx + wy * wy + wz * wz)
-    rot = wn * h > 1.0e-15
+    rot = wn * dt > 1.0e-15
     if rot:
         kx, ky, kz = wx / wn, wy / wn, wz / wn
-        phi = 0.5 * wn * h
+        phi = 0.5 * wn * dt
         c = math.cos(phi)
         s = -math.sin(phi)
         c1 = 1.0 - c
@@ -320,7 +320,7 @@ def line_step(px, py, pz, vax, vay, vaz, wx, wy, wz, l_p, h):
     va = math.sqrt(vax * vax + vay * vay + vaz * vaz)
     if va > 1.0e-9:
         qx, qy, qz = -vax / va, -vay / va, -vaz / va
-        e = math.exp(-va * h / l_p)
+        e = math.exp(-va * dt / l_p)
         e2 = e * e
         cp = px * qx + py * qy + pz * qz
         a, b = 1.0 + cp, e2 * (1.0 - cp)
@@ -347,12 +347,12 @@ def _linear_line(b: np.ndarray, a: np.ndarray) -> np.ndarray:
     return (b + np.cross(b, a) + a * np.dot(a, b)) / (1.0 + np.dot(a, a))
 
 
-def steady_line_direction(omega_rps, vc_fps, r_p_ft, l_p_ft, exact: bool = False) -> np.ndarray:
+def steady_line_direction(omega_rad_s, vc_fps, r_p_ft, l_p_ft, exact: bool = False) -> np.ndarray:
     """Static-line direction in a steady rotation, body axes.
 
     Parameters
     ----------
-    omega_rps : array_like (3,)
+    omega_rad_s : array_like (3,)
         Body rotation rate (p, q, r), rad/s.
     vc_fps : array_like (3,)
         Airspeed of the aircraft at the cg (u, v, w), ft/s.
@@ -386,7 +386,7 @@ def steady_line_direction(omega_rps, vc_fps, r_p_ft, l_p_ft, exact: bool = False
         Non-finite input, ``l_p <= 0``, zero airspeed (``V_c = 0`` for the
         closed form, ``V_a = 0`` for the exact solution: direction undefined).
     """
-    w = _vec3(omega_rps, "omega_rps")
+    w = _vec3(omega_rad_s, "omega_rad_s")
     vc = _vec3(vc_fps, "vc_fps")
     r = _vec3(r_p_ft, "r_p_ft")
     lp = _positive(l_p_ft, "l_p_ft")
@@ -481,7 +481,7 @@ class SpinChuteLoads(TableResult):
         Spin angle of attack and sideslip, deg.
     vt_fps : float
         Airspeed at the cg, ft/s.
-    omega_rps : tuple of 3 float
+    omega_rad_s : tuple of 3 float
         Body rates (p, q, r), rad/s.
     line : tuple of 3 float
         Unit line vector p, body axes.
@@ -502,7 +502,7 @@ class SpinChuteLoads(TableResult):
     alpha_deg: float
     beta_deg: float
     vt_fps: float
-    omega_rps: tuple
+    omega_rad_s: tuple
     line: tuple
     v_attach_fps: tuple
     canopy_speed_fps: float
@@ -522,7 +522,7 @@ class SpinChuteLoads(TableResult):
         Returns
         -------
         dict
-            ``omega_rps_x``, ..., ``moment_lbfft_l``, ``_m``, ``_n``, and the scalars.
+            ``omega_rad_s_x``, ..., ``moment_lbfft_l``, ``_m``, ``_n``, and the scalars.
         """
         d = asdict(self)
         out = {}
@@ -544,7 +544,7 @@ class SpinChuteLoads(TableResult):
         return {k: np.array([float(v)]) for k, v in self.to_dict().items()}
 
 
-def steady_spin_chute_moments(alpha_deg, beta_deg, vt_fps, omega_rps, rho_slug_ft3, area_sqft, cd,
+def steady_spin_chute_moments(alpha_deg, beta_deg, vt_fps, omega_rad_s, rho_slug_ft3, area_ft2, cd,
                               line_length_ft, r_p_ft=None, *, exact: bool = True, aircraft: str = "f16ha",
                               root=None) -> SpinChuteLoads:
     """Force and moments of an open chute in a steady spin.
@@ -556,11 +556,11 @@ def steady_spin_chute_moments(alpha_deg, beta_deg, vt_fps, omega_rps, rho_slug_f
         ``w = V sin a cos b``).
     vt_fps : float
         Airspeed, ft/s (> 0).
-    omega_rps : array_like (3,)
+    omega_rad_s : array_like (3,)
         Body rates (p, q, r), rad/s.
     rho_slug_ft3 : float
         Air density, slug/ft^3 (> 0).
-    area_sqft : float
+    area_ft2 : float
         Canopy nominal area S_p, ft^2 (> 0).
     cd : float
         Drag coefficient on the line C_Dp (>= 0; include the wake factor).
@@ -588,7 +588,7 @@ def steady_spin_chute_moments(alpha_deg, beta_deg, vt_fps, omega_rps, rho_slug_f
         Non-positive area, line length, airspeed or density, negative C_D,
         an attachment point not aft of the cg, non-finite input.
     """
-    area = _positive(area_sqft, "area_sqft")
+    area = _positive(area_ft2, "area_ft2")
     lp = _positive(line_length_ft, "line_length_ft")
     vt = _positive(vt_fps, "vt_fps")
     rho = _positive(rho_slug_ft3, "rho_slug_ft3")
@@ -601,7 +601,7 @@ def steady_spin_chute_moments(alpha_deg, beta_deg, vt_fps, omega_rps, rho_slug_f
     r = default_arm_ft(aircraft, root) if r_p_ft is None else _vec3(r_p_ft, "r_p_ft")
     if r[0] >= 0.0:
         raise InputError(f"attachment point r_p = {r.tolist()} ft is not aft of the cg (needs r_p,x < 0)")
-    w = _vec3(omega_rps, "omega_rps")
+    w = _vec3(omega_rad_s, "omega_rad_s")
     vc = vt * np.array([math.cos(a) * math.cos(b), math.sin(b), math.sin(a) * math.cos(b)])
     p = steady_line_direction(w, vc, r, lp, exact=exact)
     p = p / np.linalg.norm(p)

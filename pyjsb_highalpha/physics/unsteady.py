@@ -45,7 +45,7 @@ target ``u`` is interpolated linearly between its values at both ends
 (first-order hold) and ``Lambda`` is held at the mean of its end values; the
 resulting linear ODE is solved exactly (exponential integrator)::
 
-    h = Lambda dt,  E = exp(-h),  phi = (1 - E)/h
+    ds = Lambda dt,  E = exp(-ds),  phi = (1 - E)/ds
     x_{n+1} = u_{n+1} + (x_n - u_n) E - (u_{n+1} - u_n) phi
 
 For a linear channel (k_2 = k_3 = 0) ``Lambda`` is known at both ends and
@@ -142,8 +142,8 @@ def discover_channels(fdm) -> list[str]:
     return out
 
 
-def exp_step(x0: float, u0: float, u1: float, h: float) -> float:
-    """Exact step of ``dx/ds = (u(s) - x)`` over ``s`` in ``[0, h]`` with ``u`` linear from u0 to u1.
+def exp_step(x0: float, u0: float, u1: float, ds: float) -> float:
+    """Exact step of ``dx/ds = (u(s) - x)`` over ``s`` in ``[0, ds]`` with ``u`` linear from u0 to u1.
 
     Used by :class:`UnsteadyAero` (inlined there) and by :mod:`pyjsb_highalpha.analysis.identify`.
 
@@ -153,8 +153,8 @@ def exp_step(x0: float, u0: float, u1: float, h: float) -> float:
         State at the start of the step.
     u0, u1 : float
         Input (target) at the start and the end of the step.
-    h : float
-        Step in units of the time constant, ``h = Lambda dt``.
+    ds : float
+        Step in units of the time constant, ``ds = Lambda dt``.
 
     Returns
     -------
@@ -166,12 +166,12 @@ def exp_step(x0: float, u0: float, u1: float, h: float) -> float:
     >>> round(exp_step(0.0, 1.0, 1.0, 1.0), 12) == round(1 - math.exp(-1), 12)    # step response
     True
     """
-    if h > 1e-6 or h < -1e-6:
-        e = math.exp(-h)
-        phi = (1.0 - e) / h
+    if ds > 1e-6 or ds < -1e-6:
+        e = math.exp(-ds)
+        phi = (1.0 - e) / ds
     else:
-        e = 1.0 - h + 0.5 * h * h
-        phi = 1.0 - 0.5 * h + h * h / 6.0
+        e = 1.0 - ds + 0.5 * ds * ds
+        phi = 1.0 - 0.5 * ds + ds * ds / 6.0
     return u1 + (x0 - u0) * e - (u1 - u0) * phi
 
 

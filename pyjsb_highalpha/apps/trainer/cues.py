@@ -92,13 +92,13 @@ class Thresholds:
     stall_alpha_deg: float = NormalBand().alpha_max_deg
     departure_alpha_deg: float = SpinCriterion().alpha_min_deg
     departure_alpha_min_deg: float = NormalBand().alpha_min_deg
-    departure_yaw_rate: float = NormalBand().roll_rate_max_rad_sec
+    departure_yaw_rate: float = NormalBand().roll_rate_max_rad_s
     spin_alpha_deg: float = SpinCriterion().alpha_min_deg
-    spin_yaw_rate: float = SpinCriterion().yaw_rate_min_rad_sec
+    spin_yaw_rate: float = SpinCriterion().yaw_rate_min_rad_s
     trapped_speed_fps: float = SpinCriterion().speed_max_fps
     spin_persist_s: float = SpinCriterion().persist_s
     deep_alpha_deg: float = DeepStallCriterion().alpha_min_deg
-    deep_pitch_rate: float = DeepStallCriterion().pitch_rate_max_rad_sec
+    deep_pitch_rate: float = DeepStallCriterion().pitch_rate_max_rad_s
     deep_persist_s: float = DeepStallCriterion().persist_s
     normal_alpha_min_deg: float = NormalBand().alpha_min_deg
     normal_alpha_max_deg: float = NormalBand().alpha_max_deg

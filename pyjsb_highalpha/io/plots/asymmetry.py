@@ -2,7 +2,7 @@
 
 :func:`plot_asymmetry_loop` draws an
 :class:`~pyjsb_highalpha.apps.asymmetry_figures.AsymmetryLoop` (or any object with
-``alpha_deg``, ``q_rad_sec`` and ``static`` arrays and a ``branch(up)`` method returning
+``alpha_deg``, ``q_rad_s`` and ``static`` arrays and a ``branch(up)`` method returning
 the pitch-up / pitch-down branch ``(alpha_deg, x)`` sorted by alpha): the static shape
 ``S(alpha)`` (dashed grey), the pitch-up branch (red) and the pitch-down branch (blue),
 over a zero line.  This layer does not import the analysis or the apps: the loop is
@@ -29,7 +29,7 @@ def plot_asymmetry_loop(loop, out=None, *, title: str | None = None):
     Parameters
     ----------
     loop : AsymmetryLoop
-        The loop: ``loop.alpha_deg`` (deg), ``loop.q_rad_sec`` (rad/s, > 0 on pitch-up),
+        The loop: ``loop.alpha_deg`` (deg), ``loop.q_rad_s`` (rad/s, > 0 on pitch-up),
         ``loop.static`` (``Cn_asym / Cn0`` of the static model, dimensionless) at every sample,
         and ``loop.branch(up)`` -> ``(alpha_deg, x)`` of the pitch-up (``up=True``) or
         pitch-down branch sorted by alpha (deg, dimensionless).

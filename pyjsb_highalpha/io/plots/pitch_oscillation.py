@@ -49,7 +49,7 @@ def plot_rig_loops(loops: Sequence, out=None, *, amplitude_deg: float, regimes: 
     ----------
     loops : sequence of RigLoop
         Each with ``alpha0_deg`` (mean alpha, deg), ``alpha_deg`` (prescribed alpha, deg),
-        ``q_rad_sec`` (pitch rate, rad/s), ``cm`` and ``cm_static`` (Cm with the state and of the
+        ``q_rad_s`` (pitch rate, rad/s), ``cm`` and ``cm_static`` (Cm with the state and of the
         static model, dimensionless), ``out_of_phase`` and ``out_of_phase_static`` (out-of-phase
         derivatives, per rad).
     out : str or pathlib.Path, optional
@@ -81,7 +81,7 @@ def plot_rig_loops(loops: Sequence, out=None, *, amplitude_deg: float, regimes: 
         ax = fig.add_subplot(1, len(loops), i + 1)
         ax.plot(lp.alpha_deg, lp.cm_static, color="0.5", lw=1.0, ls="--", label=labels[0])
         ax.plot(lp.alpha_deg, lp.cm, color="C3", lw=1.6, label=labels[1])
-        j = int(np.argmax(lp.q_rad_sec))
+        j = int(np.argmax(lp.q_rad_s))
         j1 = (j + 3) % len(lp.alpha_deg)
         ax.annotate("", xy=(lp.alpha_deg[j1], lp.cm[j1]), xytext=(lp.alpha_deg[j], lp.cm[j]),
                     arrowprops={"arrowstyle": "->", "color": "C3"})
