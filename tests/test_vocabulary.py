@@ -31,6 +31,12 @@ NAME_RULES = [
 ]
 #: names a rule holds for only as a parameter
 PARAMETER_RULES = [("a time step is `dt` (`h` is altitude, `h_ft`; never a parameter `h`)", re.compile(r"^h$"))]
+#: names a rule holds for as a parameter, an attribute or a field (the API), not as a local name
+API_RULES = [("a rate is named by its unit (`_rad_s`, `_deg_s`, `_hz`), not a bare `rate`",
+              re.compile(r"(^|_)rates?$"))]
+#: API names the rate rule does not apply to: a mode selector, not a quantity
+#: (``AircraftModel(earth_rate="mean" | "jsbsim")``)
+NOT_A_QUANTITY = {"earth_rate"}
 #: option strings of the command line, the same words with dashes
 OPTION_RULES = [
     ("rad/s is `-rad-s` (never `-rad-sec`, `-rps`, `-dps`)", re.compile(r"-(rad-sec|rps|dps)(-|$)")),
@@ -45,6 +51,12 @@ def _bound_names(tree):
     for n in ast.walk(tree):
         if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
             yield "definition", n.name, n.lineno
+        if isinstance(n, ast.ClassDef):
+            for s in n.body:
+                targets = [s.target] if isinstance(s, ast.AnnAssign) else s.targets if isinstance(s, ast.Assign) else []
+                for t in targets:
+                    if isinstance(t, ast.Name):
+                        yield "field", t.id, t.lineno
         if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
             a = n.args
             for arg in a.posonlyargs + a.args + a.kwonlyargs + [x for x in (a.vararg, a.kwarg) if x]:
@@ -62,17 +74,19 @@ def _bound_names(tree):
 
 
 def _offences() -> list[str]:
-    out = []
+    out = {}            # (rule, name, file, line) -> message: a class attribute is reported once, as a field
     for f in sorted(PACKAGE.rglob("*.py")):
         rel = f.relative_to(PACKAGE.parent)
         for kind, name, line in _bound_names(ast.parse(f.read_text(encoding="utf-8"), str(f))):
             rules = NAME_RULES + (PARAMETER_RULES if kind == "parameter" else [])
+            if kind in ("parameter", "attribute", "field") and name not in NOT_A_QUANTITY:
+                rules = rules + API_RULES
             if kind == "string":
                 rules = NAME_RULES[1:]          # a string "set" is a word ("--set", lxml's .set), not a keyword
             for rule, rx in rules:
                 if rx.search(name):
-                    out.append(f"{rule}: {kind} {name!r} at {rel}:{line}")
-    return out
+                    out.setdefault((rule, name, rel, line), f"{rule}: {kind} {name!r} at {rel}:{line}")
+    return list(out.values())
 
 
 def _option_strings() -> list[tuple[str, str]]:
@@ -94,6 +108,8 @@ def test_the_rules_catch_what_they_forbid():
     assert not [n for n in good if any(rx.search(n) for _, rx in NAME_RULES)]
     tree = ast.parse("def line_step(p, h):\n    return p\nh_ft = 1\n")
     assert [n for k, n, _ in _bound_names(tree) if k == "parameter" and PARAMETER_RULES[0][1].search(n)] == ["h"]
+    tree = ast.parse("class T:\n    spin_yaw_rate: float = 0.5\n    spin_yaw_rate_rad_s: float = 0.5\n")
+    assert [n for k, n, _ in _bound_names(tree) if k == "field" and API_RULES[0][1].search(n)] == ["spin_yaw_rate"]
     assert [bool(rx.search(s)) for (_, rx), s in zip(OPTION_RULES, ("--omega-rad-sec", "--hold-sec", "--tol-sqft"))] \
         == [True, True, True]
     assert not any(rx.search(s) for _, rx in OPTION_RULES for s in ("--omega-rad-s", "--tol-ft2", "--hold-s"))

@@ -234,7 +234,7 @@ class AeroEvaluator:
                                         c.FX_AERO, c.FY_AERO, c.FZ_AERO, c.L_AERO, c.M_AERO, c.N_AERO],
                              who="aero evaluation")
         pm = self.fdm.get_property_manager()
-        self._rates = [pm.get_node(f"velocities/{a}-aero-rad_sec", False) for a in "pqr"]
+        self._rate_nodes = [pm.get_node(f"velocities/{a}-aero-rad_sec", False) for a in "pqr"]
         self._terms = self._find_terms()
 
     def _find_terms(self):
@@ -315,7 +315,7 @@ class AeroEvaluator:
         -------
         dict of str to float
         """
-        p, q, r = (n.get_double_value() for n in self._rates)
+        p, q, r = (n.get_double_value() for n in self._rate_nodes)
         return {"qbar-psf": self._qbar.get_double_value(), "vt-fps": self._vt.get_double_value(),
                 "alpha-deg": self._alpha.get_double_value(), "beta-deg": self._beta.get_double_value(),
                 "p-aero-rad_sec": p, "q-aero-rad_sec": q, "r-aero-rad_sec": r}

@@ -51,12 +51,12 @@ SPRS_MODES: dict[int, str] = {0: "normal", 1: "departure", 2: "deep stall", 3: "
 _SPRS = {
     "departure_alpha_deg": "systems/sprs/departure-alpha-deg",
     "departure_alpha_min_deg": "systems/sprs/departure-alpha-min-deg",
-    "departure_yaw_rate": "systems/sprs/departure-yaw-rate-rad_sec",
+    "departure_yaw_rate_rad_s": "systems/sprs/departure-yaw-rate-rad_sec",
     "spin_alpha_deg": "systems/sprs/spin-alpha-deg",
-    "spin_yaw_rate": "systems/sprs/spin-yaw-rate-rad_sec",
+    "spin_yaw_rate_rad_s": "systems/sprs/spin-yaw-rate-rad_sec",
     "spin_persist_s": "systems/sprs/spin-persist-s",
     "deep_alpha_deg": "systems/sprs/deep-stall-alpha-deg",
-    "deep_pitch_rate": "systems/sprs/deep-stall-pitch-rate-rad_sec",
+    "deep_pitch_rate_rad_s": "systems/sprs/deep-stall-pitch-rate-rad_sec",
     "deep_persist_s": "systems/sprs/deep-stall-persist-s",
     "trapped_speed_fps": "systems/sprs/trapped-speed-fps",
     "normal_alpha_min_deg": "systems/sprs/normal-alpha-min-deg",
@@ -79,11 +79,11 @@ class Thresholds:
         ``fcs/limiter/alpha-limit-deg`` when the model has one).
     departure_alpha_deg, departure_alpha_min_deg : float
         Departure outside this alpha band, deg.
-    departure_yaw_rate : float
+    departure_yaw_rate_rad_s : float
         Departure when |r| exceeds this at high alpha, rad/s.
-    spin_alpha_deg, spin_yaw_rate, trapped_speed_fps, spin_persist_s : float
+    spin_alpha_deg, spin_yaw_rate_rad_s, trapped_speed_fps, spin_persist_s : float
         Spin limits (deg, rad/s, ft/s) and persistence, s (:class:`SpinCriterion`).
-    deep_alpha_deg, deep_pitch_rate, deep_persist_s : float
+    deep_alpha_deg, deep_pitch_rate_rad_s, deep_persist_s : float
         Deep-stall limits (deg, rad/s) and persistence, s (:class:`DeepStallCriterion`).
     normal_alpha_min_deg, normal_alpha_max_deg : float
         Normal alpha band, deg (:class:`NormalBand`).
@@ -92,13 +92,13 @@ class Thresholds:
     stall_alpha_deg: float = NormalBand().alpha_max_deg
     departure_alpha_deg: float = SpinCriterion().alpha_min_deg
     departure_alpha_min_deg: float = NormalBand().alpha_min_deg
-    departure_yaw_rate: float = NormalBand().roll_rate_max_rad_s
+    departure_yaw_rate_rad_s: float = NormalBand().roll_rate_max_rad_s
     spin_alpha_deg: float = SpinCriterion().alpha_min_deg
-    spin_yaw_rate: float = SpinCriterion().yaw_rate_min_rad_s
+    spin_yaw_rate_rad_s: float = SpinCriterion().yaw_rate_min_rad_s
     trapped_speed_fps: float = SpinCriterion().speed_max_fps
     spin_persist_s: float = SpinCriterion().persist_s
     deep_alpha_deg: float = DeepStallCriterion().alpha_min_deg
-    deep_pitch_rate: float = DeepStallCriterion().pitch_rate_max_rad_s
+    deep_pitch_rate_rad_s: float = DeepStallCriterion().pitch_rate_max_rad_s
     deep_persist_s: float = DeepStallCriterion().persist_s
     normal_alpha_min_deg: float = NormalBand().alpha_min_deg
     normal_alpha_max_deg: float = NormalBand().alpha_max_deg
@@ -209,12 +209,12 @@ class CueTracker:
         """
         th = self.th
         slow = vt_fps < th.trapped_speed_fps
-        spin = alpha_deg > th.spin_alpha_deg and abs(r) > th.spin_yaw_rate and slow
-        deep = alpha_deg > th.deep_alpha_deg and abs(r) < th.spin_yaw_rate and abs(q) < th.deep_pitch_rate and slow
+        spin = alpha_deg > th.spin_alpha_deg and abs(r) > th.spin_yaw_rate_rad_s and slow
+        deep = alpha_deg > th.deep_alpha_deg and abs(r) < th.spin_yaw_rate_rad_s and abs(q) < th.deep_pitch_rate_rad_s and slow
         t_spin = self._held("_spin_since", spin, t_s)
         t_deep = self._held("_deep_since", deep, t_s)
         departed = (alpha_deg > th.departure_alpha_deg or alpha_deg < th.departure_alpha_min_deg
-                    or (alpha_deg > th.normal_alpha_max_deg and abs(r) > th.departure_yaw_rate))
+                    or (alpha_deg > th.normal_alpha_max_deg and abs(r) > th.departure_yaw_rate_rad_s))
         side = "left" if r < 0 else "right"
         warnings = []
         if alpha_deg > th.stall_alpha_deg:

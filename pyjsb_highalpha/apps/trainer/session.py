@@ -183,12 +183,12 @@ class TrainerSession:
             check_folder(record_dir, what="record_dir")
         self.record_dir = Path(record_dir) if record_dir is not None else Path(DEFAULT_RECORD_DIR)
         self._fg = flightgear
-        self._fg_rate = fg_rate_hz
+        self._fg_rate_hz = fg_rate_hz
         self._dt_arg = dt
         self._stream = stream
         self._lock = threading.Lock()
         self._queue: collections.deque = collections.deque()
-        self._hist_rate = float(history_rate_hz)
+        self._hist_rate_hz = float(history_rate_hz)
         self._hist_len = max(2, int(history_s * history_rate_hz) + 1)
         self.piloted = False
         self.overruns = 0
@@ -276,7 +276,7 @@ class TrainerSession:
                 where = tmp
             sim = Simulation.from_script(where, root=self.root, hooks=self._prefit(where, settings),
                                          dt=self._dt_arg, settings=settings, flightgear=self._fg,
-                                         fg_rate_hz=self._fg_rate)
+                                         fg_rate_hz=self._fg_rate_hz)
         finally:
             if tmp is not None:
                 tmp.unlink(missing_ok=True)
@@ -314,7 +314,7 @@ class TrainerSession:
         self._rec_nodes = [node(c) for c in cols]
         self.cues = CueTracker(Thresholds.from_fdm(self.fdm))
         self._hist = collections.deque(maxlen=self._hist_len)
-        self._hist_every = max(1, int(round(1.0 / (self._dt * self._hist_rate))))
+        self._hist_every = max(1, int(round(1.0 / (self._dt * self._hist_rate_hz))))
         self._frame = 0
         self._steps = [(h.advance, h.write_outputs, h) for h in sim.hooks]
         self._checked = [h for h in sim.hooks if not h.checks_itself]
