@@ -134,3 +134,29 @@ def test_the_vocabulary_is_written_down(section):
     body = text.split(section, 1)[1].split("\n## ", 1)[0]
     for word in ("settings=", "_rad_s", "_ft2", "`dt`", "omega_rad_s", "--set", "tests/test_vocabulary.py"):
         assert word in body, f"docs/architecture.md {section} does not say {word}"
+
+
+def test_spec_files_say_settings_and_refuse_the_old_key(tmp_path):
+    from pyjsb_highalpha.apps.bifurcation import load_spec
+    from pyjsb_highalpha.batch.basins import basin_from_dict
+    from pyjsb_highalpha.batch.spec import study_from_dict
+    from pyjsb_highalpha.core.errors import InputError
+
+    study = {"name": "x", "script": "cobra", "metrics": ["recovered"], "variants": [{"name": "v", "settings": {"aero/asymmetry/cn0": 0.1}}]}
+    assert study_from_dict({**study, "settings": {"inertia/xcg-frac-cbar": 0.3}}).settings == \
+        {"inertia/xcg-frac-cbar": 0.3}
+    basin = {"aircraft": "f16ha", "x": {"state": "alpha", "values": [10.0, 20.0]},
+             "y": {"state": "q", "values": [0.0, 0.5]}}
+    b = basin_from_dict({**basin, "settings": {"fcs/direct-mode": 1.0},
+                         "release": {"when": ["aero/alpha-deg < 20"], "settings": {"fcs/direct-mode": 0.0}}})
+    assert b.settings == {"fcs/direct-mode": 1.0} and b.release.settings == {"fcs/direct-mode": 0.0}
+    for parse, d in ((study_from_dict, {**study, "set": {"inertia/xcg-frac-cbar": 0.3}}),
+                     (basin_from_dict, {**basin, "set": {"fcs/direct-mode": 1.0}})):
+        with pytest.raises(InputError, match=r"^unknown key 'set' \(keys: .*settings"):
+            parse(d)
+    spec = tmp_path / "s.toml"
+    spec.write_text('[model]\nsettings = {"inertia/xcg-frac-cbar" = 0.3}\n[[run]]\nkind = "equilibria"\nname = "e"\nparameter = "fcs/elevator-cmd-norm"\nvalue = 0.0\n')
+    assert load_spec(spec).model.settings == {"inertia/xcg-frac-cbar": 0.3}
+    spec.write_text('[model]\nset = {"inertia/xcg-frac-cbar" = 0.3}\n[[run]]\nkind = "equilibria"\nname = "e"\nparameter = "fcs/elevator-cmd-norm"\nvalue = 0.0\n')
+    with pytest.raises(InputError, match=r"\[model\]: unknown key 'set'"):
+        load_spec(spec)
