@@ -387,15 +387,6 @@ def test_importing_the_plotting_layer_does_not_import_matplotlib():
     assert r.stdout.strip() == "False"
 
 
-def test_old_private_style_names_are_deprecated_aliases():
-    import pyjsb_highalpha.io.plots as plots
-
-    with pytest.warns(DeprecationWarning, match="_LINE_STYLES is deprecated; use .*LINE_STYLES"):
-        assert plots._LINE_STYLES is LINE_STYLES
-    with pytest.warns(DeprecationWarning, match="_STYLE is deprecated"):
-        assert plots._STYLE is STYLE
-
-
 # --------------------------------------------------------------------------- command line
 def test_cli_writes_valid_pngs_and_reports_them(tmp_path, capsys):
     csv = write_csv(tmp_path / "run.csv", history())
@@ -478,7 +469,7 @@ def _rig_loop(alpha0, amp=4.0, n=240, phase=0.6):
     from types import SimpleNamespace
 
     wt = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
-    return SimpleNamespace(alpha0_deg=alpha0, alpha_deg=alpha0 + amp * np.sin(wt), q_rad_sec=np.cos(wt) * 0.1,
+    return SimpleNamespace(alpha0_deg=alpha0, alpha_deg=alpha0 + amp * np.sin(wt), q_rad_s=np.cos(wt) * 0.1,
                            cm=-0.01 * amp * np.sin(wt - phase), cm_static=-0.01 * amp * np.sin(wt),
                            out_of_phase=-12.41 if alpha0 < 15 else 8.83, out_of_phase_static=-4.73)
 
@@ -495,7 +486,7 @@ def test_rig_loops_draw_each_loop_with_its_static_curve_and_direction_arrow(tmp_
         np.testing.assert_array_equal(ax.lines[0].get_ydata(), lp.cm_static)
         np.testing.assert_array_equal(ax.lines[1].get_ydata(), lp.cm)
         assert [ln.get_label() for ln in ax.lines] == list(MODEL_LABELS)
-        j = int(np.argmax(lp.q_rad_sec))                   # the arrow starts at the largest pitch rate
+        j = int(np.argmax(lp.q_rad_s))                   # the arrow starts at the largest pitch rate
         arrow = ax.texts[0]
         assert arrow.xyann == (lp.alpha_deg[j], lp.cm[j]) and arrow.xy == (lp.alpha_deg[j + 3], lp.cm[j + 3])
     assert fig.axes[0].get_title() == "alpha = 13 +- 4 deg (below alpha_sens)\nCm out-of-phase -12.4/rad (static -4.7)"

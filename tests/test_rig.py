@@ -67,7 +67,7 @@ def test_first_harmonic_rejects_a_partial_period_and_bad_samples():
 def test_harmonics_of_the_linear_channel_match_the_closed_form(k):
     """Re H and Im H/k of eqs. 4-5 through JSBSim + hook, also when the record is decimated (k = 0.005)."""
     cadot = 0.7
-    res = Rig("gk-tripod", root=TROOT, vt_fps=V, sets={"tripod/lin/cadot": cadot}).oscillate(["Cm"], 10.0, 2.0, k,
+    res = Rig("gk-tripod", root=TROOT, vt_fps=V, settings={"tripod/lin/cadot": cadot}).oscillate(["Cm"], 10.0, 2.0, k,
                                                                                               cycles=2)
     H = _closed_form(k, cadot)
     h = res.harmonics["Cm"]
@@ -241,7 +241,7 @@ def test_kinematics_and_coefficients_read_back_through_jsbsim():
     assert cD == pytest.approx(-cz * math.sin(a), rel=1e-12)
 
 
-def test_h_ft_sets_the_density_and_the_old_spelling_still_works(capsys):
+def test_h_ft_sets_the_density(capsys):
     lo = Rig("gk-tripod", root=TROOT, vt_fps=V, h_ft=0.0)
     hi = Rig("gk-tripod", root=TROOT, vt_fps=V, h_ft=30000.0)
     for r in (lo, hi):
@@ -249,19 +249,14 @@ def test_h_ft_sets_the_density_and_the_old_spelling_still_works(capsys):
     rho0, rho1 = lo.fdm["atmosphere/rho-slugs_ft3"], hi.fdm["atmosphere/rho-slugs_ft3"]
     assert rho1 / rho0 == pytest.approx(0.374, rel=0.01)                       # standard atmosphere, 30 000 ft
     assert hi.fdm["aero/qbar-psf"] == pytest.approx(0.5 * rho1 * V ** 2, rel=1e-9)
-    with pytest.warns(DeprecationWarning, match="altitude_ft"):
-        old = Rig("gk-tripod", root=TROOT, vt_fps=V, altitude_ft=30000.0)
-    old.set_state(0.1)
-    assert old.fdm["atmosphere/rho-slugs_ft3"] == rho1
-    assert main(["rig", "gk-tripod", "--root", str(TROOT), "--altitude-ft", "30000", "--k", "1", "--cycles", "1"]) == 0
-    err = capsys.readouterr().err
-    assert err == "pyjsb-highalpha rig: warning: --altitude-ft is deprecated, use --h-ft\n"
+    assert main(["rig", "gk-tripod", "--root", str(TROOT), "--h-ft", "30000", "--k", "1", "--cycles", "1"]) == 0
+    assert capsys.readouterr().err == ""
 
 
 def test_rotary_mode_body_rates(tmp_path, capsys):
     out = tmp_path / "rot.csv"
     rc = main(["rig", "gk-tripod", "--root", str(TROOT), "--mode", "rotary", "--coef", "Cm", "Cl",
-               "--alpha0-deg", "30", "--beta-deg", "5", "--omega-rad-sec", "-0.5", "0", "0.5", "1.0", "--out", str(out)])
+               "--alpha0-deg", "30", "--beta-deg", "5", "--omega-rad-s", "-0.5", "0", "0.5", "1.0", "--out", str(out)])
     assert rc == 0
     assert "W b/2V" in capsys.readouterr().out
     col = read_columns(out)
@@ -288,7 +283,7 @@ def test_rotary_mode_body_rates(tmp_path, capsys):
 
 
 def test_set_and_no_hooks():
-    a = Rig("gk-tripod", root=TROOT, vt_fps=V, sets={"aero/unsteady/lin/tau": 3.0}).oscillate(["Cm"], 10, 2, 0.2, cycles=1)
+    a = Rig("gk-tripod", root=TROOT, vt_fps=V, settings={"aero/unsteady/lin/tau": 3.0}).oscillate(["Cm"], 10, 2, 0.2, cycles=1)
     b = Rig("gk-tripod", root=TROOT, vt_fps=V).oscillate(["Cm"], 10, 2, 0.2, cycles=1)
     s = Rig("gk-tripod", root=TROOT, vt_fps=V, hooks=False).oscillate(["Cm"], 10, 2, 0.2, cycles=1)
     k, da = 0.2, math.radians(2)
@@ -303,7 +298,7 @@ def test_set_and_no_hooks():
 def test_misspelled_set_property_fails_before_running(capsys):
     with pytest.raises(UnknownPropertyError, match=r"^--set tripod/nope=1: property 'tripod/nope' does not exist "
                                                    r"in model 'gk-tripod'$"):
-        Rig("gk-tripod", root=TROOT, vt_fps=V, sets={"tripod/nope": 1.0})
+        Rig("gk-tripod", root=TROOT, vt_fps=V, settings={"tripod/nope": 1.0})
     assert main(["rig", "gk-tripod", "--root", str(TROOT), "--set", "tripod/nope=1"]) == 2
     cap = capsys.readouterr()
     assert cap.out == ""                                          # nothing ran, nothing reported
@@ -337,7 +332,7 @@ def test_surface_limits_are_the_aircrafts(capsys):
     (["--k", "-1"], "--k -1: must be within [0.0001, 10]"),
     (["--k", "0.1", "--cycles", "0"], "--cycles 0: must be a whole number from 1 to 50"),
     (["--alpha0-deg", "170", "--amp-deg", "20"], "--alpha0-deg 170 --amp-deg 20: alpha must stay within [-180, 180] deg"),
-    (["--mode", "rotary"], "--mode rotary needs --omega-rad-sec W [W ...]"),
+    (["--mode", "rotary"], "--mode rotary needs --omega-rad-s W [W ...]"),
     (["--vt-fps", "0"], "airspeed V = 0.0 ft/s must be positive"),
     (["--elevator-deg", "5"], "--elevator-deg 5: aircraft 'gk-tripod' has no surface 'elevator' "
                               "(surfaces: none declared in aircraft/gk-tripod/highalpha.xml)"),

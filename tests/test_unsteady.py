@@ -25,7 +25,7 @@ T_AERO = CBAR / (2 * V)                           # cbar/2V of the tripod at V =
 
 
 def rig(**sets):
-    return Rig("gk-tripod", root=TROOT, vt_fps=V, sets=sets)
+    return Rig("gk-tripod", root=TROOT, vt_fps=V, settings=sets)
 
 
 # ------------------------------------------------------------------ discovery
@@ -357,7 +357,7 @@ def design_root(tmp_path_factory):
 
 
 def drig(root, hooks=True, **sets):
-    return Rig("gk-design", root=root, vt_fps=300.0, sets=sets, hooks=hooks)
+    return Rig("gk-design", root=root, vt_fps=300.0, settings=sets, hooks=hooks)
 
 
 def test_design_declares_channels_and_elements_are_parentless(design_root):
@@ -458,7 +458,7 @@ def test_asymmetry_static_sign_change(design_root):
 def test_asymmetry_dynamic_hysteresis(design_root):
     cn0 = 0.1
     res = drig(design_root, **{"aero/asymmetry/cn0": cn0}).oscillate(["Cn"], 50.0, 20.0, 0.05, cycles=1)
-    a, cn, q = res.alpha_deg, res.values["Cn"], res.q_rad_sec
+    a, cn, q = res.alpha_deg, res.values["Cn"], res.q_rad_s
     assert abs(res.loop_area("Cn")) > 0.01
     up, down = q > 0, q < 0
     # the zero crossing from + to - (pattern switch) happens later on pitch-up than on pitch-down

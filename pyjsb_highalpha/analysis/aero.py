@@ -87,24 +87,6 @@ def state_columns(aircraft: str = "f16ha", root=None) -> dict:
     return cols
 
 
-def __getattr__(name):
-    if name == "STATE_COLUMNS":       # deprecated: the columns depend on the aircraft
-        import warnings
-
-        warnings.warn("pyjsb_highalpha.analysis.aero.STATE_COLUMNS is deprecated; use state_columns(aircraft)",
-                      DeprecationWarning, stacklevel=2)
-        return state_columns()
-    if name == "SURFACE_OVERRIDES":
-        import warnings
-
-        from pyjsb_highalpha.aircraft import AircraftSpec
-
-        warnings.warn("SURFACE_OVERRIDES is deprecated; use AircraftSpec.load(aircraft).surfaces[name].override",
-                      DeprecationWarning, stacklevel=2)
-        return {n: s.override for n, s in AircraftSpec.load("f16ha").surfaces.items()}
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
 @dataclass
 class AeroTable(TableResult):
     """States and the coefficients evaluated at them.
@@ -226,19 +208,19 @@ class AeroEvaluator:
         Aircraft name under ``root/aircraft``.
     root : path-like, optional
         JSBSim root (default :data:`pyjsb_highalpha.ROOT`).
-    set : mapping, optional
+    settings : mapping, optional
         Extra properties to set before every evaluation (e.g.
         ``{"aero/unsteady/enabled": 0}``); each must exist in the model.
     """
 
-    def __init__(self, aircraft: str = "f16ha", *, root=None, set: Mapping[str, float] | None = None):
+    def __init__(self, aircraft: str = "f16ha", *, root=None, settings: Mapping[str, float] | None = None):
         from pyjsb_highalpha.aircraft import AircraftSpec
 
         self.aircraft = aircraft
         self.spec = AircraftSpec.load(aircraft, root)
         self.columns = state_columns(aircraft, root)
         self.fdm = load_aircraft(aircraft, root)
-        self.extra = dict(set or {})
+        self.extra = dict(settings or {})
         check_settings(self.fdm, self.extra)         # a misspelled property fails here, before any evaluation
         for s in self.spec.surfaces.values():
             P.declare(s.override, "deg", f"{s.name} position used when aero/surface-override = 1", owner="aero")
@@ -252,7 +234,7 @@ class AeroEvaluator:
                                         c.FX_AERO, c.FY_AERO, c.FZ_AERO, c.L_AERO, c.M_AERO, c.N_AERO],
                              who="aero evaluation")
         pm = self.fdm.get_property_manager()
-        self._rates = [pm.get_node(f"velocities/{a}-aero-rad_sec", False) for a in "pqr"]
+        self._rate_nodes = [pm.get_node(f"velocities/{a}-aero-rad_sec", False) for a in "pqr"]
         self._terms = self._find_terms()
 
     def _find_terms(self):
@@ -261,7 +243,7 @@ class AeroEvaluator:
         pm = self.fdm.get_property_manager()
         return {n.split("/")[-1]: pm.get_node(n, False) for n in names}
 
-    def set_state(self, *, alpha_deg, beta_deg=0.0, p_rad_sec=0.0, q_rad_sec=0.0, r_rad_sec=0.0,
+    def set_state(self, *, alpha_deg, beta_deg=0.0, p_rad_s=0.0, q_rad_s=0.0, r_rad_s=0.0,
                   vt_fps=500.0, xcg=None, h_ft=10000.0, surfaces: Mapping[str, float] | None = None,
                   **surface_deg) -> None:
         """Put the model in a state and evaluate every JSBSim model once.
@@ -270,7 +252,7 @@ class AeroEvaluator:
         ----------
         alpha_deg, beta_deg : float
             Angle of attack and sideslip, deg.
-        p_rad_sec, q_rad_sec, r_rad_sec : float
+        p_rad_s, q_rad_s, r_rad_s : float
             Body rates, rad/s.
         vt_fps : float
             True airspeed, ft/s.
@@ -301,9 +283,9 @@ class AeroEvaluator:
         f["ic/u-fps"] = vt_fps * math.cos(a) * math.cos(b)
         f["ic/v-fps"] = vt_fps * math.sin(b)
         f["ic/w-fps"] = vt_fps * math.sin(a) * math.cos(b)
-        f["ic/p-rad_sec"] = p_rad_sec
-        f["ic/q-rad_sec"] = q_rad_sec
-        f["ic/r-rad_sec"] = r_rad_sec
+        f["ic/p-rad_sec"] = p_rad_s
+        f["ic/q-rad_sec"] = q_rad_s
+        f["ic/r-rad_sec"] = r_rad_s
         self._override.set_double_value(1.0)
         for name, node in self._ov.items():
             node.set_double_value(float(defl.get(name, 0.0)))
@@ -333,7 +315,7 @@ class AeroEvaluator:
         -------
         dict of str to float
         """
-        p, q, r = (n.get_double_value() for n in self._rates)
+        p, q, r = (n.get_double_value() for n in self._rate_nodes)
         return {"qbar-psf": self._qbar.get_double_value(), "vt-fps": self._vt.get_double_value(),
                 "alpha-deg": self._alpha.get_double_value(), "beta-deg": self._beta.get_double_value(),
                 "p-aero-rad_sec": p, "q-aero-rad_sec": q, "r-aero-rad_sec": r}
@@ -394,8 +376,8 @@ class AeroEvaluator:
         surf = [(name, f"{name}-deg") for name in self.spec.surfaces]
         for i in range(n):
             row = {c: _check_value(spec_cols, c, float(cols[c][i]), f"row {i + 1}") for c in spec_cols}
-            self.set_state(alpha_deg=row["alpha-deg"], beta_deg=row["beta-deg"], p_rad_sec=row["p-rad_sec"],
-                           q_rad_sec=row["q-rad_sec"], r_rad_sec=row["r-rad_sec"], vt_fps=row["vt-fps"],
+            self.set_state(alpha_deg=row["alpha-deg"], beta_deg=row["beta-deg"], p_rad_s=row["p-rad_sec"],
+                           q_rad_s=row["q-rad_sec"], r_rad_s=row["r-rad_sec"], vt_fps=row["vt-fps"],
                            surfaces={s: row[c] for s, c in surf}, xcg=row["xcg"], h_ft=row["h-ft"])
             for k, v in self.coefficients().items():
                 out[k][i] = v
@@ -407,7 +389,7 @@ class AeroEvaluator:
         return AeroTable(states=cols, coefficients=out, used=used, terms=term_vals, aircraft=self.aircraft)
 
 
-def evaluate(aircraft: str, states, *, root=None, terms: bool = False, set=None) -> AeroTable:
+def evaluate(aircraft: str, states, *, root=None, terms: bool = False, settings=None) -> AeroTable:
     """Evaluate coefficients of ``aircraft`` at ``states``.
 
     Parameters
@@ -420,7 +402,7 @@ def evaluate(aircraft: str, states, *, root=None, terms: bool = False, set=None)
         JSBSim root.
     terms : bool
         Also return every ``aero/coefficient/...`` term.
-    set : mapping, optional
+    settings : mapping, optional
         Properties set before every evaluation (each must exist in the model).
 
     Returns
@@ -435,14 +417,14 @@ def evaluate(aircraft: str, states, *, root=None, terms: bool = False, set=None)
     >>> bool(t["CZ"][0] < 0)          # positive lift at 10 deg: CZ negative
     True
     """
-    ev = AeroEvaluator(aircraft, root=root, set=set)
+    ev = AeroEvaluator(aircraft, root=root, settings=settings)
     if isinstance(states, (str, Path)):
         states = read_states_csv(states, aircraft, root=root)
     return ev.evaluate(states, terms=terms)
 
 
 def cm_alpha_family(aircraft="f16ha", *, xcg=None, elevators=None, alpha=None, lef_deg=None, root=None,
-                    set=None) -> AeroTable:
+                    settings=None) -> AeroTable:
     """Static Cm(alpha) for a family of pitch-control deflections (beta = 0, no rates).
 
     Parameters
@@ -460,7 +442,7 @@ def cm_alpha_family(aircraft="f16ha", *, xcg=None, elevators=None, alpha=None, l
         schedule at low Mach (qbar/ps = 0).
     root : path-like, optional
         JSBSim root.
-    set : mapping, optional
+    settings : mapping, optional
         Properties set before every evaluation.
 
     Returns
@@ -489,7 +471,7 @@ def cm_alpha_family(aircraft="f16ha", *, xcg=None, elevators=None, alpha=None, l
         for k, v in row.items():
             states.setdefault(k, []).append(np.broadcast_to(np.asarray(v, float), (n,)))
     states = {k: np.concatenate(v) for k, v in states.items()}
-    return evaluate(aircraft, states, root=root, set=set)
+    return evaluate(aircraft, states, root=root, settings=settings)
 
 
 def extension_sweep(aircraft="f16ha", *, root=None, betas=(0.0, 20.0, 60.0), alphas=(0.0, 30.0, 60.0, 150.0),

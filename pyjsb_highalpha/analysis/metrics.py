@@ -51,7 +51,6 @@ turns.
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Mapping
@@ -60,7 +59,6 @@ import numpy as np
 
 from pyjsb_highalpha.core import tables as _tables
 from pyjsb_highalpha.core.criteria import first_held, time_to_recover
-from pyjsb_highalpha.core.criteria import held_intervals as _runs
 from pyjsb_highalpha.core.errors import InputError, ModelLoadError
 from pyjsb_highalpha.core.results import TableResult
 from pyjsb_highalpha.core.tables import TIME, require_columns
@@ -73,9 +71,7 @@ __all__ = [
     "DeepStallCriterion",
     "NormalBand",
     "FlightMetrics",
-    "load_table",
     "require_columns",
-    "held_intervals",
     "time_above",
     "recovery_start_from_script",
     "flight_metrics",
@@ -97,44 +93,6 @@ MIN_AIRSPEED_FPS = 50.0
 _RAD2DEG = 180.0 / math.pi
 
 
-# --------------------------------------------------------------------------- deprecated aliases
-def load_table(source) -> dict[str, np.ndarray]:
-    """Deprecated alias of :func:`pyjsb_highalpha.core.tables.load_table`.
-
-    Parameters
-    ----------
-    source : str, pathlib.Path, pandas.DataFrame, Mapping or result object
-        The time history.
-
-    Returns
-    -------
-    dict of str to numpy.ndarray
-    """
-    warnings.warn("pyjsb_highalpha.analysis.metrics.load_table is deprecated; use "
-                  "pyjsb_highalpha.core.tables.load_table", DeprecationWarning, stacklevel=2)
-    return _tables.load_table(source)
-
-
-def held_intervals(time, cond) -> list[tuple[int, int]]:
-    """Deprecated alias of :func:`pyjsb_highalpha.core.criteria.held_intervals` (``time`` is unused).
-
-    Parameters
-    ----------
-    time : array_like
-        Sample times, s (ignored; kept for the old signature).
-    cond : array_like of bool
-        The condition at each sample.
-
-    Returns
-    -------
-    list of (int, int)
-        ``(first, last)`` index pairs of the runs of true samples, inclusive.
-    """
-    warnings.warn("pyjsb_highalpha.analysis.metrics.held_intervals(time, cond) is deprecated; use "
-                  "pyjsb_highalpha.core.criteria.held_intervals(cond)", DeprecationWarning, stacklevel=2)
-    return _runs(cond)
-
-
 # --------------------------------------------------------------------------- criteria
 @dataclass(frozen=True)
 class SpinCriterion:
@@ -147,7 +105,7 @@ class SpinCriterion:
     ----------
     alpha_min_deg : float
         Alpha above this, deg.
-    yaw_rate_min_rad_sec : float
+    yaw_rate_min_rad_s : float
         |r| above this, rad/s.
     speed_max_fps : float
         Airspeed below this, ft/s.
@@ -156,7 +114,7 @@ class SpinCriterion:
     """
 
     alpha_min_deg: float = 35.0
-    yaw_rate_min_rad_sec: float = 0.5
+    yaw_rate_min_rad_s: float = 0.5
     speed_max_fps: float = 400.0
     persist_s: float = 3.0
 
@@ -172,7 +130,7 @@ class SpinCriterion:
         -------
         numpy.ndarray of bool
         """
-        return (t[ALPHA] > self.alpha_min_deg) & (np.abs(t[R]) > self.yaw_rate_min_rad_sec) \
+        return (t[ALPHA] > self.alpha_min_deg) & (np.abs(t[R]) > self.yaw_rate_min_rad_s) \
             & (t[VT] < self.speed_max_fps)
 
 
@@ -186,9 +144,9 @@ class DeepStallCriterion:
     ----------
     alpha_min_deg : float
         Alpha above this, deg.
-    yaw_rate_max_rad_sec : float
+    yaw_rate_max_rad_s : float
         |r| below this, rad/s.
-    pitch_rate_max_rad_sec : float
+    pitch_rate_max_rad_s : float
         |q| below this, rad/s.
     speed_max_fps : float
         Airspeed below this, ft/s.
@@ -197,8 +155,8 @@ class DeepStallCriterion:
     """
 
     alpha_min_deg: float = 45.0
-    yaw_rate_max_rad_sec: float = 0.5
-    pitch_rate_max_rad_sec: float = 0.35
+    yaw_rate_max_rad_s: float = 0.5
+    pitch_rate_max_rad_s: float = 0.35
     speed_max_fps: float = 400.0
     persist_s: float = 3.0
 
@@ -214,8 +172,8 @@ class DeepStallCriterion:
         -------
         numpy.ndarray of bool
         """
-        return (t[ALPHA] > self.alpha_min_deg) & (np.abs(t[R]) < self.yaw_rate_max_rad_sec) \
-            & (np.abs(t[Q]) < self.pitch_rate_max_rad_sec) & (t[VT] < self.speed_max_fps)
+        return (t[ALPHA] > self.alpha_min_deg) & (np.abs(t[R]) < self.yaw_rate_max_rad_s) \
+            & (np.abs(t[Q]) < self.pitch_rate_max_rad_s) & (t[VT] < self.speed_max_fps)
 
 
 @dataclass(frozen=True)
@@ -229,7 +187,7 @@ class NormalBand:
     ----------
     alpha_min_deg, alpha_max_deg : float
         Alpha band, deg.
-    roll_rate_max_rad_sec, pitch_rate_max_rad_sec, yaw_rate_max_rad_sec : float
+    roll_rate_max_rad_s, pitch_rate_max_rad_s, yaw_rate_max_rad_s : float
         Limits on |p|, |q|, |r|, rad/s.
     hold_s : float
         Time the band must hold, s.
@@ -237,9 +195,9 @@ class NormalBand:
 
     alpha_min_deg: float = -10.0
     alpha_max_deg: float = 20.0
-    roll_rate_max_rad_sec: float = 0.35
-    pitch_rate_max_rad_sec: float = 0.35
-    yaw_rate_max_rad_sec: float = 0.175
+    roll_rate_max_rad_s: float = 0.35
+    pitch_rate_max_rad_s: float = 0.35
+    yaw_rate_max_rad_s: float = 0.175
     hold_s: float = 2.0
 
     def holds(self, t: Mapping[str, np.ndarray]) -> np.ndarray:
@@ -256,8 +214,8 @@ class NormalBand:
         """
         a = t[ALPHA]
         return (a >= self.alpha_min_deg) & (a <= self.alpha_max_deg) \
-            & (np.abs(t[P]) <= self.roll_rate_max_rad_sec) & (np.abs(t[Q]) <= self.pitch_rate_max_rad_sec) \
-            & (np.abs(t[R]) <= self.yaw_rate_max_rad_sec)
+            & (np.abs(t[P]) <= self.roll_rate_max_rad_s) & (np.abs(t[Q]) <= self.pitch_rate_max_rad_s) \
+            & (np.abs(t[R]) <= self.yaw_rate_max_rad_s)
 
 
 def time_above(time, x, threshold: float, where=None) -> float:

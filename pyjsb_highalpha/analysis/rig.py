@@ -59,7 +59,6 @@ and ``trim`` use.
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -67,7 +66,7 @@ import numpy as np
 from pyjsb_highalpha.aircraft import AircraftSpec
 from pyjsb_highalpha.analysis.aero import IC as _IC
 from pyjsb_highalpha.analysis.aero import SURFACE_OVERRIDE
-from pyjsb_highalpha.analysis.harmonics import Harmonic, first_harmonic
+from pyjsb_highalpha.analysis.harmonics import first_harmonic as _first_harmonic
 from pyjsb_highalpha.core.errors import InputError, UnknownPropertyError
 from pyjsb_highalpha.core.paths import resolve_root
 from pyjsb_highalpha.core.progress import STDERR, Progress
@@ -105,14 +104,6 @@ MAX_STEPS = 2_000_000
 
 _SETTLE_TAUS = 16.0       # 16 time constants of the slowest channel: transient x exp(-20) = 2e-9
 _SETTLE_MARGIN = 1.25     # margin: the time scale uses V; tau may rise with alpha
-
-
-def __getattr__(name):
-    if name in ("Harmonic", "first_harmonic"):
-        warnings.warn(f"pyjsb_highalpha.analysis.rig.{name} moved to pyjsb_highalpha.analysis.harmonics.{name}",
-                      DeprecationWarning, stacklevel=2)
-        return {"Harmonic": Harmonic, "first_harmonic": first_harmonic}[name]
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 # ---------------------------------------------------------------- surfaces
@@ -170,7 +161,7 @@ class OscillationPlan:
     ----------
     k : float
         Reduced frequency ``w cbar/(2V)``.
-    omega_rad_sec : float
+    omega_rad_s : float
         Circular frequency ``w``, rad/s.
     period_s : float
         ``2 pi/w``, s.
@@ -187,7 +178,7 @@ class OscillationPlan:
     """
 
     k: float
-    omega_rad_sec: float
+    omega_rad_s: float
     period_s: float
     dt_s: float
     steps_per_cycle: int
@@ -258,15 +249,15 @@ class OscillationResult(TableResult):
         Reduced frequency ``w cbar/(2V)``.
     vt_fps : float
         Airspeed, ft/s.
-    time_scale_sec : float
+    time_scale_s : float
         ``cbar/(2V)``, s.
-    omega_rad_sec : float
+    omega_rad_s : float
         Circular frequency ``w``, rad/s.
     time : numpy.ndarray
         Time from the start of the first analysed cycle, s (uniform, whole cycles, end excluded).
     alpha_deg : numpy.ndarray
         Prescribed angle of attack, deg.
-    q_rad_sec : numpy.ndarray
+    q_rad_s : numpy.ndarray
         Pitch rate = alphadot, rad/s.
     values : dict of str to numpy.ndarray
         Coefficient time histories (dimensionless).
@@ -282,11 +273,11 @@ class OscillationResult(TableResult):
     amp_deg: float
     k: float
     vt_fps: float
-    time_scale_sec: float
-    omega_rad_sec: float
+    time_scale_s: float
+    omega_rad_s: float
     time: np.ndarray
     alpha_deg: np.ndarray
-    q_rad_sec: np.ndarray
+    q_rad_s: np.ndarray
     values: dict = field(default_factory=dict)
     harmonics: dict = field(default_factory=dict)
     plan: OscillationPlan | None = None
@@ -298,19 +289,19 @@ class OscillationResult(TableResult):
         -------
         dict of str to numpy.ndarray
         """
-        cols = {"time-sec": self.time, "alpha-deg": self.alpha_deg, "q-rad_sec": self.q_rad_sec}
+        cols = {"time-sec": self.time, "alpha-deg": self.alpha_deg, "q-rad_sec": self.q_rad_s}
         cols.update(self.values)
         n = len(self.time)
         cols["k"] = np.full(n, self.k)
         cols["vt-fps"] = np.full(n, self.vt_fps)
-        cols["time-scale-sec"] = np.full(n, self.time_scale_sec)
+        cols["time-scale-sec"] = np.full(n, self.time_scale_s)
         return cols
 
     @property
     def cycles(self) -> int:
         """Number of whole analysed cycles in the record."""
         dt = self.time[1] - self.time[0]
-        return max(1, round(self.omega_rad_sec * len(self.time) * dt / (2 * math.pi)))
+        return max(1, round(self.omega_rad_s * len(self.time) * dt / (2 * math.pi)))
 
     def loop_area(self, coef: str) -> float:
         """Area enclosed by the loop ``C(alpha)`` per cycle, rad (> 0 counter-clockwise).
@@ -344,7 +335,7 @@ class OscillationResult(TableResult):
         str
         """
         lines = [f"{self.aircraft}: alpha = {self.alpha0_deg:g} + {self.amp_deg:g} sin(wt) deg, k = {self.k:g}, "
-                 f"V = {self.vt_fps:g} ft/s, w = {self.omega_rad_sec:.4g} rad/s"]
+                 f"V = {self.vt_fps:g} ft/s, w = {self.omega_rad_s:.4g} rad/s"]
         if self.plan is not None:
             lines.append(f"  {self.plan.describe()}")
         for c in self.coefs:
@@ -393,7 +384,7 @@ class RotaryResult(TableResult):
         Angle of attack and sideslip, deg.
     vt_fps : float
         Airspeed, ft/s.
-    omega_rad_sec : numpy.ndarray
+    omega_rad_s : numpy.ndarray
         Rotation rates about the velocity vector, rad/s.
     omega_hat : numpy.ndarray
         ``W b/(2V)``.
@@ -406,7 +397,7 @@ class RotaryResult(TableResult):
     alpha_deg: float
     beta_deg: float
     vt_fps: float
-    omega_rad_sec: np.ndarray
+    omega_rad_s: np.ndarray
     omega_hat: np.ndarray
     values: dict = field(default_factory=dict)
 
@@ -417,9 +408,9 @@ class RotaryResult(TableResult):
         -------
         dict of str to numpy.ndarray
         """
-        n = len(self.omega_rad_sec)
+        n = len(self.omega_rad_s)
         a, b = math.radians(self.alpha_deg), math.radians(self.beta_deg)
-        w = self.omega_rad_sec
+        w = self.omega_rad_s
         cols = {"omega-rad_sec": w, "omega-hat": self.omega_hat,
                 "alpha-deg": np.full(n, self.alpha_deg), "beta-deg": np.full(n, self.beta_deg),
                 "p-rad_sec": w * math.cos(a) * math.cos(b), "q-rad_sec": w * math.sin(b),
@@ -436,7 +427,7 @@ class RotaryResult(TableResult):
         """
         lines = [f"{self.aircraft}: rotary, alpha = {self.alpha_deg:g} deg, beta = {self.beta_deg:g} deg, "
                  f"V = {self.vt_fps:g} ft/s"]
-        for i, w in enumerate(self.omega_rad_sec):
+        for i, w in enumerate(self.omega_rad_s):
             vals = "  ".join(f"{c} {self.values[c][i]:+.5f}" for c in self.coefs)
             lines.append(f"  W = {w:+.4f} rad/s (W b/2V = {self.omega_hat[i]:+.4f}): {vals}")
         return "\n".join(lines)
@@ -477,7 +468,7 @@ class Rig:
         Airspeed, ft/s (> 0).
     h_ft : float
         Altitude, ft (sets density and qbar only).
-    sets : mapping of str to float, optional
+    settings : mapping of str to float, optional
         ``PROP: value`` applied after loading (``--set``); each property must
         exist (:func:`~pyjsb_highalpha.core.settings.apply_settings`), checked
         before anything runs.
@@ -488,15 +479,13 @@ class Rig:
     hooks : bool
         Drive the unsteady hook (default) or evaluate the model as stock
         JSBSim would (static coefficients).
-    altitude_ft : float, optional
-        Deprecated spelling of ``h_ft``.
 
     Raises
     ------
     UnknownAircraftError
         No such aircraft.
     UnknownPropertyError
-        A property of ``sets`` the model does not have.
+        A property of ``settings`` the model does not have.
     InputError
         Airspeed, altitude or a surface position out of range; a surface the
         aircraft does not have or cannot hold.
@@ -520,10 +509,7 @@ class Rig:
     """
 
     def __init__(self, aircraft: str, *, root=None, vt_fps: float = 300.0, h_ft: float = 10000.0,
-                 sets=None, surfaces=None, hooks: bool = True, altitude_ft: float | None = None):
-        if altitude_ft is not None:
-            warnings.warn("Rig(altitude_ft=...) is deprecated; use h_ft", DeprecationWarning, stacklevel=2)
-            h_ft = altitude_ft
+                 settings=None, surfaces=None, hooks: bool = True):
         if not (math.isfinite(vt_fps) and vt_fps > 0.0):
             raise InputError(f"airspeed V = {vt_fps} ft/s must be positive")
         check_bounds(CORE.VT.name, vt_fps)
@@ -548,7 +534,7 @@ class Rig:
                                                    f"model {aircraft!r}")
                     fdm[prop] = value
         self.surfaces = held
-        apply_settings(fdm, dict(sets or {}), where="--set")
+        apply_settings(fdm, dict(settings or {}), where="--set")
         self._ic = dict(zip(_IC, bind(fdm, list(_IC.values()), who="rig")))
         self._ic["h-sl-ft"].set_double_value(h_ft)
         for n in ("theta-deg", "phi-deg", "psi-true-deg"):
@@ -758,7 +744,7 @@ class Rig:
         coefs = _check_coefs(coefs)
         plan = self.plan(alpha0_deg, amp_deg, k, cycles, steps_per_cycle=steps_per_cycle,
                          samples_per_cycle=samples_per_cycle, settle_cycles=settle_cycles, max_steps=max_steps)
-        w, dt, r = plan.omega_rad_sec, plan.dt_s, plan.decimation
+        w, dt, r = plan.omega_rad_s, plan.dt_s, plan.decimation
         a0, da = math.radians(alpha0_deg), math.radians(amp_deg)
         n_rec = plan.n_samples
         dt_rec = plan.period_s / plan.samples_per_cycle
@@ -798,7 +784,7 @@ class Rig:
                                 self.time_scale, w, T, A, Q, {c: C[:, i].copy() for i, c in enumerate(coefs)},
                                 plan=plan)
         for i, c in enumerate(coefs):
-            res.harmonics[c] = first_harmonic(T, C[:, i], w, da, k)
+            res.harmonics[c] = _first_harmonic(T, C[:, i], w, da, k)
         return res
 
     # --------------------------------------------------------------- rotary
@@ -823,7 +809,7 @@ class Rig:
         coefs = _check_coefs(coefs)
         om = np.atleast_1d(np.asarray(omegas, float))
         if not np.all(np.isfinite(om)) or om.size == 0:
-            raise InputError("--omega-rad-sec: give one or more finite rates, rad/s")
+            raise InputError("--omega-rad-s: give one or more finite rates, rad/s")
         if not (math.isfinite(alpha_deg) and -180 <= alpha_deg <= 180):
             raise InputError(f"--alpha0-deg {alpha_deg:g}: must be within [-180, 180]")
         if not (math.isfinite(beta_deg) and -90 <= beta_deg <= 90):

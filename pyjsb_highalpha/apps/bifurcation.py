@@ -13,7 +13,7 @@ Spec (every key optional unless marked)::
     h_ft = 25000.0                       # frozen altitude, ft
     fcs = "direct"                       # or "closed"
     hooks = "default"                    # or "none"
-    set = { "inertia/xcg-frac-cbar" = 0.40 }
+    settings = { "inertia/xcg-frac-cbar" = 0.40 }
 
     [[run]]
     kind = "continuation"                # required: equilibria | continuation | cycles | two_parameter
@@ -67,14 +67,14 @@ SPEC_DIR = Path(__file__).parent / "bifurcations"
 ANALYSIS_COLUMNS = ("V_fps", "alpha_deg", "beta_deg", "p_rad_s", "q_rad_s", "r_rad_s", "phi_deg", "theta_deg",
                     "omega_rad_s", "omega_deg_s")
 
-_MODEL_KEYS = {"aircraft": str, "h_ft": float, "fcs": str, "hooks": str, "set": dict}
+_MODEL_KEYS = {"aircraft": str, "h_ft": float, "fcs": str, "hooks": str, "settings": dict}
 _RUN_KEYS = {"kind": str, "name": str, "parameter": str, "parameters": list, "span": list, "start": float,
              "alphas_deg": list, "omegas": list, "max_points": int, "step": float, "span2": list, "value2": float,
              "period_guess_s": float, "value": float, "title": str}
 _TOP_KEYS = {"name", "model", "run", "title"}
 #: columns of the summary table (:meth:`BifurcationOutput.as_dict`) and their types
 _SUMMARY = {"run": object, "branch": int, "points": int, "status": object, "n_fold": int, "n_hopf": int,
-            "n_branch": int, "f_calls": int, "seconds": float}
+            "n_branch": int, "f_calls": int, "wall_time_s": float}
 
 
 class EmptyAnalysisError(HighAlphaError):
@@ -95,7 +95,7 @@ class ModelSpec:
         ``"direct"`` or ``"closed"``.
     hooks : str
         ``"default"`` or ``"none"``.
-    set : dict
+    settings : dict
         Properties set on the model.
     """
 
@@ -103,7 +103,7 @@ class ModelSpec:
     h_ft: float = 25000.0
     fcs: str = "direct"
     hooks: str = "default"
-    set: dict = field(default_factory=dict)
+    settings: dict = field(default_factory=dict)
 
 
 @dataclass
@@ -290,8 +290,9 @@ def parse_spec(data: dict, source: str = "spec", default_name: str = "bifurcatio
     if bad:
         raise InputError(f"{source}: [model]: unknown key {bad[0]!r} (expected: {', '.join(_MODEL_KEYS)})")
     mk = {k: _typed(f"{source}: [model]", k, v, _MODEL_KEYS[k]) for k, v in m.items()}
-    if "set" in mk:
-        mk["set"] = {str(k): float(_typed(f"{source}: [model] set", k, v, float)) for k, v in mk["set"].items()}
+    if "settings" in mk:
+        mk["settings"] = {str(k): float(_typed(f"{source}: [model] settings", k, v, float))
+                          for k, v in mk["settings"].items()}
     model = ModelSpec(**mk)
     if model.fcs not in ("direct", "closed"):
         raise InputError(f"{source}: [model]: fcs = {model.fcs!r} must be 'direct' or 'closed'")
@@ -401,7 +402,7 @@ def make_model(model: ModelSpec, parameters: Sequence[str], *, root=None):
     """
     from pyjsb_highalpha.analysis.model import AircraftModel
 
-    return AircraftModel(model.aircraft, set=model.set, parameters=tuple(parameters),
+    return AircraftModel(model.aircraft, settings=model.settings, parameters=tuple(parameters),
                          hooks=None if model.hooks == "none" else "default", fcs=model.fcs, root=root,
                          h_ft=model.h_ft)
 
@@ -641,13 +642,13 @@ def _run_continuation(model, run: RunSpec, out_dir: Path, prefix: str, progress,
         result.rows.append({"run": run.name, "branch": b, "points": len(t["param"]), "status": t["status"],
                             "n_fold": kinds.count("fold"), "n_hopf": kinds.count("hopf"),
                             "n_branch": kinds.count("branch"), "f_calls": t["f_calls"],
-                            "seconds": dt / max(len(tabs), 1)})
+                            "wall_time_s": dt / max(len(tabs), 1)})
     if not tabs:
         why = (f"no equilibrium found at {run.parameters[0]} = {run.start:g} from {len(eqs.equilibria)} start(s)"
                if not eqs.equilibria else "no branch of two or more points")
         result.rows.append({"run": run.name, "branch": -1, "points": 0, "status": why,
                             "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": model.n_calls - calls0,
-                            "seconds": dt})
+                            "wall_time_s": dt})
     return tabs
 
 
@@ -666,7 +667,7 @@ def _run_equilibria(model, run: RunSpec, out_dir: Path, prefix: str, result: Bif
     result.rows.append({"run": run.name, "branch": 0 if res.equilibria else -1, "points": len(res),
                         "status": "equilibria" if res.equilibria else
                         f"no equilibrium found at {run.parameters[0]} = {run.start:g} from {res.n_starts} start(s)",
-                        "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": res.n_f_calls, "seconds": 0.0})
+                        "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": res.n_f_calls, "wall_time_s": 0.0})
     return res
 
 
@@ -765,7 +766,7 @@ def _run_straight_flight(model, run: RunSpec, out_dir: Path, prefix: str, result
     result.rows.append({"run": run.name, "branch": 0 if len(d["stick"]) else -1, "points": len(d["stick"]),
                         "status": "straight flight" if len(d["stick"]) else
                         "no straight-flight equilibrium found", "n_fold": 0, "n_hopf": 0, "n_branch": 0,
-                        "f_calls": 0, "seconds": 0.0})
+                        "f_calls": 0, "wall_time_s": 0.0})
     return d
 
 
@@ -777,7 +778,7 @@ def _run_cycles(model, run: RunSpec, out_dir: Path, prefix: str, progress, resul
     except ImportError:
         result.rows.append({"run": run.name, "branch": -1, "points": 0,
                             "status": "cycles not available (pyjsb_highalpha.analysis.cycles missing)",
-                            "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": 0, "seconds": 0.0})
+                            "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": 0, "wall_time_s": 0.0})
         return []
     tabs = _run_continuation(model, run, out_dir, prefix, progress, result)
     cyc_tabs = []
@@ -838,7 +839,7 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
     except ImportError:
         result.rows.append({"run": run.name, "branch": -1, "points": 0,
                             "status": "two-parameter continuation not available", "n_fold": 0, "n_hopf": 0,
-                            "n_branch": 0, "f_calls": 0, "seconds": 0.0})
+                            "n_branch": 0, "f_calls": 0, "wall_time_s": 0.0})
         return []
     p2 = run.value2 if run.value2 is not None else float(model.fdm[run.parameters[1]])
     f1 = lambda x, p: model.rhs(x, (p, p2))     # noqa: E731
@@ -900,7 +901,7 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
               if curves else f"no fold or Hopf curve found ({len(eqs.equilibria)} start equilibria, "
                              f"{len(followed)} special points followed)")
     result.rows.append({"run": run.name, "branch": 0 if curves else -1, "points": sum(len(c.p1) for _, c in curves),
-                        "status": status, "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": 0, "seconds": 0.0})
+                        "status": status, "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": 0, "wall_time_s": 0.0})
     return curves
 
 
@@ -921,11 +922,11 @@ def _check_set(settings, where):
                              f"{prop.bounds[1]:g}]{unit}") from None
 
 
-def run_spec(spec, out_dir, *, set=None, root=None, progress=None, echo=None,
+def run_spec(spec, out_dir, *, settings=None, root=None, progress=None, echo=None,
              prefix: str | None = None) -> BifurcationOutput:
     """Run every run of a spec; write its CSV tables and diagrams into ``out_dir``.
 
-    Everything is checked before ``out_dir`` is created: the spec, every ``set`` value against
+    Everything is checked before ``out_dir`` is created: the spec, every ``settings`` value against
     its declared bounds (the cg within 0..1 cbar, surface commands within -1..1, ...) and every
     property against the loaded models.  A run that finds nothing (no equilibrium from its start
     grid, no curve) writes its ``-status.csv`` (why) and no diagram, and is listed in
@@ -937,8 +938,8 @@ def run_spec(spec, out_dir, *, set=None, root=None, progress=None, echo=None,
         The spec (:func:`load_spec`).
     out_dir : str or pathlib.Path
         Output folder (created after the checks).
-    set : mapping of str to float, optional
-        Properties set on the model on top of the spec's ``[model] set`` (``--set``).
+    settings : mapping of str to float, optional
+        Properties set on the model on top of the spec's ``[model] settings`` (``--set``).
     root : path-like, optional
         JSBSim root.
     progress : callable, optional
@@ -960,11 +961,11 @@ def run_spec(spec, out_dir, *, set=None, root=None, progress=None, echo=None,
     import dataclasses
 
     spec = load_spec(spec)
-    _check_set(spec.model.set, f"{spec.source}: [model] set" if spec.source else "set")
-    extra = {str(k): float(v) for k, v in dict(set or {}).items()}
+    _check_set(spec.model.settings, f"{spec.source}: [model] settings" if spec.source else "settings")
+    extra = {str(k): float(v) for k, v in dict(settings or {}).items()}
     _check_set(extra, "--set")
     if extra:
-        spec = dataclasses.replace(spec, model=dataclasses.replace(spec.model, set={**spec.model.set, **extra}))
+        spec = dataclasses.replace(spec, model=dataclasses.replace(spec.model, settings={**spec.model.settings, **extra}))
     out_dir = Path(out_dir)
     prefix = f"{spec.name}-" if prefix is None else prefix
     models = {}

@@ -139,14 +139,14 @@ def cycle_stats(t, x, t0: float, t1: float) -> CycleStats:
     return CycleStats(*cols)
 
 
-def pitch_oscillation_flight(*, root=None, set=None, hooks="default", dt=None):
+def pitch_oscillation_flight(*, root=None, settings=None, hooks="default", dt=None):
     """Fly ``scripts/molniya_pitch_oscillation.xml`` (the paper's Fig. 23 flight).
 
     Parameters
     ----------
     root : path-like, optional
         JSBSim root.
-    set : mapping, optional
+    settings : mapping, optional
         Properties set after loading (``aero/unsteady/enabled``, ``systems/pilot/pull-stick-norm``, ...).
     hooks : "default" or None
         ``None``: plain JSBSim (the quasi-steady model, as stock ``jsbsim``).
@@ -159,7 +159,7 @@ def pitch_oscillation_flight(*, root=None, set=None, hooks="default", dt=None):
     """
     from pyjsb_highalpha import Simulation
 
-    return Simulation.from_script(SCRIPT, root=root, set=dict(set or {}), hooks=hooks, dt=dt).run()
+    return Simulation.from_script(SCRIPT, root=root, settings=dict(settings or {}), hooks=hooks, dt=dt).run()
 
 
 def _deg(cmd, root=None):
@@ -199,7 +199,7 @@ def _trim(root=None):
 
 
 def fixed_elevator_flight(elevator_cmd: float, *, until: float = 120.0, dt: float = 1.0 / 480.0, root=None,
-                          hooks="default", set=None):
+                          hooks="default", settings=None):
     """Fly molniya1 at a fixed elevator command from the start state of :data:`ANALYSIS`.
 
     The throttle is that of the trim at ``ANALYSIS["vt_fps"]`` (the analysis model's), the
@@ -219,7 +219,7 @@ def fixed_elevator_flight(elevator_cmd: float, *, until: float = 120.0, dt: floa
         JSBSim root.
     hooks : "default" or None
         Python hooks.
-    set : mapping, optional
+    settings : mapping, optional
         More properties.
 
     Returns
@@ -232,10 +232,10 @@ def fixed_elevator_flight(elevator_cmd: float, *, until: float = 120.0, dt: floa
     V, a = ANALYSIS["start"]
     ar = math.radians(a)
     s = {"propulsion/set-running": -1, "fcs/throttle-cmd-norm": thr, "fcs/elevator-cmd-norm": float(elevator_cmd),
-         **dict(set or {})}
+         **dict(settings or {})}
     ic = {"ic/h-sl-ft": ANALYSIS["h_ft"], "ic/u-fps": V * math.cos(ar), "ic/w-fps": V * math.sin(ar),
           "ic/theta-deg": a}
-    sim = Simulation(AIRCRAFT, root=root, dt=dt, hooks=hooks, set=s, ic=ic)
+    sim = Simulation(AIRCRAFT, root=root, dt=dt, hooks=hooks, settings=s, ic=ic)
     sim.fdm.get_propulsion().get_steady_state()
     return sim.run(until=until)
 
@@ -267,7 +267,7 @@ def analysis_model(*, unsteady: bool = True, root=None, parameter: str = "fcs/el
 
     thr = _trim(root).throttle
     m = AircraftModel(AIRCRAFT, fcs="closed", h_ft=ANALYSIS["h_ft"], parameters=(parameter,), root=root,
-                      set={"propulsion/set-running": -1, "fcs/throttle-cmd-norm": thr,
+                      settings={"propulsion/set-running": -1, "fcs/throttle-cmd-norm": thr,
                            "aero/unsteady/enabled": 1.0 if unsteady else 0.0})
     V, a = ANALYSIS["start"]
     p0 = _cmd(_trim(root).elevator_deg, root)
@@ -474,7 +474,7 @@ class RigLoop(TableResult):
         Mean angle of attack, deg.
     alpha_deg : numpy.ndarray
         Prescribed alpha, deg.
-    q_rad_sec : numpy.ndarray
+    q_rad_s : numpy.ndarray
         Pitch rate (= alphadot), rad/s.
     cm : numpy.ndarray
         Cm with the hook.
@@ -488,7 +488,7 @@ class RigLoop(TableResult):
 
     alpha0_deg: float
     alpha_deg: np.ndarray
-    q_rad_sec: np.ndarray
+    q_rad_s: np.ndarray
     cm: np.ndarray
     cm_static: np.ndarray
     out_of_phase: float
@@ -501,7 +501,7 @@ class RigLoop(TableResult):
         -------
         dict of str to numpy.ndarray
         """
-        return {"alpha-deg": self.alpha_deg, "q-rad_sec": self.q_rad_sec, "Cm": self.cm, "Cm-static": self.cm_static}
+        return {"alpha-deg": self.alpha_deg, "q-rad_sec": self.q_rad_s, "Cm": self.cm, "Cm-static": self.cm_static}
 
     @property
     def area(self) -> float:
@@ -532,11 +532,11 @@ def rig_loop(alpha0_deg: float, *, root=None, cycles: int = 1) -> RigLoop:
 
     def run(enabled):
         r = Rig(AIRCRAFT, root=root, vt_fps=V, h_ft=h, surfaces={"elevator": el},
-                sets={"aero/unsteady/enabled": enabled})
+                settings={"aero/unsteady/enabled": enabled})
         return r.oscillate(["Cm"], alpha0_deg, amp, k, cycles=cycles)
 
     on, st = run(1.0), run(0.0)
-    return RigLoop(float(alpha0_deg), on.alpha_deg, on.q_rad_sec, on.values["Cm"], st.values["Cm"],
+    return RigLoop(float(alpha0_deg), on.alpha_deg, on.q_rad_s, on.values["Cm"], st.values["Cm"],
                    float(on.harmonics["Cm"].out_phase_deriv), float(st.harmonics["Cm"].out_phase_deriv))
 
 
@@ -576,7 +576,7 @@ def fig23(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
     from pyjsb_highalpha.io.plots.pitch_oscillation import plot_flight_comparison
 
     on = pitch_oscillation_flight(root=root)
-    off = pitch_oscillation_flight(root=root, set={"aero/unsteady/enabled": 0.0})
+    off = pitch_oscillation_flight(root=root, settings={"aero/unsteady/enabled": 0.0})
     push = _script_value("systems/pilot/push-time-s", root)
     t = on["simulation/sim-time-sec"]
     st = cycle_stats(t, on["aero/alpha-deg"], push - 25.0, push)

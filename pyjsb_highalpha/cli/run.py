@@ -49,7 +49,7 @@ def add_arguments(p) -> None:
     p.add_argument("--record", action="append", metavar="PROP", help="record an extra property (repeatable)")
     from pyjsb_highalpha.cli.replay import add_live_arguments
 
-    add_live_arguments(p)           # --fg HOST:PORT, --fg-rate-hz HZ (--fg-rate deprecated), --realtime
+    add_live_arguments(p)           # --fg HOST:PORT, --fg-rate-hz HZ, --realtime
     p.add_argument("--quiet", action="store_true", help="print only the files written: no progress bar, "
                                                          "no events, no metrics")
     common.add_root(p)
@@ -136,7 +136,7 @@ def command(args) -> int:
         parse_target(args.fg)
     from pyjsb_highalpha.fdm.loading import logger
 
-    sim = Simulation.from_script(script, root=root, hooks=None if args.no_hooks else "default", set=settings,
+    sim = Simulation.from_script(script, root=root, hooks=None if args.no_hooks else "default", settings=settings,
                                  record=args.record, flightgear=args.fg, fg_rate_hz=args.fg_rate_hz,
                                  realtime=args.realtime)
     fg_errors = logger().socket_errors        # JSBSim's FlightGear output counts its refused sends (load resets it)

@@ -126,7 +126,7 @@ class TrainerSession:
         JSBSim root (default: the package's, resolved when called).
     hooks : "default" or None
         As for :class:`~pyjsb_highalpha.sim.runner.Simulation`.
-    set : mapping, optional
+    settings : mapping, optional
         Properties set after loading (``--set``), reapplied at every reset.
     record_dir : path-like, optional
         Record this session into this folder (as ``fly --record DIR``): the
@@ -165,30 +165,30 @@ class TrainerSession:
     notices : list of str
         Every one-line notice so far (also printed on ``stream``).
     settings : dict
-        The properties set at load (``set`` plus ``systems/chute/fitted = 1``
-        for an aircraft with an anti-spin chute, unless ``set`` says otherwise).
+        The properties set at load (``settings`` plus ``systems/chute/fitted = 1``
+        for an aircraft with an anti-spin chute, unless ``settings`` says otherwise).
     sim : Simulation
         The running model (its ``fdm`` and ``hooks``).
     """
 
-    def __init__(self, target, *, root=None, hooks="default", set=None, record_dir=None, flightgear=None,
+    def __init__(self, target, *, root=None, hooks="default", settings=None, record_dir=None, flightgear=None,
                  fg_rate_hz: float = 30.0, dt: float | None = None, history_s: float = 120.0,
                  history_rate_hz: float = 30.0, stream=None):
         self.root = resolve_root(root)
         self._hooks_arg = hooks
-        self._settings = dict(set or {})
+        self._settings = dict(settings or {})
         if record_dir is not None:
             from pyjsb_highalpha.core.outputs import check_folder
 
             check_folder(record_dir, what="record_dir")
         self.record_dir = Path(record_dir) if record_dir is not None else Path(DEFAULT_RECORD_DIR)
         self._fg = flightgear
-        self._fg_rate = fg_rate_hz
+        self._fg_rate_hz = fg_rate_hz
         self._dt_arg = dt
         self._stream = stream
         self._lock = threading.Lock()
         self._queue: collections.deque = collections.deque()
-        self._hist_rate = float(history_rate_hz)
+        self._hist_rate_hz = float(history_rate_hz)
         self._hist_len = max(2, int(history_s * history_rate_hz) + 1)
         self.piloted = False
         self.overruns = 0
@@ -275,8 +275,8 @@ class TrainerSession:
                 tmp = self._aircraft_script(where)
                 where = tmp
             sim = Simulation.from_script(where, root=self.root, hooks=self._prefit(where, settings),
-                                         dt=self._dt_arg, set=settings, flightgear=self._fg,
-                                         fg_rate_hz=self._fg_rate)
+                                         dt=self._dt_arg, settings=settings, flightgear=self._fg,
+                                         fg_rate_hz=self._fg_rate_hz)
         finally:
             if tmp is not None:
                 tmp.unlink(missing_ok=True)
@@ -314,7 +314,7 @@ class TrainerSession:
         self._rec_nodes = [node(c) for c in cols]
         self.cues = CueTracker(Thresholds.from_fdm(self.fdm))
         self._hist = collections.deque(maxlen=self._hist_len)
-        self._hist_every = max(1, int(round(1.0 / (self._dt * self._hist_rate))))
+        self._hist_every = max(1, int(round(1.0 / (self._dt * self._hist_rate_hz))))
         self._frame = 0
         self._steps = [(h.advance, h.write_outputs, h) for h in sim.hooks]
         self._checked = [h for h in sim.hooks if not h.checks_itself]
