@@ -346,7 +346,7 @@ def system_xml(tab, thrust_ref_lbf=THRUST_REF_LBF):
 <system name="f100-engine">
 {header}
 
- <property value="0">systems/engine/power-level-pct</property>
+ <property value="0" unit="%" min="0" max="100" meaning="engine power level P (Stevens &amp; Lewis), 0..100">systems/engine/power-level-pct</property>
 
  <channel name="f100-engine">
 

@@ -35,12 +35,12 @@
   <use aircraft="f16ha" initialize="init_deep_stall"/>
   <run start="0.0" end="60.0" dt="0.0083333333333">
     <property value="1"> fcs/direct-mode </property>
-    <property value="40">systems/pilot/recovery-start-s</property>
-    <property value="0">systems/scenario/pullout-armed</property>
+    <property value="40" unit="s" min="0" max="1000000" meaning="time of the pilot's recovery action (flight metrics measure the recovery from it)">systems/pilot/recovery-start-s</property>
+    <property value="0" unit="1" min="0" max="1" meaning="set to 1 by the scenario's exit event: wings level and dive pull-out from then on (docs/scenarios.md)">systems/scenario/pullout-armed</property>
     <!-- a run property (not a t = 0 event), so that - -set overrides it -->
     <property value="0.40"> inertia/xcg-frac-cbar </property>
     <!-- the entry's aft stick (-1 = full aft), a run property so that - -set and sweeps change it -->
-    <property value="-0.5">systems/pilot/entry-stick-norm</property>
+    <property value="-0.5" unit="1" min="-1" max="1" meaning="elevator stick held during the entry, -1 = full aft">systems/pilot/entry-stick-norm</property>
 
     <event name="trim">
       <description>longitudinal trim in DIRECT mode</description>

@@ -45,13 +45,13 @@
   <use aircraft="f16ha" initialize="init_flat_spin"/>
   <run start="0.0" end="120.0" dt="0.0083333333333">
     <property value="1"> fcs/direct-mode </property>
-    <property value="30">systems/pilot/recovery-start-s</property>
-    <property value="0">systems/scenario/pullout-armed</property>
+    <property value="30" unit="s" min="0" max="1000000" meaning="time of the pilot's recovery action (flight metrics measure the recovery from it)">systems/pilot/recovery-start-s</property>
+    <property value="0" unit="1" min="0" max="1" meaning="set to 1 by the scenario's exit event: wings level and dive pull-out from then on (docs/scenarios.md)">systems/scenario/pullout-armed</property>
     <!-- run properties (not t = 0 events), so that - -set and reproduce sweeps override them -->
     <property value="0.07"> aero/asymmetry/cn0 </property>
     <property value="1"> aero/asymmetry/shape </property>
     <property value="0.30"> inertia/xcg-frac-cbar </property>
-    <property value="60">systems/pilot/rocking-time-s</property>
+    <property value="60" unit="s" min="0" max="1000000" meaning="time the pilot starts pitch rocking">systems/pilot/rocking-time-s</property>
     <!-- rocking gain of this scenario (SPRS default 150): the tail swings +-25 deg at the developed rocking
          pitch rate of about 0.4 rad/s instead of saturating at 0.17 rad/s (docs/scenarios.md) -->
     <property value="60">systems/sprs/rocking-gain-deg_per_rad_sec</property>

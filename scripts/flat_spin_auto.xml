@@ -27,8 +27,8 @@
   <use aircraft="f16ha" initialize="init_flat_spin"/>
   <run start="0.0" end="90.0" dt="0.0083333333333">
     <property value="1"> fcs/direct-mode </property>
-    <property value="30">systems/pilot/recovery-start-s</property>
-    <property value="0">systems/scenario/pullout-armed</property>
+    <property value="30" unit="s" min="0" max="1000000" meaning="time of the pilot's recovery action (flight metrics measure the recovery from it)">systems/pilot/recovery-start-s</property>
+    <property value="0" unit="1" min="0" max="1" meaning="set to 1 by the scenario's exit event: wings level and dive pull-out from then on (docs/scenarios.md)">systems/scenario/pullout-armed</property>
     <!-- run properties (not t = 0 events), so that - -set and reproduce sweeps override them -->
     <property value="0.07"> aero/asymmetry/cn0 </property>
     <property value="1"> aero/asymmetry/shape </property>

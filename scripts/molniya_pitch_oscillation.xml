@@ -35,7 +35,7 @@
     <property value="0.763"> fcs/throttle-cmd-norm </property>
     <property value="-0.52"> systems/pilot/pull-stick-norm </property>
     <property value="-0.10"> systems/pilot/push-stick-norm </property>
-    <property value="85.0"> systems/pilot/push-time-s </property>
+    <property value="85.0" unit="s" min="0" max="1000000" meaning="time the pilot pushes (elevator command to the recovery position)"> systems/pilot/push-time-s </property>
 
     <event name="decelerate">
       <description>reduced power and a slow aft-stick ramp (30 s) into the canard stall</description>

@@ -73,35 +73,35 @@
  </fileheader>
 
   <!-- ===== configuration ===== -->
-  <property value="0">systems/chute/fitted</property>
-  <property value="0">systems/chute/deploy-cmd</property>
-  <property value="0">systems/chute/jettison-cmd</property>
-  <property value="-1">systems/chute/deploy-at-s</property>
-  <property value="0.7">systems/chute/eject-time-s</property>
-  <property value="0.6">systems/chute/inflate-time-s</property>
-  <property value="616.0">systems/chute/area-sqft</property>
-  <property value="0.55">systems/chute/cd0</property>
-  <property value="45.0">systems/chute/line-length-ft</property>
-  <property value="550.0">systems/chute/attach-x-in</property>
-  <property value="0.0">systems/chute/attach-y-in</property>
-  <property value="30.0">systems/chute/attach-z-in</property>
-  <property value="0.30">systems/chute/xcg-ref-frac-cbar</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1 if the aircraft carries the chute">systems/chute/fitted</property>
+  <property value="0" unit="1" min="0" max="1" meaning="deployment command (&gt;= 0.5 deploys, latched)">systems/chute/deploy-cmd</property>
+  <property value="0" unit="1" min="0" max="1" meaning="jettison command (&gt;= 0.5 cuts the line, latched)">systems/chute/jettison-cmd</property>
+  <property value="-1" unit="s" min="-1" max="1000000" meaning="automatic deployment time (&lt; 0: never)">systems/chute/deploy-at-s</property>
+  <property value="0.7" unit="s" min="0" max="10" meaning="ejection duration (container fired along body -X)">systems/chute/eject-time-s</property>
+  <property value="0.6" unit="s" min="0" max="10" meaning="canopy inflation duration">systems/chute/inflate-time-s</property>
+  <property value="616.0" unit="ft^2" min="0.000001" max="10000" meaning="canopy nominal area S_p">systems/chute/area-sqft</property>
+  <property value="0.55" unit="1" min="0" max="2" meaning="canopy drag coefficient in free stream (nominal area)">systems/chute/cd0</property>
+  <property value="45.0" unit="ft" min="0.000001" max="1000" meaning="static-line length l_p">systems/chute/line-length-ft</property>
+  <property value="550.0" unit="in" meaning="attachment station, structural x (aft)">systems/chute/attach-x-in</property>
+  <property value="0.0" unit="in" meaning="attachment station, structural y (right)">systems/chute/attach-y-in</property>
+  <property value="30.0" unit="in" meaning="attachment station, structural z (up)">systems/chute/attach-z-in</property>
+  <property value="0.30" unit="fraction of cbar" meaning="xcg at which the effective cg is JSBSim's mass CG">systems/chute/xcg-ref-frac-cbar</property>
   <!-- ejection mode used by the hook: 0 = the mechanism holds the line along body -X
        until the end of ejection, 1 = the ejected pack keeps its inertial direction
        (p rotates as -omega x p in body axes) -->
-  <property value="0">systems/chute/eject-inertial</property>
+  <property value="0" unit="1" min="0" max="1" meaning="ejection mode: 0 line held along body -X, 1 pack keeps its inertial direction">systems/chute/eject-inertial</property>
 
   <!-- ===== hook interface (pyjsb_highalpha.parachute) ===== -->
-  <property value="0">systems/chute/hook-active</property>
-  <property value="-1">systems/chute/line-x</property>
-  <property value="0">systems/chute/line-y</property>
-  <property value="0">systems/chute/line-z</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1 when the line direction comes from the Python hook (set by the hook)">systems/chute/hook-active</property>
+  <property value="-1" unit="1" min="-1" max="1" meaning="static-line unit vector p, body x (attachment -&gt; canopy), written by the hook">systems/chute/line-x</property>
+  <property value="0" unit="1" min="-1" max="1" meaning="static-line unit vector p, body y, written by the hook">systems/chute/line-y</property>
+  <property value="0" unit="1" min="-1" max="1" meaning="static-line unit vector p, body z, written by the hook">systems/chute/line-z</property>
 
   <!-- ===== latched sequence states (read back from the previous frame) ===== -->
-  <property value="0">systems/chute/deployed</property>
-  <property value="0">systems/chute/jettisoned</property>
-  <property value="0">systems/chute/deploy-time-s</property>
-  <property value="0">systems/chute/deploy-ignored</property>
+  <property value="0" unit="1" meaning="deployment latch">systems/chute/deployed</property>
+  <property value="0" unit="1" meaning="jettison latch">systems/chute/jettisoned</property>
+  <property value="0" unit="s" meaning="time of deployment">systems/chute/deploy-time-s</property>
+  <property value="0" unit="1" meaning="1 if a deployment was requested after jettison (no-op)">systems/chute/deploy-ignored</property>
 
   <!-- Geometry.  The attachment point handed to JSBSim's external force is written every
        frame (chute-geometry channel).  The cg shift, the arm r_p and the parameter check are
@@ -111,7 +111,7 @@
   <function type="template" name="chute-geometry">
     <description>chute geometry, evaluated on read: cg shift, arm from the effective cg, parameter check</description>
     <sum>
-      <product name="systems/chute/cg-shift-in">
+      <product name="systems/chute/cg-shift-in" unit="in" meaning="effective cg aft of JSBSim's mass CG (structural x)">
         <description>Effective cg aft of JSBSim's mass CG, in (structural x): (xcg - xcg_ref) * cbar</description>
         <difference>
           <property>inertia/xcg-frac-cbar</property>
@@ -122,7 +122,7 @@
       </product>
       <!-- arm r_p from the effective cg in body axes (x fwd, y right, z down), ft:
            r = T_s2b (loc - cg) / 12 with T_s2b = diag(-1, 1, -1) -->
-      <quotient name="systems/chute/arm-x-ft">
+      <quotient name="systems/chute/arm-x-ft" unit="ft" meaning="attachment arm from the effective cg, body x">
         <description>Arm of the attachment from the cg, body x (forward), ft</description>
         <difference>
           <property>inertia/cg-x-in</property>
@@ -130,7 +130,7 @@
         </difference>
         <value>12.0</value>
       </quotient>
-      <quotient name="systems/chute/arm-y-ft">
+      <quotient name="systems/chute/arm-y-ft" unit="ft" meaning="attachment arm from the effective cg, body y">
         <description>Arm of the attachment from the cg, body y (right), ft</description>
         <difference>
           <property>systems/chute/force-location-y-in</property>
@@ -138,7 +138,7 @@
         </difference>
         <value>12.0</value>
       </quotient>
-      <quotient name="systems/chute/arm-z-ft">
+      <quotient name="systems/chute/arm-z-ft" unit="ft" meaning="attachment arm from the effective cg, body z">
         <description>Arm of the attachment from the cg, body z (down), ft</description>
         <difference>
           <property>inertia/cg-z-in</property>
@@ -146,7 +146,7 @@
         </difference>
         <value>12.0</value>
       </quotient>
-      <and name="systems/chute/params-ok">
+      <and name="systems/chute/params-ok" unit="1" meaning="1 if area, line length, times and attachment are valid">
         <description>1 when the parameters allow a deployment: area, line length > 0, cd0, eject and inflate times >= 0, attachment aft of the cg</description>
         <gt> <property>systems/chute/area-sqft</property> <value>0</value> </gt>
         <gt> <property>systems/chute/line-length-ft</property> <value>0</value> </gt>
@@ -254,7 +254,7 @@
       </test>
     </switch>
 
-    <fcs_function name="systems/chute/elapsed-s">
+    <fcs_function name="systems/chute/elapsed-s" unit="s" meaning="time since deployment">
       <function>
         <description>Time since deployment, s (0 before)</description>
         <product>
@@ -278,7 +278,7 @@
     </fcs_function>
 
     <!-- 0 armed, 1 ejecting, 2 inflating, 3 full, 4 jettisoned -->
-    <switch name="systems/chute/state">
+    <switch name="systems/chute/state" unit="1" meaning="deployment state: 0 armed, 1 ejecting, 2 inflating, 3 full, 4 jettisoned">
       <default value="0"/>
       <test value="4">
         systems/chute/jettisoned ge 0.5
@@ -296,7 +296,7 @@
       </test>
     </switch>
 
-    <fcs_function name="systems/chute/inflation">
+    <fcs_function name="systems/chute/inflation" unit="1" meaning="drag-area fraction (inflation ramp)">
       <function>
         <description>Drag-area fraction: 0 armed/ejecting/jettisoned, linear ramp while inflating, 1 full</description>
         <ifthen>
@@ -331,7 +331,7 @@
   <channel name="chute-force" execute="systems/chute/fitted">
 
     <!-- airspeed of the attachment point, body axes: V_a = V_c + omega x r_p -->
-    <fcs_function name="systems/chute/attach-u-fps">
+    <fcs_function name="systems/chute/attach-u-fps" unit="ft/s" meaning="attachment-point airspeed V_a, body x">
       <function>
         <description>Attachment-point airspeed, body x, ft/s: u + q r_z - r r_y</description>
         <sum>
@@ -342,7 +342,7 @@
       </function>
     </fcs_function>
 
-    <fcs_function name="systems/chute/attach-v-fps">
+    <fcs_function name="systems/chute/attach-v-fps" unit="ft/s" meaning="attachment-point airspeed V_a, body y">
       <function>
         <description>Attachment-point airspeed, body y, ft/s: v + r r_x - p r_z</description>
         <sum>
@@ -353,7 +353,7 @@
       </function>
     </fcs_function>
 
-    <fcs_function name="systems/chute/attach-w-fps">
+    <fcs_function name="systems/chute/attach-w-fps" unit="ft/s" meaning="attachment-point airspeed V_a, body z">
       <function>
         <description>Attachment-point airspeed, body z, ft/s: w + p r_y - q r_x</description>
         <sum>
@@ -436,7 +436,7 @@
       <output>external_reactions/chute/z</output>
     </fcs_function>
 
-    <fcs_function name="systems/chute/line-speed-fps">
+    <fcs_function name="systems/chute/line-speed-fps" unit="ft/s" meaning="V_a . p (negative when the line is taut)">
       <function>
         <description>Airspeed along the line V_a . p, ft/s (negative when the line is taut)</description>
         <sum>
@@ -447,7 +447,7 @@
       </function>
     </fcs_function>
 
-    <fcs_function name="systems/chute/wake-factor">
+    <fcs_function name="systems/chute/wake-factor" unit="1" meaning="wake retardation factor q_canopy/q_free (table in alpha)">
       <function>
         <description>Wake retardation q_canopy/q_free versus angle of attack (estimate, docs/parachute.md):
           canopy behind the fuselage/nozzle wake at low alpha, behind the wing-body planform wake near alpha = 90 deg</description>
@@ -471,7 +471,7 @@
       </function>
     </fcs_function>
 
-    <fcs_function name="systems/chute/cd">
+    <fcs_function name="systems/chute/cd" unit="1" meaning="C_Dp(alpha) = cd0 * wake factor">
       <function>
         <description>Canopy drag coefficient on the line C_Dp(alpha) = cd0 * wake factor, based on the nominal area</description>
         <product>
@@ -481,7 +481,7 @@
       </function>
     </fcs_function>
 
-    <fcs_function name="systems/chute/drag-lbs">
+    <fcs_function name="systems/chute/drag-lbs" unit="lbf" meaning="line tension |F_p|">
       <function>
         <description>Line tension F_p = C_Dp S_p rho (V_a.p)^2 / 2 * inflation (0 when slack, not fitted, invalid)</description>
         <product>

@@ -42,11 +42,11 @@
     <reference refID="TsAGI 2001" author="M. G. Goman, A. V. Khramtsovsky, N. B. Shapiro" title="Aerodynamics Modeling and Dynamics Simulation at High Angles of Attack (cockpit control time histories in mm, Figs. 17-18)" date="2001"/>
   </fileheader>
 
-  <property value="0">cockpit/piloted</property>
-  <property value="0">cockpit/input/stick-pitch-norm</property>
-  <property value="0">cockpit/input/stick-roll-norm</property>
-  <property value="0">cockpit/input/pedal-norm</property>
-  <property value="0">cockpit/input/throttle-norm</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1: the trainer's inceptor inputs write the FCS commands">cockpit/piloted</property>
+  <property value="0" unit="1" min="-1" max="1" meaning="pitch stick input, fraction of travel, + aft">cockpit/input/stick-pitch-norm</property>
+  <property value="0" unit="1" min="-1" max="1" meaning="roll stick input, fraction of travel, + right">cockpit/input/stick-roll-norm</property>
+  <property value="0" unit="1" min="-1" max="1" meaning="pedal input, fraction of travel, + right pedal">cockpit/input/pedal-norm</property>
+  <property value="0" unit="1" min="0" max="1" meaning="throttle lever input, 0 idle .. 1 maximum">cockpit/input/throttle-norm</property>
 
   <!-- Execution gate, evaluated when read (a named operation inside a template function, as in
        systems/pilot-programs.xml): 1 while piloted and the integration runs (simulation/dt > 0), so
@@ -97,7 +97,7 @@
        frame they hold the values of that frame's commands. -->
   <function type="template" name="cockpit-stick-pitch-mm">
     <description>pitch stick X_theta, mm, + aft: -(elevator command + programme) times the aft travel (aft) or the forward travel (forward) (evaluated on read)</description>
-    <product name="cockpit/stick-pitch-mm">
+    <product name="cockpit/stick-pitch-mm" unit="mm" meaning="pitch stick position X_theta, + aft">
       <value>-1</value>
       <max><value>-1</value><min><value>1</value>
         <sum><property>fcs/elevator-cmd-norm</property><property>systems/pilot/elevator-cmd-norm</property></sum></min></max>
@@ -110,7 +110,7 @@
   </function>
   <function type="template" name="cockpit-stick-roll-mm">
     <description>roll stick X_phi, mm, + right: -(aileron command + programme) times the roll travel (evaluated on read)</description>
-    <product name="cockpit/stick-roll-mm">
+    <product name="cockpit/stick-roll-mm" unit="mm" meaning="roll stick position X_phi, + right">
       <value>-1</value>
       <max><value>-1</value><min><value>1</value>
         <sum><property>fcs/aileron-cmd-norm</property><property>systems/pilot/aileron-cmd-norm</property></sum></min></max>
@@ -119,7 +119,7 @@
   </function>
   <function type="template" name="cockpit-pedal-mm">
     <description>pedals X_psi, mm, + right pedal: -(rudder command + programme) times the pedal travel (evaluated on read)</description>
-    <product name="cockpit/pedal-mm">
+    <product name="cockpit/pedal-mm" unit="mm" meaning="pedal position X_psi, + right pedal">
       <value>-1</value>
       <max><value>-1</value><min><value>1</value>
         <sum><property>fcs/rudder-cmd-norm</property><property>systems/pilot/rudder-cmd-norm</property></sum></min></max>
@@ -130,11 +130,11 @@
     <description>throttle lever position, 0 idle .. 1 maximum afterburner (fcs/throttle-cmd-norm) (evaluated on read)</description>
     <!-- times 1, the same double: JSBSim 1.3.3 reads a one-argument operation named inside a
          template function as 0 (tests/test_trainer.py checks the lever against the command) -->
-    <product name="cockpit/throttle-norm"><property>fcs/throttle-cmd-norm</property><value>1</value></product>
+    <product name="cockpit/throttle-norm" unit="1" meaning="throttle lever position, 0 idle .. 1 maximum"><property>fcs/throttle-cmd-norm</property><value>1</value></product>
   </function>
   <function type="template" name="cockpit-stick-pitch-force-lbf">
     <description>pitch stick force, lbf, + pull: sign(x) (breakout + gradient |x|), 0 at neutral (evaluated on read)</description>
-    <product name="cockpit/stick-pitch-force-lbf">
+    <product name="cockpit/stick-pitch-force-lbf" unit="lbf" meaning="pitch stick force, + pull">
       <sign><property>cockpit/stick-pitch-mm</property></sign>
       <nq><property>cockpit/stick-pitch-mm</property><value>0</value></nq>
       <sum>
@@ -152,7 +152,7 @@
   </function>
   <function type="template" name="cockpit-stick-roll-force-lbf">
     <description>roll stick force, lbf, + right: sign(x) (breakout + gradient |x|) (evaluated on read)</description>
-    <product name="cockpit/stick-roll-force-lbf">
+    <product name="cockpit/stick-roll-force-lbf" unit="lbf" meaning="roll stick force, + right">
       <sign><property>cockpit/stick-roll-mm</property></sign>
       <nq><property>cockpit/stick-roll-mm</property><value>0</value></nq>
       <sum>
@@ -164,7 +164,7 @@
   </function>
   <function type="template" name="cockpit-pedal-force-lbf">
     <description>pedal force, lbf, + right pedal: sign(x) (breakout + gradient |x|) (evaluated on read)</description>
-    <product name="cockpit/pedal-force-lbf">
+    <product name="cockpit/pedal-force-lbf" unit="lbf" meaning="pedal force, + right pedal">
       <sign><property>cockpit/pedal-mm</property></sign>
       <nq><property>cockpit/pedal-mm</property><value>0</value></nq>
       <sum>

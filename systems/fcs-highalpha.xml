@@ -50,17 +50,17 @@
   <reference refID="ISBN 0-471-37145-9" author="B. L. Stevens, F. L. Lewis" title="Aircraft Control and Simulation, 2nd ed. (F-16 actuators, leading-edge flap)" date="2003"/>
  </fileheader>
 
- <property value="0">fcs/direct-mode</property>
- <property value="0">fcs/pitch-override</property>
- <property value="0">fcs/elevator-aux-cmd-deg</property>
- <property value="0">fcs/aileron-aux-cmd-deg</property>
- <property value="0">fcs/rudder-aux-cmd-deg</property>
- <property value="0">fcs/aileron-pos-deg</property>
- <property value="0">fcs/lef-pos-deg</property>
- <property value="0">fcs/pitch/integrator-deg</property>
- <property value="0">fcs/pitch/stick-trim-norm</property>
- <property value="0">fcs/pitch/state-hold</property>
- <property value="0">fcs/pitch/alphadot-hold-deg_sec</property>
+ <property value="0" unit="1" min="0" max="1" meaning="1 = DIRECT: inceptors straight to the surfaces, no feedback">fcs/direct-mode</property>
+ <property value="0" unit="1" min="0" max="1" meaning="1 = manual pitch override: direct pitch, limiter bypassed">fcs/pitch-override</property>
+ <property value="0" unit="deg" min="-50" max="50" meaning="additive tail command of the spin-recovery system and pitch rocking (summed before the actuator)">fcs/elevator-aux-cmd-deg</property>
+ <property value="0" unit="deg" min="-43" max="43" meaning="additive aileron command of the spin-recovery system (summed before the actuator)">fcs/aileron-aux-cmd-deg</property>
+ <property value="0" unit="deg" min="-60" max="60" meaning="additive rudder command of the spin-recovery system (summed before the actuator)">fcs/rudder-aux-cmd-deg</property>
+ <property value="0" unit="deg" meaning="aileron position (actuator output), + = left roll">fcs/aileron-pos-deg</property>
+ <property value="0" unit="deg" meaning="leading-edge flap position (actuator output), + = down">fcs/lef-pos-deg</property>
+ <property value="0" unit="deg" meaning="integral part of the augmented pitch law">fcs/pitch/integrator-deg</property>
+ <property value="0" unit="1" meaning="trim stick of the augmented pitch law, from which the g command is measured">fcs/pitch/stick-trim-norm</property>
+ <property value="0" unit="1" min="0" max="1" meaning="1 = while dt = 0 the pitch integrator and trim stick hold their values and the tail is augmented (analysis with the integrator as a state)">fcs/pitch/state-hold</property>
+ <property value="0" unit="deg/s" meaning="alphadot of the AoA limiter's anticipation while dt = 0 with fcs/pitch/state-hold = 1">fcs/pitch/alphadot-hold-deg_sec</property>
  <property value="0">fcs/yaw/r-stab-lowpass-deg_s</property>
  <property value="0">systems/sprs/active</property>
 
@@ -81,7 +81,7 @@
     </max>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/pitch/direct-cmd-deg">
+  <fcs_function name="fcs/pitch/direct-cmd-deg" unit="deg" meaning="tail command of the direct pitch path (stick times the tail travel)">
    <description>DIRECT pitch: stick times the tail limit, deg (positive stick = nose down)</description>
    <function>
     <product> <property>fcs/pitch/stick-norm</property> <property>fcs/elevator/max-deg</property> </product>
@@ -121,7 +121,7 @@
     </sum>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/pitch/error-g">
+  <fcs_function name="fcs/pitch/error-g" unit="g" meaning="error of the augmented pitch law: g command minus the load-factor and AoA-limiter feedback">
    <description>pitch error, g: load-factor error n_cmd - Nz, overridden by the AoA limiter G (alpha_lim - alpha_pred) when smaller and by G (alpha_min - alpha_pred) when larger; n_cmd = cos(theta) cos(phi) (1-g reference of straight flight) - (stick - trim stick) * stick gain, within the g limits nz-min-g..nz-limit-g (aft stick negative = pull)</description>
    <function>
     <max>
@@ -166,7 +166,7 @@
     </max>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/pitch/feedback-deg">
+  <fcs_function name="fcs/pitch/feedback-deg" unit="deg" meaning="proportional and damping part of the augmented tail command">
    <description>proportional part of the augmented law, deg: k_alpha alpha + k_q q - k_p e (alpha = aero/alpha-deg, q in deg/s)</description>
    <function>
     <difference>
@@ -181,7 +181,7 @@
     </difference>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/pitch/manual">
+  <fcs_function name="fcs/pitch/manual" unit="1" meaning="1 while the tail follows the direct path (DIRECT mode or manual pitch override)">
    <description>1 when the pitch axis is manual (DIRECT mode, manual pitch override, or the spin
     prevention/recovery system in command: systems/sprs/active, 0 when no such system is fitted)</description>
    <function>
@@ -274,7 +274,7 @@
     </ifthen>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/elevator-cmd-deg">
+  <fcs_function name="fcs/elevator-cmd-deg" unit="deg" meaning="tail command before the actuator (unclipped)">
    <description>tail command before the actuator, deg: direct, or augmented (feedback + integral; the direct command while dt = 0 unless fcs/pitch/state-hold = 1), plus the auxiliary input</description>
    <function>
     <sum>
@@ -295,7 +295,7 @@
     </sum>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/elevator-pos-deg">
+  <fcs_function name="fcs/elevator-pos-deg" unit="deg" meaning="horizontal tail position (actuator output), + = trailing edge down">
    <description>horizontal tail actuator, deg: x + step, limited to the position limits, with c the command clipped to the position limits and step = (c - x)(1 - exp(-dt/tau)) (first order, tau = fcs/actuator/tau-s) limited to +/- rate*dt; c while dt = 0 (IC, trim)</description>
    <function>
     <ifthen>
@@ -349,7 +349,7 @@
     </ifthen>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/elevator-pos-norm">
+  <fcs_function name="fcs/elevator-pos-norm" unit="1" meaning="tail position normalised by its travel (-1..1)">
    <description>tail position / limit, for visual output</description>
    <function>
     <quotient> <property>fcs/elevator-pos-deg</property> <property>fcs/elevator/max-deg</property> </quotient>
@@ -358,7 +358,7 @@
  </channel>
 
  <channel name="roll">
-  <fcs_function name="fcs/aileron-cmd-deg">
+  <fcs_function name="fcs/aileron-cmd-deg" unit="deg" meaning="aileron command before the actuator (unclipped)">
    <description>aileron command before the actuator, deg: roll stick (fcs/aileron-cmd-norm plus fcs/roll-trim-cmd-norm plus systems/pilot/aileron-cmd-norm, limited to -1..1) times limit, plus roll damping k_p p (deg/s) unless DIRECT, plus auxiliary input</description>
    <function>
     <sum>
@@ -442,13 +442,13 @@
     </ifthen>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/left-aileron-pos-norm">
+  <fcs_function name="fcs/left-aileron-pos-norm" unit="1" meaning="left aileron position normalised by its travel">
    <description>left aileron position / limit, for visual output (positive aileron = left roll)</description>
    <function>
     <quotient> <property>fcs/aileron-pos-deg</property> <property>fcs/aileron/max-deg</property> </quotient>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/right-aileron-pos-norm">
+  <fcs_function name="fcs/right-aileron-pos-norm" unit="1" meaning="right aileron position normalised by its travel">
    <description>right aileron position / limit, for visual output</description>
    <function>
     <quotient>
@@ -505,7 +505,7 @@
     </ifthen>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/rudder-cmd-deg">
+  <fcs_function name="fcs/rudder-cmd-deg" unit="deg" meaning="rudder command before the actuator (unclipped)">
    <description>rudder command before the actuator, deg: pedals (fcs/rudder-cmd-norm plus fcs/yaw-trim-cmd-norm plus systems/pilot/rudder-cmd-norm, limited to -1..1) times limit, plus yaw damping k_r r_wo (washed-out stability-axis yaw rate r_stab - lowpass(r_stab), zero in steady turns) and aileron-rudder interconnect k_ari sin(alpha) aileron unless DIRECT, plus auxiliary input</description>
    <function>
     <sum>
@@ -545,7 +545,7 @@
     </sum>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/rudder-pos-deg">
+  <fcs_function name="fcs/rudder-pos-deg" unit="deg" meaning="rudder position (actuator output), + = nose left">
    <description>rudder actuator, deg: x + step, limited to the position limits, with c the command clipped to the position limits and step = (c - x)(1 - exp(-dt/tau)) (first order, tau = fcs/actuator/tau-s) limited to +/- rate*dt; c while dt = 0 (IC, trim)</description>
    <function>
     <ifthen>
@@ -599,7 +599,7 @@
     </ifthen>
    </function>
   </fcs_function>
-  <fcs_function name="fcs/rudder-pos-norm">
+  <fcs_function name="fcs/rudder-pos-norm" unit="1" meaning="rudder position normalised by its travel">
    <description>rudder position / limit, for visual output</description>
    <function>
     <quotient> <property>fcs/rudder-pos-deg</property> <property>fcs/rudder/max-deg</property> </quotient>
@@ -608,7 +608,7 @@
  </channel>
 
  <channel name="leading-edge-flap">
-  <fcs_function name="fcs/lef-cmd-deg">
+  <fcs_function name="fcs/lef-cmd-deg" unit="deg" meaning="leading-edge-flap schedule output (within the flap limits)">
    <description>flap schedule (NASA TP-1538): 1.38 alpha - 9.05 qbar/ps + 1.45 deg, limited to the flap range; alpha = aero/alpha-deg clamped to the schedule's range [fcs/lef/alpha-min-deg, fcs/lef/alpha-max-deg] (alpha beyond, up to +/-180 deg, holds the edge value)</description>
    <function>
     <max>
@@ -696,7 +696,7 @@
  </function>
 
  <channel name="landing-gear" execute="fcs/gear/moving">
-  <fcs_function name="gear/gear-pos-norm">
+  <fcs_function name="gear/gear-pos-norm" unit="1" meaning="landing gear position, 1 = down and locked">
    <description>gear position (1 = down and locked), moving to gear/gear-cmd-norm at gear/rate-norm_s; equal to the command while dt = 0</description>
    <function>
     <ifthen>

@@ -61,36 +61,36 @@
   </fileheader>
 
   <!-- ================= switches ================================================ -->
-  <property value="0">systems/sprs/enabled</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1: the automatic spin prevention/recovery system is on">systems/sprs/enabled</property>
   <property value="0">systems/sprs/rocking-cmd</property>
-  <property value="-1">systems/sprs/rocking-start-s</property>
-  <property value="0">systems/sprs/rocking-inhibit</property>
+  <property value="-1" unit="s" min="-1" max="1000000" meaning="scheduled pitch rocking start time, -1 = none">systems/sprs/rocking-start-s</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1 = no pitch rocking at all">systems/sprs/rocking-inhibit</property>
 
   <!-- ================= detection thresholds ==================================== -->
   <!-- departure: alpha above departure-alpha (or below departure-alpha-min, inverted),
        or |r| above, for the persistence time -->
-  <property value="30.0">systems/sprs/departure-alpha-deg</property>
-  <property value="-20.0">systems/sprs/departure-alpha-min-deg</property>
-  <property value="0.35">systems/sprs/departure-yaw-rate-rad_sec</property>
-  <property value="0.5">systems/sprs/departure-persist-s</property>
+  <property value="30.0" unit="deg" meaning="departure detection: alpha above">systems/sprs/departure-alpha-deg</property>
+  <property value="-20.0" unit="deg" meaning="departure detection: alpha below (inverted)">systems/sprs/departure-alpha-min-deg</property>
+  <property value="0.35" unit="rad/s" min="0" meaning="departure detection: |r| above">systems/sprs/departure-yaw-rate-rad_sec</property>
+  <property value="0.5" unit="s" min="0" meaning="departure detection: persistence time">systems/sprs/departure-persist-s</property>
   <!-- a departure (mode 1) lasting this long without recovery is a trapped regime:
        escalated to spin (|r| above spin-yaw-rate) or deep stall (otherwise) -->
   <property value="6.0">systems/sprs/departure-timeout-s</property>
   <!-- deep stall: alpha above, |r| below spin-yaw-rate, |q| below, Vt below -->
-  <property value="45.0">systems/sprs/deep-stall-alpha-deg</property>
-  <property value="0.35">systems/sprs/deep-stall-pitch-rate-rad_sec</property>
-  <property value="3.0">systems/sprs/deep-stall-persist-s</property>
+  <property value="45.0" unit="deg" meaning="deep-stall detection: alpha above">systems/sprs/deep-stall-alpha-deg</property>
+  <property value="0.35" unit="rad/s" min="0" meaning="deep-stall detection: |q| below">systems/sprs/deep-stall-pitch-rate-rad_sec</property>
+  <property value="3.0" unit="s" min="0" meaning="deep-stall detection: persistence time">systems/sprs/deep-stall-persist-s</property>
   <!-- spin: alpha above, |r| above, Vt below -->
-  <property value="35.0">systems/sprs/spin-alpha-deg</property>
-  <property value="0.5">systems/sprs/spin-yaw-rate-rad_sec</property>
-  <property value="3.0">systems/sprs/spin-persist-s</property>
+  <property value="35.0" unit="deg" meaning="spin detection: alpha above">systems/sprs/spin-alpha-deg</property>
+  <property value="0.5" unit="rad/s" min="0" meaning="spin detection: |r| above">systems/sprs/spin-yaw-rate-rad_sec</property>
+  <property value="3.0" unit="s" min="0" meaning="spin detection: persistence time">systems/sprs/spin-persist-s</property>
   <!-- both trapped regimes need a true airspeed below this -->
-  <property value="400.0">systems/sprs/trapped-speed-fps</property>
+  <property value="400.0" unit="ft/s" min="0" meaning="trapped regimes (deep stall, spin): true airspeed below">systems/sprs/trapped-speed-fps</property>
   <!-- leaving the trapped regime (mode 2/3 -> 4), and the end of scheduled rocking -->
   <property value="25.0">systems/sprs/exit-alpha-deg</property>
   <!-- normal band: recovery declared when held for recover-persist-s -->
-  <property value="-10.0">systems/sprs/normal-alpha-min-deg</property>
-  <property value="20.0">systems/sprs/normal-alpha-max-deg</property>
+  <property value="-10.0" unit="deg" meaning="normal flight band: lowest alpha">systems/sprs/normal-alpha-min-deg</property>
+  <property value="20.0" unit="deg" meaning="normal flight band: highest alpha">systems/sprs/normal-alpha-max-deg</property>
   <property value="0.35">systems/sprs/normal-roll-rate-rad_sec</property>
   <property value="0.35">systems/sprs/normal-pitch-rate-rad_sec</property>
   <property value="0.175">systems/sprs/normal-yaw-rate-rad_sec</property>
@@ -132,7 +132,7 @@
   <property value="0">systems/sprs/test/vt-fps</property>
 
   <!-- ================= state, previous-frame values ============================= -->
-  <property value="0">systems/sprs/mode</property>
+  <property value="0" unit="1" min="0" max="5" meaning="SPRS mode: 0 normal, 1 departure, 2 deep stall, 3 spin, 4 recovering, 5 recovered">systems/sprs/mode</property>
 
   <!-- ================= execution gate ============================================
        The detection, mode logic and control-law components run only while the system
@@ -372,7 +372,7 @@
                  <gt><property>systems/sprs/in/alpha-deg</property><property>systems/sprs/deep-stall-alpha-deg</property></gt></and></or>
       </and></function>
     </fcs_function>
-    <fcs_function name="systems/sprs/rocking-active">
+    <fcs_function name="systems/sprs/rocking-active" unit="1" meaning="1 while pitch rocking drives the tail">
       <description>1 while pitch rocking drives the tail: manual, scheduled, or automatic (rocking-auto); 0 if inhibited</description>
       <function><and>
         <not><property>systems/sprs/rocking-inhibit</property></not>

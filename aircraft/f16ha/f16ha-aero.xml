@@ -15,11 +15,11 @@
   <reference refID="J. Aircraft 20(2)" author="W. Bihrle Jr., B. Barnhart" title="Spin Prediction Techniques (rotary-balance data for the rotation, oscillatory derivatives for the rest)" date="1983"/>
   <reference refID="NASA CR-132521" author="W. Bihrle Jr., B. Barnhart" title="Effects of Several Factors on Theoretical Predictions of Airplane Spin Characteristics (rotary derivatives limited to the oscillatory component of the rates)" date="1974"/>
  </fileheader>
- <property value="0">aero/surface-override</property>
- <property value="0">aero/override/elevator-deg</property>
- <property value="0">aero/override/aileron-deg</property>
- <property value="0">aero/override/rudder-deg</property>
- <property value="0">aero/override/lef-deg</property>
+ <property value="0" unit="1" min="0" max="1" meaning="1: the aerodynamics use the aero/override/* surface positions (actuators bypassed)">aero/surface-override</property>
+ <property value="0" unit="deg" meaning="horizontal tail position the aerodynamics use when aero/surface-override = 1">aero/override/elevator-deg</property>
+ <property value="0" unit="deg" meaning="aileron position the aerodynamics use when aero/surface-override = 1">aero/override/aileron-deg</property>
+ <property value="0" unit="deg" meaning="rudder position the aerodynamics use when aero/surface-override = 1">aero/override/rudder-deg</property>
+ <property value="0" unit="deg" meaning="leading-edge flap position the aerodynamics use when aero/surface-override = 1">aero/override/lef-deg</property>
  <property value="30">aero/guard/vt-min-fps</property>
  <property value="0">aero/table/alpha-deg</property>
  <function copyto="aero/table/alpha-deg">
@@ -532,37 +532,37 @@
    <property>aero/surface/dlef-norm</property>
   </product>
  </function>
- <property value="1">aero/unsteady/enabled</property>
- <property value="0">aero/unsteady/hook-active</property>
- <property value="0">aero/unsteady/alphadot-override</property>
- <property value="0">aero/unsteady/alphadot-cmd-rad_sec</property>
- <property value="-180">aero/unsteady/alpha-min-deg</property>
- <property value="180">aero/unsteady/alpha-max-deg</property>
- <property value="0">aero/asymmetry/cn0</property>
- <property value="0">aero/asymmetry/shape</property>
- <property value="0">aero/unsteady/switch</property>
- <property value="0">aero/unsteady/evaluate</property>
- <property value="0">aero/unsteady/cz-dyn</property>
+ <property value="1" unit="1" min="0" max="1" meaning="unsteady aerodynamics on (1) or exact static model (0)">aero/unsteady/enabled</property>
+ <property value="0" unit="1" min="0" max="1" meaning="set to 1 by the unsteady hook when it binds; 0 in stock JSBSim">aero/unsteady/hook-active</property>
+ <property value="0" unit="1" min="0" max="1" meaning="1: the unsteady terms use alphadot-cmd-rad_sec (virtual rig) instead of JSBSim's alphadot">aero/unsteady/alphadot-override</property>
+ <property value="0" unit="rad/s" meaning="prescribed alphadot (virtual rig)">aero/unsteady/alphadot-cmd-rad_sec</property>
+ <property value="-180" unit="deg" min="-180" max="180" meaning="lowest angle of attack of the unsteady tables">aero/unsteady/alpha-min-deg</property>
+ <property value="180" unit="deg" min="-180" max="180" meaning="highest angle of attack of the unsteady tables">aero/unsteady/alpha-max-deg</property>
+ <property value="0" unit="1" min="0" max="0.15" meaning="amplitude of the yaw asymmetry Cn_asym = cn0 * S(alpha)">aero/asymmetry/cn0</property>
+ <property value="0" unit="1" min="0" max="2" meaning="yaw-asymmetry shape S(alpha): 0 original, 1 Su-27-like, 2 X-31-like">aero/asymmetry/shape</property>
+ <property value="0" unit="1" min="0" max="1" meaning="enabled * hook-active: multiplies every unsteady increment">aero/unsteady/switch</property>
+ <property value="0" unit="1" min="0" max="1" meaning="1 while the unsteady chain is evaluated (a hook integrates the states, or dt = 0)">aero/unsteady/evaluate</property>
+ <property value="0" unit="1" meaning="GK channel cz: dynamic state C_dyn, integrated by the unsteady hook">aero/unsteady/cz-dyn</property>
  <property value="1">aero/unsteady/cz/tau-scale</property>
- <property value="-0.1">aero/unsteady/cz/k2</property>
- <property value="0.5">aero/unsteady/cz/k3</property>
+ <property value="-0.1" unit="1" meaning="GK channel cz: quadratic gain k2 of eq. 5">aero/unsteady/cz/k2</property>
+ <property value="0.5" unit="1" meaning="GK channel cz: cubic gain k3 of eq. 5">aero/unsteady/cz/k3</property>
  <property value="0">aero/unsteady/cz/cadot</property>
- <property value="0">aero/unsteady/cm-dyn</property>
+ <property value="0" unit="1" meaning="GK channel cm: dynamic state C_dyn, integrated by the unsteady hook">aero/unsteady/cm-dyn</property>
  <property value="1">aero/unsteady/cm/tau-scale</property>
- <property value="-0.25">aero/unsteady/cm/k2</property>
- <property value="5">aero/unsteady/cm/k3</property>
+ <property value="-0.25" unit="1" meaning="GK channel cm: quadratic gain k2 of eq. 5">aero/unsteady/cm/k2</property>
+ <property value="5" unit="1" meaning="GK channel cm: cubic gain k3 of eq. 5">aero/unsteady/cm/k3</property>
  <property value="0">aero/unsteady/cm/cadot</property>
  <property value="1">aero/unsteady/cm/cmq-corr-gain</property>
- <property value="0">aero/unsteady/cl-dyn</property>
+ <property value="0" unit="1" meaning="GK channel cl: dynamic state C_dyn, integrated by the unsteady hook">aero/unsteady/cl-dyn</property>
  <property value="1">aero/unsteady/cl/tau-scale</property>
- <property value="0">aero/unsteady/cl/k2</property>
- <property value="20">aero/unsteady/cl/k3</property>
- <property value="0">aero/unsteady/cn-dyn</property>
+ <property value="0" unit="1" meaning="GK channel cl: quadratic gain k2 of eq. 5">aero/unsteady/cl/k2</property>
+ <property value="20" unit="1" meaning="GK channel cl: cubic gain k3 of eq. 5">aero/unsteady/cl/k3</property>
+ <property value="0" unit="1" meaning="GK channel cn: dynamic state C_dyn, integrated by the unsteady hook">aero/unsteady/cn-dyn</property>
  <property value="1">aero/unsteady/cn/tau-scale</property>
- <property value="0">aero/unsteady/cn/k2</property>
- <property value="20">aero/unsteady/cn/k3</property>
- <property value="0">aero/unsteady/cn-asym-dyn</property>
- <property value="10">aero/unsteady/cn-asym/tau</property>
+ <property value="0" unit="1" meaning="GK channel cn: quadratic gain k2 of eq. 5">aero/unsteady/cn/k2</property>
+ <property value="20" unit="1" meaning="GK channel cn: cubic gain k3 of eq. 5">aero/unsteady/cn/k3</property>
+ <property value="0" unit="1" meaning="GK channel cn-asym: dynamic state x of the asymmetry lag, integrated by the unsteady hook">aero/unsteady/cn-asym-dyn</property>
+ <property value="10" unit="cbar/2V" min="0" max="10000" meaning="GK channel cn-asym: time constant tau1 of the lag form">aero/unsteady/cn-asym/tau</property>
  <property value="4">aero/unsteady/cn-asym/tau2</property>
  <property value="0">aero/rotary/cn-a1</property>
  <property value="-60">aero/rotary/cn-a3</property>
@@ -587,11 +587,11 @@
    </eq>
   </max>
  </function>
- <function name="aero/unsteady/time-scale-sec">
+ <function name="aero/unsteady/time-scale-sec" unit="s" meaning="aerodynamic time unit cbar/(2 max(V, V_min))">
   <description>aerodynamic time unit cbar/(2 max(V, Vmin)), s (= aero/guard/ci2vel): dimensionless time constants are multiples of it</description>
   <property>aero/guard/ci2vel</property>
  </function>
- <function name="aero/unsteady/alphadot-hat">
+ <function name="aero/unsteady/alphadot-hat" unit="1" meaning="dimensionless alphadot * cbar/(2V), clipped">
   <description>dimensionless alphadot*cbar/(2 max(V, Vmin)), clipped to +-0.1 (0 while aero/unsteady/evaluate = 0)</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>
@@ -600,7 +600,7 @@
     <min>
      <value>0.1</value>
      <product>
-      <ifthen name="aero/unsteady/alphadot-rad_sec">
+      <ifthen name="aero/unsteady/alphadot-rad_sec" unit="rad/s" meaning="alphadot used by the unsteady terms">
        <description>alphadot of the unsteady terms, rad/s: the rig command when aero/unsteady/alphadot-override = 1, else JSBSim's aero/alphadot-rad_sec</description>
        <property>aero/unsteady/alphadot-override</property>
        <property>aero/unsteady/alphadot-cmd-rad_sec</property>
@@ -659,7 +659,7 @@
    <value>0</value>
   </ifthen>
  </function>
- <function name="aero/unsteady/cz/tau">
+ <function name="aero/unsteady/cz/tau" unit="cbar/2V" meaning="GK channel cz: time constant tau = 1/k1 (dimensionless)">
   <description>characteristic time tau(alpha) = tau-scale * tau_0(alpha), cbar/2V units (Goman, Greenwell &amp; Khrabrov 2000): 10 at 15, 15 at 25, 15 at 60, 9 at 75, 6 at 90 deg, linear between, held outside (0 while aero/unsteady/evaluate = 0: read by the hook only)</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>
@@ -679,7 +679,7 @@
    <value>0</value>
   </ifthen>
  </function>
- <function name="aero/unsteady/cz/target">
+ <function name="aero/unsteady/cz/target" unit="1" meaning="GK channel cz: target C_vb0(alpha) of the dynamic state">
   <description>C_vb0 = W(alpha) (C_st0(alpha) - C_att(alpha)): target of aero/unsteady/cz-dyn (GK eq. 5); C_pt = C_st - C_vb0 (GK eq. 4); 0 while aero/unsteady/evaluate = 0</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>
@@ -957,7 +957,7 @@
    <value>0</value>
   </ifthen>
  </function>
- <function name="aero/unsteady/cm/tau">
+ <function name="aero/unsteady/cm/tau" unit="cbar/2V" meaning="GK channel cm: time constant tau = 1/k1 (dimensionless)">
   <description>characteristic time tau(alpha) = tau-scale * tau_0(alpha), cbar/2V units (Goman, Greenwell &amp; Khrabrov 2000): 10 at 15, 15 at 25, 15 at 45, 10 at 60, 6 at 75, 4 at 90 deg, linear between, held outside (0 while aero/unsteady/evaluate = 0: read by the hook only)</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>
@@ -978,7 +978,7 @@
    <value>0</value>
   </ifthen>
  </function>
- <function name="aero/unsteady/cm/target">
+ <function name="aero/unsteady/cm/target" unit="1" meaning="GK channel cm: target C_vb0(alpha) of the dynamic state">
   <description>C_vb0 = W(alpha) (C_st0(alpha) - C_att(alpha)): target of aero/unsteady/cm-dyn (GK eq. 5); C_pt = C_st - C_vb0 (GK eq. 4); 0 while aero/unsteady/evaluate = 0</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>
@@ -1256,7 +1256,7 @@
    <value>0</value>
   </ifthen>
  </function>
- <function name="aero/unsteady/cl/tau">
+ <function name="aero/unsteady/cl/tau" unit="cbar/2V" meaning="GK channel cl: time constant tau = 1/k1 (dimensionless)">
   <description>characteristic time tau(alpha) = tau-scale * tau_0(alpha), cbar/2V units (Goman, Greenwell &amp; Khrabrov 2000): 8 at 15, 10 at 30, 10 at 50, 6 at 65, 4 at 90 deg, linear between, held outside (0 while aero/unsteady/evaluate = 0: read by the hook only)</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>
@@ -1276,7 +1276,7 @@
    <value>0</value>
   </ifthen>
  </function>
- <function name="aero/unsteady/cl/target">
+ <function name="aero/unsteady/cl/target" unit="1" meaning="GK channel cl: target C_vb0(alpha) of the dynamic state">
   <description>C_vb0 = W(alpha) (C_st - C_att): target of aero/unsteady/cl-dyn (GK eq. 5); C_pt = C_st - C_vb0 (GK eq. 4); 0 while aero/unsteady/evaluate = 0</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>
@@ -1300,7 +1300,7 @@
    <value>0</value>
   </ifthen>
  </function>
- <function name="aero/unsteady/cn/tau">
+ <function name="aero/unsteady/cn/tau" unit="cbar/2V" meaning="GK channel cn: time constant tau = 1/k1 (dimensionless)">
   <description>characteristic time tau(alpha) = tau-scale * tau_0(alpha), cbar/2V units (Goman, Greenwell &amp; Khrabrov 2000): 8 at 15, 10 at 30, 10 at 50, 6 at 65, 4 at 90 deg, linear between, held outside (0 while aero/unsteady/evaluate = 0: read by the hook only)</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>
@@ -1320,7 +1320,7 @@
    <value>0</value>
   </ifthen>
  </function>
- <function name="aero/unsteady/cn/target">
+ <function name="aero/unsteady/cn/target" unit="1" meaning="GK channel cn: target C_vb0(alpha) of the dynamic state">
   <description>C_vb0 = W(alpha) (C_st - C_att): target of aero/unsteady/cn-dyn (GK eq. 5); C_pt = C_st - C_vb0 (GK eq. 4); 0 while aero/unsteady/evaluate = 0</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>
@@ -1359,7 +1359,7 @@
    <value>0</value>
   </ifthen>
  </function>
- <function name="aero/unsteady/cn-asym/target">
+ <function name="aero/unsteady/cn-asym/target" unit="1" meaning="GK channel cn-asym: target x0 = S(alpha - tau2*alphadot_hat)">
   <description>x0 = S(alpha - tau2*alphadot_hat), S the shape aero/asymmetry/shape (0 original, 1 Su-27-like, 2 X-31-like): target of the lag form tau1 dx/dt_hat + x = x0 (Goman-Khrabrov 1994); 0 while aero/unsteady/evaluate = 0</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>

@@ -90,8 +90,8 @@ from lxml import etree
 
 from pyjsb_highalpha.core.errors import DataError, HighAlphaError
 from pyjsb_highalpha.core.paths import find_data
-from pyjsb_highalpha.fdm.xmlbuild import (as_named, element, fileheader, fmt, function, named, prop, stored_function,
-                                          value)
+from pyjsb_highalpha.fdm.xmlbuild import (as_named, document, element, fileheader, fmt, function, named, prop,
+                                          stored_function, value)
 
 __all__ = ["DATA_SUBDIR", "OUTPUT", "RawData", "Tables", "build", "render", "outputs", "default_data_dir", "main"]
 
@@ -397,6 +397,16 @@ class Tables:
 # ----------------------------------------------------------------------------
 E = element   # short name for the many nested builders below
 
+#: the declarations (docs/properties.md) of the inputs the Python side writes: the surface
+#: override of aero evaluation and trim.  Property -> (unit, meaning[, (min, max)]).
+DECLARATIONS = {
+    "aero/surface-override": ("1", "1: the aerodynamics use the aero/override/* surface positions (actuators "
+                                   "bypassed)", (0, 1)),
+    **{f"aero/override/{s}-deg": ("deg", f"{what} position the aerodynamics use when aero/surface-override = 1")
+       for s, what in (("elevator", "horizontal tail"), ("aileron", "aileron"), ("rudder", "rudder"),
+                       ("lef", "leading-edge flap"))},
+}
+
 
 def table1(var, x, y):
     rows = "\n".join(f"            {fmt(a):>8} {fmt(b):>12}" for a, b in zip(x, y))
@@ -700,6 +710,7 @@ def build(raw: RawData, splice=None) -> etree._Element:
         root.append(E("axis", function(AXIS_TOTAL[name], f"{what[name]}: the sum, in this order, of {listing}",
                                        E("sum", *terms)), name=name))
     assert not static, f"static parts not used: {sorted(static)}"
+    document(root, DECLARATIONS)            # the splice's elements come declared (its DECLARATIONS)
     return root
 
 

@@ -132,11 +132,11 @@ from __future__ import annotations
 import math
 
 
-from pyjsb_highalpha.fdm.xmlbuild import Reference, element, function, named, prop, stored_function, value
+from pyjsb_highalpha.fdm.xmlbuild import Reference, document, element, function, named, prop, stored_function, value
 
 __all__ = ["aero_elements", "CHANNELS", "ATT_FIT", "STATIC0", "NASA_ALPHA", "LAT_ATT", "WINDOW", "ASYM_SHAPE",
            "ASYM_SHAPES", "ASYM_TAU", "TAU_NODES", "K_GAINS", "CMQ_CORR", "CMQ_SPIN", "ROTARY", "ROTARY_WINDOW",
-           "ATT_SPLIT", "REFERENCES", "NOTE", "window", "asym_shape", "tau0", "rotary_window"]
+           "ATT_SPLIT", "REFERENCES", "NOTE", "DECLARATIONS", "window", "asym_shape", "tau0", "rotary_window"]
 
 #: sources of the spliced elements, cited in the ``<fileheader>`` of ``f16ha-aero.xml``
 #: ((key of pyjsb_highalpha.fdm.xmlbuild.REFERENCES or a Reference, what is taken from it))
@@ -344,6 +344,39 @@ def asym_shape(alpha_deg: float, shape: int = 0) -> float:
         if x0 <= alpha_deg <= x1:
             return y0 + (y1 - y0) * (alpha_deg - x0) / (x1 - x0)
     return 0.0
+
+
+#: the declarations (docs/properties.md) of the properties the Python side reads or writes:
+#: the unsteady hook's interface and the states it integrates, the rig's alphadot command, the
+#: user's switches and the asymmetry.  Property -> (unit, meaning[, (min, max)]).
+DECLARATIONS = {
+    "aero/unsteady/enabled": ("1", "unsteady aerodynamics on (1) or exact static model (0)", (0, 1)),
+    "aero/unsteady/hook-active": ("1", "set to 1 by the unsteady hook when it binds; 0 in stock JSBSim", (0, 1)),
+    "aero/unsteady/alphadot-override": ("1", "1: the unsteady terms use alphadot-cmd-rad_sec (virtual rig) instead "
+                                             "of JSBSim's alphadot", (0, 1)),
+    "aero/unsteady/alphadot-cmd-rad_sec": ("rad/s", "prescribed alphadot (virtual rig)"),
+    "aero/unsteady/alpha-min-deg": ("deg", "lowest angle of attack of the unsteady tables", (-180, 180)),
+    "aero/unsteady/alpha-max-deg": ("deg", "highest angle of attack of the unsteady tables", (-180, 180)),
+    "aero/asymmetry/cn0": ("1", "amplitude of the yaw asymmetry Cn_asym = cn0 * S(alpha)", (0, 0.15)),
+    SHAPE: ("1", "yaw-asymmetry shape S(alpha): " + ", ".join(f"{k} {v[0]}" for k, v in ASYM_SHAPES.items()),
+            (min(ASYM_SHAPES), max(ASYM_SHAPES))),
+    SWITCH: ("1", "enabled * hook-active: multiplies every unsteady increment", (0, 1)),
+    EVALUATE: ("1", "1 while the unsteady chain is evaluated (a hook integrates the states, or dt = 0)", (0, 1)),
+    "aero/unsteady/time-scale-sec": ("s", "aerodynamic time unit cbar/(2 max(V, V_min))"),
+    ADOT_HAT: ("1", "dimensionless alphadot * cbar/(2V), clipped"),
+    "aero/unsteady/alphadot-rad_sec": ("rad/s", "alphadot used by the unsteady terms"),
+    **{k: v for ch in CHANNELS for k, v in {
+        f"aero/unsteady/{ch}-dyn": ("1", f"GK channel {ch}: dynamic state C_dyn, integrated by the unsteady hook"),
+        f"aero/unsteady/{ch}/tau": ("cbar/2V", f"GK channel {ch}: time constant tau = 1/k1 (dimensionless)"),
+        f"aero/unsteady/{ch}/k2": ("1", f"GK channel {ch}: quadratic gain k2 of eq. 5"),
+        f"aero/unsteady/{ch}/k3": ("1", f"GK channel {ch}: cubic gain k3 of eq. 5"),
+        f"aero/unsteady/{ch}/target": ("1", f"GK channel {ch}: target C_vb0(alpha) of the dynamic state"),
+    }.items()},
+    "aero/unsteady/cn-asym-dyn": ("1", "GK channel cn-asym: dynamic state x of the asymmetry lag, integrated by the "
+                                       "unsteady hook"),
+    "aero/unsteady/cn-asym/tau": ("cbar/2V", "GK channel cn-asym: time constant tau1 of the lag form", (0, 10000)),
+    "aero/unsteady/cn-asym/target": ("1", "GK channel cn-asym: target x0 = S(alpha - tau2*alphadot_hat)"),
+}
 
 
 # ---------------------------------------------------------------- builders
@@ -634,7 +667,8 @@ def aero_elements(E=None) -> dict:
         ``"functions"`` holds the ``<property>`` declarations (hook
         interface, states, parameters -- JSBSim reads them wherever they stand
         in ``<aerodynamics>``) followed by the top-level ``<function>``
-        elements, in evaluation order.  Every element is parent-less.
+        elements, in evaluation order, declared (:data:`DECLARATIONS`, docs/properties.md).
+        Every element is parent-less.
     """
     decls, funcs = [], []
     axes = {"Z": [], "PITCH": [], "ROLL": [], "YAW": []}
@@ -653,4 +687,5 @@ def aero_elements(E=None) -> dict:
     axes["YAW"].append(ax)
     decls += rd
     funcs += rf
+    document(decls + funcs, DECLARATIONS)
     return {"functions": decls + funcs, "axes": axes}

@@ -376,8 +376,54 @@ def table1(var, x, y, indent="   "):
 
 
 def fn(name, desc, body, indent="  "):
-    return (f"{indent}<function name=\"{name}\">\n{indent} <description>{desc}</description>\n"
+    return (f"{indent}<function name=\"{name}\"{_declared(name)}>\n{indent} <description>{desc}</description>\n"
             f"{body}\n{indent}</function>")
+
+
+#: the declarations (docs/properties.md) of the properties the Python side reads or writes:
+#: the surface override, the cg, the unsteady hook's interface and canard state, the thrust role.
+#: Property -> (unit, meaning[, (min, max)]).
+DECLARATIONS = {
+    "aero/surface-override": ("1", "1: the aerodynamics use the aero/override/* surface positions (actuators "
+                                   "bypassed)", (0, 1)),
+    **{f"aero/override/{s}-deg": ("deg", f"{s} position the aerodynamics use when aero/surface-override = 1")
+       for s in ("elevator", "aileron", "rudder")},
+    "inertia/xcg-frac-cbar": ("fraction of cbar", "centre of gravity aft of the MAC leading edge (aero moment "
+                                                  "reference)", (0, 1)),
+    "aero/unsteady/enabled": ("1", "unsteady aerodynamics on (1) or exact static model (0)", (0, 1)),
+    "aero/unsteady/hook-active": ("1", "set to 1 by the unsteady hook when it binds; 0 in stock JSBSim", (0, 1)),
+    "aero/unsteady/alphadot-override": ("1", "1: the unsteady terms use alphadot-cmd-rad_sec (virtual rig) instead "
+                                             "of JSBSim's alphadot", (0, 1)),
+    "aero/unsteady/alphadot-cmd-rad_sec": ("rad/s", "prescribed alphadot (virtual rig)"),
+    "aero/unsteady/canard-dyn": ("1", "GK channel canard: separation point x of the canard, integrated by the "
+                                      "unsteady hook"),
+    "aero/unsteady/canard/tau": ("cbar/2V", "GK channel canard: relaxation time tau1 of the separation point",
+                                 (0, 10000)),
+    "aero/unsteady/canard/target": ("1", "GK channel canard: target x0_c(alpha_c - tau2 alphadot_hat)"),
+    "aero/unsteady/switch": ("1", "enabled * hook-active: multiplies every unsteady increment", (0, 1)),
+    "aero/unsteady/time-scale-sec": ("s", "aerodynamic time unit cbar/(2 max(V, V_min))"),
+    "aero/unsteady/alphadot-rad_sec": ("rad/s", "alphadot used by the unsteady and downwash-lag terms"),
+    "aero/unsteady/alphadot-hat": ("1", "dimensionless alphadot * cbar/(2V), clipped"),
+    "aero/m1/thrust-total-lbs": ("lbf", "thrust acting on the aircraft along body x (propeller plus trim balance)"),
+    "aero/m1/canard/alpha-deg": ("deg", "canard angle from its zero-lift line (recorded by every run)"),
+    "aero/m1/canard/x": ("1", "canard separation point used, 1 attached .. 0 separated (recorded by every run)"),
+}
+
+
+def _declared(name) -> str:
+    """The declaration attributes of ``name`` (:data:`DECLARATIONS`), or ''."""
+    d = DECLARATIONS.get(name)
+    if d is None:
+        return ""
+    unit, meaning, *b = d
+    lo, hi = b[0] if b else (None, None)
+    rng = (f' min="{_f(lo)}"' if lo is not None else "") + (f' max="{_f(hi)}"' if hi is not None else "")
+    return f' unit="{unit}"{rng} meaning="{meaning}"'
+
+
+def decl(name, value) -> str:
+    """``<property value=...>name</property>`` with its declaration attributes (:data:`DECLARATIONS`)."""
+    return f'<property value="{value}"{_declared(name)}>{name}</property>'
 
 
 def P(name):
@@ -516,27 +562,27 @@ def render_aero(D, thrust) -> str:
 {header("molniya1 aerodynamics: canard, wing and tail lift with their own stall, downwash, fuselage pod and booms, controls, lateral-directional derivatives; canard flow separation as a Goman-Khrabrov dynamic state.", ["TsAGI 2001", "GK 1994", "Raymer 2012", "Roskam 1985", "DATCOM 1978", "Abbott 1959", "Hoerner 1965", "Etkin 1996", "Molniya-1"])}
 
  <!-- ===== switches and inputs ===== -->
- <property value="0">aero/surface-override</property>
- <property value="0">aero/override/elevator-deg</property>
- <property value="0">aero/override/aileron-deg</property>
- <property value="0">aero/override/rudder-deg</property>
+ {decl("aero/surface-override", 0)}
+ {decl("aero/override/elevator-deg", 0)}
+ {decl("aero/override/aileron-deg", 0)}
+ {decl("aero/override/rudder-deg", 0)}
  <!-- per-run centre of gravity, fraction of cbar (default: the mass CG of molniya1.xml) -->
- <property value="{D['xcg']:.4f}">inertia/xcg-frac-cbar</property>
+ {decl("inertia/xcg-frac-cbar", f"{D['xcg']:.4f}")}
  <!-- speed floor of the aerodynamic time unit, ft/s (tail slides: states freeze instead of blowing up) -->
  <property value="30.0">aero/guard/vt-min-fps</property>
 
  <!-- ===== unsteady hook interface (docs/unsteady.md) ===== -->
- <property value="1">aero/unsteady/enabled</property>
- <property value="0">aero/unsteady/hook-active</property>
- <property value="0">aero/unsteady/alphadot-override</property>
- <property value="0">aero/unsteady/alphadot-cmd-rad_sec</property>
- <property value="0">aero/unsteady/canard-dyn</property>
+ {decl("aero/unsteady/enabled", 1)}
+ {decl("aero/unsteady/hook-active", 0)}
+ {decl("aero/unsteady/alphadot-override", 0)}
+ {decl("aero/unsteady/alphadot-cmd-rad_sec", 0)}
+ {decl("aero/unsteady/canard-dyn", 0)}
  <!-- canard separation time constants, cbar/2V: tau1 (relaxation), tau2 (lag of the
       separation point behind alpha).  Goman and Khrabrov report tau1 ~ 10-20 and tau2 ~ 2-8 chord
       half-transit times for unswept-surface separation; in the wing's cbar/2V units the canard
       (chord 0.50 m = 0.35 cbar) values below are in that range of its own chord times 2.9.  They
       set the canard anti-damping (docs/molniya1.md, "Time constants"). -->
- <property value="{UNSTEADY['tau1']}">aero/unsteady/canard/tau</property>
+ {decl("aero/unsteady/canard/tau", UNSTEADY['tau1'])}
  <property value="{UNSTEADY['tau2']}">aero/unsteady/canard/tau2</property>
 """)
     C = []

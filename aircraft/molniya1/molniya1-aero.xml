@@ -57,44 +57,44 @@
  </fileheader>
 
  <!-- ===== switches and inputs ===== -->
- <property value="0">aero/surface-override</property>
- <property value="0">aero/override/elevator-deg</property>
- <property value="0">aero/override/aileron-deg</property>
- <property value="0">aero/override/rudder-deg</property>
+ <property value="0" unit="1" min="0" max="1" meaning="1: the aerodynamics use the aero/override/* surface positions (actuators bypassed)">aero/surface-override</property>
+ <property value="0" unit="deg" meaning="elevator position the aerodynamics use when aero/surface-override = 1">aero/override/elevator-deg</property>
+ <property value="0" unit="deg" meaning="aileron position the aerodynamics use when aero/surface-override = 1">aero/override/aileron-deg</property>
+ <property value="0" unit="deg" meaning="rudder position the aerodynamics use when aero/surface-override = 1">aero/override/rudder-deg</property>
  <!-- per-run centre of gravity, fraction of cbar (default: the mass CG of molniya1.xml) -->
- <property value="0.0118">inertia/xcg-frac-cbar</property>
+ <property value="0.0118" unit="fraction of cbar" min="0" max="1" meaning="centre of gravity aft of the MAC leading edge (aero moment reference)">inertia/xcg-frac-cbar</property>
  <!-- speed floor of the aerodynamic time unit, ft/s (tail slides: states freeze instead of blowing up) -->
  <property value="30.0">aero/guard/vt-min-fps</property>
 
  <!-- ===== unsteady hook interface (docs/unsteady.md) ===== -->
- <property value="1">aero/unsteady/enabled</property>
- <property value="0">aero/unsteady/hook-active</property>
- <property value="0">aero/unsteady/alphadot-override</property>
- <property value="0">aero/unsteady/alphadot-cmd-rad_sec</property>
- <property value="0">aero/unsteady/canard-dyn</property>
+ <property value="1" unit="1" min="0" max="1" meaning="unsteady aerodynamics on (1) or exact static model (0)">aero/unsteady/enabled</property>
+ <property value="0" unit="1" min="0" max="1" meaning="set to 1 by the unsteady hook when it binds; 0 in stock JSBSim">aero/unsteady/hook-active</property>
+ <property value="0" unit="1" min="0" max="1" meaning="1: the unsteady terms use alphadot-cmd-rad_sec (virtual rig) instead of JSBSim's alphadot">aero/unsteady/alphadot-override</property>
+ <property value="0" unit="rad/s" meaning="prescribed alphadot (virtual rig)">aero/unsteady/alphadot-cmd-rad_sec</property>
+ <property value="0" unit="1" meaning="GK channel canard: separation point x of the canard, integrated by the unsteady hook">aero/unsteady/canard-dyn</property>
  <!-- canard separation time constants, cbar/2V: tau1 (relaxation), tau2 (lag of the
       separation point behind alpha).  Goman and Khrabrov report tau1 ~ 10-20 and tau2 ~ 2-8 chord
       half-transit times for unswept-surface separation; in the wing's cbar/2V units the canard
       (chord 0.50 m = 0.35 cbar) values below are in that range of its own chord times 2.9.  They
       set the canard anti-damping (docs/molniya1.md, "Time constants"). -->
- <property value="10.0">aero/unsteady/canard/tau</property>
+ <property value="10.0" unit="cbar/2V" min="0" max="10000" meaning="GK channel canard: relaxation time tau1 of the separation point">aero/unsteady/canard/tau</property>
  <property value="4.0">aero/unsteady/canard/tau2</property>
 
-  <function name="aero/unsteady/switch">
+  <function name="aero/unsteady/switch" unit="1" min="0" max="1" meaning="enabled * hook-active: multiplies every unsteady increment">
    <description>1 when the hook integrates the states and unsteady aerodynamics is enabled, else 0 (exact static model)</description>
   <product> <property>aero/unsteady/enabled</property> <property>aero/unsteady/hook-active</property> </product>
   </function>
-  <function name="aero/unsteady/time-scale-sec">
+  <function name="aero/unsteady/time-scale-sec" unit="s" meaning="aerodynamic time unit cbar/(2 max(V, V_min))">
    <description>aerodynamic time unit cbar/(2 max(V, V_min)), s</description>
   <quotient> <property>metrics/cbarw-ft</property> <product> <value>2</value> <max> <property>velocities/vt-fps</property> <property>aero/guard/vt-min-fps</property> </max> </product> </quotient>
   </function>
-  <function name="aero/unsteady/alphadot-rad_sec">
+  <function name="aero/unsteady/alphadot-rad_sec" unit="rad/s" meaning="alphadot used by the unsteady and downwash-lag terms">
    <description>alphadot used by the unsteady and downwash-lag terms, rad/s: the command when overridden (rig, analysis model), else JSBSim's while time runs, and 0 while the integration is suspended (simulation/dt = 0: run_ic, trim, aero evaluations see a steady state; JSBSim's value there comes from the previous evaluation's accelerations)</description>
   <ifthen> <property>aero/unsteady/alphadot-override</property> <property>aero/unsteady/alphadot-cmd-rad_sec</property>
    <ifthen> <gt> <property>simulation/dt</property> <value>0</value> </gt> <property>aero/alphadot-rad_sec</property> <value>0</value> </ifthen>
   </ifthen>
   </function>
-  <function name="aero/unsteady/alphadot-hat">
+  <function name="aero/unsteady/alphadot-hat" unit="1" meaning="dimensionless alphadot * cbar/(2V), clipped">
    <description>dimensionless alphadot cbar/2V, clipped to +-0.1 (acceleration spikes at gear contact cannot shift the lagged angles by more than 6 deg x tau2)</description>
   <max> <value>-0.1</value> <min> <value>0.1</value> <product> <property>aero/unsteady/alphadot-rad_sec</property> <property>aero/unsteady/time-scale-sec</property> </product> </min> </max>
   </function>
@@ -178,7 +178,7 @@
    <description>while simulation/dt = 0 (run_ic, trim): steady minus present propeller thrust, applied by molniya1-trim-thrust.xml; 0 in flight, lbf</description>
   <ifthen> <gt> <property>simulation/dt</property> <value>0</value> </gt> <value>0</value> <difference> <property>aero/m1/thrust-steady-lbs</property> <property>propulsion/engine/thrust-lbs</property> </difference> </ifthen>
   </function>
-  <function name="aero/m1/thrust-total-lbs">
+  <function name="aero/m1/thrust-total-lbs" unit="lbf" meaning="thrust acting on the aircraft along body x (propeller plus trim balance)">
    <description>thrust acting on the aircraft along body x, lbf: the propeller's plus the trim balance (the steady thrust while dt = 0)</description>
   <sum> <property>propulsion/engine/thrust-lbs</property> <property>aero/m1/thrust-balance-lbs</property> </sum>
   </function>
@@ -331,7 +331,7 @@
     </tableData>
    </table>
   </function>
-  <function name="aero/m1/canard/alpha-deg">
+  <function name="aero/m1/canard/alpha-deg" unit="deg" meaning="canard angle from its zero-lift line (recorded by every run)">
    <description>canard angle from its zero-lift line, deg: alpha + setting - alpha0L + upwash - pitch-rate term 2 (d_c + xcg) qhat</description>
   <sum>
    <property>aero/alpha-deg</property> <value>3.2</value> <property>aero/m1/canard/upwash-deg</property>
@@ -501,7 +501,7 @@
     </tableData>
    </table>
   </function>
-  <function name="aero/unsteady/canard/target">
+  <function name="aero/unsteady/canard/target" unit="1" meaning="GK channel canard: target x0_c(alpha_c - tau2 alphadot_hat)">
    <description>Goman-Khrabrov target of the canard separation state: x0_c(alpha_c - tau2 alphadot_hat)</description>
    <table>
     <independentVar lookup="row">aero/m1/canard/alpha-lag-deg</independentVar>
@@ -660,7 +660,7 @@
     </tableData>
    </table>
   </function>
-  <function name="aero/m1/canard/x">
+  <function name="aero/m1/canard/x" unit="1" meaning="canard separation point used, 1 attached .. 0 separated (recorded by every run)">
    <description>canard separation point used: x0_c + switch (x_dyn - x0_c) (static without the hook or with aero/unsteady/enabled = 0)</description>
   <max> <value>0</value> <min> <value>1</value> <sum> <property>aero/m1/canard/x0</property>
    <product> <property>aero/unsteady/switch</property> <difference> <property>aero/unsteady/canard-dyn</property> <property>aero/m1/canard/x0</property> </difference> </product>

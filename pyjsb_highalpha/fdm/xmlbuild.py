@@ -15,8 +15,9 @@ from dataclasses import dataclass
 
 from lxml import etree
 
-__all__ = ["fmt", "element", "prop", "value", "function", "stored_function", "named", "as_named", "Reference", "REFERENCES", "AUTHOR", "LICENSE_NAME",
-           "LICENSE_URL", "fileheader", "fileheader_text"]
+__all__ = ["fmt", "element", "prop", "value", "function", "stored_function", "named", "as_named", "declaration",
+           "document", "Reference", "REFERENCES", "AUTHOR", "LICENSE_NAME", "LICENSE_URL", "fileheader",
+           "fileheader_text"]
 
 #: ``<author>`` of every file this project writes.
 AUTHOR = "pyjsb-highalpha developers"
@@ -275,7 +276,99 @@ def as_named(fn) -> etree._Element:
     import copy
 
     desc, body = (copy.deepcopy(c) for c in fn)
-    return named(fn.get("name"), desc.text, body)
+    out = named(fn.get("name"), desc.text, body)
+    for a in _DECLARATION_ATTRIBUTES:              # a declaration (:func:`document`) moves with the name
+        if fn.get(a) is not None:
+            out.set(a, fn.get(a))
+    return out
+
+
+#: the attributes of a property declaration (docs/properties.md), in the order they are written
+_DECLARATION_ATTRIBUTES = ("unit", "min", "max", "meaning")
+
+
+def _declaration_attributes(el, unit: str, meaning: str, bounds=None):
+    el.set("unit", unit)
+    if bounds is not None:
+        lo, hi = bounds
+        if lo is not None:
+            el.set("min", fmt(lo))
+        if hi is not None:
+            el.set("max", fmt(hi))
+    el.set("meaning", meaning)
+    return el
+
+
+def declaration(name: str, initial: float, unit: str, meaning: str, bounds=None) -> etree._Element:
+    """``<property value=... unit=... [min=... max=...] meaning=...>name</property>``: a declared property.
+
+    The attributes are the property's declaration (``docs/properties.md``,
+    read by :mod:`pyjsb_highalpha.fdm.declarations`); stock JSBSim ignores them.
+
+    Parameters
+    ----------
+    name : str
+        JSBSim property name.
+    initial : float
+        Initial value.
+    unit : str
+        Unit (``"1"`` for none).
+    meaning : str
+        One line.
+    bounds : (float or None, float or None), optional
+        Valid range of a value a user sets.
+
+    Returns
+    -------
+    lxml.etree._Element
+
+    Examples
+    --------
+    >>> etree.tostring(declaration("aero/x", 0, "1", "a switch", (0, 1))).decode()
+    '<property value="0" unit="1" min="0" max="1" meaning="a switch">aero/x</property>'
+    """
+    return _declaration_attributes(element("property", text=name, value=fmt(initial)), unit, meaning, bounds)
+
+
+def document(tree, docs) -> None:
+    """Add the declaration attributes of ``docs`` to the elements of ``tree`` that create those properties.
+
+    A name of ``docs`` is looked up among the ``<property>`` children of the
+    model element ``tree`` (the declaration, when there is one), else among
+    the ``<function name=...>`` elements and named operations; every name must
+    be found (a stale entry is an error).
+
+    Parameters
+    ----------
+    tree : lxml.etree._Element or sequence of lxml.etree._Element
+        The model element (``<aerodynamics>``, ``<system>``, ...), or the elements that will be
+        its children (``<property>`` declarations and functions).
+    docs : mapping of str to tuple
+        Property -> ``(unit, meaning)`` or ``(unit, meaning, (lo, hi))``.
+
+    Raises
+    ------
+    KeyError
+        A name of ``docs`` that no element of ``tree`` creates.
+
+    Examples
+    --------
+    >>> t = element("system", element("property", text="aero/x", value="0"))
+    >>> document(t, {"aero/x": ("1", "a switch", (0, 1))})
+    >>> etree.tostring(t).decode()
+    '<system><property value="0" unit="1" min="0" max="1" meaning="a switch">aero/x</property></system>'
+    """
+    children = list(tree)
+    decl = {(c.text or "").strip(): c for c in children if isinstance(c.tag, str) and c.tag == "property"}
+    made = {}
+    for el in (e for c in children for e in c.iter()) if not isinstance(tree, etree._Element) else tree.iter():
+        if isinstance(el.tag, str) and el.tag != "property" and el.get("name") and el.get("type") != "template":
+            made.setdefault(el.get("name"), el)
+    for name, d in docs.items():
+        el = decl.get(name, made.get(name))
+        if el is None:
+            raise KeyError(f"document: no element creates {name!r}")
+        _declaration_attributes(el, *d)
 
 
 def fileheader(description: str, references, *, note: str | None = None) -> etree._Element:

@@ -14,10 +14,10 @@
   <use aircraft="f16ha" initialize="init_flat_spin"/>
   <run start="0.0" end="60" dt="0.0083333333333">
     <property value="1"> fcs/direct-mode </property>
-    <property value="10">systems/pilot/recovery-start-s</property>
+    <property value="10" unit="s" min="0" max="1000000" meaning="time of the pilot's recovery action (flight metrics measure the recovery from it)">systems/pilot/recovery-start-s</property>
     <property value="0.05"> aero/asymmetry/cn0 </property>
     <property value="0.35"> inertia/xcg-frac-cbar </property>
-    <property value="0">systems/scenario/pullout-armed</property>
+    <property value="0" unit="1" min="0" max="1" meaning="set to 1 by the scenario's exit event: wings level and dive pull-out from then on (docs/scenarios.md)">systems/scenario/pullout-armed</property>
 
     <event name="trim">
       <description>longitudinal trim in DIRECT mode</description>

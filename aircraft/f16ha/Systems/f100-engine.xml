@@ -28,7 +28,7 @@
   <reference refID="ISBN 0-471-37145-9" author="B. L. Stevens, F. L. Lewis" title="Aircraft Control and Simulation, 2nd ed., Wiley (F-16 engine model TGEAR, PDOT, RTAU, THRUST and its thrust tables)" date="2003"/>
  </fileheader>
 
- <property value="0">systems/engine/power-level-pct</property>
+ <property value="0" unit="%" min="0" max="100" meaning="engine power level P (Stevens &amp; Lewis), 0..100">systems/engine/power-level-pct</property>
 
  <channel name="f100-engine">
 

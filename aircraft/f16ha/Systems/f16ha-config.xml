@@ -12,5 +12,5 @@
   <!-- Centre of gravity, fraction of the mean aerodynamic chord aft of its leading edge.
        The aerodynamic moments are transferred from the NASA reference 0.35 cbar to it
        (NASA TP-1538 build-up).  Nominal 0.30. -->
-  <property value="0.30">inertia/xcg-frac-cbar</property>
+  <property value="0.30" unit="fraction of cbar" min="0" max="1" meaning="centre of gravity aft of the MAC leading edge (aero moment reference)">inertia/xcg-frac-cbar</property>
 </system>

@@ -30,16 +30,16 @@
   <reference refID="TsAGI 2001" author="M. G. Goman, A. V. Khramtsovsky, N. B. Shapiro" title="Aerodynamics Modeling and Dynamics Simulation at High Angles of Attack" date="2001"/>
  </fileheader>
 
- <property value="0.03">fcs/actuator/tau-s</property>
- <property value="15.0">fcs/elevator/max-deg</property>
- <property value="-25.0">fcs/elevator/min-deg</property>
- <property value="150.0">fcs/elevator/rate-max-deg_s</property>
- <property value="18.0">fcs/aileron/max-deg</property>
- <property value="-18.0">fcs/aileron/min-deg</property>
- <property value="150.0">fcs/aileron/rate-max-deg_s</property>
- <property value="25.0">fcs/rudder/max-deg</property>
- <property value="-25.0">fcs/rudder/min-deg</property>
- <property value="150.0">fcs/rudder/rate-max-deg_s</property>
+ <property value="0.03" unit="s" min="0" max="1" meaning="time constant of the surface actuators' first-order lag">fcs/actuator/tau-s</property>
+ <property value="15.0" unit="deg" min="0" max="90" meaning="elevator travel, trailing edge down">fcs/elevator/max-deg</property>
+ <property value="-25.0" unit="deg" min="-90" max="0" meaning="elevator travel, trailing edge up">fcs/elevator/min-deg</property>
+ <property value="150.0" unit="deg/s" min="0" max="1000" meaning="elevator rate limit">fcs/elevator/rate-max-deg_s</property>
+ <property value="18.0" unit="deg" min="0" max="90" meaning="aileron travel, positive (left roll)">fcs/aileron/max-deg</property>
+ <property value="-18.0" unit="deg" min="-90" max="0" meaning="aileron travel, negative">fcs/aileron/min-deg</property>
+ <property value="150.0" unit="deg/s" min="0" max="1000" meaning="aileron rate limit">fcs/aileron/rate-max-deg_s</property>
+ <property value="25.0" unit="deg" min="0" max="90" meaning="rudder travel, positive (nose left)">fcs/rudder/max-deg</property>
+ <property value="-25.0" unit="deg" min="-90" max="0" meaning="rudder travel, negative">fcs/rudder/min-deg</property>
+ <property value="150.0" unit="deg/s" min="0" max="1000" meaning="rudder rate limit">fcs/rudder/rate-max-deg_s</property>
 
  <!-- the pilot's wings-level task (a model of the pilot, not of the aircraft): aileron
       = k_phi phi + k_p p + 0.02 /s x integral of phi (positive aileron rolls left), limited to half travel.  The radial's
@@ -83,14 +83,14 @@
     <sum> <property>fcs/elevator-cmd-norm</property> <property>fcs/pitch-trim-cmd-norm</property> </sum>
    </min> </max> </function>
   </fcs_function>
-  <fcs_function name="fcs/elevator-cmd-deg">
+  <fcs_function name="fcs/elevator-cmd-deg" unit="deg" meaning="elevator command before the actuator">
    <description>elevator deflection commanded by the stick, deg: stick x max-deg (stick &gt;= 0), -stick x min-deg below</description>
    <function> <ifthen> <ge> <property>fcs/elevator/stick-norm</property> <value>0</value> </ge>
     <product> <property>fcs/elevator/stick-norm</property> <property>fcs/elevator/max-deg</property> </product>
     <product> <value>-1</value> <property>fcs/elevator/stick-norm</property> <property>fcs/elevator/min-deg</property> </product>
    </ifthen> </function>
   </fcs_function>
-  <fcs_function name="fcs/elevator-pos-deg">
+  <fcs_function name="fcs/elevator-pos-deg" unit="deg" meaning="elevator position (actuator output), + = trailing edge down">
    <description>elevator surface, deg: x + step within the limits, c the command clipped to the limits,
     step = (c - x)(1 - exp(-dt/tau)) (cable stretch and surface inertia, tau = fcs/actuator/tau-s) limited to
     +/- rate dt (what the pilot's hand can do); c while dt = 0 (initial condition, trim, analysis)</description>
@@ -122,14 +122,14 @@
     <sum> <property>fcs/aileron-cmd-norm</property> <property>fcs/roll-trim-cmd-norm</property> <property>systems/pilot/aileron-cmd-norm</property> </sum>
    </min> </max> </function>
   </fcs_function>
-  <fcs_function name="fcs/aileron-cmd-deg">
+  <fcs_function name="fcs/aileron-cmd-deg" unit="deg" meaning="aileron command before the actuator">
    <description>aileron deflection commanded by the stick, deg: stick x max-deg (stick &gt;= 0), -stick x min-deg below</description>
    <function> <ifthen> <ge> <property>fcs/aileron/stick-norm</property> <value>0</value> </ge>
     <product> <property>fcs/aileron/stick-norm</property> <property>fcs/aileron/max-deg</property> </product>
     <product> <value>-1</value> <property>fcs/aileron/stick-norm</property> <property>fcs/aileron/min-deg</property> </product>
    </ifthen> </function>
   </fcs_function>
-  <fcs_function name="fcs/aileron-pos-deg">
+  <fcs_function name="fcs/aileron-pos-deg" unit="deg" meaning="aileron position (actuator output), + = left roll">
    <description>aileron surface, deg: x + step within the limits, c the command clipped to the limits,
     step = (c - x)(1 - exp(-dt/tau)) (cable stretch and surface inertia, tau = fcs/actuator/tau-s) limited to
     +/- rate dt (what the pilot's hand can do); c while dt = 0 (initial condition, trim, analysis)</description>
@@ -161,14 +161,14 @@
     <sum> <property>fcs/rudder-cmd-norm</property> <property>fcs/yaw-trim-cmd-norm</property> </sum>
    </min> </max> </function>
   </fcs_function>
-  <fcs_function name="fcs/rudder-cmd-deg">
+  <fcs_function name="fcs/rudder-cmd-deg" unit="deg" meaning="rudder command before the actuator">
    <description>rudder deflection commanded by the stick, deg: stick x max-deg (stick &gt;= 0), -stick x min-deg below</description>
    <function> <ifthen> <ge> <property>fcs/rudder/stick-norm</property> <value>0</value> </ge>
     <product> <property>fcs/rudder/stick-norm</property> <property>fcs/rudder/max-deg</property> </product>
     <product> <value>-1</value> <property>fcs/rudder/stick-norm</property> <property>fcs/rudder/min-deg</property> </product>
    </ifthen> </function>
   </fcs_function>
-  <fcs_function name="fcs/rudder-pos-deg">
+  <fcs_function name="fcs/rudder-pos-deg" unit="deg" meaning="rudder position (actuator output), + = nose left">
    <description>rudder surface, deg: x + step within the limits, c the command clipped to the limits,
     step = (c - x)(1 - exp(-dt/tau)) (cable stretch and surface inertia, tau = fcs/actuator/tau-s) limited to
     +/- rate dt (what the pilot's hand can do); c while dt = 0 (initial condition, trim, analysis)</description>

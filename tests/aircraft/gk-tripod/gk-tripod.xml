@@ -72,41 +72,41 @@
 
  <aerodynamics>
   <!-- ===== hook interface (pyjsb_highalpha.unsteady) ===== -->
-  <property value="1">aero/unsteady/enabled</property>
-  <property value="0">aero/unsteady/hook-active</property>
-  <property value="0">aero/unsteady/alphadot-override</property>
-  <property value="0">aero/unsteady/alphadot-cmd-rad_sec</property>
-  <property value="-30">aero/unsteady/alpha-min-deg</property>
-  <property value="90">aero/unsteady/alpha-max-deg</property>
+  <property value="1" unit="1" min="0" max="1" meaning="unsteady aerodynamics on (1) or exact static model (0)">aero/unsteady/enabled</property>
+  <property value="0" unit="1" min="0" max="1" meaning="set to 1 by the unsteady hook when it binds; 0 in stock JSBSim">aero/unsteady/hook-active</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1: the unsteady terms use alphadot-cmd-rad_sec (virtual rig) instead of JSBSim's alphadot">aero/unsteady/alphadot-override</property>
+  <property value="0" unit="rad/s" meaning="prescribed alphadot (virtual rig)">aero/unsteady/alphadot-cmd-rad_sec</property>
+  <property value="-30" unit="deg" min="-180" max="180" meaning="lowest angle of attack of the unsteady tables">aero/unsteady/alpha-min-deg</property>
+  <property value="90" unit="deg" min="-180" max="180" meaning="highest angle of attack of the unsteady tables">aero/unsteady/alpha-max-deg</property>
   <!-- channel states, written by the hook (0 without it) -->
-  <property value="0">aero/unsteady/lin-dyn</property>
-  <property value="0">aero/unsteady/lag-dyn</property>
-  <property value="0">aero/unsteady/cz-dyn</property>
+  <property value="0" unit="1" meaning="channel lin: dynamic state, integrated by the unsteady hook">aero/unsteady/lin-dyn</property>
+  <property value="0" unit="1" meaning="channel lag: dynamic state, integrated by the unsteady hook">aero/unsteady/lag-dyn</property>
+  <property value="0" unit="1" meaning="channel cz: dynamic state, integrated by the unsteady hook">aero/unsteady/cz-dyn</property>
   <!-- channel parameters -->
   <property value="2.0">tripod/lin/p</property>      <!-- dC_pt/dalpha, 1/rad -->
   <property value="-1.0">tripod/lin/b</property>     <!-- dC_vb0/dalpha, 1/rad -->
   <property value="0.0">tripod/lin/cadot</property>  <!-- C_alphadot_pt, per unit alphadot*cbar/2V -->
-  <property value="10.0">aero/unsteady/lin/tau</property>
+  <property value="10.0" unit="cbar/2V" min="0" max="10000" meaning="channel lin: time constant tau = 1/k1">aero/unsteady/lin/tau</property>
   <property value="0.5">tripod/lag/p</property>
   <property value="-1.0">tripod/lag/a</property>
   <property value="4.0">tripod/lag/tau2</property>
-  <property value="10.0">aero/unsteady/lag/tau</property>
-  <property value="8.0">aero/unsteady/cz/tau</property>
-  <property value="0.0">aero/unsteady/cz/k2</property>
-  <property value="0.0">aero/unsteady/cz/k3</property>
+  <property value="10.0" unit="cbar/2V" min="0" max="10000" meaning="channel lag: time constant tau1 of the lag form">aero/unsteady/lag/tau</property>
+  <property value="8.0" unit="cbar/2V" min="0" max="10000" meaning="channel cz: time constant tau = 1/k1">aero/unsteady/cz/tau</property>
+  <property value="0.0" unit="1" meaning="channel cz: quadratic gain k2 of eq. 5">aero/unsteady/cz/k2</property>
+  <property value="0.0" unit="1" meaning="channel cz: cubic gain k3 of eq. 5">aero/unsteady/cz/k3</property>
 
-  <function name="aero/unsteady/switch">
+  <function name="aero/unsteady/switch" unit="1" meaning="enabled * hook-active: multiplies every unsteady increment">
    <description>1 when the hook integrates the states and unsteady aerodynamics is enabled, else 0 (exact static model)</description>
    <product> <property>aero/unsteady/enabled</property> <property>aero/unsteady/hook-active</property> </product>
   </function>
-  <function name="aero/unsteady/time-scale-sec">
+  <function name="aero/unsteady/time-scale-sec" unit="s" meaning="aerodynamic time unit cbar/(2 max(V, V_min))">
    <description>Aerodynamic time unit cbar/(2 max(V, 10 ft/s)), s: dimensionless time constants are in these units</description>
    <quotient>
     <property>metrics/cbarw-ft</property>
     <product> <value>2.0</value> <max> <property>velocities/vt-fps</property> <value>10.0</value> </max> </product>
    </quotient>
   </function>
-  <function name="aero/unsteady/alphadot-rad_sec">
+  <function name="aero/unsteady/alphadot-rad_sec" unit="rad/s" meaning="alphadot used by the unsteady terms">
    <description>alphadot used by the unsteady terms: the rig command when overridden, else JSBSim's</description>
    <ifthen>
     <property>aero/unsteady/alphadot-override</property>
@@ -114,13 +114,13 @@
     <property>aero/alphadot-rad_sec</property>
    </ifthen>
   </function>
-  <function name="aero/unsteady/alphadot-hat">
+  <function name="aero/unsteady/alphadot-hat" unit="1" meaning="dimensionless alphadot * cbar/(2V)">
    <description>Dimensionless alphadot * cbar/2V</description>
    <product> <property>aero/unsteady/alphadot-rad_sec</property> <property>aero/unsteady/time-scale-sec</property> </product>
   </function>
 
   <!-- ===== channel lin: paper form, linear ===== -->
-  <function name="aero/unsteady/lin/target">
+  <function name="aero/unsteady/lin/target" unit="1" meaning="channel lin: target of the dynamic state">
    <description>C_vb0 = C_st - C_pt = b alpha</description>
    <product> <property>tripod/lin/b</property> <property>aero/alpha-rad</property> </product>
   </function>
@@ -146,7 +146,7 @@
     <product> <property>tripod/lag/tau2</property> <property>aero/unsteady/alphadot-hat</property> </product>
    </difference>
   </function>
-  <function name="aero/unsteady/lag/target">
+  <function name="aero/unsteady/lag/target" unit="1" meaning="channel lag: target of the lag form">
    <description>x0(alpha - tau2 alphadot_hat) = a (alpha - tau2 alphadot_hat)</description>
    <product> <property>tripod/lag/a</property> <property>tripod/lag/alpha-lag-rad</property> </product>
   </function>
@@ -303,7 +303,7 @@
     </tableData>
    </table>
   </function>
-  <function name="aero/unsteady/cz/target">
+  <function name="aero/unsteady/cz/target" unit="1" meaning="channel cz: target C_vb0(alpha) of the dynamic state">
    <description>C_vb0 = CZ_st - CZ_pt</description>
    <difference> <property>tripod/cz/st</property> <property>tripod/cz/pt</property> </difference>
   </function>

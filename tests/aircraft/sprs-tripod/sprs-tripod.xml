@@ -33,11 +33,11 @@
 
  <!-- stand-ins for the interface of the FCS (fcs-highalpha.xml) and of the chute system -->
  <system name="sprs-tripod-interface">
-  <property value="0">fcs/elevator-aux-cmd-deg</property>
-  <property value="0">fcs/aileron-aux-cmd-deg</property>
-  <property value="0">fcs/rudder-aux-cmd-deg</property>
-  <property value="0">systems/chute/fitted</property>
-  <property value="0">systems/chute/deploy-cmd</property>
+  <property value="0" unit="deg" min="-50" max="50" meaning="additive tail command (stand-in for fcs-highalpha.xml)">fcs/elevator-aux-cmd-deg</property>
+  <property value="0" unit="deg" min="-43" max="43" meaning="additive aileron command (stand-in for fcs-highalpha.xml)">fcs/aileron-aux-cmd-deg</property>
+  <property value="0" unit="deg" min="-60" max="60" meaning="additive rudder command (stand-in for fcs-highalpha.xml)">fcs/rudder-aux-cmd-deg</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1 if the aircraft carries the chute (stand-in for antispin-chute.xml)">systems/chute/fitted</property>
+  <property value="0" unit="1" min="0" max="1" meaning="chute deployment command (stand-in for antispin-chute.xml)">systems/chute/deploy-cmd</property>
  </system>
  <system file="spin-recovery"/>
  <system file="pilot-programs"/>
