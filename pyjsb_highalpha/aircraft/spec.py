@@ -32,6 +32,7 @@ from lxml import etree
 
 from pyjsb_highalpha.core import paths
 from pyjsb_highalpha.core.errors import InputError, ModelLoadError
+from pyjsb_highalpha.fdm.declarations import Declarations
 
 __all__ = ["Surface", "FlapSchedule", "ChuteAttachment", "AircraftSpec", "SPEC_FILE", "clear_cache"]
 
@@ -218,7 +219,8 @@ class AircraftSpec:
     data_alpha_deg, data_beta_deg : tuple of float or None
         Alpha and beta range covered by the source data, deg (``<data_range>``).
     values : dict of str to float
-        Every ``<property value>`` declared by the aircraft's files (later files win).
+        The initial value of every ``<property>`` the aircraft's files declare (read by
+        :mod:`pyjsb_highalpha.fdm.declarations`: the first declaration of a name wins, as in JSBSim).
     """
 
     name: str
@@ -305,25 +307,6 @@ def _parse(path: Path):
         raise ModelLoadError(f"{path}: {' '.join(str(exc).split())}") from None
 
 
-def _system_file(name: str, acdir: Path, root: Path) -> Path | None:
-    for d in (acdir / "Systems", acdir, root / "systems"):
-        p = d / f"{name}.xml"
-        if p.is_file():
-            return p
-    return None
-
-
-def _collect_values(el, out: dict) -> None:
-    for p in el.iter("property"):
-        v = p.get("value")
-        name = (p.text or "").strip()
-        if v is not None and name:
-            try:
-                out[name] = float(v)
-            except ValueError:
-                pass
-
-
 def _length(el, tag, table, what, path) -> float:
     node = el.find(tag) if el is not None else None
     if node is None or not (node.text or "").strip():
@@ -339,22 +322,8 @@ def _load(path_s: str, root_s: str, _stamp: float) -> AircraftSpec:
     path, root = Path(path_s), Path(root_s)
     acdir = path.parent
     top = _parse(path)
-    values: dict[str, float] = {}
-    files = []
-    for child in top:
-        if not isinstance(child.tag, str):
-            continue
-        ref = child.get("file")
-        if ref is None:
-            _collect_values(child, values)
-            continue
-        if child.tag == "system":
-            f = _system_file(ref, acdir, root)
-        else:
-            f = acdir / f"{ref}.xml"
-        if f is not None and f.is_file():
-            files.append((child.tag, f))
-            _collect_values(_parse(f), values)
+    # the values the aircraft's files declare, read as JSBSim does (pyjsb_highalpha.fdm.declarations)
+    values: dict[str, float] = Declarations.for_aircraft(path.stem, root).initial_values
     metrics = top.find("metrics")
     S = _length(metrics, "wingarea", _UNITS_FT2, "reference area", path)
     b = _length(metrics, "wingspan", _UNITS_FT, "span", path)

@@ -30,7 +30,6 @@ from pyjsb_highalpha.core.csvio import read_table
 from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.results import TableResult
 from pyjsb_highalpha.core.settings import check_settings
-from pyjsb_highalpha.fdm.airframe import XCG
 from pyjsb_highalpha.fdm.loading import load_aircraft
 
 __all__ = ["COEFFICIENTS", "SURFACE_OVERRIDE", "XCG", "IC", "state_columns", "AeroEvaluator", "AeroTable",
@@ -38,12 +37,14 @@ __all__ = ["COEFFICIENTS", "SURFACE_OVERRIDE", "XCG", "IC", "state_columns", "Ae
 
 COEFFICIENTS = ("CX", "CY", "CZ", "Cl", "Cm", "Cn")
 
-SURFACE_OVERRIDE = P.declare("aero/surface-override", "1", "1: aerodynamics use aero/override/* surfaces", (0, 1), "aero")
-IC = {name: P.declare(f"ic/{name}", unit, f"initial condition {name}", owner="jsbsim")
-      for name, unit in (("vt-fps", "ft/s"), ("alpha-deg", "deg"), ("beta-deg", "deg"), ("p-rad_sec", "rad/s"),
-                         ("q-rad_sec", "rad/s"), ("r-rad_sec", "rad/s"), ("h-sl-ft", "ft"), ("u-fps", "ft/s"),
-                         ("v-fps", "ft/s"), ("w-fps", "ft/s"), ("phi-deg", "deg"), ("theta-deg", "deg"),
-                         ("psi-true-deg", "deg"), ("gamma-deg", "deg"))}
+#: the switch of the aircraft's aerodynamics to the aero/override/* surface positions (the aircraft declares it)
+SURFACE_OVERRIDE = "aero/surface-override"
+#: the per-run cg, fraction of cbar (the aircraft declares it, with its bounds)
+XCG = "inertia/xcg-frac-cbar"
+#: JSBSim's initial-condition properties the evaluation sets, short name -> property
+IC = {name: f"ic/{name}" for name in ("vt-fps", "alpha-deg", "beta-deg", "p-rad_sec", "q-rad_sec", "r-rad_sec",
+                                      "h-sl-ft", "u-fps", "v-fps", "w-fps", "phi-deg", "theta-deg", "psi-true-deg",
+                                      "gamma-deg")}
 
 #: flow-state columns of every aircraft: name -> (unit, default or None if required, (lo, hi))
 _FLOW_COLUMNS = {
@@ -240,8 +241,6 @@ class AeroEvaluator:
         self.fdm = load_aircraft(aircraft, root)
         self.extra = dict(set or {})
         check_settings(self.fdm, self.extra)         # a misspelled property fails here, before any evaluation
-        for s in self.spec.surfaces.values():
-            P.declare(s.override, "deg", f"{s.name} position used when aero/surface-override = 1", owner="aero")
         nodes = P.bind(self.fdm, [SURFACE_OVERRIDE, XCG, *(s.override for s in self.spec.surfaces.values())],
                        who=f"aero evaluation of {aircraft}")
         self._override, self._xcg, *ov = nodes

@@ -283,23 +283,10 @@ def script_model(path) -> tuple[str, float, dict[str, float]]:
     ModelLoadError
         Unreadable script, or a run property whose value is not a number.
     """
-    from lxml import etree
-
-    from pyjsb_highalpha.core.errors import ModelLoadError
     from pyjsb_highalpha.fdm.scripts import read_script
 
-    info = read_script(path)
-    run = etree.parse(str(path)).getroot().find("run")
-    props = {}
-    for node in run.findall("property"):
-        name = (node.text or "").strip()
-        if not name:
-            continue
-        try:
-            props[name] = float(node.get("value", "0"))
-        except ValueError:
-            raise ModelLoadError(f"{path}: run property {name}: value {node.get('value')!r} is not a number") from None
-    return info.aircraft, info.dt, props
+    info = read_script(path)            # its <run> properties: the one reader of declarations
+    return info.aircraft, info.dt, {k: p.value for k, p in info.properties.items() if p.value is not None}
 
 
 def default_controls(aircraft: str, root=None) -> tuple[dict[str, str], dict[str, float]]:

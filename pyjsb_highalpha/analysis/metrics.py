@@ -61,7 +61,7 @@ import numpy as np
 from pyjsb_highalpha.core import tables as _tables
 from pyjsb_highalpha.core.criteria import first_held, time_to_recover
 from pyjsb_highalpha.core.criteria import held_intervals as _runs
-from pyjsb_highalpha.core.errors import InputError, ModelLoadError
+from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.results import TableResult
 from pyjsb_highalpha.core.tables import TIME, require_columns
 
@@ -319,24 +319,11 @@ def recovery_start_from_script(path) -> float | None:
     Raises
     ------
     ModelLoadError
-        The script is not readable XML.
-    InputError
-        The declared value is not a number.
+        The script is not readable XML, or the declared value is not a number.
     """
-    import xml.etree.ElementTree as ET
+    from pyjsb_highalpha.fdm.declarations import read_declarations
 
-    try:
-        tree = ET.parse(path)
-    except (ET.ParseError, OSError) as exc:
-        raise ModelLoadError(f"script {path}: {exc}") from None
-    for p in tree.getroot().iter("property"):
-        if (p.text or "").strip() == RECOVERY_PROP:
-            try:
-                return float(p.get("value", "nan"))
-            except ValueError:
-                raise InputError(f"script {path}: {RECOVERY_PROP} value {p.get('value')!r} is not a number") \
-                    from None
-    return None
+    return read_declarations(path).initial_values.get(RECOVERY_PROP)
 
 
 # --------------------------------------------------------------------------- result

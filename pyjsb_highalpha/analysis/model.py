@@ -213,11 +213,6 @@ _NZ_PASSES = 40
 #: differences of f see no iteration noise), rad/s
 _AD_TOL_FCS = 1e-14
 
-P.declare(_STATE_HOLD, "1", "1 = while dt = 0 the pitch integrator and trim stick hold their values and the tail is "
-          "augmented (analysis with the integrator as a state)", (0.0, 1.0), owner="fcs")
-P.declare(_AD_HOLD, "deg/s", "alphadot of the AoA limiter's anticipation while dt = 0 with fcs/pitch/state-hold = 1",
-          owner="fcs")
-
 _STEPS = {"V": 1e-3, "alpha": 1e-5, "beta": 1e-5, "p": 1e-5, "q": 1e-5, "r": 1e-5, "phi": 1e-5, "theta": 1e-5,
           "h": 1.0, PITCH_INTEGRATOR: 1e-4}
 _SCALE = {"V": 100.0, "alpha": 1.0, "beta": 1.0, "p": 1.0, "q": 1.0, "r": 1.0, "phi": 1.0, "theta": 1.0,
@@ -225,10 +220,6 @@ _SCALE = {"V": 100.0, "alpha": 1.0, "beta": 1.0, "p": 1.0, "q": 1.0, "r": 1.0, "
 
 _ACC = ("accelerations/udot-ft_sec2", "accelerations/vdot-ft_sec2", "accelerations/wdot-ft_sec2",
         "accelerations/pdot-rad_sec2", "accelerations/qdot-rad_sec2", "accelerations/rdot-rad_sec2")
-for _n, _u, _m in zip(_ACC, ("ft/s^2",) * 3 + ("rad/s^2",) * 3,
-                      ("body x acceleration", "body y acceleration", "body z acceleration",
-                       "roll acceleration", "pitch acceleration", "yaw acceleration")):
-    P.declare(_n, _u, _m, owner="jsbsim")
 _IC = ("ic/u-fps", "ic/v-fps", "ic/w-fps", "ic/p-rad_sec", "ic/q-rad_sec", "ic/r-rad_sec", "ic/phi-rad",
        "ic/theta-rad", "ic/psi-true-rad", "ic/h-sl-ft")
 _AD_OVERRIDE = "aero/unsteady/alphadot-override"
@@ -332,8 +323,6 @@ class AircraftModel:
                  hooks="default", fcs: str = "direct", root=None, h_ft: float = 25000.0,
                  earth_rate: str = "mean"):
         from pyjsb_highalpha.aircraft import AircraftSpec
-        from pyjsb_highalpha.analysis import aero as _aero  # noqa: F401  (declares the cg and its bounds)
-        from pyjsb_highalpha.fdm import fcs as _fcs  # noqa: F401  (declares the FCS properties and bounds)
         from pyjsb_highalpha.fdm.loading import load_aircraft
         from pyjsb_highalpha.sim.hooks import make_hooks
 
@@ -373,8 +362,6 @@ class AircraftModel:
             fdm["aero/surface-override"] = 1.0
             if pm.hasNode("fcs/direct-mode"):
                 fdm["fcs/direct-mode"] = 1.0
-            for s in self.spec.surfaces.values():
-                P.declare(s.override, "deg", f"{s.name} position used when aero/surface-override = 1", owner="aero")
             self._ov = {s.command: pm.get_node(s.override, False) for s in self.spec.surfaces.values() if s.command}
             flap = self.spec.surfaces.get(self.spec.scheduled_surface) if self.spec.scheduled_surface else None
             self._flap = pm.get_node(flap.override, False) if flap is not None else None
@@ -451,7 +438,7 @@ class AircraftModel:
         if name in self._surf_cmd:
             lo, hi = -1.0, 1.0
         else:
-            prop = P.registry().get(name)
+            prop = P.lookup(self.fdm, name)          # the bounds the model's XML declares
             if prop is None or prop.bounds is None:
                 return
             lo, hi = prop.bounds

@@ -526,8 +526,8 @@ class Rig:
             h_ft = altitude_ft
         if not (math.isfinite(vt_fps) and vt_fps > 0.0):
             raise InputError(f"airspeed V = {vt_fps} ft/s must be positive")
-        check_bounds(CORE.VT.name, vt_fps)
-        check_bounds(CORE.H.name, h_ft)
+        check_bounds(CORE.VT, vt_fps)
+        check_bounds(CORE.H, h_ft)
         root = resolve_root(root)
         self.aircraft = aircraft
         self.V = float(vt_fps)
@@ -536,11 +536,11 @@ class Rig:
         self.fdm = fdm = load_aircraft(aircraft, root, dt=1.0 / 120.0)
         pm = fdm.get_property_manager()
         if held:
-            if not pm.hasNode(SURFACE_OVERRIDE.name):
+            if not pm.hasNode(SURFACE_OVERRIDE):
                 if surfaces:
-                    raise InputError(f"aircraft {aircraft!r} has no {SURFACE_OVERRIDE.name}: surfaces cannot be held")
+                    raise InputError(f"aircraft {aircraft!r} has no {SURFACE_OVERRIDE}: surfaces cannot be held")
             else:
-                fdm[SURFACE_OVERRIDE.name] = 1.0
+                fdm[SURFACE_OVERRIDE] = 1.0
                 for name, value in held.items():
                     prop = spec.surfaces[name].override
                     if not pm.hasNode(prop):

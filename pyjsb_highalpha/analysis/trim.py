@@ -33,10 +33,11 @@ __all__ = ["TrimResult", "trim", "RESIDUAL_TOL", "ALPHA_RANGE"]
 #: residual tolerance: ft/s^2 for udot, wdot; rad/s^2 for qdot
 RESIDUAL_TOL = 1e-3
 
-_UDOT = P.declare("accelerations/udot-ft_sec2", "ft/s^2", "body x acceleration", owner="jsbsim")
-_WDOT = P.declare("accelerations/wdot-ft_sec2", "ft/s^2", "body z acceleration", owner="jsbsim")
-_QDOT = P.declare("accelerations/qdot-rad_sec2", "rad/s^2", "pitch acceleration", owner="jsbsim")
-_PS = P.declare("atmosphere/P-psf", "lbf/ft^2", "static pressure", owner="jsbsim")
+# JSBSim's own (pyjsb_highalpha.core.properties.JSBSIM)
+_UDOT = "accelerations/udot-ft_sec2"
+_WDOT = "accelerations/wdot-ft_sec2"
+_QDOT = "accelerations/qdot-rad_sec2"
+_PS = "atmosphere/P-psf"
 
 #: angle-of-attack range searched for a trim, deg
 ALPHA_RANGE = (-10.0, 50.0)
@@ -165,10 +166,9 @@ def trim(aircraft: str = "f16ha", *, vt_fps: float, h_ft: float, gamma_deg: floa
     fdm = load_aircraft(aircraft, root)
     apply_settings(fdm, dict(set or {}))
     pm = fdm.get_property_manager()
-    P.declare(spec.thrust, "lbf", "engine thrust along body x", owner="fcs")
     udot, wdot, qdot, ps, thrust = P.bind(fdm, [_UDOT, _WDOT, _QDOT, _PS, spec.thrust], who="trim")
     qbar = P.node(fdm, P.CORE.QBAR)
-    fdm[str(XCG)] = xcg
+    fdm[XCG] = xcg
     fdm["aero/surface-override"] = 1.0
     for s in spec.surfaces.values():
         fdm[s.override] = 0.0

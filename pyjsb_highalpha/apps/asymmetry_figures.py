@@ -24,10 +24,13 @@ import numpy as np
 from pyjsb_highalpha.apps._figures import figure_doc, finish
 from pyjsb_highalpha.core.progress import STDERR
 from pyjsb_highalpha.core.results import TableResult
-from pyjsb_highalpha.fdm.airframe import ASYM_CN0, ASYM_SHAPE
 
 __all__ = ["AsymmetryLoop", "asymmetry_loop", "zero_crossings", "fig9", "fig10", "LOOP", "ASYM_SHAPE"]
 
+
+#: the yaw-asymmetry amplitude and shape selector (the aircraft's aerodynamics declare them)
+ASYM_CN0 = "aero/asymmetry/cn0"
+ASYM_SHAPE = "aero/asymmetry/shape"
 
 #: the stated motion of the figures: (alpha0 deg, amplitude deg, reduced frequency k, V ft/s, cn0)
 LOOP = (55.0, 35.0, 0.02, 300.0, 0.1)
@@ -176,7 +179,7 @@ def asymmetry_loop(shape: int, *, alpha0_deg: float = LOOP[0], amp_deg: float = 
 
     def cn(c, hooks):
         r = Rig("f16ha", root=root, vt_fps=vt_fps, hooks=hooks,
-                sets={ASYM_CN0.name: c, ASYM_SHAPE.name: float(shape)})
+                sets={ASYM_CN0: c, ASYM_SHAPE: float(shape)})
         return r.oscillate(["Cn"], alpha0_deg, amp_deg, k, cycles=1)
 
     on, base = cn(cn0, True), cn(0.0, True)

@@ -904,21 +904,24 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
     return curves
 
 
-def _check_set(settings, where):
-    """Every setting within its declared bounds (the runner's check), one line naming ``where``."""
-    from pyjsb_highalpha.analysis import aero as _aero  # noqa: F401  (declares the cg and its bounds)
-    from pyjsb_highalpha.core import properties as P
+def _check_set(settings, where, aircraft, root=None):
+    """Every setting within the bounds the aircraft's XML declares (the runner's check), one line naming ``where``."""
+    from pyjsb_highalpha.fdm.declarations import Declarations
 
+    declared = Declarations.for_aircraft(aircraft, root)
     for name, value in settings.items():
         try:
-            P.check_bounds(name, float(value))
+            declared.check(name, float(value))
         except InputError as exc:
-            prop = P.registry().get(name)
+            prop = declared.find(name)
             if prop is None or prop.bounds is None:
                 raise InputError(f"{where} {name}={value:g}: {exc}") from None
-            unit = "" if prop.unit in ("1", "") else f" ({prop.unit})"
+            note = [prop.unit] if prop.unit not in ("1", "") else []
+            if prop.owner != "jsbsim":
+                note.append(f"declared in {prop.where}")
+            note = f" ({'; '.join(note)})" if note else ""
             raise InputError(f"{where} {name}={value:g}: outside the valid range [{prop.bounds[0]:g}, "
-                             f"{prop.bounds[1]:g}]{unit}") from None
+                             f"{prop.bounds[1]:g}]{note}") from None
 
 
 def run_spec(spec, out_dir, *, set=None, root=None, progress=None, echo=None,
@@ -960,9 +963,9 @@ def run_spec(spec, out_dir, *, set=None, root=None, progress=None, echo=None,
     import dataclasses
 
     spec = load_spec(spec)
-    _check_set(spec.model.set, f"{spec.source}: [model] set" if spec.source else "set")
+    _check_set(spec.model.set, f"{spec.source}: [model] set" if spec.source else "set", spec.model.aircraft, root)
     extra = {str(k): float(v) for k, v in dict(set or {}).items()}
-    _check_set(extra, "--set")
+    _check_set(extra, "--set", spec.model.aircraft, root)
     if extra:
         spec = dataclasses.replace(spec, model=dataclasses.replace(spec.model, set={**spec.model.set, **extra}))
     out_dir = Path(out_dir)

@@ -550,8 +550,8 @@ def closed_loop(spec, out_dir, *, runner=None, progress=None, root=None, echo=No
     """
     from pyjsb_highalpha.analysis.model import AircraftModel
     from pyjsb_highalpha.apps.bifurcation import closed_loop_equilibria, load_spec
-    from pyjsb_highalpha.core import properties as P
     from pyjsb_highalpha.core.csvio import write_csv
+    from pyjsb_highalpha.fdm.declarations import Declarations
     from pyjsb_highalpha.io.plots.bifurcation import plot_closed_loop
 
     out_dir = Path(out_dir)
@@ -560,10 +560,11 @@ def closed_loop(spec, out_dir, *, runner=None, progress=None, root=None, echo=No
     sticks = np.linspace(-1.0, 0.0, int(n_sticks))
     hooks = None if bs.model.hooks == "none" else bs.model.hooks
     res, csvs = {}, []
+    declared = Declarations.for_aircraft(bs.model.aircraft, root)
     for label, settings in CLOSED_LOOP_VARIANTS.items():
         st = dict(bs.model.set)
         for k, v in settings.items():
-            st[k] = P.registry().get(k).bounds[1] if v is None else v
+            st[k] = declared.find(k).bounds[1] if v is None else v      # None: the declared maximum (off)
         m = AircraftModel(bs.model.aircraft, fcs=bs.model.fcs, hooks=hooks, set=st, h_ft=bs.model.h_ft,
                           parameters=run.parameters, root=root)
         res[label] = d = closed_loop_equilibria(m, sticks, run.alphas_deg)

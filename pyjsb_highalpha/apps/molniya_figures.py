@@ -181,15 +181,13 @@ def _cmd(deg, root=None) -> float:
 
 def _script_value(name: str, root=None) -> float:
     """The value a ``<property value="...">`` of the script's ``<run>`` gives ``name``."""
-    from lxml import etree
-
     from pyjsb_highalpha.core.paths import find_script, resolve_root
+    from pyjsb_highalpha.fdm.scripts import read_script
 
-    run = etree.parse(str(find_script(SCRIPT, resolve_root(root)))).getroot().find("run")
-    for el in run.findall("property"):
-        if (el.text or "").strip() == name:
-            return float(el.get("value"))
-    raise KeyError(f"{SCRIPT}: no <property> {name} in <run>")
+    v = read_script(find_script(SCRIPT, resolve_root(root))).value(name)
+    if v is None:
+        raise KeyError(f"{SCRIPT}: no <property> {name} in <run>")
+    return v
 
 
 def _trim(root=None):

@@ -81,9 +81,9 @@ from pyjsb_highalpha.core.criteria import failing_from
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 from pyjsb_highalpha.core.paths import find_script, portable_root, resolve_root
 from pyjsb_highalpha.core.progress import STDERR, Progress
-from pyjsb_highalpha.fdm import fcs as _fcs
 from pyjsb_highalpha.core.results import TableResult, column
 from pyjsb_highalpha.core.tables import load_table
+from pyjsb_highalpha.fdm.scripts import read_script
 
 __all__ = [
     "RECOVERY_PROP",
@@ -111,9 +111,9 @@ __all__ = [
     "reproduce",
 ]
 
-#: properties of systems/spin-recovery.xml that the variants set (declared in fdm/fcs.py: every run checks them)
-ROCK_INHIBIT = _fcs.ROCK_INHIBIT.name
-ROCK_START = _fcs.ROCK_START.name
+#: properties of systems/spin-recovery.xml that the variants set (the XML declares their bounds: every run checks them)
+ROCK_INHIBIT = "systems/sprs/rocking-inhibit"
+ROCK_START = "systems/sprs/rocking-start-s"
 #: the yaw-asymmetry amplitude swept by Fig. 14
 CN0 = "aero/asymmetry/cn0"
 #: symbolic override value: replaced by the figure's recovery action time, s
@@ -1036,7 +1036,7 @@ def run_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None = None,
         image = out_dir / f"{spec.id}.png"
         images.append(image)
         values["recovery_start_s"] = t_rec
-        values["rocking_time_s"] = _declared(path, "systems/pilot/rocking-time-s")
+        values["rocking_time_s"] = read_script(path).value("systems/pilot/rocking-time-s")
         if spec.kind == "sweep":
             sweep = sweep_recovery_time(path, sweep_values if sweep_values is not None else spec.sweep_values,
                                         spec.variants, prop=spec.sweep_property, runner=runner,
@@ -1432,19 +1432,6 @@ def run_study_figure(spec: FigureSpec | str, out_dir, *, runner: Runner | None =
     cap_file = out_dir / f"{spec.id}.md"
     _write_text(cap_file, text)
     return FigureOutput(spec.id, [image], cap_file, caption, {}, csvs, None, [fig])
-
-
-def _declared(path: Path, prop: str) -> float | None:
-    """The value ``path`` declares for ``prop`` in a ``<property value=...>``, or None."""
-    import xml.etree.ElementTree as ET
-
-    for p in ET.parse(path).getroot().iter("property"):
-        if (p.text or "").strip() == prop:
-            try:
-                return float(p.get("value", "nan"))
-            except ValueError:
-                return None
-    return None
 
 
 def _write_text(path: Path, text: str) -> None:

@@ -36,7 +36,6 @@ import numpy as np
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 from pyjsb_highalpha.core.paths import resolve_root
 from pyjsb_highalpha.core.progress import STDERR
-from pyjsb_highalpha.core.properties import declare
 from pyjsb_highalpha.core.results import TableResult, column
 
 __all__ = [
@@ -57,16 +56,13 @@ __all__ = [
 TRAINING_DIR = Path("scripts") / "training"
 #: default output folder (relative to the current directory)
 DEFAULT_OUT = Path("training-data")
-_OWNER = "training"
-SPRS_MODE = declare("systems/sprs/mode", "1", "SPRS mode 0 normal, 1 departure, 2 deep stall, 3 spin, "
-                    "4 recovering, 5 recovered (systems/spin-recovery.xml)", (0.0, 5.0), _OWNER)
-ROCKING_ACTIVE = declare("systems/sprs/rocking-active", "1", "1 while pitch rocking drives the tail "
-                         "(systems/spin-recovery.xml)", (0.0, 1.0), _OWNER)
-PULLOUT_ARMED = declare("systems/scenario/pullout-armed", "1", "set to 1 by a scenario script's exit event: "
-                        "wings level and dive pull-out from then on (scripts/, docs/scenarios.md)", (0.0, 1.0), _OWNER)
+# names of the properties every training flight records (systems/spin-recovery.xml and the scripts declare them)
+SPRS_MODE = "systems/sprs/mode"
+ROCKING_ACTIVE = "systems/sprs/rocking-active"
+PULLOUT_ARMED = "systems/scenario/pullout-armed"
 
 #: extra properties recorded in every training flight
-RECORD: tuple[str, ...] = (SPRS_MODE.name, ROCKING_ACTIVE.name, PULLOUT_ARMED.name, "fcs/pitch-override",
+RECORD: tuple[str, ...] = (SPRS_MODE, ROCKING_ACTIVE, PULLOUT_ARMED, "fcs/pitch-override",
                            "aero/asymmetry/cn0", "inertia/xcg-frac-cbar")
 
 _TABLE = (  # (header, FlightMetrics field, format)

@@ -183,24 +183,25 @@ def check_study(study: Study, cases=None) -> list[Case]:
         raise InputError(f"{study.name}: empty design")
     if study.runner is not None and not study.script and not study.aircraft:
         return cases
-    from pyjsb_highalpha.core import properties as P
     from pyjsb_highalpha.core.settings import check_settings
+    from pyjsb_highalpha.fdm.declarations import Declarations
     from pyjsb_highalpha.fdm.loading import load_aircraft, load_script
     from pyjsb_highalpha.fdm.scripts import check_script_settings, read_script
-    from pyjsb_highalpha.sim.hooks import builtin_hook_types
 
-    builtin_hook_types()             # their modules declare the chute's and the unsteady model's bounds
     n = study.name
-    for k, vals in study.grid.items():              # each design value against its declared bounds, named
+    # each design value against the bounds the model's XML declares (the script's, or the aircraft's), named
+    declared = (Declarations.for_script(study.script, study.root) if study.script
+                else Declarations.for_aircraft(study.aircraft, study.root))
+    for k, vals in study.grid.items():
         for v in vals:
-            _in_bounds(P, k, float(v), f"{n}: grid value")
+            _in_bounds(declared, k, float(v), f"{n}: grid value")
     for k, (lo, hi) in study.ranges.items():
         for v in (lo, hi):
-            _in_bounds(P, k, float(v), f"{n}: range [{float(lo):g}, {float(hi):g}] of {k}:")
+            _in_bounds(declared, k, float(v), f"{n}: range [{float(lo):g}, {float(hi):g}] of {k}:")
     for k, (dist, a, b) in study.perturb.items():
         if dist == "uniform":
             for v in (a, b):
-                _in_bounds(P, k, float(v), f"{n}: perturbation uniform [{float(a):g}, {float(b):g}] of {k}:")
+                _in_bounds(declared, k, float(v), f"{n}: perturbation uniform [{float(a):g}, {float(b):g}] of {k}:")
     info = None
     if study.script:
         fdm, path = load_script(study.script, study.root, study.dt)
@@ -228,9 +229,9 @@ def check_study(study: Study, cases=None) -> list[Case]:
     return cases
 
 
-def _in_bounds(P, name: str, value: float, where: str) -> None:
+def _in_bounds(declared, name: str, value: float, where: str) -> None:
     try:
-        P.check_bounds(name, value)
+        declared.check(name, value)
     except InputError as exc:
         raise InputError(f"{where} {exc}") from None
 

@@ -76,9 +76,11 @@ def check_settings(fdm, settings: Mapping[str, float], *, where: str = "--set") 
     UnknownPropertyError
         A property the model does not have (a typo would otherwise create it silently).
     InputError
-        A non-finite value, or one outside the property's declared bounds.
+        A non-finite value, or one outside the bounds the model's XML declares for the property
+        (:attr:`pyjsb_highalpha.fdm.loading.Model.declarations`).
     """
     pm = fdm.get_property_manager()
+    declared = P.declarations_of(fdm)
     for name, value in settings.items():
         if not pm.hasNode(name):
             raise UnknownPropertyError(f"{where} {name}={value:g}: property {name!r} does not exist in model "
@@ -86,8 +88,7 @@ def check_settings(fdm, settings: Mapping[str, float], *, where: str = "--set") 
         value = float(value)
         if not math.isfinite(value):
             raise InputError(f"{where} {name}={value}: not a finite number")
-        if name in P.registry():
-            P.check_bounds(name, value)
+        declared.check(name, value)
 
 
 def apply_settings(fdm, settings: Mapping[str, float], *, where: str = "--set") -> None:

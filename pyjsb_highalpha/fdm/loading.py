@@ -3,6 +3,11 @@
 JSBSim prints its start-up banner and configuration through a logger; this
 module installs :class:`CollectingLogger`, which keeps warnings and errors so
 that a failure can be reported in one line naming the file and the reason.
+
+Every model is a :class:`Model` (a :class:`jsbsim.FGFDMExec`) that knows the
+property declarations of the files it loaded (:attr:`Model.declarations`,
+read by :mod:`pyjsb_highalpha.fdm.declarations`): settings are checked and
+properties bound against them.
 """
 from __future__ import annotations
 
@@ -14,13 +19,11 @@ from pathlib import Path
 
 import jsbsim
 
-from pyjsb_highalpha.core.errors import ModelLoadError
+from pyjsb_highalpha.core.errors import ModelLoadError, UnknownPropertyError
 from pyjsb_highalpha.core.paths import find_aircraft, find_script, resolve_root
-# every model loaded here gets its settings checked against these declarations, whatever else was imported
-from pyjsb_highalpha.fdm import airframe as _airframe  # noqa: F401  (cg, yaw asymmetry)
-from pyjsb_highalpha.fdm import fcs as _fcs  # noqa: F401  (FCS and SPRS switches)
+from pyjsb_highalpha.fdm.declarations import Declarations
 
-__all__ = ["CollectingLogger", "new_fdm", "load_aircraft", "load_script", "logger", "quiet_after_load"]
+__all__ = ["Model", "CollectingLogger", "new_fdm", "load_aircraft", "load_script", "logger", "quiet_after_load"]
 
 
 _EVENT = re.compile(r"^\s*(.*?) \(Event \d+\) executed at time: ([-+0-9.eE]+)")
@@ -137,6 +140,62 @@ class CollectingLogger(jsbsim.FGLogger):
         self.socket_errors = 0
 
 
+class Model(jsbsim.FGFDMExec):
+    """A :class:`jsbsim.FGFDMExec` that knows the property declarations of the model it loaded.
+
+    Created by :func:`new_fdm`; :func:`load_aircraft` and :func:`load_script` attach the
+    declarations of the aircraft's (and the script's) files.  A model loaded otherwise
+    (``fdm.load_model(name)``) reads its aircraft's declarations on first use.
+
+    Attributes
+    ----------
+    declarations : pyjsb_highalpha.fdm.declarations.Declarations
+        The declarations of the loaded model's files.
+    """
+
+    _declarations = None
+
+    @property
+    def declarations(self) -> Declarations:
+        """The property declarations of the loaded model's files (read on first use)."""
+        if self._declarations is None:
+            name = self.get_model_name()
+            if not name:
+                raise UnknownPropertyError("no model loaded yet: its property declarations are unknown")
+            self._declarations = Declarations.for_aircraft(name, self.get_root_dir())
+        return self._declarations
+
+    def load_model(self, *args, **kwargs):
+        """:meth:`jsbsim.FGFDMExec.load_model`; forgets the declarations of a previous model.
+
+        Parameters
+        ----------
+        *args, **kwargs
+            Those of :meth:`jsbsim.FGFDMExec.load_model`.
+
+        Returns
+        -------
+        bool
+        """
+        self._declarations = None
+        return super().load_model(*args, **kwargs)
+
+    def load_script(self, *args, **kwargs):
+        """:meth:`jsbsim.FGFDMExec.load_script`; forgets the declarations of a previous model.
+
+        Parameters
+        ----------
+        *args, **kwargs
+            Those of :meth:`jsbsim.FGFDMExec.load_script`.
+
+        Returns
+        -------
+        bool
+        """
+        self._declarations = None
+        return super().load_script(*args, **kwargs)
+
+
 _local = threading.local()
 
 
@@ -154,8 +213,8 @@ def logger() -> CollectingLogger:
     return lg
 
 
-def new_fdm(root=None, dt: float | None = None) -> jsbsim.FGFDMExec:
-    """A fresh, quiet :class:`jsbsim.FGFDMExec` on ``root``.
+def new_fdm(root=None, dt: float | None = None) -> Model:
+    """A fresh, quiet :class:`Model` on ``root``.
 
     Parameters
     ----------
@@ -166,10 +225,10 @@ def new_fdm(root=None, dt: float | None = None) -> jsbsim.FGFDMExec:
 
     Returns
     -------
-    jsbsim.FGFDMExec
+    Model
     """
     logger()
-    fdm = jsbsim.FGFDMExec(str(resolve_root(root)))
+    fdm = Model(str(resolve_root(root)))
     # Loaded at JSBSim's default debug level 1 (its messages go to the collecting
     # logger, nothing is printed; a script's <notify/> flags are kept), then run
     # at level 0 (quiet, and 7 % faster per frame): see quiet_after_load.
@@ -194,7 +253,7 @@ def _fail(what: str, lg: CollectingLogger, exc: Exception | None = None) -> Mode
     return ModelLoadError(f"{what}: {' '.join(reason.split())}")
 
 
-def load_aircraft(name: str, root=None, dt: float | None = None) -> jsbsim.FGFDMExec:
+def load_aircraft(name: str, root=None, dt: float | None = None) -> Model:
     """Load ``aircraft/<name>/<name>.xml`` into a new FDM.
 
     Parameters
@@ -208,18 +267,20 @@ def load_aircraft(name: str, root=None, dt: float | None = None) -> jsbsim.FGFDM
 
     Returns
     -------
-    jsbsim.FGFDMExec
-        The loaded model, quiet (debug level 0).
+    Model
+        The loaded model, quiet (debug level 0), with its declarations.
 
     Raises
     ------
     UnknownAircraftError
         No such aircraft under ``root``.
     ModelLoadError
-        JSBSim failed to parse or build the model (message names file and reason).
+        JSBSim failed to parse or build the model (message names file and reason), or its
+        property declarations contradict each other.
     """
     root = resolve_root(root)
     path = find_aircraft(name, root)
+    declared = Declarations.for_aircraft(name, root)
     lg = logger()
     lg.clear()
     fdm = new_fdm(root, dt)
@@ -230,11 +291,12 @@ def load_aircraft(name: str, root=None, dt: float | None = None) -> jsbsim.FGFDM
     if not ok:
         raise _fail(f"cannot load aircraft {name!r} ({path})", lg)
     quiet_after_load(fdm)
+    fdm._declarations = declared
     return fdm
 
 
 def load_script(script, root=None, dt: float | None = None, *, text: bytes | None = None
-                ) -> tuple[jsbsim.FGFDMExec, Path]:
+                ) -> tuple[Model, Path]:
     """Load a JSBSim run script (path or name in ``root/scripts``) into a new FDM.
 
     Parameters
@@ -253,8 +315,9 @@ def load_script(script, root=None, dt: float | None = None, *, text: bytes | Non
 
     Returns
     -------
-    (jsbsim.FGFDMExec, pathlib.Path)
-        The loaded model and the script's path (the file's, also when ``text`` is given).
+    (Model, pathlib.Path)
+        The loaded model, with the declarations of the script and its aircraft, and the
+        script's path (the file's, also when ``text`` is given).
 
     Raises
     ------
@@ -265,6 +328,7 @@ def load_script(script, root=None, dt: float | None = None, *, text: bytes | Non
     """
     root = resolve_root(root)
     path = find_script(script, root)
+    declared = Declarations.for_script(path, root)
     lg = logger()
     lg.clear()
     fdm = new_fdm(root)
@@ -281,4 +345,5 @@ def load_script(script, root=None, dt: float | None = None, *, text: bytes | Non
     if not ok:
         raise _fail(f"cannot load script {path}", lg)
     quiet_after_load(fdm)
+    fdm._declarations = declared
     return fdm, path

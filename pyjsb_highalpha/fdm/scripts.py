@@ -1,4 +1,7 @@
-"""Reading JSBSim run scripts: run window, events, and the settings rule.
+"""Reading JSBSim run scripts: run window, events, run properties, and the settings rule.
+
+The script's ``<run>`` property declarations come from the one reader of
+declarations, :mod:`pyjsb_highalpha.fdm.declarations` (:attr:`ScriptInfo.properties`).
 
 Events that carry ``<notify/>`` are reported by JSBSim itself when they fire
 (the runner collects them from its logger, with the exact time).  For events
@@ -28,13 +31,14 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping
 
 from lxml import etree
 
 from pyjsb_highalpha.core.errors import InputError, ModelLoadError
+from pyjsb_highalpha.fdm.declarations import read_declarations
 
 __all__ = ["ScriptEvent", "ScriptInfo", "SettingsPlan", "read_script", "script_end_time", "script_events",
            "check_script_settings", "settings_plan"]
@@ -86,6 +90,9 @@ class ScriptInfo:
         ``<description>``, white space folded.
     events : tuple of ScriptEvent
         Every event, in document order.
+    properties : dict of str to Prop
+        The script's own ``<run>`` property declarations (value, and unit, bounds, meaning when
+        given), read by :func:`pyjsb_highalpha.fdm.declarations.read_declarations`.
     """
 
     path: Path
@@ -96,6 +103,22 @@ class ScriptInfo:
     dt: float
     description: str
     events: tuple
+    properties: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def value(self, name: str) -> float | None:
+        """The value the script's ``<run>`` gives ``name`` (``<property value>``), or ``None``.
+
+        Parameters
+        ----------
+        name : str
+            Property path.
+
+        Returns
+        -------
+        float or None
+        """
+        p = self.properties.get(name)
+        return None if p is None else p.value
 
 
 def _parse(path: Path):
@@ -160,7 +183,8 @@ def read_script(path) -> ScriptInfo:
     desc = root.findtext("description") or ""
     return ScriptInfo(path=path, name=root.get("name", path.stem), aircraft=use.get("aircraft", ""),
                       start=start, end=float(run.get("end", "nan")),
-                      dt=float(run.get("dt", "nan")), description=" ".join(desc.split()), events=tuple(events))
+                      dt=float(run.get("dt", "nan")), description=" ".join(desc.split()), events=tuple(events),
+                      properties=read_declarations(path).properties)
 
 
 def script_end_time(path) -> float:

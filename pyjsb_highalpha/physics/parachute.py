@@ -38,7 +38,7 @@ from typing import Sequence
 import numpy as np
 
 from pyjsb_highalpha.core.errors import HookError, InputError
-from pyjsb_highalpha.core.properties import bind, declare
+from pyjsb_highalpha.core.properties import bind, lookup
 from pyjsb_highalpha.core.results import TableResult
 from pyjsb_highalpha.sim.hooks import Hook, register_hook
 
@@ -66,67 +66,30 @@ __all__ = [
 STATE_ARMED, STATE_EJECTING, STATE_INFLATING, STATE_FULL, STATE_JETTISONED = 0, 1, 2, 3, 4
 STATE_NAMES = {0: "armed", 1: "ejecting", 2: "inflating", 3: "full", 4: "jettisoned"}
 
-_OWNER = "pyjsb_highalpha.physics.parachute"
-
-
-def _d(name, unit, meaning, bounds=None):
-    return declare(name, unit, meaning, bounds, owner=_OWNER)
-
-
 class CHUTE:
-    """Properties of the anti-spin chute (``systems/antispin-chute.xml``)."""
+    """Names of the anti-spin chute's properties the hook uses (``systems/antispin-chute.xml`` declares them).
 
-    FITTED = _d("systems/chute/fitted", "1", "1 if the aircraft carries the chute", (0.0, 1.0))
-    DEPLOY_CMD = _d("systems/chute/deploy-cmd", "1", "deployment command (>= 0.5 deploys, latched)", (0.0, 1.0))
-    JETTISON_CMD = _d("systems/chute/jettison-cmd", "1", "jettison command (>= 0.5 cuts the line, latched)", (0.0, 1.0))
-    DEPLOY_AT = _d("systems/chute/deploy-at-s", "s", "automatic deployment time (< 0: never)", (-1.0, 1.0e6))
-    EJECT_TIME = _d("systems/chute/eject-time-s", "s", "ejection duration (container fired along body -X)", (0.0, 10.0))
-    INFLATE_TIME = _d("systems/chute/inflate-time-s", "s", "canopy inflation duration", (0.0, 10.0))
-    AREA = _d("systems/chute/area-sqft", "ft^2", "canopy nominal area S_p", (1.0e-6, 1.0e4))
-    CD0 = _d("systems/chute/cd0", "1", "canopy drag coefficient in free stream (nominal area)", (0.0, 2.0))
-    LINE_LENGTH = _d("systems/chute/line-length-ft", "ft", "static-line length l_p", (1.0e-6, 1.0e3))
-    ATTACH_X = _d("systems/chute/attach-x-in", "in", "attachment station, structural x (aft)")
-    ATTACH_Y = _d("systems/chute/attach-y-in", "in", "attachment station, structural y (right)")
-    ATTACH_Z = _d("systems/chute/attach-z-in", "in", "attachment station, structural z (up)")
-    XCG_REF = _d("systems/chute/xcg-ref-frac-cbar", "1", "xcg at which the effective cg is JSBSim's mass CG")
-    EJECT_INERTIAL = _d("systems/chute/eject-inertial", "1",
-                        "ejection mode: 0 line held along body -X, 1 pack keeps its inertial direction", (0.0, 1.0))
-    HOOK_ACTIVE = _d("systems/chute/hook-active", "1", "1 when the line direction comes from the Python hook")
-    LINE_X = _d("systems/chute/line-x", "1", "static-line unit vector p, body x (attachment -> canopy)", (-1.0, 1.0))
-    LINE_Y = _d("systems/chute/line-y", "1", "static-line unit vector p, body y", (-1.0, 1.0))
-    LINE_Z = _d("systems/chute/line-z", "1", "static-line unit vector p, body z", (-1.0, 1.0))
-    STATE = _d("systems/chute/state", "1", "0 armed, 1 ejecting, 2 inflating, 3 full, 4 jettisoned")
-    DEPLOYED = _d("systems/chute/deployed", "1", "deployment latch")
-    JETTISONED = _d("systems/chute/jettisoned", "1", "jettison latch")
-    DEPLOY_TIME = _d("systems/chute/deploy-time-s", "s", "time of deployment")
-    DEPLOY_IGNORED = _d("systems/chute/deploy-ignored", "1", "1 if a deployment was requested after jettison (no-op)")
-    PARAMS_OK = _d("systems/chute/params-ok", "1", "1 if area, line length, times and attachment are valid")
-    ELAPSED = _d("systems/chute/elapsed-s", "s", "time since deployment")
-    INFLATION = _d("systems/chute/inflation", "1", "drag-area fraction (inflation ramp)")
-    ARM_X = _d("systems/chute/arm-x-ft", "ft", "attachment arm from the effective cg, body x")
-    ARM_Y = _d("systems/chute/arm-y-ft", "ft", "attachment arm from the effective cg, body y")
-    ARM_Z = _d("systems/chute/arm-z-ft", "ft", "attachment arm from the effective cg, body z")
-    CG_SHIFT = _d("systems/chute/cg-shift-in", "in", "effective cg aft of JSBSim's mass CG (structural x)")
-    VA_U = _d("systems/chute/attach-u-fps", "ft/s", "attachment-point airspeed V_a, body x")
-    VA_V = _d("systems/chute/attach-v-fps", "ft/s", "attachment-point airspeed V_a, body y")
-    VA_W = _d("systems/chute/attach-w-fps", "ft/s", "attachment-point airspeed V_a, body z")
-    LINE_SPEED = _d("systems/chute/line-speed-fps", "ft/s", "V_a . p (negative when the line is taut)")
-    WAKE = _d("systems/chute/wake-factor", "1", "wake retardation factor q_canopy/q_free (table in alpha)")
-    CD = _d("systems/chute/cd", "1", "C_Dp(alpha) = cd0 * wake factor")
-    DRAG = _d("systems/chute/drag-lbs", "lbf", "line tension |F_p|")
-    F_MAG = _d("external_reactions/chute/magnitude", "lbf", "chute force magnitude handed to JSBSim")
-    F_DIR_X = _d("external_reactions/chute/x", "1", "chute force direction, body x")
-    F_DIR_Y = _d("external_reactions/chute/y", "1", "chute force direction, body y")
-    F_DIR_Z = _d("external_reactions/chute/z", "1", "chute force direction, body z")
-    F_LOC_X = _d("external_reactions/chute/location-x-in", "in", "chute force location handed to JSBSim, structural x")
-    F_LOC_Y = _d("external_reactions/chute/location-y-in", "in", "chute force location, structural y")
-    F_LOC_Z = _d("external_reactions/chute/location-z-in", "in", "chute force location, structural z")
-    FX_EXT = _d("forces/fbx-external-lbs", "lbf", "external force, body x")
-    FY_EXT = _d("forces/fby-external-lbs", "lbf", "external force, body y")
-    FZ_EXT = _d("forces/fbz-external-lbs", "lbf", "external force, body z")
-    L_EXT = _d("moments/l-external-lbsft", "lbf*ft", "external rolling moment about JSBSim's CG")
-    M_EXT = _d("moments/m-external-lbsft", "lbf*ft", "external pitching moment about JSBSim's CG")
-    N_EXT = _d("moments/n-external-lbsft", "lbf*ft", "external yawing moment about JSBSim's CG")
+    The unit, meaning and bounds of each are the XML's declaration (``docs/properties.md``).
+    """
+
+    FITTED = "systems/chute/fitted"
+    EJECT_TIME = "systems/chute/eject-time-s"
+    INFLATE_TIME = "systems/chute/inflate-time-s"
+    AREA = "systems/chute/area-sqft"
+    CD0 = "systems/chute/cd0"
+    LINE_LENGTH = "systems/chute/line-length-ft"
+    ATTACH_X = "systems/chute/attach-x-in"
+    EJECT_INERTIAL = "systems/chute/eject-inertial"
+    HOOK_ACTIVE = "systems/chute/hook-active"
+    LINE_X = "systems/chute/line-x"
+    LINE_Y = "systems/chute/line-y"
+    LINE_Z = "systems/chute/line-z"
+    STATE = "systems/chute/state"
+    ARM_X = "systems/chute/arm-x-ft"
+    VA_U = "systems/chute/attach-u-fps"
+    VA_V = "systems/chute/attach-v-fps"
+    VA_W = "systems/chute/attach-w-fps"
+    WAKE = "systems/chute/wake-factor"
 
 
 # ---------------------------------------------------------------------------
@@ -435,11 +398,11 @@ def _wake_table(path: str):
     except (OSError, etree.XMLSyntaxError) as exc:
         raise DataError(f"cannot read the chute system {path}: {exc}") from None
     for fn in doc.iter("fcs_function"):
-        if fn.get("name") == CHUTE.WAKE.name:
+        if fn.get("name") == CHUTE.WAKE:
             data = fn.find(".//tableData")
             vals = np.array(data.text.split(), dtype=float).reshape(-1, 2)
             return vals[:, 0].copy(), vals[:, 1].copy()
-    raise DataError(f"{path}: no fcs_function {CHUTE.WAKE.name!r}")
+    raise DataError(f"{path}: no fcs_function {CHUTE.WAKE!r}")
 
 
 def wake_factor(alpha_deg, root=None) -> np.ndarray:
@@ -656,7 +619,7 @@ class ChuteHook(Hook):
     """
 
     name = "chute"
-    state_names = (CHUTE.LINE_X.name, CHUTE.LINE_Y.name, CHUTE.LINE_Z.name)
+    state_names = (CHUTE.LINE_X, CHUTE.LINE_Y, CHUTE.LINE_Z)
 
     @classmethod
     def applies(cls, fdm) -> bool:
@@ -677,8 +640,8 @@ class ChuteHook(Hook):
         bool
         """
         pm = fdm.get_property_manager()
-        names = (CHUTE.STATE.name, CHUTE.HOOK_ACTIVE.name, CHUTE.LINE_X.name, CHUTE.VA_U.name, CHUTE.FITTED.name)
-        return all(pm.hasNode(n) for n in names) and fdm[CHUTE.FITTED.name] > 0.5
+        names = (CHUTE.STATE, CHUTE.HOOK_ACTIVE, CHUTE.LINE_X, CHUTE.VA_U, CHUTE.FITTED)
+        return all(pm.hasNode(n) for n in names) and fdm[CHUTE.FITTED] > 0.5
 
     def bind(self, fdm) -> None:
         """Bind the chute properties of ``fdm`` and switch the XML to the hook's line direction.
@@ -702,6 +665,7 @@ class ChuteHook(Hook):
                                CHUTE.CD0], who="ChuteHook")
         except Exception as exc:
             raise HookError(f"chute hook: {exc}") from None
+        self._fdm = fdm
         (self._n_state, self._n_vu, self._n_vv, self._n_vw, self._n_p, self._n_q, self._n_r,
          self._n_l, self._n_inertial, self._n_lx, self._n_ly, self._n_lz, self._n_active,
          self._n_fitted, self._n_area, self._n_teject, self._n_tinfl, self._n_armx, self._n_cd0) = nodes
@@ -723,16 +687,21 @@ class ChuteHook(Hook):
         )
         for prop, v, why in checks:
             if not (math.isfinite(v) and v > 0.0):
-                raise InputError(f"{prop.name} = {v:g} {prop.unit}: {why}")
+                raise InputError(f"{prop} = {v:g}{self._unit(prop)}: {why}")
         for prop, node in ((CHUTE.EJECT_TIME, self._n_teject), (CHUTE.INFLATE_TIME, self._n_tinfl),
                            (CHUTE.CD0, self._n_cd0)):
             v = node.get_double_value()
             if not (math.isfinite(v) and v >= 0.0):
-                raise InputError(f"{prop.name} = {v:g} {prop.unit}: must be >= 0")
+                raise InputError(f"{prop} = {v:g}{self._unit(prop)}: must be >= 0")
         armx = self._n_armx.get_double_value()
         if not armx < 0.0:
-            raise InputError(f"chute attachment point ({CHUTE.ATTACH_X.name}) is {armx * 12.0:g} in ahead of the "
-                             f"cg ({CHUTE.ARM_X.name} = {armx:g} ft): it must be aft of the centre of gravity")
+            raise InputError(f"chute attachment point ({CHUTE.ATTACH_X}) is {armx * 12.0:g} in ahead of the "
+                             f"cg ({CHUTE.ARM_X} = {armx:g} ft): it must be aft of the centre of gravity")
+
+    def _unit(self, prop: str) -> str:
+        """`` <unit>`` of ``prop`` as the model declares it ('' for a dimensionless one)."""
+        d = lookup(self._fdm, prop)
+        return f" {d.unit}" if d is not None and d.unit not in ("", "1") else ""
 
     def start(self) -> None:
         """Validate the parameters (:meth:`validate`), then start as every hook."""

@@ -36,6 +36,9 @@ C_dyn - C_st`` by ``enabled * hook-active``, so without the hook (stock
 JSBSim) or with ``enabled = 0`` the aircraft flies its exact static model.
 Optional ``aero/unsteady/alpha-min-deg`` / ``alpha-max-deg`` give the range
 of the tables; leaving it stops the run with :class:`DivergenceError`.
+Every property the hook binds is declared, with its unit and meaning, in the
+aircraft's XML (``docs/properties.md``); :meth:`UnsteadyAero.bind` refuses an
+undeclared one.
 
 Integration scheme (overrides :meth:`Hook.advance`)
 --------------------------------------------------
@@ -69,8 +72,7 @@ from typing import Sequence
 
 from pyjsb_highalpha.core.errors import DivergenceError, HookError, UnknownPropertyError
 from pyjsb_highalpha.sim.hooks import Hook, register_hook
-from pyjsb_highalpha.core.properties import CORE, bind, declare
-from pyjsb_highalpha.fdm.airframe import ASYM_CN0
+from pyjsb_highalpha.core.properties import CORE, bind, lookup
 
 __all__ = ["UnsteadyAero", "discover_channels", "exp_step", "PREFIX",
            "ENABLED", "HOOK_ACTIVE", "TIME_SCALE", "ALPHA_MIN", "ALPHA_MAX",
@@ -78,19 +80,21 @@ __all__ = ["UnsteadyAero", "discover_channels", "exp_step", "PREFIX",
            "channel_props"]
 
 PREFIX = "aero/unsteady/"
-_OWNER = "unsteady"
 
-ENABLED = declare("aero/unsteady/enabled", "1", "unsteady aerodynamics on (1) or exact static model (0)", (0.0, 1.0), _OWNER)
-HOOK_ACTIVE = declare("aero/unsteady/hook-active", "1", "set to 1 by the unsteady hook at bind; 0 in stock JSBSim", (0.0, 1.0), _OWNER)
-SWITCH = declare("aero/unsteady/switch", "1", "enabled * hook-active: multiplies every unsteady increment", (0.0, 1.0), _OWNER)
-TIME_SCALE = declare("aero/unsteady/time-scale-sec", "s", "aerodynamic time unit cbar/(2 max(V, V_min))", (0.0, 1e3), _OWNER)
-ALPHA_MIN = declare("aero/unsteady/alpha-min-deg", "deg", "lowest angle of attack of the unsteady tables", (-180.0, 180.0), _OWNER)
-ALPHA_MAX = declare("aero/unsteady/alpha-max-deg", "deg", "highest angle of attack of the unsteady tables", (-180.0, 180.0), _OWNER)
-ALPHADOT_OVERRIDE = declare("aero/unsteady/alphadot-override", "1",
-                            "1: the unsteady terms use alphadot-cmd-rad_sec (virtual rig) instead of JSBSim's alphadot", (0.0, 1.0), _OWNER)
-ALPHADOT_CMD = declare("aero/unsteady/alphadot-cmd-rad_sec", "rad/s", "prescribed alphadot (virtual rig)", None, _OWNER)
-ALPHADOT = declare("aero/unsteady/alphadot-rad_sec", "rad/s", "alphadot used by the unsteady terms", None, _OWNER)
-ALPHADOT_HAT = declare("aero/unsteady/alphadot-hat", "1", "dimensionless alphadot * cbar/(2V)", None, _OWNER)
+# names of the properties the hook and the rig use; each aircraft declares them (unit, meaning,
+# bounds) in its aerodynamics XML (docs/properties.md)
+ENABLED = "aero/unsteady/enabled"
+HOOK_ACTIVE = "aero/unsteady/hook-active"
+SWITCH = "aero/unsteady/switch"
+TIME_SCALE = "aero/unsteady/time-scale-sec"
+ALPHA_MIN = "aero/unsteady/alpha-min-deg"
+ALPHA_MAX = "aero/unsteady/alpha-max-deg"
+ALPHADOT_OVERRIDE = "aero/unsteady/alphadot-override"
+ALPHADOT_CMD = "aero/unsteady/alphadot-cmd-rad_sec"
+ALPHADOT = "aero/unsteady/alphadot-rad_sec"
+ALPHADOT_HAT = "aero/unsteady/alphadot-hat"
+#: amplitude of the yaw asymmetry (checked against its declared bounds when the hook starts)
+ASYM_CN0 = "aero/asymmetry/cn0"
 
 #: states below this magnitude with every target exactly 0 are set to 0 and the hook idles
 IDLE_EPS = 1e-12
@@ -99,7 +103,7 @@ _TARGET_RE = re.compile(r"^aero/unsteady/([^/\s]+)/target\b")
 
 
 def channel_props(ch: str) -> dict:
-    """Declare (idempotently) and return the properties of channel ``ch``.
+    """The property names of channel ``ch``.
 
     Parameters
     ----------
@@ -109,16 +113,11 @@ def channel_props(ch: str) -> dict:
     Returns
     -------
     dict
-        ``target``, ``tau``, ``k2``, ``k3``, ``dyn`` -> :class:`~pyjsb_highalpha.core.properties.Prop`.
+        ``target``, ``tau``, ``k2``, ``k3``, ``dyn`` -> property name (the aircraft declares them).
     """
     base = f"{PREFIX}{ch}"
-    return {
-        "target": declare(f"{base}/target", "1", f"GK channel {ch}: target C_vb0(alpha) of the dynamic state", None, _OWNER),
-        "tau": declare(f"{base}/tau", "cbar/2V", f"GK channel {ch}: time constant tau = 1/k1 (dimensionless)", (0.0, 1e4), _OWNER),
-        "k2": declare(f"{base}/k2", "1", f"GK channel {ch}: quadratic gain k2 of eq. 5", None, _OWNER),
-        "k3": declare(f"{base}/k3", "1", f"GK channel {ch}: cubic gain k3 of eq. 5", None, _OWNER),
-        "dyn": declare(f"{PREFIX}{ch}-dyn", "1", f"GK channel {ch}: dynamic state C_dyn", None, _OWNER),
-    }
+    return {"target": f"{base}/target", "tau": f"{base}/tau", "k2": f"{base}/k2", "k3": f"{base}/k3",
+            "dyn": f"{PREFIX}{ch}-dyn"}
 
 
 def discover_channels(fdm) -> list[str]:
@@ -260,12 +259,12 @@ class UnsteadyAero(Hook):
             tgt_nodes.append(t_)
             tau_nodes.append(ta_)
             dyn_nodes.append(d_)
-            k2n = bind(fdm, [p["k2"]])[0] if _has(fdm, p["k2"].name) else None
-            k3n = bind(fdm, [p["k3"]])[0] if _has(fdm, p["k3"].name) else None
+            k2n = bind(fdm, [p["k2"]])[0] if _has(fdm, p["k2"]) else None
+            k3n = bind(fdm, [p["k3"]])[0] if _has(fdm, p["k3"]) else None
             gain_nodes.append((k2n, k3n))
         self.fdm = fdm
         self.channels = tuple(chans)
-        self.state_names = tuple(channel_props(c)["dyn"].name for c in chans)
+        self.state_names = tuple(channel_props(c)["dyn"] for c in chans)
         # node lists, read and written with the unbound getter/setter through map (cheaper than bound calls)
         self._tgt_nodes, self._tau_nodes, self._dyn_nodes = tgt_nodes, tau_nodes, dyn_nodes
         self._G = type(tgt_nodes[0]).get_double_value
@@ -297,7 +296,7 @@ class UnsteadyAero(Hook):
         self._n_ch = n
         # alpha range check only when the tables do not cover the whole circle
         self._alpha = None
-        if _has(fdm, ALPHA_MIN.name) and _has(fdm, ALPHA_MAX.name):
+        if _has(fdm, ALPHA_MIN) and _has(fdm, ALPHA_MAX):
             lo, hi = (n.get_double_value() for n in bind(fdm, [ALPHA_MIN, ALPHA_MAX]))
             if not (lo <= -180.0 and hi >= 180.0):
                 self._alpha = bind(fdm, [CORE.ALPHA_DEG])[0].get_double_value
@@ -362,7 +361,7 @@ class UnsteadyAero(Hook):
         v.append(0.0)                                # a gain the channel does not declare (index -1)
         T = v[0]
         if not (T > 0.0 and T < 1e30):
-            raise self._fail(f"{TIME_SCALE.name} not positive", None, T)
+            raise self._fail(f"{TIME_SCALE} not positive", None, T)
         n = self._n_ch
         u = [T]
         for i, (tgt, tau, ks) in enumerate(zip(v[1:n + 1], v[n + 1:2 * n + 1], self._kidx)):
@@ -415,16 +414,17 @@ class UnsteadyAero(Hook):
         ------
         HookError
             Bad time constant or target (see :meth:`initial_state`), or
-            ``aero/asymmetry/cn0`` outside [0, 0.15].
+            ``aero/asymmetry/cn0`` outside the bounds the aircraft declares.
         """
         if _has(self.fdm, "aero/unsteady/evaluate") and self.fdm["aero/unsteady/evaluate"] == 0.0:
             raise HookError("hook 'unsteady': the targets were not evaluated in the last frame "
                             "(aero/unsteady/evaluate = 0): bind the hook before run_ic or right after it")
-        if _has(self.fdm, ASYM_CN0.name):
-            v = self.fdm[ASYM_CN0.name]
-            lo, hi = ASYM_CN0.bounds
+        decl = lookup(self.fdm, ASYM_CN0) if _has(self.fdm, ASYM_CN0) else None
+        if decl is not None and decl.bounds is not None:
+            v = self.fdm[ASYM_CN0]
+            lo, hi = decl.bounds
             if not (lo <= v <= hi):
-                raise HookError(f"hook 'unsteady': {ASYM_CN0.name} = {v!r} outside [{lo:g}, {hi:g}] "
+                raise HookError(f"hook 'unsteady': {ASYM_CN0} = {v!r} outside [{lo:g}, {hi:g}] "
                                 f"at t = {self._n_time.get_double_value():.4f} s")
         self.x = list(self.initial_state())
         self.u = self.read_inputs()
@@ -437,7 +437,7 @@ class UnsteadyAero(Hook):
     def _culprit(self, T: float):
         """The error for a bad time scale or time constant (slow path)."""
         if not (T > 0.0 and T < 1e30):
-            return self._fail(f"{TIME_SCALE.name} not positive", None, T)
+            return self._fail(f"{TIME_SCALE} not positive", None, T)
         for i, tau in enumerate(self.taus()):
             if not (tau > 0.0 and tau < 1e30):
                 return self._fail(f"time constant tau of channel {self.channels[i]!r}", i, tau)

@@ -49,11 +49,12 @@ from pyjsb_highalpha.core.errors import DivergenceError, DivergenceWarning, High
 from pyjsb_highalpha.core.paths import find_script, resolve_root
 from pyjsb_highalpha.core.progress import Progress
 from pyjsb_highalpha.core.settings import apply_settings
-# fdm.loading imports the fdm modules that declare the properties a run sets (fcs, airframe): --set / set=
-# checks their bounds whatever else was imported; builtin_hook_types() adds the hooks' own
+# settings are checked against the declarations of the files of the model they apply to
+# (pyjsb_highalpha.fdm.declarations), whatever was imported
+from pyjsb_highalpha.fdm.declarations import Declarations
 from pyjsb_highalpha.fdm.loading import load_aircraft, load_script, logger
 from pyjsb_highalpha.fdm.scripts import read_script, settings_plan
-from pyjsb_highalpha.sim.hooks import Hook, builtin_hook_types, make_hooks
+from pyjsb_highalpha.sim.hooks import Hook, make_hooks
 from pyjsb_highalpha.sim.recorder import Recorder
 from pyjsb_highalpha.sim.result import Event, Result
 
@@ -146,14 +147,14 @@ class Simulation:
         self.script = _script
         self.settings = dict(set or {})
         self.replaced: tuple = ()
-        builtin_hook_types()            # the hooks' modules declare their properties: the settings are checked
         self._events: list[Event] = []
         self._status, self._error = "completed", ""
         if _script is not None:
             path = find_script(_script, self.root)
             self._info = read_script(path)
+            declared = Declarations.for_script(path, self.root)
             for name, value in self.settings.items():     # a value out of range first: the plainer error
-                P.check_bounds(name, float(value))
+                declared.check(name, float(value))
             plan = settings_plan(self._info, self.settings)     # a conflict with a later event: refused now
             self.fdm, self.script = load_script(path, self.root, dt, text=plan.text)
             self.replaced = plan.replaced

@@ -40,7 +40,6 @@ from pathlib import Path
 from pyjsb_highalpha.core import properties as P
 from pyjsb_highalpha.core.errors import DivergenceError, HighAlphaError, InputError, UnknownAircraftError
 from pyjsb_highalpha.core.paths import resolve_root
-from pyjsb_highalpha.fdm.fcs import SPRS_ENABLED
 from pyjsb_highalpha.apps.trainer.cues import CueTracker, Thresholds
 
 __all__ = ["TrainerSession", "COMMANDS", "HISTORY_CHANNELS", "COCKPIT", "COCKPIT_RECORD", "DEFAULT_RECORD_DIR"]
@@ -48,41 +47,34 @@ __all__ = ["TrainerSession", "COMMANDS", "HISTORY_CHANNELS", "COCKPIT", "COCKPIT
 #: where the instructor's record-start records when the session was given no ``record_dir``
 DEFAULT_RECORD_DIR = "trainer-recordings"
 
-_OWNER = "trainer"
 _RAD2DEG = 180.0 / math.pi
 
 
-def _d(name, unit, meaning, bounds=None):
-    return P.declare(name, unit, meaning, bounds, owner=_OWNER)
-
-
 class COCKPIT:
-    """The cockpit model's properties (``systems/cockpit.xml``), declared once.
+    """Names of the cockpit model's properties (``systems/cockpit.xml`` declares their units and bounds).
 
     Attributes
     ----------
-    PILOTED, STICK_PITCH_IN, STICK_ROLL_IN, PEDAL_IN, THROTTLE_IN : Prop
+    PILOTED, STICK_PITCH_IN, STICK_ROLL_IN, PEDAL_IN, THROTTLE_IN : str
         Mode switch and the trainer's inputs (fractions of travel).
-    STICK_PITCH_MM, STICK_ROLL_MM, PEDAL_MM, THROTTLE : Prop
+    STICK_PITCH_MM, STICK_ROLL_MM, PEDAL_MM, THROTTLE : str
         Recorded inceptor positions (mm, throttle 0..1).
-    STICK_PITCH_FORCE, STICK_ROLL_FORCE, PEDAL_FORCE : Prop
+    STICK_PITCH_FORCE, STICK_ROLL_FORCE, PEDAL_FORCE : str
         Inceptor forces, lbf.
     """
 
-    PILOTED = _d("cockpit/piloted", "1", "1: the trainer's inceptor inputs write the FCS commands", (0.0, 1.0))
-    STICK_PITCH_IN = _d("cockpit/input/stick-pitch-norm", "1", "pitch stick input, fraction of travel, + aft",
-                        (-1.0, 1.0))
-    STICK_ROLL_IN = _d("cockpit/input/stick-roll-norm", "1", "roll stick input, fraction of travel, + right",
-                       (-1.0, 1.0))
-    PEDAL_IN = _d("cockpit/input/pedal-norm", "1", "pedal input, fraction of travel, + right pedal", (-1.0, 1.0))
-    THROTTLE_IN = _d("cockpit/input/throttle-norm", "1", "throttle lever input, 0 idle .. 1 maximum", (0.0, 1.0))
-    STICK_PITCH_MM = _d("cockpit/stick-pitch-mm", "mm", "pitch stick position X_theta, + aft")
-    STICK_ROLL_MM = _d("cockpit/stick-roll-mm", "mm", "roll stick position X_phi, + right")
-    PEDAL_MM = _d("cockpit/pedal-mm", "mm", "pedal position X_psi, + right pedal")
-    THROTTLE = _d("cockpit/throttle-norm", "1", "throttle lever position, 0 idle .. 1 maximum")
-    STICK_PITCH_FORCE = _d("cockpit/stick-pitch-force-lbf", "lbf", "pitch stick force, + pull")
-    STICK_ROLL_FORCE = _d("cockpit/stick-roll-force-lbf", "lbf", "roll stick force, + right")
-    PEDAL_FORCE = _d("cockpit/pedal-force-lbf", "lbf", "pedal force, + right pedal")
+    PILOTED = "cockpit/piloted"
+    STICK_PITCH_IN = "cockpit/input/stick-pitch-norm"
+    STICK_ROLL_IN = "cockpit/input/stick-roll-norm"
+    PEDAL_IN = "cockpit/input/pedal-norm"
+    THROTTLE_IN = "cockpit/input/throttle-norm"
+    STICK_PITCH_MM = "cockpit/stick-pitch-mm"
+    STICK_ROLL_MM = "cockpit/stick-roll-mm"
+    PEDAL_MM = "cockpit/pedal-mm"
+    THROTTLE = "cockpit/throttle-norm"
+    STICK_PITCH_FORCE = "cockpit/stick-pitch-force-lbf"
+    STICK_ROLL_FORCE = "cockpit/stick-roll-force-lbf"
+    PEDAL_FORCE = "cockpit/pedal-force-lbf"
 
 
 #: cockpit columns added to every trainer recording (when the aircraft has the cockpit model)
@@ -90,7 +82,8 @@ COCKPIT_RECORD: tuple[str, ...] = tuple(str(p) for p in (
     COCKPIT.STICK_PITCH_MM, COCKPIT.STICK_ROLL_MM, COCKPIT.PEDAL_MM, COCKPIT.THROTTLE,
     COCKPIT.STICK_PITCH_FORCE, COCKPIT.STICK_ROLL_FORCE, COCKPIT.PEDAL_FORCE))
 
-_SPRS_ENABLED = SPRS_ENABLED
+#: the switch of the automatic spin prevention/recovery system (systems/spin-recovery.xml declares it)
+_SPRS_ENABLED = "systems/sprs/enabled"
 _CHUTE_STATE_NAMES = {0: "armed", 1: "ejecting", 2: "inflating", 3: "full", 4: "jettisoned"}
 
 #: instructor commands -> what value they take
@@ -305,7 +298,7 @@ class TrainerSession:
             ("elev", "fcs/elevator-cmd-norm"), ("ail", "fcs/aileron-cmd-norm"), ("rud", "fcs/rudder-cmd-norm"),
             ("thr", "fcs/throttle-cmd-norm"))}
         self._limit_on = float(self.fdm["fcs/limiter/alpha-limit-deg"]) if self._n["lim"] is not None else None
-        lim = P.registry().get("fcs/limiter/alpha-limit-deg")
+        lim = P.lookup(self.fdm, "fcs/limiter/alpha-limit-deg")      # its declared maximum: the limiter off
         self._limit_off = lim.bounds[1] if lim is not None and lim.bounds else None
         # recorded columns: the runner's, the training database's extras, the cockpit
         cols = list(sim.columns)
@@ -643,7 +636,7 @@ class TrainerSession:
                 raise InputError(f"cn0 {value!r}: expected a number") from None
             if not math.isfinite(v):
                 raise InputError(f"cn0 {value!r}: not a finite number")
-            P.check_bounds(prop, v)
+            P.declarations_of(self.fdm).check(prop, v)       # the bounds the aircraft declares
             if not has(prop):
                 raise InputError(f"cn0: this aircraft has no yaw asymmetry ({prop})")
             return lambda: self._set("cn0", v)

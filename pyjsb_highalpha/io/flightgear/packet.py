@@ -33,10 +33,8 @@ from typing import Mapping
 import numpy as np
 
 from pyjsb_highalpha.aircraft import AircraftSpec
-from pyjsb_highalpha.core import properties as P
 from pyjsb_highalpha.core.errors import InputError, ModelLoadError
 from pyjsb_highalpha.core.properties import CORE
-from pyjsb_highalpha.fdm import fcs
 
 __all__ = [
     "FG_NET_FDM_VERSION",
@@ -71,43 +69,38 @@ DEG = math.pi / 180.0  #: rad per deg
 SURFACE_ROLES: tuple[str, ...] = ("elevator", "aileron", "rudder", "lef")
 
 # --------------------------------------------------------------------------
-# properties read from recorded CSV columns (declared once; CORE and FCS ones reused)
-
-
-def _d(name, unit, meaning, bounds=None):
-    return P.declare(name, unit, meaning, bounds, owner="flightgear")
-
-
-_H_DOT = _d("velocities/h-dot-fps", "ft/s", "rate of climb")
-_V_NORTH = _d("velocities/v-north-fps", "ft/s", "velocity north, local NED frame")
-_V_EAST = _d("velocities/v-east-fps", "ft/s", "velocity east, local NED frame")
-_V_DOWN = _d("velocities/v-down-fps", "ft/s", "velocity down, local NED frame")
-_VC = _d("velocities/vc-kts", "kt", "calibrated airspeed")
-_PHIDOT = _d("velocities/phidot-rad_sec", "rad/s", "Euler roll-angle rate")
-_THETADOT = _d("velocities/thetadot-rad_sec", "rad/s", "Euler pitch-angle rate")
-_PSIDOT = _d("velocities/psidot-rad_sec", "rad/s", "Euler heading rate")
-_AX = _d("accelerations/a-pilot-x-ft_sec2", "ft/s^2", "pilot-station acceleration, body x")
-_AY = _d("accelerations/a-pilot-y-ft_sec2", "ft/s^2", "pilot-station acceleration, body y")
-_AZ = _d("accelerations/a-pilot-z-ft_sec2", "ft/s^2", "pilot-station acceleration, body z")
-_DE_NORM = _d("fcs/elevator-pos-norm", "1", "elevator deflection normalised to its travel")
-_DAL_NORM = _d("fcs/left-aileron-pos-norm", "1", "left aileron deflection normalised")
-_DAR_NORM = _d("fcs/right-aileron-pos-norm", "1", "right aileron deflection normalised")
-_DR_NORM = _d("fcs/rudder-pos-norm", "1", "rudder deflection normalised")
-_DF_NORM = _d("fcs/flap-pos-norm", "1", "trailing-edge flap deflection normalised")
-_DSB_NORM = _d("fcs/speedbrake-pos-norm", "1", "speed brake deflection normalised")
-_DSP_NORM = _d("fcs/spoiler-pos-norm", "1", "spoiler deflection normalised")
-_TRIM = _d("fcs/pitch-trim-cmd-norm", "1", "pitch trim command")
-_N2 = _d("propulsion/engine/n2", "%", "engine high-pressure spool speed")
-_RUNNING = _d("propulsion/engine/set-running", "1", "engine running flag")
-_FUEL_FLOW = _d("propulsion/engine/fuel-flow-rate-gph", "gal/h", "engine fuel flow")
-_THRUST = fcs.ENGINE_THRUST
-_GEAR = fcs.GEAR_POS
+# properties read from recorded CSV columns: JSBSim's own (pyjsb_highalpha.core.properties.JSBSIM) and the
+# project FCS's surface positions (systems/fcs-highalpha.xml declares them)
+_H_DOT = "velocities/h-dot-fps"
+_V_NORTH = "velocities/v-north-fps"
+_V_EAST = "velocities/v-east-fps"
+_V_DOWN = "velocities/v-down-fps"
+_VC = "velocities/vc-kts"
+_PHIDOT = "velocities/phidot-rad_sec"
+_THETADOT = "velocities/thetadot-rad_sec"
+_PSIDOT = "velocities/psidot-rad_sec"
+_AX = "accelerations/a-pilot-x-ft_sec2"
+_AY = "accelerations/a-pilot-y-ft_sec2"
+_AZ = "accelerations/a-pilot-z-ft_sec2"
+_DE_NORM = "fcs/elevator-pos-norm"
+_DAL_NORM = "fcs/left-aileron-pos-norm"
+_DAR_NORM = "fcs/right-aileron-pos-norm"
+_DR_NORM = "fcs/rudder-pos-norm"
+_DF_NORM = "fcs/flap-pos-norm"
+_DSB_NORM = "fcs/speedbrake-pos-norm"
+_DSP_NORM = "fcs/spoiler-pos-norm"
+_TRIM = "fcs/pitch-trim-cmd-norm"
+_N2 = "propulsion/engine/n2"
+_RUNNING = "propulsion/engine/set-running"
+_FUEL_FLOW = "propulsion/engine/fuel-flow-rate-gph"
+_THRUST = "propulsion/engine/thrust-lbs"
+_GEAR = "gear/gear-pos-norm"
 
 #: Deflection columns (deg) normalised by the surface travel when no ``*-pos-norm``
 #: column is recorded and no other column is named (:func:`surface_columns`).
 _DEFAULT_SURFACE_COLUMNS: dict[str, str] = {
-    "elevator": str(fcs.ELEVATOR_POS), "aileron": str(fcs.AILERON_POS),
-    "rudder": str(fcs.RUDDER_POS), "lef": str(fcs.LEF_POS)}
+    "elevator": "fcs/elevator-pos-deg", "aileron": "fcs/aileron-pos-deg",
+    "rudder": "fcs/rudder-pos-deg", "lef": "fcs/lef-pos-deg"}
 
 #: Columns a CSV must have to be replayed (JSBSim property names).
 REPLAY_REQUIRED_COLUMNS: tuple[str, ...] = tuple(str(p) for p in (
