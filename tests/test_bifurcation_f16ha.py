@@ -458,8 +458,9 @@ def test_cli_refuses_an_out_of_range_setting_before_creating_anything(tmp_path, 
     out = tmp_path / "b9"
     assert main(["bifurcation", "fig6", "--set", "inertia/xcg-frac-cbar=9", "--out", str(out)]) == 2
     err = capsys.readouterr().err
-    assert err == ("pyjsb-highalpha bifurcation: error: --set inertia/xcg-frac-cbar=9: outside the valid range "
-                   "[0, 1] (fraction of cbar)\n")
+    assert err.startswith("pyjsb-highalpha bifurcation: error: --set inertia/xcg-frac-cbar=9: outside the valid "
+                          "range [0, 1] (fraction of cbar; declared in aircraft/f16ha/Systems/f16ha-config.xml:")
+    assert err.count("\n") == 1
     assert not out.exists()
     spec = {"model": {"set": {"inertia/xcg-frac-cbar": 1.5}},
             "run": [{"kind": "equilibria", "name": "a", "parameter": "fcs/elevator-cmd-norm", "value": 0.0}]}

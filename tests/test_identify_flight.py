@@ -87,14 +87,14 @@ SID_XML = """<?xml version="1.0"?>
   </channel>
  </flight_control>
  <aerodynamics>
-  <property value="0">aero/surface-override</property>
-  <property value="0">aero/override/elevator-deg</property>
-  <property value="0">aero/override/aileron-deg</property>
-  <property value="0">aero/override/rudder-deg</property>
-  <property value="1">aero/unsteady/enabled</property>
-  <property value="0">aero/unsteady/hook-active</property>
-  <property value="0">aero/unsteady/cm-dyn</property>
-  <property value="6.0">aero/unsteady/cm/tau</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1: surfaces at aero/override/*">aero/surface-override</property>
+  <property value="0" unit="deg" meaning="elevator when overridden">aero/override/elevator-deg</property>
+  <property value="0" unit="deg" meaning="aileron when overridden">aero/override/aileron-deg</property>
+  <property value="0" unit="deg" meaning="rudder when overridden">aero/override/rudder-deg</property>
+  <property value="1" unit="1" min="0" max="1" meaning="unsteady aerodynamics on">aero/unsteady/enabled</property>
+  <property value="0" unit="1" min="0" max="1" meaning="set to 1 by the unsteady hook">aero/unsteady/hook-active</property>
+  <property value="0" unit="1" meaning="channel cm: dynamic state">aero/unsteady/cm-dyn</property>
+  <property value="6.0" unit="cbar/2V" min="0" meaning="channel cm: time constant">aero/unsteady/cm/tau</property>
   <property value="0.0">sid/cl-0</property> <property value="4.5">sid/cl-alpha</property>
   <property value="0.02">sid/cd-0</property> <property value="0.1">sid/cd-k</property>
   <property value="-0.8">sid/cy-beta</property>
@@ -109,12 +109,12 @@ SID_XML = """<?xml version="1.0"?>
   <function name="aero/unsteady/switch">
    <product> <property>aero/unsteady/enabled</property> <property>aero/unsteady/hook-active</property> </product>
   </function>
-  <function name="aero/unsteady/time-scale-sec">
+  <function name="aero/unsteady/time-scale-sec" unit="s" meaning="aerodynamic time unit cbar/2V">
    <quotient> <property>metrics/cbarw-ft</property>
     <product> <value>2.0</value> <max> <property>velocities/vt-fps</property> <value>10.0</value> </max> </product>
    </quotient>
   </function>
-  <function name="aero/unsteady/cm/target">
+  <function name="aero/unsteady/cm/target" unit="1" meaning="channel cm: target">
    <product> <property>sid/cm-b</property> <property>aero/alpha-rad</property> </product>
   </function>
   <function name="sid/de-rad">

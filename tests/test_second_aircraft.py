@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import shutil
 
 import numpy as np
@@ -32,15 +33,15 @@ def xroot(tmp_path_factory):
     (ac / "f16x.xml").write_text(top)
     params = ac / "Systems" / "fcs-f16ha-params.xml"
     text = params.read_text()
-    for old, new in (('<property value="25.0">fcs/elevator/max-deg', '<property value="20.0">fcs/elevator/max-deg'),
-                     ('<property value="-25.0">fcs/elevator/min-deg', '<property value="-15.0">fcs/elevator/min-deg')):
-        assert old in text
-        text = text.replace(old, new)
+    for old, new, prop in (("25.0", "20.0", "fcs/elevator/max-deg"), ("-25.0", "-15.0", "fcs/elevator/min-deg")):
+        text, n = re.subn(f'<property value="{old}"([^>]*)>{prop}', f'<property value="{new}"\\1>{prop}', text)
+        assert n == 1, prop
     params.write_text(text)
     cfg = ac / "Systems" / "f16ha-config.xml"
-    text = cfg.read_text()
-    assert '<property value="0.30">inertia/xcg-frac-cbar' in text
-    cfg.write_text(text.replace('<property value="0.30">inertia/xcg-frac-cbar', '<property value="0.33">inertia/xcg-frac-cbar'))
+    text, n = re.subn(r'<property value="0.30"([^>]*)>inertia/xcg-frac-cbar', r'<property value="0.33"\1>inertia/xcg-frac-cbar',
+                      cfg.read_text())
+    assert n == 1
+    cfg.write_text(text)
     spec = ac / "highalpha.xml"
     spec.write_text(spec.read_text().replace('aircraft="f16ha"', 'aircraft="f16x"')
                     .replace("<record>fcs/lef-pos-deg</record>", "<record>fcs/lef-cmd-deg</record>"))

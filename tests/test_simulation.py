@@ -16,7 +16,6 @@ from pyjsb_highalpha.sim.hooks import Hook
 from pyjsb_highalpha.sim.runner import RECORDED, Result, Simulation
 
 STOCK = Path(jsbsim.get_default_root_dir())
-P.declare("test/hook/x", "1", "test hook state", owner="tests")
 
 
 class SineHook(Hook):
@@ -188,15 +187,6 @@ def test_a_jsbsim_failure_in_a_script_is_a_failed_run_not_a_traceback(tmp_path):
     assert res.status == "failed" and not res.ok
     assert "JSBSim TrimFailureError" in res.error and res.events[-1].name == "failed"
     assert 0.49 < res.time[-1] < 0.52                      # the data up to the failure are kept
-
-
-def test_registry_rejects_a_redeclaration_with_another_meaning():
-    P.declare("test/registry/x", "ft", "a length", owner="tests")
-    assert P.declare("test/registry/x", "ft", "a length", owner="tests").meaning == "a length"
-    with pytest.raises(ValueError, match="different meaning"):
-        P.declare("test/registry/x", "ft", "another length", owner="tests")
-    with pytest.raises(ValueError, match="different unit"):
-        P.declare("test/registry/x", "m", "a length", owner="tests")
 
 
 def test_hooks_come_from_a_registry_that_entry_points_extend(monkeypatch):
@@ -463,40 +453,70 @@ def test_a_registered_hook_applies_by_default():
         H.register_hook(object)
 
 
-#: out-of-range settings a user can give flat_spin, and the module that declares each property
+#: out-of-range settings a user can give flat_spin; the XML file of the model that declares each property's bounds
 _BAD_SETTINGS = {"systems/sprs/rocking-inhibit": 5.0, "systems/sprs/rocking-start-s": -5.0,
                  "systems/sprs/enabled": 2.0, XCG: 5.0, "aero/asymmetry/cn0": 5.0, "aero/asymmetry/shape": 7.0,
-                 "systems/chute/cd0": 9.0, "aero/unsteady/enabled": 3.0}
+                 "systems/chute/cd0": 9.0, "aero/unsteady/enabled": 3.0,
+                 # declared, before issue 21, only by modules the runner does not import (apps.trainer.session,
+                 # analysis.aero, analysis.model, apps.training) or not at all (the script's own properties)
+                 "cockpit/input/pedal-norm": 3.0, "aero/surface-override": 2.0, "fcs/pitch/state-hold": 4.0,
+                 "systems/scenario/pullout-armed": 2.0, "systems/pilot/recovery-start-s": -5.0,
+                 "fcs/limiter/alpha-limit-deg": 120.0, "systems/engine/power-level-pct": 150.0,
+                 "fcs/elevator-cmd-norm": 1.5}
+_OWNERS = {"systems/sprs/rocking-inhibit": "systems/spin-recovery.xml", XCG: "aircraft/f16ha/Systems/f16ha-config.xml",
+           "aero/asymmetry/cn0": "aircraft/f16ha/f16ha-aero.xml", "systems/chute/cd0": "systems/antispin-chute.xml",
+           "cockpit/input/pedal-norm": "systems/cockpit.xml", "systems/pilot/recovery-start-s": "scripts/flat_spin.xml",
+           "fcs/limiter/alpha-limit-deg": "aircraft/f16ha/Systems/fcs-f16ha-params.xml"}
 _PROBE = """
 import sys
 {imports}
 from pyjsb_highalpha import Simulation
+from pyjsb_highalpha.core.settings import apply_settings
+from pyjsb_highalpha.fdm.declarations import Declarations
+from pyjsb_highalpha.fdm.loading import load_script
+fdm, _ = load_script("flat_spin")
+declared = Declarations.for_script("flat_spin")
 for name, value in {bad!r}.items():
-    try:
-        Simulation.from_script("flat_spin", set={{name: value}}, hooks=None)
-        print(name, "ACCEPTED")
-    except Exception as exc:
-        print(name, type(exc).__name__, exc)
+    for how in ("Simulation", "apply_settings", "Declarations"):
+        try:
+            if how == "Simulation":
+                Simulation.from_script("flat_spin", set={{name: value}}, hooks=None)
+            elif how == "apply_settings":
+                apply_settings(fdm, {{name: value}})
+            else:
+                declared.check(name, value)
+            print(how, name, "ACCEPTED")
+        except Exception as exc:
+            print(how, name, type(exc).__name__, exc)
 """
 
 
 def test_bounds_do_not_depend_on_what_was_imported():
-    """In a fresh process every switch and the cg are checked, with or without apps.reproduce (issue 20)."""
+    """In fresh processes every setting is checked against the bounds the model's XML declares (issues 20, 21).
+
+    The same answer with or without the modules that used to declare properties as an import side effect,
+    through the runner, the settings of a loaded model and the declarations of a script read without JSBSim.
+    """
     outs = []
     for imports in ("", "import pyjsb_highalpha.apps.reproduce, pyjsb_highalpha.apps.training, "
-                        "pyjsb_highalpha.apps.trainer.session, pyjsb_highalpha.analysis.aero"):
+                        "pyjsb_highalpha.apps.trainer.session, pyjsb_highalpha.analysis.aero, "
+                        "pyjsb_highalpha.analysis.model, pyjsb_highalpha.batch.run"):
         r = subprocess.run([sys.executable, "-c", _PROBE.format(imports=imports, bad=_BAD_SETTINGS)],
                            capture_output=True, text=True)
         assert r.returncode == 0, r.stderr
         outs.append(r.stdout.splitlines())
     assert outs[0] == outs[1]
-    assert len(outs[0]) == len(_BAD_SETTINGS)
+    assert len(outs[0]) == 3 * len(_BAD_SETTINGS)
     for line in outs[0]:
         assert " InputError " in line and "is outside its valid range" in line, line
+        how, name = line.split()[:2]
+        if name in _OWNERS:
+            assert f"declared in {_OWNERS[name]}:" in line, line
     from pyjsb_highalpha.apps import reproduce
-    from pyjsb_highalpha.fdm import fcs
+    from pyjsb_highalpha.fdm.declarations import Declarations
 
-    assert reproduce.ROCK_INHIBIT == fcs.ROCK_INHIBIT.name and P.get(fcs.ROCK_INHIBIT.name).owner == "sprs"
+    d = Declarations.for_script("flat_spin")[reproduce.ROCK_INHIBIT]
+    assert d.owner == "systems/spin-recovery.xml" and d.bounds == (0.0, 1.0) and d.unit == "1"
 
 
 @pytest.mark.parametrize("setting", ["systems/sprs/rocking-inhibit=5", "inertia/xcg-frac-cbar=5"])

@@ -7,6 +7,7 @@ virtual rig.
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -245,7 +246,8 @@ def test_unknown_channel_and_missing_declaration(tmp_path):
     d = tmp_path / "aircraft" / "gk-tripod"
     d.mkdir(parents=True)
     text = (TROOT / "aircraft" / "gk-tripod" / "gk-tripod.xml").read_text()
-    text = text.replace('<property value="10.0">aero/unsteady/lin/tau</property>', "")
+    text, n = re.subn(r'<property value="10.0"[^>]*>aero/unsteady/lin/tau</property>', "", text)
+    assert n == 1
     (d / "gk-tripod.xml").write_text(text)
     fdm2 = load_aircraft("gk-tripod", tmp_path)
     with pytest.raises(HookError, match=r"aero/unsteady/lin/tau"):
