@@ -5,7 +5,8 @@ aerodynamics states, the parachute static line, ...).  It
 
 1. **binds** once to a loaded model (:meth:`Hook.bind`), resolving the
    property nodes it reads and writes through
-   :func:`pyjsb_highalpha.core.properties.bind` -- an unknown property fails loudly;
+   :func:`pyjsb_highalpha.core.properties.bind` -- a property the model's XML does not
+   declare (``docs/properties.md``), or does not have, fails loudly;
 2. owns **named states** (:attr:`Hook.state_names`, each published as a
    JSBSim property so it is recorded and visible to the XML);
 3. gives their **derivatives** ``dx/dt = f(x, u)`` from inputs ``u`` it reads
@@ -52,7 +53,7 @@ from typing import Sequence
 from pyjsb_highalpha.core.errors import DivergenceError, HookError, InputError
 
 __all__ = ["Hook", "HOOK_TYPES", "ENTRY_POINT_GROUP", "BUILTIN_HOOKS", "DEFAULT", "register_hook", "hook_types",
-           "builtin_hook_types", "reset_registry", "default_hooks", "make_hooks"]
+           "reset_registry", "default_hooks", "make_hooks"]
 
 
 class Hook:
@@ -277,20 +278,6 @@ def hook_types() -> list[type[Hook]]:
             register_hook(cls)
         _loaded = True
     return list(HOOK_TYPES)
-
-
-def builtin_hook_types() -> list[type[Hook]]:
-    """The package's own hook types (:data:`BUILTIN_HOOKS`), imported.
-
-    Importing them declares their properties (the chute's, the unsteady
-    model's), so that a run's settings are checked against their bounds even
-    when the run has no hooks.
-
-    Returns
-    -------
-    list of type
-    """
-    return [_load_path(s) for s in BUILTIN_HOOKS]
 
 
 def reset_registry() -> None:
