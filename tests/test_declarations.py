@@ -245,6 +245,11 @@ def test_bind_checks_against_the_loaded_model(droot):
     assert "aero/guard/vt-min-fps (aircraft/f16ha/f16ha-aero.xml:" in msg and ", systems/sprs/nothing;" in msg
     with pytest.raises(UnknownPropertyError, match=r"not declared in model 'molniya1'.*: systems/sprs/rocking-inhibit;"):
         P.node(load_aircraft("molniya1"), "systems/sprs/rocking-inhibit")
+    from pyjsb_highalpha.fdm.loading import new_fdm
+
+    own = new_fdm()                                          # loaded by hand: the declarations are read on first use
+    own.load_model("molniya1")
+    assert own.declarations.model == "molniya1" and "aero/m1/thrust-total-lbs" in own.declarations
     raw = jsbsim.FGFDMExec(str(ROOT))
     raw.set_debug_level(0)
     raw.load_model("f16ha")
