@@ -24,7 +24,7 @@ PACKAGE = Path(pyjsb_highalpha.__file__).parent
 REMOVED_MODULES = {
     "errors": "core.errors", "paths": "core.paths", "properties": "core.properties", "csvio": "core.csvio",
     "progress": "core.progress", "model": "fdm.loading", "scripts": "fdm.scripts", "jsbsim_xml": "fdm.xmlbuild",
-    "convert": "fdm.convert", "fcs": "fdm.fcs", "hooks": "sim.hooks", "simulation": "sim.runner",
+    "convert": "fdm.convert", "fcs": "fdm.declarations", "hooks": "sim.hooks", "simulation": "sim.runner",
     "unsteady": "physics.unsteady", "parachute": "physics.parachute", "aero": "analysis.aero",
     "trim": "analysis.trim", "rig": "analysis.rig", "identify": "analysis.identify",
     "metrics": "analysis.metrics", "chute_size": "analysis.chute_size", "flightgear": "io.flightgear",
