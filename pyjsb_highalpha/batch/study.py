@@ -25,7 +25,9 @@ Examples
 ...           metrics=("peak_alpha_deg",))
 >>> [c.id for c in s.cases()]
 ['c00000', 'c00001', 'c00002', 'c00003']
->>> s.cases()[0].seed == s.cases()[0].seed and s.cases()[0].seed != s.cases()[1].seed
+>>> [(c.params["aero/asymmetry/cn0"], c.replicate) for c in s.cases()]
+[(0.0, 0), (0.0, 1), (0.1, 0), (0.1, 1)]
+>>> [c.seed for c in s.cases()] == [case_seed(3, i) for i in range(4)]
 True
 """
 from __future__ import annotations
@@ -66,8 +68,11 @@ def case_seed(study_seed: int, index: int) -> int:
 
     Examples
     --------
-    >>> case_seed(1, 0) == case_seed(1, 0), case_seed(1, 0) == case_seed(1, 1)
-    (True, False)
+    The seed is a fixed function of the two numbers (numpy's ``SeedSequence``), the same in every
+    process and on every machine:
+
+    >>> case_seed(1, 0), case_seed(1, 1)
+    (1835504127, 1189033389)
     """
     return int(np.random.SeedSequence([int(study_seed), int(index)]).generate_state(1)[0])
 
