@@ -418,3 +418,22 @@ def test_written_xml_has_the_one_output_mode(tmp_path):
     finally:
         os.umask(old)
     assert oct(stat.S_IMODE(p.stat().st_mode)) == "0o640"
+
+
+def test_converter_declarations_follow_edits_of_the_scripts(tmp_path):
+    """The declarations are cached by the scripts' text: an edited script is read anew; a declaration that is
+    not a literal is one DataError naming the script; ``CONVERTER = None`` and a syntax error are no converter."""
+    gen = tmp_path / "aircraft" / "p" / "generate_p.py"
+    gen.parent.mkdir(parents=True)
+    gen.write_text('CONVERTER = {"name": "p1", "data": None, "description": "one"}\n')
+    assert list(convert.converters(tmp_path)) == ["p1"]
+    gen.write_text('CONVERTER = {"name": "p2", "data": None, "description": "two"}\n')
+    assert list(convert.converters(tmp_path)) == ["p2"]
+    assert convert.converters(tmp_path)["p2"].description == "two"
+    gen.write_text('CONVERTER = dict(name="p3")\n')
+    with pytest.raises(DataError, match=r"generate_p\.py: CONVERTER must be a literal dict"):
+        convert.converters(tmp_path)
+    gen.write_text("CONVERTER = None\n")
+    assert convert.converters(tmp_path) == {}
+    gen.write_text("CONVERTER = {\n")
+    assert convert.converters(tmp_path) == {}

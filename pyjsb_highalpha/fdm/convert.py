@@ -29,6 +29,7 @@ True
 from __future__ import annotations
 
 import ast
+import functools
 import importlib.util
 import os
 import sys
@@ -72,8 +73,30 @@ SEARCHED = ("aircraft", "engine", "systems")
 def _declared(path: Path):
     """The ``CONVERTER = {...}`` literal of a script, or ``None`` (not a converter / not Python)."""
     try:
-        tree = ast.parse(path.read_text(encoding="utf-8"), str(path))
-    except (OSError, UnicodeDecodeError, SyntaxError):
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+    if "CONVERTER" not in text:
+        return None
+    decl = _declaration(text)
+    if decl is _NOT_LITERAL:
+        raise DataError(f"{path}: CONVERTER must be a literal dict (name, data, description)")
+    return dict(decl) if isinstance(decl, dict) else decl
+
+
+_NOT_LITERAL = object()
+
+
+@functools.lru_cache(maxsize=64)
+def _declaration(text: str):
+    """The value of a script's top-level ``CONVERTER`` literal; ``None`` without one, ``_NOT_LITERAL`` if not a literal.
+
+    Cached by the script's text: :func:`converters` reads every script each time it is called (a
+    run of every converter calls it a dozen times), and parsing is what costs.
+    """
+    try:
+        tree = ast.parse(text)
+    except SyntaxError:
         return None
     for node in tree.body:
         if (isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name)
@@ -81,7 +104,7 @@ def _declared(path: Path):
             try:
                 return ast.literal_eval(node.value)
             except ValueError:
-                raise DataError(f"{path}: CONVERTER must be a literal dict (name, data, description)") from None
+                return _NOT_LITERAL
     return None
 
 
