@@ -4,6 +4,11 @@ a real, headless FlightGear for the opt-in ``-m flightgear`` tests.
 Tests marked ``realtime`` assert wall-clock timing; they are skipped (with the reason) unless
 ``pytest --realtime`` or ``PYJSB_REALTIME=1``, so that the default suite passes on a busy machine.
 
+Tests that take 5 s or more on a quiet 2-core machine are marked ``slow`` (``tools/test.sh --quick``
+skips them).  ``PYJSB_CHECK_SLOW=1`` turns a forgotten mark into a failure: an unmarked test whose call
+takes ``PYJSB_SLOW_S`` seconds or more (default 5) fails, naming its time.  It is opt-in (run it on a
+quiet machine), so that a loaded CI machine does not fail the suite.
+
 The raw data (``data/nasa-tp1538``, ``data/f16-engine``, see ``data/README.md``)
 is part of the repository: a test that needs it *fails* when it is missing,
 it never skips.
@@ -104,6 +109,25 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if "realtime" in item.keywords:
             item.add_marker(skip)
+
+
+# --------------------------------------------------------------------------- slow tests are marked (opt-in check)
+#: a test whose call takes this long or longer (s) is marked ``slow``
+SLOW_S = 5.0
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """With ``PYJSB_CHECK_SLOW=1``: fail an unmarked test whose call took ``PYJSB_SLOW_S`` (default 5) s or more."""
+    outcome = yield
+    if call.when != "call" or os.environ.get("PYJSB_CHECK_SLOW", "") != "1":
+        return
+    report = outcome.get_result()
+    limit = float(os.environ.get("PYJSB_SLOW_S", SLOW_S))
+    if report.passed and report.duration >= limit and item.get_closest_marker("slow") is None:
+        report.outcome = "failed"
+        report.longrepr = (f"{item.nodeid} took {report.duration:.1f} s (>= {limit:g} s) and is not marked slow: "
+                           f"mark it @pytest.mark.slow (or make it faster); PYJSB_CHECK_SLOW=1 checks this")
 
 
 # --------------------------------------------------------------------------- FGNetCtrls packets (flightgear-python)

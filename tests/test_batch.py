@@ -166,6 +166,7 @@ def _spec_file(tmp_path, n=10, **extra) -> Path:
     return p
 
 
+@pytest.mark.slow
 def test_killed_sweep_resumes_with_every_case_once(tmp_path):
     spec = _spec_file(tmp_path, 10)
     out = tmp_path / "out"
@@ -286,6 +287,7 @@ def test_ensemble_statistics_count_non_recovered_as_infinite():
     assert band[:, 1].max() == 50.0 and band[:, 1].min() == 10.0      # upper quartile not recovered: to the top
 
 
+@pytest.mark.slow
 def test_fig14_ensemble_at_the_scenario_asymmetry_rocking_recovers_conventional_does_not(tmp_path):
     from pyjsb_highalpha.apps.reproduce import FIGURES, run_ensemble
 

@@ -170,6 +170,7 @@ def _cycles_in_sim(res, t0):
     return float(np.mean(np.diff(tt[up]))), amps
 
 
+@pytest.mark.slow
 def test_limit_cycle_matches_simulation():
     """The cycle born at the Hopf point that ends the stable slow spin: shooting against simulation.
 
@@ -224,6 +225,7 @@ def test_limit_cycle_matches_simulation():
     np.testing.assert_allclose(amps, a_cy, rtol=0.04)
 
 
+@pytest.mark.slow
 def test_deep_stall_is_a_stable_cycle_found_from_the_simulated_attractor(predicted):
     """The trapped deep stall (cg 0.40, full nose-down tail) is a stable periodic orbit, not an equilibrium.
 
@@ -359,6 +361,7 @@ def test_branch_plot_draws_stable_solid_unstable_dashed():
     assert ax.lines[2].get_marker() == "o" and ax.lines[2].get_xdata()[0] == 1.5
 
 
+@pytest.mark.slow
 def test_two_parameter_curves_start_on_the_one_parameter_points(tmp_path):
     """Fold and Hopf curves in (cg, elevator) start where the cg continuation at full tail found them."""
     from pyjsb_highalpha.core.csvio import read_table
@@ -416,6 +419,7 @@ def test_cycle_plot_draws_simulation_orbit_and_return_map():
     assert a1.lines[2].get_xdata()[0] == 45.07 == a1.lines[2].get_ydata()[0]        # the fixed point
 
 
+@pytest.mark.slow
 def test_closed_loop_figure_limiter_on_off_and_override(tmp_path):
     """The "closed-loop" figure: aft-stick equilibria at the limiter's alpha with it on, full aft tail off.
 

@@ -354,7 +354,6 @@ def _readme_identification_commands():
     return rigs, shlex.split(ident.group(1))
 
 
-@pytest.mark.slow
 def test_the_readme_identification_example_identifies(tmp_path, monkeypatch, capsys):
     """The README's commands, run as written: the rig runs at small amplitude and k around 1/tau
     determine p, b, tau and cadot (relative standard errors below 10 %, no warning), and tau is the

@@ -313,6 +313,7 @@ def test_replayed_controls_reproduce_the_record(sid):
     assert np.all(err < 0.05 * np.array(list(NOISE.values()))), err
 
 
+@pytest.mark.slow
 def test_seven_parameters_recovered_within_three_standard_errors(full_fit):
     f = full_fit
     assert f.converged and not f.unidentifiable, f.report()
@@ -331,6 +332,7 @@ def test_seven_parameters_recovered_within_three_standard_errors(full_fit):
                                                           "ic/theta-deg", "ic/vt-fps"]
 
 
+@pytest.mark.slow
 def test_standard_errors_shrink_as_the_record_gets_longer(sid, full_fit):
     half = read_flight(sid["noisy"]).head(5.0)
     short = identify_flight(half, script=sid["script"], root=sid["root"], params=list(TRUTH), start=START,
@@ -368,6 +370,7 @@ def test_near_singular_information_names_the_correlated_pair():
     assert fit.theta[2] == pytest.approx(0.5, abs=0.05)
 
 
+@pytest.mark.slow
 def test_fit_plot_draws_record_model_and_residual(full_fit):
     fig = full_fit.plot()
     n = len(full_fit.outputs)
@@ -381,6 +384,7 @@ def test_fit_plot_draws_record_model_and_residual(full_fit):
                                full_fit.measured[:, j] - full_fit.model[:, j])
 
 
+@pytest.mark.slow
 def test_result_table_and_files(full_fit, tmp_path):
     df = full_fit.to_pandas()
     assert list(df.columns) == ["parameter", "start", "estimate", "stderr", "stderr_coloured", "lower", "upper",

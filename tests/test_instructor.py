@@ -329,6 +329,7 @@ def browser(tmp_path):
         log.close()
 
 
+@pytest.mark.slow
 def test_instructor_page_in_a_real_browser(browser, tmp_path):
     """Charts update with the session's data; freeze stops time; Cn0 reaches the model; reset restores the start."""
     from pyjsb_highalpha.apps.trainer.fly import fly

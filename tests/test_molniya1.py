@@ -223,6 +223,7 @@ def test_hopf_point_and_simulated_onset_agree(hopf):
     assert abs(onset_alpha - un.alpha_hopf_deg) < 1.0
 
 
+@pytest.mark.slow
 def test_simulated_cycle_matches_the_model_cycle(hopf):
     """Elevator 2 deg beyond the Hopf point: the flight's limit cycle is the model's.
 

@@ -85,6 +85,7 @@ def cz_runs():
     return sets, on, off, lin
 
 
+@pytest.mark.slow
 def test_eq5_nonlinear_gains_and_alpha_dependent_tau_match_direct_solution(cz_runs):
     sets, on, off, lin = cz_runs
     inc = on.values["CZ"] - off.values["CZ"]                     # = C_dyn - C_vb0 (everything else identical)

@@ -1,6 +1,21 @@
 #!/usr/bin/env bash
 # Set up a virtual environment in .venv (once), install the package with its
-# test extras, and run the whole test suite.
+# test extras, and run the test suite.
+#
+#   bash tools/test.sh                 # the full suite: every test but the opt-in ones (what .ci/run runs)
+#   bash tools/test.sh --quick         # without the tests marked slow (-m "not slow"), one pytest-xdist
+#                                      # worker per core (-n auto --dist loadfile: a file's tests stay in one
+#                                      # process), for the edit-test loop; add -n 0 for one process (--pdb)
+#   bash tools/test.sh [--quick] ARGS  # other arguments go to pytest (tests/test_x.py -k name, -x, ...)
+#
+# The opt-in tests are never run by default: `realtime` (wall-clock assertions; add --realtime or
+# PYJSB_REALTIME=1 on a quiet machine) and `flightgear` (a real fgfs; -m flightgear). A test of 5 s or
+# more is marked `slow`; PYJSB_CHECK_SLOW=1 fails any unmarked test whose call takes 5 s or more
+# (opt-in: run it on a quiet machine; tests/conftest.py).
+#
+# The package is (re)installed into .venv when pyproject.toml changed since the last install
+# (its sha256 is kept in .venv/.pyjsb-installed; the install is editable, so source edits need none);
+# PYJSB_REINSTALL=1 forces it.
 #
 # The instructor page's browser test (tests/test_instructor.py) needs Debian's
 # headless Chromium (/usr/bin/chromium): it is installed with apt-get when
@@ -8,6 +23,10 @@
 # it the test skips with the reason. PYJSB_NO_APT=1 skips the install.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+args=()
+for a in "$@"; do
+    if [ "$a" = "--quick" ]; then args+=(-m "not slow" -n auto --dist loadfile); else args+=("$a"); fi
+done
 if [ -z "${PYJSB_NO_APT:-}" ] && ! command -v chromium >/dev/null 2>&1 && [ ! -x /usr/bin/chromium ]; then
     if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
         echo "tools/test.sh: installing Debian's chromium for the instructor page's browser test" >&2
@@ -20,5 +39,10 @@ if [ -z "${PYJSB_NO_APT:-}" ] && ! command -v chromium >/dev/null 2>&1 && [ ! -x
     fi
 fi
 if [ ! -x .venv/bin/python ]; then python3 -m venv .venv; fi
-.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
-exec .venv/bin/python -m pytest -q -p no:cacheprovider "$@"
+stamp=.venv/.pyjsb-installed
+want="$(sha256sum pyproject.toml | cut -d' ' -f1)"
+if [ -n "${PYJSB_REINSTALL:-}" ] || [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+    .venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
+    echo "$want" > "$stamp"
+fi
+exec .venv/bin/python -m pytest -q -p no:cacheprovider ${args[@]+"${args[@]}"}
