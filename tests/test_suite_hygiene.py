@@ -184,10 +184,17 @@ def test_quick_leaves_out_the_slow_tests():
                     "(which installs .venv) to include it")
     if stamp.read_text().strip() != hashlib.sha256((REPO / "pyproject.toml").read_bytes()).hexdigest():
         pytest.skip("pyproject.toml changed since .venv was installed: `bash tools/test.sh` reinstalls it first")
-    target = "tests/test_continuation.py"
-    tests = [n for n in _parse(REPO / target).body if isinstance(n, ast.FunctionDef) and n.name.startswith("test_")]
+    def tests_of(path):
+        return [n for n in _parse(path).body if isinstance(n, ast.FunctionDef) and n.name.startswith("test_")]
+
+    # the smallest test file with a slow test (quick to collect), whichever it is after renames
+    with_slow = [p for p in _python_files("tests") if p.name.startswith("test_")
+                 and any("slow" in _marks(n) for n in tests_of(p))]
+    assert with_slow, "no test file has a slow test"
+    path = min(with_slow, key=lambda p: p.stat().st_size)
+    target = path.relative_to(REPO).as_posix()
+    tests = tests_of(path)
     slow = {n.name for n in tests if "slow" in _marks(n)}
-    assert slow, f"{target} has no slow test any more: point this test at a file that has one"
     r = subprocess.run(["bash", "tools/test.sh", "--quick", "--collect-only", target], cwd=REPO,
                        env={**os.environ, "PYJSB_NO_APT": "1"}, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stdout + r.stderr
