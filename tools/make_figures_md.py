@@ -35,12 +35,17 @@ Figures: {index}.
 """
 
 
+def _anchor(heading: str) -> str:
+    """GitHub's anchor of a heading (MyST's too): lower case, spaces to '-', only word characters and '-' kept."""
+    return re.sub(r"[^\w -]", "", heading.lower()).replace(" ", "-")
+
+
 def main() -> int:
     out_dir = ROOT / "docs" / "figures"
     parts, index = [], []
     for fid, spec in FIGURES.items():
         cap = out_dir / f"{fid}.md"
-        index.append(f"[{fid}](#{re.sub(r'[^a-z0-9 -]', '', (fid + ' ' + spec.title).lower()).replace(' ', '-')})")
+        index.append(f"[{fid}](#{_anchor(fid + ': ' + spec.title)})")
         if not cap.is_file():
             parts.append(f"## {fid}: {spec.title}\n\nNot generated yet: `pyjsb-highalpha reproduce {fid} "
                          f"--out docs/figures`.\n")

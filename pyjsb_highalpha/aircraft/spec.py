@@ -188,7 +188,7 @@ class ChuteAttachment:
 
 @dataclass(frozen=True)
 class AircraftSpec:
-    """An aircraft as the Python side sees it (read by :meth:`load`).
+    """An aircraft as the Python side sees it (read by :meth:`AircraftSpec.load`).
 
     Attributes
     ----------

@@ -119,10 +119,7 @@ class FlightRecord:
 
         Parameters
         ----------
-        script_events : bool
-        Run the script with its events (its initial condition is still
-        replaced by the record's first sample; a trim event would move it).
-    start_s, end_s : float, optional
+        start_s, end_s : float, optional
             Window in the source's time, s (default: its first and last sample).
 
         Returns
@@ -936,12 +933,12 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
         the record's first sample (``True``, default: noise on the first
         sample would otherwise bias every estimate); a sequence of state
         columns estimates those; ``False`` takes the first sample as it is.
-    script_events : bool
-        Run the script with its events (its initial condition is still
-        replaced by the record's first sample; a trim event would move it).
     start_s, end_s : float, optional
         Fit only this window of the record (times of the record, s); the
         model starts at ``start_s`` from the recorded state there.
+    script_events : bool
+        Run the script with its events (its initial condition is still
+        replaced by the record's first sample; a trim event would move it).
     horizons : sequence of float
         Fractions of the record fitted first, in increasing order, each fit
         starting from the previous estimate, before the whole record

@@ -16,9 +16,9 @@ of the automatic spin prevention/recovery system, ``systems/spin-recovery.xml``
 two agree), so that "spin detected" means the same thing in a recorded flight
 and in the on-board logic:
 
-* spin: alpha > 35 deg, |r| > 0.5 rad/s and V < 400 ft/s, held 3 s;
-* deep stall: alpha > 45 deg, |r| < 0.5 rad/s, |q| < 0.35 rad/s, V < 400 ft/s, held 3 s;
-* normal band: -10 <= alpha <= 20 deg, |p| <= 0.35, |q| <= 0.35, |r| <= 0.175 rad/s,
+* spin: alpha > 35 deg, abs(r) > 0.5 rad/s and V < 400 ft/s, held 3 s;
+* deep stall: alpha > 45 deg, abs(r) < 0.5 rad/s, abs(q) < 0.35 rad/s, V < 400 ft/s, held 3 s;
+* normal band: -10 <= alpha <= 20 deg, abs(p) <= 0.35, abs(q) <= 0.35, abs(r) <= 0.175 rad/s,
   held 2 s.
 
 "Held for T" and "recovered" are those of :mod:`pyjsb_highalpha.core.criteria`
@@ -106,7 +106,7 @@ class SpinCriterion:
     alpha_min_deg : float
         Alpha above this, deg.
     yaw_rate_min_rad_s : float
-        |r| above this, rad/s.
+        abs(r) above this, rad/s.
     speed_max_fps : float
         Airspeed below this, ft/s.
     persist_s : float
@@ -145,9 +145,9 @@ class DeepStallCriterion:
     alpha_min_deg : float
         Alpha above this, deg.
     yaw_rate_max_rad_s : float
-        |r| below this, rad/s.
+        abs(r) below this, rad/s.
     pitch_rate_max_rad_s : float
-        |q| below this, rad/s.
+        abs(q) below this, rad/s.
     speed_max_fps : float
         Airspeed below this, ft/s.
     persist_s : float
@@ -188,7 +188,7 @@ class NormalBand:
     alpha_min_deg, alpha_max_deg : float
         Alpha band, deg.
     roll_rate_max_rad_s, pitch_rate_max_rad_s, yaw_rate_max_rad_s : float
-        Limits on |p|, |q|, |r|, rad/s.
+        Limits on abs(p), abs(q), abs(r), rad/s.
     hold_s : float
         Time the band must hold, s.
     """
@@ -319,7 +319,7 @@ class FlightMetrics(TableResult):
     heading_change_deg : float
         Unwrapped psi(end) - psi(0), deg.
     peak_nz_g : float or None
-        Largest |n_z| at the pilot, g (``None`` when not recorded).
+        Largest abs(n_z) at the pilot, g (``None`` when not recorded).
     spin_detected : bool
         The spin criterion held.
     spin_detection_time_s : float or None
@@ -327,7 +327,7 @@ class FlightMetrics(TableResult):
     spin_direction : str or None
         ``"right"`` (r > 0) or ``"left"``.
     spin_rate_deg_s : float or None
-        Mean |r| over the spin, deg/s.
+        Mean abs(r) over the spin, deg/s.
     spin_turn_rate_deg_s : float or None
         Mean heading rate over the spin, deg/s.
     spin_turns : float or None
@@ -464,8 +464,8 @@ def flight_metrics(source, *, recovery_start_s=None, normal_band: NormalBand = N
     * speed loss = V(0) - min V; altitude change = h(end) - h(0); altitude loss =
       h(0) - min h; heading change = unwrapped psi(end) - psi(0).
     * The spin interval runs from the start of the first held spin run to its
-      last sample before recovery; the spin rate is the mean |r| over it, the
-      turn rate the mean of d(psi)/dt (unwrapped), and the turns |delta psi| / 360 deg.
+      last sample before recovery; the spin rate is the mean abs(r) over it, the
+      turn rate the mean of d(psi)/dt (unwrapped), and the turns abs(delta psi) / 360 deg.
     * The time to recover is :func:`pyjsb_highalpha.core.criteria.time_to_recover`:
       from the recovery action to the entry into the normal band that is then
       held for ``normal_band.hold_s`` (the on-board system declares mode 5

@@ -230,6 +230,17 @@ class StateRangeError(DivergenceError, ValueError):
     """A state left the range of the aircraft's source data (alpha, beta) or a physical range (V > 0).
 
     Also a :class:`ValueError`, so generic root finders treat it as a failed trial point.
+
+    Parameters
+    ----------
+    message : str
+        One-line description.
+    where : str
+        The state that left its range.
+    time : float
+        Simulation time of the detection, s (NaN in the frozen-time model).
+    value : float
+        The offending value.
     """
 
 
@@ -308,6 +319,10 @@ class AircraftModel:
         Typical magnitude per state (for norms in the numerics).
     spec : AircraftSpec
         The aircraft's spec.
+    h_ft : float
+        Altitude of the model when the altitude is not a state, ft.
+    rigid_names : tuple of str
+        The rigid-body states among ``state_names`` (the first ones).
     fdm : jsbsim.FGFDMExec
         The loaded model (shared: do not run it elsewhere).
     hooks : list of Hook
@@ -694,7 +709,7 @@ class AircraftModel:
         """:meth:`f` returning NaNs instead of raising for a state or parameter out of range.
 
         For generic numerics that stop on a non-finite ``f``: the message of the range error is kept in
-        :attr:`range_error` (``""`` after a successful call), so the caller can record the reason.
+        ``range_error`` (``""`` after a successful call), so the caller can record the reason.
 
         Parameters
         ----------
@@ -992,7 +1007,7 @@ class AircraftModel:
 
         The pitch integrator of ``fcs="closed"`` (which has no algebraic steady value) is set so that
         the tail is the DIRECT command (:meth:`set_integrator_bumpless`).  The hook states are set to
-        their values at the rigid state (:meth:`Hook.initial_state`: each
+        their values at the rigid state (:meth:`~pyjsb_highalpha.sim.hooks.Hook.initial_state`: each
         unsteady channel on its target), repeated until they no longer change (a target may depend on
         the hook states through alphadot), then ``f`` is evaluated with them.  An equilibrium of the full
         system is a zero of this function and vice versa (the hook derivatives vanish by construction;

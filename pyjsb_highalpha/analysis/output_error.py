@@ -83,7 +83,7 @@ class ModelFailure(HighAlphaError):
 
 
 class NotConvergedError(HighAlphaError):
-    """The fit did not converge: no estimate is returned (the partial result is on :attr:`result`).
+    """The fit did not converge: no estimate is returned (the partial result is on :attr:`NotConvergedError.result`).
 
     Parameters
     ----------
@@ -91,6 +91,11 @@ class NotConvergedError(HighAlphaError):
         One line naming why.
     result : object, optional
         The unconverged fit, for inspection only.
+
+    Attributes
+    ----------
+    result : object or None
+        The ``result`` given.
     """
 
     def __init__(self, message: str, result=None):

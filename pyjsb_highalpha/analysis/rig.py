@@ -480,16 +480,6 @@ class Rig:
         Drive the unsteady hook (default) or evaluate the model as stock
         JSBSim would (static coefficients).
 
-    Raises
-    ------
-    UnknownAircraftError
-        No such aircraft.
-    UnknownPropertyError
-        A property of ``settings`` the model does not have.
-    InputError
-        Airspeed, altitude or a surface position out of range; a surface the
-        aircraft does not have or cannot hold.
-
     Attributes
     ----------
     fdm : jsbsim.FGFDMExec
@@ -506,6 +496,16 @@ class Rig:
         Positions at which every surface is held, deg.
     dt_model : float
         The model's time step, s: the longest integration step of :meth:`oscillate`.
+
+    Raises
+    ------
+    UnknownAircraftError
+        No such aircraft.
+    UnknownPropertyError
+        A property of ``settings`` the model does not have.
+    InputError
+        Airspeed, altitude or a surface position out of range; a surface the
+        aircraft does not have or cannot hold.
     """
 
     def __init__(self, aircraft: str, *, root=None, vt_fps: float = 300.0, h_ft: float = 10000.0,

@@ -63,7 +63,7 @@ __all__ = ["closed_loop_equilibria", "RUN_KINDS", "ModelSpec", "RunSpec", "Bifur
 RUN_KINDS = ("equilibria", "continuation", "cycles", "two_parameter", "straight_flight")
 #: folder of the built-in specs
 SPEC_DIR = Path(__file__).parent / "bifurcations"
-#: flight-variable columns added to every table (from :meth:`AircraftModel.outputs`)
+#: flight-variable columns added to every table (from :meth:`~pyjsb_highalpha.analysis.model.AircraftModel.outputs`)
 ANALYSIS_COLUMNS = ("V_fps", "alpha_deg", "beta_deg", "p_rad_s", "q_rad_s", "r_rad_s", "phi_deg", "theta_deg",
                     "omega_rad_s", "omega_deg_s")
 
@@ -385,7 +385,7 @@ def load_spec(spec) -> BifurcationSpec:
 
 
 def make_model(model: ModelSpec, parameters: Sequence[str], *, root=None):
-    """The :class:`AircraftModel` of a ``[model]`` table with the given parameters.
+    """The :class:`~pyjsb_highalpha.analysis.model.AircraftModel` of a ``[model]`` table with the given parameters.
 
     Parameters
     ----------
@@ -418,7 +418,7 @@ def find_all_equilibria(model, p, *, alphas_deg=None, omegas=(0.0,)):
     p : float or sequence of float
         Parameter value(s).
     alphas_deg : sequence of float, optional
-        Alpha grid of the starts, deg (default :meth:`AircraftModel.starts`).
+        Alpha grid of the starts, deg (default :meth:`~pyjsb_highalpha.analysis.model.AircraftModel.starts`).
     omegas : sequence of float
         Spin-rate grid of the starts, rad/s.
 
@@ -689,8 +689,8 @@ def closed_loop_equilibria(model, sticks, alphas_deg) -> dict:
 
     At every stick value (in the order given) the equilibria of the previous value (with the pitch
     integrator as it was and moved onto either anti-windup bound, ``tail limit - feedback``) and one
-    start per alpha (:meth:`AircraftModel.guess`, the pitch integrator bumpless) are solved by
-    :meth:`AircraftModel.straight_flight`; distinct solutions (alpha apart by more than 0.01 deg)
+    start per alpha (:meth:`~pyjsb_highalpha.analysis.model.AircraftModel.guess`, the pitch integrator bumpless) are solved by
+    :meth:`~pyjsb_highalpha.analysis.model.AircraftModel.straight_flight`; distinct solutions (alpha apart by more than 0.01 deg)
     are kept with the longitudinal eigenvalues.
 
     Parameters
@@ -1015,7 +1015,7 @@ def spin_balance(model, alphas_deg, omegas_deg_s, p=None, *, start=None) -> dict
     neighbouring point); what is left are the pitch-acceleration residual ``qdot`` and the
     yaw-acceleration residual ``rdot`` (rad/s^2).  Their zero levels are the pitch-moment balance curve
     and the roll-yaw balance curve; their intersections are the spin equilibria.  Every evaluation puts
-    the hook states on their steady values (:meth:`AircraftModel.steady_f`), so the intersections are
+    the hook states on their steady values (:meth:`~pyjsb_highalpha.analysis.model.AircraftModel.steady_f`), so the intersections are
     exactly the equilibria of the full model.
 
     Parameters
@@ -1030,7 +1030,7 @@ def spin_balance(model, alphas_deg, omegas_deg_s, p=None, *, start=None) -> dict
         Parameter value(s).
     start : sequence of 4 float, optional
         First guess of ``(V ft/s, beta rad, phi rad, theta rad)`` at the first grid point (default
-        :meth:`AircraftModel.guess`); the force balance may have several solutions, the one found is
+        :meth:`~pyjsb_highalpha.analysis.model.AircraftModel.guess`); the force balance may have several solutions, the one found is
         the one continued from this guess.
 
     Returns

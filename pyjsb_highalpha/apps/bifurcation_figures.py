@@ -542,7 +542,7 @@ def closed_loop(spec, out_dir, *, runner=None, progress=None, root=None, echo=No
 
     Reads the built-in spec ``closed_loop`` (model and start alphas), builds one ``fcs="closed"``
     model per :data:`CLOSED_LOOP_VARIANTS` (the pitch integrator an explicit state) and solves the
-    equilibria at ``n_sticks`` stick values from -1 (full aft) to 0 (:func:`closed_loop_equilibria`).
+    equilibria at ``n_sticks`` stick values from -1 (full aft) to 0 (:func:`~pyjsb_highalpha.apps.bifurcation.closed_loop_equilibria`).
 
     %(figure_parameters)s
     n_sticks : int

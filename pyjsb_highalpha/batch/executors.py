@@ -323,7 +323,13 @@ class Executor:
 
 
 class SerialExecutor(Executor):
-    """Run every case in this process, in order."""
+    """Run every case in this process, in order.
+
+    Parameters
+    ----------
+    workers : int
+        Reported by :meth:`~Executor.describe` (default 1); the cases run one at a time whatever it is.
+    """
 
 
 class LocalExecutor(Executor):

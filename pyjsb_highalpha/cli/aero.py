@@ -18,6 +18,7 @@ def add_arguments(p) -> None:
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The sub-command's parser.
     """
     common.add_aircraft(p)
     p.add_argument("--states", metavar="IN.csv",
@@ -39,6 +40,7 @@ def command(args) -> int:
     Parameters
     ----------
     args : argparse.Namespace
+        Parsed arguments.
 
     Returns
     -------

@@ -57,6 +57,15 @@ class Formatter(argparse.HelpFormatter):
     :func:`shown_default`: nothing for ``None``, flags and empty lists, and
     nothing when the help text already says what the default is (it contains
     ``default``).  Positional arguments show theirs when they may be left out.
+
+    Parameters
+    ----------
+    prog : str
+        The program name, as for :class:`argparse.HelpFormatter`.
+    indent_increment, max_help_position : int
+        Indentation of nested sections and the column where help text starts, characters.
+    width : int, optional
+        Line width, characters (default: the terminal's).
     """
 
     def _get_help_string(self, action):
@@ -98,6 +107,7 @@ def add_set(p) -> None:
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The parser to add the option to.
     """
     p.add_argument("--set", action=_Items, metavar="PROP=VALUE", default=None,
                    help="set model properties after loading (several after one --set, or --set repeated); "
@@ -221,6 +231,7 @@ def add_out(p, *, default=None, help="output CSV file", required: bool = False) 
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The parser to add the option to.
     default : str or None
         Default file (``None``: the command chooses or writes none).
     help : str
@@ -237,6 +248,7 @@ def add_plot(p, *, help="figure file (PNG, PDF, SVG, ...; .png added when no end
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The parser to add the option to.
     help : str
         Help text.
     """
@@ -249,6 +261,7 @@ def add_root(p) -> None:
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The parser to add the option to.
     """
     p.add_argument("--root", type=Path, default=None, metavar="DIR",
                    help="JSBSim root holding aircraft/, systems/, scripts/ (default: the package's own)")
@@ -260,6 +273,7 @@ def add_aircraft(p, *, default="f16ha") -> None:
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The parser to add the argument to.
     default : str or None
         Default aircraft; ``None`` makes it required.
     """
@@ -308,6 +322,7 @@ def settings(args) -> dict:
     Parameters
     ----------
     args : argparse.Namespace
+        Parsed arguments (``set``: the ``--set`` items, absent or ``None`` for none).
 
     Returns
     -------
@@ -324,6 +339,7 @@ def root(args):
     Parameters
     ----------
     args : argparse.Namespace
+        Parsed arguments (``root``: the ``--root`` given, absent or ``None`` for none).
 
     Returns
     -------
@@ -371,8 +387,11 @@ def out_path(path, what="--out", suffixes=(".csv",)):
     Parameters
     ----------
     path : path-like or None
+        The file given (``None``: none given, nothing to check).
     what : str
+        The option's name in the error message.
     suffixes : sequence of str or None
+        Accepted file endings (``None``: any).
 
     Returns
     -------
@@ -391,7 +410,9 @@ def plot_path(path, what="--plot"):
     Parameters
     ----------
     path : path-like or None
+        The file given (``None``: none given, nothing to check).
     what : str
+        The option's name in the error message.
 
     Returns
     -------
@@ -411,7 +432,9 @@ def out_folder(path, what="--out"):
     Parameters
     ----------
     path : path-like
+        The folder given.
     what : str
+        The option's name in the error message.
 
     Returns
     -------

@@ -28,6 +28,7 @@ def add_arguments(p) -> None:
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The sub-command's parser.
     """
     from pyjsb_highalpha.fdm.convert import converters
 

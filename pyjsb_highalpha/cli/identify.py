@@ -29,6 +29,7 @@ def add_arguments(p) -> None:
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The sub-command's parser.
     """
     from pyjsb_highalpha.analysis.identify import MODELS
 
@@ -60,6 +61,7 @@ def command(args) -> int:
     Parameters
     ----------
     args : argparse.Namespace
+        Parsed arguments.
 
     Returns
     -------

@@ -35,6 +35,7 @@ def add_arguments(p) -> None:
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The sub-command's parser.
     """
     p.add_argument("flight", metavar="FLIGHT.csv",
                    help="flight record: CSV with a header of property names (the columns `run --out` writes)")
@@ -92,6 +93,7 @@ def command(args) -> int:
     Parameters
     ----------
     args : argparse.Namespace
+        Parsed arguments.
 
     Returns
     -------

@@ -36,6 +36,7 @@ def add_arguments(p) -> None:
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The sub-command's parser.
     """
     from pyjsb_highalpha.analysis.rig import COEFFICIENTS, K_RANGE, MAX_CYCLES, MAX_STEPS, SAMPLES_PER_CYCLE
 
@@ -97,6 +98,7 @@ def command(args) -> int:
     Parameters
     ----------
     args : argparse.Namespace
+        Parsed arguments.
 
     Returns
     -------

@@ -34,6 +34,7 @@ def add_arguments(p) -> None:
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The sub-command's parser.
     """
     p.epilog = _SETTINGS_RULE
     p.add_argument("script", nargs="?", default="cobra",
@@ -101,6 +102,7 @@ def command(args) -> int:
     Parameters
     ----------
     args : argparse.Namespace
+        Parsed arguments.
 
     Returns
     -------

@@ -39,6 +39,7 @@ def add_max_cases(parser) -> None:
     Parameters
     ----------
     parser : argparse.ArgumentParser
+        The sub-command's parser.
     """
     from pyjsb_highalpha.batch.run import MAX_CASES
 

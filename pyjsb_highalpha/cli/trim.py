@@ -17,6 +17,7 @@ def add_arguments(p) -> None:
     Parameters
     ----------
     p : argparse.ArgumentParser
+        The sub-command's parser.
     """
     common.add_aircraft(p)
     p.add_argument("--vt-fps", type=float, required=True, help="true airspeed, ft/s")
@@ -36,6 +37,7 @@ def command(args) -> int:
     Parameters
     ----------
     args : argparse.Namespace
+        Parsed arguments.
 
     Returns
     -------

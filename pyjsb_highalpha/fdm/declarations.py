@@ -424,7 +424,9 @@ class Declarations(Mapping):
         Parameters
         ----------
         settings : mapping of str to float
+            The settings to check.
         where : str
+            Where the settings come from, for the message (``"--set"``, a spec file).
         """
         for name, value in settings.items():
             try:
@@ -434,7 +436,14 @@ class Declarations(Mapping):
             self.check(name, v, where=where)
 
     def describe(self) -> str:
-        """The files read, in a few words (``"aircraft/f16ha/f16ha.xml and the 12 files it includes"``)."""
+        """The files read, in a few words.
+
+        Returns
+        -------
+        str
+            ``"aircraft/f16ha/f16ha.xml and the 12 files it includes"``, with ``"script S on "``
+            before it for a script's declarations.
+        """
         ac = [f for f in self.files if f != self.script]
         text = f"{ac[0]} and the {len(ac) - 1} files it includes" if ac else "no aircraft file"
         return f"script {self.script} on {text}" if self.script else text

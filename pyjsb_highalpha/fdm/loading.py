@@ -38,6 +38,11 @@ class CollectingLogger(jsbsim.FGLogger):
     leak between runs nor get lost in a bounded buffer, however many runs a
     process makes).
 
+    Parameters
+    ----------
+    echo : bool
+        Also print records of level WARN and above to stderr.
+
     Attributes
     ----------
     records : list of (jsbsim.LogLevel, str)
@@ -63,6 +68,7 @@ class CollectingLogger(jsbsim.FGLogger):
         Parameters
         ----------
         level : jsbsim.LogLevel
+            The level of the message that starts.
         """
         self._lvl = level
         self._cur = []
@@ -73,7 +79,9 @@ class CollectingLogger(jsbsim.FGLogger):
         Parameters
         ----------
         filename : str
+            The XML file.
         line : int
+            Its line.
         """
         self._cur.append(f"{filename}:{line}: ")
 
@@ -83,6 +91,7 @@ class CollectingLogger(jsbsim.FGLogger):
         Parameters
         ----------
         message : str
+            A piece of the message's text.
         """
         self._cur.append(message)
 
@@ -92,6 +101,7 @@ class CollectingLogger(jsbsim.FGLogger):
         Parameters
         ----------
         fmt : jsbsim.LogFormat
+            The formatting JSBSim asks for (ignored).
         """
         pass
 
@@ -131,7 +141,13 @@ class CollectingLogger(jsbsim.FGLogger):
         self.events = None
 
     def errors(self) -> list[str]:
-        """Messages of level ERROR and FATAL."""
+        """Messages of level ERROR and FATAL.
+
+        Returns
+        -------
+        list of str
+            Oldest first.
+        """
         return [t for lvl, t in self.records if lvl >= jsbsim.LogLevel.ERROR]
 
     def clear(self):
@@ -243,6 +259,7 @@ def quiet_after_load(fdm) -> None:
     Parameters
     ----------
     fdm : jsbsim.FGFDMExec
+        The loaded model.
     """
     fdm.set_debug_level(0)
 

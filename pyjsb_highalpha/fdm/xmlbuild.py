@@ -300,7 +300,7 @@ def _declaration_attributes(el, unit: str, meaning: str, bounds=None):
 
 
 def declaration(name: str, initial: float, unit: str, meaning: str, bounds=None) -> etree._Element:
-    """``<property value=... unit=... [min=... max=...] meaning=...>name</property>``: a declared property.
+    """A declared property: ``<property value="V" unit="U" [min="A" max="B"] meaning="M">name</property>``.
 
     The attributes are the property's declaration (``docs/properties.md``,
     read by :mod:`pyjsb_highalpha.fdm.declarations`); stock JSBSim ignores them.

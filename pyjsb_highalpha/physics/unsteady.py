@@ -41,7 +41,7 @@ aircraft's XML (``docs/properties.md``); :meth:`UnsteadyAero.bind` refuses an
 undeclared one.
 
 Integration scheme (overrides :meth:`Hook.advance`)
---------------------------------------------------
+---------------------------------------------------
 Written as ``dx/dt = Lambda(x, t) (u(t) - x)`` with ``Lambda = (k_1 + k_2 D
 + k_3 D**2)/T``, ``D = u - x``, ``T = time-scale-sec``.  Over a frame the
 target ``u`` is interpolated linearly between its values at both ends
@@ -60,7 +60,7 @@ high speed with small tau, where Heun would go unstable).
 
 Idle frames: when every target is exactly 0 (attached flow: f16ha's window
 W(alpha) = 0 below 15 deg) and every state has decayed below
-:data:`IDLE_EPS`, the states are set to 0 and the hook only reads the
+``IDLE_EPS``, the states are set to 0 and the hook only reads the
 targets each frame until one becomes non-zero (cost ~0.4 us instead of ~3 us
 on f16ha).
 """
@@ -226,6 +226,11 @@ class UnsteadyAero(Hook):
     def bind(self, fdm) -> None:
         """Resolve the channel properties; set ``aero/unsteady/hook-active`` = 1.
 
+        Parameters
+        ----------
+        fdm : jsbsim.FGFDMExec
+            The loaded model.
+
         Raises
         ------
         HookError
@@ -348,7 +353,13 @@ class UnsteadyAero(Hook):
         return cls(msg)
 
     def read_inputs(self) -> list[float]:
-        """``[T, target_1, tau_1, k2_1, k3_1, target_2, ...]`` (k2, k3 = 0 when not declared).
+        """The inputs: ``[T, target_1, tau_1, k2_1, k3_1, target_2, ...]`` (k2, k3 = 0 when not declared).
+
+        Returns
+        -------
+        list of float
+            The time scale ``T`` (s), then per channel its static target, ``tau`` (in units of
+            ``T``) and the gains ``k2``, ``k3``.
 
         Raises
         ------
@@ -373,6 +384,11 @@ class UnsteadyAero(Hook):
     def initial_state(self) -> list[float]:
         """Steady motion: every C_dyn at its target (C = C_st).
 
+        Returns
+        -------
+        list of float
+            One state per channel: its static target at the current model state.
+
         Raises
         ------
         HookError
@@ -389,7 +405,20 @@ class UnsteadyAero(Hook):
         return x
 
     def derivatives(self, x: Sequence[float], u: Sequence[float]) -> list[float]:
-        """Eq. 5 in physical time: ``dC_dyn/dt = (k1 D + k2 D^2 + k3 D^3)/T``, ``k1 = 1/tau``, 1/s."""
+        """Eq. 5 in physical time: ``dC_dyn/dt = (k1 D + k2 D^2 + k3 D^3)/T``, ``k1 = 1/tau``, 1/s.
+
+        Parameters
+        ----------
+        x : sequence of float
+            The states ``C_dyn``, one per channel.
+        u : sequence of float
+            The inputs of :meth:`read_inputs`.
+
+        Returns
+        -------
+        list of float
+            ``dC_dyn/dt`` per channel, 1/s.
+        """
         T = u[0]
         out = []
         for i, xi in enumerate(x):
@@ -399,6 +428,13 @@ class UnsteadyAero(Hook):
         return out
 
     def write_outputs(self, x: Sequence[float]) -> None:
+        """Publish each channel's ``C_dyn`` to its ``aero/unsteady/<channel>-dyn`` property.
+
+        Parameters
+        ----------
+        x : sequence of float
+            The states, one per channel.
+        """
         if self._idle and x is self.x:
             if self._zero_written:
                 return                    # idle: the zeros are already there
@@ -481,6 +517,11 @@ class UnsteadyAero(Hook):
     def advance(self, dt: float) -> None:
         """Advance all channels by ``dt`` s with the exponential scheme of the module doc.
 
+        Parameters
+        ----------
+        dt : float
+            The frame, s.
+
         Raises
         ------
         DivergenceError
@@ -552,7 +593,13 @@ class UnsteadyAero(Hook):
         self._u0, self._lam0 = targets, l1
 
     def check(self, t: float) -> None:
-        """States are checked in :meth:`advance`; this re-checks cheaply."""
+        """States are checked in :meth:`advance`; this re-checks cheaply.
+
+        Parameters
+        ----------
+        t : float
+            Simulation time, s (for the message).
+        """
         s = sum(self.x)
         if s - s != 0.0:
             super().check(t)

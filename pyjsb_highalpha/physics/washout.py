@@ -217,9 +217,11 @@ def hp_translational_tf(omega, zeta, w_b):
 
     Returns
     -------
-    num, den : numpy.ndarray
-        Polynomial coefficients in ``s``, highest power first:
+    num : numpy.ndarray
+        Numerator coefficients in ``s``, highest power first, of
         ``s^3 / ((s^2 + 2 zeta w_n s + w_n^2)(s + w_b))``.
+    den : numpy.ndarray
+        Its denominator coefficients, highest power first.
     """
     return np.array([1.0, 0.0, 0.0, 0.0]), np.polymul([1.0, 2 * zeta * omega, omega ** 2], [1.0, w_b])
 
@@ -236,8 +238,10 @@ def hp_rotational_tf(omega, zeta):
 
     Returns
     -------
-    num, den : numpy.ndarray
-        ``s^2 / (s^2 + 2 zeta w s + w^2)``, highest power first.
+    num : numpy.ndarray
+        Numerator coefficients of ``s^2 / (s^2 + 2 zeta w s + w^2)``, highest power first.
+    den : numpy.ndarray
+        Its denominator coefficients, highest power first.
     """
     return np.array([1.0, 0.0, 0.0]), np.array([1.0, 2 * zeta * omega, omega ** 2])
 
@@ -254,8 +258,10 @@ def lp_tilt_tf(omega, zeta):
 
     Returns
     -------
-    num, den : numpy.ndarray
-        ``w^2 / (s^2 + 2 zeta w s + w^2)``, highest power first.
+    num : numpy.ndarray
+        Numerator coefficients of ``w^2 / (s^2 + 2 zeta w s + w^2)``, highest power first.
+    den : numpy.ndarray
+        Its denominator coefficients, highest power first.
     """
     return np.array([omega ** 2]), np.array([1.0, 2 * zeta * omega, omega ** 2])
 

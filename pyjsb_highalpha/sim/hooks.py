@@ -74,7 +74,7 @@ class Hook:
 
     name: str = "hook"
     state_names: tuple[str, ...] = ()
-    #: True when :meth:`advance` itself raises :class:`DivergenceError` on NaN/inf
+    #: True when :meth:`advance` itself raises :class:`~pyjsb_highalpha.core.errors.DivergenceError` on NaN/inf
     #: states (then the runner does not call :meth:`check` every frame)
     checks_itself: bool = False
 

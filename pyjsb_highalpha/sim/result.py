@@ -54,7 +54,7 @@ class Result(TableResult):
     status : str
         ``"completed"``, ``"diverged"`` (NaN, a state out of range, a hook's error),
         ``"failed"`` (JSBSim stopped the run, e.g. a script's trim event failed) or
-        ``"interrupted"`` (:meth:`Simulation.result` after a ``KeyboardInterrupt``).
+        ``"interrupted"`` (:meth:`~pyjsb_highalpha.sim.runner.Simulation.result` after a ``KeyboardInterrupt``).
         A run that does not complete also warns (:class:`~pyjsb_highalpha.core.errors.RunWarning`);
         :meth:`raise_for_status` raises instead.
     error : str

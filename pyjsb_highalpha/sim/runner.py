@@ -131,7 +131,8 @@ class Simulation:
     def __init__(self, aircraft: str = "f16ha", *, root=None, dt: float | None = 1 / 120, hooks="default",
                  settings: Mapping[str, float] | None = None, ic: Mapping[str, float] | None = None,
                  record: Sequence[str] | None = None, flightgear: str | None = None, fg_rate_hz: float = 30.0,
-                 realtime: bool = False, _script: Path | None = None, **kwargs):
+                 realtime: bool = False, **kwargs):
+        _script = kwargs.pop("_script", None)      # from_script's: the script file (not a public parameter)
         if kwargs:
             raise TypeError(f"Simulation() got unexpected keyword argument(s): {', '.join(kwargs)}")
         if dt is None and _script is None:

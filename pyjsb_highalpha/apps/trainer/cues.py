@@ -80,7 +80,7 @@ class Thresholds:
     departure_alpha_deg, departure_alpha_min_deg : float
         Departure outside this alpha band, deg.
     departure_yaw_rate_rad_s : float
-        Departure when |r| exceeds this at high alpha, rad/s.
+        Departure when abs(r) exceeds this at high alpha, rad/s.
     spin_alpha_deg, spin_yaw_rate_rad_s, trapped_speed_fps, spin_persist_s : float
         Spin limits (deg, rad/s, ft/s) and persistence, s (:class:`SpinCriterion`).
     deep_alpha_deg, deep_pitch_rate_rad_s, deep_persist_s : float

@@ -13,7 +13,8 @@
     The page's script and style sheet.
 ``GET /api/state?since=T``
     JSON ``{"snapshot": {...}, "history": {...}, "flights": [...]}``: the
-    session's :meth:`snapshot`, its :meth:`history` of the samples after
+    session's :meth:`~pyjsb_highalpha.apps.trainer.session.TrainerSession.snapshot`, its
+    :meth:`~pyjsb_highalpha.apps.trainer.session.TrainerSession.history` of the samples after
     ``T`` s (all of it without ``since``) and the training-database flights.
 ``POST /api/command``
     JSON body ``{"name": NAME, "value": VALUE}`` -> ``session.command(NAME,

@@ -11,11 +11,11 @@ and the recording.  The real-time loop is
 :meth:`~TrainerSession.flights` and :meth:`~TrainerSession.command` from its
 own thread.
 
-Thread safety: :meth:`command` checks its arguments at once (an unknown name
+Thread safety: :meth:`TrainerSession.command` checks its arguments at once (an unknown name
 or a value out of range raises :class:`~pyjsb_highalpha.core.errors.InputError`
 with one line) and queues the change; the loop applies the queue at the start
-of the next :meth:`step`, between two frames, so a frame never sees half a
-command.  :meth:`snapshot` and :meth:`history` return copies taken under a lock.
+of the next :meth:`TrainerSession.step`, between two frames, so a frame never sees half a
+command.  :meth:`TrainerSession.snapshot` and :meth:`TrainerSession.history` return copies taken under a lock.
 
 Targets: a script path or name (``cobra``, ``scripts/flat_spin.xml``), a
 training-database flight by name (``td01_spin_correct_recovery``, from
@@ -143,12 +143,6 @@ class TrainerSession:
     stream : file or None
         Where one-line notices go (a recording folder that cannot be written...).
 
-    Raises
-    ------
-    InputError
-        A bad target, or a ``record_dir`` that cannot be made or written
-        (one line, before anything flies).
-
     Attributes
     ----------
     piloted : bool
@@ -162,6 +156,12 @@ class TrainerSession:
         for an aircraft with an anti-spin chute, unless ``settings`` says otherwise).
     sim : Simulation
         The running model (its ``fdm`` and ``hooks``).
+
+    Raises
+    ------
+    InputError
+        A bad target, or a ``record_dir`` that cannot be made or written
+        (one line, before anything flies).
     """
 
     def __init__(self, target, *, root=None, hooks="default", settings=None, record_dir=None, flightgear=None,

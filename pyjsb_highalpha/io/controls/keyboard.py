@@ -149,7 +149,7 @@ class KeyState:
 
 
 class KeyboardControls(ControlSource):
-    """Read the terminal's keys without blocking (cbreak mode, restored on :meth:`close`).
+    """Read the terminal's keys without blocking (cbreak mode, restored on :meth:`KeyboardControls.close`).
 
     Parameters
     ----------

@@ -42,7 +42,7 @@ __all__ = ["ReplayStats", "replay"]
 
 @dataclass
 class ReplayStats(TableResult):
-    """What a :func:`replay` did: a one-row table (:meth:`as_dict`, ``to_csv``, ``to_pandas``).
+    """What a :func:`replay` did: a one-row table (:meth:`ReplayStats.as_dict`, ``to_csv``, ``to_pandas``).
 
     Attributes
     ----------

@@ -51,8 +51,12 @@ def geodetic_to_local_ft(lat_deg, lon_deg, h_ft, lat0_deg=None, lon0_deg=None):
 
     Returns
     -------
-    north, east, up : numpy.ndarray
-        ft.
+    north : numpy.ndarray
+        Distance north of the reference point, ft.
+    east : numpy.ndarray
+        Distance east of it, ft.
+    up : numpy.ndarray
+        Altitude, ft (``h_ft`` as given: kept absolute).
 
     Examples
     --------
