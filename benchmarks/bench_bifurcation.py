@@ -39,6 +39,7 @@ def main(argv=None) -> int:
     import numpy as np
 
     from pyjsb_highalpha.analysis.continuation import continue_equilibria
+    from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
     from pyjsb_highalpha.analysis.model import AircraftModel
     from pyjsb_highalpha.apps.bifurcation import find_all_equilibria
 
@@ -66,9 +67,8 @@ def main(argv=None) -> int:
     for _ in range(args.repeat):
         c0 = m.n_calls
         t0 = time.perf_counter()
-        br = continue_equilibria(m.rhs, x0, 0.285, (0.20, 0.60), direction=+1, scale=m.scale, max_points=args.points,
-                                 step=0.002, max_step=0.004, state_names=m.state_names,
-                                 parameter_name="inertia/xcg-frac-cbar")
+        br = continue_equilibria(m, x0, 0.285, (0.20, 0.60),
+                                 options=ContinuationOptions(max_points=args.points, step=0.002, max_step=0.004))
         dt = time.perf_counter() - t0
         calls = m.n_calls - c0
         if best is None or dt < best[0]:
@@ -76,7 +76,7 @@ def main(argv=None) -> int:
     dt, calls, n = best
     per_point = calls / max(n, 1)
     print(f"f16ha branch in the cg, {m.n} states, hooks: {', '.join(h.name for h in m.hooks)}")
-    print(f"  points {n} (status: {br.status}), special points {len(br.special_points)}, "
+    print(f"  points {n} (status: {br.status}: {br.message}), special points {len(br.special_points)}, "
           f"stable points {int(np.sum(br.stable))}")
     print(f"  time {dt:.3f} s (best of {args.repeat}); target {TARGET_S:g} s: ratio {dt / TARGET_S:.3f} "
           f"({'met' if dt <= TARGET_S else 'NOT met'})")

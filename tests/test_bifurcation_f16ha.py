@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha import Simulation
+from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
 from pyjsb_highalpha.analysis.model import AircraftModel
 from pyjsb_highalpha.apps.bifurcation import (find_all_equilibria, load_spec, parse_spec, run_spec, spin_balance,
                                               trace_branches, branch_tables)
@@ -149,7 +150,7 @@ def test_continuation_in_cg_finds_the_stable_spin_and_its_ends():
     st = [e for e in res.equilibria if e.stable]
     if not st:
         pytest.skip("no stable spin at cg 0.285 on the current model")
-    tr = trace_branches(m, 0.285, (0.24, 0.32), [st[0].x], max_points=120)
+    tr = trace_branches(m, 0.285, (0.24, 0.32), [st[0].x], options=ContinuationOptions(max_points=120))
     tabs = branch_tables(m, tr)
     kinds = {sp["kind"] for t in tabs for sp in t["special_points"]}
     assert "fold" in kinds or "hopf" in kinds
@@ -194,7 +195,8 @@ def test_limit_cycle_matches_simulation():
     st = [e for e in res.equilibria if e.stable]
     if not st:
         pytest.skip("no stable slow spin on the current model: no cycle to compare")
-    tabs = branch_tables(m, trace_branches(m, 0.285, (0.24, 0.285), [st[0].x], max_points=150))
+    tabs = branch_tables(m, trace_branches(m, 0.285, (0.24, 0.285), [st[0].x],
+                                           options=ContinuationOptions(max_points=150)))
     hopf = [sp for t in tabs for sp in t["special_points"] if sp["kind"] == "hopf"]
     if not hopf:
         pytest.skip("no Hopf point on the slow-spin branch of the current model")
@@ -216,7 +218,9 @@ def test_limit_cycle_matches_simulation():
     xs = np.array([f["velocities/vt-fps"], f["aero/alpha-rad"], f["aero/beta-rad"], f["velocities/p-rad_sec"],
                    f["velocities/q-rad_sec"], f["velocities/r-rad_sec"], f["attitude/phi-rad"],
                    f["attitude/theta-rad"], *sim.hooks[0].x])
-    cy = find_cycle(m.rhs, xs, pv, period_sim, method="rk4", steps=100, scale=m.scale, max_newton=6, tol=1e-7)
+    cy = find_cycle(m, xs, pv, period_sim, method="rk4", steps=100,
+                    options=ContinuationOptions(max_newton=6, tol=1e-7))
+    assert cy.success, cy.message
     assert cy.stable
     assert cy.period == pytest.approx(period_sim, rel=0.02)
     a_cy = math.degrees(cy.amplitude[1])
@@ -265,8 +269,9 @@ def test_deep_stall_is_a_stable_cycle_found_from_the_simulated_attractor(predict
                    f["velocities/q-rad_sec"], f["velocities/r-rad_sec"], f["attitude/phi-rad"],
                    f["attitude/theta-rad"], *sim.hooks[0].x])
     pv = settings["inertia/xcg-frac-cbar"]
-    cy = find_cycle(m.rhs, xs, pv, period_sim, method="rk4", steps=200, scale=m.scale, max_newton=10, tol=1e-7,
-                    monodromy="broyden")
+    cy = find_cycle(m, xs, pv, period_sim, method="rk4", steps=200, monodromy="broyden",
+                    options=ContinuationOptions(max_newton=10, tol=1e-7))
+    assert cy.success, cy.message
     assert cy.stable and np.all(np.abs(cy.floquet[1:]) < 0.9)
     assert cy.period == pytest.approx(period_sim, rel=0.02)
     amp_sim = (np.max(X, axis=0) - np.min(X, axis=0)) / 2.0
@@ -374,11 +379,11 @@ def test_two_parameter_curves_start_on_the_one_parameter_points(tmp_path):
     assert set(cols["kind"]) <= {"fold", "hopf"} and cols["kind"]
     p2 = np.array(cols["p2"], float)
     assert np.min(p2) < 1.0 - 1e-3                     # the curves leave the full-tail line
-    m = AircraftModel("f16ha", set={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",),
-                      h_ft=H_FT)
+    m = AircraftModel("f16ha", set={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",), h_ft=H_FT)
     st = [e for e in find_all_equilibria(m, 0.285, alphas_deg=(55.0, 60.0), omegas=(-1.0,)).equilibria]
     sps = [sp["param"] for t_ in branch_tables(m, trace_branches(m, 0.285, (0.26, 0.30), [e.x for e in st],
-                                                                  max_points=200)) for sp in t_["special_points"]]
+                                                                  options=ContinuationOptions(max_points=200)))
+           for sp in t_["special_points"]]
     first = [float(p1) for p1, q2, c, c0 in zip(cols["p1"], p2, cols["curve"], [None] + cols["curve"][:-1])
              if c != c0]
     for p1 in first:                                   # each curve's first point is a special point at p2 = 1
@@ -552,8 +557,8 @@ def test_cycles_run_writes_one_amplitude_column_per_state(tmp_path, monkeypatch)
     monkeypatch.setattr(bif, "_run_continuation", lambda *a, **k: [{"special_points": [hopf]}])
     seen = {}
 
-    def fake_cycles(f, hp, span, **kw):
-        seen.update(kw, p=hp.p)
+    def fake_cycles(system, hp, span, **kw):
+        seen.update(kw, p=hp.p, system=system)
         return cyc_mod.CycleBranch(p=np.array([0.5, 0.6]), period=np.array([3.0, 3.1]),
                                    amplitude=np.array([[1.0, 0.1], [2.0, 0.2]]), floquet=np.ones((2, 2)),
                                    stable=np.array([False, True]))
@@ -563,7 +568,8 @@ def test_cycles_run_writes_one_amplitude_column_per_state(tmp_path, monkeypatch)
     res = bif.BifurcationOutput(spec=bif.parse_spec({"run": [{"kind": "cycles", "name": "c", "span": [0, 1],
                                                                "parameter": "fcs/elevator-cmd-norm"}]}))
     bif._run_cycles(model, run, tmp_path, "s-", None, res)
-    assert seen["state_names"] == ("V", "alpha") and seen["parameter_name"] == "fcs/elevator-cmd-norm"
+    assert seen["system"] is model and seen["parameter_name"] == "fcs/elevator-cmd-norm"
+    assert seen["options"].max_points == 60 and seen["options"].step is None     # the spec's 300, capped
     t = read_table(tmp_path / "s-c-cycles.csv")
     assert t.header == ["cycle", "hopf_fcs/elevator-cmd-norm", "fcs/elevator-cmd-norm", "period_s", "amplitude_V",
                         "amplitude_alpha", "stable"]

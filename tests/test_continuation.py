@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha.analysis.continuation import EquilibriumBranch, continue_equilibria, switch_branch
+from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions as Options
 from pyjsb_highalpha.core.errors import InputError
 
 
@@ -46,7 +47,7 @@ def brusselator(x, b, a=1.5):
 
 # ------------------------------------------------------------------ fold
 def test_saddle_node_fold_located_at_zero_and_branch_is_exact():
-    br = continue_equilibria(saddle_node, [1.2], 1.44, (-1.0, 2.0), direction=-1, state_names=["x"],
+    br = continue_equilibria(saddle_node, [1.2], 1.44, (-1.0, 2.0), options=Options(direction=-1), state_names=["x"],
                              parameter_name="mu")
     assert isinstance(br, EquilibriumBranch)
     folds = br.points_of("fold")
@@ -56,7 +57,7 @@ def test_saddle_node_fold_located_at_zero_and_branch_is_exact():
     # the branch lies on p = x^2, upper half stable (eigenvalue -2x), lower half unstable
     assert np.max(np.abs(br.p - br.x[:, 0] ** 2)) < 5e-8      # corrector tol 1e-9 on the scaled step
     assert np.all(br.stable == (br.x[:, 0] > 0))
-    assert br.status == "reached p_max"
+    assert (br.status, br.message, br.success) == ("completed", "reached p_max", True)
     assert br.p[-1] == 2.0 and br.x[-1, 0] == pytest.approx(-np.sqrt(2.0), abs=1e-9)
     df = br.to_pandas()
     assert list(df.columns) == ["mu", "x", "stable", "n_unstable", "max_real_eigenvalue"]
@@ -67,18 +68,19 @@ def test_saddle_node_fold_located_at_zero_and_branch_is_exact():
 
 def test_fold_at_a_table_corner_is_reported_as_such():
     # piecewise-linear: x' = p - |x|, branch x = +-p meeting at a 90-degree corner (0, 0)
-    br = continue_equilibria(lambda x, p: np.array([p - abs(x[0])]), [1.0], 1.0, (-1.0, 2.0), direction=-1)
+    br = continue_equilibria(lambda x, p: np.array([p - abs(x[0])]), [1.0], 1.0, (-1.0, 2.0),
+                             options=Options(direction=-1))
     folds = br.points_of("fold")
     assert len(folds) == 1
     assert folds[0].p == pytest.approx(0.0, abs=1e-9) and folds[0].x[0] == pytest.approx(0.0, abs=1e-9)
     assert "corner" in folds[0].note
-    assert br.status == "reached p_max" and br.x[-1, 0] == pytest.approx(-2.0)
+    assert br.message == "reached p_max" and br.x[-1, 0] == pytest.approx(-2.0)
 
 
 def test_fold_at_an_obtuse_corner_located_by_the_jump_of_the_test_function():
     # x' = p - |x| - 0.5 x: pieces x = p/1.5 (x > 0) and x = -2 p (x < 0), corner at 0 (turn < 90 deg)
     br = continue_equilibria(lambda x, p: np.array([p - abs(x[0]) - 0.5 * x[0]]), [1.5], 2.25, (-1.0, 3.0),
-                             direction=-1, scale=[1.0], p_scale=10.0)
+                             options=Options(direction=-1, p_scale=10.0), scale=[1.0])
     folds = br.points_of("fold")
     assert len(folds) == 1 and "corner" in folds[0].note
     assert folds[0].p == pytest.approx(0.0, abs=1e-7)
@@ -86,7 +88,7 @@ def test_fold_at_an_obtuse_corner_located_by_the_jump_of_the_test_function():
 
 # ------------------------------------------------------------------ branch points
 def test_pitchfork_branch_point_and_switching_onto_the_parabola():
-    br = continue_equilibria(pitchfork, [0.0], -1.0, (-1.0, 1.0), step=0.07)
+    br = continue_equilibria(pitchfork, [0.0], -1.0, (-1.0, 1.0), options=Options(step=0.07))
     assert [sp.kind for sp in br.special_points] == ["branch"]
     bp = br.special_points[0]
     assert bp.p == pytest.approx(0.0, abs=1e-8) and abs(bp.x[0]) < 1e-12
@@ -95,7 +97,7 @@ def test_pitchfork_branch_point_and_switching_onto_the_parabola():
     nb = switch_branch(pitchfork, br, bp)
     # both sides x = +sqrt(p) and x = -sqrt(p), to p = 1, all stable (eigenvalue -2p)
     assert nb.x[0, 0] == pytest.approx(-1.0, abs=1e-9) and nb.x[-1, 0] == pytest.approx(1.0, abs=1e-9)
-    assert nb.status == "- side: reached p_max; + side: reached p_max"
+    assert (nb.status, nb.message) == ("completed", "- side: reached p_max; + side: reached p_max")
     assert np.max(np.abs(nb.x[:, 0] ** 2 - nb.p)) < 1e-7
     inner = np.abs(nb.x[:, 0]) > 1e-3
     assert np.all(nb.stable[inner])
@@ -104,7 +106,7 @@ def test_pitchfork_branch_point_and_switching_onto_the_parabola():
 
 
 def test_transcritical_switching_onto_x_equals_p():
-    br = continue_equilibria(transcritical, [0.0], -1.0, (-1.0, 1.0), step=0.07)
+    br = continue_equilibria(transcritical, [0.0], -1.0, (-1.0, 1.0), options=Options(step=0.07))
     bp = br.points_of("branch")[0]
     assert bp.p == pytest.approx(0.0, abs=1e-8)
     nb = switch_branch(transcritical, br, bp)
@@ -117,7 +119,7 @@ def test_transcritical_switching_onto_x_equals_p():
 
 # ------------------------------------------------------------------ Hopf
 def test_hopf_normal_form_hopf_point_and_frequency():
-    br = continue_equilibria(hopf_normal_form, [0.0, 0.0], -1.0, (-1.0, 1.0), step=0.03)
+    br = continue_equilibria(hopf_normal_form, [0.0, 0.0], -1.0, (-1.0, 1.0), options=Options(step=0.03))
     assert [sp.kind for sp in br.special_points] == ["hopf"]
     h = br.special_points[0]
     assert h.p == pytest.approx(0.0, abs=1e-8)
@@ -146,7 +148,7 @@ def test_neutral_saddle_is_not_a_hopf_point():
 
     br = continue_equilibria(f, [0.0, 0.0], -0.5, (-0.5, 0.5))
     assert br.special_points == []
-    assert np.all(br.n_unstable == 1) and br.status == "reached p_max"
+    assert np.all(br.n_unstable == 1) and br.message == "reached p_max"
 
 
 # ------------------------------------------------------------------ bad input
@@ -155,18 +157,18 @@ def test_non_finite_f_stops_the_branch_with_the_reason():
         return np.array([p - x[0] ** 2]) if p < 0.5 else np.array([np.nan])
 
     br = continue_equilibria(f, [0.5], 0.25, (0.0, 2.0))
-    assert br.status.startswith("non-finite f at p=")
+    assert br.status == "non_finite" and not br.success and br.message.startswith("non-finite f at p=")
     assert 0.49 < br.p[-1] < 0.5 and np.all(np.isfinite(br.x))
 
 
 def test_singular_jacobian_is_reported():
     br = continue_equilibria(lambda x, p: np.zeros(2), [0.0, 0.0], 0.0, (-1.0, 1.0))
-    assert br.status == "singular Jacobian at p=0" and len(br) == 1
+    assert (br.status, br.message) == ("singular_jacobian", "singular Jacobian at p=0") and len(br) == 1
 
 
 def test_leaving_the_bounds_stops_the_branch():
-    br = continue_equilibria(saddle_node, [1.0], 1.0, (-1.0, 2.0), direction=-1, bounds=[(0.5, None)])
-    assert br.status.startswith("left bounds at p=")
+    br = continue_equilibria(saddle_node, [1.0], 1.0, (-1.0, 2.0), options=Options(direction=-1), bounds=[(0.5, None)])
+    assert br.status == "left_bounds" and br.success and br.message.startswith("left bounds at p=")
     assert np.all(br.x[:, 0] >= 0.5) and br.x[-1, 0] < 0.7
     assert br.special_points == []
 
@@ -178,27 +180,32 @@ def test_bad_p_span_is_a_one_line_input_error(span, p0, msg):
         continue_equilibria(saddle_node, [1.0], p0, span)
 
 
-def test_start_far_from_any_equilibrium_is_an_input_error():
-    with pytest.raises(InputError, match="Newton from x0 at p0 = -1 failed"):
-        continue_equilibria(saddle_node, [1.0], -1.0, (-2.0, 1.0), max_newton=3)
+def test_start_far_from_any_equilibrium_is_returned_as_newton_failed():
+    """Numerical trouble is returned, not raised: no equilibrium near x0 at p0 = -1 (x' = p - x^2 has none)."""
+    br = continue_equilibria(saddle_node, [1.0], -1.0, (-2.0, 1.0), options=Options(max_newton=3))
+    assert (br.status, br.success, len(br)) == ("newton_failed", False, 0)
+    assert br.message.startswith("Newton from x0 at p0 = -1 failed: no convergence")
+    assert br.to_pandas().empty and list(br.to_pandas().columns)[:2] == ["p", "x0"]
 
 
 def test_max_points_caps_the_work_and_calls_are_counted():
     seen = []
-    br = continue_equilibria(saddle_node, [1.0], 1.0, (-1.0, 100.0), max_points=7, progress=lambda k, p: seen.append(k))
+    br = continue_equilibria(saddle_node, [1.0], 1.0, (-1.0, 100.0),
+                             options=Options(max_points=7, progress=lambda k, p: seen.append(k)))
     assert br.status == "max_points" and len(br) == 7 and seen == list(range(1, 8))
+    assert br.success and br.message.startswith("max_points = 7 reached at p=")
     # per point: the Jacobian (n + 1 = 2 calls) and a few corrector iterations
     assert br.n_f_calls < 7 * 12
 
 
 def test_unknown_special_point_kind_is_rejected():
     with pytest.raises(InputError, match="unknown special point kinds"):
-        continue_equilibria(saddle_node, [1.0], 1.0, (0.0, 2.0), detect=("fold", "cusp"))
+        continue_equilibria(saddle_node, [1.0], 1.0, (0.0, 2.0), options=Options(detect=("fold", "cusp")))
 
 
 def test_analytic_jacobian_gives_the_same_fold_with_fewer_calls():
-    fd = continue_equilibria(saddle_node, [1.0], 1.0, (-1.0, 2.0), direction=-1)
-    an = continue_equilibria(saddle_node, [1.0], 1.0, (-1.0, 2.0), direction=-1,
+    fd = continue_equilibria(saddle_node, [1.0], 1.0, (-1.0, 2.0), options=Options(direction=-1))
+    an = continue_equilibria(saddle_node, [1.0], 1.0, (-1.0, 2.0), options=Options(direction=-1),
                              jacobian=lambda x, p: np.array([[-2.0 * x[0], 1.0]]))
     assert an.points_of("fold")[0].p == pytest.approx(0.0, abs=1e-10)
     np.testing.assert_allclose(an.eigenvalues.real[:, 0], -2 * an.x[:, 0], atol=1e-12)
@@ -206,7 +213,7 @@ def test_analytic_jacobian_gives_the_same_fold_with_fewer_calls():
 
 
 def test_switch_branch_needs_a_branch_point():
-    br = continue_equilibria(saddle_node, [1.0], 1.0, (-1.0, 2.0), direction=-1)
+    br = continue_equilibria(saddle_node, [1.0], 1.0, (-1.0, 2.0), options=Options(direction=-1))
     with pytest.raises(InputError, match="kind 'branch'"):
         switch_branch(saddle_node, br, br.points_of("fold")[0])
 
@@ -217,18 +224,22 @@ class _OutOfTable(ValueError):
 
 
 def test_f_raising_beyond_some_p_stops_the_branch_with_the_message_and_keeps_the_points():
+    """f raising (a state out of its table) rejects the trial point like a non-finite value: the step
+    shrinks until the branch stands at the edge of f's domain (within min_step), and the result carries
+    f's message -- returned, not raised."""
     def f(x, p):
         if p > 0.5:
             raise _OutOfTable(f"alpha beyond the table at p = {p:.3f}")
         return np.array([p - x[0]])
 
     br = continue_equilibria(f, [-1.0], -1.0, (-1.0, 2.0))
-    assert br.status.startswith("f failed at p=")
-    assert "_OutOfTable: alpha beyond the table" in br.status
-    assert len(br) > 10 and np.all(br.p <= 0.5) and br.p[-1] > 0.4
+    assert br.status == "f_failed" and not br.success and br.message.startswith("f failed at p=0.5")
+    assert "_OutOfTable: alpha beyond the table" in br.message
+    assert len(br) > 10 and np.all(br.p <= 0.5) and br.p[-1] > 0.5 - 1e-6     # up to the edge: min_step
     assert np.max(np.abs(br.x[:, 0] - br.p)) < 1e-8
-    with pytest.raises(InputError, match="at the start, f failed at p=1"):
-        continue_equilibria(f, [1.0], 1.0, (-1.0, 2.0))
+    start = continue_equilibria(f, [1.0], 1.0, (-1.0, 2.0))
+    assert (start.status, len(start)) == ("f_failed", 0)
+    assert start.message.startswith("at the start, f failed at p=1: _OutOfTable")
 
 
 # ------------------------------------------------------------ piecewise-linear corners: Hopf vs fold
@@ -248,8 +259,8 @@ def test_hopf_at_a_sharp_table_corner_has_omega_and_is_not_called_a_turning_fold
     A2 = A1 + np.outer(d, [1.0, 0.0])                     # unstable focus 1.5 +- i sqrt(2.75)
     th = 2.0 / 5.0                                        # trace (1 - th) tr A1 + th tr A2 = 0
     omega = np.sqrt(np.linalg.det((1 - th) * A1 + th * A2))   # = sqrt(5)
-    br = continue_equilibria(_pwl(d, -A1 @ np.array([1.0, K])), [0.0, 0.0], 0.0, (0.0, 2.0), step=0.1)
-    assert br.status == "reached p_max"
+    br = continue_equilibria(_pwl(d, -A1 @ np.array([1.0, K])), [0.0, 0.0], 0.0, (0.0, 2.0), options=Options(step=0.1))
+    assert br.message == "reached p_max"
     (sp,) = br.special_points
     assert sp.kind == "hopf" and sp.p == pytest.approx(1.0, abs=1e-8)
     assert sp.omega == pytest.approx(omega, abs=1e-6) and omega == pytest.approx(np.sqrt(5.0))
@@ -280,14 +291,14 @@ def test_fold_at_a_table_corner_of_the_planar_system_is_a_fold_not_a_hopf():
     sp = br.special_points[0]
     assert sp.p == pytest.approx(1.0, abs=1e-8) and sp.x == pytest.approx([1.0, 0.0], abs=1e-6)
     assert sp.note.startswith("at a table corner")
-    assert br.status == "reached p_min"
+    assert br.message == "reached p_min"
 
 
 # ------------------------------------------------------------------ the parameter column (issue 20)
 def test_the_parameter_column_never_takes_a_state_name():
     """A state named ``p`` (an aircraft's roll rate) keeps its column; the parameter gets its own."""
     f = lambda x, mu: np.array([mu - x[0] ** 2, -x[1]])                    # noqa: E731
-    br = continue_equilibria(f, [1.0, 0.0], 1.0, (0.5, 2.0), state_names=["x", "p"], max_points=20)
+    br = continue_equilibria(f, [1.0, 0.0], 1.0, (0.5, 2.0), state_names=["x", "p"], options=Options(max_points=20))
     assert br.parameter_name == "parameter"
     df = br.to_pandas()
     assert df.columns.is_unique
@@ -298,7 +309,7 @@ def test_the_parameter_column_never_takes_a_state_name():
     assert "\n" not in str(e.value)
     with pytest.raises(InputError, match=r"'stable'"):
         continue_equilibria(f, [1.0, 0.0], 1.0, (0.5, 2.0), parameter_name="stable")
-    plain = continue_equilibria(f, [1.0, 0.0], 1.0, (0.5, 2.0), max_points=5)
+    plain = continue_equilibria(f, [1.0, 0.0], 1.0, (0.5, 2.0), options=Options(max_points=5))
     assert plain.parameter_name == "p" and list(plain.to_pandas().columns)[:3] == ["p", "x0", "x1"]
 
 
@@ -312,7 +323,8 @@ def test_the_parameter_column_defaults_to_the_models_parameter():
             return np.array([u - x[0], -x[1]])
 
     m = Model()
-    br = continue_equilibria(m.rhs, [0.1, 0.0], 0.1, (0.0, 1.0), state_names=m.state_names, max_points=10)
+    br = continue_equilibria(m.rhs, [0.1, 0.0], 0.1, (0.0, 1.0), state_names=m.state_names,
+                             options=Options(max_points=10))
     df = br.to_pandas()
     assert br.parameter_name == "fcs/elevator-cmd-norm"
     np.testing.assert_array_equal(df["fcs/elevator-cmd-norm"], br.p)

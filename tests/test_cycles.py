@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha.analysis.continuation import continue_equilibria
+from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions as Options
 from pyjsb_highalpha.analysis.cycles import Cycle, CycleBranch, continue_cycles, find_cycle, integrate_variational
 from pyjsb_highalpha.core.errors import InputError
 
@@ -56,13 +57,13 @@ def moebius(x, p):
 
 @pytest.fixture(scope="module")
 def hopf_point():
-    br = continue_equilibria(supercritical, [0.0, 0.0], -0.5, (-0.5, 0.5), step=0.05)
+    br = continue_equilibria(supercritical, [0.0, 0.0], -0.5, (-0.5, 0.5), options=Options(step=0.05))
     return br.points_of("hopf")[0]
 
 
 def test_cycles_from_a_supercritical_hopf_point_are_exact(hopf_point):
-    cb = continue_cycles(supercritical, hopf_point, (-0.5, 0.3), max_points=30, state_names=["x", "y"])
-    assert isinstance(cb, CycleBranch) and cb.status == "reached p_max"
+    cb = continue_cycles(supercritical, hopf_point, (-0.5, 0.3), options=Options(max_points=30), state_names=["x", "y"])
+    assert isinstance(cb, CycleBranch) and (cb.status, cb.message, cb.success) == ("completed", "reached p_max", True)
     assert cb.p[-1] == pytest.approx(0.3, abs=1e-9)
     assert np.all(cb.p > 0)                                   # supercritical: the cycles exist for p > 0
     np.testing.assert_allclose(cb.amplitude[:, 0], np.sqrt(cb.p), atol=1e-6)
@@ -76,10 +77,10 @@ def test_cycles_from_a_supercritical_hopf_point_are_exact(hopf_point):
 
 
 def test_fold_of_cycles_of_the_subcritical_hopf_normal_form():
-    br = continue_equilibria(subcritical, [0.0, 0.0], -0.5, (-0.5, 0.5), step=0.05)
+    br = continue_equilibria(subcritical, [0.0, 0.0], -0.5, (-0.5, 0.5), options=Options(step=0.05))
     (hopf,) = br.points_of("hopf")
     assert hopf.p == pytest.approx(0.0, abs=1e-8) and hopf.omega == pytest.approx(W, abs=1e-8)
-    cb = continue_cycles(subcritical, hopf, (-0.5, 0.2), max_points=40, jacobian=subcritical_jac)
+    cb = continue_cycles(subcritical, hopf, (-0.5, 0.2), options=Options(max_points=40), jacobian=subcritical_jac)
     folds = [sp for sp in cb.special_points if sp.kind == "fold_cycle"]
     assert len(folds) == 1 and len(cb.special_points) == 1
     fc = folds[0]
@@ -99,8 +100,8 @@ def test_the_branch_lands_once_on_the_end_of_its_span(hopf_point, p_max):
     """The last step lands exactly on p_max, once (issue 20: a step shortened by the secant only
     approached the end, and five to seven nearly equal points -- p steps of 1e-3 down to 1e-14 --
     were emitted before the branch stopped)."""
-    cb = continue_cycles(supercritical, hopf_point, (-0.5, p_max), max_points=60)
-    assert cb.status == "reached p_max"
+    cb = continue_cycles(supercritical, hopf_point, (-0.5, p_max), options=Options(max_points=60))
+    assert cb.message == "reached p_max"
     assert cb.p[-1] == p_max
     dp = np.diff(cb.p)
     assert np.all(dp > 1e-3 * p_max), dp                         # strictly increasing, no repeated point
@@ -108,10 +109,10 @@ def test_the_branch_lands_once_on_the_end_of_its_span(hopf_point, p_max):
 
 
 def test_a_branch_through_a_fold_of_cycles_repeats_no_point():
-    br = continue_equilibria(subcritical, [0.0, 0.0], -0.5, (-0.5, 0.5), step=0.05)
+    br = continue_equilibria(subcritical, [0.0, 0.0], -0.5, (-0.5, 0.5), options=Options(step=0.05))
     (hopf,) = br.points_of("hopf")
-    cb = continue_cycles(subcritical, hopf, (-0.5, 0.5), max_points=80)
-    assert cb.status == "reached p_max" and cb.p[-1] == 0.5
+    cb = continue_cycles(subcritical, hopf, (-0.5, 0.5), options=Options(max_points=80))
+    assert cb.message == "reached p_max" and cb.p[-1] == 0.5
     steps = np.hypot(np.diff(cb.p), np.diff(cb.amplitude[:, 0]))
     assert np.min(steps) > 1e-3, steps
 
@@ -123,7 +124,7 @@ def test_period_doubling_of_the_moebius_cycle_at_p_zero():
     np.testing.assert_allclose(cy.amplitude, [1.0, 1.0, 0.0], atol=1e-7)
     np.testing.assert_allclose(cy.floquet.real, [1.0, -np.exp(-np.pi), -np.exp(-2 * np.pi)], atol=1e-7)
     assert cy.stable
-    cb = continue_cycles(moebius, cy, (-0.5, 0.3), max_points=20, rtol=1e-9)
+    cb = continue_cycles(moebius, cy, (-0.5, 0.3), options=Options(max_points=20), rtol=1e-9)
     pd = [sp for sp in cb.special_points if sp.kind == "period_doubling"]
     assert len(pd) == 1 and len(cb.special_points) == 1
     assert pd[0].p == pytest.approx(0.0, abs=1e-7)
@@ -143,11 +144,14 @@ def test_variational_monodromy_of_a_linear_system_is_the_matrix_exponential():
     np.testing.assert_allclose(M4, expm(2.0 * A), atol=1e-8)
 
 
-def test_find_cycle_bad_input_is_a_one_line_input_error():
+def test_find_cycle_bad_input_is_a_one_line_input_error_and_no_orbit_a_status():
     with pytest.raises(InputError, match="equilibrium"):
         find_cycle(supercritical, [0.0, 0.0], 0.2, 2.5)
-    with pytest.raises(InputError, match="no periodic orbit found"):
-        find_cycle(supercritical, [0.3, 0.0], -0.2, 2.5, max_newton=4)        # no cycle for p < 0
+    cy = find_cycle(supercritical, [0.3, 0.0], -0.2, 2.5, options=Options(max_newton=4))   # no cycle for p < 0
+    assert (cy.status, cy.success) == ("newton_failed", False) and "no periodic orbit found" in cy.message
+    assert "\n" not in cy.message and cy.floquet.size == 0 and np.all(np.isnan(cy.amplitude))
+    with pytest.raises(InputError, match="the start Cycle did not converge"):
+        continue_cycles(supercritical, cy, (-0.5, 0.3))
     with pytest.raises(InputError, match="period_guess > 0"):
         find_cycle(supercritical, [0.3, 0.0], 0.2, -1.0)
 
@@ -155,19 +159,20 @@ def test_find_cycle_bad_input_is_a_one_line_input_error():
 def test_continue_cycles_rejects_a_fold_point_and_a_bad_span(hopf_point):
     with pytest.raises(InputError, match="outside p_span"):
         continue_cycles(supercritical, hopf_point, (0.1, 0.3))
-    br = continue_equilibria(lambda x, p: np.array([p - x[0] ** 2]), [1.0], 1.0, (-1.0, 2.0), direction=-1)
+    br = continue_equilibria(lambda x, p: np.array([p - x[0] ** 2]), [1.0], 1.0, (-1.0, 2.0),
+                             options=Options(direction=-1))
     with pytest.raises(InputError, match="not a 'fold' point"):
         continue_cycles(lambda x, p: np.array([p - x[0] ** 2]), br.special_points[0], (-1.0, 1.0))
 
 
 def test_cheap_options_forward_differences_and_fixed_step_rk4():
-    cy = find_cycle(supercritical, [0.5, 0.0], 0.2, 2.4, method="rk4", steps=400, scheme="forward")
+    cy = find_cycle(supercritical, [0.5, 0.0], 0.2, 2.4, method="rk4", steps=400, options=Options(scheme="forward"))
     T = 2 * np.pi / W
     assert cy.period == pytest.approx(T, abs=1e-7)
     np.testing.assert_allclose(cy.amplitude, np.sqrt(0.2), atol=1e-6)
     assert abs(cy.floquet[1]) == pytest.approx(np.exp(-0.4 * T), abs=1e-6)
-    with pytest.raises(InputError, match="scheme must be"):
-        find_cycle(supercritical, [0.5, 0.0], 0.2, 2.4, scheme="backward")
+    with pytest.raises(InputError, match="scheme = .backward. must be"):
+        find_cycle(supercritical, [0.5, 0.0], 0.2, 2.4, options=Options(scheme="backward"))
 
 
 def brusselator(x, b, a=1.5):
@@ -214,15 +219,16 @@ def test_f_raising_stops_the_cycle_branch_with_the_message(hopf_point):
             raise ValueError("beta out of the table")
         return supercritical(x, p)
 
-    br = continue_cycles(f, hopf_point, (-0.5, 0.3), max_points=60)
-    assert br.status.startswith("f failed at p=") and br.status.endswith("ValueError: beta out of the table")
+    br = continue_cycles(f, hopf_point, (-0.5, 0.3), options=Options(max_points=60))
+    assert br.status == "f_failed" and not br.success
+    assert br.message.startswith("f failed at p=") and br.message.endswith("ValueError: beta out of the table")
     assert len(br) >= 3 and np.all(br.p <= 0.1)
     np.testing.assert_allclose(br.amplitude[:, 0], np.sqrt(br.p), atol=1e-6)
 
 
 def test_branch_plots_draw_the_computed_data(hopf_point, tmp_path):
-    eq = continue_equilibria(supercritical, [0.0, 0.0], -0.5, (-0.5, 0.5), step=0.05, state_names=["x", "y"],
-                             parameter_name="mu")
+    eq = continue_equilibria(supercritical, [0.0, 0.0], -0.5, (-0.5, 0.5), options=Options(step=0.05),
+                             state_names=["x", "y"], parameter_name="mu")
     fig = eq.plot(tmp_path / "eq.png")
     assert (tmp_path / "eq.png").stat().st_size > 0 and len(fig.axes) == 2
     ax = fig.axes[0]
@@ -232,7 +238,7 @@ def test_branch_plots_draw_the_computed_data(hopf_point, tmp_path):
     marker = ax.lines[2]                                  # the Hopf point
     assert marker.get_marker() == "o" and marker.get_xdata()[0] == pytest.approx(0.0, abs=1e-8)
     assert fig.axes[-1].get_xlabel() == "mu"
-    br = continue_cycles(supercritical, hopf_point, (-0.5, 0.3), max_points=12, state_names=["x", "y"])
+    br = continue_cycles(supercritical, hopf_point, (-0.5, 0.3), options=Options(max_points=12), state_names=["x", "y"])
     fig = br.plot(quantities=["x"], equilibria=eq)
     lines = fig.axes[0].lines
     n_eq = 3                                              # two stability runs and the Hopf marker

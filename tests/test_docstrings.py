@@ -73,7 +73,8 @@ def _check_class(qual, cls) -> list[str]:
     doc = inspect.getdoc(cls) or ""
     if not doc.strip():
         return [f"{qual}: no docstring"]
-    if "__init__" in cls.__dict__ and not getattr(cls, "__dataclass_fields__", None):
+    if "__init__" in cls.__dict__ and not getattr(cls, "__dataclass_fields__", None) \
+            and not getattr(cls, "_is_protocol", False):             # a typing.Protocol has no constructor
         problems += _check_function(f"{qual}.__init__", cls.__init__, doc)
     for name, member in cls.__dict__.items():
         if name.startswith("_"):

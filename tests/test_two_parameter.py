@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha.analysis.continuation import continue_equilibria
+from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions as Options
 from pyjsb_highalpha.analysis.two_parameter import BifurcationCurve, continue_fold, continue_hopf
 from pyjsb_highalpha.core.errors import InputError
 
@@ -32,9 +33,10 @@ def test_cusp_fold_curve_through_the_cusp():
     folds = br.points_of("fold")
     assert len(folds) == 2
     np.testing.assert_allclose(sorted(sp.p for sp in folds), [-2 / np.sqrt(27), 2 / np.sqrt(27)], atol=1e-8)
-    fc = continue_fold(cusp, folds[0], 1.0, (-0.5, 2.0), direction=-1, state_names=["x"])
+    fc = continue_fold(cusp, folds[0], 1.0, (-0.5, 2.0), options=Options(direction=-1), state_names=["x"])
     assert isinstance(fc, BifurcationCurve) and fc.kind == "fold"
-    assert fc.status == "reached p_max" and fc.p2[-1] == pytest.approx(2.0)
+    assert (fc.status, fc.message, fc.success) == ("completed", "reached p_max", True)
+    assert fc.p2[-1] == pytest.approx(2.0)
     np.testing.assert_allclose(27 * fc.p1 ** 2, 4 * fc.p2 ** 3, atol=1e-6)
     np.testing.assert_allclose(fc.p2, 3 * fc.x[:, 0] ** 2, atol=1e-7)
     # through the cusp onto the other fold branch: p1 of both signs
@@ -48,8 +50,8 @@ def test_brusselator_hopf_curve_b_equals_one_plus_a_squared():
     br = continue_equilibria(lambda x, b: brusselator(x, b, 1.0), [1.0, 1.0], 1.0, (1.0, 3.0))
     (h,) = br.points_of("hopf")
     up = continue_hopf(brusselator, h, 1.0, (0.5, 2.0), p1_name="b", p2_name="a", state_names=["X", "Y"])
-    down = continue_hopf(brusselator, h, 1.0, (0.5, 2.0), p1_name="b", p2_name="a", direction=-1)
-    assert up.status == "reached p_max" and down.status == "reached p_min"
+    down = continue_hopf(brusselator, h, 1.0, (0.5, 2.0), p1_name="b", p2_name="a", options=Options(direction=-1))
+    assert up.message == "reached p_max" and down.message == "reached p_min"
     for c in (up, down):
         np.testing.assert_allclose(c.p1, 1 + c.p2 ** 2, atol=1e-6)
         np.testing.assert_allclose(c.omega, c.p2, atol=1e-6)
@@ -70,8 +72,9 @@ def test_hopf_curve_ends_at_a_bogdanov_takens_point():
     assert h.p == pytest.approx(1.0, abs=1e-8) and h.omega == pytest.approx(np.sqrt(2.0), abs=1e-8)
     # continue in p1 (as "p2" of the curve) towards 0: the curve stops where omega falls below omega_min
     f2 = lambda x, p2, p1: bt(x, p1, p2)                                    # noqa: E731
-    c = continue_hopf(f2, h, -1.0, (-1.0, 0.5), max_points=200)
-    assert c.status.startswith("omega below omega_min = 0.0282843 (approaching a Bogdanov-Takens point) at p=")
+    c = continue_hopf(f2, h, -1.0, (-1.0, 0.5), options=Options(max_points=200))
+    assert c.status == "omega_min" and c.success
+    assert c.message.startswith("omega below omega_min = 0.0282843 (approaching a Bogdanov-Takens point) at p=")
     np.testing.assert_allclose(c.p1, np.sqrt(-c.p2), atol=1e-6)
     np.testing.assert_allclose(c.omega ** 2, 2 * np.sqrt(-c.p2), atol=1e-6)
     assert c.omega[-1] > 0.02 * np.sqrt(2) and c.p2[-1] > -1e-4        # stopped just before the BT point
@@ -102,11 +105,13 @@ def kinked_fold(p2):
 
 
 def test_fold_curve_steps_over_a_table_corner_onto_the_far_piece():
-    br = continue_equilibria(lambda x, p: kinked(x, p, 1.0), [-2.0, -2.0], 6.0, (-2.0, 8.0), direction=-1)
+    br = continue_equilibria(lambda x, p: kinked(x, p, 1.0), [-2.0, -2.0], 6.0, (-2.0, 8.0),
+                             options=Options(direction=-1))
     (fold,) = br.points_of("fold")
     assert fold.p == pytest.approx(-0.25, abs=1e-8)
     fc = continue_fold(kinked, fold, 1.0, (0.0, 4.0))
-    assert fc.status.startswith("reached p_max; table corner (fold followed by one-parameter slices): p2 in [2.0")
+    assert fc.status == "completed"
+    assert fc.message.startswith("reached p_max; table corner (fold followed by one-parameter slices): p2 in [2.0")
     assert fc.p2[-1] == pytest.approx(4.0) and fc.p2.min() == pytest.approx(1.0)
     x, p1 = kinked_fold(fc.p2)
     np.testing.assert_allclose(fc.p1, p1, atol=1e-7)
@@ -133,7 +138,7 @@ def test_hopf_curve_steps_over_a_table_corner():
     (h,) = br.points_of("hopf")
     cu = continue_hopf(bk, h, 1.0, (0.5, 2.5))
     m = re.fullmatch(r"reached p_max; table corner \(Hopf point followed by one-parameter slices\): "
-                     r"stepped over between p2 = ([0-9.]+) and ([0-9.]+)", cu.status)
+                     r"stepped over between p2 = ([0-9.]+) and ([0-9.]+)", cu.message)
     assert m and 1.49 < float(m.group(1)) <= cc <= float(m.group(2)) < 1.53
     a = cu.p2
     X = np.where(a < cc, a, (a + k * cc) / (1 + k))
@@ -152,7 +157,8 @@ def test_f2_raising_stops_the_fold_curve_with_the_message():
         return cusp(x, p1, p2)
 
     fc = continue_fold(f2, fold, 1.0, (0.5, 2.0), state_names=["x"], p2_name="cg")
-    assert fc.status.startswith("f failed at cg=") and fc.status.endswith("ValueError: p2 beyond the table")
+    assert fc.status == "f_failed" and not fc.success
+    assert fc.message.startswith("f failed at cg=") and fc.message.endswith("ValueError: p2 beyond the table")
     assert len(fc) > 3 and np.all(fc.p2 <= 1.5) and fc.p2.max() > 1.4
     np.testing.assert_allclose(27 * fc.p1 ** 2, 4 * fc.p2 ** 3, atol=1e-6)
 
@@ -194,7 +200,7 @@ def test_two_parameter_run_follows_each_special_point_once(tmp_path):
     for _, c in curves:
         np.testing.assert_allclose(27 * c.p1 ** 2, 4 * c.p2 ** 3, atol=1e-6)
         assert c.p2[0] == 1.0 and c.p2[-1] == pytest.approx(0.5 if c.p2[-1] < 1.0 else 1.5)   # to the span's end
-        assert c.status == ("reached p_min" if c.p2[-1] < 1.0 else "reached p_max")
+        assert c.message == ("reached p_min" if c.p2[-1] < 1.0 else "reached p_max")
     t = read_table(tmp_path / "t-c.csv")
     ids = {row[t.header.index("curve")] for row in t.rows}
     assert len(ids) == 4 and res.rows[0]["points"] == len(t.rows) == sum(len(c) for _, c in curves)

@@ -7,7 +7,8 @@ Modules, one concept each:
 * identification: :mod:`~.identify` (rig runs), :mod:`~.identify_flight` and
   :mod:`~.output_error` (output-error fit to flight time histories);
 * qualitative nonlinear analysis (issue 10): :mod:`~.model` (the aircraft as
-  ``f(x, p)``), :mod:`~.jacobian`, :mod:`~.equilibria`, :mod:`~.continuation`,
+  ``f(x, p)``), :mod:`~.jacobian`, :mod:`~.equilibria`, :mod:`~.continuation_options` (the options and model
+  protocol every continuation entry point takes), :mod:`~.continuation`,
   :mod:`~.two_parameter`, :mod:`~.cycles`, :mod:`~.poincare`.
 
 The most used names are importable from here (lazily: importing the package
@@ -29,6 +30,8 @@ _LAZY = {
     "Equilibrium": "equilibria",
     "EquilibriaResult": "equilibria",
     "find_equilibria": "equilibria",
+    "ContinuationOptions": "continuation_options",
+    "ContinuationModel": "continuation_options",
     "SpecialPoint": "continuation",
     "EquilibriumBranch": "continuation",
     "continue_equilibria": "continuation",

@@ -55,9 +55,12 @@ Corners of piecewise-linear tables
 Examples
 --------
 >>> import numpy as np
->>> br = continue_equilibria(lambda x, p: np.array([p - x[0] ** 2]), [1.0], 1.0, (-1.0, 2.0), direction=-1)
+>>> br = continue_equilibria(lambda x, p: np.array([p - x[0] ** 2]), [1.0], 1.0, (-1.0, 2.0),
+...                          options=ContinuationOptions(direction=-1))
 >>> [(sp.kind, abs(round(sp.p, 9))) for sp in br.special_points]
 [('fold', 0.0)]
+>>> br.status, br.message
+('completed', 'reached p_max')
 """
 from __future__ import annotations
 
@@ -66,6 +69,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.linalg import lu_factor, lu_solve
 
+from pyjsb_highalpha.analysis.continuation_options import (ContinuationOptions, _filled, _Guarded, _Outcome, _rows,
+                                                           _system)
 from pyjsb_highalpha.analysis.equilibria import classify, parameter_label, state_labels
 from pyjsb_highalpha.analysis.jacobian import jacobian as fd_jacobian
 from pyjsb_highalpha.analysis.jacobian import REL_CENTRAL, EvaluationError, evaluate, parameter_derivative
@@ -126,7 +131,7 @@ class SpecialPoint:
 
 
 @dataclass
-class EquilibriumBranch(TableResult):
+class EquilibriumBranch(_Outcome, TableResult):
     """A branch of equilibria computed by :func:`continue_equilibria`.
 
     Attributes
@@ -149,9 +154,16 @@ class EquilibriumBranch(TableResult):
     parameter_name : str
         Name of the parameter (first column of the table; never a state's name).
     status : str
-        Why the continuation stopped: ``"reached p_max"``, ``"reached p_min"``,
-        ``"left bounds at ..."``, ``"max_points"``, ``"singular Jacobian at ..."``,
-        ``"non-finite f at ..."``, ``"step below min_step at ..."``.
+        Why the continuation stopped, one of
+        :data:`~pyjsb_highalpha.analysis.continuation_options.STATUSES`: ``"completed"``
+        (an end of ``p_span`` reached), ``"max_points"``, ``"left_bounds"``, ``"step_too_small"``,
+        ``"f_failed"``, ``"non_finite"``, ``"singular_jacobian"``, ``"newton_failed"`` (the start
+        did not converge: no point).
+    message : str
+        What happened, where: ``"reached p_max"``, ``"left bounds at p=... (state 0 = ...)"``,
+        ``"f failed at p=...: StateRangeError: ..."``, ...
+    success : bool
+        ``status`` is a limit the caller set (``"completed"``, ``"max_points"``, ``"left_bounds"``).
     tangents : numpy.ndarray
         Unit tangents in unscaled ``(x, p)``, (n_points, n + 1).
     residual : numpy.ndarray
@@ -171,6 +183,7 @@ class EquilibriumBranch(TableResult):
     state_names: list = field(default_factory=list)
     parameter_name: str = "p"
     status: str = ""
+    message: str = ""
     tangents: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     residual: np.ndarray = field(default_factory=lambda: np.zeros(0))
     n_f_calls: int = 0
@@ -189,7 +202,7 @@ class EquilibriumBranch(TableResult):
         """
         out = {parameter_label(None, self.parameter_name, [*self.state_names, *_BRANCH_COLUMNS]):
                np.asarray(self.p, float)}
-        X = np.asarray(self.x, float).reshape(len(self.p), -1)
+        X = _rows(self.x, len(self.p), len(self.state_names))
         for i, name in enumerate(self.state_names):
             out[name] = X[:, i]
         out["stable"] = np.asarray(self.stable, bool)
@@ -254,7 +267,7 @@ class EquilibriumBranch(TableResult):
 
     def _plot_mapping(self, key="param"):
         """The mapping plot_branches reads: parameter, states, stable, special points."""
-        X = np.asarray(self.x, float).reshape(len(self.p), -1)
+        X = _rows(self.x, len(self.p), len(self.state_names))
         m = {key: np.asarray(self.p, float), "stable": np.asarray(self.stable, bool)}
         for i, name in enumerate(self.state_names):
             m[name] = X[:, i]
@@ -280,12 +293,25 @@ class EquilibriumBranch(TableResult):
 
 # --------------------------------------------------------------------- engine
 class _Engine:
-    """Evaluations of F in scaled coordinates z = y / w, with a call counter."""
+    """Evaluations of F in scaled coordinates z = y / w, with a call counter.
+
+    ``f`` is guarded (:class:`~pyjsb_highalpha.analysis.continuation_options._Guarded`): where it raises a
+    ``ValueError``/``HighAlphaError`` it is NaN, a rejected trial point, and ``failure`` keeps the error."""
 
     def __init__(self, f, n, w, jac, scheme, tol, max_newton):
-        self.f, self.n, self.w, self.jac = f, n, w, jac
+        self.guard = _Guarded(f, n)
+        self.f, self.n, self.w, self.jac = self.guard, n, w, jac
         self.scheme, self.tol, self.max_newton = scheme, tol, max_newton
         self.calls = 0
+
+    @property
+    def failure(self):
+        """The last :class:`EvaluationError` of ``f`` since :meth:`clear`, or None."""
+        return self.guard.failure
+
+    def clear(self):
+        """Forget the last failure of ``f``."""
+        self.guard.failure = None
 
     def F(self, z):
         y = z * self.w
@@ -757,7 +783,12 @@ def _correct_start(eng, z0, max_it):
         if not np.all(np.isfinite(Fz)):
             return None, "non-finite f"
         A, _, _ = eng.A(z, f0=Fz)
-        dz, *_ = np.linalg.lstsq(A[:, :n], Fz, rcond=None)
+        if not np.all(np.isfinite(A)):
+            return None, "non-finite f"
+        try:
+            dz, *_ = np.linalg.lstsq(A[:, :n], Fz, rcond=None)
+        except np.linalg.LinAlgError:
+            return None, "singular Jacobian"
         z = z.copy()
         z[:n] -= dz
         if np.max(np.abs(dz)) <= eng.tol * (1.0 + np.max(np.abs(z))):
@@ -766,40 +797,43 @@ def _correct_start(eng, z0, max_it):
     return None, f"no convergence (max |f| = {np.max(np.abs(Fz)):.3g})"
 
 
-def _run(eng, first, p_lo, p_hi, **kw):
-    """March from the converged point ``first``; returns (points, special points, status).
+def _run(eng, first, p_lo, p_hi, opts, bounds):
+    """March from the converged point ``first``; returns (points, special points, status, message).
 
-    A ``ValueError`` or ``HighAlphaError`` raised by ``f`` (an :class:`EvaluationError`) stops the branch
-    with ``status = "f failed at p=...: <message>"``; the points accepted so far are kept.
+    ``f`` raising where the step cannot be shortened around it ends the branch with status
+    ``"f_failed"`` (also an :class:`EvaluationError` of an analytic Jacobian, or one raised from
+    ``progress``); the points accepted so far are kept.
     """
     pts, sps = [first], []
     try:
-        status = _march(eng, pts, sps, p_lo, p_hi, **kw)
+        status, message = _march(eng, pts, sps, p_lo, p_hi, opts, bounds)
     except EvaluationError as exc:
-        status = exc.status()
-    return pts, sps, status
+        status, message = "f_failed", exc.status()
+    return pts, sps, status, message
 
 
-def _march(eng, pts, sps, p_lo, p_hi, *, step, min_step, max_step, max_points, bounds, detect, locate, progress,
-           direction):
+def _march(eng, pts, sps, p_lo, p_hi, opts, bounds):
     """The loop of :func:`_run`: appends to ``pts`` and ``sps`` (a step's special points only with its
-    point), returns the status."""
+    point), returns ``(status, message)``."""
+    step, min_step, max_step, max_points = opts.step, opts.min_step, opts.max_step, opts.max_points
+    detect, locate, progress = tuple(opts.detect), opts.locate, opts.progress
     n = eng.n
     w = eng.w
     zlo, zhi = p_lo / w[-1], p_hi / w[-1]
     first = pts[0]
     h = step
-    status = "max_points"
+    status, message = "max_points", ""
     fails = 0
     corner_tried = False
     last_reason = ""
+    last_failure = None
     if progress is not None:
         progress(1, float(first.z[-1] * w[-1]))
     while len(pts) < max_points:
         pk = pts[-1]
         zk = pk.z
         if (zk[-1] >= zhi and pk.t[-1] > 0) or (zk[-1] <= zlo and pk.t[-1] < 0):
-            status = "reached p_max" if zk[-1] >= zhi else "reached p_min"
+            status, message = "completed", "reached p_max" if zk[-1] >= zhi else "reached p_min"
             break
         t = pk.t
         corner = False
@@ -823,6 +857,7 @@ def _march(eng, pts, sps, p_lo, p_hi, *, step, min_step, max_step, max_points, b
                     lu = lu_factor(np.vstack([Af, t]))
             except (np.linalg.LinAlgError, FloatingPointError, ValueError):
                 pass
+        eng.clear()
         z, its, why = eng.correct(zp, t, lu)
         new = None
         if z is not None:
@@ -840,19 +875,23 @@ def _march(eng, pts, sps, p_lo, p_hi, *, step, min_step, max_step, max_points, b
             except FloatingPointError:
                 why = "non-finite f"
             except np.linalg.LinAlgError:
-                status = f"singular Jacobian at {_fmt(eng, z)}"
+                status, message = "singular_jacobian", f"singular Jacobian at {_fmt(eng, z)}"
                 break
             if new is not None and not corner and float(new.t @ pk.t) < _COS_MAX_TURN:
                 new, why = None, "tangent turned"
         if new is None:
+            if why == "non-finite f" and eng.failure is not None:      # f raised there (out of its range)
+                why, last_failure = "f failed", eng.failure
             last_reason = why
             fails += 1
             h *= 0.5
             if h < min_step:
-                if last_reason == "non-finite f":
-                    status = f"non-finite f at {_fmt(eng, zk)} (next step)"
+                if last_reason == "f failed":
+                    status, message = "f_failed", last_failure.status()
+                elif last_reason == "non-finite f":
+                    status, message = "non_finite", f"non-finite f at {_fmt(eng, zk)} (next step)"
                 else:
-                    status = f"step below min_step at {_fmt(eng, zk)} ({last_reason})"
+                    status, message = "step_too_small", f"step below min_step at {_fmt(eng, zk)} ({last_reason})"
                 break
             continue
         y = new.z * w
@@ -860,7 +899,7 @@ def _march(eng, pts, sps, p_lo, p_hi, *, step, min_step, max_step, max_points, b
             out = np.flatnonzero((y[:n] < bounds[:, 0]) | (y[:n] > bounds[:, 1]))
             if out.size:
                 i = int(out[0])
-                status = f"left bounds at {_fmt(eng, new.z)} (state {i} = {y[i]:.6g})"
+                status, message = "left_bounds", f"left bounds at {_fmt(eng, new.z)} (state {i} = {y[i]:.6g})"
                 break
         # detection between pk and new
         hk = float(t @ (new.z - zk)) if not corner else h
@@ -902,10 +941,12 @@ def _march(eng, pts, sps, p_lo, p_hi, *, step, min_step, max_step, max_points, b
                 h = min(h * 1.5, max_step)
             elif its >= eng.max_newton - 1:
                 h = max(h * 0.7, min_step)
-    return status
+    if status == "max_points":
+        message = f"max_points = {max_points} reached at {_fmt(eng, pts[-1].z)}"
+    return status, message
 
 
-def _assemble(eng, pts, sps, status, names, parameter_name):
+def _assemble(eng, pts, sps, status, message, names, parameter_name):
     w = eng.w
     n = eng.n
     Z = np.array([pt.z for pt in pts]).reshape(len(pts), n + 1) * w
@@ -916,53 +957,70 @@ def _assemble(eng, pts, sps, status, names, parameter_name):
     res = np.array([float(np.max(np.abs(pt.f0))) for pt in pts])
     return EquilibriumBranch(p=Z[:, -1].copy(), x=Z[:, :-1].copy(), eigenvalues=E, stable=stab, n_unstable=nu,
                              special_points=sps, state_names=names, parameter_name=parameter_name, status=status,
-                             tangents=T, residual=res, n_f_calls=eng.calls, scale=w.copy())
+                             message=message, tangents=T, residual=res, n_f_calls=eng.calls, scale=w.copy())
 
 
-def _setup(f, x0, p0, p_span, *, step, min_step, max_step, tol, max_newton, bounds, jacobian, state_names,
-           detect, scale, p_scale, scheme, max_points, parameter_name=None):
-    x0, p0, lo, hi = _check_inputs(f, x0, p0, p_span)
+def _setup(where, sys, x0, p0, p_span, options, jacobian, scale=None, p_scale=None):
+    """Checked inputs of a continuation: (engine, x0, p0, p_min, p_max, names, parameter name, options, bounds).
+
+    ``options`` comes back with every default filled (:func:`_filled`); ``scale``/``p_scale`` (a branch's
+    own, for :func:`switch_branch`) are used when neither the system nor the options give them."""
+    x0, p0, lo, hi = _check_inputs(sys.f, x0, p0, p_span)
     n = x0.size
-    names = state_labels(n, state_names)
-    pname = parameter_label(f, parameter_name, [*names, *_BRANCH_COLUMNS])
+    opts = _filled(options, where, step=0.02, max_points=500, tol=1e-9, max_newton=8, min_step_rel=1e-7,
+                   max_step_floor=0.1, scheme="forward", detect=DETECTABLE, known=DETECTABLE)
+    names = state_labels(n, sys.state_names)
+    pname = parameter_label(sys.f, sys.parameter_name, [*names, *_BRANCH_COLUMNS])
+    scale = sys.scale if sys.scale is not None else scale
     sx = np.maximum(np.abs(x0), 1.0) if scale is None else np.broadcast_to(np.asarray(scale, float), (n,)).copy()
-    sp = (hi - lo) if p_scale is None else float(p_scale)
+    sp = opts.p_scale if opts.p_scale is not None else (hi - lo) if p_scale is None else float(p_scale)
     w = np.append(sx, sp)
     if not (np.all(np.isfinite(w)) and np.all(w > 0)):
-        raise InputError("scale and p_scale must be positive and finite")
-    step = 0.02 if step is None else float(step)
-    max_step = max(0.1, step) if max_step is None else float(max_step)
-    min_step = 1e-7 * step if min_step is None else float(min_step)
-    if not (0 < min_step <= step <= max_step and np.isfinite(max_step)):
-        raise InputError(f"need 0 < min_step <= step <= max_step, got {min_step}, {step}, {max_step}")
-    if not (tol > 0 and int(max_newton) >= 1 and int(max_points) >= 1):
-        raise InputError("tol must be > 0, max_newton >= 1, max_points >= 1")
-    bad = set(detect) - set(DETECTABLE)
-    if bad:
-        raise InputError(f"unknown special point kinds {sorted(bad)} (detectable: {', '.join(DETECTABLE)})")
-    if scheme not in ("forward", "central"):
-        raise InputError(f"scheme must be 'forward' or 'central', got {scheme!r}")
+        raise InputError(f"{where}: scale and p_scale must be positive and finite")
+    if not opts.min_step <= opts.step <= opts.max_step:
+        raise InputError(f"{where}: need 0 < min_step <= step <= max_step, got {opts.min_step}, {opts.step}, "
+                         f"{opts.max_step}")
     b = None
-    if bounds is not None:
+    if sys.bounds is not None:
         b = np.array([(-np.inf, np.inf) if bb is None else (
             -np.inf if bb[0] is None else float(bb[0]), np.inf if bb[1] is None else float(bb[1]))
-            for bb in bounds], dtype=float)
+            for bb in sys.bounds], dtype=float)
         if b.shape != (n, 2) or np.any(b[:, 1] < b[:, 0]):
-            raise InputError(f"bounds must be {n} (lo, hi) pairs (None for unbounded) with lo <= hi")
-    eng = _Engine(f, n, w, jacobian, scheme, float(tol), int(max_newton))
-    return eng, x0, p0, lo, hi, names, pname, step, min_step, max_step, b
+            raise InputError(f"{where}: bounds must be {n} (lo, hi) pairs (None for unbounded) with lo <= hi")
+    eng = _Engine(sys.f, n, w, jacobian, opts.scheme, opts.tol, opts.max_newton)
+    return eng, x0, p0, lo, hi, names, pname, opts, b
 
 
-def continue_equilibria(f, x0, p0, p_span, *, step=None, max_points=500, min_step=None, max_step=None, tol=1e-9,
-                        max_newton=8, direction=+1, bounds=None, jacobian=None, state_names=None,
-                        parameter_name=None, detect=DETECTABLE, locate=True, progress=None, scale=None,
-                        p_scale=None, scheme="forward") -> EquilibriumBranch:
+def _empty(eng, names, parameter_name, status, message):
+    """A branch without points (the start could not be corrected)."""
+    n = eng.n
+    return EquilibriumBranch(p=np.zeros(0), x=np.zeros((0, n)), eigenvalues=np.zeros((0, n), complex),
+                             stable=np.zeros(0, bool), n_unstable=np.zeros(0, int), special_points=[],
+                             state_names=names, parameter_name=parameter_name, status=status, message=message,
+                             tangents=np.zeros((0, n + 1)), residual=np.zeros(0), n_f_calls=eng.calls,
+                             scale=eng.w.copy())
+
+
+def _start_failure(eng, why, p0):
+    """(status, message) of a start that did not converge, from the corrector's reason."""
+    if eng.failure is not None:
+        return "f_failed", f"at the start, {eng.failure.status()}"
+    if why == "non-finite f":
+        return "non_finite", f"non-finite f near x0 at p0 = {p0:g}"
+    return "newton_failed", f"Newton from x0 at p0 = {p0:g} failed: {why}"
+
+
+def continue_equilibria(model, x0, p0, p_span, *, options: ContinuationOptions | None = None, bounds=None,
+                        jacobian=None, state_names=None, scale=None, parameter_name=None) -> EquilibriumBranch:
     """Continue a branch of equilibria ``f(x, p) = 0`` in ``p`` by pseudo-arclength.
 
     Parameters
     ----------
-    f : callable
-        ``f(x, p) -> dx/dt``, 1-D arrays of length n, ``p`` a float.
+    model : ContinuationModel or callable
+        The system: a :class:`~pyjsb_highalpha.analysis.continuation_options.ContinuationModel`
+        (e.g. :class:`~pyjsb_highalpha.analysis.model.AircraftModel`: its ``rhs``, ``state_names``,
+        ``scale`` and ``bounds()`` are used), or ``f(x, p) -> dx/dt`` (1-D arrays of length n,
+        ``p`` a float).
     x0 : array_like
         Approximate equilibrium at ``p0`` (corrected first by Newton at fixed ``p0``).
     p0 : float
@@ -970,90 +1028,69 @@ def continue_equilibria(f, x0, p0, p_span, *, step=None, max_points=500, min_ste
     p_span : (float, float)
         ``(p_min, p_max)``: the branch stops when it reaches either end (the
         last point is placed exactly on it).
-    step : float, optional
-        First arclength step in scaled units (default 0.02, i.e. 1/50 of
-        ``p_span`` along a flat branch).
-    max_points : int
-        Largest number of points (the first included).
-    min_step : float, optional
-        Smallest step before giving up (default ``1e-7 * step``).
-    max_step : float, optional
-        Largest step (default ``max(0.1, step)``).
-    tol : float
-        Corrector tolerance on the scaled Newton step (relative).
-    max_newton : int
-        Corrector iterations before the step is halved.
-    direction : {+1, -1}
-        Initial direction of ``p``.
+    options : ContinuationOptions, optional
+        Step controls, detection, progress (defaults: step 0.02, max_points 500, tol 1e-9,
+        max_newton 8, forward differences, all of :data:`DETECTABLE`).
     bounds : sequence of (float, float), optional
         ``(lo, hi)`` per state (``None`` for unbounded): the branch stops when
-        it leaves this box.
+        it leaves this box.  Default the model's ``bounds()``; unbounded for a callable.
     jacobian : callable, optional
         ``jacobian(x, p)`` returning ``df/dx`` (n, n) or ``[df/dx | df/dp]``
         (n, n + 1); default finite differences.
     state_names : sequence of str, optional
-        Names of the states (table columns); default ``x0, x1, ...``.
-    parameter_name : str, optional
-        Name of the parameter (first table column).  Default: the model's
-        parameter when ``f`` is the method of a one-parameter model
-        (``AircraftModel.rhs``: e.g. ``"fcs/elevator-cmd-norm"``), else ``"p"``
-        (``"parameter"`` when a state is named ``p``).  A name that is a state's
-        (or another column's) is refused: the table would lose one of them.
-    detect : sequence of str
-        Special points to detect: any of :data:`DETECTABLE`.
-    locate : bool
-        Locate each special point accurately (else report the nearest point).
-    progress : callable, optional
-        Called as ``progress(n_points, p)`` after every accepted point.
+        Names of the states (table columns); default the model's, else ``x0, x1, ...``.
     scale : array_like, optional
         Typical magnitude of each state (arclength scaling, finite-difference
-        steps); default ``max(|x0_i|, 1)``.
-    p_scale : float, optional
-        Scale of the parameter; default ``p_max - p_min``.
-    scheme : {"forward", "central"}
-        Finite differences of the Jacobian along the branch (location always
-        uses central differences).
+        steps); default the model's, else ``max(|x0_i|, 1)``.
+    parameter_name : str, optional
+        Name of the parameter (first table column).  Default: the model's parameter
+        (``AircraftModel``: e.g. ``"fcs/elevator-cmd-norm"``), else ``"p"``
+        (``"parameter"`` when a state is named ``p``).  A name that is a state's
+        (or another column's) is refused: the table would lose one of them.
 
     Returns
     -------
     EquilibriumBranch
-        The points, their stability, the special points and the reason the
-        continuation stopped (:attr:`EquilibriumBranch.status`).
+        The points, their stability, the special points; why the continuation stopped in
+        :attr:`~EquilibriumBranch.status` and :attr:`~EquilibriumBranch.message` (numerical
+        trouble is reported there, not raised: a start that does not converge gives a branch
+        without points and status ``"newton_failed"``).
 
     Raises
     ------
     InputError
-        Malformed arguments (a ``parameter_name`` that is a state's name among
-        them), or Newton from ``x0`` does not converge at ``p0``.
+        Malformed arguments (a bad ``p_span``, ``x0``, ``bounds`` or option, a
+        ``parameter_name`` that is a state's name).
     """
-    eng, x0, p0, lo, hi, names, parameter_name, step, min_step, max_step, b = _setup(
-        f, x0, p0, p_span, step=step, min_step=min_step, max_step=max_step, tol=tol, max_newton=max_newton,
-        bounds=bounds, jacobian=jacobian, state_names=state_names, detect=detect, scale=scale, p_scale=p_scale,
-        scheme=scheme, max_points=max_points, parameter_name=parameter_name)
-    direction = 1.0 if direction >= 0 else -1.0
+    sys = _system(model, "continue_equilibria", state_names=state_names, scale=scale, bounds=bounds,
+                  parameter_name=parameter_name)
+    eng, x0, p0, lo, hi, names, parameter_name, opts, b = _setup("continue_equilibria", sys, x0, p0, p_span,
+                                                                 options, jacobian)
+    direction = float(opts.direction)
     z0 = np.append(x0, p0) / eng.w
     try:
         z, why = _correct_start(eng, z0, 4 * eng.max_newton)
-    except EvaluationError as exc:
-        raise InputError(f"continue_equilibria: at the start, {exc}") from None
+    except EvaluationError as exc:                      # an analytic jacobian raising
+        return _empty(eng, names, parameter_name, "f_failed", f"at the start, {exc.status()}")
     if z is None:
-        raise InputError(f"continue_equilibria: Newton from x0 at p0 = {p0:g} failed: {why}")
+        return _empty(eng, names, parameter_name, *_start_failure(eng, why, p0))
     try:
         first = _make_point(eng, z, direction=direction)
     except EvaluationError as exc:
-        raise InputError(f"continue_equilibria: at the start, {exc}") from None
+        return _empty(eng, names, parameter_name, "f_failed", f"at the start, {exc.status()}")
     except FloatingPointError:
-        raise InputError(f"continue_equilibria: non-finite f near x0 at p0 = {p0:g}") from None
+        return _empty(eng, names, parameter_name, *_start_failure(eng, "non-finite f", p0))
     except np.linalg.LinAlgError:
         return _empty_singular(eng, z, names, parameter_name, p0)
     if b is not None:
         y = z * eng.w
-        if np.any(y[:-1] < b[:, 0]) or np.any(y[:-1] > b[:, 1]):
-            raise InputError("continue_equilibria: the starting equilibrium is outside bounds")
-    pts, sps, status = _run(eng, first, lo, hi, step=step, min_step=min_step, max_step=max_step,
-                            max_points=max_points, bounds=b, detect=tuple(detect), locate=locate, progress=progress,
-                            direction=direction)
-    return _assemble(eng, pts, sps, status, names, parameter_name)
+        out = np.flatnonzero((y[:-1] < b[:, 0]) | (y[:-1] > b[:, 1]))
+        if out.size:
+            i = int(out[0])
+            return _empty(eng, names, parameter_name, "left_bounds",
+                          f"the starting equilibrium is outside bounds (state {i} = {y[i]:.6g})")
+    pts, sps, status, message = _run(eng, first, lo, hi, opts, b)
+    return _assemble(eng, pts, sps, status, message, names, parameter_name)
 
 
 def _empty_singular(eng, z, names, parameter_name, p0):
@@ -1066,8 +1103,9 @@ def _empty_singular(eng, z, names, parameter_name, p0):
     return EquilibriumBranch(p=np.array([y[-1]]), x=y[None, :-1].copy(), eigenvalues=eig[None, :],
                              stable=np.array([classify(eig).stable]), n_unstable=np.array([_counts(eig)[0]]),
                              special_points=[], state_names=names, parameter_name=parameter_name,
-                             status=f"singular Jacobian at p={p0:.10g}", tangents=np.full((1, n + 1), np.nan),
-                             residual=np.array([float(np.max(np.abs(f0)))]), n_f_calls=eng.calls, scale=eng.w.copy())
+                             status="singular_jacobian", message=f"singular Jacobian at p={p0:.10g}",
+                             tangents=np.full((1, n + 1), np.nan), residual=np.array([float(np.max(np.abs(f0)))]),
+                             n_f_calls=eng.calls, scale=eng.w.copy())
 
 
 def _branch_tangents(eng, z):
@@ -1103,9 +1141,8 @@ def _branch_tangents(eng, z):
     return A, dirs
 
 
-def switch_branch(f, branch, point, *, p_span=None, step=None, max_points=500, min_step=None, max_step=None,
-                  tol=1e-9, max_newton=8, bounds=None, jacobian=None, detect=DETECTABLE, locate=True, progress=None,
-                  sides="both", scheme="forward") -> EquilibriumBranch:
+def switch_branch(model, branch, point, *, p_span=None, options: ContinuationOptions | None = None,
+                  sides="both", bounds=None, jacobian=None) -> EquilibriumBranch:
     """Continue the other branch through a branch point of ``branch``.
 
     The tangents of the two branches crossing at a simple branch point solve
@@ -1118,54 +1155,40 @@ def switch_branch(f, branch, point, *, p_span=None, step=None, max_points=500, m
 
     Parameters
     ----------
-    f : callable
-        ``f(x, p)``, the same as for ``branch``.
+    model : ContinuationModel or callable
+        The system of ``branch`` (a model or ``f(x, p)``, as for :func:`continue_equilibria`).
     branch : EquilibriumBranch
-        The branch on which the branch point was found.
+        The branch on which the branch point was found (its state names, parameter name and
+        scales are kept).
     point : SpecialPoint or int
         The branch point (``kind == "branch"``) or its index in
         ``branch.special_points``.
     p_span : (float, float), optional
         Range of the new branch; default the range of ``branch`` widened to
         include the point.
-    step : float, optional
-        First step (scaled arclength), default 0.02.
-    max_points : int
-        Largest number of points of each side.
-    min_step : float, optional
-        Smallest step (default ``1e-7 * step``).
-    max_step : float, optional
-        Largest step (default ``max(0.1, step)``).
-    tol : float
-        Corrector tolerance.
-    max_newton : int
-        Corrector iterations.
-    bounds : sequence of (float, float), optional
-        Box of the states, as for :func:`continue_equilibria`.
-    jacobian : callable, optional
-        Analytic Jacobian, as for :func:`continue_equilibria`.
-    detect : sequence of str
-        Special points to detect on the new branch.
-    locate : bool
-        Locate them accurately.
-    progress : callable, optional
-        ``progress(n_points, p)``.
+    options : ContinuationOptions, optional
+        Step controls as for :func:`continue_equilibria` (``max_points`` per side;
+        ``direction`` is not used: ``sides`` says which way).
     sides : {"both", "+", "-"}
         Follow the new branch on both sides of the branch point (one branch
         through it, the ``-`` side reversed first) or one side only.
-    scheme : {"forward", "central"}
-        Finite differences along the branch.
+    bounds : sequence of (float, float), optional
+        Box of the states, as for :func:`continue_equilibria` (default the model's).
+    jacobian : callable, optional
+        Analytic Jacobian, as for :func:`continue_equilibria`.
 
     Returns
     -------
     EquilibriumBranch
         The new branch; the branch point itself is included (and listed as a
-        special point ``"branch"``) where the two sides meet.
+        special point ``"branch"``) where the two sides meet.  ``message`` gives each
+        side's end (``"- side: reached p_max; + side: reached p_max"``), ``status`` the first
+        side's status that is not ``"completed"`` (else ``"completed"``).
 
     Raises
     ------
     InputError
-        ``point`` is not a branch point, or no second direction exists.
+        ``point`` is not a branch point, no second direction exists, malformed arguments.
     """
     if isinstance(point, (int, np.integer)):
         point = branch.special_points[int(point)]
@@ -1180,15 +1203,21 @@ def switch_branch(f, branch, point, *, p_span=None, step=None, max_points=500, m
     n = point.x.size
     sx = branch.scale[:-1] if branch.scale.size == n + 1 else None
     psc = float(branch.scale[-1]) if branch.scale.size == n + 1 else None
-    eng, x0, p0, lo, hi, names, _, step, min_step, max_step, b = _setup(
-        f, point.x, point.p, p_span, step=step, min_step=min_step, max_step=max_step, tol=tol,
-        max_newton=max_newton, bounds=bounds, jacobian=jacobian, state_names=branch.state_names, detect=detect,
-        scale=sx, p_scale=psc, scheme=scheme, max_points=max_points, parameter_name=branch.parameter_name)
+    sys = _system(model, "switch_branch", state_names=branch.state_names, bounds=bounds,
+                  parameter_name=branch.parameter_name)
+    eng, x0, p0, lo, hi, names, _, opts, b = _setup("switch_branch", sys, point.x, point.p, p_span, options,
+                                                    jacobian, scale=sx, p_scale=psc)
+    step, min_step = opts.step, opts.min_step
     zb = np.append(point.x, point.p) / eng.w
+    eng.clear()
     try:
         A, dirs = _branch_tangents(eng, zb)
-    except EvaluationError as exc:
-        raise InputError(f"switch_branch: at the branch point, {exc}") from None
+    except (EvaluationError, np.linalg.LinAlgError) as exc:
+        fail = eng.failure or (exc if isinstance(exc, EvaluationError) else None)
+        if fail is None:
+            return _empty(eng, names, branch.parameter_name, "singular_jacobian",
+                          f"at the branch point p = {point.p:g}: {exc}")
+        return _empty(eng, names, branch.parameter_name, "f_failed", f"at the branch point, {fail.status()}")
     if not dirs:
         raise InputError(f"switch_branch: no second branch direction at p = {point.p:g} (not a simple branch point)")
     t_old = point.tangent / eng.w if point.tangent.size == n + 1 else None
@@ -1205,6 +1234,7 @@ def switch_branch(f, branch, point, *, p_span=None, step=None, max_points=500, m
         failed = ""
         while h0 >= min_step and first is None:
             zp = zb + h0 * d
+            eng.clear()
             try:
                 z, _, _ = eng.correct(zp, d, None, max_it=2 * eng.max_newton, full=True)
                 if z is not None:
@@ -1212,22 +1242,23 @@ def switch_branch(f, branch, point, *, p_span=None, step=None, max_points=500, m
                         first = _make_point(eng, z, t_prev=d)
                     except (np.linalg.LinAlgError, FloatingPointError):
                         first = None
-            except EvaluationError as exc:
+            except EvaluationError as exc:            # an analytic jacobian raising
                 failed = exc.status()
                 z = None
             if first is None:
+                if eng.failure is not None:
+                    failed = eng.failure.status()
                 h0 *= 0.5
         if first is None:
             side = "+" if sgn > 0 else "-"
-            halves.append(([], [], failed or f"no point found off the branch point on side {side}"))
+            halves.append(([], [], "f_failed" if failed else "newton_failed",
+                           failed or f"no point found off the branch point on side {side}"))
             continue
         zf = first.z * eng.w
         if not (lo <= zf[-1] <= hi):
-            halves.append(([first], [], "reached p_max" if zf[-1] > hi else "reached p_min"))
+            halves.append(([first], [], "completed", "reached p_max" if zf[-1] > hi else "reached p_min"))
             continue
-        halves.append(_run(eng, first, lo, hi, step=step, min_step=min_step, max_step=max_step,
-                           max_points=max_points, bounds=b, detect=tuple(detect), locate=locate, progress=progress,
-                           direction=1.0))
+        halves.append(_run(eng, first, lo, hi, opts, b))
     # the branch point itself as a point of the new branch
     try:
         bp = _make_point(eng, zb, t_prev=t_new, scheme="central")
@@ -1235,7 +1266,7 @@ def switch_branch(f, branch, point, *, p_span=None, step=None, max_points=500, m
         bp = _Pt(z=zb, A=A, Jx=A[:, :-1] / eng.w[:-1], f0=eng.F(zb), t=t_new, lu=None, det=0.0,
                  eig=np.sort_complex(np.linalg.eigvals(A[:, :-1] / eng.w[:-1]))[::-1], n_u=0, n_c=0)
     if sides == "both":
-        (pp, sp_p, st_p), (pm, sp_m, st_m) = halves
+        (pp, sp_p, st_p, msg_p), (pm, sp_m, st_m, msg_m) = halves
         pts = list(reversed(pm)) + [bp] + pp
         k = len(pm)
         sps = []
@@ -1249,13 +1280,13 @@ def switch_branch(f, branch, point, *, p_span=None, step=None, max_points=500, m
         for s in sp_p:
             s.index += k + 1
             sps.append(s)
-        status = f"- side: {st_m}; + side: {st_p}"
+        status = next((st for st in (st_m, st_p) if st != "completed"), "completed")
+        message = f"- side: {msg_m}; + side: {msg_p}"
     else:
-        pp, sp_p, st_p = halves[0]
+        pp, sp_p, status, message = halves[0]
         pts = [bp] + pp
         sps = [_to_special(eng, "branch", bp, 0, note="the branch point switched at")]
         for s in sp_p:
             s.index += 1
             sps.append(s)
-        status = st_p
-    return _assemble(eng, pts, sps, status, names, branch.parameter_name)
+    return _assemble(eng, pts, sps, status, message, names, branch.parameter_name)

@@ -42,6 +42,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from pyjsb_highalpha.analysis.continuation_options import (ContinuationOptions, _filled, _Guarded, _Outcome, _rows,
+                                                           _system)
 from pyjsb_highalpha.analysis.equilibria import parameter_label, state_labels
 from pyjsb_highalpha.analysis.jacobian import REL_CENTRAL, REL_FORWARD, EvaluationError, evaluate, \
     parameter_derivative
@@ -58,8 +60,8 @@ METHODS = ("DOP853", "RK45", "Radau", "LSODA", "rk4")
 
 
 @dataclass
-class Cycle:
-    """A periodic orbit.
+class Cycle(_Outcome):
+    """A periodic orbit (or, with ``success`` False, the reason none was found).
 
     Attributes
     ----------
@@ -90,6 +92,14 @@ class Cycle:
         States at ``t``, (m, n).
     n_f_calls : int
         Calls of ``f`` made.
+    status : str
+        ``"completed"`` (the shooting converged), ``"newton_failed"`` (no periodic orbit found:
+        ``x0`` and ``period`` are then the start, the other fields NaN or empty) or
+        ``"f_failed"`` (``f`` raised at the start point).
+    message : str
+        What happened, e.g. ``"no periodic orbit found from x0 at p = -0.2 (...)"``.
+    success : bool
+        ``status == "completed"``.
     """
 
     p: float
@@ -105,6 +115,8 @@ class Cycle:
     t: np.ndarray = field(default_factory=lambda: np.zeros(0))
     orbit: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     n_f_calls: int = 0
+    status: str = "completed"
+    message: str = ""
 
     @property
     def nontrivial_floquet(self) -> np.ndarray:
@@ -121,7 +133,8 @@ class _Flow:
         self.scheme = scheme
         if method not in METHODS:
             raise InputError(f"unknown integration method {method!r} (use one of {', '.join(METHODS)})")
-        self.f, self.n, self.jac, self.method = f, n, jac, method
+        self.guard = _Guarded(f, n)              # f's range errors: NaN (a rejected trial), the last one kept
+        self.f, self.n, self.jac, self.method = self.guard, n, jac, method
         self.rtol, self.atol, self.steps = rtol, atol, int(steps)
         self.p_scale = p_scale
         self.scale = np.ones(n) if scale is None else np.broadcast_to(np.asarray(scale, float), (n,))
@@ -214,8 +227,14 @@ class _Flow:
             yT = y
             smp = (np.array(tt), np.array(X)) if samples else None
         else:
+            def g_finite(t, y):               # solve_ivp's step control never ends on a NaN: stop there
+                v = g(t, y)
+                if not np.all(np.isfinite(v)):
+                    raise FloatingPointError("non-finite f")
+                return v
+
             with np.errstate(all="ignore"):
-                sol = solve_ivp(g, (0.0, T), y0, method=self.method, rtol=self.rtol, atol=self.atol,
+                sol = solve_ivp(g_finite, (0.0, T), y0, method=self.method, rtol=self.rtol, atol=self.atol,
                                 dense_output=bool(samples))
             if sol.status != 0 or not np.all(np.isfinite(sol.y[:, -1])):
                 raise FloatingPointError(f"integration failed: {sol.message}")
@@ -394,27 +413,29 @@ def _finish(fl, x0, T, p, samples):
                  t=t, orbit=X, n_f_calls=fl.calls)
 
 
-def find_cycle(f, x0, p, period_guess, *, tol=1e-9, max_newton=20, jacobian=None, method="DOP853", rtol=1e-10,
-               atol=1e-12, steps=2000, samples=400, scale=None, scheme="central",
+def find_cycle(model, x0, p, period_guess, *, options: ContinuationOptions | None = None, jacobian=None,
+               method="DOP853", rtol=1e-10, atol=1e-12, steps=2000, samples=400, scale=None,
                monodromy="variational") -> Cycle:
     """A periodic orbit near ``x0`` with period near ``period_guess``, by single shooting.
 
     Parameters
     ----------
-    f : callable
-        ``f(x, p) -> dx/dt``.
+    model : ContinuationModel or callable
+        The system (a model: its ``rhs`` and ``scale`` are used) or ``f(x, p) -> dx/dt``.
     x0 : array_like
         A point near the orbit, (n,); also the reference of the phase condition.
     p : float
         Parameter.
     period_guess : float
         Approximate period, > 0.
-    tol : float
-        Newton tolerance on the step (relative).
-    max_newton : int
-        Newton iterations.
+    options : ContinuationOptions, optional
+        ``tol`` (Newton tolerance on the step, relative; default 1e-9), ``max_newton`` (Newton
+        iterations, default 20) and ``scheme`` (finite differences of ``f_x``, ``f_p`` in the
+        variational equations, default ``"central"``: ``2n + 3`` calls per right-hand side,
+        error O(h^2); ``"forward"``: ``n + 2`` calls, error O(h), about 1e-8 relative, enough
+        for diagrams at half the cost).
     jacobian : callable, optional
-        ``jacobian(x, p)``: ``df/dx`` or ``[df/dx | df/dp]``; default central differences.
+        ``jacobian(x, p)``: ``df/dx`` or ``[df/dx | df/dp]``; default finite differences.
     method : str
         One of :data:`METHODS`.
     rtol : float
@@ -426,11 +447,7 @@ def find_cycle(f, x0, p, period_guess, *, tol=1e-9, max_newton=20, jacobian=None
     samples : int
         Samples of the orbit kept (amplitudes are refined by parabolic interpolation).
     scale : array_like, optional
-        Typical magnitude of each state (finite-difference steps), default 1.
-    scheme : {"central", "forward"}
-        Finite differences of ``f_x``, ``f_p`` in the variational equations:
-        ``2n + 3`` calls per right-hand side (error O(h^2)) or ``n + 2`` (error
-        O(h), about 1e-8 relative: enough for diagrams, half the cost).
+        Typical magnitude of each state (finite-difference steps); default the model's, else 1.
     monodromy : {"variational", "fd", "broyden"}
         How the Newton iteration and the Floquet multipliers get the monodromy
         matrix.  ``"variational"`` (default): the variational equations
@@ -452,40 +469,56 @@ def find_cycle(f, x0, p, period_guess, *, tol=1e-9, max_newton=20, jacobian=None
     Returns
     -------
     Cycle
+        The orbit (``status == "completed"``), or, when the shooting fails, a :class:`Cycle`
+        with ``success`` False, the reason in ``status``/``message``.
 
     Raises
     ------
     InputError
-        Bad arguments, or no periodic orbit found (the Newton failure on one line).
+        Bad arguments (``x0`` an equilibrium or not finite, ``period_guess <= 0``, an unknown
+        method, scheme or monodromy).
     """
     x0 = np.asarray(x0, dtype=float).ravel()
     if not np.all(np.isfinite(x0)) or not (np.isfinite(period_guess) and period_guess > 0):
         raise InputError("find_cycle: x0 must be finite and period_guess > 0")
     if monodromy not in MONODROMY:
         raise InputError(f"find_cycle: unknown monodromy {monodromy!r} (use one of {', '.join(MONODROMY)})")
-    fl = _Flow(f, x0.size, jacobian, method, rtol, atol, steps, scale=scale, scheme=scheme)
-    try:
-        f_ref = fl.fy(x0, float(p))
-    except EvaluationError as exc:
-        raise InputError(f"find_cycle: {exc}") from None
+    sys = _system(model, "find_cycle", scale=scale)
+    opts = _filled(options, "find_cycle", step=0.05, max_points=1, tol=1e-9, max_newton=20, scheme="central")
+    p = float(p)
+    fl = _Flow(sys.f, x0.size, jacobian, method, rtol, atol, steps, scale=sys.scale, scheme=opts.scheme)
+
+    def failed(status, message):
+        n = x0.size
+        return Cycle(p=p, period=float(period_guess), x0=x0.copy(), amplitude=np.full(n, np.nan),
+                     floquet=np.zeros(0, complex), stable=False, x_min=np.full(n, np.nan), x_max=np.full(n, np.nan),
+                     residual=np.nan, n_f_calls=fl.calls, status=status, message=f"find_cycle: {message}")
+
+    f_ref = fl.fy(x0, p)
+    if fl.guard.failure is not None:
+        return failed("f_failed", fl.guard.failure.status())
     if not np.all(np.isfinite(f_ref)) or np.max(np.abs(f_ref)) == 0:
         raise InputError("find_cycle: f(x0, p) must be finite and non-zero (x0 is an equilibrium)")
     try:
         if monodromy == "variational":
-            x, T, _ = _newton_cycle(fl, x0.copy(), float(period_guess), float(p), x0.copy(), f_ref, tol,
-                                    max_newton)
-            return _finish(fl, x, T, float(p), samples)
-        x, T, _ = _newton_cycle_fd(fl, x0.copy(), float(period_guess), float(p), x0.copy(), f_ref, tol,
-                                   max_newton, monodromy == "broyden")
-        return _finish_fd(fl, x, T, float(p), samples)
+            x, T, its = _newton_cycle(fl, x0.copy(), float(period_guess), p, x0.copy(), f_ref, opts.tol,
+                                      opts.max_newton)
+            cyc = _finish(fl, x, T, p, samples)
+        else:
+            x, T, its = _newton_cycle_fd(fl, x0.copy(), float(period_guess), p, x0.copy(), f_ref, opts.tol,
+                                         opts.max_newton, monodromy == "broyden")
+            cyc = _finish_fd(fl, x, T, p, samples)
+        cyc.message = f"periodic orbit found in {its} Newton iterations (residual {cyc.residual:.3g})"
+        return cyc
     except FloatingPointError as exc:
-        raise InputError(f"find_cycle: no periodic orbit found from x0 at p = {p:g} ({exc})") from None
-    except EvaluationError as exc:
-        raise InputError(f"find_cycle: {exc}") from None
+        why = f"{exc}; {fl.guard.failure.status()}" if fl.guard.failure is not None else str(exc)
+        return failed("newton_failed", f"no periodic orbit found from x0 at p = {p:g} ({why})")
+    except EvaluationError as exc:                  # an analytic jacobian raising
+        return failed("f_failed", exc.status())
 
 
 @dataclass
-class CycleBranch(TableResult):
+class CycleBranch(_Outcome, TableResult):
     """A branch of periodic orbits computed by :func:`continue_cycles`.
 
     Attributes
@@ -504,7 +537,11 @@ class CycleBranch(TableResult):
         Kinds ``"fold_cycle"``, ``"period_doubling"``, ``"torus"``; ``omega`` is None,
         ``eigenvalues`` holds the Floquet multipliers, ``x`` a point on the orbit.
     status : str
-        Why the continuation stopped (as for equilibrium branches).
+        Why the continuation stopped (as for equilibrium branches, plus ``"max_period"``).
+    message : str
+        What happened, where (``"reached p_max"``, ``"f failed at p=...: ..."``, ...).
+    success : bool
+        ``status`` is a limit the caller set (``"completed"``, ``"max_points"``, ``"max_period"``).
     x0 : numpy.ndarray
         A point on each orbit, (n_points, n).
     x_min : numpy.ndarray
@@ -526,6 +563,7 @@ class CycleBranch(TableResult):
     stable: np.ndarray
     special_points: list = field(default_factory=list)
     status: str = ""
+    message: str = ""
     x0: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     x_min: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     x_max: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
@@ -546,7 +584,7 @@ class CycleBranch(TableResult):
         """
         pname = parameter_label(None, self.parameter_name, _cycle_columns(self.state_names))
         out = {pname: np.asarray(self.p, float), "period": np.asarray(self.period, float)}
-        A = np.asarray(self.amplitude, float).reshape(len(self.p), -1)
+        A = _rows(self.amplitude, len(self.p), len(self.state_names))
         for i, name in enumerate(self.state_names):
             out[f"amplitude_{name}"] = A[:, i]
         out["stable"] = np.asarray(self.stable, bool)
@@ -590,8 +628,8 @@ class CycleBranch(TableResult):
     def _plot_mapping(self, key="param"):
         """The mapping plot_branches reads for a cycle branch: parameter, stable, <state>_min/_max."""
         m = {key: np.asarray(self.p, float), "stable": np.asarray(self.stable, bool)}
-        lo = np.asarray(self.x_min, float).reshape(len(self.p), -1)
-        hi = np.asarray(self.x_max, float).reshape(len(self.p), -1)
+        lo = _rows(self.x_min, len(self.p), len(self.state_names))
+        hi = _rows(self.x_max, len(self.p), len(self.state_names))
         for i, name in enumerate(self.state_names):
             m[f"{name}_min"] = lo[:, i]
             m[f"{name}_max"] = hi[:, i]
@@ -773,125 +811,118 @@ def _hopf_start(fl, hopf, eps, w, jacobian):
     return Y_h, t0, omega
 
 
-def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=200, min_step=None, max_step=None,
-                    tol=1e-8, max_newton=10, direction=+1, detect=CYCLE_KINDS, locate=True, jacobian=None,
-                    state_names=None, parameter_name=None, scale=None, p_scale=None, max_period=None,
-                    method="DOP853", rtol=1e-10, atol=1e-12, steps=2000, samples=200, progress=None,
-                    scheme="central") -> CycleBranch:
+def continue_cycles(model, start, p_span, *, options: ContinuationOptions | None = None, amplitude0=None,
+                    max_period=None, jacobian=None, method="DOP853", rtol=1e-10, atol=1e-12, steps=2000,
+                    samples=200, state_names=None, scale=None, parameter_name=None) -> CycleBranch:
     """Continue a branch of periodic orbits in ``p``, from a Hopf point or from a known cycle.
 
     Parameters
     ----------
-    f : callable
+    model : ContinuationModel or callable
+        The system (a model: its ``rhs``, ``state_names`` and ``scale`` are used) or
         ``f(x, p) -> dx/dt``.
-    hopf : SpecialPoint or Cycle
+    start : SpecialPoint or Cycle
         A Hopf point (``kind == "hopf"``, from
         :func:`~pyjsb_highalpha.analysis.continuation.continue_equilibria`) or a
         :class:`Cycle` (from :func:`find_cycle`).
     p_span : (float, float)
         ``(p_min, p_max)``: the branch stops when it reaches either end.
+    options : ContinuationOptions, optional
+        Step controls (defaults for cycles: step 0.05, ``min_step = 1e-6 step``,
+        ``max_step = max(0.2, step)``, max_points 200, tol 1e-8, max_newton 10, central
+        differences in the variational equations, all of :data:`CYCLE_KINDS`; ``direction``
+        only when starting from a :class:`Cycle`).
     amplitude0 : float, optional
         Size of the first cycle from a Hopf point along the critical eigenvector,
         in scaled state units (default 0.02, i.e. 2 % of the state scales).
-    step : float, optional
-        First arclength step (scaled), default 0.05.
-    max_points : int
-        Largest number of points.
-    min_step : float, optional
-        Smallest step (default ``1e-6 * step``).
-    max_step : float, optional
-        Largest step (default ``max(0.2, step)``).
-    tol : float
-        Newton tolerance (relative, scaled).
-    max_newton : int
-        Newton iterations per point.
-    direction : {+1, -1}
-        Initial direction of ``p`` when starting from a :class:`Cycle`.
-    detect : sequence of str
-        Any of :data:`CYCLE_KINDS`.
-    locate : bool
-        Locate folds of cycles and period doublings accurately.
+    max_period : float, optional
+        Stop when the period exceeds this (approach to a homoclinic orbit; status
+        ``"max_period"``); default 50 times the first period.
     jacobian : callable, optional
         ``jacobian(x, p)``: ``df/dx`` or ``[df/dx | df/dp]``.
-    state_names : sequence of str, optional
-        Names of the states.
-    parameter_name : str, optional
-        Name of the parameter column; default the model's parameter when ``f`` is
-        the method of a one-parameter model, else ``"p"``; a name that is another
-        column of the table is refused
-        (:func:`~pyjsb_highalpha.analysis.equilibria.parameter_label`).
-    scale : array_like, optional
-        Typical magnitude of each state (default ``max(|x|, 1)`` at the start).
-    p_scale : float, optional
-        Scale of ``p`` (default ``p_max - p_min``).
-    max_period : float, optional
-        Stop when the period exceeds this (approach to a homoclinic orbit);
-        default 50 times the first period.
-    method : str
-        Integration method, one of :data:`METHODS`.
-    rtol : float
-        Relative tolerance of solve_ivp.
-    atol : float
-        Absolute tolerance of solve_ivp.
-    steps : int
-        Steps per period of ``method="rk4"``.
+    method, rtol, atol, steps : optional
+        Integration of the orbits, as for :func:`find_cycle`.
     samples : int
         Samples per orbit for the amplitudes.
-    progress : callable, optional
-        ``progress(n_points, p)`` after each point.
-    scheme : {"central", "forward"}
-        Finite differences in the variational equations (see :func:`find_cycle`).
+    state_names : sequence of str, optional
+        Names of the states; default the model's, else ``x0, x1, ...``.
+    scale : array_like, optional
+        Typical magnitude of each state; default the model's, else ``max(|x|, 1)`` at the start.
+    parameter_name : str, optional
+        Name of the parameter column; default the model's parameter, else ``"p"``; a name
+        that is another column of the table is refused
+        (:func:`~pyjsb_highalpha.analysis.equilibria.parameter_label`).
 
     Returns
     -------
     CycleBranch
+        Why it stopped in ``status``/``message``; no first cycle near the Hopf point gives a
+        branch without points and status ``"newton_failed"``.
 
     Raises
     ------
     InputError
-        Bad arguments, or no first cycle found.
+        Bad arguments (a span, options, a start that is neither a Hopf point nor a converged
+        :class:`Cycle` of ``f``).
     """
     from pyjsb_highalpha.analysis.continuation import SpecialPoint
 
+    sys = _system(model, "continue_cycles", state_names=state_names, scale=scale, parameter_name=parameter_name)
+    f = sys.f
     try:
         lo, hi = (float(v) for v in p_span)
     except (TypeError, ValueError):
         raise InputError(f"p_span must be (p_min, p_max), got {p_span!r}") from None
     if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
         raise InputError(f"p_span must be finite with p_min < p_max, got {p_span!r}")
-    bad = set(detect) - set(CYCLE_KINDS)
-    if bad:
-        raise InputError(f"unknown cycle special points {sorted(bad)} (detectable: {', '.join(CYCLE_KINDS)})")
-    if isinstance(hopf, SpecialPoint):
-        if hopf.kind != "hopf":
-            raise InputError(f"continue_cycles starts from a Hopf point or a Cycle, not a {hopf.kind!r} point")
-        x_start, p_start = np.asarray(hopf.x, float), float(hopf.p)
-        T_start = 2 * np.pi / hopf.omega if hopf.omega else 1.0
-    elif isinstance(hopf, Cycle):
-        x_start, p_start, T_start = np.asarray(hopf.x0, float), float(hopf.p), float(hopf.period)
+    opts = _filled(options, "continue_cycles", step=0.05, max_points=200, tol=1e-8, max_newton=10,
+                   min_step_rel=1e-6, max_step_floor=0.2, scheme="central", detect=CYCLE_KINDS, known=CYCLE_KINDS)
+    step, min_step, max_step, max_points = opts.step, opts.min_step, opts.max_step, opts.max_points
+    detect, locate, progress = opts.detect, opts.locate, opts.progress
+    if isinstance(start, SpecialPoint):
+        if start.kind != "hopf":
+            raise InputError(f"continue_cycles starts from a Hopf point or a Cycle, not a {start.kind!r} point")
+        x_start, p_start = np.asarray(start.x, float), float(start.p)
+        T_start = 2 * np.pi / start.omega if start.omega else 1.0
+    elif isinstance(start, Cycle):
+        if not start.success:
+            raise InputError(f"continue_cycles: the start Cycle did not converge ({start.message})")
+        x_start, p_start, T_start = np.asarray(start.x0, float), float(start.p), float(start.period)
     else:
-        raise InputError("continue_cycles: hopf must be a SpecialPoint of kind 'hopf' or a Cycle")
+        raise InputError("continue_cycles: start must be a SpecialPoint of kind 'hopf' or a Cycle")
     if not (lo <= p_start <= hi):
         raise InputError(f"the start p = {p_start:g} is outside p_span = ({lo:g}, {hi:g})")
     n = x_start.size
-    names = state_labels(n, state_names)
-    parameter_name = parameter_label(f, parameter_name, _cycle_columns(names))
-    sx = np.maximum(np.abs(x_start), 1.0) if scale is None else np.broadcast_to(np.asarray(scale, float), (n,))
-    w = np.concatenate([sx, [T_start, (hi - lo) if p_scale is None else float(p_scale)]])
-    step = 0.05 if step is None else float(step)
-    max_step = max(0.2, step) if max_step is None else float(max_step)
-    min_step = 1e-6 * step if min_step is None else float(min_step)
-    if not (0 < min_step <= step <= max_step):
-        raise InputError(f"need 0 < min_step <= step <= max_step, got {min_step}, {step}, {max_step}")
+    names = state_labels(n, sys.state_names)
+    parameter_name = parameter_label(f, sys.parameter_name, _cycle_columns(names))
+    sx = np.maximum(np.abs(x_start), 1.0) if sys.scale is None else \
+        np.broadcast_to(np.asarray(sys.scale, float), (n,))
+    w = np.concatenate([sx, [T_start, (hi - lo) if opts.p_scale is None else opts.p_scale]])
+    if not opts.min_step <= opts.step <= opts.max_step:
+        raise InputError(f"continue_cycles: need 0 < min_step <= step <= max_step, got {min_step}, {step}, "
+                         f"{max_step}")
     max_period = 50.0 * T_start if max_period is None else float(max_period)
-    fl = _Flow(f, n, jacobian, method, rtol, atol, steps, p_scale=w[-1], scale=sx, scheme=scheme)
-    eng = _CEngine(fl, n, w, float(tol), int(max_newton), int(samples))
+    fl = _Flow(f, n, jacobian, method, rtol, atol, steps, p_scale=w[-1], scale=sx, scheme=opts.scheme)
+    eng = _CEngine(fl, n, w, opts.tol, opts.max_newton, int(samples))
+
+    def branch(pts, sps, status, message):
+        cyc = [pt.cyc for pt in pts]
+        m = len(cyc)
+        return CycleBranch(p=np.clip(np.array([c.p for c in cyc], float), lo, hi),
+                           period=np.array([c.period for c in cyc], float),
+                           amplitude=np.array([c.amplitude for c in cyc], float).reshape(m, n),
+                           floquet=np.array([c.floquet for c in cyc], dtype=complex).reshape(m, n),
+                           stable=np.array([c.stable for c in cyc], dtype=bool), special_points=sps, status=status,
+                           message=message, x0=np.array([c.x0 for c in cyc], float).reshape(m, n),
+                           x_min=np.array([c.x_min for c in cyc], float).reshape(m, n),
+                           x_max=np.array([c.x_max for c in cyc], float).reshape(m, n), state_names=names,
+                           parameter_name=parameter_name, n_f_calls=fl.calls)
 
     # ---- first point
     try:
         first = None
-        if isinstance(hopf, SpecialPoint):
-            Y_h, t0, omega = _hopf_start(fl, hopf, None, w, jacobian)
+        if isinstance(start, SpecialPoint):
+            Y_h, t0, omega = _hopf_start(fl, start, None, w, jacobian)
             eps = 0.02 if amplitude0 is None else float(amplitude0)
             why = ""
             for _ in range(6):
@@ -909,22 +940,27 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
                     why = str(exc)
                     eps *= 0.5
             if first is None:
-                raise InputError(f"continue_cycles: no cycle found near the Hopf point at p = {p_start:g} ({why})")
+                if fl.guard.failure is not None:
+                    return branch([], [], "f_failed",
+                                  f"at the first cycle, {fl.guard.failure.status(parameter_name)}")
+                return branch([], [], "newton_failed",
+                              f"no cycle found near the Hopf point at p = {p_start:g} ({why})")
         else:
             Y0 = np.concatenate([x_start, [T_start, p_start]]) / w
             G, D, M = eng.system(Y0, x_start, fl.fy(x_start, p_start))
             if np.max(np.abs(G)) > 1e-6 * (1 + np.max(np.abs(x_start))):
                 raise InputError("continue_cycles: the given Cycle is not a periodic orbit of f at its p")
-            first = eng.point(Y0, D, None, direction=1.0 if direction >= 0 else -1.0)
-    except EvaluationError as exc:
-        raise InputError(f"continue_cycles: at the first cycle, {exc}") from None
+            first = eng.point(Y0, D, None, direction=float(opts.direction))
+    except EvaluationError as exc:                        # an analytic jacobian raising
+        return branch([], [], "f_failed", f"at the first cycle, {exc.status(parameter_name)}")
 
     pts = [first]
     sps = []
     h = step
-    status = "max_points"
+    status, message = "max_points", ""
     fails = 0
     why = ""
+    last_failure = None
     if progress is not None:
         progress(1, eng.unpack(first.Y)[2])
     zlo, zhi = lo / w[-1], hi / w[-1]           # the ends of p_span, scaled
@@ -935,11 +971,12 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
             pk = pts[-1]
             _, Tk, pk_p = eng.unpack(pk.Y)
             if (pk.Y[-1] >= zhi and pk.t[-1] > 0) or (pk.Y[-1] <= zlo and pk.t[-1] < 0):
-                status = "reached p_max" if pk.Y[-1] >= zhi else "reached p_min"
+                status, message = "completed", "reached p_max" if pk.Y[-1] >= zhi else "reached p_min"
                 break
             if Tk > max_period:
-                status = f"period above max_period at p={pk_p:.10g} (T = {Tk:.6g})"
+                status, message = "max_period", f"period above max_period at p={pk_p:.10g} (T = {Tk:.6g})"
                 break
+            fl.guard.clear()
             try:
                 Y, D, M, its = eng.correct(pk.Y + h * pk.t, pk.t, pk.ref, pk.fref)
                 if Y[-1] > zhi or Y[-1] < zlo:
@@ -955,10 +992,14 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
                     raise FloatingPointError("tangent turned")
             except (FloatingPointError, np.linalg.LinAlgError) as exc:
                 why = str(exc)
+                last_failure = fl.guard.failure
                 fails += 1
                 h *= 0.5
                 if h < min_step:
-                    status = f"step below min_step at p={pk_p:.10g} ({why})"
+                    if last_failure is not None:                # f raised there (out of its range)
+                        status, message = "f_failed", last_failure.status(parameter_name)
+                    else:
+                        status, message = "step_too_small", f"step below min_step at p={pk_p:.10g} ({why})"
                     break
                 continue
             fails = 0
@@ -986,14 +1027,8 @@ def continue_cycles(f, hopf, p_span, *, amplitude0=None, step=None, max_points=2
                 h = min(1.5 * h, max_step)
             elif its >= eng.max_newton - 1:
                 h = max(0.7 * h, min_step)
-    except EvaluationError as exc:
-        status = exc.status(parameter_name)
-    cyc = [pt.cyc for pt in pts]
-    return CycleBranch(p=np.clip(np.array([c.p for c in cyc]), lo, hi), period=np.array([c.period for c in cyc]),
-                       amplitude=np.array([c.amplitude for c in cyc]).reshape(len(cyc), n),
-                       floquet=np.array([c.floquet for c in cyc], dtype=complex).reshape(len(cyc), n),
-                       stable=np.array([c.stable for c in cyc], dtype=bool), special_points=sps, status=status,
-                       x0=np.array([c.x0 for c in cyc]).reshape(len(cyc), n),
-                       x_min=np.array([c.x_min for c in cyc]).reshape(len(cyc), n),
-                       x_max=np.array([c.x_max for c in cyc]).reshape(len(cyc), n), state_names=names,
-                       parameter_name=parameter_name, n_f_calls=fl.calls)
+    except EvaluationError as exc:                         # an analytic jacobian (or progress) raising
+        status, message = "f_failed", exc.status(parameter_name)
+    if status == "max_points":
+        message = f"max_points = {max_points} reached at p={eng.unpack(pts[-1].Y)[2]:.10g}"
+    return branch(pts, sps, status, message)

@@ -35,6 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions, _filled, _Guarded, _Outcome, _system
 from pyjsb_highalpha.analysis.jacobian import EvaluationError, evaluate
 from pyjsb_highalpha.analysis.jacobian import jacobian as fd_jacobian
 from pyjsb_highalpha.core.errors import InputError
@@ -172,8 +173,8 @@ def parameter_label(f, parameter_name, columns, *, where="parameter_name") -> st
     ----------
     f : callable
         The right-hand side ``f(x, p)``; when it is a method of a model with one
-        parameter (an object with a one-element ``parameter_names``, e.g.
-        :meth:`AircraftModel.rhs <pyjsb_highalpha.analysis.model.AircraftModel.rhs>`)
+        parameter (an object with a ``parameter_name`` or a one-element ``parameter_names``,
+        e.g. :meth:`AircraftModel.rhs <pyjsb_highalpha.analysis.model.AircraftModel.rhs>`)
         that parameter's name is the default.
     parameter_name : str or None
         The name asked for; ``None``: the model's parameter when known, else ``"p"``,
@@ -210,7 +211,11 @@ def parameter_label(f, parameter_name, columns, *, where="parameter_name") -> st
             raise InputError(f"{where} = {name!r} is also the name of another column of the table "
                              f"({', '.join(cols)}); give the parameter another name")
         return name
-    known = getattr(getattr(f, "__self__", None), "parameter_names", None)
+    owner = getattr(f, "__self__", None)
+    known = getattr(owner, "parameter_names", None)
+    own = getattr(owner, "parameter_name", None)
+    if isinstance(own, str) and own and own not in cols:
+        return own
     if isinstance(known, (tuple, list)) and len(known) == 1 and str(known[0]) not in cols:
         return str(known[0])
     for name in ("p", "parameter", "parameter_value"):
@@ -257,7 +262,7 @@ class Equilibrium:
 
 
 @dataclass
-class EquilibriaResult(TableResult):
+class EquilibriaResult(_Outcome, TableResult):
     """All equilibria found by :func:`find_equilibria`, one row each.
 
     Attributes
@@ -281,6 +286,13 @@ class EquilibriaResult(TableResult):
         ``HighAlphaError`` (e.g. a state out of the aircraft's table range).
     failures : list of str
         The first ten of those messages, ``"f failed at p=...: <message>"``.
+    status : str
+        ``"completed"`` (the search ran, whether or not it found equilibria), or ``"f_failed"``
+        when ``f`` failed from every start.
+    message : str
+        What the search found, e.g. ``"3 equilibria from 64 starts (5 abandoned: f failed)"``.
+    success : bool
+        ``status == "completed"``.
     """
 
     equilibria: list = field(default_factory=list)
@@ -292,6 +304,8 @@ class EquilibriaResult(TableResult):
     n_f_calls: int = 0
     n_failed: int = 0
     failures: list = field(default_factory=list)
+    status: str = "completed"
+    message: str = ""
 
     def __len__(self):
         return len(self.equilibria)
@@ -346,30 +360,33 @@ def _latin_hypercube(n_starts, b, rng):
     return b[:, 0] + u * (b[:, 1] - b[:, 0])
 
 
-def find_equilibria(f, p, bounds, *, starts=None, n_starts=64, seed=0, tol=1e-9, dedup_tol=1e-6, jacobian=None,
-                    state_names=None, parameter_name=None, scale=None, ftol=1e-7,
-                    max_calls=None) -> EquilibriaResult:
+def find_equilibria(model, p, bounds=None, *, options: ContinuationOptions | None = None, starts=None,
+                    n_starts=64, seed=0, dedup_tol=1e-6, jacobian=None, state_names=None, scale=None,
+                    parameter_name=None, ftol=1e-7, max_calls=None) -> EquilibriaResult:
     """All equilibria of ``f(x, p) = 0`` in a box, by multi-start root finding.
 
     Parameters
     ----------
-    f : callable
-        ``f(x, p) -> dx/dt`` (1-D arrays).
+    model : ContinuationModel or callable
+        The system: a :class:`~pyjsb_highalpha.analysis.continuation_options.ContinuationModel`
+        (e.g. :class:`~pyjsb_highalpha.analysis.model.AircraftModel`; its ``rhs``, ``state_names``,
+        ``scale`` and ``bounds()`` are used) or ``f(x, p) -> dx/dt`` (1-D arrays).
     p : float
         Parameter value.
-    bounds : sequence of (float, float)
+    bounds : sequence of (float, float), optional
         ``(lo, hi)`` per state: the box in which start points are drawn and
         outside which solutions are discarded (unit of each state); infinite
-        ends are allowed when only explicit ``starts`` are used.
+        ends are allowed when only explicit ``starts`` are used.  Default the
+        model's ``bounds()``; required with a callable.
+    options : ContinuationOptions, optional
+        Only ``tol`` is used (default 1e-9): the relative step tolerance of the solver
+        (``xtol``) and the eigenvalue tolerance of :func:`classify`.
     starts : array_like, optional
         Explicit start points, (m, n), tried before the drawn ones.
     n_starts : int
         Points of the Latin hypercube drawn in ``bounds`` (0: only ``starts``).
     seed : int
         Random seed of the Latin hypercube.
-    tol : float
-        Relative step tolerance of the solver (``xtol``) and the eigenvalue
-        tolerance of :func:`classify`.
     dedup_tol : float
         Two solutions closer than this (max-norm of the difference divided by
         ``scale``) are the same equilibrium.
@@ -377,15 +394,14 @@ def find_equilibria(f, p, bounds, *, starts=None, n_starts=64, seed=0, tol=1e-9,
         ``jacobian(x, p) -> (n, n)`` analytic Jacobian; default central
         differences (:func:`pyjsb_highalpha.analysis.jacobian.jacobian`).
     state_names : sequence of str, optional
-        Names of the states (columns of the table); default ``x0, x1, ...``.
-    parameter_name : str, optional
-        Name of the parameter column; default the model's parameter when ``f`` is
-        the method of a one-parameter model, else ``"p"`` (``"parameter"`` when a
-        state is named ``p``); a name that is another column is refused
-        (:func:`parameter_label`).
+        Names of the states (columns of the table); default the model's, else ``x0, x1, ...``.
     scale : array_like, optional
         Typical magnitude of each state (finite-difference steps and
-        deduplication distance), default 1.
+        deduplication distance); default the model's, else 1.
+    parameter_name : str, optional
+        Name of the parameter column; default the model's parameter, else ``"p"``
+        (``"parameter"`` when a state is named ``p``); a name that is another
+        column is refused (:func:`parameter_label`).
     ftol : float
         A solution is accepted when ``max |f| <= ftol`` (unit of f).
     max_calls : int, optional
@@ -394,25 +410,30 @@ def find_equilibria(f, p, bounds, *, starts=None, n_starts=64, seed=0, tol=1e-9,
     Returns
     -------
     EquilibriaResult
-        The distinct equilibria, each classified.  A start from which ``f``
-        raised a ``ValueError`` or a ``HighAlphaError`` (a state out of the
-        model's table range) is abandoned and counted in
-        :attr:`EquilibriaResult.n_failed`, its message kept in
-        :attr:`EquilibriaResult.failures`.
+        The distinct equilibria, each classified.  Where ``f`` raises a ``ValueError`` or a
+        ``HighAlphaError`` (a state out of the model's table range) the solver sees a rejected
+        point and backs off; a start that finds no solution after ``f`` failed on it (or fails
+        at the start point itself) is counted in :attr:`EquilibriaResult.n_failed`, its
+        message kept in :attr:`EquilibriaResult.failures`.
 
     Raises
     ------
     InputError
-        Malformed bounds or starts, ``f`` returning the wrong length, a
+        Malformed bounds, starts or options, ``f`` returning the wrong length, a
         ``parameter_name`` that is another column.
     """
     from scipy.optimize import root
 
-    b = _check_bounds(bounds)
+    sys = _system(model, "find_equilibria", state_names=state_names, scale=scale, bounds=bounds,
+                  parameter_name=parameter_name)
+    if sys.bounds is None:
+        raise InputError("find_equilibria: bounds are required with a callable f (or pass a model with bounds())")
+    tol = _filled(options, "find_equilibria", step=0.02, max_points=1, tol=1e-9, max_newton=1).tol
+    b = _check_bounds(sys.bounds)
     n = b.shape[0]
-    names = state_labels(n, state_names)
-    pname = parameter_label(f, parameter_name, [*names, *_EQ_COLUMNS])
-    sc = np.ones(n) if scale is None else np.broadcast_to(np.asarray(scale, dtype=float), (n,)).copy()
+    names = state_labels(n, sys.state_names)
+    pname = parameter_label(sys.f, sys.parameter_name, [*names, *_EQ_COLUMNS])
+    sc = np.ones(n) if sys.scale is None else np.broadcast_to(np.asarray(sys.scale, dtype=float), (n,)).copy()
     if np.any(sc <= 0) or not np.all(np.isfinite(sc)):
         raise InputError("scale must be positive and finite")
     pts = []
@@ -430,10 +451,11 @@ def find_equilibria(f, p, bounds, *, starts=None, n_starts=64, seed=0, tol=1e-9,
         raise InputError("find_equilibria: no start points (give starts or n_starts > 0)")
     P = np.vstack(pts)
     ncall = [0]
+    guard = _Guarded(sys.f, n)
 
     def fx(x):
         ncall[0] += 1
-        v = evaluate(f, x, p)
+        v = evaluate(guard, x, p)
         if v.size != n:
             raise InputError(f"f returned {v.size} values for a state of {n}")
         return v
@@ -444,26 +466,36 @@ def find_equilibria(f, p, bounds, *, starts=None, n_starts=64, seed=0, tol=1e-9,
     n_conv = 0
     failures = []
     for x0 in P:
+        guard.clear()
         try:
-            sol = _solve_one(f, p, x0, fx, jac, b, sc, tol, ftol, maxfev, root)
+            sol = _solve_one(p, x0, fx, jac, b, sc, tol, ftol, maxfev, root, guard)
             if sol is None:
+                if guard.failure is not None:
+                    raise guard.failure
                 continue
             n_conv += 1
             if any(np.max(np.abs(sol[0] - y.x) / sc) < dedup_tol for y in found):
                 continue
             ncall[0] += 0 if jac else 2 * n
-            found.append(_classified(sol, f, p, jac, sc, tol))
+            found.append(_classified(sol, guard, p, jac, sc, tol))
         except EvaluationError as exc:
             failures.append(f"start {np.array2string(np.asarray(x0), precision=4)}: {exc.status()}")
     found.sort(key=lambda e: tuple(e.x))
+    status = "f_failed" if failures and len(failures) == len(P) else "completed"
+    message = f"{len(found)} equilibria from {len(P)} starts" + (
+        f" ({len(failures)} abandoned: f failed)" if failures else "")
     return EquilibriaResult(equilibria=found, p=float(p), state_names=names, parameter_name=pname,
-                            n_starts=len(P), n_converged=n_conv,
-                            n_f_calls=ncall[0], n_failed=len(failures), failures=failures[:10])
+                            n_starts=len(P), n_converged=n_conv, n_f_calls=ncall[0], n_failed=len(failures),
+                            failures=failures[:10], status=status, message=message)
 
 
-def _solve_one(f, p, x0, fx, jac, b, sc, tol, ftol, maxfev, root):
-    """The solution from one start as ``(x, residual)``, or None (no convergence, outside the box)."""
+def _solve_one(p, x0, fx, jac, b, sc, tol, ftol, maxfev, root, guard):
+    """The solution from one start as ``(x, residual)``, or None (no convergence, outside the box).
+
+    ``f`` failing at the start point itself abandons the start (its :class:`EvaluationError` raised)."""
     f0 = fx(x0)
+    if guard.failure is not None:
+        raise guard.failure
     if not np.all(np.isfinite(f0)):
         return None
     with np.errstate(all="ignore"):

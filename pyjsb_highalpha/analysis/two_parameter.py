@@ -30,28 +30,31 @@ system (the corrector creeps against the corner): the piece is stopped and
 the point followed by one-parameter slices in ``p2`` (``corner_step``) until
 it leaves the corner, then the extended system is restarted; the slice points
 are marked in :attr:`BifurcationCurve.at_corner` and the corner ranges named in
-:attr:`BifurcationCurve.status` (``docs/continuation.md``).  The Hopf curve ends at a Bogdanov-Takens point
+:attr:`BifurcationCurve.message` (``docs/continuation.md``).  The Hopf curve ends at a Bogdanov-Takens point
 (``omega -> 0``), where the extended system degenerates: the continuation
-stops when ``omega < omega_min`` (status "omega below omega_min ...").
+stops when ``omega < omega_min`` (status ``"omega_min"``, message "omega below omega_min ...").
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
 from pyjsb_highalpha.analysis.continuation import SpecialPoint, continue_equilibria
+from pyjsb_highalpha.analysis.continuation_options import (ContinuationModel, ContinuationOptions, _filled, _Outcome,
+                                                           _rows)
 from pyjsb_highalpha.analysis.equilibria import parameter_label, state_labels
 from pyjsb_highalpha.analysis.jacobian import REL_CENTRAL, EvaluationError
 from pyjsb_highalpha.analysis.jacobian import jacobian as fd_jacobian
-from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 from pyjsb_highalpha.core.results import TableResult
 
 __all__ = ["BifurcationCurve", "continue_fold", "continue_hopf"]
 
 
 @dataclass
-class BifurcationCurve(TableResult):
+class BifurcationCurve(_Outcome, TableResult):
     """A curve of fold or Hopf points in the parameter plane ``(p1, p2)``.
 
     Attributes
@@ -65,7 +68,13 @@ class BifurcationCurve(TableResult):
     kind : str
         ``"fold"`` or ``"hopf"``.
     status : str
-        Why the continuation stopped (as for equilibrium branches).
+        Why the continuation stopped (as for equilibrium branches, plus ``"omega_min"`` for Hopf
+        curves ending at a Bogdanov-Takens point and ``"stalled"``).
+    message : str
+        What happened, where; the table-corner stretches followed by slices are named here.
+    success : bool
+        ``status`` is a limit the caller set (``"completed"``, ``"max_points"``, ``"left_bounds"``,
+        ``"omega_min"``).
     omega : numpy.ndarray
         Hopf curves: angular frequency at each point (rad per unit time); NaN for folds.
     special_points : list of SpecialPoint
@@ -89,6 +98,7 @@ class BifurcationCurve(TableResult):
     x: np.ndarray
     kind: str
     status: str = ""
+    message: str = ""
     omega: np.ndarray = field(default_factory=lambda: np.zeros(0))
     special_points: list = field(default_factory=list)
     state_names: list = field(default_factory=list)
@@ -108,7 +118,7 @@ class BifurcationCurve(TableResult):
         dict of str to numpy.ndarray
         """
         out = {self.p1_name: np.asarray(self.p1, float), self.p2_name: np.asarray(self.p2, float)}
-        X = np.asarray(self.x, float).reshape(len(self.p1), -1)
+        X = _rows(self.x, len(self.p1), len(self.state_names))
         for i, name in enumerate(self.state_names):
             out[name] = X[:, i]
         out["omega"] = np.asarray(self.omega, float) if len(self.omega) == len(self.p1) \
@@ -149,135 +159,94 @@ def _span2(p2_span, corner_step):
     return lo2, hi2, width, dp2
 
 
-def continue_fold(f2, point, p2_0, p2_span, *, step=None, max_points=300, min_step=None, max_step=None, tol=1e-9,
-                  max_newton=8, direction=+1, bounds=None, state_names=None, p1_name="p1", p2_name="p2",
-                  scale=None, p1_scale=1.0, p2_scale=None, progress=None, corner_step=None,
+# the parameters continue_fold and continue_hopf share (put in their docstrings by _shared_doc)
+_CURVE_PARAMETERS = """model : ContinuationModel or callable
+        The system: a model with two parameters (``rhs(x, (p1, p2))``; its ``state_names``,
+        ``scale``, ``bounds()`` and two ``parameter_names`` are used) or ``f2(x, p1, p2) -> dx/dt``.
+    point : SpecialPoint
+        {point}
+    p2_0 : float
+        Value of ``p2`` at ``point``.
+    p2_span : (float, float)
+        Range of ``p2``.
+    options : ContinuationOptions, optional
+        Step controls of the curve in ``p2`` (defaults: step 0.02, max_points 300, tol 1e-9,
+        max_newton 8; ``direction``: of ``p2``; ``p_scale``: of ``p2``, default the width of
+        ``p2_span``; ``progress(n_points, p2)``).  The extended system always uses central
+        differences.
+    bounds : sequence of (float, float), optional
+        Box of the states; the curve stops when the equilibrium leaves it.  Default the
+        model's ``bounds()``; unbounded for a callable.
+    state_names : sequence of str, optional
+        Names of the states; default the model's, else ``x0, x1, ...``.
+    scale : array_like, optional
+        Typical magnitude of each state; default the model's, else ``max(|x|, 1)``.
+    p1_name, p2_name : str, optional
+        Names of ``p1`` and ``p2`` (table columns: not a state's name, nor each other); default
+        the model's two parameters, else ``"p1"``, ``"p2"``.
+    p1_scale : float
+        Scale of ``p1`` in the arclength, its unit.
+    corner_step : float, optional
+        Step in ``p2`` of the one-parameter slices that follow the point where it sits on a
+        table corner (where the extended system has no smooth solution); default 1 % of the
+        width of ``p2_span``.
+    max_corners : int
+        Largest number of corner stretches stepped over."""
+
+
+def _shared_doc(point):
+    """Put :data:`_CURVE_PARAMETERS` (with the description of ``point``) into a docstring's ``{parameters}``."""
+    def deco(fn):
+        fn.__doc__ = fn.__doc__.replace("{parameters}", _CURVE_PARAMETERS.replace("{point}", point))
+        return fn
+    return deco
+
+
+@_shared_doc("A fold (``kind == \"fold\"``) of a branch continued in ``p1`` at ``p2 = p2_0``.")
+def continue_fold(model, point, p2_0, p2_span, *, options: ContinuationOptions | None = None, bounds=None,
+                  state_names=None, scale=None, p1_name=None, p2_name=None, p1_scale=1.0, corner_step=None,
                   max_corners=10) -> BifurcationCurve:
     """Continue a fold (saddle-node) point in two parameters.
 
     Parameters
     ----------
-    f2 : callable
-        ``f2(x, p1, p2) -> dx/dt``.
-    point : SpecialPoint
-        A fold (``kind == "fold"``) of a branch continued in ``p1`` at ``p2 = p2_0``.
-    p2_0 : float
-        Value of ``p2`` at ``point``.
-    p2_span : (float, float)
-        Range of ``p2``.
-    step : float, optional
-        First step (scaled arclength), default 0.02.
-    max_points : int
-        Largest number of points.
-    min_step : float, optional
-        Smallest step.
-    max_step : float, optional
-        Largest step.
-    tol : float
-        Corrector tolerance.
-    max_newton : int
-        Corrector iterations.
-    direction : {+1, -1}
-        Initial direction of ``p2``.
-    bounds : sequence of (float, float), optional
-        Box of the states; the curve stops when the equilibrium leaves it.
-    state_names : sequence of str, optional
-        Names of the states.
-    p1_name : str
-        Name of ``p1`` (a table column: not a state's name).
-    p2_name : str
-        Name of ``p2`` (a table column: not a state's name, nor ``p1_name``).
-    scale : array_like, optional
-        Typical magnitude of each state (default ``max(|x|, 1)``).
-    p1_scale : float
-        Scale of ``p1`` in the arclength.
-    p2_scale : float, optional
-        Scale of ``p2`` (default the width of ``p2_span``).
-    progress : callable, optional
-        ``progress(n_points, p2)``.
-    corner_step : float, optional
-        Step in ``p2`` of the one-parameter slices that follow a fold sitting
-        on a table corner (where the extended system has no solution); default
-        1 % of the width of ``p2_span``.
-    max_corners : int
-        Largest number of corner stretches stepped over.
+    {parameters}
 
     Returns
     -------
     BifurcationCurve
         ``kind="fold"``; :attr:`BifurcationCurve.at_corner` marks the points
-        found by slices on a table corner, and the status names their ranges.
+        found by slices on a table corner, and the message names their ranges.
 
     Raises
     ------
     InputError
         ``point`` not a fold, no null vector, malformed arguments.
     """
-    return _Fold(f2, point, state_names, p2_span, corner_step, scale, bounds, p1_scale).run(
-        p2_0, None, step=step, max_points=max_points, min_step=min_step, max_step=max_step, tol=tol,
-        max_newton=max_newton, direction=direction, p1_name=p1_name, p2_name=p2_name, p2_scale=p2_scale,
-        progress=progress, max_corners=max_corners)
+    f2, names, scale, bounds, p1_name, p2_name = _curve_system(model, "continue_fold", state_names, scale, bounds,
+                                                               p1_name, p2_name)
+    return _Fold(f2, point, names, p2_span, corner_step, scale, bounds, p1_scale).run(
+        p2_0, None, _curve_options(options, "continue_fold"), p1_name=p1_name, p2_name=p2_name,
+        max_corners=max_corners)
 
 
-def continue_hopf(f2, point, p2_0, p2_span, *, step=None, max_points=300, min_step=None, max_step=None, tol=1e-9,
-                  max_newton=8, direction=+1, bounds=None, state_names=None, p1_name="p1", p2_name="p2",
-                  scale=None, p1_scale=1.0, p2_scale=None, progress=None, omega_min=None, corner_step=None,
-                  max_corners=10) -> BifurcationCurve:
+@_shared_doc("A Hopf point (``kind == \"hopf\"``, with ``omega``) of a branch continued in ``p1`` at "
+             "``p2 = p2_0``.")
+def continue_hopf(model, point, p2_0, p2_span, *, options: ContinuationOptions | None = None, bounds=None,
+                  state_names=None, scale=None, p1_name=None, p2_name=None, p1_scale=1.0, corner_step=None,
+                  max_corners=10, omega_min=None) -> BifurcationCurve:
     """Continue a Hopf point in two parameters.
+
+    On a table corner each slice is a short equilibrium branch in ``p1`` whose corner Hopf point
+    is classified by the complex pair crossing on the segment of one-sided Jacobians.
 
     Parameters
     ----------
-    f2 : callable
-        ``f2(x, p1, p2) -> dx/dt``.
-    point : SpecialPoint
-        A Hopf point (``kind == "hopf"``, with ``omega``) of a branch continued
-        in ``p1`` at ``p2 = p2_0``.
-    p2_0 : float
-        Value of ``p2`` at ``point``.
-    p2_span : (float, float)
-        Range of ``p2``.
-    step : float, optional
-        First step (scaled arclength), default 0.02.
-    max_points : int
-        Largest number of points.
-    min_step : float, optional
-        Smallest step.
-    max_step : float, optional
-        Largest step.
-    tol : float
-        Corrector tolerance.
-    max_newton : int
-        Corrector iterations.
-    direction : {+1, -1}
-        Initial direction of ``p2``.
-    bounds : sequence of (float, float), optional
-        Box of the states.
-    state_names : sequence of str, optional
-        Names of the states.
-    p1_name : str
-        Name of ``p1`` (a table column: not a state's name).
-    p2_name : str
-        Name of ``p2`` (a table column: not a state's name, nor ``p1_name``).
-    scale : array_like, optional
-        Typical magnitude of each state (default ``max(|x|, 1)``).
-    p1_scale : float
-        Scale of ``p1`` in the arclength.
-    p2_scale : float, optional
-        Scale of ``p2`` (default the width of ``p2_span``).
-    progress : callable, optional
-        ``progress(n_points, p2)``.
+    {parameters}
     omega_min : float, optional
-        The curve stops when ``omega`` falls below this (approach to a
-        Bogdanov-Takens point, where the Hopf curve ends and the extended
-        system degenerates); default 2 % of the starting ``omega``.
-    corner_step : float, optional
-        Step in ``p2`` of the one-parameter slices that follow a Hopf point
-        sitting on a table corner (each slice a short equilibrium branch in
-        ``p1`` whose corner Hopf point is classified by the complex pair
-        crossing on the segment of one-sided Jacobians); default 1 % of the
-        width of ``p2_span``.
-    max_corners : int
-        Largest number of corner stretches stepped over.
+        The curve stops when ``omega`` falls below this (status ``"omega_min"``: the approach
+        to a Bogdanov-Takens point, where the Hopf curve ends and the extended system
+        degenerates); default 2 % of the starting ``omega``.
 
     Returns
     -------
@@ -289,17 +258,50 @@ def continue_hopf(f2, point, p2_0, p2_span, *, step=None, max_points=300, min_st
     InputError
         ``point`` not a Hopf point, malformed arguments.
     """
-    return _Hopf(f2, point, state_names, p2_span, corner_step, scale, bounds, p1_scale, omega_min=omega_min).run(
-        p2_0, point.omega, step=step, max_points=max_points, min_step=min_step, max_step=max_step, tol=tol,
-        max_newton=max_newton, direction=direction, p1_name=p1_name, p2_name=p2_name, p2_scale=p2_scale,
-        progress=progress, max_corners=max_corners)
+    f2, names, scale, bounds, p1_name, p2_name = _curve_system(model, "continue_hopf", state_names, scale, bounds,
+                                                               p1_name, p2_name)
+    return _Hopf(f2, point, names, p2_span, corner_step, scale, bounds, p1_scale, omega_min=omega_min).run(
+        p2_0, point.omega, _curve_options(options, "continue_hopf"), p1_name=p1_name, p2_name=p2_name,
+        max_corners=max_corners)
+
+
+def _curve_system(model, where, state_names, scale, bounds, p1_name, p2_name):
+    """``(f2, state names, scale, bounds, p1_name, p2_name)`` of a two-parameter model or a callable ``f2``."""
+    if isinstance(model, ContinuationModel):
+        rhs = model.rhs
+
+        def f2(x, p1, p2):
+            return rhs(x, (p1, p2))
+        pn = getattr(model, "parameter_names", None)
+        pn = tuple(pn) if isinstance(pn, (tuple, list)) and len(pn) == 2 else ("p1", "p2")
+        return (f2, model.state_names if state_names is None else state_names,
+                model.scale if scale is None else scale, model.bounds() if bounds is None else bounds,
+                pn[0] if p1_name is None else p1_name, pn[1] if p2_name is None else p2_name)
+    if not callable(model):
+        raise InputError(f"{where}: the system must be a ContinuationModel with two parameters or a callable "
+                         f"f2(x, p1, p2), got {type(model).__name__}")
+    return model, state_names, scale, bounds, "p1" if p1_name is None else p1_name, \
+        "p2" if p2_name is None else p2_name
+
+
+def _curve_options(options, where):
+    """The options of a curve with its defaults filled (those of :func:`continue_equilibria`, 300 points)."""
+    return _filled(options, where, step=0.02, max_points=300, tol=1e-9, max_newton=8, min_step_rel=1e-7,
+                   max_step_floor=0.1, scheme="central", detect=("fold",))
+
+
+class _Stop(NamedTuple):
+    """``system`` found no extended system to continue: the curve ends with this status."""
+
+    status: str
+    message: str
 
 
 class _Follower:
     """The loop :func:`continue_fold` and :func:`continue_hopf` share: follow a special point in ``p2``.
 
     Each piece continues in ``p2`` the extended system of the kind, ``system(J, x, p1, p2, omega,
-    piece, p2_name) -> (G, u0, scale, bounds)`` (or the status to stop with; None: as it is); where
+    piece, p2_name) -> (G, u0, scale, bounds)`` (or a :class:`_Stop` to end with; None: as it is); where
     a piece stops short (a table corner: the corrector creeps or diverges) the point is followed by
     one-parameter slices, ``slices(piece_branch, i, dirn, max_rows) -> (rows, exit start or None,
     reason)``, until it leaves the corner, and the next piece starts there.  Rows of the curve are
@@ -320,37 +322,53 @@ class _Follower:
         self.f2, self.calls, self.bounds, self.p1_scale = f2, 0, bounds, p1_scale
 
     def f2c(self, x, p1, p2):
-        """``f2``, counted."""
+        """``f2``, counted; NaN where it raises a ``ValueError``/``HighAlphaError`` (kept in :attr:`failure`)."""
         self.calls += 1
-        return np.asarray(self.f2(x, p1, p2), float)
+        try:
+            return np.asarray(self.f2(x, p1, p2), float)
+        except (ValueError, HighAlphaError) as exc:
+            self.failure = EvaluationError(p2, exc, x)
+            return np.full(np.size(x), np.nan)
 
-    def run(self, p2_0, omega, *, step, max_points, min_step, max_step, tol, max_newton, direction, p1_name, p2_name,
-            p2_scale, progress, max_corners) -> BifurcationCurve:
+    def _piece_end(self, br, p2_name):
+        """(status, message) of a piece: ``f2`` failing (NaN for the piece's engine) is ``"f_failed"``."""
+        status, message = br.status, br.message
+        if status == "non_finite" and self.failure is not None:
+            return "f_failed", self.failure.status(p2_name)
+        if status == "f_failed" and message.startswith("f failed at p="):
+            return status, f"f failed at {p2_name}=" + message[len("f failed at p="):]
+        return status, message
+
+    def run(self, p2_0, omega, opts, *, p1_name, p2_name, max_corners) -> BifurcationCurve:
         """The curve from the special point at ``p2 = p2_0`` (``omega``: its frequency, Hopf points)."""
         n = self.n
+        max_points, progress = opts.max_points, opts.progress
         p1_name = parameter_label(None, p1_name, [*self.names, "omega"], where="p1_name")
         parameter_label(None, p2_name, [*self.names, "omega", p1_name], where="p2_name")
         rows, sps, notes = [], [], []
-        status = ""
+        status, message = "completed", ""
+        self.failure = None
         x_s, p1_s, p2_s, om_s = self.x0, self.p10, float(p2_0), omega
-        dirn = 1.0 if direction >= 0 else -1.0
+        dirn = opts.direction
         for piece in range(max(1, int(max_corners)) * 2 + 1):
-            try:
-                J = fd_jacobian(lambda x, p: self.f2c(x, p1_s, p2_s), x_s, 0.0)
-            except EvaluationError as exc:
-                status = exc.status(p2_name)
+            self.failure = None
+            J = fd_jacobian(lambda x, p: self.f2c(x, p1_s, p2_s), x_s, 0.0)
+            if not np.all(np.isfinite(J)):
+                status, message = (("f_failed", self.failure.status(p2_name)) if self.failure is not None else
+                                   ("non_finite", f"non-finite f2 at {p2_name}={p2_s:.10g}"))
                 break
             ext = self.system(J, x_s, p1_s, p2_s, om_s, piece, p2_name)
-            if not isinstance(ext, tuple):          # no extended system here: stop (with this status)
-                status = status if ext is None else ext
+            if isinstance(ext, _Stop):                  # no extended system here: stop with this status
+                status, message = ext
+                break
+            if ext is None:                             # outside p2_span: as it is
                 break
             G, u0, sc, bb = ext
             stall = _StallGuard(progress, self.width, len(rows))
-            br = continue_equilibria(G, u0, p2_s, (self.lo2, self.hi2), step=step,
-                                     max_points=max(2, max_points - len(rows)), min_step=min_step, max_step=max_step,
-                                     tol=tol, max_newton=max_newton, direction=dirn, bounds=bb, detect=("fold",),
-                                     scale=sc, p_scale=p2_scale, scheme="central", parameter_name=p2_name,
-                                     progress=stall)
+            self.failure = None
+            br = continue_equilibria(G, u0, p2_s, (self.lo2, self.hi2), bounds=bb, scale=sc, parameter_name=p2_name,
+                                     options=opts.replace(max_points=max(2, max_points - len(rows)), direction=dirn,
+                                                          detect=("fold",), scheme="central", progress=stall))
             off = len(rows)
             keep = self.trim(br, max(2, len(br) - stall.window)) if stall.stalled else len(br)
             for k in range(keep):
@@ -360,25 +378,24 @@ class _Follower:
                     sps.append(SpecialPoint(kind="turning_point", p=sp.p, x=sp.x[:n].copy(), index=sp.index + off,
                                             note=f"turning point in {p2_name} at {p1_name} = {sp.x[-1]:.10g}",
                                             tangent=sp.tangent))
-            status = br.status
-            if status.startswith("f failed at p="):
-                status = f"f failed at {p2_name}=" + status[len("f failed at p="):]
-            end = self.ended(status)
+            status, message = self._piece_end(br, p2_name)
+            end = self.ended(status, message)
             if end is not None:
-                status = end
+                status, message = end
                 break
             if stall.stalled:
-                status = f"stalled at {p2_name}={br.p[-1 if self.stall_at_last else keep - 1]:.10g}"
-            elif status.startswith(("reached", "left bounds", "f failed")) or len(rows) >= max_points:
+                status = "stalled"
+                message = f"stalled at {p2_name}={br.p[-1 if self.stall_at_last else keep - 1]:.10g}"
+            elif status in ("completed", "left_bounds", "f_failed", "newton_failed") or len(rows) >= max_points:
                 break
             if piece >= 2 * int(max_corners) or keep < 2:
                 break
             # the extended system has no solution beyond here: a table corner?  Follow the point in slices.
             i = keep - 1
-            dirn = 1.0 if br.p[i] >= br.p[i - 1] else -1.0
+            dirn = 1 if br.p[i] >= br.p[i - 1] else -1
             sl, exit_pt, why = self.slices(br, i, dirn, max_points - len(rows))
             if not sl and exit_pt is None:
-                status = f"{status}; no corner {self.label} found beyond it ({why})"
+                message = f"{message}; no corner {self.label} found beyond it ({why})"
                 break
             if not sl:
                 notes.append(f"stepped over between {p2_name} = {br.p[keep - 1]:.6g} and {exit_pt[2]:.6g}")
@@ -389,15 +406,16 @@ class _Follower:
             if sl:
                 notes.append(f"{p2_name} in [{min(sl[0][1], sl[-1][1]):.6g}, {max(sl[0][1], sl[-1][1]):.6g}]")
             if exit_pt is None:
-                status = why
+                status, message = _slice_status(why), why
                 break
             x_s, p1_s, p2_s, om_s = exit_pt
+        message = message or status
         if notes:
-            status = f"{status}; table corner ({self.label} followed by one-parameter slices): " + ", ".join(notes)
+            message = f"{message}; table corner ({self.label} followed by one-parameter slices): " + ", ".join(notes)
         return BifurcationCurve(p1=np.array([r[0] for r in rows]), p2=np.array([r[1] for r in rows]),
                                 x=np.array([r[2] for r in rows]).reshape(len(rows), n), kind=self.kind, status=status,
-                                omega=np.array([r[3] for r in rows]), special_points=sps, state_names=self.names,
-                                p1_name=p1_name, p2_name=p2_name, n_f_calls=self.calls,
+                                message=message, omega=np.array([r[3] for r in rows]), special_points=sps,
+                                state_names=self.names, p1_name=p1_name, p2_name=p2_name, n_f_calls=self.calls,
                                 at_corner=np.array([r[4] for r in rows], dtype=bool))
 
     def trim(self, br, keep):
@@ -408,8 +426,8 @@ class _Follower:
         """``omega`` at point ``k`` of a piece."""
         return np.nan
 
-    def ended(self, status):
-        """The curve's final status when a piece's ``status`` ends it for this kind, else None."""
+    def ended(self, status, message):
+        """The curve's final ``(status, message)`` when a piece's end stops it for this kind, else None."""
         return None
 
 
@@ -462,7 +480,7 @@ class _Hopf(_Follower):
         if not omega0 > 0:
             if piece == 0:
                 raise InputError("continue_hopf: the point has no positive omega")
-            return f"no complex pair at {p2_name}={p2:.10g}"
+            return _Stop("omega_min", f"no complex pair at {p2_name}={p2:.10g}")
         k = int(np.argmin(np.abs(lam - 1j * omega0)))
         omega0 = float(abs(lam[k].imag))
         q = V[:, k] if lam[k].imag > 0 else np.conj(V[:, k])
@@ -490,10 +508,10 @@ class _Hopf(_Follower):
     def omega(self, br, k):
         return float(br.x[k, 3 * self.n])
 
-    def ended(self, status):
-        if status.startswith("left bounds") and f"(state {3 * self.n} =" in status:
-            return (f"omega below omega_min = {self.om_min:.6g} (approaching a Bogdanov-Takens point) "
-                    + status[len("left bounds "):])
+    def ended(self, status, message):
+        if status == "left_bounds" and f"(state {3 * self.n} =" in message:
+            return "omega_min", (f"omega below omega_min = {self.om_min:.6g} (approaching a Bogdanov-Takens "
+                                 f"point) " + message[len("left bounds "):])
         return None
 
     def slices(self, br, i, dirn, max_rows):
@@ -502,6 +520,13 @@ class _Hopf(_Follower):
                             self.hi2, self.dp2, self.sx, dp1, max_rows)
 
 
+
+
+def _slice_status(why):
+    """The status of the slices' end ``why`` (:func:`_fold_slices`, :func:`_hopf_slices`)."""
+    if why.startswith("reached"):
+        return "completed"
+    return "max_points" if why == "max_points" else "newton_failed"
 
 
 def _straddles(f2, u, n, p2):
@@ -654,8 +679,8 @@ def _hopf_slices(f2, x, p1, p2, dirn, lo2, hi2, dp2, sx, dp1, max_rows, max_slic
             cands = []
             for d in (+1, -1):
                 try:
-                    br = continue_equilibria(g, x, p1, (p1 - W, p1 + W), direction=d, detect=("hopf",),
-                                             max_points=40, scale=sx, p_scale=2 * W, step=0.05, max_step=0.2)
+                    br = continue_equilibria(g, x, p1, (p1 - W, p1 + W), scale=sx, options=ContinuationOptions(
+                        direction=d, detect=("hopf",), max_points=40, p_scale=2 * W, step=0.05, max_step=0.2))
                 except InputError:
                     continue
                 cands += br.points_of("hopf")

@@ -154,6 +154,25 @@ class RunSpec:
     period_guess_s: float | None = None
     title: str = ""
 
+    def options(self, **changes):
+        """The run's step controls (the spec's ``step`` and ``max_points``) as ContinuationOptions.
+
+        The one place where the spec's keys become
+        :class:`~pyjsb_highalpha.analysis.continuation_options.ContinuationOptions`.
+
+        Parameters
+        ----------
+        **changes
+            Fields to set instead (``step=None``: the entry point's default step).
+
+        Returns
+        -------
+        ContinuationOptions
+        """
+        from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
+
+        return ContinuationOptions(**{"step": self.step, "max_points": self.max_points, **changes})
+
 
 @dataclass
 class BifurcationSpec:
@@ -348,6 +367,10 @@ def parse_spec(data: dict, source: str = "spec", default_name: str = "bifurcatio
                             omegas=_floats(where, "omegas", v["omegas"]) if "omegas" in v else (0.0,),
                             max_points=int(mp), step=v.get("step"), span2=span2, value2=v.get("value2"),
                             period_guess_s=v.get("period_guess_s"), title=v.get("title", "")))
+        try:
+            runs[-1].options()                  # step, max_points as the numerics take them
+        except InputError as exc:
+            raise InputError(f"{where}: {str(exc).replace('ContinuationOptions: ', '')}") from None
     return BifurcationSpec(name=data.get("name", default_name), model=model, runs=runs, source=source,
                            title=data.get("title", ""))
 
@@ -428,8 +451,7 @@ def find_all_equilibria(model, p, *, alphas_deg=None, omegas=(0.0,)):
     from pyjsb_highalpha.analysis.equilibria import find_equilibria
 
     starts = model.starts(p, alphas_deg=alphas_deg, omegas=omegas)
-    return find_equilibria(model.rhs, p, model.bounds(), starts=starts, n_starts=0, scale=model.scale,
-                           state_names=model.state_names, dedup_tol=1e-4, ftol=1e-6)
+    return find_equilibria(model, p, starts=starts, n_starts=0, dedup_tol=1e-4, ftol=1e-6)
 
 
 def _on_branches(x, p, branches, scale, p_tol):
@@ -440,7 +462,7 @@ def _on_branches(x, p, branches, scale, p_tol):
     return False
 
 
-def trace_branches(model, p0, span, starts, *, max_points=300, step=None, progress=None, parameter_name=None):
+def trace_branches(model, p0, span, starts, *, options=None, progress=None, parameter_name=None):
     """Continue every start equilibrium in both directions; skip starts on a branch already traced.
 
     Parameters
@@ -453,10 +475,9 @@ def trace_branches(model, p0, span, starts, *, max_points=300, step=None, progre
         Continuation range.
     starts : sequence of array_like
         Equilibria at ``p0``.
-    max_points : int
-        Largest number of points per direction.
-    step : float, optional
-        First arclength step.
+    options : ContinuationOptions, optional
+        Step controls of each branch (``max_points`` per direction, default 300; ``direction``
+        is set per branch).
     progress : callable, optional
         ``progress(message)`` after each branch.
     parameter_name : str, optional
@@ -465,10 +486,15 @@ def trace_branches(model, p0, span, starts, *, max_points=300, step=None, progre
     Returns
     -------
     list of (int, EquilibriumBranch, str)
-        ``(direction, branch, status)``; the status names a range error when the branch stopped on one.
+        ``(direction, branch, message)``: the branch's :attr:`~EquilibriumBranch.message` (why it
+        stopped; a range error of the model names the state and its range).
     """
     from pyjsb_highalpha.analysis.continuation import continue_equilibria
+    from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
 
+    options = ContinuationOptions(max_points=300) if options is None else options
+    if options.max_points is None:
+        options = options.replace(max_points=300)
     out = []
     done = []
     pname = parameter_name or model.parameter_names[0]
@@ -478,16 +504,17 @@ def trace_branches(model, p0, span, starts, *, max_points=300, step=None, progre
             continue
         for d in (-1, +1):
             try:
-                br = continue_equilibria(model.rhs, x0, p0, span, direction=d, scale=model.scale,
-                                         state_names=model.state_names, parameter_name=pname,
-                                         max_points=max_points, step=step, bounds=model.bounds())
+                br = continue_equilibria(model, x0, p0, span, options=options.replace(direction=d),
+                                         parameter_name=pname)
             except InputError as exc:
                 if progress:
                     progress(f"start skipped: {exc}")
                 continue
-            status = br.status
-            if model.range_error and "non-finite" in status:
-                status = f"{status}: {model.range_error}"
+            if not len(br):                     # the start did not converge
+                if progress:
+                    progress(f"start skipped: {br.message}")
+                continue
+            status = br.message
             out.append((d, br, status))
             done.append(br)
             if progress:
@@ -623,8 +650,8 @@ def _run_continuation(model, run: RunSpec, out_dir: Path, prefix: str, progress,
     t0 = time.perf_counter()
     calls0 = model.n_calls
     eqs = find_all_equilibria(model, run.start, alphas_deg=run.alphas_deg, omegas=run.omegas)
-    traced = trace_branches(model, run.start, run.span, [e.x for e in eqs], max_points=run.max_points,
-                            step=run.step, progress=progress)
+    traced = trace_branches(model, run.start, run.span, [e.x for e in eqs], options=run.options(),
+                            progress=progress)
     tabs = branch_tables(model, traced)
     name = f"{prefix}{run.name}"
     result.files += _write_branches(tabs, model, out_dir, name, run.parameters[0])
@@ -788,18 +815,23 @@ def _run_cycles(model, run: RunSpec, out_dir: Path, prefix: str, progress, resul
             from pyjsb_highalpha.analysis.continuation import SpecialPoint
 
             hp = SpecialPoint(kind="hopf", p=sp["param"], x=sp["x"], index=0, omega=sp["omega_hopf"])
-            try:
-                cb = continue_cycles(model.rhs, hp, run.span, max_points=min(run.max_points, 60),
-                                     state_names=model.state_names, parameter_name=run.parameters[0])
-            except (InputError, ValueError, np.linalg.LinAlgError) as exc:
+            try:                        # the spec's step is that of the equilibria: cycles keep their own
+                cb = continue_cycles(model, hp, run.span, options=run.options(step=None,
+                                                                             max_points=min(run.max_points, 60)),
+                                     parameter_name=run.parameters[0])
+            except (InputError, np.linalg.LinAlgError) as exc:
                 if progress:
                     progress(f"cycle from Hopf at {sp['param']:.4g} failed: {exc}")
                 continue
+            if not len(cb):
+                if progress:
+                    progress(f"cycle from Hopf at {sp['param']:.4g} failed: {cb.message}")
+                continue
             if progress:
-                progress(f"cycles from the Hopf point at {sp['param']:.6g}: {len(cb)} points, {cb.status}")
+                progress(f"cycles from the Hopf point at {sp['param']:.6g}: {len(cb)} points, {cb.message}")
             cyc_tabs.append({"param": np.asarray(cb.p), "period_s": np.asarray(cb.period),
                              "amplitude": np.asarray(cb.amplitude), "stable": np.asarray(cb.stable),
-                             "hopf_p": np.full(len(cb.p), sp["param"]), "status": cb.status})
+                             "hopf_p": np.full(len(cb.p), sp["param"]), "status": cb.message})
     if cyc_tabs:
         pname = run.parameters[0]
         c = {"cycle": np.concatenate([np.full(len(t["param"]), i) for i, t in enumerate(cyc_tabs)]),
@@ -830,6 +862,21 @@ def _seen_special(sp, followed, scale, span, p_rel=1e-3, x_rel=1e-2):
     return False
 
 
+class _AtSecond:
+    """A two-parameter model at a fixed second parameter: a one-parameter ContinuationModel."""
+
+    def __init__(self, model, p2):
+        self.model, self.p2 = model, float(p2)
+        self.state_names, self.scale = model.state_names, model.scale
+        self.parameter_name = model.parameter_names[0]
+
+    def rhs(self, x, p):
+        return self.model.rhs(x, (p, self.p2))
+
+    def bounds(self):
+        return self.model.bounds()
+
+
 def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress, result: BifurcationOutput):
     from pyjsb_highalpha.core.csvio import write_csv
 
@@ -841,12 +888,11 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
                             "n_branch": 0, "f_calls": 0, "seconds": 0.0})
         return []
     p2 = run.value2 if run.value2 is not None else float(model.fdm[run.parameters[1]])
-    f1 = lambda x, p: model.rhs(x, (p, p2))     # noqa: E731
+    at_p2 = _AtSecond(model, p2)
     from pyjsb_highalpha.analysis.equilibria import find_equilibria
 
     starts = model.starts((run.start, p2), alphas_deg=run.alphas_deg, omegas=run.omegas)
-    eqs = find_equilibria(f1, run.start, model.bounds(), starts=starts, n_starts=0, scale=model.scale,
-                          state_names=model.state_names, dedup_tol=1e-4, ftol=1e-6)
+    eqs = find_equilibria(at_p2, run.start, starts=starts, n_starts=0, dedup_tol=1e-4, ftol=1e-6)
 
     curves = []
     from pyjsb_highalpha.analysis.continuation import continue_equilibria
@@ -855,8 +901,8 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
     for e in eqs.equilibria:
         for d in (-1, 1):
             try:
-                br = continue_equilibria(f1, e.x, run.start, run.span, direction=d, scale=model.scale,
-                                         max_points=max(run.max_points, 200), bounds=model.bounds())
+                br = continue_equilibria(at_p2, e.x, run.start, run.span, options=run.options(
+                    step=None, max_points=max(run.max_points, 200), direction=d))
             except InputError:
                 continue
             for sp in br.special_points:
@@ -868,10 +914,9 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
                 fn = tp.continue_fold if sp.kind == "fold" else tp.continue_hopf
                 for d2 in (-1, +1):
                     try:
-                        cv = fn(lambda x, a, b: model.rhs(x, (a, b)), sp, p2, run.span2, scale=model.scale,
-                                max_points=run.max_points, p1_name=run.parameters[0], p2_name=run.parameters[1],
-                                direction=d2)
-                    except (InputError, ValueError, np.linalg.LinAlgError) as exc:
+                        cv = fn(model, sp, p2, run.span2, options=run.options(step=None, direction=d2),
+                                p1_name=run.parameters[0], p2_name=run.parameters[1])
+                    except (InputError, np.linalg.LinAlgError) as exc:
                         if progress:
                             progress(f"{sp.kind} curve failed: {exc}")
                         continue
@@ -896,7 +941,7 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
                            png, xlabel=_label(run.parameters[0]), ylabel=_label(run.parameters[1]),
                            title=f"{prefix}{run.name}: fold and Hopf curves")
         result.files.append(png)
-    status = (f"{len(curves)} curves: " + "; ".join(f"{k} {len(c.p1)} points, {c.status}" for k, c in curves)
+    status = (f"{len(curves)} curves: " + "; ".join(f"{k} {len(c.p1)} points, {c.message}" for k, c in curves)
               if curves else f"no fold or Hopf curve found ({len(eqs.equilibria)} start equilibria, "
                              f"{len(followed)} special points followed)")
     result.rows.append({"run": run.name, "branch": 0 if curves else -1, "points": sum(len(c.p1) for _, c in curves),

@@ -386,6 +386,7 @@ def simulated_cycle(model, x0, p, settings, *, until, dt, window, steps=200, roo
         ``t``, ``alpha`` (the window's time history), ``x_last``.
     """
     from pyjsb_highalpha import Simulation
+    from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
     from pyjsb_highalpha.analysis.cycles import find_cycle
     from pyjsb_highalpha.analysis.poincare import poincare_section
     from pyjsb_highalpha.core.errors import InputError
@@ -409,10 +410,15 @@ def simulated_cycle(model, x0, p, settings, *, until, dt, window, steps=200, roo
     out["period_sim"] = float(np.mean(ps.return_times()))
     out["x_last"] = xs = _sim_state(sim)
     try:
-        out["cycle"] = find_cycle(model.rhs, xs, p, out["period_sim"], method="rk4", steps=steps, scale=model.scale,
-                                  max_newton=25, tol=1e-6, monodromy="broyden")
+        cyc = find_cycle(model, xs, p, out["period_sim"], options=ContinuationOptions(max_newton=25, tol=1e-6),
+                         method="rk4", steps=steps, monodromy="broyden")
     except InputError as exc:
         out["error"] = str(exc)
+        return out
+    if cyc.success:
+        out["cycle"] = cyc
+    else:
+        out["error"] = cyc.message
     return out
 
 

@@ -358,6 +358,7 @@ def hopf_analysis(*, unsteady: bool = True, root=None, model=None) -> HopfAnalys
     HopfAnalysis
     """
     from pyjsb_highalpha.analysis.continuation import continue_equilibria
+    from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
 
     m = model or analysis_model(unsteady=unsteady, root=root)
     r = _trim(root)
@@ -366,9 +367,8 @@ def hopf_analysis(*, unsteady: bool = True, root=None, model=None) -> HopfAnalys
     # the propeller torque makes the equilibrium slightly asymmetric (sideslip, bank): let the fast modes
     # settle for 30 s (the equilibrium is stable there), then Newton
     x0 = _equilibrium(m, x0, p0)
-    br = continue_equilibria(lambda x, p: m.f(x, [p]), x0, p0, ANALYSIS["span"], direction=-1,
-                             state_names=m.state_names, parameter_name="elevator-cmd", scale=m.scale,
-                             max_points=300)
+    br = continue_equilibria(m, x0, p0, ANALYSIS["span"], options=ContinuationOptions(direction=-1, max_points=300),
+                             parameter_name="elevator-cmd")
     hopf = next((s for s in br.special_points if s.kind == "hopf"), None)
     return HopfAnalysis(unsteady, br, hopf, float(m.throttle))
 
@@ -457,11 +457,13 @@ def refine_cycle(model, mc: ModelCycle):
     Returns
     -------
     pyjsb_highalpha.analysis.cycles.Cycle
+        ``success`` False (the reason in ``message``) when the shooting does not converge.
     """
+    from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
     from pyjsb_highalpha.analysis.cycles import find_cycle
 
-    return find_cycle(lambda x, pp: model.f(x, [pp]), mc.x_start, mc.elevator_cmd, mc.stats.period, method="rk4",
-                      steps=250, monodromy="broyden", scale=model.scale, tol=1e-7, max_newton=8, samples=100)
+    return find_cycle(model, mc.x_start, mc.elevator_cmd, mc.stats.period, method="rk4", steps=250,
+                      monodromy="broyden", options=ContinuationOptions(tol=1e-7, max_newton=8), samples=100)
 
 
 @dataclass
