@@ -47,7 +47,7 @@ def main(argv=None) -> int:
     ap.add_argument("--points", type=int, default=400, help="branch points")
     ap.add_argument("--repeat", type=int, default=3, help="timed runs (best is reported)")
     args = ap.parse_args(argv)
-    m = AircraftModel("f16ha", set={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",))
+    m = AircraftModel("f16ha", settings={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",))
     eqs = find_all_equilibria(m, 0.285, alphas_deg=(55.0, 60.0), omegas=(-1.0,))
     x0 = min(eqs.equilibria, key=lambda e: (not e.stable, -m.outputs(e.x)["alpha_deg"])).x
     # cost of one f

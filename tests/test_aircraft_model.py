@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha import Simulation
+from pyjsb_highalpha.analysis import ContinuationModel, ContinuationOptions, continue_equilibria, find_equilibria
 from pyjsb_highalpha.analysis.model import AircraftModel, ParameterRangeError, StateRangeError, spin_rate
 from pyjsb_highalpha.core.errors import InputError, UnknownPropertyError
 
@@ -16,7 +17,7 @@ ELEV = 0.5
 
 @pytest.fixture(scope="module")
 def model():
-    return AircraftModel("f16ha", set={"aero/asymmetry/cn0": CN0})
+    return AircraftModel("f16ha", settings={"aero/asymmetry/cn0": CN0})
 
 
 def _sim_state(sim):
@@ -129,10 +130,48 @@ def test_state_out_of_data_range(model):
         model.f(x, 0.0)
     msg = str(e.value)
     assert "alpha = 95.000 deg" in msg and "[-20, 90]" in msg and "\n" not in msg
-    out = model.rhs(x, 0.0)
-    assert np.all(np.isnan(out)) and model.range_error == msg
-    x[1] = math.radians(80.0)
-    assert np.all(np.isfinite(model.rhs(x, 0.0))) and model.range_error == ""
+    # the protocol's rhs is f itself: a range error is an exception, not NaNs and a mutable message
+    assert AircraftModel.rhs is AircraftModel.f and not hasattr(model, "range_error")
+    with pytest.raises(StateRangeError, match="alpha = 95.000 deg"):
+        model.rhs(x, 0.0)
+    # ... which the numerics return in their result
+    br = continue_equilibria(model, x, 0.0, (-0.5, 0.5))
+    assert (br.status, len(br)) == ("f_failed", 0)
+    assert br.message == f"at the start, f failed at p=0: StateRangeError: {msg}"
+
+
+def test_f_needs_its_parameters(model):
+    """No silent reuse of the last parameters: f(x) and f(x, None) are errors naming the method."""
+    x = model.state(alpha_deg=10.0, params=0.0)
+    with pytest.raises(TypeError, match=r"AircraftModel\.f\(\) missing 1 required positional argument: 'p'"):
+        model.f(x)
+    with pytest.raises(InputError, match=r"AircraftModel\.f\(x, p\): p is required \(the value of "
+                                         r"fcs/elevator-cmd-norm\)") as e:
+        model.f(x, None)
+    assert "\n" not in str(e.value)
+    with pytest.raises(TypeError, match="missing 1 required positional argument"):
+        model.rhs(x)
+    model.set_parameters(0.3)
+    np.testing.assert_allclose(model.f(x, 0.3), model.f(x, [0.3]), rtol=1e-12, atol=1e-12)
+    assert model.current_parameters() == (0.3,)
+
+
+def test_the_model_is_a_continuation_model_taken_directly(model):
+    """continue_equilibria(model, ...) is the bare-callable call with the model's names, scales and bounds."""
+    assert isinstance(model, ContinuationModel) and model.parameter_name == "fcs/elevator-cmd-norm"
+    eqs = find_equilibria(model, -0.2, starts=model.starts(-0.2, alphas_deg=[15.0]), n_starts=0, ftol=1e-6)
+    assert eqs.status == "completed" and len(eqs) >= 1
+    x0 = eqs.equilibria[0].x
+    opts = ContinuationOptions(max_points=6, step=0.05)
+    a = continue_equilibria(model, x0, -0.2, (-1.0, 1.0), options=opts)
+    b = continue_equilibria(model.rhs, x0, -0.2, (-1.0, 1.0), options=opts, scale=model.scale,
+                            state_names=model.state_names, bounds=model.bounds())
+    # JSBSim repeats f only to ~1e-15 (not bit for bit), which the corrector's tolerance amplifies to ~1e-6;
+    # other scales or bounds would move the points by the step itself (1e-2)
+    np.testing.assert_allclose(a.x, b.x, rtol=1e-5, atol=1e-8)
+    np.testing.assert_allclose(a.p, b.p, rtol=1e-5, atol=1e-8)
+    assert a.status == b.status == "max_points" and a.parameter_name == b.parameter_name == "fcs/elevator-cmd-norm"
+    assert a.to_pandas().columns[0] == "fcs/elevator-cmd-norm" and list(a.state_names) == list(model.state_names)
 
 
 def test_parameter_out_of_range(model):
@@ -166,7 +205,8 @@ def test_altitude_state_and_density():
 
 @pytest.fixture(scope="module")
 def closed():
-    return AircraftModel("f16ha", set={"fcs/direct-mode": 0.0, "aero/asymmetry/cn0": CN0}, fcs="closed", hooks=None)
+    return AircraftModel("f16ha", settings={"fcs/direct-mode": 0.0, "aero/asymmetry/cn0": CN0}, fcs="closed",
+                         hooks=None)
 
 
 def test_closed_loop_f_agrees_with_one_step_of_the_augmented_aircraft(closed):
@@ -245,8 +285,8 @@ def test_closed_loop_limiter_holds_aft_stick_equilibria_at_its_alpha(closed):
         assert math.degrees(x[1]) == pytest.approx(lim, abs=1e-6)
         assert closed.f(x, stick)[-1] == pytest.approx(0.0, abs=1e-8)
         assert fdm["fcs/pitch/error-g"] == pytest.approx(0.0, abs=1e-8)
-    mpo = AircraftModel("f16ha", set={"fcs/direct-mode": 0.0, "aero/asymmetry/cn0": CN0, "fcs/pitch-override": 1.0},
-                        fcs="closed", hooks=None)
+    mpo = AircraftModel("f16ha", settings={"fcs/direct-mode": 0.0, "aero/asymmetry/cn0": CN0,
+                                           "fcs/pitch-override": 1.0}, fcs="closed", hooks=None)
     y = _straight(mpo, -0.5)
     a_open = [math.degrees(y[1]), math.degrees(_straight(mpo, -0.6, y)[1])]
     assert min(abs(a - lim) for a in a_open) > 5.0

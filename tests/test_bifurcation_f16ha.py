@@ -76,7 +76,7 @@ def predicted():
     """Every equilibrium found in :data:`CASES`, with its model and settings."""
     out = []
     for controls, param, value, alphas, omegas in CASES:
-        m = AircraftModel("f16ha", set=controls, parameters=(param,), h_ft=H_FT)
+        m = AircraftModel("f16ha", settings=controls, parameters=(param,), h_ft=H_FT)
         res = find_all_equilibria(m, value, alphas_deg=alphas, omegas=omegas)
         m.set_parameters(value)
         out += [(m, {**controls, param: value}, e) for e in res.equilibria]
@@ -126,7 +126,7 @@ def test_predicted_unstable_focus_is_left_by_simulation(predicted):
 
 def test_spin_equilibria_lie_on_both_balance_curves():
     """A spin equilibrium of the full model zeroes both balance residuals of the reduced steady-spin problem."""
-    full = AircraftModel("f16ha", set=ANTI_SPIN, parameters=("aero/asymmetry/cn0",), h_ft=H_FT)
+    full = AircraftModel("f16ha", settings=ANTI_SPIN, parameters=("aero/asymmetry/cn0",), h_ft=H_FT)
     res = find_all_equilibria(full, 0.12, alphas_deg=(55.0, 65.0), omegas=(-1.5, -1.0))
     spins = [e for e in res.equilibria if full.spin_rate(e.x) < -0.5]
     assert spins
@@ -145,7 +145,8 @@ def test_spin_equilibria_lie_on_both_balance_curves():
 
 def test_continuation_in_cg_finds_the_stable_spin_and_its_ends():
     """The slow-spin branch at full nose-down tail: stable between a fold and a Hopf point (or corner)."""
-    m = AircraftModel("f16ha", set={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",), h_ft=H_FT)
+    m = AircraftModel("f16ha", settings={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",),
+                      h_ft=H_FT)
     res = find_all_equilibria(m, 0.285, alphas_deg=(55.0, 60.0), omegas=(-1.0,))
     st = [e for e in res.equilibria if e.stable]
     if not st:
@@ -190,7 +191,8 @@ def test_limit_cycle_matches_simulation():
     from pyjsb_highalpha.analysis.cycles import find_cycle
     from scipy.optimize import root
 
-    m = AircraftModel("f16ha", set={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",), h_ft=H_FT)
+    m = AircraftModel("f16ha", settings={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",),
+                      h_ft=H_FT)
     res = find_all_equilibria(m, 0.285, alphas_deg=(55.0, 60.0), omegas=(-1.0,))
     st = [e for e in res.equilibria if e.stable]
     if not st:
@@ -379,7 +381,8 @@ def test_two_parameter_curves_start_on_the_one_parameter_points(tmp_path):
     assert set(cols["kind"]) <= {"fold", "hopf"} and cols["kind"]
     p2 = np.array(cols["p2"], float)
     assert np.min(p2) < 1.0 - 1e-3                     # the curves leave the full-tail line
-    m = AircraftModel("f16ha", set={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",), h_ft=H_FT)
+    m = AircraftModel("f16ha", settings={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",),
+                      h_ft=H_FT)
     st = [e for e in find_all_equilibria(m, 0.285, alphas_deg=(55.0, 60.0), omegas=(-1.0,)).equilibria]
     sps = [sp["param"] for t_ in branch_tables(m, trace_branches(m, 0.285, (0.26, 0.30), [e.x for e in st],
                                                                   options=ContinuationOptions(max_points=200)))

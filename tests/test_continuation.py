@@ -355,6 +355,9 @@ def test_the_readme_continuation_snippet_keeps_its_parameter():
     ns: dict = {}
     exec(compile(_readme_block("continue_equilibria"), "README.md", "exec"), ns)
     branch, eqs, model = ns["branch"], ns["eqs"], ns["model"]
+    # the model taken directly: its bounds() stop the branch where V passes 2000 ft/s (issue 21)
+    assert branch.status == "left_bounds" and branch.message.startswith("left bounds at p=")
+    assert branch.message.endswith(")") and "(state 0 = " in branch.message
     df = branch.to_pandas()
     assert df.columns.is_unique
     assert branch.parameter_name == "fcs/elevator-cmd-norm" == list(df.columns)[0]

@@ -103,7 +103,7 @@ def test_trim_at_cruise_and_its_modes():
     assert 2.0 < r.alpha_deg < 6.0 and 0.3 < r.throttle < 1.0
     # the throttle acts at dt = 0: the thrust is the engine's steady thrust, equal to the drag here
     assert 250.0 < r.thrust_lbs < 500.0
-    m = AircraftModel("molniya1", fcs="direct", h_ft=r.h_ft, set={"fcs/throttle-cmd-norm": r.throttle})
+    m = AircraftModel("molniya1", fcs="direct", h_ft=r.h_ft, settings={"fcs/throttle-cmd-norm": r.throttle})
     p = [r.elevator_deg / 15.0]
     x = m.state(V=r.vt_fps, alpha_deg=r.alpha_deg, params=p)
     assert np.abs(m.f(x, p)[:8]).max() < 1e-3

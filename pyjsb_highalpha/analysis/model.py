@@ -103,7 +103,7 @@ Controls (``fcs``)
     the FCS gives them while ``simulation/dt`` = 0 (docs/fcs.md): actuators and
     the flap at their (clipped) command -- their steady state; the yaw-rate
     low-pass at its input (steady state; the washed-out rate is then 0).
-    ``fcs/direct-mode`` is left as the model or ``set`` has it.
+    ``fcs/direct-mode`` is left as the model or ``settings`` has it.
 
     **The pitch integrator is an explicit state** when the FCS has one
     (``fcs/pitch/integrator-deg`` with the analysis input
@@ -115,7 +115,7 @@ Controls (``fcs``)
     the augmented tail ``feedback + integrator`` (instead of tracking so that
     the tail equals the DIRECT command); flights (dt > 0) are unaffected.
     Each evaluation writes the state to ``fcs/pitch/integrator-deg``.  The
-    trim stick is held at 0 (or the ``set`` value), so the stick parameter
+    trim stick is held at 0 (or the ``settings`` value), so the stick parameter
     commands ``n_cmd = cos(theta) cos(phi) - stick * fcs/pitch/stick-gain-g``.
     Its derivative is the FCS's own integrator input, read from the
     evaluation: ``I' = -k_i clip(e, +-L)`` (``k_i`` =
@@ -276,7 +276,7 @@ class AircraftModel:
     ----------
     aircraft : str
         Aircraft name under ``root/aircraft``.
-    set : mapping, optional
+    settings : mapping, optional
         Properties set after loading and before the hooks bind (each must exist),
         e.g. ``{"inertia/xcg-frac-cbar": 0.40, "fcs/rudder-cmd-norm": -1}``.  A
         surface command given here is held fixed (routed to the override in
@@ -325,9 +325,21 @@ class AircraftModel:
         JSBSim evaluations (``run_ic`` calls) so far.
     n_calls : int
         Calls of :meth:`f` so far.
+    parameter_name : str or None
+        The parameter's name when there is one (the
+        :class:`~pyjsb_highalpha.analysis.continuation_options.ContinuationModel` protocol:
+        the parameter column of the continuation tables).
+
+    Notes
+    -----
+    The model is a :class:`~pyjsb_highalpha.analysis.continuation_options.ContinuationModel`
+    (:meth:`rhs`, :attr:`scale`, :attr:`state_names`, :meth:`bounds`): the continuation entry
+    points take it directly, ``continue_equilibria(model, x0, p0, p_span)``.  A state or
+    parameter out of range raises (:class:`StateRangeError`, :class:`ParameterRangeError`);
+    the numerics reject such a trial point and report the message in their result.
     """
 
-    def __init__(self, aircraft: str = "f16ha", *, set: Mapping[str, float] | None = None,
+    def __init__(self, aircraft: str = "f16ha", *, settings: Mapping[str, float] | None = None,
                  states: Sequence[str] = DEFAULT_STATES, parameters: Sequence[str] = ("fcs/elevator-cmd-norm",),
                  hooks="default", fcs: str = "direct", root=None, h_ft: float = 25000.0,
                  earth_rate: str = "mean"):
@@ -358,7 +370,7 @@ class AircraftModel:
         missing = [n for n in self.parameter_names if not pm.hasNode(n)]
         if missing:
             raise UnknownPropertyError(f"parameter(s) {', '.join(missing)} not in model {aircraft!r}")
-        settings = dict(set or {})
+        settings = dict(settings or {})
         # surface commands: routed through the override inputs in "direct"
         self._surf_cmd = {s.command: s for s in self.spec.surfaces.values() if s.command}
         self._cmd = {s.command: 0.0 for s in self._surf_cmd.values()}
@@ -442,7 +454,6 @@ class AircraftModel:
         self.n_evaluations = 0
         self.n_calls = 0
         self.last_alphadot = 0.0
-        self.range_error = ""
 
     # ------------------------------------------------------------------ parameters
     def _check_param(self, name, value):
@@ -649,15 +660,21 @@ class AircraftModel:
         return np.array([(u * ud + v * vd + w * wd) / V, (u * wd - w * ud) / uw2,
                          (vd * uw2 - v * (u * ud + w * wd)) / (V * V * math.sqrt(uw2)), d[3], d[4], d[5], 0.0, 0.0])
 
-    def f(self, x, p=None) -> np.ndarray:
+    @property
+    def parameter_name(self) -> str | None:
+        """The name of the parameter when the model has one (else None)."""
+        return self.parameter_names[0] if len(self.parameter_names) == 1 else None
+
+    def f(self, x, p) -> np.ndarray:
         """``dx/dt`` at state ``x`` and parameters ``p`` (module doc for the equations).
 
         Parameters
         ----------
         x : array_like, shape (n,)
             State, units of :attr:`state_units`.
-        p : float or sequence of float, optional
-            Parameter values (:attr:`parameter_names`); ``None`` keeps the last ones.
+        p : float or sequence of float
+            Parameter values (:attr:`parameter_names`), required: the model keeps no "last
+            parameters" for ``f``.
 
         Returns
         -------
@@ -670,7 +687,12 @@ class AircraftModel:
             ``x`` non-finite or outside the data range (alpha, beta).
         ParameterRangeError
             A parameter outside its bounds.
+        InputError
+            ``p`` is None.
         """
+        if p is None:
+            raise InputError(f"AircraftModel.f(x, p): p is required (the value of {', '.join(self.parameter_names)}); "
+                             f"the model does not reuse the last parameters")
         x = np.asarray(x, dtype=float)
         self.n_calls += 1
         ud, vd, wd, pd, qd, rd = self._evaluate(x, p)
@@ -692,7 +714,21 @@ class AircraftModel:
             out.append(self._integrator_rate(float(x[self._i_integ])))
         return np.asarray(out)
 
+    #: :meth:`f` under the name of the continuation protocol
+    #: (:class:`~pyjsb_highalpha.analysis.continuation_options.ContinuationModel`)
+    rhs = f
     __call__ = f
+
+    def current_parameters(self) -> tuple:
+        """The parameter values the model holds now (the last set, else the loaded model's).
+
+        Returns
+        -------
+        tuple of float
+            One value per :attr:`parameter_names`.
+        """
+        return tuple(self._cmd[n] if n in self._surf_cmd else node.get_double_value()
+                     for n, node in zip(self.parameter_names, self._n_param))
 
     def _integrator_rate(self, I):
         """The pitch integrator's derivative, deg/s, from the FCS's properties of the last evaluation (module doc)."""
@@ -702,31 +738,6 @@ class AircraftModel:
             return (direct - fb - I) / tau
         rate = -ki * max(-lim, min(lim, e))
         return max((lo - fb - I) / tau, min((hi - fb - I) / tau, rate))
-
-    def rhs(self, x, p=None) -> np.ndarray:
-        """:meth:`f` returning NaNs instead of raising for a state or parameter out of range.
-
-        For generic numerics that stop on a non-finite ``f``: the message of the range error is kept in
-        :attr:`range_error` (``""`` after a successful call), so the caller can record the reason.
-
-        Parameters
-        ----------
-        x : array_like, shape (n,)
-            State.
-        p : float or sequence of float, optional
-            Parameter values.
-
-        Returns
-        -------
-        numpy.ndarray, shape (n,)
-        """
-        try:
-            out = self.f(x, p)
-        except (StateRangeError, ParameterRangeError) as exc:
-            self.range_error = str(exc)
-            return np.full(self.n, np.nan)
-        self.range_error = ""
-        return out
 
     def f2(self, x, p1, p2) -> np.ndarray:
         """``f`` with two parameters given separately (two-parameter continuation).
@@ -969,7 +980,7 @@ class AircraftModel:
         x : array_like, shape (n,)
             Start state.
         params : float or sequence, optional
-            Parameter values.
+            Parameter values (default :meth:`current_parameters`).
 
         Returns
         -------
@@ -979,6 +990,7 @@ class AircraftModel:
         from scipy.optimize import root
 
         x = np.asarray(x, dtype=float)
+        params = self.current_parameters() if params is None else params
         idx = [0, 1, 4, 7] + ([self._i_integ] if self._integ else [])   # q free too: better conditioned
         sc = np.array([10.0, 1.0, 1.0, 1.0, 10.0])[:len(idx)]
 
@@ -1017,13 +1029,14 @@ class AircraftModel:
         rigid : array_like
             The rigid-body states (:attr:`rigid_names`).
         p : float or sequence of float, optional
-            Parameter values.
+            Parameter values (default :meth:`current_parameters`).
 
         Returns
         -------
         numpy.ndarray
             Derivatives of the rigid-body states.
         """
+        p = self.current_parameters() if p is None else p
         x = np.zeros(self.n)
         x[:self._nr] = np.asarray(rigid, dtype=float)[:self._nr]
         for _ in range(6 if self._hook_slices else 0):     # the targets depend on the hook states only

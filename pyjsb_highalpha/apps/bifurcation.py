@@ -424,7 +424,7 @@ def make_model(model: ModelSpec, parameters: Sequence[str], *, root=None):
     """
     from pyjsb_highalpha.analysis.model import AircraftModel
 
-    return AircraftModel(model.aircraft, set=model.set, parameters=tuple(parameters),
+    return AircraftModel(model.aircraft, settings=model.set, parameters=tuple(parameters),
                          hooks=None if model.hooks == "none" else "default", fcs=model.fcs, root=root,
                          h_ft=model.h_ft)
 

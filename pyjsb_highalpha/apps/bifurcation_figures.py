@@ -204,7 +204,7 @@ def fig11(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, cn
     controls = {"fcs/elevator-cmd-norm": 1.0, "fcs/rudder-cmd-norm": -1.0, "fcs/aileron-cmd-norm": 1.0}
     a_grid = np.arange(20.0, 88.1, 2.0) if alphas_deg is None else np.asarray(alphas_deg, float)
     o_grid = np.arange(-240.0, 240.1, 10.0) if omegas_deg_s is None else np.asarray(omegas_deg_s, float)
-    full = AircraftModel("f16ha", set=controls, parameters=("aero/asymmetry/cn0",), root=root)
+    full = AircraftModel("f16ha", settings=controls, parameters=("aero/asymmetry/cn0",), root=root)
     panels, csvs, eq_rows = [], [], []
     for c in cn0_levels:
         bal = spin_balance(full, a_grid, o_grid, c)
@@ -470,7 +470,7 @@ def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None,
     results = []
     # deep stall
     ds_set = {"fcs/elevator-cmd-norm": 1.0}
-    m = AircraftModel("f16ha", set=ds_set, parameters=("inertia/xcg-frac-cbar",), h_ft=25000.0, root=root)
+    m = AircraftModel("f16ha", settings=ds_set, parameters=("inertia/xcg-frac-cbar",), h_ft=25000.0, root=root)
     eqs = find_all_equilibria(m, 0.40, alphas_deg=(60.0, 65.0, 70.0), omegas=(-0.5, 0.0)).equilibria
     foci = [e for e in eqs if not e.stable and m.outputs(e.x)["alpha_deg"] > 45.0]
     if foci:
@@ -493,7 +493,7 @@ def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None,
               el.command: tail / el.max_deg if tail >= 0 else -tail / el.min_deg,
               "fcs/rudder-cmd-norm": f["fcs/rudder-cmd-norm"], "fcs/aileron-cmd-norm": f["fcs/aileron-cmd-norm"]}
     cn0 = float(f["aero/asymmetry/cn0"])
-    ms = AircraftModel("f16ha", set=fs_set, parameters=("aero/asymmetry/cn0",), h_ft=float(f["position/h-sl-ft"]),
+    ms = AircraftModel("f16ha", settings=fs_set, parameters=("aero/asymmetry/cn0",), h_ft=float(f["position/h-sl-ft"]),
                        root=root)
     x = _sim_state(sim)
     results.append((f"flat spin, anti-spin controls, Cn0 {cn0:g}, {ms.h_ft:,.0f} ft held",
@@ -570,7 +570,7 @@ def closed_loop(spec, out_dir, *, runner=None, progress=None, root=None, echo=No
         st = dict(bs.model.set)
         for k, v in settings.items():
             st[k] = P.registry().get(k).bounds[1] if v is None else v
-        m = AircraftModel(bs.model.aircraft, fcs=bs.model.fcs, hooks=hooks, set=st, h_ft=bs.model.h_ft,
+        m = AircraftModel(bs.model.aircraft, fcs=bs.model.fcs, hooks=hooks, settings=st, h_ft=bs.model.h_ft,
                           parameters=run.parameters, root=root)
         res[label] = d = closed_loop_equilibria(m, sticks, run.alphas_deg)
         path = out_dir / f"{spec.id}-{label.replace(' ', '-')}.csv"

@@ -267,8 +267,8 @@ def analysis_model(*, unsteady: bool = True, root=None, parameter: str = "fcs/el
 
     thr = _trim(root).throttle
     m = AircraftModel(AIRCRAFT, fcs="closed", h_ft=ANALYSIS["h_ft"], parameters=(parameter,), root=root,
-                      set={"propulsion/set-running": -1, "fcs/throttle-cmd-norm": thr,
-                           "aero/unsteady/enabled": 1.0 if unsteady else 0.0})
+                      settings={"propulsion/set-running": -1, "fcs/throttle-cmd-norm": thr,
+                                "aero/unsteady/enabled": 1.0 if unsteady else 0.0})
     V, a = ANALYSIS["start"]
     p0 = _cmd(_trim(root).elevator_deg, root)
     m.f(m.state(V=V, alpha_deg=a, params=[p0]), [p0])
