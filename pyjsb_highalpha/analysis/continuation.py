@@ -300,7 +300,7 @@ class _Engine:
 
     def __init__(self, f, n, w, jac, scheme, tol, max_newton):
         self.guard = _Guarded(f, n)
-        self.f, self.n, self.w, self.jac = self.guard, n, w, jac
+        self.f, self.n, self.w, self.jac = self.guard.call, n, w, jac
         self.scheme, self.tol, self.max_newton = scheme, tol, max_newton
         self.calls = 0
 

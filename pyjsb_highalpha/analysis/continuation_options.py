@@ -311,19 +311,23 @@ class _Guarded:
 
     What the numerics do with a point where a model is not defined (out of its table range): reject
     it like a non-finite value.  ``failure`` holds the last
-    :class:`~pyjsb_highalpha.analysis.jacobian.EvaluationError` (None after :meth:`clear`)."""
+    :class:`~pyjsb_highalpha.analysis.jacobian.EvaluationError` (None after :meth:`clear`).  The
+    numerics call the bound method :meth:`call` (cheaper per call than ``__call__``)."""
 
     __slots__ = ("f", "n", "failure")
 
     def __init__(self, f, n):
         self.f, self.n, self.failure = f, n, None
 
-    def __call__(self, x, p):
+    def call(self, x, p):
+        """``f(x, p)``, or NaN (n,) where it raises (the error kept in :attr:`failure`)."""
         try:
             return self.f(x, p)
         except (ValueError, HighAlphaError) as exc:
             self.failure = EvaluationError(p, exc, x)
             return np.full(self.n, np.nan)
+
+    __call__ = call
 
     def clear(self):
         """Forget the last failure."""

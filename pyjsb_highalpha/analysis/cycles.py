@@ -134,7 +134,7 @@ class _Flow:
         if method not in METHODS:
             raise InputError(f"unknown integration method {method!r} (use one of {', '.join(METHODS)})")
         self.guard = _Guarded(f, n)              # f's range errors: NaN (a rejected trial), the last one kept
-        self.f, self.n, self.jac, self.method = self.guard, n, jac, method
+        self.f, self.n, self.jac, self.method = self.guard.call, n, jac, method
         self.rtol, self.atol, self.steps = rtol, atol, int(steps)
         self.p_scale = p_scale
         self.scale = np.ones(n) if scale is None else np.broadcast_to(np.asarray(scale, float), (n,))

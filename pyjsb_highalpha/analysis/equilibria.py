@@ -452,10 +452,11 @@ def find_equilibria(model, p, bounds=None, *, options: ContinuationOptions | Non
     P = np.vstack(pts)
     ncall = [0]
     guard = _Guarded(sys.f, n)
+    call = guard.call
 
     def fx(x):
         ncall[0] += 1
-        v = evaluate(guard, x, p)
+        v = evaluate(call, x, p)
         if v.size != n:
             raise InputError(f"f returned {v.size} values for a state of {n}")
         return v
@@ -477,7 +478,7 @@ def find_equilibria(model, p, bounds=None, *, options: ContinuationOptions | Non
             if any(np.max(np.abs(sol[0] - y.x) / sc) < dedup_tol for y in found):
                 continue
             ncall[0] += 0 if jac else 2 * n
-            found.append(_classified(sol, guard, p, jac, sc, tol))
+            found.append(_classified(sol, call, p, jac, sc, tol))
         except EvaluationError as exc:
             failures.append(f"start {np.array2string(np.asarray(x0), precision=4)}: {exc.status()}")
     found.sort(key=lambda e: tuple(e.x))
