@@ -8,8 +8,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyjsb_highalpha.batch.basins import (ATTRACTORS, Axis, BasinSpec, basin_from_dict, builtin_basins,
-                                          classify_attractor, load_basin, oscillation, run_basin)
+from pyjsb_highalpha.analysis.attractors import ATTRACTORS, classify_attractor, oscillation
+from pyjsb_highalpha.batch.basins import Axis, BasinSpec, basin_from_dict, builtin_basins, load_basin, run_basin
 from pyjsb_highalpha.batch.executors import LocalExecutor, make_executor
 from pyjsb_highalpha.cli import main
 from pyjsb_highalpha.core.errors import InputError, UnknownPropertyError
