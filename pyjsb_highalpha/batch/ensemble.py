@@ -1,5 +1,13 @@
 """Statistics of replicated flights: median, quartiles and fraction recovered per (variant, value).
 
+* :func:`ensemble_stats` -- the time-to-recover statistics of a replicated sweep
+  (:class:`EnsembleResult`, :meth:`EnsembleResult.summary` per variant);
+* :func:`count_labels`, :func:`spread` -- how many records per label (final
+  state, attractor), the quartiles and range of one metric over the records;
+* :func:`recovery_boundary`, :func:`attractor_bands` -- the statistics of the
+  maps of a two-property study: the smallest recovering value of the first
+  property per value of the second, the attractors per band of the first.
+
 A replicate that did not recover has an infinite time to recover: the
 quartiles are taken over all completed replicates with those as ``+inf``, so
 a median is finite only when more than half the replicates recovered
@@ -26,7 +34,8 @@ from pyjsb_highalpha.core.criteria import failing_from
 from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.results import TableResult, column
 
-__all__ = ["EnsembleResult", "ensemble_stats"]
+__all__ = ["EnsembleResult", "ensemble_stats", "Spread", "spread", "count_labels", "recovery_boundary",
+           "attractor_bands"]
 
 
 @dataclass
@@ -104,6 +113,32 @@ class EnsembleResult(TableResult):
         """
         rows = sorted((r for r in self.rows if r["variant"] == variant), key=lambda r: r["value"])
         return failing_from([r["value"] for r in rows], [bool(r["n"]) and r["fraction_recovered"] < 0.5 for r in rows])
+
+    def summary(self, variant: str) -> dict:
+        """What the rows of one variant say, over the swept values.
+
+        Parameters
+        ----------
+        variant : str
+            Variant label.
+
+        Returns
+        -------
+        dict
+            Empty when the variant has no row; else ``median_min_s``, ``median_max_s``
+            (the extreme finite medians, s; NaN when more than half the replicates
+            recover at no value), ``fails_from`` (:meth:`fails_from`),
+            ``lowest_fraction`` (the lowest fraction recovered) and ``lowest_fraction_at``
+            (the largest value where it is reached), ``n_failed`` (runs that failed, all values).
+        """
+        rows = [r for r in self.rows if r["variant"] == variant]
+        if not rows:
+            return {}
+        worst = min(rows, key=lambda r: (r["fraction_recovered"], -r["value"]))
+        meds = [r["median_s"] for r in rows if math.isfinite(r["median_s"])]
+        return {"median_min_s": min(meds) if meds else math.nan, "median_max_s": max(meds) if meds else math.nan,
+                "fails_from": self.fails_from(variant), "lowest_fraction": worst["fraction_recovered"],
+                "lowest_fraction_at": worst["value"], "n_failed": sum(r["n_failed"] for r in rows)}
 
     def table_md(self) -> str:
         """A Markdown table of the rows (times in s, 1 decimal; ``n/r`` for a quartile not recovered).
@@ -185,3 +220,142 @@ def ensemble_stats(records, prop: str, *, variant_key: str = "variant") -> Ensem
             rows.append(dict(variant=label, value=value, n=len(ok), n_failed=len(rs) - len(ok), n_recovered=n_rec,
                              fraction_recovered=n_rec / len(ok) if ok else math.nan, q1_s=q1, median_s=med, q3_s=q3))
     return EnsembleResult(prop, rows)
+
+
+# --------------------------------------------------------------------------- records of any study
+def count_labels(labels) -> dict[str, int]:
+    """How many records carry each label, most frequent first.
+
+    Parameters
+    ----------
+    labels : iterable
+        One label per record (a final state, an attractor); ``None``, ``''`` and NaN count as ``"failed"``.
+
+    Returns
+    -------
+    dict of str to int
+        By decreasing count, ties in alphabetical order.
+
+    Examples
+    --------
+    >>> count_labels(["spin", "normal", None, "spin"])
+    {'spin': 2, 'failed': 1, 'normal': 1}
+    """
+    n: dict = {}
+    for v in labels:
+        v = "failed" if v in (None, "") or (isinstance(v, float) and math.isnan(v)) else str(v)
+        n[v] = n.get(v, 0) + 1
+    return dict(sorted(n.items(), key=lambda kv: (-kv[1], kv[0])))
+
+
+@dataclass(frozen=True)
+class Spread:
+    """The spread of one metric over the replicates.
+
+    Attributes
+    ----------
+    n : int
+        Finite values.
+    q1, median, q3 : float
+        Quartiles (``numpy.quantile``, linear interpolation), unit of the metric; NaN when ``n == 0``.
+    min, max : float
+        Range, unit of the metric; NaN when ``n == 0``.
+    """
+
+    n: int
+    q1: float
+    median: float
+    q3: float
+    min: float
+    max: float
+
+
+def spread(values) -> Spread:
+    """Quartiles and range of the finite values (``None`` and NaN left out).
+
+    Parameters
+    ----------
+    values : iterable of float or None
+        One value per replicate.
+
+    Returns
+    -------
+    Spread
+
+    Examples
+    --------
+    >>> spread([1.0, None, 3.0, 2.0, float("nan")])
+    Spread(n=3, q1=1.5, median=2.0, q3=2.5, min=1.0, max=3.0)
+    """
+    from pyjsb_highalpha.io.plots.maps import quartiles
+
+    x = np.array([np.nan if v is None else float(v) for v in values], dtype=float)
+    x = x[np.isfinite(x)]
+    q1, med, q3 = quartiles(x)
+    return Spread(int(x.size), q1, med, q3, float(x.min()) if x.size else math.nan,
+                  float(x.max()) if x.size else math.nan)
+
+
+def _ok(records) -> list[dict]:
+    return [r for r in records if r.get("status") == "ok"]
+
+
+def recovery_boundary(records, x: str, y: str) -> dict[str, list]:
+    """Per value of ``y``, the smallest value of ``x`` whose flight recovered, and its time to recover.
+
+    Parameters
+    ----------
+    records : sequence of dict
+        Case records with ``status``, ``recovered``, ``time_to_recover_s`` (s) and both properties; only
+        the completed ones (status ``ok``) count.
+    x, y : str
+        The properties (keys of the records): ``x`` is searched, ``y`` tabulated.
+
+    Returns
+    -------
+    dict of str to list
+        Columns ``line_value`` (each value of ``y``, increasing), ``smallest_recovering`` (NaN: none
+        recovers), ``time_to_recover_s`` (of that case, s; NaN: none), ``n_recovered`` and ``n``
+        (completed cases at that value).
+    """
+    ok = _ok(records)
+    rec = [r for r in ok if bool(r.get("recovered"))]
+    out: dict[str, list] = {"line_value": [], "smallest_recovering": [], "time_to_recover_s": [], "n_recovered": [],
+                            "n": []}
+    for v in sorted({float(r[y]) for r in records}):
+        ry = sorted((r for r in rec if float(r[y]) == v), key=lambda r: float(r[x]))
+        small = float(ry[0][x]) if ry else math.nan
+        t = float(ry[0]["time_to_recover_s"]) if ry and ry[0].get("time_to_recover_s") is not None else math.nan
+        for k, val in zip(out, (v, small, t, len(ry), sum(1 for r in ok if float(r[y]) == v))):
+            out[k].append(val)
+    return out
+
+
+def attractor_bands(records, x: str, *, bands: int = 4, label: str = "attractor") -> list[dict]:
+    """The attractors reached per band of ``x`` (equal bands over the values flown).
+
+    Parameters
+    ----------
+    records : sequence of dict
+        Case records with ``status``, ``label`` and ``x``; only the completed ones (status ``ok``) are counted.
+    x : str
+        The property banded (a key of the records).
+    bands : int
+        Number of equal bands between the smallest and largest value of ``x`` over all records.
+    label : str
+        Key of the attractor label.
+
+    Returns
+    -------
+    list of dict
+        One per band, lowest first: ``low``, ``high`` (the band's edges, closed; a value on an inner edge
+        belongs to the band above it) and ``counts`` (:func:`count_labels` of the band's records).
+    """
+    xs = [float(r[x]) for r in records]
+    lo, hi = min(xs), max(xs)
+    edges = np.linspace(lo, hi, int(bands) + 1)
+    out = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        inband = [r for r in _ok(records) if a <= float(r[x]) <= b and (float(r[x]) < b or b == hi)]
+        out.append({"low": float(a), "high": float(b), "counts": count_labels(r.get(label) for r in inband)})
+    return out
