@@ -287,10 +287,11 @@ def test_ensemble_statistics_count_non_recovered_as_infinite():
 
 
 def test_fig14_ensemble_at_the_scenario_asymmetry_rocking_recovers_conventional_does_not(tmp_path):
-    from pyjsb_highalpha.apps.reproduce import FIGURES, run_ensemble
+    from pyjsb_highalpha.apps.reproduce import figures, run_figure
 
-    assert FIGURES["fig14-ensemble"].kind == "ensemble"
-    out = run_ensemble("fig14-ensemble", tmp_path, sweep_values=[0.07], progress=None, executor=LocalExecutor(2))
+    fig = figures()["fig14-ensemble"]
+    assert fig.kind == "ensemble"
+    out = run_figure(fig.modified(values=(0.07,)), tmp_path, progress=None, executor=LocalExecutor(2))
     ens = out.sweep
     conv, rock = ens.row("conventional", 0.07), ens.row("rocking", 0.07)
     assert conv["n"] == rock["n"] == 8

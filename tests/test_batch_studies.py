@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 
 import pyjsb_highalpha
-from pyjsb_highalpha.apps.reproduce import (FIGURES, STUDY_LAYOUTS, FigureSpec, register_figure, reset_figures,
-                                            run_study_figure)
+from pyjsb_highalpha.apps.reproduce import figures, run_figure
+from pyjsb_highalpha.apps.study_figures import AttractorMap, Distributions, RecoveryMap
 from pyjsb_highalpha.batch import SerialExecutor, load_study, run_case, run_study
 from pyjsb_highalpha.core.csvio import read_table as _read_table
 from pyjsb_highalpha.core.errors import InputError
@@ -163,26 +163,25 @@ def test_distributions_three_metrics_two_per_row():
 
 
 # --------------------------------------------------------------------------- reproduce figures
-def test_study_figures_registered():
-    for fid, study, layout in (("chute-map", "chute_map", "recovery-map"),
-                               ("departure-map", "departure_map", "attractor-map"),
-                               ("cobra-turbulence", "cobra_turbulence", "distributions")):
-        spec = FIGURES[fid]
-        assert (spec.kind, spec.study, spec.layout) == ("study", study, layout)
-        assert layout in STUDY_LAYOUTS
-        load_study(spec.study)                                 # the study file exists and parses
-    try:
-        with pytest.raises(InputError, match=r"^figure figS: a study figure needs a study and a layout in "):
-            register_figure(replace(FIGURES["chute-map"], id="figS", layout="pie"))
-        with pytest.raises(InputError, match=r"^figure figT: a study figure needs a study"):
-            register_figure(FigureSpec("figT", "t", "cobra", "study", "distributions", "", study=""))
-    finally:
-        reset_figures()
+def test_study_figures_registered(tmp_path):
+    for fid, study, kind in (("chute-map", "chute_map", RecoveryMap), ("departure-map", "departure_map", AttractorMap),
+                             ("cobra-turbulence", "cobra_turbulence", Distributions)):
+        fig = figures()[fid]
+        assert (fig.kind, type(fig.make), fig.make.study) == ("study", kind, study)
+        load_study(fig.make.study)                             # the study file exists and parses
+    one = tmp_path / "one.toml"                                # a map needs two design properties: refused before flying
+    one.write_text('name = "one"\nscript = "cobra"\nmetrics = ["recovered"]\n[design]\nkind = "grid"\n[design.grid]\n'
+                   '"inertia/xcg-frac-cbar" = [0.3, 0.35]\n')
+    with pytest.raises(InputError, match=r"^figure chute-map: study one needs two design properties for a map "
+                                         r"\(has 1\)$"):
+        run_figure(figures()["chute-map"].modified(study=str(one)), tmp_path / "out", progress=None,
+                   executor=SerialExecutor())
+    assert not (tmp_path / "out" / "chute-map-study").exists()
 
 
 def test_cobra_turbulence_figure_caption_from_its_data(tmp_path):
-    out = run_study_figure("cobra-turbulence", tmp_path, progress=None, executor=SerialExecutor(), replicates=3,
-                           until=6.0)
+    out = run_figure(figures()["cobra-turbulence"].modified(replicates=3, until=6.0), tmp_path, progress=None,
+                     executor=SerialExecutor())
     cases = read_table(tmp_path / "cobra-turbulence-cases.csv")
     stats = read_table(tmp_path / "cobra-turbulence-stats.csv")
     peak = np.asarray(cases["peak_alpha_deg"], dtype=float)
@@ -214,11 +213,8 @@ def test_chute_map_figure_small_canopy_spins_large_recovers(tmp_path):
         "systems/chute/area-sqft" = [300.0, 800.0]
         "systems/chute/line-length-ft" = [35.0]
         """))
-    spec = register_figure(replace(FIGURES["chute-map"], id="mini-map", study=str(study)))
-    try:
-        out = run_study_figure(spec, tmp_path / "out", progress=None, executor=SerialExecutor())
-    finally:
-        reset_figures()
+    spec = replace(figures()["chute-map"].modified(study=str(study)), id="mini-map")
+    out = run_figure(spec, tmp_path / "out", progress=None, executor=SerialExecutor())
     ax = out.figures[0].axes[0]
     assert ax.collections[0].get_offsets().tolist() == [[800.0, 35.0]]          # recovered
     assert ax.collections[1].get_offsets().tolist() == [[300.0, 35.0]]          # still spinning

@@ -416,7 +416,7 @@ def test_cycle_plot_draws_simulation_orbit_and_return_map():
     assert a1.lines[2].get_xdata()[0] == 45.07 == a1.lines[2].get_ydata()[0]        # the fixed point
 
 
-def test_closed_loop_figure_limiter_on_off_and_override(tmp_path):
+def test_closed_loop_figure_limiter_on_off_and_override(tmp_path, monkeypatch):
     """The "closed-loop" figure: aft-stick equilibria at the limiter's alpha with it on, full aft tail off.
 
     Limiter on: every equilibrium at stick <= -0.5 sits at ``fcs/limiter/alpha-limit-deg``.  Limiter off
@@ -424,11 +424,12 @@ def test_closed_loop_figure_limiter_on_off_and_override(tmp_path):
     anti-windup bound and the tail on its nose-up limit, so at full aft stick the equilibrium is that of
     the manual pitch override (direct full aft tail).  The plotted points are the computed ones.
     """
-    from pyjsb_highalpha.apps.bifurcation_figures import CLOSED_LOOP_VARIANTS, closed_loop
-    from pyjsb_highalpha.apps.reproduce import _builtin_figures
+    from pyjsb_highalpha.apps import bifurcation_figures
+    from pyjsb_highalpha.apps.bifurcation_figures import CLOSED_LOOP_VARIANTS
+    from pyjsb_highalpha.apps.reproduce import run_figure
 
-    spec = {s.id: s for s in _builtin_figures()}["closed-loop"]
-    out = closed_loop(spec, tmp_path, n_sticks=3)
+    monkeypatch.setattr(bifurcation_figures, "CLOSED_LOOP_STICKS", 3)
+    out = run_figure("closed-loop", tmp_path)
     m = AircraftModel("f16ha", fcs="closed", hooks=None)
     lim = m.fdm["fcs/limiter/alpha-limit-deg"]
     tail_min = m.fdm["fcs/elevator/min-deg"]

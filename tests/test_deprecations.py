@@ -55,7 +55,7 @@ REMOVED_KEYWORDS = [
     ("pyjsb_highalpha.io.flightgear.packet", "fdm_fields", "surface_limits_deg"),
     ("pyjsb_highalpha.io.flightgear.player", "replay", "surface_limits_deg"),
 ]
-REMOVED_METHODS = [("pyjsb_highalpha.apps.reproduce", "SweepResult", "first_failure")]
+REMOVED_METHODS = [("pyjsb_highalpha.apps.flight_figures", "SweepResult", "first_failure")]
 
 #: removed command-line spellings (sub-command, option); ``--executor`` went before this change
 REMOVED_FLAGS = [

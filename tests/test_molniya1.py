@@ -326,10 +326,10 @@ def test_flightgear_packets_of_a_molniya_run(flight):
 def test_no_generic_module_knows_the_molniya1():
     """Issue 13's generality check: the package flies molniya1 from its own folder alone.
 
-    Only its figure module (``apps/molniya_figures.py``) and the figure registry line in
-    ``apps/reproduce.py`` may name the aircraft; every other module (runner, hooks, trim, aero,
-    rig, analysis, batch, FlightGear output, CLI) works from ``aircraft/molniya1/`` through
-    ``AircraftSpec`` and the loaded model.
+    Only its figure module (``apps/molniya_figures.py``, which registers its figures) and the list
+    of figure modules in ``apps/reproduce.py`` may name the aircraft; every other module (runner,
+    hooks, trim, aero, rig, analysis, batch, FlightGear output, CLI) works from
+    ``aircraft/molniya1/`` through ``AircraftSpec`` and the loaded model.
     """
     from pyjsb_highalpha import ROOT
 
@@ -338,7 +338,7 @@ def test_no_generic_module_knows_the_molniya1():
                     if "jsbsim_root" not in p.parts and "molniya" in p.read_text().lower())
     assert naming == ["apps/molniya_figures.py", "apps/reproduce.py"], naming
     lines = (pkg / "apps" / "reproduce.py").read_text().splitlines()
-    start = next(i for i, ln in enumerate(lines) if ln.strip().startswith("# --- issue 13 figures"))
-    end = next(i for i in range(start, len(lines)) if lines[i].strip() == "]")
+    start = next(i for i, ln in enumerate(lines) if ln.startswith("def _builtin_figures("))
+    end = next(i for i in range(start + 1, len(lines)) if lines[i] and not lines[i].startswith(" "))
     outside = [ln for i, ln in enumerate(lines) if "molniya" in ln.lower() and not start <= i < end]
-    assert not outside, outside                      # only the figure registrations name the aircraft
+    assert not outside, outside                      # only the list of figure modules names it

@@ -7,8 +7,10 @@ the sweep, its failure handling and the captions can be checked against them.
 """
 from __future__ import annotations
 
+import inspect
 import io
 import math
+import subprocess
 import sys
 from dataclasses import replace
 from pathlib import Path
@@ -17,10 +19,12 @@ import jsbsim
 import numpy as np
 import pytest
 
+from pyjsb_highalpha.analysis.metrics import recovery_start_from_script
 from pyjsb_highalpha.apps import reproduce as rp
-from pyjsb_highalpha.apps.reproduce import (FIGURES, ROCK_INHIBIT, ROCK_START, SweepResult,
-                                            describe_failures, recovery_start_from_script, register_figure,
-                                            reset_figures, run_figure, sweep_recovery_time)
+from pyjsb_highalpha.apps.flight_figures import (ROCK_INHIBIT, ROCK_START, SweepResult, Tracks, describe_failures,
+                                                 sweep_recovery_time)
+from pyjsb_highalpha.apps.reproduce import (Figure, FigureContext, FigureOutput, figures, register_figure,
+                                            reset_figures, run_figure)
 from pyjsb_highalpha.cli import main
 from pyjsb_highalpha.core.csvio import read_columns, read_table
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError
@@ -84,7 +88,7 @@ def _figures_registry():
 
 def test_time_history_figure_and_track_from_a_real_jsbsim_run(tmp_path, c172_script):
     runner = JSBSimRunner()
-    spec = replace(FIGURES["fig19"], script=str(c172_script), settings={"atmosphere/delta-T": 5.0})
+    spec = figures()["fig19"].modified(script=str(c172_script), settings={"atmosphere/delta-T": 5.0})
     out = run_figure(spec, tmp_path / "figs", runner=runner)
     assert runner.calls == [{"atmosphere/delta-T": 5.0}]
     assert [p.name for p in out.images] == ["fig19.png", "fig19-track.png"] and all(p.is_file() for p in out.images)
@@ -115,7 +119,7 @@ def test_time_history_figure_and_track_from_a_real_jsbsim_run(tmp_path, c172_scr
 
 def test_tracks_figure_one_image_per_flight_with_its_markers(tmp_path, c172_script):
     runner = JSBSimRunner()
-    spec = replace(FIGURES["fig16"], runs=(("deep stall", str(c172_script), 1.0), ("flat spin", str(c172_script), 2.0)))
+    spec = figures()["fig16"].modified(runs=(("deep stall", str(c172_script), 1.0), ("flat spin", str(c172_script), 2.0)))
     out = run_figure(spec, tmp_path, runner=runner)
     assert [p.name for p in out.images] == ["fig16a.png", "fig16b.png"]
     assert [[t.get_text() for t in f.axes[0].texts] for f in out.figures] == [
@@ -127,16 +131,17 @@ def test_tracks_figure_one_image_per_flight_with_its_markers(tmp_path, c172_scri
 
 
 def test_the_paper_fig16_is_the_training_database_tracks():
-    spec = FIGURES["fig16"]
-    assert spec.kind == "tracks"
-    assert [(lab, Path(s).stem, every) for lab, s, every in spec.runs] == [
+    spec = figures()["fig16"]
+    assert spec.kind == "tracks" and isinstance(spec.make, Tracks)
+    assert [(lab, Path(s).stem, every) for lab, s, every in spec.make.runs] == [
         ("deep stall", "td09_deep_stall_stick_forward", 5.0), ("flat spin", "td08_flat_spin_stick_forward", 10.0)]
-    assert FIGURES["fig19"].script == "cobra" and FIGURES["fig19"].track
+    assert spec.scripts == tuple(s for _, s, _ in spec.make.runs)
+    assert figures()["fig19"].scripts == ("cobra",) and figures()["fig19"].make.track
 
 
 def test_compare_figure(tmp_path, c172_script):
     runner = JSBSimRunner()
-    out = run_figure(replace(FIGURES["fig13"], script=str(c172_script)), tmp_path, runner=runner)
+    out = run_figure(figures()["fig13"].modified(script=str(c172_script)), tmp_path, runner=runner)
     flat = {"aero/asymmetry/cn0": 0.07, "aero/asymmetry/shape": 1.0}          # the flat_spin scenario's asymmetry
     assert runner.calls[-2:] == [{**flat, ROCK_INHIBIT: 1.0},
                                  {**flat, ROCK_START: 2.0}]   # rocking from recovery start
@@ -169,7 +174,7 @@ def synthetic_runner(fail_at=None, isolated=None):
 
 
 VALUES = [0.0, 0.025, 0.05, 0.075, 0.1, 0.125, 0.15]
-VARIANTS = FIGURES["fig14"].variants
+VARIANTS = figures()["fig14"].make.variants
 
 
 def expected_ttr(rock, cn0):
@@ -214,8 +219,8 @@ def test_describe_failures_reads_the_rows():
 
 def test_sweep_figure_and_caption_computed_from_the_sweep(tmp_path, c172_script):
     """The caption is the sweep's own rows: an isolated failure is named, "no failure" reads as such."""
-    spec = replace(FIGURES["fig14"], script=str(c172_script), recovery_start_s=20.0)
-    out = run_figure(spec, tmp_path, runner=synthetic_runner(isolated=0.025), progress=None, sweep_values=VALUES)
+    spec = figures()["fig14"].modified(script=str(c172_script), recovery_start_s=20.0, values=tuple(VALUES))
+    out = run_figure(spec, tmp_path, runner=synthetic_runner(isolated=0.025), progress=None)
     assert "Conventional recovery: fails at Cn0 = 0.025 and from Cn0 = 0.1 on (4 of 7 values)." in out.caption
     assert "With pitch rocking: no failure in the range Cn0 = 0 to 0.15." in out.caption
     assert "none" not in out.caption and "Time from the recovery action at 20 s" in out.caption
@@ -240,8 +245,8 @@ def test_every_figure_output_has_the_one_output_mode(tmp_path, c172_script):
 
     old = os.umask(0o027)
     try:
-        spec = replace(FIGURES["fig14"], script=str(c172_script), recovery_start_s=20.0)
-        run_figure(spec, tmp_path, runner=synthetic_runner(), progress=None, sweep_values=VALUES)
+        spec = figures()["fig14"].modified(script=str(c172_script), recovery_start_s=20.0, values=tuple(VALUES))
+        run_figure(spec, tmp_path, runner=synthetic_runner(), progress=None)
     finally:
         os.umask(old)
     modes = {p.name: oct(stat.S_IMODE(p.stat().st_mode)) for p in tmp_path.iterdir() if p.is_file()
@@ -251,26 +256,98 @@ def test_every_figure_output_has_the_one_output_mode(tmp_path, c172_script):
 
 
 def test_registry_covers_the_paper_figures():
-    assert {"fig13", "fig14", "fig16", "fig17", "fig18", "fig19"} <= set(FIGURES)
-    assert FIGURES["fig17"].script == "deep_stall" and FIGURES["fig18"].script == "flat_spin"
-    sw = FIGURES["fig14"]
-    assert sw.kind == "sweep" and sw.sweep_property == "aero/asymmetry/cn0"
-    assert sw.sweep_values[0] == 0.0 and sw.sweep_values[-1] == pytest.approx(0.15)
+    reg = figures()
+    assert {"fig13", "fig14", "fig16", "fig17", "fig18", "fig19"} <= set(reg)
+    assert reg["fig17"].scripts == ("deep_stall",) and reg["fig18"].scripts == ("flat_spin",)
+    sw = reg["fig14"]
+    assert sw.kind == "sweep" and sw.make.prop == "aero/asymmetry/cn0"
+    assert sw.make.values[0] == 0.0 and sw.make.values[-1] == pytest.approx(0.15)
 
 
-def test_registry_reset_and_bad_kinds():
-    register_figure(replace(FIGURES["fig19"], id="figX"))
-    assert "figX" in FIGURES
+def test_registry_reset_and_bad_figures():
+    register_figure(replace(figures()["fig19"], id="figX"))
+    assert "figX" in figures()
     reset_figures()
-    assert "figX" not in FIGURES and list(FIGURES)[:10] == ["fig13", "fig14", "fig14-ensemble", "chute-map",
-                                                           "departure-map", "cobra-turbulence", "fig16", "fig17",
-                                                           "fig18", "fig19"]
-    names = list(FIGURES)                                          # issue 12: the asymmetry loops, one block
-    assert names[names.index("fig9") + 1] == "fig10" and FIGURES["fig9"].kind == FIGURES["fig10"].kind == "function"
-    with pytest.raises(InputError, match=r"^figure figY: unknown kind 'pie' \(kinds: "):
-        register_figure(replace(FIGURES["fig19"], id="figY", kind="pie"))
-    with pytest.raises(InputError, match="^figure figZ: a tracks figure needs runs$"):
-        register_figure(replace(FIGURES["fig16"], id="figZ", runs=()))
+    assert "figX" not in figures() and list(figures())[:10] == ["fig13", "fig14", "fig14-ensemble", "chute-map",
+                                                               "departure-map", "cobra-turbulence", "fig16",
+                                                               "fig17", "fig18", "fig19"]
+    names = list(figures())                                        # issue 12: the asymmetry loops, one block
+    assert names[names.index("fig9") + 1] == "fig10"
+    assert figures()["fig9"].kind == figures()["fig10"].kind == "function"
+    with pytest.raises(InputError, match=r"^figure figY: make = 'pie' is not callable \(make\(ctx\) -> FigureOutput\)$"):
+        register_figure(replace(figures()["fig19"], id="figY", make="pie"))
+    with pytest.raises(InputError, match=r"^figure 'fig Y': the id must be one word \(it names the files\)$"):
+        register_figure(replace(figures()["fig19"], id="fig Y"))
+    with pytest.raises(InputError, match=r"^tracks figure: runs = \(\): give at least one "):
+        figures()["fig16"].modified(runs=())
+    with pytest.raises(InputError, match=r"^figure fig9: made by a function \(fig9\), it has no fields to change "):
+        figures()["fig9"].modified(shape=2)
+    assert "figY" not in figures() and "fig Y" not in figures()
+
+
+def test_every_registered_figure_has_the_one_signature():
+    """``make(ctx: FigureContext) -> FigureOutput``: one positional parameter, nothing else (issue 21 item 7)."""
+    reg = figures()
+    assert len(reg) >= 23
+    for fid, fig in reg.items():
+        assert isinstance(fig, Figure) and fig.id == fid
+        sig = inspect.signature(fig.make, eval_str=True)
+        params = list(sig.parameters.values())
+        assert [p.name for p in params] == ["ctx"], (fid, sig)
+        assert params[0].kind in (params[0].POSITIONAL_ONLY, params[0].POSITIONAL_OR_KEYWORD), (fid, sig)
+        assert params[0].default is params[0].empty, (fid, sig)
+        assert params[0].annotation is FigureContext and sig.return_annotation is FigureOutput, (fid, sig)
+
+
+def test_run_figure_hands_every_figure_one_context(tmp_path):
+    """The context carries the folder (created), root, runner, executor, progress and echo -- to every figure."""
+    from pyjsb_highalpha.batch.executors import SerialExecutor
+
+    seen = []
+
+    def make(ctx: FigureContext) -> FigureOutput:
+        seen.append(ctx)
+        return ctx.finish([], "a caption", details="| a | b |")
+
+    register_figure(Figure("t-ctx", "A test figure", "function", make))
+    ex, stream, runner = SerialExecutor(), io.StringIO(), object()
+    out = run_figure("t-ctx", tmp_path / "new", executor=ex, runner=runner, root=tmp_path, progress=None,
+                     echo=stream)
+    rp.reproduce(["t-ctx"], tmp_path / "b")
+    a, b = seen
+    assert (a.id, a.title, a.out_dir, a.root, a.runner, a.executor, a.progress, a.echo) == (
+        "t-ctx", "A test figure", tmp_path / "new", tmp_path, runner, ex, None, stream)
+    assert (b.out_dir, b.root, b.runner, b.executor, b.echo) == (tmp_path / "b", None, None, None, None)
+    assert out.caption_file.read_text() == "# t-ctx: A test figure\n\n\n\na caption\n\n| a | b |\n"
+
+
+def test_cli_list_shows_each_registered_figure_once(capsys):
+    """``reproduce --list``: one line per registered figure, in registry order, a figure of one's own included."""
+    register_figure(Figure("t-own", "My own figure", "function", lambda ctx: None, ("cobra",)))
+    assert main(["reproduce", "--list"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    ids = [ln.split()[0] for ln in lines]
+    assert ids == list(figures()) and len(set(ids)) == len(ids) == len(figures()) and ids[-1] == "t-own"
+    for ln, fig in zip(lines, figures().values()):
+        assert ln.split()[1] == fig.kind and f" {fig.title}" in ln and ln.endswith(", ".join(fig.scripts).strip() or
+                                                                                   fig.title)
+
+
+def test_the_registry_is_built_lazily_in_one_order_whatever_was_imported():
+    """Importing reproduce imports no figure module; the registry order does not depend on which figure module
+    was imported first (each module lists its own figures; reproduce concatenates them in its one list)."""
+    code = ("import sys, pyjsb_highalpha.apps.reproduce as rp\n"
+            "print(sorted(m for m in sys.modules if m.endswith('_figures')))\n"
+            "{first}"
+            "print(' '.join(rp.figures()))\n")
+    outs = []
+    for first in ("", "import pyjsb_highalpha.apps.molniya_figures, pyjsb_highalpha.apps.basin_figures\n"):
+        r = subprocess.run([sys.executable, "-c", code.format(first=first)], capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        outs.append(r.stdout.splitlines())
+    assert outs[0][0] == "[]"
+    assert outs[0][1] == outs[1][1] and outs[0][1].split()[:2] == ["fig13", "fig14"]
+    assert outs[0][1].split()[-3:] == ["fig22", "fig23", "molniya-bifurcation"]
 
 
 def test_recovery_start_from_script(tmp_path, c172_script):
@@ -283,21 +360,21 @@ def test_recovery_start_from_script(tmp_path, c172_script):
 def test_cli_list_and_unknown_figure(capsys, tmp_path):
     assert main(["reproduce", "--list"]) == 0
     listing = capsys.readouterr().out.splitlines()
-    assert [ln.split()[0] for ln in listing] == list(FIGURES)
+    assert [ln.split()[0] for ln in listing] == list(figures())
     assert listing[1].split()[:2] == ["fig14", "sweep"] and listing[1].split()[-1] == "flat_spin"
     # issue 20: aligned columns (id, kind, title, script(s)), whatever the lengths of the ids and kinds
-    specs = list(FIGURES.values())
+    specs = list(figures().values())
     starts = [(ln.index(f.kind, len(f.id)), ln.index(f.title, len(f.id) + len(f.kind)))
               for ln, f in zip(listing, specs)]
     assert len(set(starts)) == 1, starts
     kind_at, title_at = starts[0]
     assert kind_at == max(len(f.id) for f in specs) + 2 and title_at == kind_at + max(len(f.kind) for f in specs) + 2
-    with_script = [(ln, f) for ln, f in zip(listing, specs) if f.script or f.runs]
-    assert len({ln.index(f.script or f.runs[0][1], title_at) for ln, f in with_script}) == 1
+    with_script = [(ln, f) for ln, f in zip(listing, specs) if f.scripts]
+    assert len({ln.index(f.scripts[0], title_at) for ln, f in with_script}) == 1
     assert all(ln == ln.rstrip() for ln in listing)
     assert main(["reproduce", "fig99", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert err == [f"pyjsb-highalpha reproduce: error: unknown figure(s) fig99 (registered: {', '.join(FIGURES)})"]
+    assert err == [f"pyjsb-highalpha reproduce: error: unknown figure(s) fig99 (registered: {', '.join(figures())})"]
 
 
 def test_cli_checks_the_out_folder_before_running(capsys, tmp_path, monkeypatch):
@@ -341,7 +418,7 @@ def test_runner_exception_becomes_one_line_error(tmp_path, c172_script):
         raise RuntimeError("Trim\nFailed")
 
     with pytest.raises(HighAlphaError, match=r"^fig19: running standin.xml failed: RuntimeError: Trim Failed$"):
-        run_figure(replace(FIGURES["fig19"], script=str(c172_script)), tmp_path, runner=runner)
+        run_figure(figures()["fig19"].modified(script=str(c172_script)), tmp_path, runner=runner)
 
 
 def test_figures_are_measured_from_memory_without_pandas(tmp_path, c172_script, monkeypatch):
@@ -354,10 +431,10 @@ def test_figures_are_measured_from_memory_without_pandas(tmp_path, c172_script, 
     monkeypatch.setitem(sys.modules, "pandas", None)
     monkeypatch.setattr(csvio, "read_columns", no_read)
     monkeypatch.setattr(csvio, "read_table", no_read)
-    out = run_figure(replace(FIGURES["fig17"], script=str(c172_script)), tmp_path, runner=JSBSimRunner())
+    out = run_figure(figures()["fig17"].modified(script=str(c172_script)), tmp_path, runner=JSBSimRunner())
     assert out.metrics["run"].recovery_start_s == 2.0 and out.images[0].is_file()
-    sw = run_figure(replace(FIGURES["fig14"], script=str(c172_script), recovery_start_s=20.0), tmp_path,
-                    runner=synthetic_runner(), progress=None, sweep_values=[0.0, 0.1])
+    sw = run_figure(figures()["fig14"].modified(script=str(c172_script), recovery_start_s=20.0, values=(0.0, 0.1)),
+                    tmp_path, runner=synthetic_runner(), progress=None)
     assert (tmp_path / "fig14-sweep.csv").is_file() and len(sw.sweep.rows) == 4
 
 
@@ -415,7 +492,7 @@ def test_training_cli_errors_before_running(tmp_path, capsys):
 
 def test_default_runner_runs_the_project_simulation(tmp_path):
     from pyjsb_highalpha.analysis.metrics import flight_metrics
-    from pyjsb_highalpha.apps.reproduce import default_runner
+    from pyjsb_highalpha.apps.flight_figures import default_runner
     from pyjsb_highalpha.core.paths import ROOT
 
     assert (ROOT / "aircraft" / "f16ha" / "init_cobra.xml").is_file()
@@ -510,33 +587,6 @@ def test_cli_reproduce_bad_executor_flag_is_reported_before_running(tmp_path, ca
     assert main(["reproduce", "fig19", "--out", str(tmp_path / "o"), "--workers", "0"]) == 2
     assert capsys.readouterr().err.strip().splitlines() == [
         "pyjsb-highalpha reproduce: error: --workers 0: must be at least 1 worker"]
-
-
-def _figure_without_executor(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
-    _FUNCTION_CALLS.append(("plain", None))
-    raise _Reached
-
-
-def _figure_with_executor(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, executor=None):
-    _FUNCTION_CALLS.append(("batch", executor))
-    raise _Reached
-
-
-_FUNCTION_CALLS: list = []
-
-
-def test_run_figure_gives_the_executor_only_to_function_figures_that_take_it(tmp_path):
-    from pyjsb_highalpha.batch.executors import SerialExecutor
-
-    _FUNCTION_CALLS.clear()
-    ex = SerialExecutor()
-    for fid, func in (("t-plain", "_figure_without_executor"), ("t-batch", "_figure_with_executor")):
-        register_figure(rp.FigureSpec(fid, fid, "", "function", "", "caption", make=f"{__name__}:{func}"))
-        with pytest.raises(_Reached):                 # no TypeError for the figure without the keyword
-            run_figure(fid, tmp_path, executor=ex)
-        with pytest.raises(_Reached):
-            rp.reproduce([fid], tmp_path)
-    assert _FUNCTION_CALLS == [("plain", None), ("plain", None), ("batch", ex), ("batch", None)]
 
 
 @pytest.mark.parametrize("fig", ["chute-map", "fig14-ensemble"])

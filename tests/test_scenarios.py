@@ -20,8 +20,7 @@ import pytest
 
 from pyjsb_highalpha import ROOT
 from pyjsb_highalpha import Simulation
-from pyjsb_highalpha.analysis.metrics import flight_metrics
-from pyjsb_highalpha.apps.reproduce import recovery_start_from_script
+from pyjsb_highalpha.analysis.metrics import flight_metrics, recovery_start_from_script
 
 SCRIPTS = ROOT / "scripts"
 TRAINING = sorted((SCRIPTS / "training").glob("*.xml"))

@@ -478,10 +478,10 @@ def test_bounds_do_not_depend_on_what_was_imported():
     assert len(outs[0]) == len(_BAD_SETTINGS)
     for line in outs[0]:
         assert " InputError " in line and "is outside its valid range" in line, line
-    from pyjsb_highalpha.apps import reproduce
+    from pyjsb_highalpha.apps import flight_figures
     from pyjsb_highalpha.fdm import fcs
 
-    assert reproduce.ROCK_INHIBIT == fcs.ROCK_INHIBIT.name and P.get(fcs.ROCK_INHIBIT.name).owner == "sprs"
+    assert flight_figures.ROCK_INHIBIT == fcs.ROCK_INHIBIT.name and P.get(fcs.ROCK_INHIBIT.name).owner == "sprs"
 
 
 @pytest.mark.parametrize("setting", ["systems/sprs/rocking-inhibit=5", "inertia/xcg-frac-cbar=5"])

@@ -3,7 +3,7 @@
     pyjsb-highalpha reproduce all --out docs/figures
     python tools/make_figures_md.py            # rewrites docs/figures.md
 
-Every figure of the registry (pyjsb_highalpha.apps.reproduce.FIGURES), in its order,
+Every figure of the registry (pyjsb_highalpha.apps.reproduce.figures()), in its order,
 gets its caption file docs/figures/<id>.md with the heading demoted one level and the
 image links pointed into figures/.  A figure whose caption file is missing is listed as
 not yet generated, so the page never claims a number that was not measured.
@@ -17,7 +17,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from pyjsb_highalpha.apps.reproduce import FIGURES  # noqa: E402
+from pyjsb_highalpha.apps.reproduce import figures  # noqa: E402
 
 HEAD = """# The paper's figures, reproduced
 
@@ -38,7 +38,7 @@ Figures: {index}.
 def main() -> int:
     out_dir = ROOT / "docs" / "figures"
     parts, index = [], []
-    for fid, spec in FIGURES.items():
+    for fid, spec in figures().items():
         cap = out_dir / f"{fid}.md"
         index.append(f"[{fid}](#{re.sub(r'[^a-z0-9 -]', '', (fid + ' ' + spec.title).lower()).replace(' ', '-')})")
         if not cap.is_file():

@@ -17,12 +17,10 @@ sources are in the header of ``aircraft/f16ha/f16ha-aero.xml`` and in
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
-from pyjsb_highalpha.apps._figures import figure_doc, finish
-from pyjsb_highalpha.core.progress import STDERR
+from pyjsb_highalpha.apps.reproduce import Figure, FigureContext, FigureOutput
 from pyjsb_highalpha.core.results import TableResult
 from pyjsb_highalpha.fdm.airframe import ASYM_CN0, ASYM_SHAPE
 
@@ -185,17 +183,17 @@ def asymmetry_loop(shape: int, *, alpha0_deg: float = LOOP[0], amp_deg: float = 
                          (on.values["Cn"] - base.values["Cn"]) / cn0, (st.values["Cn"] - st0.values["Cn"]) / cn0)
 
 
-def _figure(spec, out_dir, shape, name, root, echo):
-    loop = asymmetry_loop(shape, root=root)
+def _figure(ctx: FigureContext, shape: int, name: str) -> FigureOutput:
+    loop = asymmetry_loop(shape, root=ctx.root)
     a0, amp, k, V, cn0 = LOOP
     up_a, up_x = loop.branch(True)
     dn_a, dn_x = loop.branch(False)
     o = np.argsort(loop.alpha_deg)
     rate = float(np.degrees(np.abs(loop.q_rad_s).max()))
-    image = Path(out_dir) / f"{spec.id}.png"
-    fig = loop.plot(image, title=f"{spec.title}\nalpha = {a0:g} +- {amp:g} deg, k = {k:g}, V = {V:g} ft/s, peak "
+    image = ctx.out_dir / f"{ctx.id}.png"
+    fig = loop.plot(image, title=f"{ctx.title}\nalpha = {a0:g} +- {amp:g} deg, k = {k:g}, V = {V:g} ft/s, peak "
                                  f"pitch rate {rate:.0f} deg/s")
-    csv = loop.to_csv(Path(out_dir) / f"{spec.id}-loop.csv")
+    csv = loop.to_csv(ctx.out_dir / f"{ctx.id}-loop.csv")
 
     def fmt(cr):
         return ", ".join(f"{a:.1f} deg (to {'+' if s > 0 else '-'})" for a, s in cr) or "none"
@@ -207,25 +205,43 @@ def _figure(spec, out_dir, shape, name, root, echo):
                f"(V = {V:g} ft/s, peak pitch rate {rate:.0f} deg/s), lag-form state tau1 dx/dt_hat + x = "
                f"S(alpha - tau2 alphadot_hat). Sign changes: static {fmt(cs)}; pitch-up {fmt(cu)}; pitch-down "
                f"{fmt(cd)}: the pattern switches later on pitch-up than on pitch-down (dynamic hysteresis).")
-    return finish(spec, out_dir, image, caption, csv_files=[csv], figures=[fig], echo=echo)
+    return ctx.finish(image, caption, csv_files=[csv], figures=[fig], echo=True)
 
 
-_FIGURE_DOC = """Figure ``{fig_id}``: the {name} asymmetry loop (shape {shape}).
+def fig9(ctx: FigureContext) -> FigureOutput:
+    """Figure ``fig9``: the Su-27-like asymmetry loop (shape 1).
 
-    %(figure_parameters)s
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Output folder, JSBSim root and echo stream (the caption is printed; the rig runs its own model).
+
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+        The image, caption, loop table and figure.
     """
+    return _figure(ctx, 1, "Su-27-like")
 
 
-def _loop_figure(fig_id: str, shape: int, name: str):
-    """The reproduce function of the loop figure ``fig_id`` (``aero/asymmetry/shape`` = ``shape``)."""
+def fig10(ctx: FigureContext) -> FigureOutput:
+    """Figure ``fig10``: the X-31-like asymmetry loop (shape 2).
 
-    def make(spec, out_dir, *, runner=None, progress=STDERR, root=None, echo=None):
-        return _figure(spec, out_dir, shape, name, root, echo)
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Output folder, JSBSim root and echo stream (the caption is printed; the rig runs its own model).
 
-    make.__name__ = make.__qualname__ = fig_id
-    make.__doc__ = _FIGURE_DOC.format(fig_id=fig_id, name=name, shape=shape)
-    return figure_doc(runner="Unused (no flight is run).")(make)
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+        The image, caption, loop table and figure.
+    """
+    return _figure(ctx, 2, "X-31-like")
 
 
-fig9 = _loop_figure("fig9", 1, "Su-27-like")
-fig10 = _loop_figure("fig10", 2, "X-31-like")
+#: this module's figures, in registry order (:func:`pyjsb_highalpha.apps.reproduce.figures`)
+FIGURES = (
+    Figure("fig9", "Su-27-like yaw asymmetry: pitch-up and pitch-down", "function", fig9),
+    Figure("fig10", "X-31-like yaw asymmetry: pitch-up and pitch-down", "function", fig10),
+)

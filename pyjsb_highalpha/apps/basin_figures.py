@@ -11,18 +11,17 @@ Each writes ``<id>.png`` (the map, with the mean final state of each
 attractor marked), ``<id>.md`` (caption with the measured numbers),
 ``<id>-cells.csv`` (one row per cell) and the batch results folder
 ``<id>-study/`` (regenerated), and returns a
-:class:`~pyjsb_highalpha.apps.reproduce.FigureOutput`.  Registered in
-:mod:`pyjsb_highalpha.apps.reproduce` (kind ``function``).
+:class:`~pyjsb_highalpha.apps.reproduce.FigureOutput`.  Registered by :data:`FIGURES`
+(kind ``function``); called as ``func(ctx)`` with a
+:class:`~pyjsb_highalpha.apps.reproduce.FigureContext`, whose executor runs the cells.
 """
 from __future__ import annotations
 
 import shutil
-from pathlib import Path
 
 import numpy as np
 
-from pyjsb_highalpha.apps._figures import figure_doc, finish
-from pyjsb_highalpha.core.progress import STDERR
+from pyjsb_highalpha.apps.reproduce import Figure, FigureContext, FigureOutput
 
 __all__ = ["basins_deep_stall", "basins_spin", "basin_figure"]
 
@@ -38,28 +37,17 @@ def _extent(m, label: str) -> str:
             f"{ys.max():.3g} {m.y.unit}")
 
 
-def basin_figure(spec, out_dir, basin: str, *, runner=None, progress=STDERR, root=None, echo=None, executor=None):
-    """Fly a built-in basin map and write its figure, caption and table.
+def basin_figure(ctx: FigureContext, basin: str) -> FigureOutput:
+    """Fly a basin map and write its figure, caption and table.
 
     Parameters
     ----------
-    spec : pyjsb_highalpha.apps.reproduce.FigureSpec
-        The figure (id, title).
-    out_dir : pathlib.Path
-        Output folder.
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Where and how: the cells run on ``ctx.executor`` (default: local processes, one per core; serial
+        when ``ctx.runner`` is given, as in tests), ``ctx.progress`` shows them, the cells per attractor
+        are printed to ``ctx.echo``; ``ctx.root`` is resolved by each worker.
     basin : str
         Built-in basin slice (:func:`pyjsb_highalpha.batch.basins.builtin_basins`) or a spec file.
-    runner : callable, optional
-        The reproduce runner of script figures; given (tests), the cases run serially in this process.
-    progress : file or None
-        Progress stream.
-    root : path-like, optional
-        JSBSim root (default: the package's, resolved by each worker).
-    echo : file, optional
-        Where to print the cells per attractor.
-    executor : Executor, optional
-        Where the cases run (:func:`pyjsb_highalpha.batch.executors.make_executor`; default: local
-        processes, one per core; serial with ``runner``).
 
     Returns
     -------
@@ -68,14 +56,14 @@ def basin_figure(spec, out_dir, basin: str, *, runner=None, progress=STDERR, roo
     from pyjsb_highalpha.batch.basins import run_basin
     from pyjsb_highalpha.batch.executors import LocalExecutor, SerialExecutor
 
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    work = out_dir / f"{spec.id}-study"
+    out_dir = ctx.out_dir
+    work = out_dir / f"{ctx.id}-study"
     if work.exists():
         shutil.rmtree(work)
+    executor = ctx.executor
     if executor is None:
-        executor = SerialExecutor() if runner is not None else LocalExecutor()
-    m = run_basin(basin, work, executor=executor, progress=progress, root=root)
+        executor = SerialExecutor() if ctx.runner is not None else LocalExecutor()
+    m = run_basin(basin, work, executor=executor, progress=ctx.progress, root=ctx.root)
     df = m.to_pandas()
     points = []
     for lab in ("deep stall", "left spin", "right spin"):
@@ -86,9 +74,9 @@ def basin_figure(spec, out_dir, basin: str, *, runner=None, progress=STDERR, roo
             cx, cy = col.get(m.x.name), col.get(m.y.name)
             if cx and cy:
                 points.append((float(sub[cx].mean()), float(sub[cy].mean()), lab))
-    image = out_dir / f"{spec.id}.png"            # stars: the mean final state of each departed attractor
-    fig = m.plot(image, title=spec.title, points=points)
-    csv = m.to_csv(out_dir / f"{spec.id}-cells.csv")
+    image = out_dir / f"{ctx.id}.png"             # stars: the mean final state of each departed attractor
+    fig = m.plot(image, title=ctx.title, points=points)
+    csv = m.to_csv(out_dir / f"{ctx.id}-cells.csv")
     counts = m.counts()
     sr = m.study_result
     n = m.labels.size
@@ -110,33 +98,45 @@ def basin_figure(spec, out_dir, basin: str, *, runner=None, progress=STDERR, roo
                   "departed attractor." if points else "")
                + f" Wall time {sr.wall_s:.1f} s on {sr.executor}.")
     table = "| attractor | cells |\n|---|---|\n" + "\n".join(f"| {a} | {c} |" for a, c in counts.items())
-    if echo is not None:
-        print(table, file=echo)
+    if ctx.echo is not None:
+        print(table, file=ctx.echo)
     details = f"{table}\n\nBasin spec: `{basin}` ({s.spec_hash()}); {sr.failed} case(s) failed; {sr.summary()}."
-    return finish(spec, out_dir, image, caption, details=details, csv_files=[csv], figures=[fig])
+    return ctx.finish(image, caption, details=details, csv_files=[csv], figures=[fig])
 
 
-_FIGURE_DOC = """Figure ``{fig_id}``: {what} (built-in slice ``{basin}``).
+def basins_deep_stall(ctx: FigureContext) -> FigureOutput:
+    """Figure ``basins-deep-stall``: the deep-stall lock-in region (built-in slice ``basins_deep_stall``).
 
-    %(figure_parameters)s
-    executor : Executor or str, optional
-        Where the cases run (``reproduce --workers N | --dask ...``; default: local
-        processes, one per core; serial with ``runner``).
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Where and how (:func:`basin_figure`).
+
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
     """
+    return basin_figure(ctx, "basins_deep_stall")
 
 
-def _builtin_basin_figure(fig_id: str, basin: str, what: str):
-    """The reproduce function of figure ``fig_id``: :func:`basin_figure` of the built-in slice ``basin``."""
+def basins_spin(ctx: FigureContext) -> FigureOutput:
+    """Figure ``basins-spin``: flat-spin regions under anti-spin controls (built-in slice ``basins_spin``).
 
-    def make(spec, out_dir, *, runner=None, progress=STDERR, root=None, echo=None, executor=None):
-        return basin_figure(spec, out_dir, basin, runner=runner, progress=progress, root=root, echo=echo,
-                            executor=executor)
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Where and how (:func:`basin_figure`).
 
-    make.__name__ = make.__qualname__ = basin
-    make.__doc__ = _FIGURE_DOC.format(fig_id=fig_id, what=what, basin=basin)
-    return figure_doc(runner="Given (tests): the cases run serially.", progress="Progress stream.",
-                      echo="Where to print the cells per attractor.")(make)
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+    """
+    return basin_figure(ctx, "basins_spin")
 
 
-basins_deep_stall = _builtin_basin_figure("basins-deep-stall", "basins_deep_stall", "the deep-stall lock-in region")
-basins_spin = _builtin_basin_figure("basins-spin", "basins_spin", "flat-spin regions under anti-spin controls")
+#: this module's figures, in registry order (:func:`pyjsb_highalpha.apps.reproduce.figures`)
+FIGURES = (
+    Figure("basins-deep-stall", "Deep-stall lock-in region at aft cg, tail full nose-down", "function",
+           basins_deep_stall),
+    Figure("basins-spin", "Flat-spin regions under anti-spin controls with yaw asymmetry", "function", basins_spin),
+)

@@ -1,11 +1,11 @@
 """The paper's qualitative-analysis figures on f16ha (``reproduce fig6 fig11 fig12 deep-stall-cg``).
 
-Each function is a ``function``-kind figure of :mod:`pyjsb_highalpha.apps.reproduce`, called as
-``func(spec, out_dir, *, runner, progress, root, echo)``; it runs the analysis (the built-in specs of
-``pyjsb_highalpha/apps/bifurcations/`` through :func:`pyjsb_highalpha.apps.bifurcation.run_spec`),
-draws the diagram, writes the CSV tables and a caption ``<id>.md`` whose numbers are measured from this
-run, and returns a :class:`~pyjsb_highalpha.apps.reproduce.FigureOutput` (``metrics`` holds the
-measured figures by name).
+Each function is a figure of :mod:`pyjsb_highalpha.apps.reproduce` (kind ``function``, registered by
+:data:`FIGURES`), called as ``func(ctx)`` with a :class:`~pyjsb_highalpha.apps.reproduce.FigureContext`;
+it runs the analysis (the built-in specs of ``pyjsb_highalpha/apps/bifurcations/`` through
+:func:`pyjsb_highalpha.apps.bifurcation.run_spec`), draws the diagram, writes the CSV tables and a caption
+``<id>.md`` whose numbers are measured from this run, and returns a
+:class:`~pyjsb_highalpha.apps.reproduce.FigureOutput` (``metrics`` holds the measured figures by name).
 
 * :func:`fig6` -- equilibria against the elevator command (normal flight, deep stall, spin branches)
   with folds and Hopf points;
@@ -18,14 +18,13 @@ measured figures by name).
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 
-from pyjsb_highalpha.apps._figures import figure_doc, finish
+from pyjsb_highalpha.apps.reproduce import Figure, FigureContext, FigureOutput
 
 __all__ = ["fig6", "deep_stall_cg", "fig11", "fig12", "FIG11_CN0", "summarise_branches", "oscillatory_regimes",
-           "simulated_cycle", "closed_loop", "CLOSED_LOOP_VARIANTS"]
+           "simulated_cycle", "closed_loop", "CLOSED_LOOP_VARIANTS", "CLOSED_LOOP_STICKS"]
 
 #: the three asymmetry levels of Fig. 11 (none, just above the birth of the left-spin equilibria, the
 #: flat-spin scenario's value)
@@ -116,7 +115,7 @@ def _branch_body(result, run_name):
     return "\n".join(lines) + "\n"
 
 
-def _spec_branches(spec, out_dir, name, runs, image, root, **plot):
+def _spec_branches(ctx, name, runs, image, **plot):
     """Run the built-in bifurcation spec ``name``, draw the branches of its ``runs`` into ``image``.
 
     Returns ``(tables, figure, summarise_branches(tables), the run's CSV files, its branch tables in
@@ -125,23 +124,30 @@ def _spec_branches(spec, out_dir, name, runs, image, root, **plot):
     from pyjsb_highalpha.apps.bifurcation import run_spec
     from pyjsb_highalpha.io.plots.bifurcation import plot_branches
 
-    res = run_spec(name, out_dir, root=root, prefix=f"{spec.id}-")
+    res = run_spec(name, ctx.out_dir, root=ctx.root, prefix=f"{ctx.id}-")
     tabs = [t for run in runs for t in res.branches.get(run, [])]
     fig = plot_branches(tabs, image, **plot)
     return (tabs, fig, summarise_branches(tabs), [p for p in res.files if p.suffix == ".csv"],
             "\n".join(_branch_body(res, run) for run in runs))
 
 
-@figure_doc(runner="Unused (no simulation).")
-def fig6(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
+def fig6(ctx: FigureContext) -> FigureOutput:
     """Fig. 6: f16ha equilibria against the elevator command (built-in spec ``fig6``).
 
-    %(figure_parameters)s
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Output folder, JSBSim root and echo stream (the caption is printed; no simulation).
+
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+        The images, caption, CSV files, figures and measured metrics.
     """
-    out_dir = Path(out_dir)
-    img = out_dir / f"{spec.id}.png"
+    root = ctx.root
+    img = ctx.out_dir / f"{ctx.id}.png"
     tabs, fig, s, csvs, body = _spec_branches(
-        spec, out_dir, "fig6", ("elevator-down", "elevator-neutral", "elevator-up", "elevator-normal"), img, root,
+        ctx, "fig6", ("elevator-down", "elevator-neutral", "elevator-up", "elevator-normal"), img,
         xlabel=f"elevator command (+1 = full nose-down tail {_tail_max(root):+g} deg)",
         title="f16ha: equilibria against the elevator (cg 0.30, idle, 25,000 ft)")
     st, hp, fd = _describe(s, "elevator")
@@ -151,20 +157,26 @@ def fig6(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
                f"folds, circles = Hopf points. Stable segments: {st}. Hopf points: {hp}. Folds at elevator "
                f"{fd}.")
     metrics = {"n_branches": len(tabs), "stable": s["stable"], "hopf": s["hopf"], "folds": s["folds"]}
-    return finish(spec, out_dir, [img], caption, csv_files=csvs, figures=[fig], metrics=metrics, details=body,
-                  echo=echo)
+    return ctx.finish([img], caption, csv_files=csvs, figures=[fig], metrics=metrics, details=body, echo=True)
 
 
-@figure_doc()
-def deep_stall_cg(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
+def deep_stall_cg(ctx: FigureContext) -> FigureOutput:
     """Equilibria of f16ha at full nose-down tail against the cg (built-in spec ``deep_stall_cg``).
 
-    %(figure_parameters)s
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Output folder, JSBSim root and echo stream (the caption is printed; no simulation).
+
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+        The images, caption, CSV files, figures and measured metrics.
     """
-    out_dir = Path(out_dir)
-    img = out_dir / f"{spec.id}.png"
+    root = ctx.root
+    img = ctx.out_dir / f"{ctx.id}.png"
     tabs, fig, s, csvs, body = _spec_branches(
-        spec, out_dir, "deep_stall_cg", ("cg",), img, root, xlabel="cg, fraction of cbar",
+        ctx, "deep_stall_cg", ("cg",), img, xlabel="cg, fraction of cbar",
         quantities=("alpha_deg", "omega_deg_s", "V_fps"),
         title=f"f16ha: equilibria at full nose-down tail ({_tail_max(root):+g} deg) against the cg")
     st, hp, fd = _describe(s, "cg")
@@ -176,34 +188,36 @@ def deep_stall_cg(spec, out_dir, *, runner=None, progress=None, root=None, echo=
                f"deep_stall scenario is not a stable steady state where no stable segment is listed, but an "
                f"oscillatory motion about an unstable focus.")
     metrics = {"stable": s["stable"], "hopf": s["hopf"], "folds": s["folds"]}
-    return finish(spec, out_dir, [img], caption, csv_files=csvs, figures=[fig], metrics=metrics, details=body,
-                  echo=echo)
+    return ctx.finish([img], caption, csv_files=csvs, figures=[fig], metrics=metrics, details=body, echo=True)
 
 
-@figure_doc()
-def fig11(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, cn0_levels=FIG11_CN0,
-          alphas_deg=None, omegas_deg_s=None):
+def fig11(ctx: FigureContext) -> FigureOutput:
     """Fig. 11: spin balance curves for three asymmetry levels and the spin equilibria against Cn0.
 
     Full anti-spin controls for a left spin (elevator +1, rudder -1, aileron +1), idle, 25,000 ft.  The
     balance curves (:func:`~pyjsb_highalpha.apps.bifurcation.spin_balance`, hook states on their steady
-    values) and the equilibria with their stability come from the same full model.
+    values) on alpha 20..88 deg by 2 x Omega -240..240 deg/s by 10, for the asymmetry levels
+    :data:`FIG11_CN0`, and the equilibria with their stability come from the same full model.
 
-    %(figure_parameters)s
-    cn0_levels : sequence of 3 float
-        Asymmetry levels of the panels.
-    alphas_deg, omegas_deg_s : array_like, optional
-        Grid of the balance curves (default alpha 20..88 deg by 2, Omega -240..240 deg/s by 10).
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Output folder, JSBSim root and echo stream (the caption is printed; no simulation).
+
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+        The images, caption, CSV files, figures and measured metrics.
     """
     from pyjsb_highalpha.analysis.model import AircraftModel
     from pyjsb_highalpha.apps.bifurcation import find_all_equilibria, spin_balance
     from pyjsb_highalpha.core.csvio import write_csv
     from pyjsb_highalpha.io.plots.bifurcation import plot_balance_curves
 
-    out_dir = Path(out_dir)
+    out_dir, root, cn0_levels = ctx.out_dir, ctx.root, FIG11_CN0
     controls = {"fcs/elevator-cmd-norm": 1.0, "fcs/rudder-cmd-norm": -1.0, "fcs/aileron-cmd-norm": 1.0}
-    a_grid = np.arange(20.0, 88.1, 2.0) if alphas_deg is None else np.asarray(alphas_deg, float)
-    o_grid = np.arange(-240.0, 240.1, 10.0) if omegas_deg_s is None else np.asarray(omegas_deg_s, float)
+    a_grid = np.arange(20.0, 88.1, 2.0)
+    o_grid = np.arange(-240.0, 240.1, 10.0)
     full = AircraftModel("f16ha", settings=controls, parameters=("aero/asymmetry/cn0",), root=root)
     panels, csvs, eq_rows = [], [], []
     for c in cn0_levels:
@@ -220,20 +234,20 @@ def fig11(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, cn
         panels.append({"label": f"$C_{{n0}}$ = {c:g}", "alpha_deg": a_grid, "omega_deg_s": o_grid,
                        "pitch": bal["pitch"], "rollyaw": bal["rollyaw"], "equilibria": eq})
         A, O = np.meshgrid(a_grid, o_grid)
-        path = out_dir / f"{spec.id}-balance-cn0-{c:g}.csv"
+        path = out_dir / f"{ctx.id}-balance-cn0-{c:g}.csv"
         write_csv(path, {"alpha_deg": A.ravel(), "omega_deg_s": O.ravel(), "qdot_rad_s2": bal["pitch"].ravel(),
                          "rdot_rad_s2": bal["rollyaw"].ravel(), "V_fps": bal["V_fps"].ravel(),
                          "theta_deg": bal["theta_deg"].ravel(), "phi_deg": bal["phi_deg"].ravel(),
                          "beta_deg": bal["beta_deg"].ravel()})
         csvs.append(path)
     if eq_rows:
-        path = out_dir / f"{spec.id}-spin-equilibria.csv"
+        path = out_dir / f"{ctx.id}-spin-equilibria.csv"
         write_csv(path, {k: np.asarray([r[k] for r in eq_rows], dtype=object) for k in eq_rows[0]})
         csvs.append(path)
-    img = out_dir / f"{spec.id}.png"
+    img = out_dir / f"{ctx.id}.png"
     fig = plot_balance_curves(panels, img, title="f16ha steady spins under full anti-spin controls: balance curves")
-    img2 = out_dir / f"{spec.id}-cn0.png"
-    tabs, fig2, s, cn0_csvs, body = _spec_branches(spec, out_dir, "spin_cn0", ("cn0",), img2, root,
+    img2 = out_dir / f"{ctx.id}-cn0.png"
+    tabs, fig2, s, cn0_csvs, body = _spec_branches(ctx, "spin_cn0", ("cn0",), img2,
                                                    xlabel="yaw asymmetry $C_{n0}$",
                                                    title="f16ha spin equilibria against Cn0, full anti-spin controls")
     csvs += cn0_csvs
@@ -260,24 +274,31 @@ def fig11(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, cn
                f"All stable segments: {st}. Hopf points: {hp}.")
     metrics = {"equilibria": eq_rows, "left_spin_births": sorted(births), "stable_left": stable_left,
                "hopf": s["hopf"], "n_left_branches": len(left)}
-    return finish(spec, out_dir, [img, img2], caption, csv_files=csvs, figures=[fig, fig2], metrics=metrics,
-                  details=body, echo=echo)
+    return ctx.finish([img, img2], caption, csv_files=csvs, figures=[fig, fig2], metrics=metrics, details=body,
+                      echo=True)
 
 
-@figure_doc()
-def fig12(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, xcg: float = 0.40):
+def fig12(ctx: FigureContext) -> FigureOutput:
     """Fig. 12: the pitch-moment potential at full nose-down and nose-up tail, wells and rocking energy.
 
-    %(figure_parameters)s
-    xcg : float
-        cg, fraction of cbar (the deep-stall scenario's).
+    At the deep-stall scenario's cg, 0.40 cbar.
+
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Output folder, JSBSim root and echo stream (the caption is printed; no simulation).
+
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+        The images, caption, CSV files, figures and measured metrics.
     """
     from pyjsb_highalpha.apps.bifurcation import pitch_potential
     from pyjsb_highalpha.core.csvio import write_csv
     from pyjsb_highalpha.io.plots.bifurcation import plot_potential
 
-    out_dir = Path(out_dir)
-    pot = pitch_potential("f16ha", xcg=xcg, root=root)
+    out_dir, xcg = ctx.out_dir, 0.40
+    pot = pitch_potential("f16ha", xcg=xcg, root=ctx.root)
     d0, d1 = pot["elevators_deg"]
     marks = []
     for w in pot["wells"][d0]:
@@ -286,11 +307,11 @@ def fig12(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, xc
         marks.append({"alpha_deg": b[0], "U": b[1], "kind": "barrier", "label": f"barrier {b[0]:.1f} deg"})
     note = (f"deep-stall well depth {_fmt(pot['depth'], '.4f')}; one rocking cycle pumps in "
             f"{_fmt(pot['rocking_energy'], '.4f')} (~{_fmt(pot['cycles'], '.2f')} cycles)")
-    img = out_dir / f"{spec.id}.png"
+    img = out_dir / f"{ctx.id}.png"
     fig = plot_potential(pot["alpha_deg"], {f"tail {d0:+g} deg (full nose-down)": pot["U"][d0],
                                             f"tail {d1:+g} deg (full nose-up)": pot["U"][d1]}, img, marks=marks,
                          note=note, title=f"f16ha pitch-moment potential, cg {xcg:g}")
-    path = out_dir / f"{spec.id}-potential.csv"
+    path = out_dir / f"{ctx.id}-potential.csv"
     write_csv(path, {"alpha_deg": pot["alpha_deg"], f"cm_tail_{d0:g}": pot["cm"][d0], f"U_tail_{d0:g}": pot["U"][d0],
                      f"cm_tail_{d1:g}": pot["cm"][d1], f"U_tail_{d1:g}": pot["U"][d1]})
     wells = ", ".join(f"{w[0]:.1f} deg" for w in pot["wells"][d0])
@@ -311,7 +332,7 @@ def fig12(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, xc
                f"(static estimate, damping and unsteady lags not counted).")
     metrics = {"wells_deg": [w[0] for w in pot["wells"][d0]], "barriers_deg": [b[0] for b in pot["barriers"][d0]],
                "depth": pot["depth"], "rocking_energy": pot["rocking_energy"], "cycles": pot["cycles"]}
-    return finish(spec, out_dir, [img], caption, csv_files=[path], figures=[fig], metrics=metrics, echo=echo)
+    return ctx.finish([img], caption, csv_files=[path], figures=[fig], metrics=metrics, echo=True)
 
 
 # ------------------------------------------------------------------ oscillatory deep stall and spin
@@ -440,8 +461,7 @@ def _cycle_panel(label, res):
     return pnl
 
 
-@figure_doc()
-def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
+def oscillatory_regimes(ctx: FigureContext) -> FigureOutput:
     """The trapped deep stall and the flat spin under anti-spin controls as stable periodic orbits.
 
     Deep stall: cg 0.40, full nose-down tail, idle, 25,000 ft; the simulation leaves the unstable
@@ -450,7 +470,15 @@ def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None,
     (held) with the same controls as direct surface commands.  Each: return map of the section
     ``q = 0`` and the shooting cycle (:func:`simulated_cycle`).
 
-    %(figure_parameters)s
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Output folder, JSBSim root and echo stream (the caption is printed; the flights run in this process).
+
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+        The images, caption, CSV files, figures and measured metrics.
     """
     from pyjsb_highalpha import Simulation
     from pyjsb_highalpha.analysis.model import AircraftModel
@@ -459,8 +487,7 @@ def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None,
     from pyjsb_highalpha.core.paths import resolve_root
     from pyjsb_highalpha.io.plots.bifurcation import plot_cycles
 
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    out_dir, root = ctx.out_dir, ctx.root
     results = []
     # deep stall
     ds_set = {"fcs/elevator-cmd-norm": 1.0}
@@ -493,7 +520,7 @@ def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None,
     results.append((f"flat spin, anti-spin controls, Cn0 {cn0:g}, {ms.h_ft:,.0f} ft held",
                     simulated_cycle(ms, x, cn0, {**fs_set, "aero/asymmetry/cn0": cn0}, until=900.0, dt=1 / 240,
                                     window=60.0, steps=100, root=root)))
-    img = out_dir / f"{spec.id}.png"
+    img = out_dir / f"{ctx.id}.png"
     fig = plot_cycles([_cycle_panel(lab, r) for lab, r in results], img,
                       title="f16ha: oscillatory deep stall and oscillatory spin (simulation vs periodic orbit)")
     rows = {k: [] for k in ("regime", "period_sim_s", "period_cycle_s", "alpha_amp_sim_deg", "alpha_amp_cycle_deg",
@@ -521,32 +548,40 @@ def oscillatory_regimes(spec, out_dir, *, runner=None, progress=None, root=None,
                      f"q {a_c[2]:.3f}, r {a_c[3]:.3f} rad/s (simulation {a_s[1]:.3f}, {a_s[2]:.3f}, "
                      f"{a_s[3]:.3f}); {'stable' if cy.stable else 'unstable'}, largest non-trivial Floquet "
                      f"multiplier |mu| = {mu:.3f}")
-    csv = out_dir / f"{spec.id}.csv"
+    csv = out_dir / f"{ctx.id}.csv"
     write_csv(csv, {k: np.asarray(v, dtype=object) for k, v in rows.items()})
     caption = ("The sustained oscillatory regimes of the flights are stable periodic orbits of the model around "
                "unstable equilibria (left: alpha over one period, simulation solid, shooting orbit dashed; right: "
                "return map of alpha at the section q = 0, the orbit's fixed point circled). " + "; ".join(parts)
                + ". Altitude held in both simulations (the reduced system of the analysis).")
-    return finish(spec, out_dir, [img], caption, csv_files=[csv], figures=[fig], metrics=metrics, echo=echo)
+    return ctx.finish([img], caption, csv_files=[csv], figures=[fig], metrics=metrics, echo=True)
 
 
 # ------------------------------------------------------------------ closed-loop assessment (item 6)
 #: the FCS variants of the closed-loop diagram: label -> settings (``None``: the limiter's upper bound)
 CLOSED_LOOP_VARIANTS = {"limiter on": {}, "limiter off": {"fcs/limiter/alpha-limit-deg": None},
                         "manual pitch override": {"fcs/pitch-override": 1.0}}
+#: stick values of the closed-loop diagram, from -1 (full aft) to 0
+CLOSED_LOOP_STICKS = 21
 
 
-@figure_doc()
-def closed_loop(spec, out_dir, *, runner=None, progress=None, root=None, echo=None, n_sticks: int = 21):
+def closed_loop(ctx: FigureContext) -> FigureOutput:
     """Closed-loop assessment: straight-flight equilibria against the stick, limiter on, off and bypassed.
 
     Reads the built-in spec ``closed_loop`` (model and start alphas), builds one ``fcs="closed"``
     model per :data:`CLOSED_LOOP_VARIANTS` (the pitch integrator an explicit state) and solves the
-    equilibria at ``n_sticks`` stick values from -1 (full aft) to 0 (:func:`closed_loop_equilibria`).
+    equilibria at :data:`CLOSED_LOOP_STICKS` stick values from -1 (full aft) to 0
+    (:func:`~pyjsb_highalpha.apps.bifurcation.closed_loop_equilibria`).
 
-    %(figure_parameters)s
-    n_sticks : int
-        Stick values from -1 to 0.
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Output folder, JSBSim root and echo stream (the caption is printed; no simulation).
+
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+        The images, caption, CSV files, figures and measured metrics.
     """
     from pyjsb_highalpha.analysis.model import AircraftModel
     from pyjsb_highalpha.apps.bifurcation import closed_loop_equilibria, load_spec
@@ -554,10 +589,10 @@ def closed_loop(spec, out_dir, *, runner=None, progress=None, root=None, echo=No
     from pyjsb_highalpha.core.csvio import write_csv
     from pyjsb_highalpha.io.plots.bifurcation import plot_closed_loop
 
-    out_dir = Path(out_dir)
+    out_dir, root = ctx.out_dir, ctx.root
     bs = load_spec("closed_loop")
     run = bs.runs[0]
-    sticks = np.linspace(-1.0, 0.0, int(n_sticks))
+    sticks = np.linspace(-1.0, 0.0, int(CLOSED_LOOP_STICKS))
     hooks = None if bs.model.hooks == "none" else bs.model.hooks
     res, csvs = {}, []
     for label, settings in CLOSED_LOOP_VARIANTS.items():
@@ -567,10 +602,10 @@ def closed_loop(spec, out_dir, *, runner=None, progress=None, root=None, echo=No
         m = AircraftModel(bs.model.aircraft, fcs=bs.model.fcs, hooks=hooks, settings=st, h_ft=bs.model.h_ft,
                           parameters=run.parameters, root=root)
         res[label] = d = closed_loop_equilibria(m, sticks, run.alphas_deg)
-        path = out_dir / f"{spec.id}-{label.replace(' ', '-')}.csv"
+        path = out_dir / f"{ctx.id}-{label.replace(' ', '-')}.csv"
         write_csv(path, d)
         csvs.append(path)
-    img = out_dir / f"{spec.id}.png"
+    img = out_dir / f"{ctx.id}.png"
     fig = plot_closed_loop(res, img, title=bs.title or "closed-loop equilibria")
     lim = res["limiter on"]
     aft = lim["stick"] <= -0.5
@@ -589,4 +624,17 @@ def closed_loop(spec, out_dir, *, runner=None, progress=None, root=None, echo=No
                f"the manual pitch override gives the direct (open-loop) equilibria. Full aft stick: "
                + "; ".join(f"{k} alpha {', '.join(f'{a:.2f}' for a in v) or 'none'} deg"
                            for k, v in ((k[len('alpha_deg_full_aft['):-1], v) for k, v in metrics.items())) + ".")
-    return finish(spec, out_dir, [img], caption, csv_files=csvs, figures=[fig], metrics=metrics, echo=echo)
+    return ctx.finish([img], caption, csv_files=csvs, figures=[fig], metrics=metrics, echo=True)
+
+
+#: this module's figures, in registry order (:func:`pyjsb_highalpha.apps.reproduce.figures`)
+FIGURES = (
+    Figure("closed-loop", "Closed-loop equilibria against the stick, limiter on and off", "function", closed_loop),
+    Figure("fig6", "Equilibria of f16ha against the elevator (Fig. 6)", "function", fig6),
+    Figure("fig11", "Steady-spin balance curves and spin equilibria against Cn0 (Fig. 11)", "function", fig11),
+    Figure("fig12", "Pitch-moment potential at full nose-down tail (Fig. 12)", "function", fig12),
+    Figure("deep-stall-cg", "Deep-stall equilibria at full nose-down tail against the cg", "function",
+           deep_stall_cg),
+    Figure("osc-regimes", "Oscillatory deep stall and oscillatory spin as stable periodic orbits", "function",
+           oscillatory_regimes),
+)

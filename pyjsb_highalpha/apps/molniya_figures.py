@@ -31,11 +31,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
-from pyjsb_highalpha.apps._figures import figure_doc, finish
+from pyjsb_highalpha.apps.reproduce import Figure, FigureContext, FigureOutput
 from pyjsb_highalpha.core.results import TableResult
 
 __all__ = ["AIRCRAFT", "SCRIPT", "RIG_MOTION", "ANALYSIS", "CycleStats", "cycle_stats", "pitch_oscillation_flight",
@@ -541,21 +540,28 @@ def rig_loop(alpha0_deg: float, *, root=None, cycles: int = 1) -> RigLoop:
 
 
 # ---------------------------------------------------------------------------------------------- figures
-@figure_doc(runner="Unused (the rig runs its own model).", echo="Unused.")
-def fig22(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
+def fig22(ctx: FigureContext) -> FigureOutput:
     """Rig Cm loops of molniya1 below and above alpha_sens (the paper's Fig. 22).
 
-    %(figure_parameters)s
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Output folder and JSBSim root (the rig runs its own model).
+
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+        The image, caption, CSV files and figure.
     """
     from pyjsb_highalpha.io.plots.pitch_oscillation import plot_rig_loops
 
     lo, hi, amp, k, V, h, el = RIG_MOTION
-    loops = [rig_loop(lo, root=root), rig_loop(hi, root=root)]
-    csvs = [lp.to_csv(Path(out_dir) / f"{spec.id}-alpha{lp.alpha0_deg:g}.csv") for lp in loops]
-    image = Path(out_dir) / f"{spec.id}.png"
+    loops = [rig_loop(lo, root=ctx.root), rig_loop(hi, root=ctx.root)]
+    csvs = [lp.to_csv(ctx.out_dir / f"{ctx.id}-alpha{lp.alpha0_deg:g}.csv") for lp in loops]
+    image = ctx.out_dir / f"{ctx.id}.png"
     fig = plot_rig_loops(loops, image, amplitude_deg=amp,
                          regimes=["below" if lp.alpha0_deg == lo else "above" for lp in loops],
-                         title=f"{spec.title}: k = {k:g}, V = {V:g} ft/s, elevator {el:g} deg")
+                         title=f"{ctx.title}: k = {k:g}, V = {V:g} ft/s, elevator {el:g} deg")
     a, b = loops
     caption = (f"Forced pitch oscillation of molniya1 on the virtual rig, alpha = alpha0 +- {amp:g} deg at k = {k:g} "
                f"(V = {V:g} ft/s, h = {h:g} ft, elevator {el:g} deg). Below alpha_sens (alpha0 = {lo:g} deg) the "
@@ -564,26 +570,34 @@ def fig22(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
                f"canard's separation lags the motion on the negative slope of its stall and the loop reverses: "
                f"{b.out_of_phase:+.2f}/rad (anti-damping) against {b.out_of_phase_static:+.2f}/rad static, loop "
                f"area {b.area:+.4f} (counter-clockwise positive: the loop reverses from counter-clockwise to clockwise).")
-    return finish(spec, out_dir, [image], caption, csv_files=csvs, figures=[fig])
+    return ctx.finish([image], caption, csv_files=csvs, figures=[fig])
 
 
-@figure_doc(runner="Unused (the script is flown with and without the hook).", echo="Unused.")
-def fig23(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
+def fig23(ctx: FigureContext) -> FigureOutput:
     """The pitch-oscillation flight and the push recovery (the paper's Fig. 23).
 
-    %(figure_parameters)s
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Output folder and JSBSim root (the script is flown here, with and without the hook).
+
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+        The image, caption, CSV files and figure.
     """
     from pyjsb_highalpha.io.plots.pitch_oscillation import plot_flight_comparison
 
+    root = ctx.root
     on = pitch_oscillation_flight(root=root)
     off = pitch_oscillation_flight(root=root, settings={"aero/unsteady/enabled": 0.0})
     push = _script_value("systems/pilot/push-time-s", root)
     t = on["simulation/sim-time-sec"]
     st = cycle_stats(t, on["aero/alpha-deg"], push - 25.0, push)
-    image = Path(out_dir) / f"{spec.id}.png"
-    fig = plot_flight_comparison(on, off, image, mark_s=push, title=spec.title)
-    csv = on.to_csv(Path(out_dir) / f"{spec.id}-unsteady.csv")
-    csv2 = off.to_csv(Path(out_dir) / f"{spec.id}-static.csv")
+    image = ctx.out_dir / f"{ctx.id}.png"
+    fig = plot_flight_comparison(on, off, image, mark_s=push, title=ctx.title)
+    csv = on.to_csv(ctx.out_dir / f"{ctx.id}-unsteady.csv")
+    csv2 = off.to_csv(ctx.out_dir / f"{ctx.id}-static.csv")
     after = t > push + 10.0
     caption = (f"molniya1, scripts/{SCRIPT}.xml: from 70 m/s at 1,000 m a slow aft-stick ramp decelerates the "
                f"aircraft into the canard stall. With the Goman-Khrabrov canard state the pitch oscillation is "
@@ -594,17 +608,25 @@ def fig23(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
                f"with no oscillation (alpha peak-to-peak {np.ptp(off['aero/alpha-deg'][(off['simulation/sim-time-sec'] > push - 25) & (off['simulation/sim-time-sec'] < push)]):.2f} deg over the same 25 s). Pushing the stick stops the oscillation: alpha "
                f"{on['aero/alpha-deg'][after].min():.1f} .. {on['aero/alpha-deg'][after].max():.1f} deg from "
                f"{push + 10:g} s.")
-    return finish(spec, out_dir, [image], caption, csv_files=[csv, csv2], figures=[fig])
+    return ctx.finish([image], caption, csv_files=[csv, csv2], figures=[fig])
 
 
-@figure_doc(echo="Unused.")
-def molniya_bifurcation(spec, out_dir, *, runner=None, progress=None, root=None, echo=None):
+def molniya_bifurcation(ctx: FigureContext) -> FigureOutput:
     """Equilibria against the elevator, the Hopf point and the limit cycles of molniya1.
 
-    %(figure_parameters)s
+    Parameters
+    ----------
+    ctx : pyjsb_highalpha.apps.reproduce.FigureContext
+        Output folder and JSBSim root (no simulation).
+
+    Returns
+    -------
+    pyjsb_highalpha.apps.reproduce.FigureOutput
+        The image, caption, CSV files and figure.
     """
     from pyjsb_highalpha.io.plots.pitch_oscillation import plot_hopf_diagram
 
+    root = ctx.root
     m = analysis_model(unsteady=True, root=root)
     un = hopf_analysis(unsteady=True, root=root, model=m)
     st = hopf_analysis(unsteady=False, root=root)
@@ -622,16 +644,16 @@ def molniya_bifurcation(spec, out_dir, *, runner=None, progress=None, root=None,
     hopf = (float(_deg(un.hopf.p, root)), un.alpha_hopf_deg) if un.hopf is not None else None
     cycles = {"x": [float(_deg(c.elevator_cmd, root)) for c in cyc],
               "alpha_max": [c.stats.high.mean() for c in cyc], "alpha_min": [c.stats.low.mean() for c in cyc]}
-    image = Path(out_dir) / f"{spec.id}.png"
-    fig = plot_hopf_diagram(branches, image, hopf=hopf, cycles=cycles, title=spec.title)
-    csvs = [un.to_csv(Path(out_dir) / f"{spec.id}-unsteady.csv"), st.to_csv(Path(out_dir) / f"{spec.id}-static.csv")]
+    image = ctx.out_dir / f"{ctx.id}.png"
+    fig = plot_hopf_diagram(branches, image, hopf=hopf, cycles=cycles, title=ctx.title)
+    csvs = [un.to_csv(ctx.out_dir / f"{ctx.id}-unsteady.csv"), st.to_csv(ctx.out_dir / f"{ctx.id}-static.csv")]
     rows = {"elevator-cmd": np.array([c.elevator_cmd for c in cyc]),
             "alpha-min-deg": np.array([c.stats.low.mean() for c in cyc]),
             "alpha-max-deg": np.array([c.stats.high.mean() for c in cyc]),
             "period-s": np.array([c.stats.period for c in cyc])}
     from pyjsb_highalpha.core.csvio import write_csv
 
-    cpath = Path(out_dir) / f"{spec.id}-cycles.csv"
+    cpath = ctx.out_dir / f"{ctx.id}-cycles.csv"
     write_csv(cpath, rows)
     csvs.append(cpath)
     hop = (f"a Hopf point at elevator command {un.hopf.p:.4f} ({float(_deg(un.hopf.p, root)):.2f} deg), alpha "
@@ -649,4 +671,13 @@ def molniya_bifurcation(spec, out_dir, *, runner=None, progress=None, root=None,
                f"the elevator. With the canard separation state the branch has {hop}; the stable limit cycles "
                f"born there (integrated to the attractor of the same model): {cyc_txt or 'none'}. The static "
                f"model (aero/unsteady/enabled = 0) has {sh} ({len(st.branch)} points, status: {st.branch.status}).")
-    return finish(spec, out_dir, [image], caption, csv_files=csvs, figures=[fig])
+    return ctx.finish([image], caption, csv_files=csvs, figures=[fig])
+
+
+#: this module's figures, in registry order (:func:`pyjsb_highalpha.apps.reproduce.figures`)
+FIGURES = (
+    Figure("fig22", "molniya1 rig: Cm loops below and above alpha_sens (Fig. 22)", "function", fig22),
+    Figure("fig23", "molniya1: self-sustained pitch oscillation and recovery by pushing (Fig. 23)", "function", fig23),
+    Figure("molniya-bifurcation", "molniya1 equilibria, Hopf point and limit cycles against the elevator", "function",
+           molniya_bifurcation),
+)

@@ -1,6 +1,6 @@
 """``pyjsb-highalpha reproduce``: regenerate the paper's figures from the scripts.
 
-Runs the registered figures (:data:`pyjsb_highalpha.apps.reproduce.FIGURES`),
+Runs the registered figures (:func:`pyjsb_highalpha.apps.reproduce.figures`),
 writes their images, captions (``.md``) and recorded CSVs into ``--out DIR``
 and prints each figure's metrics and caption.  The output folder is checked
 before anything runs.
@@ -38,10 +38,10 @@ def add_arguments(parser) -> None:
     parser : argparse.ArgumentParser
         The sub-command's parser.
     """
-    from pyjsb_highalpha.apps.reproduce import FIGURES
+    from pyjsb_highalpha.apps.reproduce import figures
 
     parser.add_argument("figures", nargs="*", default=["all"], metavar="FIGURE",
-                        help=f"figure ids ({', '.join(FIGURES)}) or 'all'")
+                        help=f"figure ids ({', '.join(figures())}) or 'all'")
     parser.add_argument("--out", type=Path, default=Path("figures"), metavar="DIR",
                         help="output folder (created): images, captions .md, recorded CSVs")
     parser.add_argument("--list", action="store_true", help="list the registered figures and exit")
@@ -69,16 +69,17 @@ def command(args) -> int:
     int
         0.
     """
-    from pyjsb_highalpha.apps.reproduce import FIGURES, reproduce
+    from pyjsb_highalpha.apps.reproduce import figures, reproduce
 
+    registered = figures()
     if args.list:                   # id, kind, title, then the script(s) flown (none for most "function" figures)
-        rows = [[f.id, f.kind, f.title, f.script or ", ".join(s for _, s, _ in f.runs)] for f in FIGURES.values()]
+        rows = [[f.id, f.kind, f.title, ", ".join(f.scripts)] for f in registered.values()]
         print("\n".join(common.aligned(rows)))
         return 0
-    ids = list(FIGURES) if list(args.figures or ["all"]) == ["all"] else list(args.figures)
-    unknown = [f for f in ids if f not in FIGURES]
+    ids = list(registered) if list(args.figures or ["all"]) == ["all"] else list(args.figures)
+    unknown = [f for f in ids if f not in registered]
     if unknown:
-        raise InputError(f"unknown figure(s) {', '.join(unknown)} (registered: {', '.join(FIGURES)})")
+        raise InputError(f"unknown figure(s) {', '.join(unknown)} (registered: {', '.join(registered)})")
     out = common.out_folder(args.out)            # before any run
     executor = _executor(args)                   # a malformed --dask is reported before any run too
     if executor is not None:

@@ -1,0 +1,157 @@
+"""The paper's figures flown from the project's scenario scripts: spins, deep stall, Cobra, studies.
+
+:data:`FIGURES` registers them (:func:`pyjsb_highalpha.apps.reproduce.figures`),
+each a figure kind of :mod:`~pyjsb_highalpha.apps.flight_figures` or
+:mod:`~pyjsb_highalpha.apps.study_figures` with its script, settings and caption:
+
+* ``fig13`` -- flat spin (``flat_spin``) at one yaw asymmetry, recovery attempted
+  with conventional anti-spin controls only (rocking inhibited) and with pitch
+  rocking from the recovery action: overlaid time histories.
+* ``fig14`` -- time to recover against the yaw-asymmetry amplitude
+  ``aero/asymmetry/cn0`` = 0 ... 0.15, with and without pitch rocking; the
+  caption lists, from the sweep's own rows, the values at which each variant fails.
+* ``fig14-ensemble`` -- Fig. 14 as an ensemble (study ``fig14_ensemble``): Cn0 =
+  0 ... 0.15 x {conventional, rocking} x 8 replicates whose recovery action is
+  drawn in 28-32 s from each case's seed; median and inter-quartile band of the
+  time to recover and the fraction recovered (256 flights, about 50 s on two cores).
+* ``chute-map``, ``departure-map``, ``cobra-turbulence`` -- the chute-sizing map
+  (study ``chute_map``: canopy area x line length -> recovered or not and time to
+  recover), the departure map (study ``departure_map``: cg x entry elevator stick
+  -> attractor reached) and the turbulence Monte-Carlo of the Cobra (study
+  ``cobra_turbulence``: spread of peak alpha, heading change and speed loss over
+  32 gust sequences).
+* ``fig16`` -- 3-D tracks of the deep-stall and flat-spin flights of the
+  training database (``scripts/training/td09_deep_stall_stick_forward`` with a
+  marker every 5 s, ``td08_flat_spin_stick_forward`` every 10 s): ``fig16a.png``,
+  ``fig16b.png``.
+* ``fig17`` -- deep-stall departure and recovery by rocking (``deep_stall``).
+* ``fig18`` -- flat-spin departure, failed conventional recovery, recovery by
+  rocking (``flat_spin``).
+* ``fig19`` -- the Cobra (``cobra``): time histories (``fig19.png``) and the
+  3-D track with attitude glyphs (``fig19-track.png``).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from pyjsb_highalpha.apps.flight_figures import (AT_RECOVERY, CN0, ROCK_INHIBIT, ROCK_START, Compare, Sweep,
+                                                 TimeHistory, Tracks)
+from pyjsb_highalpha.apps.reproduce import Figure
+from pyjsb_highalpha.apps.study_figures import AttractorMap, Distributions, Ensemble, RecoveryMap
+
+__all__: list[str] = []
+
+#: the two recoveries compared by Figs. 13-14: anti-spin controls alone, and with pitch rocking from the recovery action
+_NO_ROCK = {ROCK_INHIBIT: 1.0}
+_ROCK = {ROCK_START: AT_RECOVERY}
+_RECOVERIES = (("conventional only", _NO_ROCK), ("with pitch rocking", _ROCK))
+
+
+def _figure(fig_id: str, title: str, make) -> Figure:
+    """The registry entry of a figure kind: its kind and scripts as the kind states them."""
+    return Figure(fig_id, title, make.kind, make, make.scripts)
+
+
+#: this module's figures, in registry order
+FIGURES = (
+    _figure("fig13", "Flat spin (Su-27-like asymmetry, Cn0 = 0.07): conventional recovery vs pitch rocking", Compare(
+        "flat_spin",
+        "Flat spin of f16ha with the Su-27-like yaw asymmetry at Cn0 = 0.07 (script flat_spin). From the recovery "
+        "action at {recovery_start_s:.1f} s the anti-spin controls are applied alone (rocking inhibited) or with "
+        "pitch rocking, the tail driven in phase with the pitch rate. Time to recover, from the recovery action: "
+        "{ttr_by_variant}.",
+        _RECOVERIES,
+        ("spin_rate_deg_s", "spin_turns", "time_to_recover_s", "altitude_loss_ft", "final_state"),
+        settings={CN0: 0.07, "aero/asymmetry/shape": 1.0})),
+    _figure("fig14", "Time to recover from the flat spin against yaw asymmetry", Sweep(
+        "flat_spin",
+        "Time from the recovery action at {recovery_start_s:.0f} s to the entry into the normal band (then "
+        "held {hold_s:g} s) against the yaw-asymmetry amplitude Cn0 (aero/asymmetry/cn0 = {values}) on the "
+        "flat_spin script, with conventional anti-spin controls only (rocking inhibited) and with pitch "
+        "rocking from the recovery action. Conventional recovery: {fail_0}. With pitch rocking: {fail_1}.",
+        _RECOVERIES, tuple(np.round(np.linspace(0.0, 0.15, 16), 4).tolist()))),
+    _figure("fig14-ensemble", "Flat-spin recovery time against yaw asymmetry (ensemble)", Ensemble(
+        "fig14_ensemble",
+        "Time to recover from the flat spin (script flat_spin) against the yaw-asymmetry amplitude Cn0 "
+        "(aero/asymmetry/cn0 = {values}), {replicates} replicates per point and variant whose recovery "
+        "action (systems/pilot/recovery-start-s) is drawn uniformly in {perturb} from each case's own seed "
+        "(study {study}, {n_cases} flights). Times are measured from each replicate's recovery action to the "
+        "entry into the normal band (then held {hold_s:g} s); a replicate that does not recover within the "
+        "record counts as infinitely slow. Upper panel: median and inter-quartile band; lower panel: "
+        "fraction recovered. Conventional anti-spin controls only (rocking inhibited): {conventional}. With "
+        "pitch rocking from the recovery action: {rocking}.",
+        script="flat_spin")),
+    _figure("chute-map", "Anti-spin chute sizing map: canopy area x line length", RecoveryMap(
+        "chute_map",
+        "Flat spin with the anti-spin chute deployed at {recovery_start_s:g} s (script flat_spin_chute, study "
+        "{study}, {n_cases} flights): canopy area systems/chute/area-sqft = {x_values} ft2 against line length "
+        "systems/chute/line-length-ft = {y_values} ft. Circles: recovered, coloured and labelled with the time "
+        "to recover from the deployment (entry into the normal band, then held {hold_s:g} s); crosses: not "
+        "recovered (final states: {not_recovered}). {n_recovered} of {n_cases} recover. Smallest recovering "
+        "canopy per line length: {smallest}. Times to recover {t_range}.",
+        script="flat_spin_chute")),
+    _figure("departure-map", "Departure map of the deep-stall entry: cg x elevator", AttractorMap(
+        "departure_map",
+        "Attractor reached at the end of the deep_stall script (aft-stick entry at 2 s, full forward stick from "
+        "12 s, pitch rocking from the recovery action at 40 s, 60 s record) over cg inertia/xcg-frac-cbar = "
+        "{x_range} cbar and the entry's elevator stick systems/pilot/entry-stick-norm = {y_range} (-1 = full "
+        "aft, full nose-up tail) (Latin hypercube of {n_cases} flights, study {study}, seed {seed}); "
+        "the attractor is the final state of the flight metrics (normal: inside the normal band for the "
+        "last {hold_s:g} s; otherwise spin, deep stall, high alpha or recovering at the last row). Cases per "
+        "attractor: {counts}. By cg band: {bands}.",
+        script="deep_stall")),
+    _figure("cobra-turbulence", "Cobra in moderate Dryden turbulence: Monte-Carlo spread", Distributions(
+        "cobra_turbulence",
+        "The Cobra of Fig. 19 (script cobra_turbulence: same entry, trim and pilot events) flown {n_cases} "
+        "times in moderate low-altitude Dryden turbulence (Tustin, 30 ft/s at 20 ft AGL, severity 4, on from "
+        "0.5 s), each with its own gust sequence (atmosphere/randomseed = the case's seed; study {study}, "
+        "seed {seed}). Peak alpha: {peak_alpha_deg}. Heading change: {heading_change_deg}. Speed loss: "
+        "{speed_loss_fps}. (Median, quartiles and range over the replicates.) Final states: {counts}.",
+        script="cobra_turbulence")),
+    _figure("fig16", "Training database: 3-D tracks of the deep-stall and flat-spin flights", Tracks(
+        (("deep stall", "training/td09_deep_stall_stick_forward.xml", 5.0),
+         ("flat spin", "training/td08_flat_spin_stick_forward.xml", 10.0)),
+        "3-D tracks of two flights of the training database (scripts/training/, with ground track and "
+        "attitude glyphs). (a) {a_name}: deep stall at cg 0.40 cbar from H0 = {a.initial_altitude_ft:.0f} ft, "
+        "full forward stick held from {a.recovery_start_s:.0f} s; the deep-stall criterion holds from "
+        "{a.deep_stall_detection_time_s:.1f} s, alpha stays above 30 deg for {a.time_above_alpha_s:.0f} s, "
+        "heading change {a.heading_change_deg:+.0f} deg, altitude lost {a.altitude_loss_ft:.0f} ft, final "
+        "state {a.final_state}; a marker every {a_markers:g} s. (b) {b_name}: flat spin (Su-27-like asymmetry, "
+        "Cn0 = 0.07) from H0 = {b.initial_altitude_ft:.0f} ft, {b.spin_direction} spin detected at "
+        "{b.spin_detection_time_s:.1f} s, {b.spin_turns:.1f} turns at {b.spin_rate_deg_s:.0f} deg/s mean yaw "
+        "rate against full forward stick from {b.recovery_start_s:.0f} s, altitude lost "
+        "{b.altitude_loss_ft:.0f} ft, final state {b.final_state}; a marker every {b_markers:g} s.",
+        ("peak_alpha_deg", "time_above_alpha_s", "deep_stall_detection_time_s", "spin_detection_time_s",
+         "spin_rate_deg_s", "spin_turns", "heading_change_deg", "altitude_loss_ft", "final_state"))),
+    _figure("fig17", "Deep stall with aft cg and its recovery by pitch rocking", TimeHistory(
+        "deep_stall",
+        "Departure into a locked-in deep stall with the cg aft (script deep_stall): alpha reaches "
+        "{peak_alpha_deg:.1f} deg, the deep-stall criterion holds from {deep_stall_detection_time_s:.1f} s "
+        "with the tail at full nose-down; pitch rocking from the recovery action at {recovery_start_s:.1f} s "
+        "recovers: time to recover {time_to_recover_s:.1f} s from the recovery action (normal band entered at "
+        "{recovered_at_s:.1f} s and held), altitude loss {altitude_loss_ft:.0f} ft. Final state: "
+        "{final_state}.",
+        ("peak_alpha_deg", "deep_stall_detection_time_s", "time_above_alpha_s", "time_to_recover_s",
+         "altitude_loss_ft", "final_state"))),
+    _figure("fig18", "Flat spin with yaw asymmetry, failed conventional recovery, recovery by rocking", TimeHistory(
+        "flat_spin",
+        "Flat-spin departure with yaw asymmetry (script flat_spin): the spin criterion holds from "
+        "{spin_detection_time_s:.1f} s, {spin_direction} spin at {spin_rate_deg_s:.0f} deg/s mean yaw rate, "
+        "{spin_turns:.1f} turns; conventional anti-spin controls from the recovery action at "
+        "{recovery_start_s:.1f} s fail, pitch rocking from {rocking_time_s:g} s follows: time to recover "
+        "{time_to_recover_s:.1f} s from the recovery action (normal band entered at {recovered_at_s:.1f} s "
+        "and held), altitude lost {altitude_loss_ft:.0f} ft. Final state: {final_state}.",
+        ("spin_detection_time_s", "spin_rate_deg_s", "spin_turns", "time_to_recover_s", "altitude_loss_ft",
+         "final_state"))),
+    _figure("fig19", "Cobra manoeuvre", TimeHistory(
+        "cobra",
+        "Cobra from H0 = {initial_altitude_ft:.0f} ft, V0 = {initial_speed_fps:.0f} ft/s (script cobra), "
+        "limiter overridden: full aft stick then forward. Alpha peaks at {peak_alpha_deg:.1f} deg at "
+        "{time_of_peak_alpha_s:.2f} s and stays above 30 deg for {time_above_alpha_s:.2f} s; speed loss "
+        "{speed_loss_fps:.0f} ft/s; heading change {heading_change_deg:+.1f} deg; altitude change "
+        "{altitude_change_ft:+.0f} ft. Final state: {final_state}. Time histories in {id}.png, the 3-D track "
+        "(a marker and attitude glyph every {markers_every_s:g} s) in {id}-track.png.",
+        ("peak_alpha_deg", "time_above_alpha_s", "speed_loss_fps", "heading_change_deg", "altitude_change_ft",
+         "final_state"),
+        track=True, markers_every_s=1.0)),
+)
