@@ -137,6 +137,56 @@ def test_only_the_plotting_layer_imports_matplotlib(tmp_path):
 
 
 # ---------------------------------------------------------------------------
+# apps/ and batch/ compose: the numerical algorithms live in analysis/ (issue 21 item 7)
+# ---------------------------------------------------------------------------
+#: solvers and integrators that only the analysis layer (and below) calls directly
+NUMERICS = ("scipy.optimize", "scipy.integrate")
+#: composing layers checked
+COMPOSING = ("apps", "batch")
+#: modules of the composing layers that still call them, with the functions to move into analysis/:
+#: the list is exact (a new direct call fails, and so does a move that leaves its entry here)
+NUMERICS_PENDING = {
+    "apps/bifurcation.py": "spin_balance (scipy.optimize.root: the steady-spin force balance)",
+    "apps/molniya_figures.py": "_equilibrium (scipy.integrate.solve_ivp + scipy.optimize.least_squares), "
+                               "model_cycle (scipy.integrate.solve_ivp of the analysis model to its attractor)",
+}
+
+
+def _numerics_imports(path: Path) -> list[str]:
+    """``import scipy.optimize``, ``from scipy.integrate import ...``, ``from scipy import optimize`` (with lines)."""
+    hits = []
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            hits += [(node.lineno, a.name) for a in node.names if a.name.startswith(NUMERICS)]
+        elif isinstance(node, ast.ImportFrom) and not node.level:
+            mod = node.module or ""
+            names = [mod] if mod.startswith(NUMERICS) else [f"{mod}.{a.name}" for a in node.names
+                                                            if f"{mod}.{a.name}".startswith(NUMERICS)]
+            hits += [(node.lineno, n) for n in names]
+    return [f"line {line}: {mod}" for line, mod in sorted(hits)]
+
+
+def test_apps_and_batch_call_no_solver_or_integrator_directly(tmp_path):
+    """A figure or a batch composes analyses; root finding, least squares and ODE integration are analysis.
+
+    The modules still doing it (:data:`NUMERICS_PENDING`) are listed with what is to move; the checker
+    finds ``import scipy.integrate``, ``from scipy.optimize import ...`` and ``from scipy import optimize``.
+    """
+    found = {str(p.relative_to(PKG)): hits for p in _modules()
+             if _own_layer(p) in COMPOSING and (hits := _numerics_imports(p))}
+    assert set(found) == set(NUMERICS_PENDING), "direct solver/integrator calls in apps/ or batch/:\n" + "\n".join(
+        f"{name}: {', '.join(h)}" for name, h in sorted(found.items()) if name not in NUMERICS_PENDING) + (
+        "\nmoved (drop from NUMERICS_PENDING): " + ", ".join(sorted(set(NUMERICS_PENDING) - set(found))))
+    assert any(_numerics_imports(p) for p in (PKG / "analysis").glob("*.py"))       # where they belong
+    probe = tmp_path / "probe.py"
+    probe.write_text('"""Uses scipy.optimize.root."""\nimport scipy.integrate as si\n\n\ndef f():\n'
+                     '    from scipy import linalg, optimize\n    from scipy.optimize import brentq\n'
+                     '    import numpy.linalg\n    return si, linalg, optimize, brentq, numpy\n')
+    assert _numerics_imports(probe) == ["line 2: scipy.integrate", "line 6: scipy.optimize",
+                                        "line 7: scipy.optimize"]
+
+
+# ---------------------------------------------------------------------------
 # no aircraft's numbers in generic code
 # ---------------------------------------------------------------------------
 #: f16ha surface limits (tail 25, aileron 21.5, rudder 30 deg, flap 25 deg), rates 60/80/120 deg/s,
