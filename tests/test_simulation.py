@@ -497,10 +497,10 @@ def test_bounds_do_not_depend_on_what_was_imported():
         how, name = line.split()[:2]
         if name in _OWNERS:
             assert f"declared in {_OWNERS[name]}:" in line, line
-    from pyjsb_highalpha.apps import reproduce
+    from pyjsb_highalpha.apps import flight_figures
     from pyjsb_highalpha.fdm.declarations import Declarations
 
-    d = Declarations.for_script("flat_spin")[reproduce.ROCK_INHIBIT]
+    d = Declarations.for_script("flat_spin")[flight_figures.ROCK_INHIBIT]
     assert d.owner == "systems/spin-recovery.xml" and d.bounds == (0.0, 1.0) and d.unit == "1"
 
 
