@@ -5,7 +5,9 @@ One module per sub-command in this package (``cli/run.py``, ``cli/aero.py``,
 the chosen sub-command's module is imported, so ``--help`` and a run load
 nothing they do not use.  Errors derived from
 :class:`~pyjsb_highalpha.core.errors.HighAlphaError` are printed as one line
-``pyjsb-highalpha <cmd>: error: ...`` with exit status 2; so is an unknown
+``pyjsb-highalpha <cmd>: error: ...`` with exit status 2, the Python
+parameters they name written as the sub-command's options
+(:func:`~pyjsb_highalpha.cli.common.message`); so is an unknown
 option (by the sub-command's parser: ``pyjsb-highalpha run: error:
 unrecognized arguments: --bogus``).
 """
@@ -64,6 +66,7 @@ def _build_parser(chosen):
         if name == chosen:
             module = importlib.import_module(f"pyjsb_highalpha.cli.{mod}")
             module.add_arguments(p)
+            p.set_defaults(_parser=p)       # the parameter -> option mapping of its messages (cli.common.message)
     return parser, module
 
 
@@ -85,7 +88,7 @@ def main(argv=None) -> int:
     int
         Exit status: 0 success, 1 no command, 2 bad input or failure, 3 a diverged run, 130 interrupted.
     """
-    from pyjsb_highalpha.cli.common import end_item_lists
+    from pyjsb_highalpha.cli.common import end_item_lists, message
     from pyjsb_highalpha.core.errors import HighAlphaError
 
     argv = sys.argv[1:] if argv is None else list(argv)
@@ -105,7 +108,7 @@ def main(argv=None) -> int:
     try:
         return int(module.command(args) or 0)
     except HighAlphaError as exc:
-        msg = " ".join(str(exc).split())      # messages never repeat the command: main() adds it
+        msg = message(exc, args)              # one line, options for parameters; main() adds the command
         print(f"pyjsb-highalpha {args.cmd}: error: {msg}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -5,16 +5,25 @@ Every sub-command builds its parser from these helpers, so ``--set``,
 options and the executor flags of the batch commands (``--workers N`` |
 ``--dask local[:N]|tcp://HOST:PORT``, :func:`add_executor`) read the same
 everywhere.
+
+The library's errors name Python parameters (``cycles = 3.5: must be a whole
+number``); :func:`flag_message` writes them as this command line's options
+(``--cycles 3.5: must be a whole number``), through one mapping: the
+sub-command's parser, whose option destinations are the library's parameter
+names (``--set`` is stored as ``settings``, ``--fix`` as ``fixed``, ...).
+:func:`message` is what the command line prints for an error.
 """
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from pathlib import Path
 
 __all__ = ["Formatter", "shown_default", "count", "aligned", "add_set", "end_item_lists",
            "add_out", "add_plot", "add_root", "add_aircraft", "add_executor",
-           "settings", "root", "executor", "out_path", "out_folder", "plot_path"]
+           "settings", "root", "executor", "out_path", "out_folder", "plot_path", "options", "flag_message",
+           "message"]
 
 
 def shown_default(value) -> str | None:
@@ -99,7 +108,7 @@ def add_set(p) -> None:
     ----------
     p : argparse.ArgumentParser
     """
-    p.add_argument("--set", action=_Items, metavar="PROP=VALUE", default=None,
+    p.add_argument("--set", action=_Items, metavar="PROP=VALUE", default=None, dest="settings",
                    help="set model properties after loading (several after one --set, or --set repeated); "
                         "each property must exist")
 
@@ -303,7 +312,7 @@ def add_executor(p):
 
 
 def settings(args) -> dict:
-    """The parsed ``--set`` items of ``args``.
+    """The parsed ``--set`` items of ``args`` (stored as ``args.settings``, the library's keyword).
 
     Parameters
     ----------
@@ -315,7 +324,7 @@ def settings(args) -> dict:
     """
     from pyjsb_highalpha.core.settings import parse_set
 
-    return parse_set(getattr(args, "set", None))
+    return parse_set(getattr(args, "settings", None), flag="--set")
 
 
 def root(args):
@@ -351,27 +360,26 @@ def executor(args):
     Raises
     ------
     InputError
-        A flag of no meaning, a port without ``--dask local[:N]``, or a
-        ``--timeout-s`` that is not positive.
+        As :func:`~pyjsb_highalpha.batch.executors.make_executor` (a flag of no
+        meaning, a port without ``--dask local[:N]``, a ``--timeout-s`` that is
+        not positive), naming its parameters.
     """
     from pyjsb_highalpha.batch.executors import make_executor
-    from pyjsb_highalpha.core.errors import InputError
 
-    timeout = getattr(args, "timeout_s", 10.0)
-    if not timeout > 0:
-        raise InputError(f"--timeout-s {timeout:g}: must be positive")
-    return make_executor(getattr(args, "workers", None), getattr(args, "dask", None), timeout_s=timeout,
+    return make_executor(getattr(args, "workers", None), getattr(args, "dask", None),
+                         timeout_s=getattr(args, "timeout_s", 10.0),
                          scheduler_port=getattr(args, "scheduler_port", None),
                          dashboard_port=getattr(args, "dashboard_port", None))
 
 
-def out_path(path, what="--out", suffixes=(".csv",)):
+def out_path(path, what="out", suffixes=(".csv",)):
     """Check an output file before computing (see :func:`pyjsb_highalpha.core.outputs.check_output`).
 
     Parameters
     ----------
     path : path-like or None
     what : str
+        The option's destination (the parameter the message names: ``out`` is ``--out``).
     suffixes : sequence of str or None
 
     Returns
@@ -385,13 +393,14 @@ def out_path(path, what="--out", suffixes=(".csv",)):
     return check_output(path, what=what, suffixes=suffixes)
 
 
-def plot_path(path, what="--plot"):
+def plot_path(path, what="plot"):
     """Check a figure file before computing; ``.png`` added when it has no ending.
 
     Parameters
     ----------
     path : path-like or None
     what : str
+        The option's destination (the parameter the message names).
 
     Returns
     -------
@@ -405,13 +414,14 @@ def plot_path(path, what="--plot"):
     return _pp(path, what=what)
 
 
-def out_folder(path, what="--out"):
+def out_folder(path, what="out"):
     """Check an output folder before computing (created later when absent; its parent must exist).
 
     Parameters
     ----------
     path : path-like
     what : str
+        The option's destination (the parameter the message names).
 
     Returns
     -------
@@ -420,3 +430,156 @@ def out_folder(path, what="--out"):
     from pyjsb_highalpha.core.outputs import check_folder
 
     return check_folder(path, what=what)
+
+
+def options(parser) -> dict:
+    """The options of ``parser`` by destination: the library parameter each one sets -> its argparse action.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        A sub-command's parser.
+
+    Returns
+    -------
+    dict of str to argparse.Action
+        Only options (positional arguments are left out); ``--help`` too.
+
+    Examples
+    --------
+    >>> p = argparse.ArgumentParser(); add_set(p); _ = p.add_argument("--cycles", type=int)
+    >>> {dest: a.option_strings[0] for dest, a in options(p).items() if dest != "help"}
+    {'settings': '--set', 'cycles': '--cycles'}
+    """
+    return {a.dest: a for a in parser._actions if a.option_strings}
+
+
+def _option_text(action, value_follows: bool, key: str | None = None, bare: bool = False) -> str:
+    """How the command line writes option ``action`` in a message (``--out DIR``, ``--resume``, ``--k 0.5``,
+    ``--set KEY=`` for one item of a mapping; ``bare``: the option alone)."""
+    flag = next((s for s in action.option_strings if s.startswith("--")), action.option_strings[0])
+    if key is not None:
+        return f"{flag} {key}=" if value_follows else f"{flag} {key}"
+    if action.nargs == 0 or bare:              # a switch: `resume=True` is `--resume`
+        return flag
+    if value_follows:
+        return f"{flag} "
+    metavar = action.metavar if isinstance(action.metavar, str) else None
+    return f"{flag} {metavar}" if metavar else flag
+
+
+def flag_message(exc, parser, args=None) -> str:
+    """The message of a library error as the command line says it: each Python parameter named as its option.
+
+    The error's :attr:`~pyjsb_highalpha.core.errors.HighAlphaError.parameters`
+    are looked up among the :func:`options` of the sub-command's ``parser`` (by
+    destination); in the message
+
+    * ``name = value`` (the one at fault) and ``name=value`` become ``--option value``
+      (a quoted word loses its quotes),
+    * ``name=`` (no value) becomes ``--option METAVAR``, ``switch=True`` becomes ``--switch``,
+    * a bare ``name`` becomes ``--option`` in the message's subject (before its
+      first ``": "``); after it only the forms with ``=`` or ``[...]`` are read
+      as parameters (prose may use the same words),
+    * ``name = [a, b]`` becomes ``--option a b`` for an option of several values,
+    * ``name['key'] = value`` (one item of a mapping) becomes the option whose
+      destination is ``name['key']`` when the command line gave that one
+      (``--elevator-deg value``), else ``--option key=value``.
+
+    A parameter the command has no option for keeps its Python name.  The
+    message is also put on one line.
+
+    Parameters
+    ----------
+    exc : BaseException
+        The error (a :class:`~pyjsb_highalpha.core.errors.HighAlphaError`).
+    parser : argparse.ArgumentParser or None
+        The sub-command's parser (``None``: the message as it is).
+    args : argparse.Namespace, optional
+        The parsed arguments: tells which of two options gave a mapping's item
+        (without them, the item's own option).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> from pyjsb_highalpha.core.errors import InputError
+    >>> p = argparse.ArgumentParser(); _ = p.add_argument("--cycles", type=int); add_set(p)
+    >>> _ = p.add_argument("--resume", action="store_true"); _ = p.add_argument("--out", metavar="DIR")
+    >>> flag_message(InputError("cycles = 3.5: must be a whole number", parameter="cycles"), p)
+    '--cycles 3.5: must be a whole number'
+    >>> flag_message(InputError("resume=True needs out=", parameter=("resume", "out")), p)
+    '--resume needs --out DIR'
+    >>> flag_message(InputError("settings['a/b'] = 2: out of range", parameter="settings"), p)
+    '--set a/b=2: out of range'
+    >>> flag_message(InputError("cycles = 'x': not a number; resume=False", parameter=("cycles", "resume")), p)
+    '--cycles x: not a number; without --resume'
+    """
+    text = " ".join(str(exc).split())
+    names = getattr(exc, "parameters", ())
+    if parser is None or not names:
+        return text
+    by_dest = options(parser)
+    for name in dict.fromkeys(names):
+        if name not in by_dest and not any(d.startswith(f"{name}[") for d in by_dest):
+            continue
+        pattern = re.compile(rf"(?<![\w./\[-]){re.escape(name)}(?P<key>\[(?:'[^']*'|\"[^\"]*\")\])?"
+                             rf"(?![\w/\[-])(?P<eq> = |=)?(?P<switch>(?:True|False)\b)?"
+                             r"(?P<word>(?<== )'[^'\s]+'(?=[\s,;:).]|$)|(?<==)'[^'\s]+'(?=[\s,;:).]|$))?"
+                             r"(?P<items>(?<== )\[[^\[\]]*\]|(?<==)\[[^\[\]]*\])?")
+
+        subject_end = text.find(": ") if ": " in text else len(text)
+
+        def write(m, name=name, subject_end=subject_end):
+            key, eq = m.group("key"), m.group("eq")
+            if key is None and not eq and m.start() > subject_end:     # a word of the prose, not a parameter
+                return m.group(0)
+            rest = m.string[m.end():]
+            follows = bool(eq) and bool(rest) and rest[0] not in " ,;:)."
+            own = f"{name}{key}"
+            if key is not None and own in by_dest and (args is None or getattr(args, own, None) is not None):
+                return _option_text(by_dest[own], follows)            # its own option: --elevator-deg 5
+            action = by_dest.get(name)
+            if action is None:
+                return m.group(0)
+            if key is not None:                                      # --set KEY=VALUE
+                return _option_text(action, follows, key[2:-2])
+            if not eq:                                               # a bare name: the option alone
+                return _option_text(action, False, bare=True)
+            switch, word = m.group("switch"), m.group("word")
+            if switch and action.nargs == 0:                         # resume=True: --resume
+                flag = _option_text(action, False)
+                return flag if switch == str(action.const) else f"without {flag}"
+            if word:                                                 # mode = 'rotary': --mode rotary
+                return _option_text(action, True) + word[1:-1]
+            items = m.group("items")
+            if items and action.nargs not in (None, "?", 0):        # coefs = ['Cx', 'Cm']: --coef Cx Cm
+                words = [w.strip().strip("'\"") for w in items[1:-1].split(",") if w.strip()]
+                return _option_text(action, True) + " ".join(words)
+            if items:
+                return _option_text(action, True) + items
+            return _option_text(action, follows or bool(switch)) + (switch or "")
+
+        text = pattern.sub(write, text)
+    return text
+
+
+def message(exc, args) -> str:
+    """An error's message as sub-command ``args`` says it: :func:`flag_message` with the sub-command's parser.
+
+    Parameters
+    ----------
+    exc : BaseException
+        The error.
+    args : argparse.Namespace
+        The parsed arguments of a sub-command (its parser is ``args._parser``,
+        set by :func:`pyjsb_highalpha.cli.main`; without it the message keeps
+        the Python names).
+
+    Returns
+    -------
+    str
+    """
+    return flag_message(exc, getattr(args, "_parser", None), args)

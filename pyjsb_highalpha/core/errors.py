@@ -5,6 +5,12 @@ Every error a user can provoke with bad input derives from
 exits with status 2.  A run that stops early returns its result with the
 reason in ``status``/``error`` and warns with a :class:`RunWarning`
 (:class:`DivergenceWarning` when it diverged).
+
+Messages speak Python: an error about an argument names the Python parameter
+and its value (``cycles = 3.5: must be a whole number``, ``resume=True needs
+out=``) and carries the name in :attr:`HighAlphaError.parameter`; the command
+line writes the option instead (``--cycles 3.5: must be a whole number``,
+:func:`pyjsb_highalpha.cli.common.flag_message`).
 """
 from __future__ import annotations
 
@@ -25,7 +31,44 @@ __all__ = [
 
 
 class HighAlphaError(Exception):
-    """Base class of all errors raised for bad input or failed runs."""
+    """Base class of all errors raised for bad input or failed runs.
+
+    Parameters
+    ----------
+    *args : object
+        The message (one line saying what and where), and any further
+        arguments, as for :class:`Exception`.  An argument is named as the
+        Python parameter: ``name = value: why`` for the one at fault (or
+        ``name: why`` at the start), ``name=`` or ``name=value`` for any other
+        the message refers to.
+    parameter : str or sequence of str, optional
+        The Python parameter(s) the message names, the one at fault first
+        (keyword only).  The command line writes each as its option.
+    value : object, optional
+        The offending value of the first parameter (keyword only; default ``None``).
+
+    Attributes
+    ----------
+    parameter : str or None
+        The Python parameter at fault (the first of :attr:`parameters`).
+    parameters : tuple of str
+        Every Python parameter the message names.
+    value : object
+        The offending value, or ``None``.
+
+    Examples
+    --------
+    >>> e = InputError("cycles = 3.5: must be a whole number", parameter="cycles", value=3.5)
+    >>> e.parameter, e.parameters, e.value, str(e)
+    ('cycles', ('cycles',), 3.5, 'cycles = 3.5: must be a whole number')
+    """
+
+    def __init__(self, *args, parameter=None, value=None):
+        super().__init__(*args)
+        self.parameters = (() if parameter is None else (parameter,) if isinstance(parameter, str)
+                           else tuple(parameter))
+        self.parameter = self.parameters[0] if self.parameters else None
+        self.value = value
 
 
 class UnknownAircraftError(HighAlphaError):
@@ -69,6 +112,8 @@ class DivergenceError(HighAlphaError):
         Simulation time of the detection, s.
     value : float
         The offending value.
+    parameter : str or sequence of str, optional
+        The Python parameter(s) the message names (:class:`HighAlphaError`).
 
     Attributes
     ----------
@@ -80,8 +125,8 @@ class DivergenceError(HighAlphaError):
         The offending value.
     """
 
-    def __init__(self, message, *, where="", time=float("nan"), value=float("nan")):
-        super().__init__(message)
+    def __init__(self, message, *, where="", time=float("nan"), value=float("nan"), parameter=None):
+        super().__init__(message, parameter=parameter, value=value)
         self.where = where
         self.time = time
         self.value = value
