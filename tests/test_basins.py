@@ -195,7 +195,7 @@ def test_resume_after_an_interrupted_map_flies_only_the_missing_cases(tmp_path):
     kept = (out / "cases" / "c00000.json").read_text()
     for cid in ("c00001", "c00003"):                 # an interrupted run: these never finished
         (out / "cases" / f"{cid}.json").unlink()
-    with pytest.raises(InputError, match="already holds 2 results of this study; use --resume"):
+    with pytest.raises(InputError, match="already holds 2 results of this study; use resume=True"):
         run_basin(_tiny(), out, progress=None)
     again = run_basin(_tiny(), out, resume=True, progress=None)
     assert (again.study_result.ran, again.study_result.skipped) == (2, 2)
@@ -331,7 +331,7 @@ def test_basins_takes_the_shared_scheduler_timeout(tmp_path, capsys):
         assert main([cmd, str(_tiny_file(tmp_path)) if cmd == "basins" else "fig14_ensemble", "--out",
                      str(tmp_path / cmd), "--workers", "1", "--timeout-s", "0"]) == 2
         err = capsys.readouterr().err.strip().splitlines()
-        assert err == [f"pyjsb-highalpha {cmd}: error: --timeout-s 0: must be positive"], err
+        assert err == [f"pyjsb-highalpha {cmd}: error: --timeout-s 0: must be positive, s"], err
 
 
 def test_the_package_root_leaves_the_map_hash_unchanged(tmp_path):

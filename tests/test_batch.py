@@ -198,8 +198,9 @@ def test_a_folder_of_another_study_is_refused_and_kept(tmp_path, capsys):
     mine = {p: p.read_bytes() for p in out.rglob("*") if p.is_file()}
     with pytest.raises(InputError, match=r"holds the results of another study \('cobra-short'"):
         run_study(_cobra(until=3.0), out=out, progress=None)
-    with pytest.raises(InputError, match="already holds 1 result of this study; use --resume"):
+    with pytest.raises(InputError, match=r"already holds 1 result of this study; use resume=True") as e:
         run_study(_cobra(until=2.0, grid={CN0: [0.0]}, replicates=1), out=out, progress=None)
+    assert e.value.parameters == ("out", "resume")
     assert {p: p.read_bytes() for p in out.rglob("*") if p.is_file()} == mine
 
 

@@ -273,7 +273,7 @@ def test_a_case_still_lost_after_the_retries_has_no_record_and_resume_flies_it(t
     assert ex.calls["c00001"] == 3 and not res.ok
     assert [r["case_id"] for r in res.records] == ["c00000", "c00002"]
     assert [r["case_id"] for r in res.lost] == ["c00001"] and not (out / "cases" / "c00001.json").exists()
-    assert "lost 1 with their workers (not recorded: --resume flies them)" in res.summary()
+    assert "lost 1 with their workers (not recorded: resuming flies them)" in res.summary()
     assert res.failure_lines() == ["1 case lost with its worker, not recorded: worker lost: KilledWorker: attempted "
                                    "to run task 3 times (c00001)"]
     again = run_study(_tiny_study(), out=out, resume=True, progress=None)
@@ -438,9 +438,10 @@ def test_a_local_cluster_listens_on_the_named_scheduler_port(tmp_path):
 def test_port_flags_need_a_local_cluster_and_the_dashboard_needs_bokeh(tmp_path, capsys):
     spec = str(_short(tmp_path))
     for argv, msg in ((["--workers", "1", "--scheduler-port", "8786"],
-                       "--scheduler-port / --dashboard-port name the ports of a LocalCluster: give --dask local[:N]"),
+                       "--scheduler-port P / --dashboard-port Q name the ports of a LocalCluster: give --dask local[:N]"),
                       (["--dask", "tcp://h:8786", "--dashboard-port", "8787"],
-                       "--dask tcp://h:8786: --scheduler-port / --dashboard-port name the ports of a LocalCluster"),
+                       "--dask tcp://h:8786: --scheduler-port P / --dashboard-port Q name the ports of a LocalCluster "
+                       "(--dask local[:N]); a running scheduler has its own"),
                       (["--dask", "local:1", "--scheduler-port", "70000"], "--scheduler-port 70000: give a TCP port"),
                       (["--dask", "local:1", "--scheduler-port", "8786", "--dashboard-port", "8786"],
                        "give two different ports")):
@@ -482,6 +483,7 @@ def test_ctrl_c_is_one_line_with_the_cases_kept(tmp_path, how):
     kept = len(list((out / "cases").glob("c*.json")))
     assert proc.returncode == 130 and 2 <= kept < 12
     assert err.splitlines() == [f"pyjsb-highalpha sweep: interrupted: {kept}/12 cases kept, --resume to continue"]
+    # (the library says "resume=True to continue"; the command line writes its option, cli.common.message)
 
 
 def test_run_study_interrupted_says_what_was_kept(tmp_path):
@@ -491,7 +493,7 @@ def test_run_study_interrupted_says_what_was_kept(tmp_path):
             yield fn(items[0])
             raise KeyboardInterrupt
 
-    with pytest.raises(StudyInterrupted, match=r"^interrupted: 1/3 cases kept, --resume to continue$"):
+    with pytest.raises(StudyInterrupted, match=r"^interrupted: 1/3 cases kept, resume=True to continue$"):
         run_study(_tiny_study(), executor=_Interrupt(), out=tmp_path / "o", progress=None)
     with pytest.raises(StudyInterrupted, match=r"^interrupted: 0/3 cases kept$"):
         _raise_at_start(tmp_path / "p")
@@ -531,7 +533,7 @@ def test_too_many_workers_is_one_line(capsys, tmp_path, no_flight):
     assert err == [f"pyjsb-highalpha sweep: error: --workers {n}: at most {max_workers()} local workers on this "
                    f"machine (4 per core, {os.cpu_count()} cores); a flight is CPU-bound, use a cluster "
                    f"(--dask tcp://HOST:PORT) for more"]
-    with pytest.raises(InputError, match=r"--dask local:100000: at most"):
+    with pytest.raises(InputError, match=r"^dask = 'local:100000': at most"):
         make_executor(dask="local:100000")
     with pytest.raises(InputError, match="must be at least 1 worker"):
         LocalExecutor(0)
@@ -544,7 +546,7 @@ def test_a_million_case_grid_needs_max_cases(tmp_path, capsys, no_flight):
     assert main(["sweep", str(spec), "--out", str(out)]) == 2
     assert capsys.readouterr().err.splitlines() == [
         "pyjsb-highalpha sweep: error: s: 1000000 cases is more than 100000 (at ~2 s a flight, ~556 core-hours); "
-        "give --max-cases 1000000 (max_cases=1000000) to fly them"]
+        "give --max-cases 1000000 to fly them"]
     assert not out.exists()
     s = load_study(spec)
     assert s.size() == 1_000_000
@@ -639,3 +641,16 @@ def test_progress_and_messages_count_in_integers(tmp_path, monkeypatch, capsys):
 def test_the_cluster_guide_names_no_fixed_wheel_version():
     text = (ROOT / "docs" / "sweeps.md").read_text()
     assert "pyjsb_highalpha-*-py3-none-any.whl" in text and "0.1.0" not in text
+
+
+def test_run_study_takes_a_study_file_as_sweep_does(tmp_path, capsys):
+    """Issue 21: ``sweep SPEC --out DIR`` is one library call, ``run_study(SPEC, out=DIR)`` (a file or built-in
+    name is loaded as :func:`load_study` loads it)."""
+    spec = _short(tmp_path, until="1.0", grid='"aero/asymmetry/cn0" = [0.0]')
+    res = run_study(str(spec), out=tmp_path / "py", progress=None)
+    assert res.ok and [r["status"] for r in res.records] == ["ok"]
+    assert main(["sweep", str(spec), "--out", str(tmp_path / "cli")]) == 0
+    assert capsys.readouterr().out.startswith("study s: 1/1 cases done, failed 0")
+    a, b = (json.loads((tmp_path / d / "cases" / "c00000.json").read_text()) for d in ("py", "cli"))
+    assert {k: v for k, v in a.items() if "wall" not in k and k != "host"} == \
+        {k: v for k, v in b.items() if "wall" not in k and k != "host"}

@@ -341,7 +341,7 @@ def parsed(monkeypatch):
 ], ids=["after", "before", "repeated", "equals-form", "double-dash", "split"])
 def test_set_takes_several_items_and_stops_at_a_positional(parsed, argv):
     args = parsed(argv)
-    assert args.set == ["a=1", "b=-2.5"] and args.script == "flat_spin"
+    assert args.settings == ["a=1", "b=-2.5"] and args.script == "flat_spin"
 
 
 @pytest.mark.parametrize("argv, dest, value", [
@@ -353,7 +353,7 @@ def test_set_takes_several_items_and_stops_at_a_positional(parsed, argv):
 ])
 def test_every_set_option_takes_several_items(parsed, argv, dest, value):
     args = parsed(argv)
-    assert args.set == ["a=1", "b=2"] and getattr(args, dest) == value
+    assert args.settings == ["a=1", "b=2"] and getattr(args, dest) == value
 
 
 def test_set_with_a_word_that_is_not_an_item_says_so(capsys):
@@ -510,3 +510,37 @@ def test_batch_commands_share_one_executor_flag_set():
         ("workers", int, "N", "run on N local worker processes", None),
         ("dask", None, "local[:N]|tcp://HOST:PORT",
          "run on dask.distributed: a LocalCluster of N processes, or a running scheduler", None)]
+
+
+def test_aero_outputs_is_the_aero_command(tmp_path, capsys):
+    """Issue 21: the aero command's checks and its three outputs are one library call, aero_outputs."""
+    from pyjsb_highalpha.analysis.aero import aero_outputs
+    from pyjsb_highalpha.core.errors import InputError
+    from pyjsb_highalpha.core.csvio import read_table
+
+    write_states(tmp_path / "in.csv", [[5, 0, 0, 0.1, 0, 500, -3, 0, 0, 5, 0.3],
+                                       [30, 5, 0, 0, 0.2, 300, 5, 0, 0, 20, 0.33]])
+    res = aero_outputs("f16ha", states=tmp_path / "in.csv", out=tmp_path / "py.csv",
+                       settings={"aero/asymmetry/cn0": 0.01})
+    assert set(res.files) == {"out"} and res.xcg == 0.3 and len(res.table) == 2
+    assert main(["aero", "f16ha", "--states", str(tmp_path / "in.csv"), "--out", str(tmp_path / "cli.csv"), "--set",
+                 "aero/asymmetry/cn0=0.01"]) == 0
+    assert capsys.readouterr().out == f"wrote {tmp_path / 'cli.csv'}: 2 states, coefficients CX, CY, CZ, Cl, Cm, Cn\n"
+    assert read_table(tmp_path / "cli.csv").rows == read_table(tmp_path / "py.csv").rows
+    with pytest.raises(InputError, match=r"^states= needs out=$"):
+        aero_outputs("f16ha", states=tmp_path / "in.csv")
+    with pytest.raises(InputError, match=r"^nothing to do"):
+        aero_outputs("f16ha")
+
+
+def test_script_descriptions_are_what_run_list_prints(capsys):
+    """``run --list`` lists :func:`pyjsb_highalpha.fdm.scripts.script_descriptions` (it was the CLI's own code)."""
+    from pyjsb_highalpha.fdm.scripts import script_descriptions
+
+    rows = script_descriptions()
+    names = [n for n, _ in rows]
+    assert "cobra" in names and "training/td01_spin_correct_recovery.xml" in names and names == sorted(names)
+    assert main(["run", "--list"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [ln.split()[0] for ln in lines] == names
+    assert all(ln.split(None, 1)[1] == desc for ln, (_, desc) in zip(lines, rows) if desc)

@@ -158,9 +158,9 @@ def test_aft_stick_pitches_the_aircraft_up(rx, fg_packet):
 
 def test_open_controls_specs(rx):
     assert isinstance(open_controls("none"), NoControls)
-    with pytest.raises(InputError, match=r"^--controls 'fg': give the UDP port"):
+    with pytest.raises(InputError, match=r"^controls = 'fg': give the UDP port"):
         open_controls("fg")
-    with pytest.raises(InputError, match=r"^--controls 'mouse': expected fg:PORT"):
+    with pytest.raises(InputError, match=r"^controls = 'mouse': expected fg:PORT"):
         open_controls("mouse")
     src = open_controls("fg:127.0.0.1:0")
     try:
@@ -232,7 +232,7 @@ def test_no_joystick_present_falls_back_in_one_line(monkeypatch):
     assert lines[0] == "no joystick present (pygame finds none); falling back to the keyboard"
     assert isinstance(src, NoControls)               # pytest's stdin is not a terminal
     assert lines[1] == ("keyboard controls need a terminal (standard input is not a TTY); "
-                        "flying without pilot controls (--controls none)")
+                        "flying without pilot controls")
     src.close()
 
 

@@ -588,7 +588,7 @@ def test_infer_aircraft_rule(monkeypatch):
     m = infer(["t"])
     assert m.name == "" and m.candidates == () and set(m.missing) == {"a", "b", "c", "e", "e2"}
     assert m.why_not("r.csv", None).startswith("r.csv: cannot tell the aircraft from the recorded columns")
-    assert "--aircraft NAME; in Python, aircraft=NAME" in m.why_not("r.csv", None)
+    assert m.why_not("r.csv", None).endswith("give the aircraft that flew it (aircraft=)")
 
 
 def test_replay_infers_the_aircraft_from_the_recorded_columns(flight, molniya_run, receiver, tmp_path, capsys):
@@ -633,7 +633,7 @@ def test_replay_refuses_an_aircraft_the_columns_contradict(molniya_run, receiver
     assert main(["replay", str(path), "--fg", f"127.0.0.1:{receiver.port}", "--aircraft", "f16ha"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("pyjsb-highalpha replay: error: ") and "not of f16ha" in err and err.count("\n") == 1
-    assert "leave out --aircraft to use molniya1's" in err
+    assert "leave out --aircraft NAME to use molniya1's" in err
     assert receiver.drain(timeout=0.1) == []                       # nothing sent
     # the aircraft the columns tell, given: accepted, and said so
     stats = fg.replay(path, "127.0.0.1", receiver.port, aircraft="molniya1", speed=100.0)
@@ -663,7 +663,7 @@ def test_cli_replay_of_standard_columns_only_needs_the_aircraft(flight, receiver
     assert err.startswith(f"pyjsb-highalpha replay: error: {flight['csv_min']}: cannot tell the aircraft from the "
                           f"recorded columns (no aircraft under ")
     assert "f16ha lacks " in err and "molniya1 lacks " in err
-    assert err.endswith("give the aircraft that flew it (--aircraft NAME; in Python, aircraft=NAME)\n")
+    assert err.endswith("give the aircraft that flew it (--aircraft NAME)\n")
     assert err.count("\n") == 1
     assert receiver.drain(timeout=0.1) == []
     assert main(["replay", str(flight["csv_min"]), "--fg", f"127.0.0.1:{receiver.port}", "--speed", "100",
@@ -1023,9 +1023,9 @@ def test_replay_rejects_non_numeric_cells_and_bad_arguments(flight, receiver, tm
     with pytest.raises(InputError, match=r"nope.csv: no such file"):
         replay(tmp_path / "nope.csv", "127.0.0.1", receiver.port)
     for speed, shown in ((0.0, "0"), (-1.0, "-1"), (float("nan"), "nan"), (float("inf"), "inf")):
-        with pytest.raises(InputError, match=rf"^replay speed {shown}: must be a finite number > 0 \("):
+        with pytest.raises(InputError, match=rf"^speed = {shown}: must be a finite number > 0 \("):
             replay(flight["csv"], "127.0.0.1", receiver.port, speed=speed)
-    with pytest.raises(InputError, match=r"^replay packet rate 0 Hz: must be a finite number > 0"):
+    with pytest.raises(InputError, match=r"^rate_hz = 0: must be a finite number > 0 Hz"):
         replay(flight["csv"], "127.0.0.1", receiver.port, rate_hz=0.0)
     with pytest.raises(InputError, match="does not resolve"):
         replay(flight["csv"], "no-such-host.invalid", 5550)
@@ -1104,9 +1104,9 @@ def test_cli_replay_fg_rate_hz(flight, receiver, capsys):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--fg", "no-such-host.invalid:5550"], "FlightGear target 'no-such-host.invalid:5550': host "),
-    (["--fg", "127.0.0.1:99999"], "FlightGear target '127.0.0.1:99999': port 99999 is out of range 1..65535"),
-    (["--fg-rate-hz", "0"], "--fg-rate-hz 0 Hz: must be a finite number > 0 (packets per second)"),
+    (["--fg", "no-such-host.invalid:5550"], "--fg no-such-host.invalid:5550: host "),
+    (["--fg", "127.0.0.1:99999"], "--fg 127.0.0.1:99999: port 99999 is out of range 1..65535"),
+    (["--fg-rate-hz", "0"], "--fg-rate-hz 0: must be a finite number > 0 Hz (packets per second)"),
     (["--aircraft", "no_such_aircraft"], "unknown aircraft 'no_such_aircraft'"),
 ])
 def test_cli_replay_errors(flight, capsys, args, message):
@@ -1169,7 +1169,7 @@ def test_cli_replay_bad_target_is_checked_before_reading_or_writing(flight, tmp_
     out = tmp_path / "stats.csv"
     assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", "255.255.255.255:5550", "--out", str(out)]) == 2
     assert capsys.readouterr().err.startswith(
-        "pyjsb-highalpha replay: error: FlightGear target '255.255.255.255:5550': cannot send UDP")
+        "pyjsb-highalpha replay: error: --fg 255.255.255.255:5550: cannot send UDP")
     assert not out.exists()
 
 
@@ -1264,3 +1264,28 @@ def test_real_flightgear_shows_replayed_and_live_positions(flight, tmp_path, hea
         assert ori["roll-deg"] == pytest.approx(live["attitude/phi-deg"][-1], abs=1e-3)
     finally:
         stop.set()
+
+
+def test_replay_csv_is_the_replay_command(flight, receiver, tmp_path, capsys):
+    """Issue 21: the replay command (its checks, the target string, the statistics file, a refusing receiver
+    as an error) is one library call, replay_csv."""
+    from pyjsb_highalpha.io.flightgear.player import replay_csv
+    from pyjsb_highalpha.io.flightgear.target import ReceiverRefusedError
+
+    target = f"127.0.0.1:{receiver.port}"
+    stats = replay_csv(flight["csv_min"], target, speed=60.0, aircraft="f16ha", out=tmp_path / "py.csv")
+    assert len(receiver.drain(timeout=0.3)) == stats.packets_sent == N_FRAMES + 1
+    assert (stats.aircraft, stats.aircraft_from, stats.refused) == ("f16ha", "given", 0)
+    assert main(["replay", "--aircraft", "f16ha", str(flight["csv_min"]), "--fg", target, "--speed", "60", "--out",
+                 str(tmp_path / "cli.csv")]) == 0
+    assert len(receiver.drain(timeout=0.3)) == 2 * (N_FRAMES + 1)
+    assert capsys.readouterr().out.startswith(f"replayed {N_FRAMES + 1} packets")
+    py, cli = read_table(tmp_path / "py.csv"), read_table(tmp_path / "cli.csv")
+    keep = [j for j, c in enumerate(py.header) if c in ("path", "host", "port", "speed", "rows", "packets_sent",
+                                                        "refused", "loops", "aircraft", "aircraft_from")]
+    assert len(keep) == 10 and [py.rows[0][j] for j in keep] == [cli.rows[0][j] for j in keep]
+    # a receiver that refuses: an error carrying the statistics, written to ``out`` first
+    with pytest.raises(ReceiverRefusedError, match=r"^127\.0\.0\.1:\d+ refused \d+ of the \d+ packets") as e:
+        replay_csv(flight["csv_min"], f"127.0.0.1:{closed_port()}", speed=60.0, aircraft="f16ha",
+                   out=tmp_path / "refused.csv")
+    assert e.value.stats.refused > 0 and (tmp_path / "refused.csv").is_file()

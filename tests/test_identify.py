@@ -219,7 +219,7 @@ def test_ill_conditioned_cli_fit_warns(rig_files, capsys):
 @pytest.mark.parametrize("content, err", [
     (None, "{p}: no such file"),
     ("time-sec,alpha-deg,Cm,k,time-scale-sec\n0,10,0.1,0.1,0.01\n0.1,11\n", "{p}: row 3 has 2 fields, the header has 5"),
-    ("a,b\n1,2\n3,4\n", "{p}: missing column(s) time-sec, alpha-deg, k, time-scale-sec, Cm (is it a CSV written by"),
+    ("a,b\n1,2\n3,4\n", "{p}: missing column(s) time-sec, alpha-deg, k, time-scale-sec, Cm (is it the CSV of a rig run"),
     ("time-sec,alpha-deg,Cm,k,time-scale-sec\n0,10,x,0.1,0.01\n", "{p}: row 2, column Cm: 'x' is not a number"),
     ("time-sec,alpha-deg,Cm,k,time-scale-sec\n0,10,nan,0.1,0.01\n", "{p}: row 2, column Cm: nan is not a finite number"),
     (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR\xff\xfe\x00", "{p}: not a CSV text file"),
@@ -269,16 +269,17 @@ def test_fix_holds_the_parameter(rig_files):
     r = fit_rig_files(rig_files, "Cm", fixed={"p": 2.0})
     assert r.names == ("b", "tau") and r["p"] == 2.0
     assert r["tau"] == pytest.approx(10.0, rel=0.01)
-    with pytest.raises(InputError, match=r"^--fit / --fix: p both fitted and fixed$"):
-        fit_rig_files(rig_files, "Cm", fit=["p", "tau"], fixed={"p": 2.0}, fit_flag="--fit", fixed_flag="--fix")
-    with pytest.raises(InputError, match=r"^fixed tau=nan: not a finite number$"):
+    with pytest.raises(InputError, match=r"^fit, fixed: p both fitted and fixed$"):
+        fit_rig_files(rig_files, "Cm", fit=["p", "tau"], fixed={"p": 2.0})
+    with pytest.raises(InputError, match=r"^fixed\['tau'\] = nan: not a finite number$"):
         fit_harmonic(KS, KS, KS, fixed={"tau": float("nan")})
 
 
 def test_bad_synthetic_input():
     with pytest.raises(InputError, match=r"^k must be positive and all data finite$"):
         fit_harmonic([0.1, -0.2], [1, 2], [1, 2])
-    with pytest.raises(InputError, match=r"^fit tau zeta: unknown parameter\(s\) zeta \(parameters: p, b, tau, cadot\)$"):
+    with pytest.raises(InputError, match=r"^fit = \['tau', 'zeta'\]: unknown parameter\(s\) zeta "
+                                         r"\(parameters: p, b, tau, cadot\)$"):
         fit_harmonic(KS, KS, KS, fit=["tau", "zeta"])
 
 
@@ -391,3 +392,18 @@ def test_the_readme_identification_example_identifies(tmp_path, monkeypatch, cap
         taus.append(r.fdm["aero/unsteady/cm/tau"])
     assert min(taus) - 0.05 < rows["tau"][0] < max(taus) + 0.05
     assert rows["b"][0] > 0.1                                   # a real lag: vortex breakdown at 45 deg
+
+
+def test_identify_is_the_identify_command(rig_files, tmp_path, capsys):
+    """Issue 21: the command's checks and its choice of fit live in one library call, identify()."""
+    from pyjsb_highalpha.analysis.identify import identify
+
+    res = identify(rig_files, "Cm", fixed={"p": 2.0}, confidence=0.9)
+    out = tmp_path / "est.csv"
+    assert main(["identify", *map(str, rig_files), "--coef", "Cm", "--fix", "p=2", "--confidence", "0.9",
+                 "--out", str(out)]) == 0
+    assert capsys.readouterr().out == res.report(warn=False) + f"\nwrote {out}\n"
+    from pyjsb_highalpha.core.csvio import read_table
+
+    assert read_table(out).rows == read_table(res.to_csv(tmp_path / "py.csv")).rows
+    assert res.names == ("b", "tau") and res["tau"] == pytest.approx(10.0, rel=0.01)

@@ -27,9 +27,10 @@ import pytest
 from pyjsb_highalpha import Simulation
 from pyjsb_highalpha.analysis import output_error as oe
 from pyjsb_highalpha.analysis.identify_flight import (DEFAULT_OUTPUTS, FlightModel, NotConvergedError,
-                                                      default_controls, identify_flight, parse_bounds,
-                                                      read_flight, script_model, vane_to_cg)
+                                                      default_controls, identify_flight, read_flight,
+                                                      script_model, vane_to_cg)
 from pyjsb_highalpha.cli import main
+from pyjsb_highalpha.cli.identify_flight import parse_bounds
 from pyjsb_highalpha.core.csvio import write_csv
 from pyjsb_highalpha.core.errors import InputError, UnknownPropertyError
 
@@ -502,7 +503,8 @@ def test_text_columns_are_ignored_unless_used(sid, tmp_path):
 def test_parameter_not_in_the_model(sid):
     with pytest.raises(UnknownPropertyError) as e:
         _fit(sid, params=["sid/cm-q", "sid/cm-qq"])
-    assert _one_line(e) == "--params sid/cm-qq: not a property of model 'sid-tripod' (a typo?)"
+    assert _one_line(e) == "params: sid/cm-qq not a property of model 'sid-tripod' (a typo?)"
+    assert e.value.parameter == "params"
 
 
 def test_computed_property_as_parameter(sid):
@@ -514,7 +516,7 @@ def test_computed_property_as_parameter(sid):
 def test_bounds_excluding_the_start_value(sid):
     with pytest.raises(InputError) as e:
         _fit(sid, bounds=parse_bounds(["sid/cm-q=-5:0"]))
-    assert _one_line(e) == "--bounds sid/cm-q=-5:0 excludes the start value -10"
+    assert _one_line(e) == "bounds['sid/cm-q'] = (-5, 0): excludes the start value -10"
     with pytest.raises(InputError):
         parse_bounds(["sid/cm-q=0:-5"])
 
@@ -535,7 +537,7 @@ def test_cli_typo_is_one_line(sid, capsys):
                "--params", "sid/cm-qq"])
     err = capsys.readouterr().err
     assert rc == 2
-    assert err == ("pyjsb-highalpha identify-flight: error: --params sid/cm-qq: not a property of model "
+    assert err == ("pyjsb-highalpha identify-flight: error: --params: sid/cm-qq not a property of model "
                    "'sid-tripod' (a typo?)\n")
 
 

@@ -178,7 +178,7 @@ def test_port_in_use_is_one_clear_line():
         with pytest.raises(InputError) as exc:
             InstructorServer(FakeSession(), port)
         assert str(exc.value) == (f"instructor station: port {port} on 127.0.0.1 is already in use "
-                                  f"(another trainer or server; choose another --instructor PORT)")
+                                  f"(another trainer or server; choose another port)")
     finally:
         blocker.close()
     first = InstructorServer(FakeSession(), 0).start()      # a second trainer on a running one's port

@@ -350,10 +350,10 @@ def test_cues_command_bad_target_is_one_line(tmp_path, capsys):
     csv = write_csv(tmp_path / "flight.csv", _synthetic_run(10))
     assert main(["cues", str(csv), "--udp", "localhost:99999"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert err == ["pyjsb-highalpha cues: error: --udp 'localhost:99999': port 99999 is out of range 1..65535"]
+    assert err == ["pyjsb-highalpha cues: error: --udp localhost:99999: port 99999 is out of range 1..65535"]
     # review defect: "FlightGear target 'bad': expected HOST:PORT" for a motion-platform target
     assert main(["cues", str(csv), "--udp", "bad"]) == 2
-    assert capsys.readouterr().err == "pyjsb-highalpha cues: error: --udp 'bad': expected HOST:PORT, e.g. 127.0.0.1:5700\n"
+    assert capsys.readouterr().err == "pyjsb-highalpha cues: error: --udp bad: expected HOST:PORT, e.g. 127.0.0.1:5700\n"
 
 
 def _closed_port():
@@ -384,14 +384,14 @@ def test_cues_command_to_a_closed_port_fails_in_one_line(tmp_path, capsys):
     assert main(["cues", str(csv), "--udp", f"127.0.0.1:{port}", "--speed", "1000", "--out", str(out)]) == 2
     cap = capsys.readouterr()
     assert cap.out == "" and cap.err.count("\n") == 1
-    assert cap.err.startswith(f"pyjsb-highalpha cues: error: --udp 127.0.0.1:{port} refused ")
+    assert cap.err.startswith(f"pyjsb-highalpha cues: error: --udp 127.0.0.1:{port}: refused ")
     assert "motion packets (Connection refused): nothing listened there" in cap.err
     assert cap.err.endswith(f"; wrote {out}\n") and out.is_file()
 
 
 def test_cues_command_gives_up_on_a_dead_receiver():
     """The stream stops once the receiver has refused the packets for 2 s (fake clock)."""
-    from pyjsb_highalpha.cli.cues import _stream
+    from pyjsb_highalpha.physics.washout import stream_cues
 
     class Clock:
         now = 0.0
@@ -404,10 +404,9 @@ def test_cues_command_gives_up_on_a_dead_receiver():
 
     c = Clock()
     cues = motion_cues(_synthetic_run(1200), source="synthetic")          # 10 s of flight
-    sent, errors, refused, last, gave_up = _stream(cues, "127.0.0.1", _closed_port(), 60.0, 1.0,
-                                                   clock=c, sleep=c.sleep)
-    assert gave_up and refused > 0 and last == "Connection refused"
-    assert 2.0 <= c.now <= 2.1 and sent + errors < 600
+    st = stream_cues(cues, "127.0.0.1", _closed_port(), rate_hz=60.0, speed=1.0, clock=c, sleep=c.sleep)
+    assert st.gave_up and st.refused > 0 and st.last_error == "Connection refused"
+    assert 2.0 <= c.now <= 2.1 and st.packets_sent + st.send_errors < 600
 
 
 def test_cues_of_a_molniya1_run_out_of_the_box(tmp_path, capsys):
@@ -445,3 +444,26 @@ def test_live_cueing_frame_by_frame_equals_the_recorded_flight(flights):
         np.testing.assert_allclose(pose, cues.pose()[k], atol=1e-12)
         np.testing.assert_allclose(legs, cues.legs()[k], atol=1e-12)
         assert flags == 0
+
+
+def test_cues_from_csv_is_the_cues_command(tmp_path, capsys):
+    """Issue 21: the cues command (its checks, the cues, the files, the UDP stream) is one call, cues_from_csv."""
+    from pyjsb_highalpha.cli import main
+    from pyjsb_highalpha.core.csvio import read_table, write_csv
+    from pyjsb_highalpha.physics.washout import cues_from_csv
+
+    csv = write_csv(tmp_path / "flight.csv", _synthetic_run(240))
+    rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    rx.bind(("127.0.0.1", 0))
+    rx.settimeout(5.0)
+    try:
+        cues = cues_from_csv(csv, out=tmp_path / "py.csv", udp=f"127.0.0.1:{rx.getsockname()[1]}", udp_rate_hz=30.0,
+                             speed=1000.0)
+        got = [decode_motion(rx.recv(4096)) for _ in range(cues.stream.packets_sent)]
+    finally:
+        rx.close()
+    assert cues.stream.packets_sent == 60 and cues.stream.refused == 0 and [c.frame for c in got] == list(range(60))
+    assert main(["cues", str(csv), "--out", str(tmp_path / "cli.csv")]) == 0
+    assert capsys.readouterr().out.splitlines()[-1] == f"wrote {tmp_path / 'cli.csv'}"
+    assert read_table(tmp_path / "cli.csv").rows == read_table(tmp_path / "py.csv").rows
+    assert cues_from_csv(csv).stream is None

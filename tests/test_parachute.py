@@ -570,9 +570,9 @@ def test_bisection_finds_threshold_with_a_fake_run():
     assert list(res.to_pandas()["area_ft2"]) == calls
     none = cs.size_chute(lambda a: cs.RecoveryOutcome(a, False, math.nan, 10.0), area_min_ft2=20, area_max_ft2=100)
     assert not none.found and len(none.runs) == 1
-    with pytest.raises(InputError, match=r"^area range \[100.0, 50.0\] ft\^2: need 0 < area_min_ft2 < area_max_ft2$"):
+    with pytest.raises(InputError, match=r"^area_min_ft2 = 100, area_max_ft2 = 50: need 0 < min < max, ft\^2$"):
         cs.size_chute(fake, area_min_ft2=100.0, area_max_ft2=50.0)
-    with pytest.raises(InputError, match=r"^area range \[0.0, 50.0\] ft\^2: need 0 < area_min_ft2 < area_max_ft2$"):
+    with pytest.raises(InputError, match=r"^area_min_ft2 = 0, area_max_ft2 = 50: need 0 < min < max, ft\^2$"):
         cs.size_chute(fake, area_min_ft2=0.0, area_max_ft2=50.0)
     # the runs table: one row per simulation, in order, through the result protocol
     tab = res.as_dict()
@@ -600,11 +600,11 @@ def _err_line(capsys):
 
 def test_chute_size_cli_bad_input(capsys):
     assert main(["chute-size", "nosuch", "--cd", "0", "--line-length-ft", "40", "--recover-within-s", "10"]) == 2
-    assert _err_line(capsys) == "pyjsb-highalpha chute-size: error: --cd = 0: must be a positive number"
+    assert _err_line(capsys) == "pyjsb-highalpha chute-size: error: --cd 0: must be a positive number"
     assert main(["chute-size", "nosuch", "--cd", "0.5", "--line-length-ft", "40", "--recover-within-s", "10",
                  "--area-min-ft2", "500", "--area-max-ft2", "100"]) == 2
-    assert _err_line(capsys) == ("pyjsb-highalpha chute-size: error: --area-min-ft2 500 / --area-max-ft2 100: "
-                                 "need 0 < min < max")
+    assert _err_line(capsys) == ("pyjsb-highalpha chute-size: error: --area-min-ft2 500, --area-max-ft2 100: "
+                                 "need 0 < min < max, ft^2")
     assert main(["chute-size", "nosuch.xml", "--cd", "0.5", "--line-length-ft", "40",
                  "--recover-within-s", "10"]) == 2
     assert _err_line(capsys).startswith("pyjsb-highalpha chute-size: error: unknown script 'nosuch.xml' (scripts in ")
@@ -655,7 +655,8 @@ def test_deployment_messages_name_what_happened(troot, capsys):
     with pytest.raises(InputError) as exc:
         run_case(100.0)
     assert str(exc.value) == (f"{script}: the script never deploys the chute within 12 s; give a deployment time "
-                              "(--deploy-at-s)")
+                              "(deploy_at_s=)")
+    assert exc.value.parameter == "deploy_at_s"
 
 
 def test_spin_state_before_is_a_window_mean():
@@ -747,3 +748,24 @@ def test_f16ha_flat_spin_recovered_by_the_chute():
     bare = Simulation.from_script(script, settings={"systems/chute/fitted": 0.0}).run(until=50.0)
     late = bare.time > 35
     assert np.all(bare["velocities/r-rad_sec"][late] < -0.5) and np.all(bare["aero/alpha-deg"][late] > 40)
+
+
+def test_size_chute_for_script_is_the_chute_size_command(troot, tmp_path, capsys):
+    """Issue 21: the command chained five library calls; now it is one, size_chute_for_script, and prints its report."""
+    kw = dict(cd=0.55, line_length_ft=45.0, recover_within_s=5.0, deploy_at_s=2.0, alpha_max_deg=180.0,
+              r_max_deg_s=math.degrees(0.5), area_min_ft2=5.0, area_max_ft2=2000.0, tol_ft2=50.0,
+              estimate_window_s=1.0, root=troot)
+    script = troot / "scripts" / "tripod_spin.xml"
+    res = cs.size_chute_for_script(script, **kw)
+    assert res.found and res.estimate is not None and res.estimate_note is None
+    out = tmp_path / "runs.csv"
+    assert main(["chute-size", str(script), "--cd", "0.55", "--line-length-ft", "45", "--recover-within-s", "5",
+                 "--deploy-at-s", "2", "--alpha-max-deg", "180", "--r-max-deg-s", str(math.degrees(0.5)),
+                 "--area-min-ft2", "5", "--area-max-ft2", "2000", "--tol-ft2", "50", "--estimate-window-s", "1",
+                 "--root", str(troot), "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert text == res.report() + f"\nwrote {out}: {len(res.runs)} runs\n"
+    assert read_table(out).rows == read_table(res.to_csv(tmp_path / "py.csv")).rows
+    # the script deploys nothing by itself: without deploy_at_s the error names the parameter to give
+    with pytest.raises(InputError, match=r"never deploys the chute .*\(deploy_at_s=\)"):
+        cs.size_chute_for_script(script, **{**kw, "deploy_at_s": None})

@@ -624,3 +624,23 @@ def test_flight_fit_title_sits_above_the_column_headings(rows):
         head = ax.title.get_window_extent()
         assert sup.y0 > head.y1, (rows, sup, head)                          # above the headings
     assert fig._suptitle.get_text().count("\n") >= 1                        # the long title is wrapped
+
+
+def test_plot_runs_is_the_plot_command(tmp_path, capsys):
+    """Issue 21: the plot command's checks and its choice of figure are one library call, plot_runs."""
+    from pyjsb_highalpha.io.plots import plot_runs
+
+    csv = write_csv(tmp_path / "run.csv", history())
+    csv2 = write_csv(tmp_path / "run2.csv", history(spin_rate=0.2))
+    out = plot_runs([csv, csv2], layout="compare", labels=["a", "b"], out=tmp_path / "py")
+    assert out == tmp_path / "py.png" and png_size(out)[0] == round(120 * 7.5)
+    assert main(["plot", str(csv), str(csv2), "--layout", "compare", "--labels", "a", "b", "--out",
+                 str(tmp_path / "cli")]) == 0
+    assert capsys.readouterr().out == f"wrote {tmp_path / 'cli.png'}\n"
+    assert png_size(tmp_path / "cli.png") == png_size(out)
+    assert plot_runs(csv, layout="trajectory") == tmp_path / "run.trajectory.png"        # the default name
+    with pytest.raises(InputError, match=r"^labels: 1 name for 2 files$") as e:
+        plot_runs([csv, csv2], labels=["a"])
+    assert e.value.parameter == "labels"
+    with pytest.raises(InputError, match=r"^layout = 'trajectory' takes one CSV file, got 2$"):
+        plot_runs([csv, csv2], layout="trajectory")

@@ -145,8 +145,9 @@ def test_reduced_frequency_and_step_budget_are_bounded(capsys):
     r = Rig("gk-tripod", root=TROOT, vt_fps=V)
     with pytest.raises(InputError) as e:
         r.plan(10.0, 2.0, 1e-6, 3)
-    assert str(e.value) == ("--k 1e-06: must be within [0.0001, 10] (below it the loop is quasi-static: the static "
+    assert str(e.value) == ("k = 1e-06: must be within [0.0001, 10] (below it the loop is quasi-static: the static "
                             "coefficients, `aero`)")
+    assert e.value.parameter == "k" and e.value.value == 1e-6
     # k = 1e-3 at 10 ft/s on the tripod (cbar 5 ft): 1571 s periods, 188,496 steps per cycle at 1/120 s
     slow = Rig("gk-tripod", root=TROOT, vt_fps=10.0)
     ok = slow.plan(10.0, 2.0, 1e-3, 10)
@@ -155,13 +156,14 @@ def test_reduced_frequency_and_step_budget_are_bounded(capsys):
         slow.plan(10.0, 2.0, 1e-3, 11)
     p11 = slow.plan(10.0, 2.0, 1e-3, 11, max_steps=10**8)
     assert p11.n_steps > rig_mod.MAX_STEPS
-    assert str(e.value) == (f"--k 0.001 --cycles 11: {p11.n_steps:,} integration steps ({p11.simulated_s:.4g} s "
-                            f"simulated at {1e3 * p11.dt_s:.3g} ms) exceed the budget of 2,000,000 steps: raise --k "
-                            f"or --vt-fps, lower --cycles, or raise --max-steps")
+    assert str(e.value) == (f"k = 0.001, cycles = 11: {p11.n_steps:,} integration steps ({p11.simulated_s:.4g} s "
+                            f"simulated at {1e3 * p11.dt_s:.3g} ms) exceed the budget of 2,000,000 steps: raise k= "
+                            f"or vt_fps=, lower cycles=, or raise max_steps=")
+    assert e.value.parameters == ("k", "cycles", "vt_fps", "max_steps")
     with pytest.raises(InputError, match="exceed the budget of 100 steps"):
         r.oscillate(["Cm"], 10.0, 2.0, 0.1, cycles=1, max_steps=100)
     for argv, start in ((["--k", "1e-6"], "--k 1e-06: must be within [0.0001, 10]"),
-                        (["--k", "0.001", "--cycles", "11", "--vt-fps", "10"], "--k 0.001 --cycles 11: "),
+                        (["--k", "0.001", "--cycles", "11", "--vt-fps", "10"], "--k 0.001, --cycles 11: "),
                         (["--k", "0.1", "--max-steps", "0"], "--max-steps 0: must be a whole number >= 1")):
         assert main(["rig", "gk-tripod", "--root", str(TROOT), *argv]) == 2
         err = capsys.readouterr().err
@@ -296,7 +298,7 @@ def test_set_and_no_hooks():
 
 # ------------------------------------------------------------------- defects
 def test_misspelled_set_property_fails_before_running(capsys):
-    with pytest.raises(UnknownPropertyError, match=r"^--set tripod/nope=1: property 'tripod/nope' does not exist "
+    with pytest.raises(UnknownPropertyError, match=r"^settings tripod/nope=1: property 'tripod/nope' does not exist "
                                                    r"in model 'gk-tripod'$"):
         Rig("gk-tripod", root=TROOT, vt_fps=V, settings={"tripod/nope": 1.0})
     assert main(["rig", "gk-tripod", "--root", str(TROOT), "--set", "tripod/nope=1"]) == 2
@@ -309,13 +311,14 @@ def test_misspelled_set_property_fails_before_running(capsys):
 def test_surface_limits_are_the_aircrafts(capsys):
     spec = AircraftSpec.load("f16ha")
     el = spec.surfaces["elevator"]
-    with pytest.raises(InputError, match=rf"^rig: elevator = 90 deg is outside its limits "
+    with pytest.raises(InputError, match=rf"^surfaces\['elevator'\] = 90: elevator = 90 deg is outside its limits "
                                          rf"\[{el.min_deg:g}, {el.max_deg:g}\] deg$"):
         Rig("f16ha", surfaces={"elevator": 90.0})
     for name, s in spec.surfaces.items():
         assert held_surfaces(spec, {name: s.max_deg})[name] == s.max_deg
-        with pytest.raises(InputError, match=rf"--{name}-deg: {name} = {s.max_deg + 1:g} deg is outside"):
-            held_surfaces(spec, {name: s.max_deg + 1}, where={name: f"--{name}-deg"})
+        with pytest.raises(InputError, match=rf"^surfaces\['{name}'\] = {s.max_deg + 1:g}: {name} = "
+                                             rf"{s.max_deg + 1:g} deg is outside"):
+            held_surfaces(spec, {name: s.max_deg + 1})
     assert main(["rig", "f16ha", "--elevator-deg", "90"]) == 2
     assert capsys.readouterr().err == (f"pyjsb-highalpha rig: error: --elevator-deg 90: elevator = 90 deg is outside "
                                        f"its limits [{el.min_deg:g}, {el.max_deg:g}] deg\n")
@@ -327,13 +330,15 @@ def test_surface_limits_are_the_aircrafts(capsys):
 
 
 @pytest.mark.parametrize("argv, err", [
-    (["--coef", "Cq"], "--coef: unknown coefficient(s) Cq (known: CX, CY, CZ, Cl, Cm, Cn, CL, CD)"),
+    (["--coef", "Cq"], "--coef Cq: unknown coefficient(s) Cq (known: CX, CY, CZ, Cl, Cm, Cn, CL, CD)"),
     (["--set", "tripod/nope"], "--set 'tripod/nope': expected PROP=VALUE"),
     (["--k", "-1"], "--k -1: must be within [0.0001, 10]"),
     (["--k", "0.1", "--cycles", "0"], "--cycles 0: must be a whole number from 1 to 50"),
-    (["--alpha0-deg", "170", "--amp-deg", "20"], "--alpha0-deg 170 --amp-deg 20: alpha must stay within [-180, 180] deg"),
-    (["--mode", "rotary"], "--mode rotary needs --omega-rad-s W [W ...]"),
-    (["--vt-fps", "0"], "airspeed V = 0.0 ft/s must be positive"),
+    (["--alpha0-deg", "170", "--amp-deg", "20"], "--alpha0-deg 170, --amp-deg 20: alpha must stay within [-180, 180] "
+                                                  "deg"),
+    (["--mode", "rotary"], "--mode rotary needs --omega-rad-s W\n"),
+    (["--vt-fps", "0"], "--vt-fps 0: the airspeed must be positive, ft/s"),
+    (["--surface", "elevator=5"], "--surface elevator=5: aircraft 'gk-tripod' has no surface 'elevator'"),
     (["--elevator-deg", "5"], "--elevator-deg 5: aircraft 'gk-tripod' has no surface 'elevator' "
                               "(surfaces: none declared in aircraft/gk-tripod/highalpha.xml)"),
     (["--out", "{tmp}/no/r.csv"], "--out {tmp}/no/r.csv: folder {tmp}/no does not exist"),
@@ -353,3 +358,31 @@ def test_unknown_aircraft_and_altitude():
         Rig("no-such-plane", root=TROOT)
     with pytest.raises(InputError, match=r"position/h-sl-ft = 1e\+07 ft is outside its valid range"):
         Rig("gk-tripod", root=TROOT, h_ft=1e7)
+
+
+def test_run_rig_is_the_rig_command(tmp_path, capsys, monkeypatch):
+    """Issue 21: the command's checks and its two modes are one library call, run_rig (here both modes)."""
+    from pyjsb_highalpha.analysis.rig import run_rig
+    from pyjsb_highalpha.core.csvio import read_table
+
+    said = []
+    osc = run_rig("gk-tripod", root=TROOT, vt_fps=V, coefs=["Cm", "CZ"], alpha0_deg=10.0, amp_deg=2.0, k=0.2,
+                  cycles=1, samples_per_cycle=40, announce=said.append)
+    assert said == [] and osc.plan.samples_per_cycle == 40 and len(osc.time) == 40
+    out = tmp_path / "osc.csv"
+    assert main(["rig", "gk-tripod", "--root", str(TROOT), "--vt-fps", str(V), "--coef", "Cm", "CZ",
+                 "--alpha0-deg", "10", "--amp-deg", "2", "--k", "0.2", "--cycles", "1", "--samples-per-cycle", "40",
+                 "--out", str(out)]) == 0
+    assert capsys.readouterr().out == osc.report() + f"\nwrote {out}\n"
+    assert read_table(out).rows == read_table(osc.to_csv(tmp_path / "py.csv")).rows
+    rot = run_rig("gk-tripod", root=TROOT, vt_fps=V, mode="rotary", alpha0_deg=20.0, omega_rad_s=[0.0, 0.3],
+                  hooks=False)
+    out = tmp_path / "rot.csv"
+    assert main(["rig", "gk-tripod", "--root", str(TROOT), "--vt-fps", str(V), "--mode", "rotary",
+                 "--alpha0-deg", "20", "--omega-rad-s", "0", "0.3", "--no-hooks", "--out", str(out)]) == 0
+    assert capsys.readouterr().out == rot.report() + f"\nwrote {out}\n"
+    assert read_table(out).rows == read_table(rot.to_csv(tmp_path / "py-rot.csv")).rows
+    # a long run is announced before it starts (the command prints it on standard error)
+    monkeypatch.setattr(rig_mod, "LONG_RUN_STEPS", 10)
+    res = run_rig("gk-tripod", root=TROOT, vt_fps=V, k=0.2, cycles=1, samples_per_cycle=40, announce=said.append)
+    assert said == [res.plan.describe()]

@@ -318,3 +318,32 @@ def test_rocking_from_the_recovery_action_beats_the_asymmetry():
     assert res.ok, res.error
     m = flight_metrics(res, recovery_start_s=30.0)
     assert m.recovered and m.time_to_recover_s < 45.0                          # measured 40.4 s (29.9 s before issue 12)
+
+
+def test_run_training_is_the_training_command(tmp_path, capsys):
+    """Issue 21: the training command's checks (a pattern matching nothing, the folder) and its metrics table
+    are in the one library call, run_training; the command prints its table."""
+    from pyjsb_highalpha.apps import training
+    from pyjsb_highalpha.cli import main as cli_main
+    from pyjsb_highalpha.core.csvio import read_table
+    from pyjsb_highalpha.core.errors import InputError
+
+    good = SCRIPTS / "training" / "td10_deep_stall_rocking.xml"
+    root = _tmp_root(tmp_path, [good])
+    short = root / "scripts" / "training" / "td10_deep_stall_rocking.xml"
+    short.write_text(short.read_text().replace('end="60"', 'end="27"'))      # past its recovery at 25 s
+    rep = training.run_training(tmp_path / "py", root=root, stream=None)
+    assert rep.metrics_file == tmp_path / "py" / "metrics.csv" and [f.status for f in rep.flights] == ["ran"]
+    assert cli_main(["training", "--out", str(tmp_path / "cli"), "--root", str(root)]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith(training.format_table(rep)) and f"wrote {tmp_path / 'cli' / 'metrics.csv'}: 1 flight" in out
+    py, cli = read_table(rep.metrics_file), read_table(tmp_path / "cli" / "metrics.csv")
+    wall = py.header.index("wall_s")
+    assert py.header == cli.header and [c for j, c in enumerate(py.rows[0]) if j != wall] == \
+        [c for j, c in enumerate(cli.rows[0]) if j != wall]
+    # checked before anything runs or is made
+    with pytest.raises(InputError, match=r"^only = 'nothing\*': no training script"):
+        training.run_training(tmp_path / "none", root=root, only="nothing*")
+    with pytest.raises(InputError, match=r"^out = .*: folder .* does not exist"):
+        training.run_training(tmp_path / "no" / "such", root=root)
+    assert not (tmp_path / "none").exists() and not (tmp_path / "no").exists()

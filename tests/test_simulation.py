@@ -166,7 +166,7 @@ def test_until_out_of_range_is_rejected_before_running(until, message):
     assert sim.time == 0.0
 
 
-@pytest.mark.parametrize("until, message", [("0", "--until 0: must be a positive time"),
+@pytest.mark.parametrize("until, message", [("0", "--until 0 s: must be a time after the current 0 s"),
                                             ("1e9", "beyond the end of script cobra.xml")])
 def test_run_cli_until_errors_write_nothing(tmp_path, until, message):
     r = _cli("run", "cobra", "--until", until, "--quiet", cwd=tmp_path)

@@ -581,13 +581,13 @@ def test_cli_fly_bad_flight_leaves_no_record_folder(tmp_path, capsys):
 def test_cli_fly_target_errors_name_the_option(capsys):
     """Review defect: ``fly --motion bad`` said "FlightGear target 'bad' ..."."""
     assert main(["fly", "cobra", "--duration", "0.1", "--motion", "bad"]) == 2
-    assert capsys.readouterr().err == ("pyjsb-highalpha fly: error: motion target 'bad': expected HOST:PORT, "
+    assert capsys.readouterr().err == ("pyjsb-highalpha fly: error: --motion bad: expected HOST:PORT, "
                                        "e.g. 127.0.0.1:5700\n")
     assert main(["fly", "cobra", "--duration", "0.1", "--fg-props", "bad"]) == 2
-    assert capsys.readouterr().err == ("pyjsb-highalpha fly: error: FlightGear property server 'bad': expected "
+    assert capsys.readouterr().err == ("pyjsb-highalpha fly: error: --fg-props bad: expected "
                                        "HOST:PORT, e.g. 127.0.0.1:5501\n")
     assert main(["fly", "cobra", "--duration", "0.1", "--fg", "bad"]) == 2
-    assert capsys.readouterr().err == ("pyjsb-highalpha fly: error: FlightGear target 'bad': expected HOST:PORT, "
+    assert capsys.readouterr().err == ("pyjsb-highalpha fly: error: --fg bad: expected HOST:PORT, "
                                        "e.g. 127.0.0.1:5550\n")
 
 
@@ -780,3 +780,27 @@ def test_fly_motion_streams_the_washout_of_the_flown_frames():
         np.testing.assert_allclose(r[5:11], pose, rtol=0, atol=1e-12)
         np.testing.assert_allclose(r[11:17], legs, rtol=0, atol=1e-12)
     assert max(abs(r[9]) for r in rows) > 1e-3                   # the Cobra's pull-up pitches the platform
+
+
+def test_fly_trainer_is_the_fly_command(tmp_path, capsys):
+    """Issue 21: the fly command (its checks, the controls, the session, the recording, the loop) is one library
+    call, fly_trainer; the command prints the same notices and summary."""
+    import io
+
+    from pyjsb_highalpha.apps.trainer.fly import fly_trainer
+
+    said = io.StringIO()
+    stats = fly_trainer("cobra", duration_s=0.25, record_dir=tmp_path / "py", settings={"aero/asymmetry/cn0": 0.01},
+                        stream=said)
+    assert stats.frames == 30 and stats.sim_s == pytest.approx(29 / 120)
+    assert said.getvalue().splitlines()[0] == "flying cobra (0.25 s), controls none"
+    assert len(list((tmp_path / "py").glob("trainer_cobra_*.csv"))) == 1
+    assert main(["fly", "cobra", "--duration", "0.25", "--record", str(tmp_path / "cli"), "--set",
+                 "aero/asymmetry/cn0=0.01"]) == 0
+    err = capsys.readouterr().err.splitlines()
+    assert err[0] == said.getvalue().splitlines()[0] and err[-1].startswith("flew 30 frames, 0.2")
+    (py,), (cli,) = (sorted((tmp_path / d).glob("trainer_cobra_*.csv")) for d in ("py", "cli"))
+    a, b = Result.from_csv(py), Result.from_csv(cli)
+    np.testing.assert_array_equal(a.data, b.data)                  # the same flight, frame by frame
+    with pytest.raises(InputError, match=r"^instructor = 0: port out of range"):
+        fly_trainer("cobra", duration_s=0.1, instructor=0)

@@ -13,8 +13,9 @@ Cn positive nose right; angles in degrees, rates in rad/s, airspeed in ft/s,
 xcg in fractions of the mean aerodynamic chord.
 
 The surfaces, their limits and the default cg are the aircraft's own
-(:class:`~pyjsb_highalpha.aircraft.AircraftSpec`).  Command line:
-:mod:`pyjsb_highalpha.cli.aero`.
+(:class:`~pyjsb_highalpha.aircraft.AircraftSpec`).  The command line
+``pyjsb-highalpha aero`` (:mod:`pyjsb_highalpha.cli.aero`) is one call,
+:func:`aero_outputs`.
 """
 from __future__ import annotations
 
@@ -34,7 +35,7 @@ from pyjsb_highalpha.fdm.airframe import XCG
 from pyjsb_highalpha.fdm.loading import load_aircraft
 
 __all__ = ["COEFFICIENTS", "SURFACE_OVERRIDE", "XCG", "IC", "state_columns", "AeroEvaluator", "AeroTable",
-           "evaluate", "read_states_csv", "cm_alpha_family", "extension_sweep"]
+           "evaluate", "read_states_csv", "cm_alpha_family", "extension_sweep", "AeroOutputs", "aero_outputs"]
 
 COEFFICIENTS = ("CX", "CY", "CZ", "Cl", "Cm", "Cn")
 
@@ -516,3 +517,114 @@ def extension_sweep(aircraft="f16ha", *, root=None, betas=(0.0, 20.0, 60.0), alp
             "over_beta": {a: sweep((a, b) for b in beta) for a in alphas},
             "data_alpha_deg": ev.spec.data_alpha_deg, "data_beta_deg": ev.spec.data_beta_deg, "xcg": xcg,
             "aircraft": aircraft}
+
+
+@dataclass
+class AeroOutputs:
+    """What :func:`aero_outputs` computed and wrote.
+
+    Attributes
+    ----------
+    table : AeroTable or None
+        The coefficients at the states (``states=``), else ``None``.
+    family : AeroTable or None
+        The Cm(alpha) family drawn in ``plot``, else ``None``.
+    extension : dict or None
+        The extension sweep drawn in ``plot_extension`` (:func:`extension_sweep`), else ``None``.
+    xcg : float or None
+        The cg of the Cm(alpha) figure, fraction of cbar.
+    files : dict of str to pathlib.Path
+        The files written, by parameter (``out``, ``plot``, ``plot_extension``).
+    """
+
+    table: AeroTable | None = None
+    family: AeroTable | None = None
+    extension: dict | None = None
+    xcg: float | None = None
+    files: dict = field(default_factory=dict)
+
+
+def aero_outputs(aircraft: str = "f16ha", *, states=None, out=None, plot=None, plot_extension=None, xcg=None,
+                 settings=None, root=None) -> AeroOutputs:
+    """Coefficients at the states of a CSV, and the aerodynamic figures: ``pyjsb-highalpha aero`` in one call.
+
+    Everything is checked first (what to do, the output files, ``xcg``, the
+    aircraft, ``settings``), then: the coefficients at every row of
+    ``states`` (:func:`evaluate`) written to ``out``; the Cm(alpha) family
+    over pitch-control deflections (:func:`cm_alpha_family`) drawn in
+    ``plot``; the static coefficients over alpha -180..180 and beta -90..90
+    deg (:func:`extension_sweep`) drawn in ``plot_extension``.
+
+    Parameters
+    ----------
+    aircraft : str
+        Aircraft name under ``root/aircraft``.
+    states : path-like, optional
+        States CSV (:func:`state_columns`); needs ``out``.
+    out : path-like, optional
+        Output CSV: the states' columns plus CX, CY, CZ, Cl, Cm, Cn.
+    plot : path-like, optional
+        Figure of Cm(alpha) families over tail deflections (``.png`` added when it has no ending).
+    plot_extension : path-like, optional
+        Figure of the static coefficients over the whole alpha and beta range.
+    xcg : float, optional
+        cg of ``plot``, fraction of cbar in [0, 1] (default: the states' first
+        ``xcg``, else the aircraft's).
+    settings : mapping of str to float, optional
+        Properties set after loading (each must exist in the model).
+    root : path-like, optional
+        JSBSim root (default: the package's).
+
+    Returns
+    -------
+    AeroOutputs
+
+    Raises
+    ------
+    InputError
+        Nothing to do, ``states`` without ``out``, a bad output file or
+        ``xcg`` (named by its parameter), a bad states CSV (file, row, column).
+    UnknownAircraftError, UnknownPropertyError
+        No such aircraft; a property of ``settings`` the model does not have.
+
+    Examples
+    --------
+    >>> res = aero_outputs("f16ha", states="states.csv", out="coefficients.csv")      # doctest: +SKIP
+    """
+    from pyjsb_highalpha.core.outputs import check_output, plot_path
+    from pyjsb_highalpha.core.paths import resolve_root
+
+    if states is None and plot is None and plot_extension is None:
+        raise InputError("nothing to do: give states= and out=, plot= or plot_extension=",
+                         parameter=("states", "out", "plot", "plot_extension"))
+    if states is not None and out is None:
+        raise InputError("states= needs out=", parameter=("states", "out"))
+    root = resolve_root(root)
+    settings = dict(settings or {})
+    res = AeroOutputs()
+    out = None if out is None else check_output(out, what="out", suffixes=(".csv",))
+    plot = None if plot is None else plot_path(plot, what="plot")
+    ext = None if plot_extension is None else plot_path(plot_extension, what="plot_extension")
+    if xcg is not None and not (math.isfinite(xcg) and 0.0 <= xcg <= 1.0):
+        raise InputError(f"xcg = {xcg:g}: must be a fraction of cbar in [0, 1]", parameter="xcg", value=xcg)
+    ev = AeroEvaluator(aircraft, root=root, settings=settings)      # unknown aircraft or setting: fails here
+    if states is not None:
+        rows = read_states_csv(states, aircraft, root=root)
+        res.table = ev.evaluate(rows)
+        res.files["out"] = res.table.to_csv(out)
+        if xcg is None:
+            xcg = float(rows["xcg"][0])
+    if plot is not None:
+        from pyjsb_highalpha.io.plots.aero import plot_cm_alpha
+
+        res.family = cm_alpha_family(aircraft, xcg=xcg, settings=settings, root=root)
+        plot_cm_alpha(res.family.as_dict(), plot)
+        res.files["plot"] = plot
+    if ext is not None:
+        from pyjsb_highalpha.io.plots.aero import plot_extension as draw_extension
+
+        res.extension = extension_sweep(aircraft, root=root)
+        draw_extension(res.extension, ext)
+        res.files["plot_extension"] = ext
+    res.xcg = xcg
+    return res

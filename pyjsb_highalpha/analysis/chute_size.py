@@ -1,10 +1,14 @@
 """Anti-spin chute sizing: the smallest canopy that recovers a script's spin.
 
-Command line (:mod:`pyjsb_highalpha.cli.chute_size`)::
+One call (:func:`size_chute_for_script`; the command line ``pyjsb-highalpha
+chute-size``, :mod:`pyjsb_highalpha.cli.chute_size`, is this call)::
 
-    pyjsb-highalpha chute-size SCRIPT --cd CD --line-length-ft L --recover-within-s T
-                    [--area-min-ft2 A0] [--area-max-ft2 A1] [--tol-ft2 DA] [--deploy-at-s TD]
-                    [--alpha-max-deg A] [--r-max-deg-s R] [--hold-s H] [--set PROP=VALUE ...]
+    res = size_chute_for_script("flat_spin_chute", cd=0.55, line_length_ft=45.0, recover_within_s=10.0)
+    print(res.report())
+
+The building blocks: :func:`make_run_case` (one simulated deployment per
+area), :func:`size_chute` (the bisection), :func:`baseline_spin` and
+:func:`steady_state_estimate` (the estimate beside it).
 
 Method
 ------
@@ -68,6 +72,7 @@ __all__ = [
     "script_deploy_time",
     "check_chute",
     "make_run_case",
+    "size_chute_for_script",
 ]
 
 
@@ -93,7 +98,8 @@ class RecoveryCriteria:
         for name in ("alpha_max_deg", "r_max_rad_s", "hold_s"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
-                raise InputError(f"recovery criterion {name} = {v}: must be a positive number")
+                raise InputError(f"{name} = {v:g}: a recovery criterion must be a positive number", parameter=name,
+                                 value=v)
 
     def in_band(self, alpha_deg, r_rad_s) -> np.ndarray:
         """Whether each sample is in the band ``|alpha| <= alpha_max``, ``|r| <= r_max`` (non-finite: out).
@@ -186,12 +192,21 @@ class SizingResult(TableResult):
         Every simulation, in order.
     estimate : SteadyEstimate or None
         The steady-state estimate, when computed.
+    estimate_note : str or None
+        Why there is no estimate (:func:`size_chute_for_script`), else ``None``.
+    recover_within_s : float
+        The stated recovery time, s (``nan`` when not known).
+    area_max_ft2 : float
+        The largest area tried, ft^2 (``nan`` when not known).
     """
 
     area_ft2: float
     not_recovering_ft2: float
     runs: list
     estimate: SteadyEstimate | None = None
+    estimate_note: str | None = None
+    recover_within_s: float = math.nan
+    area_max_ft2: float = math.nan
 
     @property
     def found(self) -> bool:
@@ -214,6 +229,44 @@ class SizingResult(TableResult):
             out[n] = np.array(vals, dtype=float) if n in ("area_ft2", "recovery_time_s", "deploy_time_s") \
                 else np.array(vals, dtype=object)
         return out
+
+
+    def report(self) -> str:
+        """The sizing as ``pyjsb-highalpha chute-size`` prints it: every run, the area found, the estimate.
+
+        Returns
+        -------
+        str
+            One line per run, then the smallest recovering area (or that none
+            recovers), then the steady-state estimate or why there is none.
+        """
+        within = f"within {self.recover_within_s:g} s of the deployment"
+        lines = []
+        for r in self.runs:
+            rt = (f"{r.recovery_time_s:6.2f} s after the deployment at {r.deploy_time_s:.2f} s"
+                  if math.isfinite(r.recovery_time_s) else f"never (deployed at {r.deploy_time_s:.2f} s)")
+            lines.append(f"  S = {r.area_ft2:8.1f} ft^2  {'recovers' if r.recovered else 'fails   '}  recovery {rt}"
+                         f"  ({r.status})")
+        if self.found:
+            d = 2.0 * math.sqrt(self.area_ft2 / math.pi)
+            lines.append(f"smallest recovering area: {self.area_ft2:.1f} ft^2 (nominal diameter {d:.1f} ft), "
+                         f"{within}; "
+                         + ("the smallest area tried recovers" if not math.isfinite(self.not_recovering_ft2)
+                            else f"not recovering at {self.not_recovering_ft2:.1f} ft^2"))
+        else:
+            largest = self.area_max_ft2 if math.isfinite(self.area_max_ft2) else self.not_recovering_ft2
+            lines.append(f"no area up to {largest:g} ft^2 recovers {within}")
+        e = self.estimate
+        if self.estimate_note:
+            lines.append(self.estimate_note)
+        elif e is not None and not math.isfinite(e.area_ft2):
+            lines.append("steady-state estimate: the chute gives no anti-spin yawing moment in the mean spin state")
+        elif e is not None:
+            lines.append(f"steady-state estimate: {e.area_ft2:.1f} ft^2 (chute yaw moment {e.yaw_moment_per_ft2:.1f} "
+                         f"lbf*ft per ft^2, aero yaw moment {e.aero_yaw_moment_lbfft:.0f} lbf*ft, "
+                         f"deceleration moment {e.decel_moment_lbfft:.0f} lbf*ft at alpha "
+                         f"{e.spin['alpha_deg']:.1f} deg, r {math.degrees(e.spin['r_rad_s']):.1f} deg/s)")
+        return "\n".join(lines)
 
 
 def recovery_time(time, alpha_deg, r_rad_s, deploy_time_s, criteria: RecoveryCriteria = RecoveryCriteria()) -> float:
@@ -280,10 +333,7 @@ def size_chute(run_case: Callable[[float], RecoveryOutcome], *, area_min_ft2: fl
         ``area_ft2`` is the smallest area known to recover; ``nan`` if
         ``area_max_ft2`` does not (then ``not_recovering_ft2 = area_max_ft2``).
     """
-    if not (math.isfinite(area_min_ft2) and math.isfinite(area_max_ft2) and 0 < area_min_ft2 < area_max_ft2):
-        raise InputError(f"area range [{area_min_ft2}, {area_max_ft2}] ft^2: need 0 < area_min_ft2 < area_max_ft2")
-    if not (math.isfinite(tol_ft2) and tol_ft2 > 0):
-        raise InputError(f"tol_ft2 = {tol_ft2}: must be > 0")
+    _check_area_range(area_min_ft2, area_max_ft2, tol_ft2)
     runs: list[RecoveryOutcome] = []
 
     def run(a):
@@ -303,6 +353,14 @@ def size_chute(run_case: Callable[[float], RecoveryOutcome], *, area_min_ft2: fl
         else:
             lo = mid
     return SizingResult(hi, lo, runs)
+
+
+def _check_area_range(area_min_ft2, area_max_ft2, tol_ft2) -> None:
+    if not (math.isfinite(area_min_ft2) and math.isfinite(area_max_ft2) and 0 < area_min_ft2 < area_max_ft2):
+        raise InputError(f"area_min_ft2 = {area_min_ft2:g}, area_max_ft2 = {area_max_ft2:g}: need 0 < min < max, ft^2",
+                         parameter=("area_min_ft2", "area_max_ft2"), value=area_min_ft2)
+    if not (math.isfinite(tol_ft2) and tol_ft2 > 0):
+        raise InputError(f"tol_ft2 = {tol_ft2:g}: must be a positive number, ft^2", parameter="tol_ft2", value=tol_ft2)
 
 
 def steady_state_estimate(spin: Mapping[str, float], *, cd0: float, line_length_ft: float, recover_within_s: float,
@@ -342,7 +400,8 @@ def steady_state_estimate(spin: Mapping[str, float], *, cd0: float, line_length_
 
     t = float(recover_within_s)
     if not (math.isfinite(t) and t > 0):
-        raise InputError(f"recover_within_s = {t}: must be > 0")
+        raise InputError(f"recover_within_s = {t:g}: must be a positive number, s", parameter="recover_within_s",
+                         value=t)
     r = float(spin["r_rad_s"])
     cd = float(cd0) * float(wake_factor(spin["alpha_deg"], root=root))
     loads = steady_spin_chute_moments(spin["alpha_deg"], spin["beta_deg"], spin["vt_fps"],
@@ -411,7 +470,7 @@ def script_deploy_time(script, settings: Mapping[str, float] | None = None, root
     script : str or path-like
         JSBSim run script (path or name in ``root/scripts``).
     settings : mapping, optional
-        Properties set after loading (``--set``), which may change it.
+        Properties set after loading, which may change it.
     root : path-like, optional
         JSBSim root (default: the package's).
 
@@ -439,7 +498,8 @@ def _check_window(script, deploy_at_s, recover_within_s, hold_s, root):
     need = deploy_at_s + recover_within_s + hold_s
     if math.isfinite(end) and need > end + 1e-9:
         raise InputError(f"{script}: deployment at {deploy_at_s:g} s + recovery within {recover_within_s:g} s + "
-                         f"hold {hold_s:g} s = {need:g} s is beyond the script's end at {end:g} s")
+                         f"hold {hold_s:g} s = {need:g} s is beyond the script's end at {end:g} s",
+                         parameter=("deploy_at_s", "recover_within_s", "hold_s"), value=deploy_at_s)
 
 
 def make_run_case(script, *, cd0: float, line_length_ft: float, recover_within_s: float,
@@ -509,7 +569,7 @@ def make_run_case(script, *, cd0: float, line_length_ft: float, recover_within_s
                 why = " (systems/chute/jettisoned = 1: the line was cut before the deployment)"
             if deploy_at_s is None:
                 raise InputError(f"{script}: the script never deploys the chute within {res.time[-1]:g} s{why}; "
-                                 f"give a deployment time (--deploy-at-s)")
+                                 f"give a deployment time (deploy_at_s=)", parameter="deploy_at_s")
             raise InputError(f"{script}: the chute did not deploy at the requested {deploy_at_s:g} s "
                              f"(run {res.status} at {res.time[-1]:g} s){why}")
         td = float(res["systems/chute/deploy-time-s"][np.argmax(dep)]) if deploy_at_s is None else deploy_at_s
@@ -594,3 +654,102 @@ def baseline_spin(script, deploy_at_s: float, settings: Mapping[str, float] | No
     spin, n_aero = spin_state_before(res, deploy_at_s, window_s)
     arm = (fin["systems/chute/arm-x-ft"], fin["systems/chute/arm-y-ft"], fin["systems/chute/arm-z-ft"])
     return spin, n_aero, fin["inertia/izz-slugs_ft2"], arm
+
+
+def size_chute_for_script(script, *, cd: float, line_length_ft: float, recover_within_s: float,
+                          area_min_ft2: float = 20.0, area_max_ft2: float = 2000.0, tol_ft2: float = 5.0,
+                          deploy_at_s: float | None = None, alpha_max_deg: float = 30.0, r_max_deg_s: float = 10.0,
+                          hold_s: float = 2.0, estimate_window_s: float = 5.0,
+                          settings: Mapping[str, float] | None = None, root=None) -> SizingResult:
+    """The smallest anti-spin chute that recovers ``script``'s spin, with the steady-state estimate beside it.
+
+    What ``pyjsb-highalpha chute-size`` does, in one call: every input is
+    checked first (each error names its parameter), then the canopy area is
+    bisected with the chute fitted (:func:`make_run_case`, :func:`size_chute`),
+    then a run without the chute up to the deployment gives the spin state
+    of the steady-state estimate (:func:`baseline_spin`,
+    :func:`steady_state_estimate`).  Recovery times are measured from the
+    deployment.
+
+    Parameters
+    ----------
+    script : str or path-like
+        JSBSim run script with a developed spin (path or name in ``root/scripts``).
+    cd : float
+        Canopy drag coefficient in free stream (``systems/chute/cd0``), > 0.
+    line_length_ft : float
+        Static-line length, ft, > 0.
+    recover_within_s : float
+        Stated recovery time, s, measured from the deployment, > 0.
+    area_min_ft2, area_max_ft2 : float
+        Smallest and largest canopy area tried, ft^2 (``0 < min < max``).
+    tol_ft2 : float
+        Bisection tolerance on the area, ft^2, > 0.
+    deploy_at_s : float, optional
+        Deployment time, s (>= 0); default: the script's own deployment.
+    alpha_max_deg : float
+        Recovered: ``|alpha|`` at most this, deg.
+    r_max_deg_s : float
+        Recovered: ``|r|`` (yaw rate) at most this, deg/s.
+    hold_s : float
+        Recovered: both held in the band this long, s.
+    estimate_window_s : float
+        Steady-state estimate: the spin is averaged over this long before the deployment, s.
+    settings : mapping of str to float, optional
+        Properties set in every run (each must exist in the model).
+    root : path-like, optional
+        JSBSim root (default: the package's).
+
+    Returns
+    -------
+    SizingResult
+        The runs, the smallest recovering area (``found``), the
+        :attr:`~SizingResult.estimate` or the :attr:`~SizingResult.estimate_note`
+        saying why there is none; :meth:`SizingResult.report` prints it.
+
+    Raises
+    ------
+    InputError
+        A parameter out of range, an aircraft without a chute, a run window
+        beyond the script's end, a chute that never deploys.
+    UnknownScriptError, UnknownPropertyError
+        No such script; a property of ``settings`` the model does not have.
+
+    Examples
+    --------
+    >>> res = size_chute_for_script("flat_spin_chute", cd=0.55, line_length_ft=45.0,
+    ...                             recover_within_s=10.0)         # doctest: +SKIP
+    >>> print(res.report())                                         # doctest: +SKIP
+    """
+    from pyjsb_highalpha.core.errors import HighAlphaError
+    from pyjsb_highalpha.core.paths import resolve_root
+
+    for name, v in (("cd", cd), ("line_length_ft", line_length_ft), ("recover_within_s", recover_within_s),
+                    ("tol_ft2", tol_ft2), ("r_max_deg_s", r_max_deg_s), ("alpha_max_deg", alpha_max_deg),
+                    ("hold_s", hold_s), ("estimate_window_s", estimate_window_s)):
+        if isinstance(v, bool) or not (isinstance(v, (int, float, np.number)) and math.isfinite(v) and v > 0):
+            shown = f"{v:g}" if isinstance(v, (int, float, np.number)) else repr(v)
+            raise InputError(f"{name} = {shown}: must be a positive number", parameter=name, value=v)
+    if deploy_at_s is not None and not (math.isfinite(deploy_at_s) and deploy_at_s >= 0):
+        raise InputError(f"deploy_at_s = {deploy_at_s:g}: must be >= 0", parameter="deploy_at_s", value=deploy_at_s)
+    _check_area_range(area_min_ft2, area_max_ft2, tol_ft2)
+    root = resolve_root(root)
+    settings = dict(settings or {})
+    criteria = RecoveryCriteria(alpha_max_deg, math.radians(r_max_deg_s), hold_s)
+    run_case = make_run_case(script, cd0=cd, line_length_ft=line_length_ft, recover_within_s=recover_within_s,
+                             deploy_at_s=deploy_at_s, criteria=criteria, settings=settings, root=root)
+    deploy = deploy_at_s if deploy_at_s is not None else script_deploy_time(script, settings, root)
+    res = size_chute(run_case, area_min_ft2=area_min_ft2, area_max_ft2=area_max_ft2, tol_ft2=tol_ft2)
+    res.recover_within_s, res.area_max_ft2 = float(recover_within_s), float(area_max_ft2)
+    if deploy is None:
+        res.estimate_note = ("steady-state estimate not available: the script sets no deployment time "
+                             "(systems/chute/deploy-at-s); give one to get it")
+        return res
+    try:
+        spin, n_aero, izz, arm = baseline_spin(script, deploy, settings, root, estimate_window_s)
+        res.estimate = steady_state_estimate(spin, cd0=cd, line_length_ft=line_length_ft,
+                                             recover_within_s=recover_within_s, izz_slugft2=izz,
+                                             aero_yaw_moment_lbfft=n_aero, r_p_ft=arm, root=root)
+    except HighAlphaError as exc:
+        res.estimate_note = f"steady-state estimate not available: {exc}"
+    return res

@@ -1,6 +1,7 @@
 """Identification of Goman-Khrabrov time constants and gains (scipy least squares).
 
-Two kinds of data:
+Two kinds of data, both fitted from CSV files by one call, :func:`identify`
+(the command line ``pyjsb-highalpha identify``):
 
 Forced oscillation at several reduced frequencies (:func:`fit_harmonic`, :func:`fit_rig_files`)
     The in-phase and out-of-phase derivatives of a linear(ised) channel
@@ -54,7 +55,8 @@ from pyjsb_highalpha.core.tables import TIME
 
 __all__ = ["FitResult", "MODELS", "HISTORY_PARAMETERS", "COND_MAX", "REL_STDERR_MAX", "RIG_COLUMNS",
            "TIME_COLUMNS", "harmonic_response", "check_parameters", "fit_harmonic", "fit_time_history",
-           "simulate_channel", "harmonics_from_rig_csv", "fit_rig_files", "read_history_csv", "TIME_SCALE_COLUMNS"]
+           "simulate_channel", "harmonics_from_rig_csv", "fit_rig_files", "read_history_csv", "TIME_SCALE_COLUMNS",
+           "identify"]
 
 #: frequency-response models -> their parameters
 MODELS = {"gk": ("p", "b", "tau", "cadot"), "lag": ("p", "a", "tau1", "tau2")}
@@ -64,7 +66,8 @@ HISTORY_PARAMETERS = ("tau", "gain")
 COND_MAX = 1e8
 #: largest relative standard error ``stderr/|estimate|`` of a well-conditioned fit
 REL_STDERR_MAX = 1.0
-#: columns a rig CSV must have (``pyjsb-highalpha rig --out``), besides the coefficient
+#: columns a rig CSV must have (:meth:`OscillationResult.to_csv <pyjsb_highalpha.analysis.rig.OscillationResult>`),
+#: besides the coefficient
 RIG_COLUMNS = ("time-sec", "alpha-deg", "k", "time-scale-sec")
 #: accepted time columns of a time history, in order of preference: the rig's and ``run``'s
 TIME_COLUMNS = ("time-sec", TIME)
@@ -196,7 +199,7 @@ class FitResult(TableResult):
         if not self.ill_conditioned:
             return ""
         return (f"warning: ill-conditioned fit: {self.conditioning}; the data do not determine "
-                f"{', '.join(self.names)} -- hold some at known values (--fix) or add reduced frequencies")
+                f"{', '.join(self.names)} -- hold some at known values or add reduced frequencies")
 
     def report(self, warn: bool = True) -> str:
         """Human-readable summary: estimates, intervals, fixed values, and the conditioning warning.
@@ -288,7 +291,7 @@ def harmonic_response(k, params: dict, model: str = "gk") -> np.ndarray:
         return params["p"] + params["b"] / (1 + s * params["tau"]) + s * params.get("cadot", 0.0)
     if model == "lag":
         return params["p"] + params["a"] * (1 - s * params["tau2"]) / (1 + s * params["tau1"])
-    raise InputError(f"unknown model {model!r} (gk, lag)")
+    raise InputError(f"model = {model!r}: unknown model (gk, lag)", parameter="model", value=model)
 
 
 def _response_gradient(k, par, model):
@@ -302,8 +305,7 @@ def _response_gradient(k, par, model):
             "tau2": -par["a"] * s / d}
 
 
-def check_parameters(names, fit=None, fixed=None, *, fit_flag: str = "fit", fixed_flag: str = "fixed",
-                     default_fit=None) -> tuple[list[str], dict[str, float]]:
+def check_parameters(names, fit=None, fixed=None, *, default_fit=None) -> tuple[list[str], dict[str, float]]:
     """Validate the fitted and fixed parameters of a model.
 
     Parameters
@@ -314,8 +316,6 @@ def check_parameters(names, fit=None, fixed=None, *, fit_flag: str = "fit", fixe
         Parameters to fit (default: ``default_fit`` less those fixed).
     fixed : mapping of str to float, optional
         Parameters held at values.
-    fit_flag, fixed_flag : str
-        Names of the options in messages (``"--fit"``, ``"--fix"``).
     default_fit : sequence of str, optional
         Default fitted set (default: all of ``names``).
 
@@ -328,29 +328,31 @@ def check_parameters(names, fit=None, fixed=None, *, fit_flag: str = "fit", fixe
     ------
     InputError
         An unknown parameter, a non-finite fixed value, a parameter both fitted
-        and fixed, or nothing to fit.
+        and fixed, or nothing to fit (the message names ``fit`` or ``fixed``).
     """
     fixed = dict(fixed or {})
     for n, v in fixed.items():
         if n not in names:
-            raise InputError(f"{fixed_flag} {n}={v:g}: unknown parameter {n!r} (parameters: {', '.join(names)})")
+            raise InputError(f"fixed[{n!r}] = {v:g}: unknown parameter {n!r} (parameters: {', '.join(names)})",
+                             parameter="fixed", value=fixed)
         if not math.isfinite(float(v)):
-            raise InputError(f"{fixed_flag} {n}={v}: not a finite number")
+            raise InputError(f"fixed[{n!r}] = {v}: not a finite number", parameter="fixed", value=fixed)
     if fit is None:
         fit = [n for n in (default_fit or names) if n not in fixed]
     else:
         fit = list(fit)
         unknown = [n for n in fit if n not in names]
         if unknown:
-            raise InputError(f"{fit_flag} {' '.join(fit)}: unknown parameter(s) {', '.join(unknown)} "
-                             f"(parameters: {', '.join(names)})")
+            raise InputError(f"fit = {fit}: unknown parameter(s) {', '.join(unknown)} "
+                             f"(parameters: {', '.join(names)})", parameter="fit", value=fit)
         both = [n for n in fit if n in fixed]
         if both:
-            raise InputError(f"{fit_flag} / {fixed_flag}: {', '.join(both)} both fitted and fixed")
+            raise InputError(f"fit, fixed: {', '.join(both)} both fitted and fixed", parameter=("fit", "fixed"),
+                             value=fit)
         if len(set(fit)) != len(fit):
-            raise InputError(f"{fit_flag} {' '.join(fit)}: a parameter is named twice")
+            raise InputError(f"fit = {fit}: a parameter is named twice", parameter="fit", value=fit)
     if not fit:
-        raise InputError(f"{fit_flag}: nothing to fit (every parameter is fixed)")
+        raise InputError("fit: nothing to fit (every parameter is fixed)", parameter="fit", value=fit)
     return fit, {n: float(v) for n, v in fixed.items()}
 
 
@@ -399,11 +401,11 @@ def _finish(res, names, fixed, n, confidence, model, data, extra=None) -> FitRes
 
 def _check_conf(confidence):
     if not (0.0 < confidence < 1.0):
-        raise InputError(f"--confidence {confidence}: must be in (0, 1)")
+        raise InputError(f"confidence = {confidence:g}: must be in (0, 1)", parameter="confidence", value=confidence)
 
 
 def fit_harmonic(k, in_phase, out_phase, *, model: str = "gk", fit=None, fixed=None, x0=None,
-                 confidence: float = 0.95, fit_flag: str = "fit", fixed_flag: str = "fixed") -> FitResult:
+                 confidence: float = 0.95) -> FitResult:
     """Fit the frequency response (eqs. 4-5) to in/out-of-phase derivatives at several k.
 
     Parameters
@@ -423,8 +425,6 @@ def fit_harmonic(k, in_phase, out_phase, *, model: str = "gk", fit=None, fixed=N
         Starting values (default: ``tau`` 5, slopes from the data).
     confidence : float
         Level of the confidence intervals, in (0, 1).
-    fit_flag, fixed_flag : str
-        Names of ``fit``/``fixed`` in messages (the CLI passes ``"--fit"``, ``"--fix"``).
 
     Returns
     -------
@@ -442,7 +442,7 @@ def fit_harmonic(k, in_phase, out_phase, *, model: str = "gk", fit=None, fixed=N
 
     _check_conf(confidence)
     if model not in MODELS:
-        raise InputError(f"--model {model}: unknown model (gk, lag)")
+        raise InputError(f"model = {model!r}: unknown model (gk, lag)", parameter="model", value=model)
     k = np.asarray(k, float)
     yi = np.asarray(in_phase, float)
     yo = np.asarray(out_phase, float)
@@ -450,7 +450,7 @@ def fit_harmonic(k, in_phase, out_phase, *, model: str = "gk", fit=None, fixed=N
         raise InputError("k, in_phase, out_phase must be 1-D arrays of equal length")
     if not (np.all(np.isfinite(k)) and np.all(k > 0) and np.all(np.isfinite(yi)) and np.all(np.isfinite(yo))):
         raise InputError("k must be positive and all data finite")
-    names, fixed = check_parameters(MODELS[model], fit, fixed, fit_flag=fit_flag, fixed_flag=fixed_flag,
+    names, fixed = check_parameters(MODELS[model], fit, fixed,
                                     default_fit=[n for n in MODELS[model] if n != "cadot"])
     if 2 * len(k) < len(names):
         raise InputError(f"{len(k)} reduced frequencies ({2 * len(k)} residuals) cannot determine "
@@ -524,8 +524,7 @@ def simulate_channel(t, c_pt, c_vb0, time_scale, tau: float, gain: float = 1.0) 
 
 
 def fit_time_history(t, c, c_pt, c_st, time_scale, *, fit=None, fixed=None, x0=None,
-                     confidence: float = 0.95, fit_flag: str = "fit", fixed_flag: str = "fixed",
-                     name: str = "C") -> FitResult:
+                     confidence: float = 0.95, name: str = "C") -> FitResult:
     """Fit ``tau`` (cbar/2V units) and the gain ``g`` of one channel to a time history.
 
     Parameters
@@ -546,8 +545,6 @@ def fit_time_history(t, c, c_pt, c_st, time_scale, *, fit=None, fixed=None, x0=N
         Starting values (default tau 5, gain 1).
     confidence : float
         Level of the confidence intervals, in (0, 1).
-    fit_flag, fixed_flag : str
-        Names of ``fit``/``fixed`` in messages.
     name : str
         Name of the coefficient (figure label).
 
@@ -567,7 +564,7 @@ def fit_time_history(t, c, c_pt, c_st, time_scale, *, fit=None, fixed=None, x0=N
     T = np.broadcast_to(np.asarray(time_scale, float), t.shape)
     if not np.all(T > 0):
         raise InputError("time scale cbar/2V must be positive")
-    names, fixed = check_parameters(HISTORY_PARAMETERS, fit, fixed, fit_flag=fit_flag, fixed_flag=fixed_flag)
+    names, fixed = check_parameters(HISTORY_PARAMETERS, fit, fixed)
     if len(t) < len(names):
         raise InputError(f"{len(t)} samples cannot determine {len(names)} parameters")
     c, c_pt, c_st = arrays
@@ -641,7 +638,7 @@ def harmonics_from_rig_csv(path, coef: str) -> dict:
         a whole number of periods or whose alpha does not oscillate.
     """
     table = read_table(path, error=InputError)
-    col = _columns(table, [*RIG_COLUMNS, coef], what="is it a CSV written by `pyjsb-highalpha rig --out`?")
+    col = _columns(table, [*RIG_COLUMNS, coef], what="is it the CSV of a rig run, OscillationResult.to_csv?")
     p = table.path
     for n in ("k", "time-scale-sec"):
         v = col[n]
@@ -666,8 +663,8 @@ def harmonics_from_rig_csv(path, coef: str) -> dict:
             "in_phase": h.in_phase_deriv, "out_phase": h.out_phase_deriv, "harmonic": h}
 
 
-def fit_rig_files(paths, coef: str, *, model: str = "gk", fit=None, fixed=None, confidence: float = 0.95,
-                  fit_flag: str = "fit", fixed_flag: str = "fixed") -> FitResult:
+def fit_rig_files(paths, coef: str, *, model: str = "gk", fit=None, fixed=None,
+                  confidence: float = 0.95) -> FitResult:
     """:func:`fit_harmonic` on rig CSVs recorded at several reduced frequencies.
 
     Parameters
@@ -684,8 +681,6 @@ def fit_rig_files(paths, coef: str, *, model: str = "gk", fit=None, fixed=None, 
         Parameters held at values.
     confidence : float
         Level of the confidence intervals.
-    fit_flag, fixed_flag : str
-        Names of ``fit``/``fixed`` in messages.
 
     Returns
     -------
@@ -710,8 +705,7 @@ def fit_rig_files(paths, coef: str, *, model: str = "gk", fit=None, fixed=None, 
     if len(hs) < 2:
         raise InputError(f"a harmonic fit needs rig CSVs at two or more reduced frequencies (got one: {hs[0]['path']})")
     r = fit_harmonic([h["k"] for h in hs], [h["in_phase"] for h in hs], [h["out_phase"] for h in hs],
-                     model=model, fit=fit, fixed=fixed, confidence=confidence, fit_flag=fit_flag,
-                     fixed_flag=fixed_flag)
+                     model=model, fit=fit, fixed=fixed, confidence=confidence)
     r.extra["harmonics"] = hs
     return r
 
@@ -749,8 +743,8 @@ def read_history_csv(path, coef: str, pt: str, static: str, time_scale=None) -> 
     if time_scale is None:
         ts_col = next((n for n in TIME_SCALE_COLUMNS if n in table.header), None)
         if ts_col is None:
-            raise InputError(f"{p}: no time-scale column ({' or '.join(TIME_SCALE_COLUMNS)}); give --time-scale "
-                             f"COL or VALUE")
+            raise InputError(f"{p}: no time-scale column ({' or '.join(TIME_SCALE_COLUMNS)}); give time_scale= "
+                             f"(a column or a value, s)", parameter="time_scale")
     else:
         try:
             ts_value = float(time_scale)
@@ -758,8 +752,76 @@ def read_history_csv(path, coef: str, pt: str, static: str, time_scale=None) -> 
         except (TypeError, ValueError):
             ts_col = str(time_scale)
         if ts_value is not None and not (math.isfinite(ts_value) and ts_value > 0):
-            raise InputError(f"--time-scale {time_scale}: must be a positive time, s")
+            raise InputError(f"time_scale = {time_scale!r}: must be a positive time, s", parameter="time_scale",
+                             value=time_scale)
     names = [tcol, coef, pt, static] + ([ts_col] if ts_col else [])
     col = _columns(table, list(dict.fromkeys(names)), what="time-history fit")
     return {"time": col[tcol], "c": col[coef], "c_pt": col[pt], "c_st": col[static],
             "time_scale": col[ts_col] if ts_col else ts_value}
+
+
+def identify(files, coef: str, *, model: str = "gk", fit=None, fixed=None, confidence: float = 0.95,
+             history: bool = False, pt: str | None = None, static: str | None = None, time_scale=None) -> FitResult:
+    """Unsteady-aerodynamics constants from rig CSVs (harmonic fit) or from one time history, in one call.
+
+    What ``pyjsb-highalpha identify`` does: the parameters and options are
+    checked before any file is read, then :func:`fit_rig_files` (rig CSVs,
+    one per reduced frequency) or :func:`read_history_csv` and
+    :func:`fit_time_history` (``history=True``).
+
+    Parameters
+    ----------
+    files : path-like or sequence of path-like
+        Rig CSVs at several reduced frequencies (:meth:`OscillationResult.to_csv
+        <pyjsb_highalpha.analysis.rig.OscillationResult>`), or one time-history CSV.
+    coef : str
+        Coefficient column (``Cm``, ``CZ``, ...).
+    model : {"gk", "lag"}
+        Frequency-response model of the harmonic fit (:data:`MODELS`).
+    fit : sequence of str, optional
+        Parameters to fit (default: all but ``cadot``, less those fixed; time
+        history: ``tau`` and ``gain``).
+    fixed : mapping of str to float, optional
+        Parameters held at values.
+    confidence : float
+        Level of the confidence intervals, in (0, 1).
+    history : bool
+        Time-history fit of ``tau`` and ``gain`` (:func:`fit_time_history`)
+        instead of the harmonic fit.
+    pt, static : str, optional
+        Time history (required there): the columns of C_pt and of C_st.
+    time_scale : str or float, optional
+        Time history: column or value of ``cbar/(2V)``, s (default: a column
+        of :data:`TIME_SCALE_COLUMNS`).
+
+    Returns
+    -------
+    FitResult
+
+    Raises
+    ------
+    InputError
+        A bad option (named by its parameter), a bad file (named, with its row).
+
+    Examples
+    --------
+    >>> identify(["rig_k005.csv", "rig_k01.csv", "rig_k02.csv"], "Cm", fixed={"p": -0.3})   # doctest: +SKIP
+    """
+    files = [files] if isinstance(files, (str, bytes)) or hasattr(files, "__fspath__") else list(files)
+    _check_conf(confidence)
+    if not history:
+        if model not in MODELS:
+            raise InputError(f"model = {model!r}: unknown model (gk, lag)", parameter="model", value=model)
+        names = MODELS[model]
+        check_parameters(names, fit, fixed, default_fit=[n for n in names if n != "cadot"])
+        return fit_rig_files(files, coef, model=model, fit=fit, fixed=fixed, confidence=confidence)
+    if len(files) != 1:
+        raise InputError(f"history=True takes exactly one CSV, got {len(files)}: {' '.join(map(str, files))}",
+                         parameter="history", value=files)
+    if not pt or not static:
+        raise InputError("history=True needs pt= and static= (columns of C_pt and C_st)",
+                         parameter=("history", "pt", "static"))
+    check_parameters(HISTORY_PARAMETERS, fit, fixed)
+    d = read_history_csv(files[0], coef, pt, static, time_scale)
+    return fit_time_history(d["time"], d["c"], d["c_pt"], d["c_st"], d["time_scale"], fit=fit, fixed=fixed,
+                            confidence=confidence, name=coef)

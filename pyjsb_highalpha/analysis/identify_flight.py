@@ -64,7 +64,7 @@ from pyjsb_highalpha.sim.hooks import Hook
 
 __all__ = ["DEFAULT_OUTPUTS", "IC_COLUMNS", "REQUIRED_STATE", "TURBULENCE_PREFIXES", "TIME_COLUMNS",
            "SURFACE_SWITCH", "FlightRecord", "FlightFit", "ControlReplay", "FlightModel", "read_flight",
-           "script_model", "default_controls", "parse_bounds", "vane_to_cg", "identify_flight", "NotConvergedError"]
+           "script_model", "default_controls", "vane_to_cg", "identify_flight", "NotConvergedError"]
 
 #: outputs fitted by default (those present in the record), units of the recorded columns
 DEFAULT_OUTPUTS: tuple[str, ...] = ("aero/alpha-deg", "aero/beta-deg", "velocities/p-rad_sec",
@@ -331,49 +331,6 @@ def default_controls(aircraft: str, root=None) -> tuple[dict[str, str], dict[str
     if spec.throttle:
         mapping[spec.throttle] = spec.throttle
     return mapping, switches
-
-
-def parse_bounds(items: Sequence[str] | None, *, flag: str = "--bounds") -> dict[str, tuple[float, float]]:
-    """Parse ``PROP=LO:HI`` items (an empty ``LO`` or ``HI`` is unbounded).
-
-    Parameters
-    ----------
-    items : sequence of str or None
-        The raw items.
-    flag : str
-        Option name in messages.
-
-    Returns
-    -------
-    dict of str to (float, float)
-        Property -> (lower, upper), units of the property.
-
-    Raises
-    ------
-    InputError
-        Malformed item, a bound that is not a number, ``LO >= HI``.
-
-    Examples
-    --------
-    >>> parse_bounds(["aero/unsteady/cz/tau=0.5:40", "sid/cn-0=:0.1"])
-    {'aero/unsteady/cz/tau': (0.5, 40.0), 'sid/cn-0': (-inf, 0.1)}
-    """
-    out = {}
-    for item in items or ():
-        if "=" not in item or ":" not in item.split("=", 1)[1]:
-            raise InputError(f"{flag} {item!r}: expected PROP=LO:HI")
-        name, rng = item.split("=", 1)
-        name = name.strip()
-        a, b = rng.split(":", 1)
-        try:
-            lo = float(a) if a.strip() else -math.inf
-            hi = float(b) if b.strip() else math.inf
-        except ValueError:
-            raise InputError(f"{flag} {item!r}: bounds must be numbers") from None
-        if not name or math.isnan(lo) or math.isnan(hi) or not lo < hi:
-            raise InputError(f"{flag} {item!r}: need a property and LO < HI")
-        out[name] = (lo, hi)
-    return out
 
 
 def vane_to_cg(alpha_vane_deg, beta_vane_deg, p_rad_s, q_rad_s, r_rad_s, vt_fps, *, x_ft: float, y_ft: float = 0.0,
@@ -938,7 +895,7 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
     dt : float, optional
         Model time step, s (default: the script's, or 1/120 s).
     settings : mapping of str to float, optional
-        Properties set before the initial condition (``--set``): fixed model changes.
+        Properties set before the initial condition: fixed model changes.
     hooks : "default", None or sequence of Hook
         The model's hooks.
     start : mapping of str to float, optional
@@ -982,7 +939,8 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
     InputError
         Bad record (missing control or output columns, non-monotonic time,
         NaN), a parameter named twice or also driven as a control, bounds
-        excluding the start value, bad weights, no output.
+        excluding the start value, bad weights, no output, a time step that is
+        not positive; the message names the parameter (``params``, ``bounds``, ...).
     UnknownPropertyError
         A parameter, output or control property that the model does not have.
     NotConvergedError
@@ -991,14 +949,16 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
         The model fails (diverges) over the record at the start values.
     """
     check_fit_options(max_nfev=max_nfev, max_relax=max_relax, fd_step=fd_step)
+    if dt is not None and not (isinstance(dt, (int, float, np.number)) and 0 < dt < math.inf):
+        raise InputError(f"dt = {dt!r}: must be a positive time step, s", parameter="dt", value=dt)
     params = list(params or [])
     if not params:
-        raise InputError("--params: give at least one model property to estimate")
+        raise InputError("params: give at least one model property to estimate", parameter="params", value=params)
     dup = sorted({p for p in params if params.count(p) > 1})
     if dup:
-        raise InputError(f"--params: {', '.join(dup)} named twice")
+        raise InputError(f"params: {', '.join(dup)} named twice", parameter="params", value=params)
     if (script is None) == (aircraft is None):
-        raise InputError("give exactly one of script (--script) or aircraft (--aircraft)")
+        raise InputError("give exactly one of script= or aircraft=", parameter=("script", "aircraft"))
     root = resolve_root(root)
     model_name = aircraft
     base = {}
@@ -1042,10 +1002,12 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
             lost = [f"{n} ({o})" for o, n in override_props.items() if o not in controls.values()]
             if lost:
                 raise InputError(f"controls drive the surface overrides but not {', '.join(lost)}: with "
-                                 f"{SURFACE_SWITCH} = 1 every surface needs a control column")
+                                 f"{SURFACE_SWITCH} = 1 every surface needs a control column", parameter="controls",
+                                 value=controls)
     clash = [p for p in params if p in controls.values() or p in switches]
     if clash:
-        raise InputError(f"--params {', '.join(clash)}: driven by the record as a control, cannot be estimated")
+        raise InputError(f"params: {', '.join(clash)} driven by the record as a control, cannot be estimated",
+                         parameter="params", value=params)
     rec = flight if isinstance(flight, FlightRecord) else None
     if rec is None:
         what = {c: "control" for c in controls}
@@ -1057,7 +1019,7 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
             outputs = [o for o in DEFAULT_OUTPUTS if o in probe.columns]
             if not outputs:
                 raise InputError(f"{probe.source}: no output column (any of {', '.join(DEFAULT_OUTPUTS)}); "
-                                 f"name them with --outputs")
+                                 f"name them with outputs=", parameter="outputs")
         what.update({o: "output" for o in outputs if o not in what})
         what.update({c: "initial-state" for c in REQUIRED_STATE if c not in what})
         rec = read_flight(flight, required=list(dict.fromkeys([*controls, *outputs, *REQUIRED_STATE])), what=what,
@@ -1073,19 +1035,23 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
     if weights is not None:
         unknown = [o for o in weights if o not in outputs]
         if unknown:
-            raise InputError(f"--weights {', '.join(unknown)}: not a fitted output ({', '.join(outputs)})")
+            raise InputError(f"weights: {', '.join(unknown)} not a fitted output ({', '.join(outputs)})",
+                             parameter="weights", value=weights)
         missing = [o for o in outputs if o not in weights]
         if missing:
-            raise InputError(f"--weights: give a weight for every output (missing {', '.join(missing)})")
+            raise InputError(f"weights: give a weight for every output (missing {', '.join(missing)})",
+                             parameter="weights", value=weights)
         w = np.array([float(weights[o]) for o in outputs])
         if not np.all(np.isfinite(w) & (w > 0)):
-            raise InputError("--weights: every weight (1/sigma^2) must be a positive finite number")
+            raise InputError("weights: every weight (1/sigma^2) must be a positive finite number", parameter="weights",
+                             value=weights)
     if estimate_ic is True:
         ic_params = [IC_COLUMNS[o] for o in outputs if o in IC_COLUMNS and IC_COLUMNS[o] not in params]
     elif estimate_ic:
         bad = [c for c in estimate_ic if c not in IC_COLUMNS]
         if bad:
-            raise InputError(f"estimate_ic: {', '.join(bad)} not a state column ({', '.join(IC_COLUMNS)})")
+            raise InputError(f"estimate_ic: {', '.join(bad)} not a state column ({', '.join(IC_COLUMNS)})",
+                             parameter="estimate_ic", value=estimate_ic)
         absent = [c for c in estimate_ic if c not in rec.columns]
         if absent:
             raise InputError(f"{rec.source}: missing state column(s) {', '.join(absent)} (initial values estimated)")
@@ -1101,38 +1067,41 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
     pm = sim.fdm.get_property_manager()
     absent = [p for p in params[:n_phys] if not pm.hasNode(p)]
     if absent:
-        raise UnknownPropertyError(f"--params {', '.join(absent)}: not a property of model "
-                                   f"{sim.fdm.get_model_name()!r} (a typo?)")
+        raise UnknownPropertyError(f"params: {', '.join(absent)} not a property of model "
+                                   f"{sim.fdm.get_model_name()!r} (a typo?)", parameter="params", value=absent)
     absent = [o for o in outputs if not pm.hasNode(o)]
     if absent:
-        raise UnknownPropertyError(f"--outputs {', '.join(absent)}: not a property of model "
-                                   f"{sim.fdm.get_model_name()!r}")
+        raise UnknownPropertyError(f"outputs: {', '.join(absent)} not a property of model "
+                                   f"{sim.fdm.get_model_name()!r}", parameter="outputs", value=absent)
     theta0 = np.array([model.ic[p] if p in model.ic else float(sim.fdm[p]) for p in params])
     for n, v in dict(start or {}).items():
         if n not in params:
-            raise InputError(f"start value for {n}: not one of --params")
+            raise InputError(f"start[{n!r}]: not one of params=", parameter=("start", "params"), value=start)
         theta0[params.index(n)] = float(v)
     bounds = dict(bounds or {})
     extra = [n for n in bounds if n not in params]
     if extra:
-        raise InputError(f"--bounds {', '.join(extra)}: not one of --params")
+        raise InputError(f"bounds: {', '.join(extra)} not one of params=", parameter=("bounds", "params"),
+                         value=bounds)
     lo = np.array([bounds.get(p, (-math.inf, math.inf))[0] for p in params], float)
     hi = np.array([bounds.get(p, (-math.inf, math.inf))[1] for p in params], float)
     for p, a, b, v in zip(params, lo, hi, theta0):
         if not a < v < b:
-            raise InputError(f"--bounds {p}={a:g}:{b:g} excludes the start value {v:g}")
+            raise InputError(f"bounds[{p!r}] = ({a:g}, {b:g}): excludes the start value {v:g}", parameter="bounds",
+                             value=(a, b))
     typical = np.where(np.isfinite(hi - lo), np.minimum(0.01, 1e-2 * (hi - lo)), 0.01)
     z = np.column_stack([rec.columns[o] for o in outputs])
     model.predict(theta0)                  # raises ModelFailure when the model fails at the start values
     moved = [f"{p} ({v:g} -> {float(model.last.fdm[p]):g})" for p, v in zip(params[:n_phys], theta0)
              if not math.isclose(float(model.last.fdm[p]), v, rel_tol=1e-9, abs_tol=1e-12)]
     if moved:
-        raise InputError(f"--params {', '.join(moved)}: the model changes this property during the run (a "
+        raise InputError(f"params: {', '.join(moved)}: the model changes this property during the run (a "
                          f"<function> output or a script event), so setting it has no effect; estimate a "
-                         f"plain input property instead")
+                         f"plain input property instead", parameter="params", value=params[:n_phys])
     fracs = sorted({float(h) for h in (horizons or ())} | {1.0})
     if not all(0.0 < h <= 1.0 for h in fracs):
-        raise InputError(f"--horizons {' '.join(f'{h:g}' for h in fracs)}: fractions of the record in (0, 1]")
+        raise InputError(f"horizons = {[float(h) for h in horizons]}: fractions of the record in (0, 1]",
+                         parameter="horizons", value=horizons)
     theta, path, runs = theta0, [], 0
     for frac in fracs[:-1]:               # growing horizons: each fit starts where the shorter one ended
         sub = rec.head(frac * rec.duration)
@@ -1170,5 +1139,5 @@ def identify_flight(flight, *, params, script=None, aircraft=None, bounds=None, 
     if require_convergence and not fit.converged:
         raise NotConvergedError(f"{rec.source}: the fit of {', '.join(params)} did not converge: {fit.message}; "
                                 f"no estimate (try other start values or bounds, fewer parameters, or a longer "
-                                f"max_nfev)", result)
+                                f"max_nfev)", result, parameter="max_nfev")
     return result

@@ -91,10 +91,12 @@ class NotConvergedError(HighAlphaError):
         One line naming why.
     result : object, optional
         The unconverged fit, for inspection only.
+    parameter : str or sequence of str, optional
+        The Python parameter(s) the message names (:class:`~pyjsb_highalpha.core.errors.HighAlphaError`).
     """
 
-    def __init__(self, message: str, result=None):
-        super().__init__(message)
+    def __init__(self, message: str, result=None, *, parameter=None):
+        super().__init__(message, parameter=parameter)
         self.result = result
 
 
@@ -338,8 +340,8 @@ def _steps(theta, theta0, typical, fd_step, lo, hi):
     return np.minimum(h, np.where(np.isfinite(hi - lo), 0.25 * (hi - lo), np.inf))
 
 
-def check_fit_options(*, max_nfev=40, max_relax=8, fd_step=1e-3, names=None) -> None:
-    """Check the options of :func:`estimate` (one line naming the option).
+def check_fit_options(*, max_nfev=40, max_relax=8, fd_step=1e-3) -> None:
+    """Check the options of :func:`estimate` (one line naming the parameter).
 
     Parameters
     ----------
@@ -349,28 +351,20 @@ def check_fit_options(*, max_nfev=40, max_relax=8, fd_step=1e-3, names=None) -> 
         Relaxation cycles, a whole number >= 1.
     fd_step : float
         Relative finite-difference step, > 0 and finite.
-    names : mapping of str to str, optional
-        Name of each option in the message (default the Python names; the command line
-        passes its flags, e.g. ``{"max_nfev": "--max-nfev"}``).
 
     Raises
     ------
     InputError
         An option out of its range.
     """
-    names = dict(names or {})
-
-    def what(key, v):
-        name = names.get(key, key)
-        return f"{name} {v}" if name.startswith("--") else f"{name} = {v!r}"
-
     for key, v in (("max_nfev", max_nfev), ("max_relax", max_relax)):
         if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
-            raise InputError(f"{what(key, v)}: must be a whole number >= 1"
-                             + (" (cost evaluations per minimisation)" if key == "max_nfev" else ""))
+            raise InputError(f"{key} = {v!r}: must be a whole number >= 1"
+                             + (" (cost evaluations per minimisation)" if key == "max_nfev" else ""),
+                             parameter=key, value=v)
     if isinstance(fd_step, bool) or not (isinstance(fd_step, (int, float, np.floating)) and math.isfinite(fd_step)
                                          and fd_step > 0):
-        raise InputError(f"{what('fd_step', fd_step)}: must be a positive number")
+        raise InputError(f"fd_step = {fd_step!r}: must be a positive number", parameter="fd_step", value=fd_step)
 
 
 def estimate(predict: Callable, theta0, names: Sequence[str], z, *, lo=None, hi=None, weights=None,

@@ -77,7 +77,7 @@ from pyjsb_highalpha.fdm.loading import load_aircraft
 from pyjsb_highalpha.physics.unsteady import ALPHADOT_CMD, ALPHADOT_OVERRIDE, UnsteadyAero, discover_channels
 
 __all__ = ["Rig", "OscillationPlan", "OscillationResult", "RotaryResult", "COEFFICIENTS", "SAMPLES_PER_CYCLE",
-           "MAX_CYCLES", "K_RANGE", "LONG_RUN_STEPS", "MAX_STEPS", "held_surfaces"]
+           "MAX_CYCLES", "K_RANGE", "LONG_RUN_STEPS", "MAX_STEPS", "held_surfaces", "run_rig"]
 
 #: coefficient name -> (force/moment property, reference length: None, "cbar" or "b")
 COEFFICIENTS = {
@@ -99,7 +99,7 @@ K_RANGE = (1e-4, 10.0)
 #: a run of more integration steps than this is "long": progress is reported
 LONG_RUN_STEPS = 50_000
 #: the step budget of one oscillation (about 2.5 min on f16ha, ~14,000 steps/s on a 2-core laptop): a plan
-#: beyond it is refused, naming its steps and simulated time (``max_steps`` / ``--max-steps`` raise it)
+#: beyond it is refused, naming its steps and simulated time (``max_steps`` raises it)
 MAX_STEPS = 2_000_000
 
 _SETTLE_TAUS = 16.0       # 16 time constants of the slowest channel: transient x exp(-20) = 2e-9
@@ -107,7 +107,7 @@ _SETTLE_MARGIN = 1.25     # margin: the time scale uses V; tau may rise with alp
 
 
 # ---------------------------------------------------------------- surfaces
-def held_surfaces(spec: AircraftSpec, surfaces=None, *, where=None) -> dict[str, float]:
+def held_surfaces(spec: AircraftSpec, surfaces=None) -> dict[str, float]:
     """Positions at which the rig holds every surface of ``spec``, checked against its limits.
 
     Parameters
@@ -117,9 +117,6 @@ def held_surfaces(spec: AircraftSpec, surfaces=None, *, where=None) -> dict[str,
     surfaces : mapping of str to float, optional
         Requested positions by surface name, deg.  Surfaces not named are held
         at 0 deg (or the limit nearest to 0 when 0 is outside the limits).
-    where : mapping of str to str, optional
-        Where each requested value came from, for messages (e.g.
-        ``{"elevator": "--elevator-deg"}``); default ``"rig"``.
 
     Returns
     -------
@@ -130,7 +127,8 @@ def held_surfaces(spec: AircraftSpec, surfaces=None, *, where=None) -> dict[str,
     ------
     InputError
         A surface the aircraft does not have, or a position outside its
-        limits or not finite (:meth:`~pyjsb_highalpha.aircraft.spec.Surface.check`).
+        limits or not finite (:meth:`~pyjsb_highalpha.aircraft.spec.Surface.check`);
+        the message names it ``surfaces['elevator'] = 90: ...`` (parameter ``surfaces``).
 
     Examples
     --------
@@ -139,17 +137,28 @@ def held_surfaces(spec: AircraftSpec, surfaces=None, *, where=None) -> dict[str,
     -5.0
     """
     surfaces = dict(surfaces or {})
-    where = dict(where or {})
     out = {}
     for name, value in surfaces.items():
-        src = where.get(name, "rig")
+        src = f"surfaces[{name!r}] = {_shown(value)}"
         if name not in spec.surfaces:
             known = ", ".join(spec.surfaces) or f"none declared in aircraft/{spec.name}/highalpha.xml"
-            raise InputError(f"{src}: aircraft {spec.name!r} has no surface {name!r} (surfaces: {known})")
-        out[name] = spec.surfaces[name].check(float(value), src)
+            raise InputError(f"{src}: aircraft {spec.name!r} has no surface {name!r} (surfaces: {known})",
+                             parameter="surfaces", value=value)
+        try:
+            out[name] = spec.surfaces[name].check(float(value), src)
+        except InputError as exc:
+            raise InputError(str(exc), parameter="surfaces", value=value) from None
     for name, s in spec.surfaces.items():
         out.setdefault(name, min(max(0.0, s.min_deg), s.max_deg))
     return out
+
+
+def _shown(value) -> str:
+    """A number as a message shows it (``%g``), anything else as its ``repr``."""
+    try:
+        return f"{float(value):g}"
+    except (TypeError, ValueError):
+        return repr(value)
 
 
 # ------------------------------------------------------------------ results
@@ -469,7 +478,7 @@ class Rig:
     h_ft : float
         Altitude, ft (sets density and qbar only).
     settings : mapping of str to float, optional
-        ``PROP: value`` applied after loading (``--set``); each property must
+        ``PROP: value`` applied after loading; each property must
         exist (:func:`~pyjsb_highalpha.core.settings.apply_settings`), checked
         before anything runs.
     surfaces : mapping of str to float, optional
@@ -511,7 +520,8 @@ class Rig:
     def __init__(self, aircraft: str, *, root=None, vt_fps: float = 300.0, h_ft: float = 10000.0,
                  settings=None, surfaces=None, hooks: bool = True):
         if not (math.isfinite(vt_fps) and vt_fps > 0.0):
-            raise InputError(f"airspeed V = {vt_fps} ft/s must be positive")
+            raise InputError(f"vt_fps = {vt_fps:g}: the airspeed must be positive, ft/s", parameter="vt_fps",
+                             value=vt_fps)
         check_bounds(CORE.VT.name, vt_fps)
         check_bounds(CORE.H.name, h_ft)
         root = resolve_root(root)
@@ -524,7 +534,8 @@ class Rig:
         if held:
             if not pm.hasNode(SURFACE_OVERRIDE.name):
                 if surfaces:
-                    raise InputError(f"aircraft {aircraft!r} has no {SURFACE_OVERRIDE.name}: surfaces cannot be held")
+                    raise InputError(f"surfaces: aircraft {aircraft!r} has no {SURFACE_OVERRIDE.name}: surfaces "
+                                     "cannot be held", parameter="surfaces", value=surfaces)
             else:
                 fdm[SURFACE_OVERRIDE.name] = 1.0
                 for name, value in held.items():
@@ -534,7 +545,7 @@ class Rig:
                                                    f"model {aircraft!r}")
                     fdm[prop] = value
         self.surfaces = held
-        apply_settings(fdm, dict(settings or {}), where="--set")
+        apply_settings(fdm, dict(settings or {}), where="settings")
         self._ic = dict(zip(_IC, bind(fdm, list(_IC.values()), who="rig")))
         self._ic["h-sl-ft"].set_double_value(h_ft)
         for n in ("theta-deg", "phi-deg", "psi-true-deg"):
@@ -655,33 +666,37 @@ class Rig:
         Raises
         ------
         InputError
-            An input outside its range (message names the option), or a plan beyond
+            An input outside its range (message names the parameter), or a plan beyond
             ``max_steps`` (message: its steps and simulated time, and what to change).
         """
-        for name, v, lo, hi in (("--alpha0-deg", alpha0_deg, -180.0, 180.0), ("--amp-deg", amp_deg, 1e-9, 180.0),
-                                ("--k", k, *K_RANGE)):
+        for name, v, lo, hi in (("alpha0_deg", alpha0_deg, -180.0, 180.0), ("amp_deg", amp_deg, 1e-9, 180.0),
+                                ("k", k, *K_RANGE)):
             if not (math.isfinite(v) and lo <= v <= hi):
                 why = (" (below it the loop is quasi-static: the static coefficients, `aero`)"
-                       if name == "--k" and math.isfinite(v) and v < lo else "")
-                raise InputError(f"{name} {v:g}: must be within [{lo:g}, {hi:g}]{why}")
+                       if name == "k" and math.isfinite(v) and v < lo else "")
+                raise InputError(f"{name} = {v:g}: must be within [{lo:g}, {hi:g}]{why}", parameter=name, value=v)
         if isinstance(max_steps, bool) or not (isinstance(max_steps, (int, np.integer)) and max_steps >= 1):
-            raise InputError(f"--max-steps {max_steps}: must be a whole number >= 1")
+            raise InputError(f"max_steps = {max_steps}: must be a whole number >= 1", parameter="max_steps",
+                             value=max_steps)
         if abs(alpha0_deg) + amp_deg > 180.0:
-            raise InputError(f"--alpha0-deg {alpha0_deg:g} --amp-deg {amp_deg:g}: alpha must stay within "
-                             f"[-180, 180] deg")
-        if not (isinstance(cycles, (int, np.integer)) and 1 <= cycles <= MAX_CYCLES):
-            raise InputError(f"--cycles {cycles}: must be a whole number from 1 to {MAX_CYCLES}")
-        for name, v in (("--samples-per-cycle", samples_per_cycle), ("steps_per_cycle", steps_per_cycle),
+            raise InputError(f"alpha0_deg = {alpha0_deg:g}, amp_deg = {amp_deg:g}: alpha must stay within "
+                             f"[-180, 180] deg", parameter=("alpha0_deg", "amp_deg"), value=alpha0_deg)
+        if isinstance(cycles, bool) or not (isinstance(cycles, (int, np.integer)) and 1 <= cycles <= MAX_CYCLES):
+            raise InputError(f"cycles = {cycles}: must be a whole number from 1 to {MAX_CYCLES}", parameter="cycles",
+                             value=cycles)
+        for name, v in (("samples_per_cycle", samples_per_cycle), ("steps_per_cycle", steps_per_cycle),
                         ("settle_cycles", settle_cycles)):
-            if v is not None and not (isinstance(v, (int, np.integer)) and v >= (0 if name == "settle_cycles" else 4)):
-                raise InputError(f"{name} {v}: must be a whole number >= {0 if name == 'settle_cycles' else 4}")
+            least = 0 if name == "settle_cycles" else 4
+            if v is not None and (isinstance(v, bool) or not (isinstance(v, (int, np.integer)) and v >= least)):
+                raise InputError(f"{name} = {v}: must be a whole number >= {least}", parameter=name, value=v)
         w = 2.0 * self.V * k / self.cbar
         period = 2.0 * math.pi / w
         if steps_per_cycle is not None:
             n = int(samples_per_cycle if samples_per_cycle is not None else steps_per_cycle)
             m = int(steps_per_cycle)
             if m % n:
-                raise InputError(f"--samples-per-cycle {n} does not divide steps_per_cycle {m}")
+                raise InputError(f"samples_per_cycle = {n}: does not divide steps_per_cycle = {m}",
+                                 parameter=("samples_per_cycle", "steps_per_cycle"), value=n)
         else:
             n = int(samples_per_cycle if samples_per_cycle is not None else SAMPLES_PER_CYCLE)
             m = n * max(1, math.ceil(period / (self.dt_model * n) - 1e-9))
@@ -693,9 +708,10 @@ class Rig:
             settle = math.ceil(self._settle_time((a0 - da, a0, a0 + da)) / dt)
         plan = OscillationPlan(float(k), w, period, dt, m, n, int(cycles), settle)
         if plan.n_steps > max_steps:
-            raise InputError(f"--k {k:g} --cycles {cycles}: {plan.n_steps:,} integration steps "
+            raise InputError(f"k = {k:g}, cycles = {cycles}: {plan.n_steps:,} integration steps "
                              f"({plan.simulated_s:.4g} s simulated at {1e3 * dt:.3g} ms) exceed the budget of "
-                             f"{int(max_steps):,} steps: raise --k or --vt-fps, lower --cycles, or raise --max-steps")
+                             f"{int(max_steps):,} steps: raise k= or vt_fps=, lower cycles=, or raise max_steps=",
+                             parameter=("k", "cycles", "vt_fps", "max_steps"), value=k)
         return plan
 
     def oscillate(self, coefs, alpha0_deg: float, amp_deg: float, k: float, cycles: int = 3,
@@ -788,8 +804,8 @@ class Rig:
         return res
 
     # --------------------------------------------------------------- rotary
-    def rotary(self, coefs, alpha_deg: float, omegas, beta_deg: float = 0.0) -> RotaryResult:
-        """Steady rotation about the velocity vector at each rate in ``omegas``.
+    def rotary(self, coefs, alpha_deg: float, omega_rad_s, beta_deg: float = 0.0) -> RotaryResult:
+        """Steady rotation about the velocity vector at each rate in ``omega_rad_s``.
 
         Parameters
         ----------
@@ -797,7 +813,7 @@ class Rig:
             Coefficients to record (:data:`COEFFICIENTS`).
         alpha_deg : float
             Angle of attack, deg, in [-180, 180].
-        omegas : float or sequence of float
+        omega_rad_s : float or sequence of float
             Rotation rates about the velocity vector, rad/s.
         beta_deg : float
             Sideslip, deg, in [-90, 90].
@@ -807,13 +823,8 @@ class Rig:
         RotaryResult
         """
         coefs = _check_coefs(coefs)
-        om = np.atleast_1d(np.asarray(omegas, float))
-        if not np.all(np.isfinite(om)) or om.size == 0:
-            raise InputError("--omega-rad-s: give one or more finite rates, rad/s")
-        if not (math.isfinite(alpha_deg) and -180 <= alpha_deg <= 180):
-            raise InputError(f"--alpha0-deg {alpha_deg:g}: must be within [-180, 180]")
-        if not (math.isfinite(beta_deg) and -90 <= beta_deg <= 90):
-            raise InputError(f"--beta-deg {beta_deg:g}: must be within [-90, 90]")
+        om = np.atleast_1d(np.asarray(omega_rad_s, float))
+        _check_rotary(alpha_deg, om, beta_deg)
         a, b = math.radians(alpha_deg), math.radians(beta_deg)
         vals = np.empty((len(om), len(coefs)))
         for i, W in enumerate(om):
@@ -827,9 +838,118 @@ class Rig:
                             om * self.span / (2 * self.V), {c: vals[:, i].copy() for i, c in enumerate(coefs)})
 
 
-def _check_coefs(coefs) -> list[str]:
+def _check_rotary(alpha_deg, omega_rad_s, beta_deg, names=("alpha_deg", "omega_rad_s", "beta_deg")) -> None:
+    """Refuse a rotary run's angle, rates or sideslip, naming them by ``names``."""
+    a, w, b = names
+    om = np.atleast_1d(np.asarray(omega_rad_s, float))
+    if om.size == 0 or not np.all(np.isfinite(om)):
+        raise InputError(f"{w} = {list(om)}: give one or more finite rates, rad/s", parameter=w, value=omega_rad_s)
+    if not (math.isfinite(alpha_deg) and -180 <= alpha_deg <= 180):
+        raise InputError(f"{a} = {alpha_deg:g}: must be within [-180, 180]", parameter=a, value=alpha_deg)
+    if not (math.isfinite(beta_deg) and -90 <= beta_deg <= 90):
+        raise InputError(f"{b} = {beta_deg:g}: must be within [-90, 90]", parameter=b, value=beta_deg)
+
+
+def _check_coefs(coefs, name="coefs") -> list[str]:
     coefs = [coefs] if isinstance(coefs, str) else list(coefs)
     bad = [c for c in coefs if c not in COEFFICIENTS]
     if bad or not coefs:
-        raise InputError(f"--coef: unknown coefficient(s) {', '.join(bad) or '(none)'} (known: {', '.join(COEFFICIENTS)})")
+        raise InputError(f"{name} = {coefs}: unknown coefficient(s) {', '.join(bad) or '(none)'} "
+                         f"(known: {', '.join(COEFFICIENTS)})", parameter=name, value=coefs)
     return coefs
+
+
+def run_rig(aircraft: str = "f16ha", *, mode: str = "oscillation", coefs=("Cm",), alpha0_deg: float = 30.0,
+            amp_deg: float = 5.0, k: float = 0.1, cycles: int = 3, samples_per_cycle: int = SAMPLES_PER_CYCLE,
+            max_steps: int = MAX_STEPS, omega_rad_s=None, beta_deg: float = 0.0, vt_fps: float = 300.0,
+            h_ft: float = 10000.0, surfaces=None, hooks: bool = True, settings=None, root=None,
+            progress: bool | None = False, announce=None, stream=STDERR):
+    """One rig run, as ``pyjsb-highalpha rig`` makes it: load the aircraft on the rig, oscillate or rotate it.
+
+    Every input is checked before the model is loaded where it can be (the
+    mode, the coefficients, the rotary angles and rates, the surfaces against
+    the aircraft's limits), the oscillation's plan before it runs
+    (:meth:`Rig.plan`); each error names its parameter.
+
+    Parameters
+    ----------
+    aircraft : str
+        Aircraft name under ``root/aircraft``.
+    mode : {"oscillation", "rotary"}
+        Forced pitch oscillation (:meth:`Rig.oscillate`) or steady rotation
+        about the velocity vector (:meth:`Rig.rotary`).
+    coefs : str or sequence of str
+        Coefficients to record (:data:`COEFFICIENTS`).
+    alpha0_deg : float
+        Mean angle of attack of the oscillation, deg; the angle of attack of
+        a rotary run.
+    amp_deg : float
+        Oscillation amplitude, deg.
+    k : float
+        Reduced frequency ``w cbar/(2V)``, within :data:`K_RANGE`.
+    cycles : int
+        Analysed (recorded) cycles, 1 .. :data:`MAX_CYCLES`.
+    samples_per_cycle : int
+        Recorded samples per cycle.
+    max_steps : int
+        Step budget of an oscillation (:data:`MAX_STEPS`).
+    omega_rad_s : float or sequence of float, optional
+        Rotary mode (required there): rotation rates about the velocity vector, rad/s.
+    beta_deg : float
+        Rotary mode: sideslip, deg, in [-90, 90].
+    vt_fps : float
+        Airspeed, ft/s.
+    h_ft : float
+        Altitude, ft (density and qbar only).
+    surfaces : mapping of str to float, optional
+        Surface positions held by the rig, deg (:func:`held_surfaces`).
+    hooks : bool
+        Drive the unsteady hook (default) or evaluate the static model.
+    settings : mapping of str to float, optional
+        Properties set after loading (each must exist in the model).
+    root : path-like, optional
+        JSBSim root (default: the package's).
+    progress : bool or None
+        Progress bar of an oscillation (:meth:`Rig.oscillate`): ``None``
+        draws one for a long run on a terminal.
+    announce : callable, optional
+        Called with :meth:`OscillationPlan.describe` before an oscillation of
+        more than :data:`LONG_RUN_STEPS` steps starts (``print``, say).
+    stream : file-like
+        Where the progress bar goes (default: the current standard error).
+
+    Returns
+    -------
+    OscillationResult or RotaryResult
+
+    Raises
+    ------
+    InputError
+        An input out of its range, ``mode='rotary'`` without ``omega_rad_s``,
+        a surface the aircraft lacks or beyond its limits, a plan beyond ``max_steps``.
+    UnknownAircraftError, UnknownPropertyError
+        No such aircraft; a property of ``settings`` the model does not have.
+
+    Examples
+    --------
+    >>> res = run_rig("f16ha", mode="rotary", coefs=["Cn"], alpha0_deg=60.0, omega_rad_s=[0.0, 0.5])
+    >>> res.values["Cn"].shape
+    (2,)
+    """
+    if mode not in ("oscillation", "rotary"):
+        raise InputError(f"mode = {mode!r}: must be 'oscillation' or 'rotary'", parameter="mode", value=mode)
+    coefs = _check_coefs(coefs)
+    if mode == "rotary":
+        if omega_rad_s is None or np.size(omega_rad_s) == 0:
+            raise InputError("mode='rotary' needs omega_rad_s=", parameter=("mode", "omega_rad_s"), value=mode)
+        _check_rotary(alpha0_deg, omega_rad_s, beta_deg, names=("alpha0_deg", "omega_rad_s", "beta_deg"))
+    root = resolve_root(root)
+    held_surfaces(AircraftSpec.load(aircraft, root), surfaces)   # unknown aircraft, surfaces: before loading
+    rig = Rig(aircraft, root=root, vt_fps=vt_fps, h_ft=h_ft, settings=settings, surfaces=surfaces, hooks=hooks)
+    if mode == "rotary":
+        return rig.rotary(coefs, alpha0_deg, omega_rad_s, beta_deg)
+    plan = rig.plan(alpha0_deg, amp_deg, k, cycles, samples_per_cycle=samples_per_cycle, max_steps=max_steps)
+    if announce is not None and plan.n_steps > LONG_RUN_STEPS:
+        announce(plan.describe())
+    return rig.oscillate(coefs, alpha0_deg, amp_deg, k, cycles, samples_per_cycle=samples_per_cycle,
+                         progress=progress, stream=stream, max_steps=max_steps)

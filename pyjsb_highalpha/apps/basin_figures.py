@@ -120,7 +120,7 @@ _FIGURE_DOC = """Figure ``{fig_id}``: {what} (built-in slice ``{basin}``).
 
     %(figure_parameters)s
     executor : Executor or str, optional
-        Where the cases run (``reproduce --workers N | --dask ...``; default: local
+        Where the cases run (:func:`~pyjsb_highalpha.batch.executors.make_executor`; default: local
         processes, one per core; serial with ``runner``).
     """
 

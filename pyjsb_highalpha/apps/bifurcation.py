@@ -915,11 +915,12 @@ def _check_set(settings, where):
             P.check_bounds(name, float(value))
         except InputError as exc:
             prop = P.registry().get(name)
+            param = where if where.isidentifier() else None          # the parameter it names (settings)
             if prop is None or prop.bounds is None:
-                raise InputError(f"{where} {name}={value:g}: {exc}") from None
+                raise InputError(f"{where} {name}={value:g}: {exc}", parameter=param, value=value) from None
             unit = "" if prop.unit in ("1", "") else f" ({prop.unit})"
             raise InputError(f"{where} {name}={value:g}: outside the valid range [{prop.bounds[0]:g}, "
-                             f"{prop.bounds[1]:g}]{unit}") from None
+                             f"{prop.bounds[1]:g}]{unit}", parameter=param, value=value) from None
 
 
 def run_spec(spec, out_dir, *, settings=None, root=None, progress=None, echo=None,
@@ -963,7 +964,7 @@ def run_spec(spec, out_dir, *, settings=None, root=None, progress=None, echo=Non
     spec = load_spec(spec)
     _check_set(spec.model.settings, f"{spec.source}: [model] settings" if spec.source else "settings")
     extra = {str(k): float(v) for k, v in dict(settings or {}).items()}
-    _check_set(extra, "--set")
+    _check_set(extra, "settings")
     if extra:
         spec = dataclasses.replace(spec, model=dataclasses.replace(spec.model, settings={**spec.model.settings, **extra}))
     out_dir = Path(out_dir)

@@ -119,10 +119,14 @@ class TrainingReport(TableResult):
         The output folder.
     flights : list of FlightRun
         The flights, in script order.
+    metrics_file : pathlib.Path or None
+        ``out/metrics.csv``, the table of every flight's metrics, when one
+        flight at least has metrics (:func:`run_training` writes it).
     """
 
     out: Path
     flights: list = field(default_factory=list)
+    metrics_file: Path | None = None
 
     @property
     def failed(self) -> list:
@@ -179,7 +183,8 @@ def training_scripts(root=None, only: str | None = None) -> list[Path]:
     if only:
         paths = [p for p in paths if fnmatch.fnmatch(p.stem, only)]
         if not paths:
-            raise InputError(f"no training script in {folder} matches {only!r}")
+            raise InputError(f"only = {only!r}: no training script in {folder} matches it", parameter="only",
+                             value=only)
     return paths
 
 
@@ -191,12 +196,17 @@ def _metrics(source, script: Path):
 
 def run_training(out=DEFAULT_OUT, *, root=None, force: bool = False, only: str | None = None,
                  stream=STDERR, hooks="default") -> TrainingReport:
-    """Run the training flights and write their CSVs.
+    """Run the training flights, write their CSVs and the metrics table: ``pyjsb-highalpha training`` in one call.
+
+    The scripts (``only``) and the folder are checked before anything runs
+    or is created; then each flight's ``out/<flight>.csv``, and
+    ``out/metrics.csv`` (the metrics of every flight, computed from the runs
+    in memory; times to recover from each script's recovery action).
 
     Parameters
     ----------
     out : path-like
-        Output folder (created).
+        Output folder (created when absent; its parent must exist).
     root : path-like, optional
         JSBSim root holding ``scripts/training`` (default: the package's).
     force : bool
@@ -211,14 +221,20 @@ def run_training(out=DEFAULT_OUT, *, root=None, force: bool = False, only: str |
     Returns
     -------
     TrainingReport
-        Metrics computed from each run in memory.
+        Metrics computed from each run in memory; :attr:`~TrainingReport.metrics_file`.
+
+    Raises
+    ------
+    InputError
+        No training script matches ``only``, an unusable ``out`` folder.
     """
+    from pyjsb_highalpha.core.outputs import check_folder
     from pyjsb_highalpha.sim.runner import Simulation
 
     root = resolve_root(root)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     scripts = training_scripts(root, only)
+    out = check_folder(out, what="out")
+    out.mkdir(parents=True, exist_ok=True)
     report = TrainingReport(out)
     n = len(scripts)
     for i, script in enumerate(scripts, 1):
@@ -253,6 +269,8 @@ def run_training(out=DEFAULT_OUT, *, root=None, force: bool = False, only: str |
             except HighAlphaError as exc:
                 run.error = run.error or f"metrics: {exc}"
         report.flights.append(run)
+    if any(f.metrics is not None for f in report.flights):
+        report.metrics_file = report.to_csv(out / "metrics.csv")
     return report
 
 

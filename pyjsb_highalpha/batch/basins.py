@@ -933,8 +933,9 @@ def run_basin(spec: BasinSpec | str, out=None, *, executor=None, resume: bool = 
             except (OSError, ValueError, AttributeError):
                 old = None
             if old != spec.spec_hash():
-                raise InputError(f"--out {out}: holds the results of another basin map (basin.json hash {old}, "
-                                 f"this map {spec.spec_hash()}); give another folder")
+                raise InputError(f"out = {str(out)!r}: holds the results of another basin map (basin.json hash "
+                                 f"{old}, this map {spec.spec_hash()}); give another folder", parameter="out",
+                                 value=out)
         ResultStore(out, study).check(resume)            # a foreign folder fails before anything is written
         executor.check()                                 # so does an unreachable scheduler
         created = not out.exists()

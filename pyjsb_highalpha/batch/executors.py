@@ -15,9 +15,9 @@ cluster cannot be reached) and ``map_unordered(fn, items)`` yielding
   single-threaded worker processes (``local[:N]``, optionally on named
   scheduler and dashboard ports), or a running scheduler (``tcp://HOST:PORT``).
 
-:func:`make_executor` builds one from the command-line words; it is the one
-vocabulary of every batch command and function: ``workers=N`` (``--workers N``)
-means N local processes, ``dask="local[:N]"`` (``--dask local[:N]``) a Dask
+:func:`make_executor` builds one from two words; it is the one vocabulary of
+every batch function and command: ``workers=N`` (``--workers N``) means N
+local processes, ``dask="local[:N]"`` (``--dask local[:N]``) a Dask
 ``LocalCluster``, ``dask="tcp://HOST:PORT"`` a running scheduler.
 
 Worker processes of this machine (local processes and the LocalCluster's)
@@ -41,7 +41,7 @@ Examples
 >>> make_executor(dask="udp://x")
 Traceback (most recent call last):
 ...
-pyjsb_highalpha.core.errors.InputError: --dask udp://x: give local, local:N or tcp://HOST:PORT
+pyjsb_highalpha.core.errors.InputError: dask = 'udp://x': give local, local:N or tcp://HOST:PORT
 """
 from __future__ import annotations
 
@@ -103,21 +103,27 @@ def max_workers() -> int:
     return MAX_WORKERS_PER_CORE * (os.cpu_count() or 1)
 
 
-def _check_count(n, flag: str) -> int:
+def _check_count(n, name: str = "workers", shown=None) -> int:
+    """``n`` as a number of local workers; errors name parameter ``name`` with the value ``shown`` (default ``n``)."""
+    what = f"{name} = {n if shown is None else shown!r}"
+
+    def bad(why):
+        return InputError(f"{what}: {why}", parameter=(name, "dask"), value=n if shown is None else shown)
+
     if isinstance(n, bool):
-        raise InputError(f"{flag}: {n!r} is not a number of workers")
+        raise bad("not a number of workers")
     try:
         k = int(n)
     except (TypeError, ValueError):
-        raise InputError(f"{flag}: {n!r} is not a number of workers") from None
+        raise bad("not a number of workers") from None
     if k != n and not (isinstance(n, str) and str(k) == n.strip()):
-        raise InputError(f"{flag}: {n!r} is not a whole number of workers")
+        raise bad("not a whole number of workers")
     if k < 1:
-        raise InputError(f"{flag}: must be at least 1 worker")
+        raise bad("must be at least 1 worker")
     if k > max_workers():
-        raise InputError(f"{flag}: at most {max_workers()} local workers on this machine "
-                         f"({MAX_WORKERS_PER_CORE} per core, {os.cpu_count() or 1} cores); a flight is CPU-bound, "
-                         f"use a cluster (--dask tcp://HOST:PORT) for more")
+        raise bad(f"at most {max_workers()} local workers on this machine ({MAX_WORKERS_PER_CORE} per core, "
+                  f"{os.cpu_count() or 1} cores); a flight is CPU-bound, use a cluster (dask='tcp://HOST:PORT') "
+                  f"for more")
     return k
 
 
@@ -343,7 +349,7 @@ class LocalExecutor(Executor):
     kind = "local processes"
 
     def __init__(self, workers: int | None = None):
-        n = (os.cpu_count() or 1) if workers is None else _check_count(workers, f"--workers {workers}")
+        n = (os.cpu_count() or 1) if workers is None else _check_count(workers)
         super().__init__(n)
         self._pool = None
 
@@ -473,25 +479,35 @@ class DaskExecutor(Executor):
     kind = "dask"
 
     def __init__(self, address: str | None = None, workers: int | None = None, timeout_s: float = 10.0, *,
-                 scheduler_port: int | None = None, dashboard_port: int | None = None):
+                 scheduler_port: int | None = None, dashboard_port: int | None = None, _spec: str | None = None):
         if address is None:
-            n = (os.cpu_count() or 1) if workers is None else _check_count(workers, f"--dask local:{workers}")
+            n = (os.cpu_count() or 1) if workers is None else _check_count(workers)
         else:
             n = 1
             if workers is not None:
-                raise InputError(f"--dask {address}: the workers are the scheduler's (give no count)")
+                raise InputError(f"workers = {workers!r}: a running scheduler ({address}) has its own workers "
+                                 f"(give no count)", parameter="workers", value=workers)
             if scheduler_port is not None or dashboard_port is not None:
-                raise InputError(f"--dask {address}: --scheduler-port / --dashboard-port name the ports of a "
-                                 f"LocalCluster (--dask local[:N]); a running scheduler has its own")
+                raise InputError(f"scheduler_port=, dashboard_port= name the ports of a LocalCluster "
+                                 f"(address=None); a running scheduler ({address}) has its own",
+                                 parameter=("scheduler_port", "dashboard_port"), value=address)
         super().__init__(n)
-        self.scheduler_port = _port(scheduler_port, "--scheduler-port")
-        self.dashboard_port = _port(dashboard_port, "--dashboard-port")
+        self.scheduler_port = _port(scheduler_port, "scheduler_port")
+        self.dashboard_port = _port(dashboard_port, "dashboard_port")
         if self.scheduler_port is not None and self.scheduler_port == self.dashboard_port:
-            raise InputError(f"--scheduler-port {self.scheduler_port} and --dashboard-port "
-                             f"{self.dashboard_port}: give two different ports")
+            raise InputError(f"scheduler_port = {self.scheduler_port}, dashboard_port = {self.dashboard_port}: "
+                             f"give two different ports", parameter=("scheduler_port", "dashboard_port"),
+                             value=self.scheduler_port)
         self.address, self.timeout_s = address, float(timeout_s)
         self.client = None
         self.cluster = None
+        # how messages name where it runs: make_executor's dask="..." (parameter dask), else this class's arguments
+        if _spec is not None:
+            self._named = (f"dask = {_spec!r}", "dask")
+        elif address is not None:
+            self._named = (f"address = {address!r}", "address")
+        else:
+            self._named = (f"workers = {self.workers}", "workers")
 
     def describe(self) -> str:
         """One-line description (scheduler or LocalCluster, workers, named ports).
@@ -512,7 +528,7 @@ class DaskExecutor(Executor):
         try:
             from distributed import Client, LocalCluster
         except ImportError:
-            raise InputError("--dask needs dask.distributed: pip install 'pyjsb-highalpha[sweep]'") from None
+            raise InputError("a Dask executor needs dask.distributed: pip install 'pyjsb-highalpha[sweep]'") from None
         return Client, LocalCluster
 
     def check(self) -> None:
@@ -529,11 +545,12 @@ class DaskExecutor(Executor):
                 try:
                     import bokeh  # noqa: F401
                 except ImportError:
-                    raise InputError(f"--dashboard-port {self.dashboard_port}: the Dask dashboard needs bokeh: "
-                                     f"pip install bokeh") from None
-            for port, flag in ((self.scheduler_port, "--scheduler-port"), (self.dashboard_port, "--dashboard-port")):
+                    raise InputError(f"dashboard_port = {self.dashboard_port}: the Dask dashboard needs bokeh: "
+                                     f"pip install bokeh", parameter="dashboard_port",
+                                     value=self.dashboard_port) from None
+            for port, name in ((self.scheduler_port, "scheduler_port"), (self.dashboard_port, "dashboard_port")):
                 if port:
-                    _check_port_free(port, flag)
+                    _check_port_free(port, name)
             return
         if self.client is None:                      # connected once: start() keeps this client
             self.client = self._connect(Client)
@@ -549,8 +566,8 @@ class DaskExecutor(Executor):
             return Client(self.address, timeout=f"{self.timeout_s}s")
         except (OSError, TimeoutError, ValueError) as exc:
             msg = " ".join(str(exc).split())[:200]
-            raise InputError(f"--dask {self.address}: cannot reach the scheduler within "
-                             f"{self.timeout_s:g} s ({type(exc).__name__}: {msg})") from None
+            raise InputError(f"{self._named[0]}: cannot reach the scheduler within {self.timeout_s:g} s "
+                             f"({type(exc).__name__}: {msg})", parameter=self._named[1], value=self.address) from None
         finally:
             quiet.setLevel(level)
 
@@ -582,8 +599,9 @@ class DaskExecutor(Executor):
                                                 host="127.0.0.1", scheduler_port=self.scheduler_port or 0,
                                                 dashboard_address=dash, preload=[__name__])
             except OSError as exc:
-                raise InputError(f"--dask local:{self.workers}: cannot start the LocalCluster "
-                                 f"({type(exc).__name__}: {' '.join(str(exc).split())[:200]})") from None
+                raise InputError(f"{self._named[0]}: cannot start the LocalCluster of {self.workers} workers "
+                                 f"({type(exc).__name__}: {' '.join(str(exc).split())[:200]})",
+                                 parameter=self._named[1]) from None
             self.client = Client(self.cluster)
         else:
             self.client = self._connect(Client)
@@ -677,15 +695,15 @@ class DaskExecutor(Executor):
                     pass
 
 
-def _port(port, flag: str) -> int | None:
+def _port(port, name: str) -> int | None:
     if port is None:
         return None
     if isinstance(port, bool) or not isinstance(port, int) or not 1 <= port <= 65535:
-        raise InputError(f"{flag} {port}: give a TCP port 1-65535")
+        raise InputError(f"{name} = {port!r}: give a TCP port 1-65535", parameter=name, value=port)
     return port
 
 
-def _check_port_free(port: int, flag: str) -> None:
+def _check_port_free(port: int, name: str) -> None:
     import socket
 
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
@@ -693,8 +711,8 @@ def _check_port_free(port: int, flag: str) -> None:
         try:
             s.bind(("127.0.0.1", port))
         except OSError as exc:
-            raise InputError(f"{flag} {port}: port {port} on 127.0.0.1 is not free ({exc.strerror or exc})") \
-                from None
+            raise InputError(f"{name} = {port}: port {port} on 127.0.0.1 is not free ({exc.strerror or exc})",
+                             parameter=name, value=port) from None
 
 
 def _tcp_address(d: str) -> str:
@@ -702,28 +720,27 @@ def _tcp_address(d: str) -> str:
     rest = d[len("tcp://"):]
     host, sep, port = rest.rpartition(":")
     if not sep or not host or not port:
-        raise InputError(f"--dask {d}: give tcp://HOST:PORT")
+        raise InputError(f"dask = {d!r}: give tcp://HOST:PORT", parameter="dask", value=d)
     if not port.isdigit() or not 1 <= int(port) <= 65535:
-        raise InputError(f"--dask {d}: port {port!r} is not a TCP port (1-65535)")
+        raise InputError(f"dask = {d!r}: port {port!r} is not a TCP port (1-65535)", parameter="dask", value=d)
     return d
 
 
 def make_executor(workers: int | None = None, dask: str | None = None, *, timeout_s: float = 10.0,
                   scheduler_port: int | None = None, dashboard_port: int | None = None) -> Executor:
-    """The executor named by the command line: the one executor vocabulary of the batch commands.
+    """The executor named by ``workers`` or ``dask``: the one executor vocabulary of the batch functions and commands.
 
     Parameters
     ----------
     workers : int, optional
-        ``--workers N``: N local processes (1 still uses one worker process;
-        at most :func:`max_workers`).
+        N local processes (1 still uses one worker process; at most :func:`max_workers`).
     dask : str, optional
-        ``--dask local`` (a Dask LocalCluster, one worker per core), ``local:N``
-        (N workers) or ``tcp://HOST:PORT`` (a running scheduler).
+        ``"local"`` (a Dask LocalCluster, one worker per core), ``"local:N"``
+        (N workers) or ``"tcp://HOST:PORT"`` (a running scheduler).
     timeout_s : float
-        Scheduler connection timeout, s.
+        Scheduler connection timeout, s (> 0).
     scheduler_port, dashboard_port : int, optional
-        ``--scheduler-port`` / ``--dashboard-port`` of a ``--dask local[:N]`` cluster
+        The ports of a ``dask="local[:N]"`` cluster's scheduler and dashboard
         (default: any free scheduler port, no dashboard).
 
     Returns
@@ -734,7 +751,7 @@ def make_executor(workers: int | None = None, dask: str | None = None, *, timeou
     Raises
     ------
     InputError
-        Both given, a ``--dask`` value of another form, a bad worker count or port.
+        Both given, a ``dask`` value of another form, a bad worker count, port or timeout.
 
     Examples
     --------
@@ -742,22 +759,31 @@ def make_executor(workers: int | None = None, dask: str | None = None, *, timeou
     ('local processes (2 workers)', 'dask LocalCluster (2 workers, scheduler tcp://127.0.0.1:8786)')
     """
     if workers is not None and dask is not None:
-        raise InputError("give either --workers or --dask, not both")
+        raise InputError("give either workers= or dask=, not both", parameter=("workers", "dask"))
     if dask is None and (scheduler_port is not None or dashboard_port is not None):
-        raise InputError("--scheduler-port / --dashboard-port name the ports of a LocalCluster: give --dask local[:N]")
+        raise InputError("scheduler_port= / dashboard_port= name the ports of a LocalCluster: give dask='local[:N]'",
+                         parameter=("scheduler_port", "dashboard_port", "dask"))
+    if isinstance(timeout_s, bool) or not (isinstance(timeout_s, (int, float)) and timeout_s > 0):
+        shown = f"{timeout_s:g}" if isinstance(timeout_s, (int, float)) else repr(timeout_s)
+        raise InputError(f"timeout_s = {shown}: must be positive, s", parameter="timeout_s", value=timeout_s)
     if dask is not None:
         d = str(dask).strip()
         ports = dict(scheduler_port=scheduler_port, dashboard_port=dashboard_port)
         if d == "local":
-            return DaskExecutor(None, None, timeout_s, **ports)
+            return DaskExecutor(None, None, timeout_s, **ports, _spec=d)
         if d.startswith("local:"):
             n = d.split(":", 1)[1]
             if not n.strip().isdigit():
-                raise InputError(f"--dask {d}: the worker count must be a positive integer")
-            return DaskExecutor(None, int(n), timeout_s, **ports)
+                raise InputError(f"dask = {d!r}: the worker count must be a positive integer", parameter="dask",
+                                 value=d)
+            return DaskExecutor(None, _check_count(int(n), "dask", d), timeout_s, **ports, _spec=d)
         if d.startswith("tcp://"):
-            return DaskExecutor(_tcp_address(d), None, timeout_s, **ports)
-        raise InputError(f"--dask {d}: give local, local:N or tcp://HOST:PORT")
+            if scheduler_port is not None or dashboard_port is not None:
+                raise InputError(f"dask = {d!r}: scheduler_port= / dashboard_port= name the ports of a LocalCluster "
+                                 f"(dask='local[:N]'); a running scheduler has its own",
+                                 parameter=("dask", "scheduler_port", "dashboard_port"), value=d)
+            return DaskExecutor(_tcp_address(d), None, timeout_s, **ports, _spec=d)
+        raise InputError(f"dask = {d!r}: give local, local:N or tcp://HOST:PORT", parameter="dask", value=d)
     if workers is not None:
         return LocalExecutor(workers)
     return SerialExecutor()

@@ -54,7 +54,18 @@ RETRIES = 2
 
 
 class StudyInterrupted(KeyboardInterrupt):
-    """Ctrl-C during :func:`run_study`; the message says how many cases were kept (``interrupted: N/M cases kept``)."""
+    """Ctrl-C during :func:`run_study`; the message says how many cases were kept (``interrupted: N/M cases kept``).
+
+    Attributes
+    ----------
+    parameter : str
+        ``"resume"``: the parameter the message names (``resume=True to continue``).
+    parameters : tuple of str
+        ``("resume",)``, as for :class:`~pyjsb_highalpha.core.errors.HighAlphaError`.
+    """
+
+    parameter = "resume"
+    parameters = ("resume",)
 
 
 def _fly(case: Case):
@@ -146,11 +157,11 @@ def check_size(study: Study, max_cases: int | None = None) -> int:
     """
     limit = MAX_CASES if max_cases is None else max_cases
     if isinstance(limit, bool) or not isinstance(limit, int) or limit < 1:
-        raise InputError(f"--max-cases {limit!r}: give a positive integer")
+        raise InputError(f"max_cases = {limit!r}: give a positive integer", parameter="max_cases", value=limit)
     n = study.size()
     if n > limit:
         raise InputError(f"{study.name}: {n} cases is more than {limit} (at ~2 s a flight, ~{n * 2.0 / 3600:.3g} "
-                         f"core-hours); give --max-cases {n} (max_cases={n}) to fly them")
+                         f"core-hours); give max_cases={n} to fly them", parameter="max_cases", value=limit)
     return n
 
 
@@ -361,7 +372,7 @@ class StudyResult(TableResult):
         for r in failed:
             kinds[r["status"]] = kinds.get(r["status"], 0) + 1
         fail_txt = ", ".join(f"{n} {k}" for k, n in kinds.items()) or "none"
-        lost = (f"; lost {len(self.lost)} with their workers (not recorded: --resume flies them)"
+        lost = (f"; lost {len(self.lost)} with their workers (not recorded: resuming flies them)"
                 if self.lost else "")
         where = f"; results in {self.table or self.out}" if self.out else ""
         return (f"study {self.study.name}: {len(self.records)}/{total} cases done, failed {len(failed)} "
@@ -373,14 +384,15 @@ def _plural(n: int, word: str) -> str:
     return f"{n} {word}{'' if n == 1 else 's'}"
 
 
-def run_study(study: Study, executor: Executor | None = None, out=None, resume: bool = False,
+def run_study(study: Study | str, executor: Executor | None = None, out=None, resume: bool = False,
               progress=STDERR, *, retries: int = RETRIES, max_cases: int | None = None) -> StudyResult:
     """Run every (missing) case of a study.
 
     Parameters
     ----------
-    study : Study
-        The study.
+    study : Study or str or path-like
+        The study, or a study file / built-in study name
+        (:func:`~pyjsb_highalpha.batch.spec.load_study`).
     executor : Executor, optional
         Where to run (default :class:`~pyjsb_highalpha.batch.executors.SerialExecutor`).
     out : str or pathlib.Path, optional
@@ -411,6 +423,10 @@ def run_study(study: Study, executor: Executor | None = None, out=None, resume: 
         (the message counts them).
     """
     t0 = time.perf_counter()
+    if not isinstance(study, Study):
+        from pyjsb_highalpha.batch.spec import load_study
+
+        study = load_study(study)
     executor = executor or SerialExecutor()
     if isinstance(retries, bool) or not isinstance(retries, int) or retries < 0:
         raise InputError(f"retries = {retries!r}: give a whole number >= 0")
@@ -421,7 +437,7 @@ def run_study(study: Study, executor: Executor | None = None, out=None, resume: 
         store = ResultStore(out, study)
         store.check(resume)
     elif resume:
-        raise InputError("--resume needs --out DIR")
+        raise InputError("resume=True needs out=", parameter=("resume", "out"), value=resume)
     executor.check()                        # an unreachable scheduler, a taken port fail here, before any file
     created = store is not None and not store.folder.exists()
     records = {}
@@ -461,7 +477,7 @@ def run_study(study: Study, executor: Executor | None = None, out=None, resume: 
         executor.close(kill=True)
         kept = len(store.done_ids()) if store is not None else len(records)
         _remove_if_unused(store, created)
-        hint = ", --resume to continue" if store is not None and kept else ""
+        hint = ", resume=True to continue" if store is not None and kept else ""
         raise StudyInterrupted(f"interrupted: {kept}/{total} cases kept{hint}") from None
     except BaseException:
         executor.close(kill=True)

@@ -106,16 +106,20 @@ class ResultStore:
                 old = json.loads(meta.read_text())
                 old_hash, old_name = old.get("spec_hash"), old.get("study", {}).get("name", "?")
             except (OSError, ValueError, AttributeError):
-                raise InputError(f"--out {self.folder}: {meta.name} is unreadable; give another folder") from None
+                raise self._bad(f"{meta.name} is unreadable; give another folder") from None
             if old_hash != self.hash:
-                raise InputError(f"--out {self.folder}: holds the results of another study ({old_name!r}, spec "
-                                 f"hash {old_hash}, this one {self.hash}); give another folder")
+                raise self._bad(f"holds the results of another study ({old_name!r}, spec hash {old_hash}, this one "
+                                f"{self.hash}); give another folder")
         elif n_done or (self.folder / PARQUET).exists() or (self.folder / CSV).exists():
-            raise InputError(f"--out {self.folder}: holds results without a study.json; give another folder")
+            raise self._bad("holds results without a study.json; give another folder")
         if n_done and not resume:
-            raise InputError(f"--out {self.folder}: already holds {n_done} result{'' if n_done == 1 else 's'} of "
-                             f"this study; use --resume or another folder")
+            raise self._bad(f"already holds {n_done} result{'' if n_done == 1 else 's'} of this study; use "
+                            f"resume=True or another folder", "resume")
         return n_done
+
+    def _bad(self, why: str, *also: str) -> InputError:
+        """``out = 'FOLDER': why``, naming the parameter ``out`` (and ``also``)."""
+        return InputError(f"out = {str(self.folder)!r}: {why}", parameter=("out", *also), value=self.folder)
 
     def open(self, resume: bool) -> int:
         """:meth:`check`, then create the folder and write ``study.json``.

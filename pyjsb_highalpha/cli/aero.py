@@ -34,7 +34,7 @@ def add_arguments(p) -> None:
 
 
 def command(args) -> int:
-    """Run ``aero``.
+    """Run ``aero``: :func:`pyjsb_highalpha.analysis.aero.aero_outputs`, then print what it wrote.
 
     Parameters
     ----------
@@ -44,36 +44,15 @@ def command(args) -> int:
     -------
     int
     """
-    from pyjsb_highalpha.analysis.aero import COEFFICIENTS, AeroEvaluator, cm_alpha_family, extension_sweep, \
-        read_states_csv
-    from pyjsb_highalpha.core.errors import InputError
-    from pyjsb_highalpha.io.plots.aero import plot_cm_alpha, plot_extension
+    from pyjsb_highalpha.analysis.aero import COEFFICIENTS, aero_outputs
 
-    if not args.states and not args.plot and not args.plot_extension:
-        raise InputError("nothing to do: give --states IN.csv --out OUT.csv, --plot FILE.png or --plot-extension")
-    if args.states and not args.out:
-        raise InputError("--states needs --out OUT.csv")
-    root = common.root(args)
-    extra = common.settings(args)
-    out = common.out_path(args.out)
-    plot = common.plot_path(args.plot)
-    ext = common.plot_path(args.plot_extension, "--plot-extension")
-    if args.xcg is not None and not 0.0 <= args.xcg <= 1.0:
-        raise InputError(f"--xcg {args.xcg:g}: must be a fraction of cbar in [0, 1]")
-    ev = AeroEvaluator(args.aircraft, root=root, settings=extra)      # unknown aircraft or --set property: fails here
-    xcg = args.xcg
-    if args.states:
-        states = read_states_csv(args.states, args.aircraft, root=root)
-        table = ev.evaluate(states)
-        table.to_csv(out)
-        print(f"wrote {out}: {common.count(len(table), 'state')}, coefficients {', '.join(COEFFICIENTS)}")
-        if xcg is None:
-            xcg = float(states["xcg"][0])
-    if plot is not None:
-        fam = cm_alpha_family(args.aircraft, xcg=xcg, settings=extra, root=root)
-        plot_cm_alpha(fam.as_dict(), plot)
-        print(f"wrote {plot}")
-    if ext is not None:
-        plot_extension(extension_sweep(args.aircraft, root=root), ext)
-        print(f"wrote {ext}")
+    res = aero_outputs(args.aircraft, states=args.states, out=args.out, plot=args.plot,
+                       plot_extension=args.plot_extension, xcg=args.xcg, settings=common.settings(args),
+                       root=common.root(args))
+    if res.table is not None:
+        print(f"wrote {res.files['out']}: {common.count(len(res.table), 'state')}, coefficients "
+              f"{', '.join(COEFFICIENTS)}")
+    for key in ("plot", "plot_extension"):
+        if key in res.files:
+            print(f"wrote {res.files[key]}")
     return 0

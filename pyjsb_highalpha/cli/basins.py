@@ -84,11 +84,11 @@ def command(args) -> int:
     executor = common.executor(args)
     from pyjsb_highalpha.io.plots.style import checked_image_path
 
-    image = checked_image_path(args.plot, "--plot") if args.plot is not None else Path(out) / "basins.png"
+    image = checked_image_path(args.plot, "plot") if args.plot is not None else Path(out) / "basins.png"
     try:
         m = run_basin(spec, out, executor=executor, resume=args.resume, max_cases=args.max_cases)
     except StudyInterrupted as exc:
-        print(f"pyjsb-highalpha basins: {exc}", file=sys.stderr)
+        print(f"pyjsb-highalpha basins: {common.message(exc, args)}", file=sys.stderr)
         return 130
     m.to_csv(Path(out) / "basins.csv")
     m.plot(image)

@@ -39,7 +39,7 @@ def add_arguments(p) -> None:
                    help="frequency-response model of the harmonic fit (gk: p, b, tau, cadot; lag: p, a, tau1, tau2)")
     p.add_argument("--fit", nargs="+", default=None, metavar="PAR",
                    help="parameters to fit (default: all but cadot, less those given by --fix)")
-    p.add_argument("--fix", action="append", default=None, metavar="PAR=VALUE",
+    p.add_argument("--fix", action="append", default=None, metavar="PAR=VALUE", dest="fixed",
                    help="hold a parameter at a value (repeatable)")
     p.add_argument("--history", action="store_true",
                    help="time-history fit of tau and gain: columns time-sec (or simulation/sim-time-sec), "
@@ -55,7 +55,7 @@ def add_arguments(p) -> None:
 
 
 def command(args) -> int:
-    """Run ``identify``.
+    """Run ``identify``: :func:`pyjsb_highalpha.analysis.identify.identify`, then write and print its fit.
 
     Parameters
     ----------
@@ -66,31 +66,14 @@ def command(args) -> int:
     int
         0 (also for an ill-conditioned fit, which is reported as a warning).
     """
-    from pyjsb_highalpha.analysis import identify as ident
-    from pyjsb_highalpha.core.errors import InputError
+    from pyjsb_highalpha.analysis.identify import identify
     from pyjsb_highalpha.core.settings import parse_set
 
     out = common.out_path(args.out)
     plot = common.plot_path(args.plot)
-    fixed = parse_set(args.fix, flag="--fix")
-    if not (0.0 < args.confidence < 1.0):
-        raise InputError(f"--confidence {args.confidence:g}: must be in (0, 1)")
-    if args.history:
-        if len(args.files) != 1:
-            raise InputError(f"--history takes exactly one CSV, got {len(args.files)}: {' '.join(args.files)}")
-        if not args.pt or not args.static:
-            raise InputError("--history needs --pt COL and --static COL (columns of C_pt and C_st)")
-        ident.check_parameters(ident.HISTORY_PARAMETERS, args.fit, fixed, fit_flag="--fit", fixed_flag="--fix")
-        d = ident.read_history_csv(args.files[0], args.coef, args.pt, args.static, args.time_scale)
-        res = ident.fit_time_history(d["time"], d["c"], d["c_pt"], d["c_st"], d["time_scale"], fit=args.fit,
-                                     fixed=fixed, confidence=args.confidence, fit_flag="--fit", fixed_flag="--fix",
-                                     name=args.coef)
-    else:
-        names = ident.MODELS[args.model]
-        ident.check_parameters(names, args.fit, fixed, fit_flag="--fit", fixed_flag="--fix",
-                               default_fit=[n for n in names if n != "cadot"])
-        res = ident.fit_rig_files(args.files, args.coef, model=args.model, fit=args.fit, fixed=fixed,
-                                  confidence=args.confidence, fit_flag="--fit", fixed_flag="--fix")
+    res = identify(args.files, args.coef, model=args.model, fit=args.fit, fixed=parse_set(args.fixed, flag="--fix"),
+                   confidence=args.confidence, history=args.history, pt=args.pt, static=args.static,
+                   time_scale=args.time_scale)
     if out is not None:
         res.to_csv(out)
     if plot is not None:

@@ -26,7 +26,7 @@ from pathlib import Path
 
 from pyjsb_highalpha.cli import common
 
-__all__ = ["add_arguments", "command"]
+__all__ = ["add_arguments", "command", "parse_bounds"]
 
 
 def add_arguments(p) -> None:
@@ -56,20 +56,69 @@ def add_arguments(p) -> None:
                         "their overrides, and the throttle)")
     p.add_argument("--start-s", type=float, default=None, metavar="S", help="fit from this record time, s")
     p.add_argument("--end-s", type=float, default=None, metavar="S", help="fit up to this record time, s")
-    p.add_argument("--with-events", action="store_true",
+    p.add_argument("--with-events", action="store_true", dest="script_events",
                    help="run the script with its events (default: its aircraft, dt and run properties only)")
     p.add_argument("--horizons", nargs="*", type=float, default=[0.25, 0.5], metavar="F",
                    help="fractions of the record fitted first, each from the previous estimate (none: the whole "
                         "record at once)")
-    p.add_argument("--fix-ic", action="store_true",
+    p.add_argument("--fix-ic", action="store_false", dest="estimate_ic",
                    help="take the initial state from the first sample instead of estimating it")
-    p.add_argument("--dt-s", type=float, default=None, metavar="S", help="model time step, s (default: the script's)")
+    p.add_argument("--dt-s", type=float, default=None, metavar="S", dest="dt",
+                   help="model time step, s (default: the script's)")
     p.add_argument("--max-nfev", type=int, default=40, metavar="N", help="cost evaluations per minimisation, >= 1")
     common.add_set(p)
     p.add_argument("--out", type=Path, default=None, metavar="DIR",
                    help="folder for estimates.csv, correlation.csv, fit.csv, report.md, fit.png")
     common.add_plot(p, help="fit figure: record and model per output, residuals")
     common.add_root(p)
+
+
+def parse_bounds(items, *, flag: str = "--bounds") -> dict:
+    """Parse ``PROP=LO:HI`` items (an empty ``LO`` or ``HI`` is unbounded).
+
+    Parameters
+    ----------
+    items : sequence of str or None
+        The raw items.
+    flag : str
+        Option name in messages.
+
+    Returns
+    -------
+    dict of str to (float, float)
+        Property -> (lower, upper), units of the property: the ``bounds`` of
+        :func:`~pyjsb_highalpha.analysis.identify_flight.identify_flight`.
+
+    Raises
+    ------
+    InputError
+        Malformed item, a bound that is not a number, ``LO >= HI``.
+
+    Examples
+    --------
+    >>> parse_bounds(["aero/unsteady/cz/tau=0.5:40", "sid/cn-0=:0.1"])
+    {'aero/unsteady/cz/tau': (0.5, 40.0), 'sid/cn-0': (-inf, 0.1)}
+    """
+    import math
+
+    from pyjsb_highalpha.core.errors import InputError
+
+    out = {}
+    for item in items or ():
+        if "=" not in item or ":" not in item.split("=", 1)[1]:
+            raise InputError(f"{flag} {item!r}: expected PROP=LO:HI")
+        name, rng = item.split("=", 1)
+        name = name.strip()
+        a, b = rng.split(":", 1)
+        try:
+            lo = float(a) if a.strip() else -math.inf
+            hi = float(b) if b.strip() else math.inf
+        except ValueError:
+            raise InputError(f"{flag} {item!r}: bounds must be numbers") from None
+        if not name or math.isnan(lo) or math.isnan(hi) or not lo < hi:
+            raise InputError(f"{flag} {item!r}: need a property and LO < HI")
+        out[name] = (lo, hi)
+    return out
 
 
 def _pairs(items, flag):
@@ -86,8 +135,22 @@ def _pairs(items, flag):
     return out
 
 
+def _weights(items):
+    from pyjsb_highalpha.core.errors import InputError
+
+    if not items:
+        return None
+    weights = {}
+    for k, v in _pairs(items, "--weights").items():
+        try:
+            weights[k] = float(v)
+        except ValueError:
+            raise InputError(f"--weights {k}={v}: not a number") from None
+    return weights
+
+
 def command(args) -> int:
-    """Run ``identify-flight``.
+    """Run ``identify-flight``: :func:`~pyjsb_highalpha.analysis.identify_flight.identify_flight`, print, write.
 
     Parameters
     ----------
@@ -98,30 +161,16 @@ def command(args) -> int:
     int
         0 (unidentifiable parameters are reported, not an error).
     """
-    from pyjsb_highalpha.analysis.identify_flight import identify_flight, parse_bounds
-    from pyjsb_highalpha.analysis.output_error import check_fit_options
-    from pyjsb_highalpha.core.errors import InputError
+    from pyjsb_highalpha.analysis.identify_flight import identify_flight
 
-    check_fit_options(max_nfev=args.max_nfev, names={"max_nfev": "--max-nfev"})
-    if args.dt_s is not None and not (args.dt_s > 0 and args.dt_s < float("inf")):
-        raise InputError(f"--dt-s {args.dt_s:g}: must be a positive time step, s")
-    bounds = parse_bounds(args.bounds)
-    weights = None
-    if args.weights:
-        weights = {}
-        for k, v in _pairs(args.weights, "--weights").items():
-            try:
-                weights[k] = float(v)
-            except ValueError:
-                raise InputError(f"--weights {k}={v}: not a number") from None
-    controls = _pairs(args.controls, "--controls") or None
     plot = common.plot_path(args.plot)
     out = common.out_folder(args.out) if args.out is not None else None
     fit = identify_flight(args.flight, script=args.script, aircraft=args.aircraft, params=args.params,
-                          bounds=bounds, outputs=args.outputs, weights=weights, controls=controls,
-                          root=common.root(args), dt=args.dt_s, settings=common.settings(args),
-                          estimate_ic=not args.fix_ic, max_nfev=args.max_nfev, start_s=args.start_s,
-                          end_s=args.end_s, script_events=args.with_events, horizons=args.horizons)
+                          bounds=parse_bounds(args.bounds), outputs=args.outputs, weights=_weights(args.weights),
+                          controls=_pairs(args.controls, "--controls") or None, root=common.root(args), dt=args.dt,
+                          settings=common.settings(args), estimate_ic=args.estimate_ic, max_nfev=args.max_nfev,
+                          start_s=args.start_s, end_s=args.end_s, script_events=args.script_events,
+                          horizons=args.horizons)
     print(fit.report(), end="")
     if fit.unidentifiable:
         print("pyjsb-highalpha identify-flight: warning: unidentifiable from this record: "

@@ -10,8 +10,6 @@ plotted column, is a one-line error naming the file, row and column.
 """
 from __future__ import annotations
 
-from pathlib import Path
-
 __all__ = ["add_arguments", "command"]
 
 
@@ -37,7 +35,7 @@ def add_arguments(p) -> None:
 
 
 def command(args) -> int:
-    """Run ``pyjsb-highalpha plot``: check ``--out``, draw, write the figure, print its path.
+    """Run ``pyjsb-highalpha plot``: :func:`pyjsb_highalpha.io.plots.timehistory.plot_runs`, print the file.
 
     Parameters
     ----------
@@ -49,24 +47,9 @@ def command(args) -> int:
     int
         0 (errors raise :class:`~pyjsb_highalpha.core.errors.HighAlphaError`).
     """
-    from pyjsb_highalpha.cli.common import count, plot_path
-    from pyjsb_highalpha.core.errors import InputError
+    from pyjsb_highalpha.io.plots.timehistory import plot_runs
 
-    files = [Path(f) for f in args.files]
-    out = args.out if args.out is not None else files[0].with_suffix(f".{args.layout}.png")
-    out = plot_path(out, what="--out")               # before reading anything
-    if args.layout == "trajectory" and len(files) > 1:
-        raise InputError(f"--layout trajectory takes one CSV file, got {len(files)}")
-    if args.labels is not None and len(args.labels) != len(files):
-        raise InputError(f"--labels: {count(len(args.labels), 'name')} for {count(len(files), 'file')}")
-    if args.layout == "trajectory":
-        from pyjsb_highalpha.io.plots.trajectory import plot_trajectory_3d
-
-        plot_trajectory_3d(files[0], out, markers_every_s=args.markers_every_s, title=args.title)
-    else:
-        from pyjsb_highalpha.io.plots.timehistory import plot_time_history
-
-        plot_time_history(files if len(files) > 1 else files[0], layout=args.layout, out=out,
-                          labels=args.labels, title=args.title)
+    out = plot_runs(args.files, layout=args.layout, out=args.out, labels=args.labels, title=args.title,
+                    markers_every_s=args.markers_every_s)
     print(f"wrote {out}")
     return 0

@@ -40,7 +40,7 @@ def add_live_arguments(p) -> None:
         The ``run`` parser.
     """
     g = p.add_argument_group("FlightGear live output")
-    g.add_argument("--fg", metavar="HOST:PORT", default=None,
+    g.add_argument("--fg", metavar="HOST:PORT", default=None, dest="flightgear",
                    help=f"stream FGNetFDM v24 packets over UDP to FlightGear at HOST:PORT ({_RECEIVER_HINT})")
     g.add_argument("--fg-rate-hz", metavar="HZ", type=float, default=DEFAULT_RATE_HZ, dest="fg_rate_hz",
                    help="FlightGear packets per second of simulation time, Hz")
@@ -81,7 +81,7 @@ def _aircraft(stats) -> str:
 
 
 def command(args) -> int:
-    """Run ``replay``; print a one-line summary.
+    """Run ``replay``: :func:`pyjsb_highalpha.io.flightgear.player.replay_csv`; print a one-line summary.
 
     Parameters
     ----------
@@ -97,31 +97,11 @@ def command(args) -> int:
         ``--out`` is written; the replay stops once it has refused them for
         2 s.
     """
-    from pyjsb_highalpha.aircraft import AircraftSpec
-    from pyjsb_highalpha.core.errors import HighAlphaError
-    from pyjsb_highalpha.io.flightgear.player import replay
-    from pyjsb_highalpha.io.flightgear.target import check_rate, check_speed, parse_target
+    from pyjsb_highalpha.io.flightgear.player import replay_csv
 
-    out = common.out_path(args.out)                       # every check before the first packet
-    speed = check_speed(args.speed, "--speed")
-    rate = None if args.fg_rate_hz is None else check_rate(args.fg_rate_hz, "--fg-rate-hz")
-    host, port = parse_target(args.fg)
-    root = common.root(args)
-    spec = AircraftSpec.load(args.aircraft, root) if args.aircraft is not None else None
-    stats = replay(args.csv, host, port, speed=speed, loop=args.loop, rate_hz=rate, aircraft=spec, root=root,
-                   lef_as_flaps=args.lef_as_flaps, give_up_s=_GIVE_UP_S)
-    if out is not None:
-        stats.to_csv(out)
-    if stats.refused:
-        where = f"{stats.host}:{stats.port}"
-        if stats.gave_up:
-            raise HighAlphaError(f"{where} refused the packets for {_GIVE_UP_S:g} s ({stats.last_error}): nothing "
-                                 f"listens there; stopped after {common.count(stats.packets_sent, 'packet')} "
-                                 f"({common.count(stats.loops, 'pass', 'passes')}) "
-                                 f"-- {receiver_hint(stats.port)} first")
-        raise HighAlphaError(f"{where} refused {stats.refused} of the {stats.packets_sent} packets "
-                             f"({stats.last_error}): nothing listened there for all or part of the replay "
-                             f"-- {receiver_hint(stats.port)} first")
+    stats = replay_csv(args.csv, args.fg, speed=args.speed, loop=args.loop, fg_rate_hz=args.fg_rate_hz,
+                       aircraft=args.aircraft, root=common.root(args), lef_as_flaps=args.lef_as_flaps, out=args.out,
+                       give_up_s=_GIVE_UP_S)
     if not args.quiet:
         n = common.count
         err = f", {n(stats.send_errors, 'send error')} ({stats.last_error})" if stats.send_errors else ""
@@ -130,6 +110,6 @@ def command(args) -> int:
               f"{n(stats.loops, 'pass', 'passes')}{stop}, "
               f"{stats.sim_time_s:.2f} s recorded) of {stats.path}, {_aircraft(stats)}, to {stats.host}:{stats.port} "
               f"in {stats.wall_time_s:.2f} s, speed {stats.achieved_speed:.3f}{err}")
-        if out is not None:
-            print(f"wrote {out}")
+        if args.out is not None:
+            print(f"wrote {args.out}")
     return 0

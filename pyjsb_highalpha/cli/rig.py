@@ -42,7 +42,7 @@ def add_arguments(p) -> None:
     common.add_aircraft(p)
     p.add_argument("--mode", choices=("oscillation", "rotary"), default="oscillation",
                    help="forced pitch oscillation or steady rotation about the velocity vector")
-    p.add_argument("--coef", nargs="+", default=["Cm"], metavar="C",
+    p.add_argument("--coef", nargs="+", default=["Cm"], metavar="C", dest="coefs",
                    help=f"coefficients to record ({', '.join(COEFFICIENTS)})")
     p.add_argument("--alpha0-deg", type=float, default=30.0,
                    help="mean angle of attack, deg (rotary: the angle of attack)")
@@ -61,38 +61,35 @@ def add_arguments(p) -> None:
     p.add_argument("--beta-deg", type=float, default=0.0, help="rotary mode: sideslip, deg")
     p.add_argument("--vt-fps", type=float, default=300.0, help="airspeed, ft/s")
     p.add_argument("--h-ft", type=float, default=10000.0, help="altitude, ft (density and qbar only)")
-    for s in NAMED_SURFACES:
-        p.add_argument(f"--{s}-deg", type=float, default=None, metavar="DEG",
+    for s in NAMED_SURFACES:                 # stored as the library's surfaces['elevator'] (error messages)
+        p.add_argument(f"--{s}-deg", type=float, default=None, metavar="DEG", dest=f"surfaces[{s!r}]",
                        help=f"{s} position held by the rig, deg (default: 0, or the limit nearest to 0)")
-    p.add_argument("--surface", action="append", default=None, metavar="NAME=DEG",
+    p.add_argument("--surface", action="append", default=None, metavar="NAME=DEG", dest="surfaces",
                    help="any surface of the aircraft held at a position, deg (repeatable)")
-    p.add_argument("--no-hooks", action="store_true", help="static model (as stock JSBSim)")
+    p.add_argument("--no-hooks", action="store_false", dest="hooks", help="static model (as stock JSBSim)")
     common.add_set(p)
     common.add_out(p, help="CSV of the recorded cycles (oscillation) or of the rates (rotary)")
     common.add_plot(p, help="figure: hysteresis loops C(alpha) (oscillation) or C(W b/2V) (rotary)")
     common.add_root(p)
 
 
-def _surfaces(args):
-    """``{name: deg}`` and ``{name: option}`` of the surface options given."""
+def _surfaces(args) -> dict:
+    """``{name: deg}`` of the surface options given (``--NAME-deg`` and ``--surface NAME=DEG``)."""
+    from pyjsb_highalpha.core.errors import InputError
     from pyjsb_highalpha.core.settings import parse_set
 
-    surfaces, where = {}, {}
-    for s in NAMED_SURFACES:
-        v = getattr(args, f"{s}_deg")
-        if v is not None:
-            surfaces[s], where[s] = v, f"--{s}-deg {v:g}"
-    for name, v in parse_set(args.surface, flag="--surface").items():
+    surfaces = {s: getattr(args, f"surfaces[{s!r}]") for s in NAMED_SURFACES
+                if getattr(args, f"surfaces[{s!r}]") is not None}
+    for name, v in parse_set(args.surfaces, flag="--surface").items():
         if name in surfaces:
-            from pyjsb_highalpha.core.errors import InputError
-
-            raise InputError(f"--surface {name}={v:g}: {name} is already given by {where[name]}")
-        surfaces[name], where[name] = v, f"--surface {name}={v:g}"
-    return surfaces, where
+            raise InputError(f"--surface {name}={v:g}: {name} is already given by --{name}-deg "
+                             f"{surfaces[name]:g}")
+        surfaces[name] = v
+    return surfaces
 
 
 def command(args) -> int:
-    """Run ``rig``.
+    """Run ``rig``: :func:`pyjsb_highalpha.analysis.rig.run_rig`, then write and print its result.
 
     Parameters
     ----------
@@ -103,32 +100,16 @@ def command(args) -> int:
     int
         0.
     """
-    from pyjsb_highalpha.aircraft import AircraftSpec
-    from pyjsb_highalpha.analysis.rig import LONG_RUN_STEPS, Rig, held_surfaces
-    from pyjsb_highalpha.core.errors import InputError
+    from pyjsb_highalpha.analysis.rig import run_rig
 
     out = common.out_path(args.out)
     plot = common.plot_path(args.plot)
-    settings = common.settings(args)
-    root = common.root(args)
-    if args.mode == "rotary" and not args.omega_rad_s:
-        raise InputError("--mode rotary needs --omega-rad-s W [W ...]")
-    spec = AircraftSpec.load(args.aircraft, root)           # unknown aircraft: one line
-    surfaces, where = _surfaces(args)
-    held_surfaces(spec, surfaces, where=where)              # limits named by the option, before loading
-    rig = Rig(args.aircraft, root=root, vt_fps=args.vt_fps, h_ft=args.h_ft, settings=settings, surfaces=surfaces,
-              hooks=not args.no_hooks)
-    if args.mode == "rotary":
-        res = rig.rotary(args.coef, args.alpha0_deg, args.omega_rad_s, args.beta_deg)
-    else:
-        plan = rig.plan(args.alpha0_deg, args.amp_deg, args.k, args.cycles,
-                        samples_per_cycle=args.samples_per_cycle, max_steps=args.max_steps)
-        long_run = plan.n_steps > LONG_RUN_STEPS
-        if long_run:
-            print(f"pyjsb-highalpha rig: {plan.describe()}", file=sys.stderr, flush=True)
-        res = rig.oscillate(args.coef, args.alpha0_deg, args.amp_deg, args.k, args.cycles,
-                            samples_per_cycle=args.samples_per_cycle, progress=None if long_run else False,
-                            max_steps=args.max_steps)
+    res = run_rig(args.aircraft, mode=args.mode, coefs=args.coefs, alpha0_deg=args.alpha0_deg, amp_deg=args.amp_deg,
+                  k=args.k, cycles=args.cycles, samples_per_cycle=args.samples_per_cycle, max_steps=args.max_steps,
+                  omega_rad_s=args.omega_rad_s, beta_deg=args.beta_deg, vt_fps=args.vt_fps, h_ft=args.h_ft,
+                  surfaces=_surfaces(args), hooks=args.hooks, settings=common.settings(args),
+                  root=common.root(args), progress=None,
+                  announce=lambda line: print(f"pyjsb-highalpha rig: {line}", file=sys.stderr, flush=True))
     if out is not None:
         res.to_csv(out)
     if plot is not None:

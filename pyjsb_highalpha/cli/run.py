@@ -20,7 +20,7 @@ from pathlib import Path
 
 from pyjsb_highalpha.cli import common
 
-__all__ = ["add_arguments", "command", "list_scripts"]
+__all__ = ["add_arguments", "command"]
 
 _SETTINGS_RULE = ("--set is applied after the script is loaded: it replaces the script's <run> properties and, "
                   "where the script's initialisation events (those at its start time, e.g. the Cobra's trim) set "
@@ -55,36 +55,6 @@ def add_arguments(p) -> None:
     common.add_root(p)
 
 
-def list_scripts(root) -> list[tuple[str, str]]:
-    """The scripts under ``root/scripts`` (its sub-folders too) with their one-line descriptions.
-
-    Parameters
-    ----------
-    root : pathlib.Path
-        JSBSim root.
-
-    Returns
-    -------
-    list of (str, str)
-        ``(name, description)``: the name as ``run`` takes it (``cobra``,
-        ``training/td01_spin_correct_recovery.xml``), in name order.
-    """
-    from pyjsb_highalpha.core.errors import ModelLoadError
-    from pyjsb_highalpha.fdm.scripts import read_script
-
-    base = Path(root) / "scripts"
-    out = []
-    for path in sorted(base.rglob("*.xml")) if base.is_dir() else []:
-        rel = path.relative_to(base)
-        name = path.stem if len(rel.parts) == 1 else rel.as_posix()
-        try:
-            desc = read_script(path).description
-        except ModelLoadError:
-            continue                        # not a run script (an output directives file, ...)
-        out.append((name, desc))
-    return out
-
-
 def _check_out(out: Path) -> Path:
     parent = out.parent if str(out.parent) else Path(".")
     if not out.is_dir() and not parent.exists():
@@ -107,7 +77,6 @@ def command(args) -> int:
     int
         0; 3 when the run diverged or JSBSim stopped it; 130 when interrupted.
     """
-    from pyjsb_highalpha.core.errors import InputError
     from pyjsb_highalpha.core.paths import find_script
     from pyjsb_highalpha.sim.runner import Simulation
 
@@ -115,7 +84,9 @@ def command(args) -> int:
     if args.list:
         import shutil
 
-        rows = list_scripts(root)
+        from pyjsb_highalpha.fdm.scripts import script_descriptions
+
+        rows = script_descriptions(root)
         width = max((len(n) for n, _ in rows), default=0)
         room = max(shutil.get_terminal_size((120, 24)).columns - width - 2, 30)
         for name, desc in rows:                 # one line each; on a terminal long ones are cut at a word
@@ -127,17 +98,10 @@ def command(args) -> int:
     script = find_script(args.script, root)            # unknown script: one line, before anything else
     out = _check_out(args.out if args.out is not None else Path(script.stem + ".csv"))
     plot = common.plot_path(args.plot)
-    if args.until is not None and not args.until > 0:
-        raise InputError(f"--until {args.until:g}: must be a positive time, s")
-    from pyjsb_highalpha.io.flightgear.target import check_rate, parse_target
-
-    check_rate(args.fg_rate_hz, "--fg-rate-hz")
-    if args.fg:
-        parse_target(args.fg)
     from pyjsb_highalpha.fdm.loading import logger
 
     sim = Simulation.from_script(script, root=root, hooks=None if args.no_hooks else "default", settings=settings,
-                                 record=args.record, flightgear=args.fg, fg_rate_hz=args.fg_rate_hz,
+                                 record=args.record, flightgear=args.flightgear, fg_rate_hz=args.fg_rate_hz,
                                  realtime=args.realtime)
     fg_errors = logger().socket_errors        # JSBSim's FlightGear output counts its refused sends (load resets it)
     try:
@@ -150,11 +114,12 @@ def command(args) -> int:
               f"({common.count(len(res), 'sample')})", file=sys.stderr)
         return 130
     refused = logger().socket_errors - fg_errors
-    if args.fg and refused > 0:
+    if args.flightgear and refused > 0:
         from pyjsb_highalpha.io.flightgear.target import receiver_hint
 
-        print(f"pyjsb-highalpha run: warning: FlightGear target {args.fg} refused {common.count(refused, 'packet')}: "
-              f"nothing listened there ({receiver_hint(args.fg)} first); the run itself is complete", file=sys.stderr)
+        print(f"pyjsb-highalpha run: warning: FlightGear target {args.flightgear} refused "
+              f"{common.count(refused, 'packet')}: nothing listened there ({receiver_hint(args.flightgear)} first); "
+              "the run itself is complete", file=sys.stderr)
     res.to_csv(out)
     if plot is not None:                      # every file first, then the report
         res.plot(plot, check_finite=res.ok)     # a diverged run is drawn up to the divergence

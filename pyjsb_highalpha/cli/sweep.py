@@ -126,7 +126,7 @@ def command(args) -> int:
     try:
         res = run_study(study, executor=executor, out=out, resume=args.resume, max_cases=args.max_cases)
     except StudyInterrupted as exc:
-        print(f"pyjsb-highalpha sweep: {exc}", file=sys.stderr)
+        print(f"pyjsb-highalpha sweep: {common.message(exc, args)}", file=sys.stderr)
         return 130
     print(res.summary())
     return report_failures(res, "sweep")

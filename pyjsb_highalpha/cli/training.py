@@ -1,7 +1,7 @@
 """``pyjsb-highalpha training``: regenerate the training database's recorded CSVs.
 
-Runs every flight of ``scripts/training/`` (:func:`pyjsb_highalpha.apps.training.run_training`),
-writes ``DIR/<flight>.csv`` and ``DIR/metrics.csv`` (the metrics of every flight,
+Runs every flight of ``scripts/training/`` (:func:`pyjsb_highalpha.apps.training.run_training`, the
+whole command in one call), writes ``DIR/<flight>.csv`` and ``DIR/metrics.csv`` (the metrics of every flight,
 computed from the runs in memory; times to recover from each script's recovery
 action) and prints the metrics table.  The output folder is checked before
 anything runs.
@@ -49,17 +49,13 @@ def command(args) -> int:
     int
         0 when every flight ran (or was up to date), 1 when one failed or diverged.
     """
-    from pyjsb_highalpha.apps.training import run_training, training_scripts, format_table
+    from pyjsb_highalpha.apps.training import format_table, run_training
 
-    jroot = root(args)
-    training_scripts(jroot, args.only)             # a pattern matching nothing: one line, before anything
-    out = common.out_folder(args.out)
-    report = run_training(out, root=jroot, force=args.force, only=args.only)
+    report = run_training(args.out, root=root(args), force=args.force, only=args.only)
     print(format_table(report))
-    if any(f.metrics is not None for f in report.flights):
-        path = report.to_csv(out / "metrics.csv")
-        print(f"wrote {path}: {common.count(len(report.flights), 'flight')} (times to recover from each script's "
-              "systems/pilot/recovery-start-s)")
+    if report.metrics_file is not None:
+        print(f"wrote {report.metrics_file}: {common.count(len(report.flights), 'flight')} (times to recover from "
+              "each script's systems/pilot/recovery-start-s)")
     for f in report.failed:
         print(f"pyjsb-highalpha training: {f.script.name}: {f.status}: {f.error}", file=sys.stderr)
     return 1 if report.failed else 0

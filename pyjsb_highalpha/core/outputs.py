@@ -1,6 +1,6 @@
 """Output files checked before any computation starts.
 
-A sub-command that will write ``--out``/``--plot`` checks them first, so a
+A function (or sub-command) that will write ``out``/``plot`` checks them first, so a
 mistyped folder or an unsupported image type fails in one line *before* a
 minute of simulation, not with a traceback after it.
 """
@@ -46,7 +46,7 @@ def file_mode() -> int:
     return 0o666 & ~mask
 
 
-def check_output(path, *, what: str = "--out", suffixes=None) -> Path:
+def check_output(path, *, what: str = "out", suffixes=None) -> Path:
     """Check that ``path`` can be written as a file, without writing it.
 
     Parameters
@@ -54,7 +54,8 @@ def check_output(path, *, what: str = "--out", suffixes=None) -> Path:
     path : str or pathlib.Path
         The intended output file.
     what : str
-        The option or argument it came from, for the message.
+        The parameter it came from, for the message (``out = 'x.csv': ...``,
+        named by the error's ``parameter``), or a description.
     suffixes : sequence of str, optional
         Allowed file endings (lower case, with the dot).
 
@@ -71,18 +72,24 @@ def check_output(path, *, what: str = "--out", suffixes=None) -> Path:
     """
     p = Path(path)
     if p.is_dir():
-        raise InputError(f"{what} {p}: is a folder, give a file name")
+        raise _bad(what, p, "is a folder, give a file name")
     parent = p.parent if str(p.parent) else Path(".")
     if not parent.is_dir():
-        raise InputError(f"{what} {p}: folder {parent} does not exist")
+        raise _bad(what, p, f"folder {parent} does not exist")
     if suffixes is not None and p.suffix.lower() not in suffixes:
-        raise InputError(f"{what} {p}: file type {p.suffix or '(none)'!r} not supported "
-                         f"(use {', '.join(suffixes)})")
+        raise _bad(what, p, f"file type {p.suffix or '(none)'!r} not supported (use {', '.join(suffixes)})")
     if p.exists() and not os.access(p, os.W_OK):
-        raise InputError(f"{what} {p}: file is not writable")
+        raise _bad(what, p, "file is not writable")
     if not os.access(parent, os.W_OK | os.X_OK) or _is_pseudo(parent):
-        raise InputError(f"{what} {p}: folder {parent} is not writable")
+        raise _bad(what, p, f"folder {parent} is not writable")
     return p
+
+
+def _bad(what: str, path: Path, why: str) -> InputError:
+    """``out = 'x.csv': why`` (``parameter`` ``out``), or ``what x.csv: why`` when ``what`` is no parameter name."""
+    if what.isidentifier():
+        return InputError(f"{what} = {str(path)!r}: {why}", parameter=what, value=path)
+    return InputError(f"{what} {path}: {why}")
 
 
 def _is_pseudo(folder: Path) -> bool:
@@ -94,7 +101,7 @@ def _is_pseudo(folder: Path) -> bool:
     return r.parts[:2] in (("/", "proc"), ("/", "sys"))
 
 
-def plot_path(path, *, what: str = "--plot") -> Path:
+def plot_path(path, *, what: str = "plot") -> Path:
     """The image file a plot will be written to: ``.png`` added when ``path`` has no ending.
 
     Parameters
@@ -102,7 +109,7 @@ def plot_path(path, *, what: str = "--plot") -> Path:
     path : str or pathlib.Path
         As given by the user.
     what : str
-        The option it came from, for the message.
+        The parameter it came from, for the message (as for :func:`check_output`).
 
     Returns
     -------
@@ -121,13 +128,13 @@ def plot_path(path, *, what: str = "--plot") -> Path:
     """
     p = Path(path)
     if p.is_dir():
-        raise InputError(f"{what} {p}: is a folder, give a file name")
+        raise _bad(what, p, "is a folder, give a file name")
     if not p.suffix:
         p = p.with_name(p.name + ".png")
     return check_output(p, what=what, suffixes=IMAGE_SUFFIXES)
 
 
-def check_folder(path, what: str = "--out") -> Path:
+def check_folder(path, what: str = "out") -> Path:
     """Check that ``path`` is a writable folder, or can be created in an existing one, without creating it.
 
     Parameters
@@ -135,7 +142,7 @@ def check_folder(path, what: str = "--out") -> Path:
     path : str or pathlib.Path
         The output folder (created by the command when absent; its parent must exist).
     what : str
-        The option it came from, for the message.
+        The parameter it came from, for the message (as for :func:`check_output`).
 
     Returns
     -------
@@ -150,15 +157,15 @@ def check_folder(path, what: str = "--out") -> Path:
     """
     p = Path(path)
     if p.exists() and not p.is_dir():
-        raise InputError(f"{what} {p}: is a file, give a folder")
+        raise _bad(what, p, "is a file, give a folder")
     target = p if p.exists() else (p.parent if str(p.parent) else Path("."))
     if not p.exists():
         if target.exists() and not target.is_dir():
-            raise InputError(f"{what} {p}: {target} is a file, not a folder")
+            raise _bad(what, p, f"{target} is a file, not a folder")
         if not target.is_dir():
-            raise InputError(f"{what} {p}: folder {target} does not exist")
+            raise _bad(what, p, f"folder {target} does not exist")
     if _is_pseudo(target) or not os.access(target, os.W_OK | os.X_OK):
-        raise InputError(f"{what} {p}: folder {target} is not writable")
+        raise _bad(what, p, f"folder {target} is not writable")
     return p
 
 

@@ -16,7 +16,7 @@ from pyjsb_highalpha.core.errors import InputError, UnknownPropertyError
 __all__ = ["parse_set", "apply_settings", "check_settings"]
 
 
-def parse_set(items: Iterable[str] | None, *, flag: str = "--set") -> dict[str, float]:
+def parse_set(items: Iterable[str] | None, *, flag: str = "settings") -> dict[str, float]:
     """Parse ``PROP=VALUE`` items into a dict.
 
     Parameters
@@ -59,7 +59,7 @@ def parse_set(items: Iterable[str] | None, *, flag: str = "--set") -> dict[str, 
     return out
 
 
-def check_settings(fdm, settings: Mapping[str, float], *, where: str = "--set") -> None:
+def check_settings(fdm, settings: Mapping[str, float], *, where: str = "settings") -> None:
     """Check that every property of ``settings`` exists in ``fdm`` and its value is valid.
 
     Parameters
@@ -69,7 +69,8 @@ def check_settings(fdm, settings: Mapping[str, float], *, where: str = "--set") 
     settings : mapping of str to float
         Property name -> value.
     where : str
-        What the settings came from, for messages (``"--set"``, ``"ic"``).
+        What the settings came from, for messages: the Python parameter
+        (``"settings"``, ``"ic"``, named by the errors' ``parameter``) or a description.
 
     Raises
     ------
@@ -79,18 +80,19 @@ def check_settings(fdm, settings: Mapping[str, float], *, where: str = "--set") 
         A non-finite value, or one outside the property's declared bounds.
     """
     pm = fdm.get_property_manager()
+    param = where if where.isidentifier() else None
     for name, value in settings.items():
         if not pm.hasNode(name):
             raise UnknownPropertyError(f"{where} {name}={value:g}: property {name!r} does not exist in model "
-                                       f"{fdm.get_model_name()!r}")
+                                       f"{fdm.get_model_name()!r}", parameter=param, value=value)
         value = float(value)
         if not math.isfinite(value):
-            raise InputError(f"{where} {name}={value}: not a finite number")
+            raise InputError(f"{where} {name}={value}: not a finite number", parameter=param, value=value)
         if name in P.registry():
             P.check_bounds(name, value)
 
 
-def apply_settings(fdm, settings: Mapping[str, float], *, where: str = "--set") -> None:
+def apply_settings(fdm, settings: Mapping[str, float], *, where: str = "settings") -> None:
     """Set properties that must already exist in the model (a typo fails loudly).
 
     Parameters

@@ -37,7 +37,7 @@ from lxml import etree
 from pyjsb_highalpha.core.errors import InputError, ModelLoadError
 
 __all__ = ["ScriptEvent", "ScriptInfo", "SettingsPlan", "read_script", "script_end_time", "script_events",
-           "check_script_settings", "settings_plan"]
+           "check_script_settings", "settings_plan", "script_descriptions"]
 
 _TIME_TEST = re.compile(r"^\s*simulation/sim-time-sec\s+(ge|gt|GE|GT|>=|>)\s+([-+0-9.eE]+)\s*$")
 
@@ -216,7 +216,7 @@ def _event_label(ev: ScriptEvent) -> str:
     return f"event {ev.name!r} (line {ev.line}, {when})" if ev.name else f"the event of line {ev.line} ({when})"
 
 
-def check_script_settings(info: ScriptInfo, settings: Mapping[str, float], *, where: str = "--set") -> list:
+def check_script_settings(info: ScriptInfo, settings: Mapping[str, float], *, where: str = "settings") -> list:
     """Refuse a setting that a later event of the script would override (module docstring).
 
     Parameters
@@ -226,7 +226,8 @@ def check_script_settings(info: ScriptInfo, settings: Mapping[str, float], *, wh
     settings : mapping of str to float
         The user's settings, property -> value.
     where : str
-        What the settings came from, for messages (``"--set"``, a study's name).
+        What the settings came from, for messages: the Python parameter
+        (``"settings"``, named by the error's ``parameter``) or a description (a study's name).
 
     Returns
     -------
@@ -246,12 +247,13 @@ def check_script_settings(info: ScriptInfo, settings: Mapping[str, float], *, wh
             if not ev.initial:
                 raise InputError(f"{where} {name}={float(value):g}: script {info.path.name} sets {name} in its "
                                  f"{_event_label(ev)}, which would override your value during the run (set a "
-                                 f"property that event reads, or edit a copy of the script)")
+                                 f"property that event reads, or edit a copy of the script)",
+                                 parameter=where if where.isidentifier() else None, value=value)
             replaced.append((ev.name, name))
     return replaced
 
 
-def settings_plan(info: ScriptInfo, settings: Mapping[str, float], *, where: str = "--set") -> SettingsPlan:
+def settings_plan(info: ScriptInfo, settings: Mapping[str, float], *, where: str = "settings") -> SettingsPlan:
     """Apply the settings rule (module docstring) to a script.
 
     Parameters
@@ -261,7 +263,7 @@ def settings_plan(info: ScriptInfo, settings: Mapping[str, float], *, where: str
     settings : mapping of str to float
         The user's settings, property -> value.
     where : str
-        What the settings came from, for messages (``"--set"``).
+        What the settings came from, for messages (the Python parameter, ``"settings"``).
 
     Returns
     -------
@@ -291,3 +293,40 @@ def settings_plan(info: ScriptInfo, settings: Mapping[str, float], *, where: str
         if f and not Path(f).is_absolute():
             out.set("file", str((info.path.parent / f).resolve()))
     return SettingsPlan(tuple(replaced), etree.tostring(doc, xml_declaration=True, encoding="utf-8"))
+
+
+def script_descriptions(root=None) -> list[tuple[str, str]]:
+    """The run scripts under ``root/scripts`` (its sub-folders too) with their one-line descriptions.
+
+    What ``pyjsb-highalpha run --list`` prints.  Files that are not run
+    scripts (an output directives file, ...) are left out.
+
+    Parameters
+    ----------
+    root : path-like, optional
+        JSBSim root (default: the package's).
+
+    Returns
+    -------
+    list of (str, str)
+        ``(name, description)``: the name as :func:`~pyjsb_highalpha.core.paths.find_script`
+        takes it (``cobra``, ``training/td01_spin_correct_recovery.xml``), in name order.
+
+    Examples
+    --------
+    >>> dict(script_descriptions())["cobra"][:5]
+    'Cobra'
+    """
+    from pyjsb_highalpha.core.paths import resolve_root
+
+    base = resolve_root(root) / "scripts"
+    out = []
+    for path in sorted(base.rglob("*.xml")) if base.is_dir() else []:
+        rel = path.relative_to(base)
+        name = path.stem if len(rel.parts) == 1 else rel.as_posix()
+        try:
+            desc = read_script(path).description
+        except ModelLoadError:
+            continue                        # not a run script (an output directives file, ...)
+        out.append((name, desc))
+    return out

@@ -83,6 +83,9 @@ __all__ = [
     "seat_inputs",
     "motion_cues",
     "CUE_COLUMNS",
+    "CueStream",
+    "stream_cues",
+    "cues_from_csv",
 ]
 
 #: Standard gravity, m/s^2 (JSBSim normalises the pilot load factors by it).
@@ -631,6 +634,9 @@ class MotionCueing(TableResult):
         Platform geometry and stroke.
     source : str
         Where the flight came from (CSV path or script).
+    stream : CueStream or None
+        What streaming the commands over UDP did (:func:`cues_from_csv` with
+        ``udp``), else ``None``.
     """
 
     data: dict
@@ -638,6 +644,7 @@ class MotionCueing(TableResult):
     limits: ExcursionLimits = field(default_factory=lambda: DEFAULT_LIMITS)
     platform: StewartPlatform = field(default_factory=lambda: DEFAULT_PLATFORM)
     source: str = ""
+    stream: object = None
 
     def as_dict(self) -> dict[str, np.ndarray]:
         """The columns of :data:`CUE_COLUMNS`.
@@ -864,3 +871,177 @@ def motion_cues(run, *, params: WashoutParams | None = None, limits: ExcursionLi
         data[f"leg{i + 1}_m"] = legs[:, i]
     return MotionCueing(data=data, params=params, limits=limits, platform=platform, source=source)
 
+
+
+@dataclass
+class CueStream:
+    """What :func:`stream_cues` did.
+
+    Attributes
+    ----------
+    host : str
+        Receiver IPv4 address.
+    port : int
+        Receiver UDP port.
+    packets_sent : int
+        Packets handed to the network.
+    send_errors : int
+        Sends that failed, refusals included.
+    refused : int
+        Sends the receiver refused (nothing listens on the port).
+    last_error : str
+        Message of the last failed send ('' if none).
+    gave_up : bool
+        The stream stopped early: the receiver had refused the packets for ``give_up_s``.
+    """
+
+    host: str
+    port: int
+    packets_sent: int = 0
+    send_errors: int = 0
+    refused: int = 0
+    last_error: str = ""
+    gave_up: bool = False
+
+
+def stream_cues(cues: MotionCueing, host: str, port: int, *, rate_hz: float = 60.0, speed: float = 1.0,
+                give_up_s: float | None = 2.0, clock=None, sleep=None) -> CueStream:
+    """Send a flight's platform commands as motion packets, paced to the wall clock.
+
+    One :class:`~pyjsb_highalpha.io.motion.MotionCommand` per frame, at most
+    ``rate_hz`` per second of flight time, frame ``k`` sent at wall time
+    ``t_k / speed`` after the first; its flags say whether the pose exceeds
+    the excursion limits or an actuator its stroke.
+
+    Parameters
+    ----------
+    cues : MotionCueing
+        The cues (:func:`motion_cues`).
+    host : str
+        Receiver IPv4 address.
+    port : int
+        Receiver UDP port.
+    rate_hz : float
+        At most this many packets per second of flight time, Hz.
+    speed : float
+        Recorded seconds per wall second (1 = real time).
+    give_up_s : float or None
+        Stop when the receiver has refused the packets this long, wall s (``None``: never).
+    clock, sleep : callable, optional
+        Wall clock (s) and sleep function (injectable for tests).
+
+    Returns
+    -------
+    CueStream
+    """
+    import time
+
+    from pyjsb_highalpha.io.flightgear.target import RefusalWatch
+    from pyjsb_highalpha.io.motion import FLAG_EXCURSION, FLAG_STROKE, MotionCommand, MotionSender
+    from pyjsb_highalpha.sim.pacing import RealtimePacer
+
+    clock = clock or time.perf_counter
+    t = cues.data["t_s"]
+    pose, legs = cues.pose(), cues.legs()
+    lim = cues.limits.as_array()
+    pl = cues.platform
+    pacer = RealtimePacer(speed, clock=clock, sleep=sleep or time.sleep)
+    watch = RefusalWatch(give_up_s)
+    next_t = -np.inf
+    frame = 0
+    out = CueStream(host, int(port))
+    with MotionSender(host, port) as sender:
+        for k in range(len(t)):
+            if t[k] + 1e-9 < next_t:
+                continue
+            next_t = t[k] + 1.0 / rate_hz
+            flags = (FLAG_EXCURSION if np.any(np.abs(pose[k]) > lim) else 0) | \
+                    (FLAG_STROKE if np.any((legs[k] < pl.stroke_min_m) | (legs[k] > pl.stroke_max_m)) else 0)
+            pacer.wait(float(t[k]))
+            refused = sender.refused
+            sender.send(MotionCommand(frame=frame, time_s=float(t[k]), pose=tuple(pose[k]), legs_m=tuple(legs[k]),
+                                      flags=flags))
+            frame += 1
+            if sender.refused > refused and watch.refused(clock()):
+                out.gave_up = True
+                break
+        out.packets_sent, out.send_errors, out.refused, out.last_error = (
+            sender.packets_sent, sender.send_errors, sender.refused, sender.last_error)
+    return out
+
+
+def cues_from_csv(csv, *, out=None, plot=None, udp: str | None = None, udp_rate_hz: float = 60.0,
+                  speed: float = 1.0, give_up_s: float | None = 2.0) -> MotionCueing:
+    """The motion cues of a recorded flight, written and streamed, as ``pyjsb-highalpha cues`` makes them.
+
+    Every output and option is checked before the flight is read; then the
+    washout and the hexapod's inverse kinematics (:func:`motion_cues`), the
+    cue table (``out``) and figure (``plot``), and with ``udp`` the commands
+    streamed as motion packets paced to the wall clock (:func:`stream_cues`).
+
+    Parameters
+    ----------
+    csv : path-like
+        Recorded run (the pilot's load factors ``accelerations/n-pilot-*-norm`` and p, q, r).
+    out : path-like, optional
+        CSV of the cues (seat inputs, platform pose and cue, actuator lengths per frame).
+    plot : path-like, optional
+        Figure of the cues (``.png`` added when it has no ending).
+    udp : str, optional
+        ``"HOST:PORT"`` of a motion platform: stream the commands there.
+    udp_rate_hz : float
+        At most this many packets per second of flight time, Hz.
+    speed : float
+        With ``udp``: recorded seconds per wall second, > 0 (1 = real time).
+    give_up_s : float or None
+        Stop streaming when the receiver has refused the packets this long, wall s.
+
+    Returns
+    -------
+    MotionCueing
+        With :attr:`~MotionCueing.stream` when streamed.
+
+    Raises
+    ------
+    InputError
+        A bad output, rate, speed or target (named by its parameter), a
+        flight without the columns the cues need.
+    ReceiverRefusedError
+        The ``udp`` receiver refused the packets (after ``out`` and ``plot`` are written).
+
+    Examples
+    --------
+    >>> cues = cues_from_csv("flat_spin.csv", out="cues.csv")      # doctest: +SKIP
+    >>> cues.within_limits                                          # doctest: +SKIP
+    """
+    from pyjsb_highalpha.core.outputs import check_output, plot_path
+    from pyjsb_highalpha.io.flightgear.target import ReceiverRefusedError, check_rate, check_speed, parse_target
+    from pyjsb_highalpha.sim.result import Result
+
+    out = None if out is None else check_output(out, what="out", suffixes=(".csv",))
+    plot = None if plot is None else plot_path(plot, what="plot")
+    target = None
+    if udp is not None:
+        rate = check_rate(udp_rate_hz, "udp_rate_hz")
+        speed = check_speed(speed, "speed")
+        target = parse_target(udp, "udp", example="127.0.0.1:5700")
+    cues = motion_cues(Result.from_csv(csv), source=str(csv))
+    if out is not None:
+        cues.to_csv(out)
+    if plot is not None:
+        cues.plot(plot)
+    if target is None:
+        return cues
+    cues.stream = st = stream_cues(cues, target[0], target[1], rate_hz=rate, speed=speed, give_up_s=give_up_s)
+    if st.refused:
+        files = [str(p) for p in (out, plot) if p is not None]
+        wrote = f"; wrote {', '.join(files)}" if files else ""
+        where = f"udp = '{target[0]}:{target[1]}'"
+        if st.gave_up:
+            raise ReceiverRefusedError(f"{where}: refused the motion packets for {give_up_s:g} s ({st.last_error}): "
+                                       f"nothing listens there (is the platform's receiver running?); stopped after "
+                                       f"{st.packets_sent} packets{wrote}", st, parameter="udp")
+        raise ReceiverRefusedError(f"{where}: refused {st.refused} of the {st.packets_sent + st.send_errors} motion "
+                                   f"packets ({st.last_error}): nothing listened there for all or part of the stream "
+                                   f"(is the platform's receiver running?){wrote}", st, parameter="udp")
+    return cues

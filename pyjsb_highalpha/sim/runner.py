@@ -136,7 +136,12 @@ class Simulation:
         if dt is None and _script is None:
             dt = 1 / 120
         if dt is not None and not (0 < dt <= 0.1):
-            raise InputError(f"dt = {dt} s: must be in (0, 0.1]")
+            raise InputError(f"dt = {dt} s: must be in (0, 0.1]", parameter="dt", value=dt)
+        if flightgear:                  # the FlightGear target and rate before anything is loaded
+            from pyjsb_highalpha.io.flightgear.target import check_rate, parse_target
+
+            parse_target(flightgear, "flightgear")
+            check_rate(fg_rate_hz, "fg_rate_hz")
         self.root = resolve_root(root)
         self.script = _script
         self.settings = dict(settings or {})
@@ -335,10 +340,11 @@ class Simulation:
         now = self.time
         if until is not None:
             if not math.isfinite(until) or until <= now:
-                raise InputError(f"until = {until:g} s: must be a time after the current {now:g} s")
+                raise InputError(f"until = {until:g} s: must be a time after the current {now:g} s",
+                                 parameter="until", value=until)
             if until > self.end_time + 1e-9:
-                raise InputError(f"until = {until:g} s is beyond the end of script {Path(self.source).name} "
-                                 f"at {self.end_time:g} s")
+                raise InputError(f"until = {until:g} s: beyond the end of script {Path(self.source).name} "
+                                 f"at {self.end_time:g} s", parameter="until", value=until)
         fdm, hooks, dt = self.fdm, self.hooks, self.dt
         run = fdm.run
         lg = logger()
@@ -346,7 +352,8 @@ class Simulation:
         t = now
         end = until if until is not None else self.end_time
         if not math.isfinite(end):
-            raise InputError(f"{self.source}: give until= (seconds): an aircraft run has no end time")
+            raise InputError(f"{self.source}: give until= (seconds): an aircraft run has no end time",
+                             parameter="until")
         bar = Progress(end, Path(self.source).stem, enabled=progress)
         pacer = self._pacer
         status, error = "completed", ""

@@ -1,6 +1,8 @@
 """The trainer's real-time loop: pacing, overruns, controls in, FlightGear out, cues on screen.
 
-Each pass of :func:`fly`:
+:func:`fly_trainer` is ``pyjsb-highalpha fly`` in one call (the session, the
+controls, the instructor station, FlightGear and the motion platform made
+from their specs, then :func:`fly`).  Each pass of :func:`fly`:
 
 1. reads the control source (:mod:`pyjsb_highalpha.io.controls`: every waiting
    FGNetCtrls packet, the joystick, the keys) and puts the cockpit inceptors
@@ -38,7 +40,7 @@ from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.results import TableResult
 from pyjsb_highalpha.sim.pacing import RealtimePacer
 
-__all__ = ["FlyStats", "FGScreenMessages", "fly"]
+__all__ = ["FlyStats", "FGScreenMessages", "fly", "fly_trainer"]
 
 
 @dataclass
@@ -214,7 +216,8 @@ def fly(session, *, controls=None, duration_s: float | None = None, speed: float
         ``duration_s`` not a finite number > 0, or a bad ``speed``.
     """
     if duration_s is not None and not (math.isfinite(duration_s) and duration_s > 0):
-        raise InputError(f"--duration {duration_s!r} s: must be a finite number > 0")
+        raise InputError(f"duration_s = {duration_s!r}: must be a finite number of seconds > 0",
+                         parameter="duration_s", value=duration_s)
     pacer = RealtimePacer(speed, clock=clock, sleep=sleep)
     st = FlyStats(speed=pacer.speed)
     if controls is not None and controls.name != "none":
@@ -286,3 +289,134 @@ def fly(session, *, controls=None, duration_s: float | None = None, speed: float
         if st.sim_s > 0:
             st.pacing_error = st.wall_s / (st.sim_s / pacer.speed) - 1.0
     return st
+
+
+def fly_trainer(target, *, flightgear: str | None = None, fg_rate_hz: float = 30.0, fg_props: str | None = None,
+                controls: str = "none", instructor: int | None = None, record_dir=None, motion: str | None = None,
+                duration_s: float | None = None, settings=None, root=None, stream=None) -> FlyStats:
+    """A piloted real-time flight with everything attached, as ``pyjsb-highalpha fly`` makes it, in one call.
+
+    Every spec is checked before anything is opened (the controls, the
+    targets, the recording folder, the duration, the instructor port); then
+    the controls are opened, the :class:`~pyjsb_highalpha.apps.trainer.session.TrainerSession`
+    made, the instructor station served (a port in use: one line on
+    ``stream``, the flight goes on without it), FlightGear's screen and the
+    motion platform attached, and the session flown (:func:`fly`) to
+    ``duration_s`` (a script: to its end; an aircraft: until Ctrl-C).
+    Everything is closed however the flight ends.
+
+    Parameters
+    ----------
+    target : str
+        Script (path or name), training-database flight (``scripts/training/``), or aircraft.
+    flightgear : str, optional
+        ``"HOST:PORT"``: FlightGear visual, FGNetFDM packets streamed there.
+    fg_rate_hz : float
+        FGNetFDM packets per second of simulation time, Hz.
+    fg_props : str, optional
+        ``"HOST:PORT"`` of FlightGear's telnet property server (``fgfs --props=PORT``):
+        the cues are shown on its screen.
+    controls : str
+        Pilot controls: ``"fg:PORT"`` (FlightGear's native controls),
+        ``"joystick[:MAPPING.toml]"``, ``"keyboard"`` or ``"none"`` (the scenario flies itself).
+    instructor : int, optional
+        Serve the instructor station (a web page) on this local port, 1..65535.
+    record_dir : path-like, optional
+        Record the flight from the start into this folder (created when
+        absent, its parent must exist; also the instructor's recording folder).
+    motion : str, optional
+        ``"HOST:PORT"`` of a motion platform: washout cues and actuator lengths streamed every frame.
+    duration_s : float, optional
+        Simulation seconds to fly, > 0 (default: to a script's end; an aircraft until Ctrl-C).
+    settings : mapping of str to float, optional
+        Properties set after loading (each must exist in the model).
+    root : path-like, optional
+        JSBSim root (default: the package's).
+    stream : file, optional
+        Where the notices go (the flight line, a changed cue, a refusing
+        receiver, a fallback; ``None``: silent).
+
+    Returns
+    -------
+    FlyStats
+
+    Raises
+    ------
+    InputError
+        A bad spec (named by its parameter), a controls port in use, an
+        unknown target; nothing is opened or flown then.
+
+    Examples
+    --------
+    >>> stats = fly_trainer("cobra", duration_s=2.0)               # doctest: +SKIP
+    >>> print(stats.summary())                                      # doctest: +SKIP
+    """
+    from pyjsb_highalpha.apps.trainer.session import TrainerSession
+    from pyjsb_highalpha.core.outputs import check_folder
+    from pyjsb_highalpha.io.controls import open_controls, parse_controls
+    from pyjsb_highalpha.io.flightgear.target import check_rate, parse_target
+
+    def say(text):
+        if stream is not None:
+            print(text, file=stream, flush=True)
+
+    parse_controls(controls)                                       # bad spec: one line, nothing opened
+    if flightgear is not None:
+        parse_target(flightgear, "flightgear")
+        check_rate(fg_rate_hz, "fg_rate_hz")
+    props = parse_target(fg_props, "fg_props", example="127.0.0.1:5501") if fg_props is not None else None
+    motion_to = parse_target(motion, "motion", example="127.0.0.1:5700") if motion is not None else None
+    if record_dir is not None:                                     # as run's output: the parent must exist
+        check_folder(record_dir, what="record_dir")
+    if duration_s is not None and not (isinstance(duration_s, (int, float)) and 0 < duration_s < math.inf):
+        raise InputError(f"duration_s = {duration_s:g}: must be a finite number of seconds > 0",
+                         parameter="duration_s", value=duration_s)
+    if instructor is not None and not (isinstance(instructor, int) and 1 <= instructor <= 65535):
+        raise InputError(f"instructor = {instructor!r}: port out of range 1..65535", parameter="instructor",
+                         value=instructor)
+    source = open_controls(controls, stream=stream)                # a port in use, no joystick: nothing made yet
+    try:
+        session = TrainerSession(target, root=root, settings=settings, record_dir=record_dir, flightgear=flightgear,
+                                 fg_rate_hz=fg_rate_hz, stream=stream)
+    except BaseException:
+        source.close()
+        raise
+    if duration_s is None and session.script is not None:
+        duration_s = max(session.sim.end_time - session.t_s, session.dt_s)
+    server = None
+    try:
+        if instructor is not None:
+            from pyjsb_highalpha.apps.trainer.instructor import InstructorServer
+
+            try:
+                server = InstructorServer(session, instructor)
+                server.start()
+            except InputError as exc:                              # a port in use: one line, fly on
+                say(f"{exc}; flying without the instructor station")
+                server = None
+            except OSError as exc:
+                say(f"instructor station on port {instructor}: {exc.strerror or exc}; flying without it")
+                server = None
+        messages = FGScreenMessages(*props) if props is not None else None
+        live_motion = None
+        if motion_to is not None:
+            from pyjsb_highalpha.apps.trainer.motion_out import LiveMotionOutput
+
+            live_motion = LiveMotionOutput(session, *motion_to)
+        say(f"flying {session.flight} ({'until Ctrl-C' if duration_s is None else f'{duration_s:g} s'}), "
+            f"controls {source.name}" + (f", FlightGear {flightgear}" if flightgear else "")
+            + (f", instructor http://127.0.0.1:{instructor}/" if server is not None else ""))
+        stats = fly(session, controls=source, duration_s=duration_s, messages=messages, stream=stream,
+                    end_on_divergence=server is None, on_frame=live_motion)
+        if live_motion is not None:
+            say(live_motion.summary())
+        if messages is not None and messages.error:
+            say(f"{messages.error}; cues were not shown in FlightGear")
+    finally:
+        session.close()
+        source.close()
+        if server is not None:
+            stop = getattr(server, "stop", None)
+            if stop is not None:
+                stop()
+    return stats

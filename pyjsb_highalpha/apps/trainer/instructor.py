@@ -234,7 +234,7 @@ class InstructorServer:
         except OSError as exc:
             if exc.errno == errno.EADDRINUSE:
                 raise InputError(f"instructor station: port {port} on {host} is already in use "
-                                 f"(another trainer or server; choose another --instructor PORT)") from None
+                                 f"(another trainer or server; choose another port)") from None
             raise InputError(f"instructor station: cannot listen on {host}:{port} "
                              f"({exc.strerror or exc})") from None
         self.port = int(self._httpd.server_address[1])

@@ -51,7 +51,7 @@ class LiveMotionOutput:
         self.sender = MotionSender(host, port)
         self._dt = session.dt_s
         self._live = LiveCueing(self._dt)
-        self._nodes = P.bind(session.fdm, _INPUTS, who="fly --motion")
+        self._nodes = P.bind(session.fdm, _INPUTS, who="motion output")
         self._t_last = None
         self.frames = 0
         self.flags_seen = 0

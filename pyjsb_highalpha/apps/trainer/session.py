@@ -649,8 +649,8 @@ class TrainerSession:
             return lambda: self._set("cn0", v)
         if name in ("chute-deploy", "chute-jettison"):
             if not self._chute_fitted():
-                raise InputError(f"{name}: no anti-spin chute fitted (systems/chute/fitted = 0; fit it with "
-                                 "--set systems/chute/fitted=1)")
+                raise InputError(f"{name}: no anti-spin chute fitted (systems/chute/fitted = 0; fit it with the "
+                                 "setting systems/chute/fitted=1)")
             prop = "systems/chute/deploy-cmd" if name == "chute-deploy" else "systems/chute/jettison-cmd"
             return lambda: self.fdm.__setitem__(prop, 1.0)
         if name == "record-start":

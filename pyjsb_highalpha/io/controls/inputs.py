@@ -182,16 +182,18 @@ def parse_controls(spec: str) -> tuple[str, str]:
     kind, _, rest = s.partition(":")
     kind = kind.lower()
     if kind not in ("fg", "joystick", "keyboard", "none"):
-        raise InputError(f"--controls {spec!r}: expected fg:PORT, joystick[:MAPPING], keyboard or none")
+        raise InputError(f"controls = {spec!r}: expected fg:PORT, joystick[:MAPPING], keyboard or none",
+                         parameter="controls", value=spec)
     if kind == "fg" and not rest:
-        raise InputError(f"--controls {spec!r}: give the UDP port FlightGear sends its controls to, e.g. fg:5600")
+        raise InputError(f"controls = {spec!r}: give the UDP port FlightGear sends its controls to, e.g. fg:5600",
+                         parameter="controls", value=spec)
     if kind in ("keyboard", "none") and rest:
-        raise InputError(f"--controls {spec!r}: {kind} takes no argument")
+        raise InputError(f"controls = {spec!r}: {kind} takes no argument", parameter="controls", value=spec)
     return kind, rest
 
 
 def open_controls(spec: str, *, stream=None) -> ControlSource:
-    """Open the control source a ``--controls`` value names.
+    """Open the control source a ``controls`` value names (``"fg:5600"``, ``"joystick"``, ...).
 
     Parameters
     ----------
@@ -238,5 +240,5 @@ def open_controls(spec: str, *, stream=None) -> ControlSource:
     except InputError as exc:
         if stream is None:
             raise
-        print(f"{exc}; flying without pilot controls (--controls none)", file=stream, flush=True)
+        print(f"{exc}; flying without pilot controls", file=stream, flush=True)
         return NoControls()

@@ -275,7 +275,7 @@ class JoystickControls(ControlSource):
             os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
             import pygame
         except ImportError:
-            raise InputError("--controls joystick needs pygame: pip install 'pyjsb-highalpha[joystick]'") from None
+            raise InputError("a joystick needs pygame: pip install 'pyjsb-highalpha[joystick]'") from None
         self._pg = pygame
         pygame.display.init()            # joystick events come through the display's event queue
         pygame.joystick.init()

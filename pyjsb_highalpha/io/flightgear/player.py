@@ -1,6 +1,7 @@
 """Replay of a recorded run to FlightGear: one FGNetFDM v24 packet per CSV row, at the recorded times.
 
-:func:`replay` reads a recorded CSV (columns named by JSBSim properties, as
+:func:`replay_csv` is ``pyjsb-highalpha replay`` in one call (a ``"HOST:PORT"``
+target, the statistics CSV, a refusing receiver an error); :func:`replay` reads a recorded CSV (columns named by JSBSim properties, as
 written by ``pyjsb-highalpha run``; :func:`~pyjsb_highalpha.io.flightgear.recording.read_recording`),
 converts the states to FGNetFDM units
 (:func:`~pyjsb_highalpha.io.flightgear.packet.fdm_fields`, surfaces
@@ -34,10 +35,10 @@ from pyjsb_highalpha.core.results import TableResult
 from pyjsb_highalpha.io.flightgear.packet import check_encoder, encode_fdm, fdm_fields, surface_columns, surface_travels
 from pyjsb_highalpha.io.flightgear.recording import (aircraft_signature, infer_aircraft, read_recording,
                                                      recorded_columns)
-from pyjsb_highalpha.io.flightgear.target import (DEFAULT_RATE_HZ, RefusalWatch, check_rate, check_speed, is_refusal,
-                                                  parse_target)
+from pyjsb_highalpha.io.flightgear.target import (DEFAULT_RATE_HZ, DEFAULT_TARGET, ReceiverRefusedError, RefusalWatch,
+                                                  check_rate, check_speed, is_refusal, parse_target, receiver_hint)
 
-__all__ = ["ReplayStats", "replay"]
+__all__ = ["ReplayStats", "replay", "replay_csv"]
 
 
 @dataclass
@@ -191,16 +192,17 @@ def _which_aircraft(csv_path, aircraft, root, *, needed: bool) -> tuple[Aircraft
             why = (f"no {', '.join(lacks[:3])}{' ...' if len(lacks) > 3 else ''}, which every run of "
                    f"{spec.name} records" if lacks else f"{spec.name} records no extra column to be told by")
             fits = match.name or " or ".join(match.candidates)
-            instead = (f"leave out --aircraft to use {match.name}'s" if match.name else
-                       "give the one that flew it, --aircraft NAME")
+            instead = (f"leave out aircraft= to use {match.name}'s" if match.name else
+                       "give the one that flew it, aircraft=")
             raise InputError(f"{csv_path}: the recorded columns are those of {fits}, not of {spec.name} ({why}): "
-                             f"the surfaces would be normalised by the wrong travel ({instead})")
+                             f"the surfaces would be normalised by the wrong travel ({instead})", parameter="aircraft",
+                             value=spec.name)
         return spec, "given"
     if match.name:
         return AircraftSpec.load(match.name, root), "recorded columns"
     if needed:
         read_recording(csv_path)           # a bad file is reported as such first
-        raise InputError(match.why_not(csv_path, root))
+        raise InputError(match.why_not(csv_path, root), parameter="aircraft")
     return None, ""
 
 
@@ -289,13 +291,14 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
     UnknownAircraftError
         ``aircraft`` is not under ``root``.
     """
-    speed = check_speed(speed)
+    speed = check_speed(speed, "speed")
     if rate_hz is not None:
-        rate_hz = check_rate(rate_hz, "replay packet rate")
+        rate_hz = check_rate(rate_hz, "rate_hz")
     if max_loops is not None and int(max_loops) < 1:
-        raise InputError(f"max_loops = {max_loops!r}: must be >= 1")
+        raise InputError(f"max_loops = {max_loops!r}: must be >= 1", parameter="max_loops", value=max_loops)
     if max_lag is not None and not (math.isfinite(max_lag) and max_lag > 0):
-        raise InputError(f"max_lag {max_lag!r} s: must be a finite number > 0, or None")
+        raise InputError(f"max_lag = {max_lag!r}: must be a finite number of seconds > 0, or None",
+                         parameter="max_lag", value=max_lag)
     refusals = RefusalWatch(give_up_s)
     addr, port = parse_target((host, port))
     travel: dict[str, float] = {}
@@ -384,4 +387,80 @@ def replay(csv_path, host: str, port: int, speed: float = 1.0, loop: bool = Fals
         if first_wall is not None:
             stats.wall_time_s = last_wall - first_wall
             stats.sim_time_s = last_t - first_t
+    return stats
+
+
+def replay_csv(csv, fg: str = DEFAULT_TARGET, *, speed: float = 1.0, loop: bool = False,
+               fg_rate_hz: float | None = None, aircraft: str | None = None, root=None, lef_as_flaps: bool = False,
+               out=None, give_up_s: float | None = 2.0) -> ReplayStats:
+    """Replay a recorded CSV to FlightGear at ``"HOST:PORT"``, as ``pyjsb-highalpha replay`` does, in one call.
+
+    Every input -- ``out``, ``speed``, ``fg_rate_hz``, the ``fg`` target, the
+    aircraft and the whole CSV -- is checked before the first packet is sent
+    (:func:`replay`).  The statistics are written to ``out`` (when given)
+    before a refusing receiver is reported.
+
+    Parameters
+    ----------
+    csv : path-like
+        Recorded run (CSV with JSBSim property columns).
+    fg : str
+        The receiver, ``"HOST:PORT"`` (default: FlightGear on this machine).
+    speed : float
+        Recorded seconds per wall second, > 0 (1 = real time).
+    loop : bool
+        Replay over and over until interrupted (KeyboardInterrupt).
+    fg_rate_hz : float, optional
+        At most this many packets per wall second, Hz (rows are skipped); default every row.
+    aircraft : str, optional
+        The aircraft that flew the recording (default: told by the recorded columns).
+    root : path-like, optional
+        JSBSim root (default: the package's).
+    lef_as_flaps : bool
+        Show the leading-edge flap in FlightGear's flap channel.
+    out : path-like, optional
+        CSV of the replay statistics (one row, :class:`ReplayStats`).
+    give_up_s : float or None
+        Stop when the receiver has refused the packets this long, wall s.
+
+    Returns
+    -------
+    ReplayStats
+
+    Raises
+    ------
+    InputError
+        A bad input (named by its parameter), before any packet.
+    ReceiverRefusedError
+        The receiver refused packets (nothing listens on the port); its
+        ``stats`` say what was sent.
+
+    Examples
+    --------
+    >>> replay_csv("cobra.csv", "127.0.0.1:5550", speed=2.0)       # doctest: +SKIP
+    """
+    from pyjsb_highalpha.core.outputs import check_output
+    from pyjsb_highalpha.core.paths import resolve_root
+
+    out = None if out is None else check_output(out, what="out", suffixes=(".csv",))
+    speed = check_speed(speed, "speed")
+    rate = None if fg_rate_hz is None else check_rate(fg_rate_hz, "fg_rate_hz")
+    host, port = parse_target(fg, "fg")
+    root = resolve_root(root)
+    spec = AircraftSpec.load(aircraft, root) if aircraft is not None else None
+    stats = replay(csv, host, port, speed=speed, loop=loop, rate_hz=rate, aircraft=spec, root=root,
+                   lef_as_flaps=lef_as_flaps, give_up_s=give_up_s)
+    if out is not None:
+        stats.to_csv(out)
+    if stats.refused:
+        where = f"{stats.host}:{stats.port}"
+        sent = f"{stats.packets_sent} packet{'' if stats.packets_sent == 1 else 's'}"
+        passes = f"{stats.loops} pass{'' if stats.loops == 1 else 'es'}"
+        if stats.gave_up:
+            raise ReceiverRefusedError(f"{where} refused the packets for {give_up_s:g} s ({stats.last_error}): "
+                                       f"nothing listens there; stopped after {sent} ({passes}) "
+                                       f"-- {receiver_hint(stats.port)} first", stats)
+        raise ReceiverRefusedError(f"{where} refused {stats.refused} of the {stats.packets_sent} packets "
+                                   f"({stats.last_error}): nothing listened there for all or part of the replay "
+                                   f"-- {receiver_hint(stats.port)} first", stats)
     return stats

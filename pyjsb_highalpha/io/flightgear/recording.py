@@ -177,7 +177,7 @@ class AircraftMatch:
         -------
         str
         """
-        ask = "give the aircraft that flew it (--aircraft NAME; in Python, aircraft=NAME)"
+        ask = "give the aircraft that flew it (aircraft=)"
         if len(self.candidates) > 1:
             return (f"{path}: the recorded columns fit several aircraft ({', '.join(self.candidates)}: each one's "
                     f"recorded extras are all there, and none's include all the others'): {ask}")

@@ -19,7 +19,7 @@ import errno
 import math
 import socket
 
-from pyjsb_highalpha.core.errors import InputError
+from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 
 __all__ = [
     "DEFAULT_HOST",
@@ -33,6 +33,7 @@ __all__ = [
     "REFUSAL_ERRNOS",
     "is_refusal",
     "RefusalWatch",
+    "ReceiverRefusedError",
     "receiver_hint",
 ]
 
@@ -57,7 +58,9 @@ def parse_target(target, what: str = "FlightGear target", example: str = DEFAULT
         ``"HOST:PORT"`` (``HOST`` a name or IPv4 address, ``PORT`` 1..65535),
         or a ``(host, port)`` pair.
     what : str
-        What the target is, for the messages (``"motion target"``, ``"--udp"``...).
+        What the target is, for the messages: a description (``"motion target"``)
+        or the Python parameter it came from (``"udp"``: ``udp = 'x': ...``,
+        named by the error's ``parameter``).
     example : str
         A valid target shown when the form is wrong.
 
@@ -87,43 +90,53 @@ def parse_target(target, what: str = "FlightGear target", example: str = DEFAULT
     else:
         shown = str(target).strip()
         if ":" not in shown:
-            raise InputError(f"{what} {shown!r}: expected HOST:PORT, e.g. {example}")
+            raise _bad(what, shown, f"expected HOST:PORT, e.g. {example}")
         host, port_s = shown.rsplit(":", 1)
         if host.startswith("[") and host.endswith("]"):
             host = host[1:-1]
     host = host.strip()
     if not host:
-        raise InputError(f"{what} {shown!r}: empty host (use {DEFAULT_HOST} for this machine)")
+        raise _bad(what, shown, f"empty host (use {DEFAULT_HOST} for this machine)")
     try:
         port = int(port_s.strip())
     except ValueError:
-        raise InputError(f"{what} {shown!r}: port {port_s.strip()!r} is not an integer") from None
+        raise _bad(what, shown, f"port {port_s.strip()!r} is not an integer") from None
     if not 1 <= port <= 65535:
-        raise InputError(f"{what} {shown!r}: port {port} is out of range 1..65535")
+        raise _bad(what, shown, f"port {port} is out of range 1..65535")
     try:
         infos = socket.getaddrinfo(host, port, socket.AF_INET, socket.SOCK_DGRAM)
     except (socket.gaierror, UnicodeError) as exc:
         reason = getattr(exc, "strerror", None) or str(exc)
-        raise InputError(f"{what} {shown!r}: host {host!r} does not resolve to an IPv4 address "
+        raise _bad(what, shown, f"host {host!r} does not resolve to an IPv4 address "
                          f"({reason})") from None
     addr = infos[0][4][0]
     probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     try:
         probe.connect((addr, port))  # UDP connect sends nothing; checks routing and permissions
     except OSError as exc:
-        raise InputError(f"{what} {shown!r}: cannot send UDP to {addr}:{port} "
+        raise _bad(what, shown, f"cannot send UDP to {addr}:{port} "
                          f"({exc.strerror or exc})") from None
     finally:
         probe.close()
     return addr, port
 
 
+def _bad(what: str, value, why: str) -> InputError:
+    """``what = value: why`` naming parameter ``what`` when it is a Python name, else ``what value: why``."""
+    if what.isidentifier():
+        return InputError(f"{what} = {value!r}: {why}", parameter=what, value=value)
+    return InputError(f"{what} {value!r}: {why}")
+
+
 def _positive(value, what: str, unit: str, meaning: str) -> float:
     try:
         x = float(value)
     except (TypeError, ValueError):
-        raise InputError(f"{what} {value!r} is not a number") from None
+        raise _bad(what, value, "not a number") from None
     if not math.isfinite(x) or x <= 0.0:
+        if what.isidentifier():
+            raise InputError(f"{what} = {x:g}: must be a finite number > 0{' ' + unit if unit else ''} ({meaning})",
+                             parameter=what, value=value)
         shown = f"{x:g} {unit}" if unit else f"{x:g}"
         raise InputError(f"{what} {shown}: must be a finite number > 0 ({meaning})")
     return x
@@ -137,7 +150,8 @@ def check_rate(rate_hz, what: str = "FlightGear packet rate") -> float:
     rate_hz : float
         Packets per second, Hz.
     what : str
-        What the value is (an option name such as ``"--fg-rate-hz"``), for the message.
+        What the value is, for the message: a description, or the Python
+        parameter it came from (``"fg_rate_hz"``, named by the error's ``parameter``).
 
     Returns
     -------
@@ -148,11 +162,11 @@ def check_rate(rate_hz, what: str = "FlightGear packet rate") -> float:
     ------
     InputError
         Not a number, not finite, or <= 0, e.g.
-        ``--fg-rate-hz 0 Hz: must be a finite number > 0 (packets per second)``.
+        ``fg_rate_hz = 0: must be a finite number > 0 Hz (packets per second)``.
 
     Examples
     --------
-    >>> check_rate("60", "--fg-rate-hz")
+    >>> check_rate("60", "fg_rate_hz")
     60.0
     """
     return _positive(rate_hz, what, "Hz", "packets per second")
@@ -167,7 +181,7 @@ def check_speed(speed, what: str = "replay speed") -> float:
         Recorded (simulation) seconds per wall second, dimensionless (1 = real
         time, 2 = twice as fast, 0.5 = half speed).
     what : str
-        What the value is (``"--speed"`` on the command line), for the message.
+        What the value is, for the message: a description, or the Python parameter (``"speed"``).
 
     Returns
     -------
@@ -178,7 +192,7 @@ def check_speed(speed, what: str = "replay speed") -> float:
     ------
     InputError
         Not a number, not finite, or <= 0, e.g.
-        ``--speed 0: must be a finite number > 0 (recorded seconds per wall second, 1 = real time)``.
+        ``speed = 0: must be a finite number > 0 (recorded seconds per wall second, 1 = real time)``.
 
     Examples
     --------
@@ -274,6 +288,34 @@ class RefusalWatch:
             self._since = now
         self._last = now
         return limit is not None and now - self._since >= limit
+
+
+class ReceiverRefusedError(HighAlphaError):
+    """A UDP receiver refused the packets (nothing listened there, for all or part of the stream).
+
+    Raised by :func:`~pyjsb_highalpha.io.flightgear.player.replay_csv` and
+    :func:`~pyjsb_highalpha.physics.washout.cues_from_csv` after their outputs
+    are written.
+
+    Parameters
+    ----------
+    message : str
+        One line: how many were refused, and how to start the receiver.
+    stats : object, optional
+        What the stream did (a :class:`~pyjsb_highalpha.io.flightgear.player.ReplayStats`,
+        a :class:`~pyjsb_highalpha.physics.washout.CueStream`).
+    parameter : str, optional
+        The parameter naming the receiver (keyword only).
+
+    Attributes
+    ----------
+    stats : object
+        What the stream did.
+    """
+
+    def __init__(self, message: str, stats=None, *, parameter=None):
+        super().__init__(message, parameter=parameter)
+        self.stats = stats
 
 
 def receiver_hint(target) -> str:

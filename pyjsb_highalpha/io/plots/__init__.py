@@ -45,14 +45,15 @@ package does not import matplotlib.  The layer sits in ``io``: it imports
 only ``core`` (and ``fdm``/``aircraft``), never the simulation or analysis.
 
 Command line: ``pyjsb-highalpha plot FILE.csv [FILE.csv ...] --layout
-paper|compact|compare|trajectory --out FILE.png`` (:mod:`pyjsb_highalpha.cli.plot`).
+paper|compact|compare|trajectory --out FILE.png`` (:mod:`pyjsb_highalpha.cli.plot`),
+which is :func:`~pyjsb_highalpha.io.plots.timehistory.plot_runs`.
 """
 from __future__ import annotations
 
 from pyjsb_highalpha.io.plots.sources import Source, load_sources
 from pyjsb_highalpha.io.plots.style import (LINE_STYLES, MARGINS_IN, STYLE, checked_image_path, line_style,
                                             new_figure, paper_style, save)
-from pyjsb_highalpha.io.plots.timehistory import (LAYOUTS, SHADED_COLUMNS, Panel, Series, plot_compare,
+from pyjsb_highalpha.io.plots.timehistory import (LAYOUTS, SHADED_COLUMNS, Panel, Series, plot_compare, plot_runs,
                                                   plot_time_history, required_columns)
 from pyjsb_highalpha.io.plots.trajectory import (ATTITUDE_COLUMNS, TRAJECTORY_COLUMNS, geodetic_to_local_ft,
                                                  plot_trajectory_3d)
@@ -64,6 +65,7 @@ __all__ = [
     "Source", "load_sources",
     # time histories
     "Series", "Panel", "LAYOUTS", "SHADED_COLUMNS", "required_columns", "plot_time_history", "plot_compare",
+    "plot_runs",
     # trajectory
     "TRAJECTORY_COLUMNS", "ATTITUDE_COLUMNS", "geodetic_to_local_ft", "plot_trajectory_3d",
 ]

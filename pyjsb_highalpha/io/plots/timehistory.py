@@ -39,7 +39,7 @@ from pyjsb_highalpha.io.plots.style import checked_image_path, line_style, new_f
 from pyjsb_highalpha.io.plots.trajectory import TRAJECTORY_COLUMNS, plot_trajectory_3d
 
 __all__ = ["Series", "Panel", "LAYOUTS", "SHADED_COLUMNS", "required_columns", "plot_time_history",
-           "plot_compare"]
+           "plot_compare", "plot_runs"]
 
 _R2D = 180.0 / math.pi
 _CONVERSIONS = ("1", "rad->deg", "unwrap-deg")
@@ -351,3 +351,73 @@ def plot_compare(sources, out=None, *, labels: Sequence[str] | None = None, titl
         sources = [sources]                   # one run given alone
     return plot_time_history(list(sources), layout=layout, out=out, labels=labels, title=title,
                              check_finite=check_finite)
+
+
+def plot_runs(files, *, layout: str = "paper", out=None, labels: Sequence[str] | None = None,
+              title: str | None = None, markers_every_s: float = 5.0):
+    """Paper-style figure of recorded runs, written to a file: ``pyjsb-highalpha plot`` in one call.
+
+    The output is checked before any file is read; several runs are
+    overlaid, one line style each (:func:`plot_time_history`), or one run's
+    trajectory is drawn in 3-D (``layout="trajectory"``,
+    :func:`~pyjsb_highalpha.io.plots.trajectory.plot_trajectory_3d`).
+
+    Parameters
+    ----------
+    files : path-like or sequence of path-like
+        Recorded run(s), CSV.
+    layout : str
+        A key of :data:`LAYOUTS`, or ``"trajectory"`` (one file).
+    out : path-like, optional
+        Image file (``.png`` added when it has no ending; default: the first
+        CSV with ``.LAYOUT.png``).
+    labels : sequence of str, optional
+        Legend names of the runs, one per file.
+    title : str, optional
+        Figure title.
+    markers_every_s : float
+        Trajectory time-marker spacing, s.
+
+    Returns
+    -------
+    pathlib.Path
+        The image written.
+
+    Raises
+    ------
+    InputError
+        A bad ``out``, ``layout``, a trajectory of several files, a label count
+        that is not the file count (named by their parameters), a missing
+        column or a non-finite cell (file, row and column named).
+
+    Examples
+    --------
+    >>> plot_runs(["cobra.csv", "cobra-no-hooks.csv"], labels=["hooks", "stock"])   # doctest: +SKIP
+    PosixPath('cobra.paper.png')
+    """
+    from pathlib import Path
+
+    from pyjsb_highalpha.core.errors import InputError
+    from pyjsb_highalpha.io.plots.style import checked_image_path
+
+    files = [Path(files)] if isinstance(files, (str, bytes)) or hasattr(files, "__fspath__") else \
+        [Path(f) for f in files]
+    if not files:
+        raise InputError("files = []: give one or more recorded runs", parameter="files", value=files)
+    if layout != "trajectory" and layout not in LAYOUTS:
+        raise InputError(f"layout = {layout!r}: one of {', '.join([*LAYOUTS, 'trajectory'])}", parameter="layout",
+                         value=layout)
+    out = checked_image_path(out if out is not None else files[0].with_suffix(f".{layout}.png"))
+    if layout == "trajectory" and len(files) > 1:
+        raise InputError(f"layout = 'trajectory' takes one CSV file, got {len(files)}", parameter="layout",
+                         value=layout)
+    if labels is not None and len(labels) != len(files):
+        raise InputError(f"labels: {len(labels)} name{'' if len(labels) == 1 else 's'} for {len(files)} "
+                         f"file{'' if len(files) == 1 else 's'}", parameter="labels", value=labels)
+    if layout == "trajectory":
+        from pyjsb_highalpha.io.plots.trajectory import plot_trajectory_3d
+
+        plot_trajectory_3d(files[0], out, markers_every_s=markers_every_s, title=title)
+    else:
+        plot_time_history(files if len(files) > 1 else files[0], layout=layout, out=out, labels=labels, title=title)
+    return out
