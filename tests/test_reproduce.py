@@ -408,8 +408,9 @@ def test_training_cli_errors_before_running(tmp_path, capsys):
         f"pyjsb-highalpha training: error: --out {afile}: is a file, give a folder"]
     assert main(["training", "--out", str(tmp_path / "o"), "--only", "nothing*"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and err[0].startswith("pyjsb-highalpha training: error: no training script in ")
-    assert err[0].endswith("matches 'nothing*'")
+    assert len(err) == 1 and err[0].startswith("pyjsb-highalpha training: error: --only nothing*: no training "
+                                               "script in ")
+    assert err[0].endswith(" matches it")
     assert not (tmp_path / "o").exists()
 
 

@@ -522,9 +522,10 @@ def test_a_reset_writes_the_recording_and_starts_the_next(tmp_path):
 def test_record_dir_that_cannot_be_made_is_refused_before_flying(tmp_path):
     blocker = tmp_path / "file.txt"
     blocker.write_text("x")
-    with pytest.raises(InputError, match=rf"^record_dir {blocker / 'rec'}: {blocker} is a file, not a folder$"):
+    with pytest.raises(InputError, match=rf"^record_dir = '{blocker / 'rec'}': {blocker} is a file, not a folder$"):
         TrainerSession("f16ha", hooks=None, record_dir=blocker / "rec")
-    with pytest.raises(InputError, match=rf"^record_dir {tmp_path / 'a' / 'b'}: folder {tmp_path / 'a'} does not exist$"):
+    with pytest.raises(InputError, match=rf"^record_dir = '{tmp_path / 'a' / 'b'}': folder {tmp_path / 'a'} does not "
+                                         rf"exist$"):
         TrainerSession("f16ha", hooks=None, record_dir=tmp_path / "a" / "b")
     assert not (tmp_path / "a").exists()
 
