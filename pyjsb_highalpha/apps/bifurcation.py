@@ -960,14 +960,15 @@ def _check_set(settings, where, aircraft, root=None):
             declared.check(name, float(value))
         except InputError as exc:
             prop = declared.find(name)
+            param = where if where.isidentifier() else None          # the parameter it names (settings)
             if prop is None or prop.bounds is None:
-                raise InputError(f"{where} {name}={value:g}: {exc}") from None
+                raise InputError(f"{where} {name}={value:g}: {exc}", parameter=param, value=value) from None
             note = [prop.unit] if prop.unit not in ("1", "") else []
             if prop.owner != "jsbsim":
                 note.append(f"declared in {prop.where}")
             note = f" ({'; '.join(note)})" if note else ""
             raise InputError(f"{where} {name}={value:g}: outside the valid range [{prop.bounds[0]:g}, "
-                             f"{prop.bounds[1]:g}]{note}") from None
+                             f"{prop.bounds[1]:g}]{note}", parameter=param, value=value) from None
 
 
 def run_spec(spec, out_dir, *, settings=None, root=None, progress=None, echo=None,
@@ -1012,7 +1013,7 @@ def run_spec(spec, out_dir, *, settings=None, root=None, progress=None, echo=Non
     _check_set(spec.model.settings, f"{spec.source}: [model] settings" if spec.source else "settings",
                spec.model.aircraft, root)
     extra = {str(k): float(v) for k, v in dict(settings or {}).items()}
-    _check_set(extra, "--set", spec.model.aircraft, root)
+    _check_set(extra, "settings", spec.model.aircraft, root)
     if extra:
         spec = dataclasses.replace(spec, model=dataclasses.replace(spec.model, settings={**spec.model.settings, **extra}))
     out_dir = Path(out_dir)
