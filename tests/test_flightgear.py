@@ -1201,10 +1201,10 @@ def test_live_arguments_for_run(capsys):
     p = argparse.ArgumentParser(prog="run")
     add_live_arguments(p)
     a = p.parse_args(["--fg", "127.0.0.1:5550", "--fg-rate-hz", "60", "--realtime"])
-    assert (a.fg, a.fg_rate_hz, a.realtime) == ("127.0.0.1:5550", 60.0, True)
+    assert (a.flightgear, a.fg_rate_hz, a.realtime) == ("127.0.0.1:5550", 60.0, True)
     assert capsys.readouterr().err == ""
     a = p.parse_args([])
-    assert a.fg is None and a.realtime is False and a.fg_rate_hz == fg.DEFAULT_RATE_HZ  # off by default
+    assert a.flightgear is None and a.realtime is False and a.fg_rate_hz == fg.DEFAULT_RATE_HZ  # off by default
 
 
 # --------------------------------------------------------------------------- real FlightGear (opt-in)
