@@ -39,6 +39,14 @@ if [ -z "${PYJSB_NO_APT:-}" ] && ! command -v chromium >/dev/null 2>&1 && [ ! -x
     fi
 fi
 if [ ! -x .venv/bin/python ]; then python3 -m venv .venv; fi
+# Bytecode is cached even when the environment says PYTHONDONTWRITEBYTECODE (some sandboxes do): without
+# it every pytest-xdist worker re-compiles pytest's assertion rewrite of every test module (~10 s of CPU
+# per worker) and every `python -m pyjsb_highalpha` a test starts re-compiles the package. The cache goes
+# under .venv (PYTHONPYCACHEPREFIX), so that the checkout gets no __pycache__ folders from it.
+if [ -n "${PYTHONDONTWRITEBYTECODE:-}" ]; then
+    unset PYTHONDONTWRITEBYTECODE
+    export PYTHONPYCACHEPREFIX="${PYTHONPYCACHEPREFIX:-$PWD/.venv/pycache}"
+fi
 stamp=.venv/.pyjsb-installed
 want="$(sha256sum pyproject.toml | cut -d' ' -f1)"
 if [ -n "${PYJSB_REINSTALL:-}" ] || [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
