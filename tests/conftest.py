@@ -87,6 +87,52 @@ def wheel(tmp_path_factory) -> Path:
     return wheels[0]
 
 
+@pytest.fixture
+def run_cli(capfd, monkeypatch):
+    """``run_cli(*args, cwd=DIR)``: ``pyjsb-highalpha ARGS`` run in this process by :func:`pyjsb_highalpha.cli.main`.
+
+    Returns a :class:`subprocess.CompletedProcess` (``returncode``, ``stdout``, ``stderr``) as
+    ``subprocess.run([sys.executable, "-m", "pyjsb_highalpha", *args], capture_output=True, text=True)``
+    would, without the ~0.6 s of starting an interpreter and importing numpy, JSBSim and matplotlib
+    for every call. Output is captured at the file descriptors (capfd), so that what JSBSim's C++
+    prints counts too, and warnings are printed to stderr under an interpreter's default filters, as
+    a fresh process would print them. An exception the command line would print as a traceback
+    propagates to the test. Tests of the process itself (exit status from a shell, signals, a fresh
+    interpreter's imports) start a real ``python -m pyjsb_highalpha``.
+    """
+    import warnings
+
+    from pyjsb_highalpha.cli import main
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        sys.stderr.write(warnings.formatwarning(message, category, filename, lineno, line))
+
+    def run(*args, cwd=None):
+        argv = [str(a) for a in args]
+        if cwd is not None:
+            monkeypatch.chdir(cwd)
+        capfd.readouterr()
+        with warnings.catch_warnings():
+            warnings.resetwarnings()               # an interpreter's defaults (python -W / PYTHONWARNINGS unset)
+            for category in (DeprecationWarning, PendingDeprecationWarning, ImportWarning, ResourceWarning):
+                warnings.filterwarnings("ignore", category=category, append=True)
+            warnings.showwarning = show
+            try:
+                code = main(argv)
+            except SystemExit as exc:              # argparse: --help, --version, a usage error
+                code = exc.code
+        sys.stdout.flush()
+        sys.stderr.flush()
+        out, err = capfd.readouterr()
+        if code is None:
+            code = 0
+        elif not isinstance(code, int):        # sys.exit("message"): printed, status 1
+            err, code = err + f"{code}\n", 1
+        return subprocess.CompletedProcess(["pyjsb-highalpha", *argv], code, out, err)
+
+    return run
+
+
 # --------------------------------------------------------------------------- wall-clock tests (opt-in)
 REALTIME_HOW = "pytest --realtime (or PYJSB_REALTIME=1)"
 

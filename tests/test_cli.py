@@ -17,7 +17,14 @@ from pyjsb_highalpha.cli import COMMANDS, main
 COLS = [c for c in state_columns("f16ha") if c != "h-ft"]
 
 
-def cli(*args, cwd):
+@pytest.fixture
+def cli(run_cli):
+    """``cli(*args, cwd=DIR)``: the command line run in this process (conftest's ``run_cli``)."""
+    return run_cli
+
+
+def shell(*args, cwd):
+    """``python -m pyjsb_highalpha ARGS`` in a fresh interpreter, for the tests of the process itself."""
     return subprocess.run([sys.executable, "-m", "pyjsb_highalpha", *map(str, args)], capture_output=True,
                           text=True, cwd=cwd, timeout=300)
 
@@ -29,7 +36,7 @@ def write_states(path, rows, cols=COLS):
         w.writerows(rows)
 
 
-def test_aero_cli_matches_python_and_keeps_inputs(tmp_path):
+def test_aero_cli_matches_python_and_keeps_inputs(cli, tmp_path):
     rows = [[5, 0, 0, 0.1, 0, 500, -3, 0, 0, 5, 0.3], [60, 10, 0.2, 0, -0.3, 250, 10, 5, -8, 25, 0.38],
             [-150, -45, 0, 0, 0, 150, 0, 0, 0, 0, 0.35]]
     write_states(tmp_path / "in.csv", rows)
@@ -56,7 +63,7 @@ def test_aero_cli_matches_python_and_keeps_inputs(tmp_path):
     ([[5, 95, 0, 0, 0, 500, 0, 0, 0, 0, 0.3]], COLS, "beta-deg = 95"),
     ([[5, 0, 0, 0, 0, "nan", 0, 0, 0, 0, 0.3]], COLS, "not a finite number"),
 ], ids=["missing-column", "not-a-number", "tail-range", "beta-range", "nan"])
-def test_aero_cli_bad_input_is_one_line_and_writes_nothing(tmp_path, rows, cols, message):
+def test_aero_cli_bad_input_is_one_line_and_writes_nothing(cli, tmp_path, rows, cols, message):
     write_states(tmp_path / "in.csv", rows, [c for c in cols])
     r = cli("aero", "f16ha", "--states", "in.csv", "--out", "out.csv", cwd=tmp_path)
     assert r.returncode == 2
@@ -64,7 +71,7 @@ def test_aero_cli_bad_input_is_one_line_and_writes_nothing(tmp_path, rows, cols,
     assert not (tmp_path / "out.csv").exists()
 
 
-def test_aero_cli_xcg_defaults_to_the_aircraft_cg(tmp_path):
+def test_aero_cli_xcg_defaults_to_the_aircraft_cg(cli, tmp_path):
     """Without an xcg column the aircraft's own default cg (f16ha-config.xml: 0.30) is used."""
     write_states(tmp_path / "in.csv", [[20, 0, 0, 0, 0, 400, 0, 0, 0, 0]], COLS[:-1])
     r = cli("aero", "f16ha", "--states", "in.csv", "--out", "out.csv", cwd=tmp_path)
@@ -76,7 +83,7 @@ def test_aero_cli_xcg_defaults_to_the_aircraft_cg(tmp_path):
     assert float(row["Cm"]) == pytest.approx(ref["Cm"][0], abs=1e-12)
 
 
-def test_aero_set_rejects_a_misspelled_property(tmp_path):
+def test_aero_set_rejects_a_misspelled_property(cli, tmp_path):
     """aero --set with a property the model lacks fails before evaluating (run --set always did)."""
     write_states(tmp_path / "in.csv", [[5, 0, 0, 0, 0, 500, 0, 0, 0, 0, 0.3]])
     r = cli("aero", "f16ha", "--states", "in.csv", "--out", "out.csv", "--set", "aero/unsteady/enabeld=0",
@@ -86,13 +93,13 @@ def test_aero_set_rejects_a_misspelled_property(tmp_path):
     assert not (tmp_path / "out.csv").exists()
 
 
-def test_aero_cli_unknown_aircraft(tmp_path):
+def test_aero_cli_unknown_aircraft(cli, tmp_path):
     write_states(tmp_path / "in.csv", [[5, 0, 0, 0, 0, 500, 0, 0, 0, 0, 0.3]])
     r = cli("aero", "f17", "--states", "in.csv", "--out", "o.csv", cwd=tmp_path)
     assert r.returncode == 2 and "unknown aircraft 'f17'" in r.stderr
 
 
-def test_trim_cli_json(tmp_path):
+def test_trim_cli_json(cli, tmp_path):
     r = cli("trim", "f16ha", "--vt-fps", 500, "--h-ft", 15000, "--xcg", 0.30, "--json", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     res = json.loads(r.stdout)
@@ -101,14 +108,14 @@ def test_trim_cli_json(tmp_path):
     assert r.returncode == 2 and "no trim" in r.stderr
 
 
-def test_trim_default_cg_is_the_aircraft_cg(tmp_path):
+def test_trim_default_cg_is_the_aircraft_cg(cli, tmp_path):
     """trim without --xcg trims at the aircraft's default cg (0.30 for f16ha), as the README says."""
     r = cli("trim", "f16ha", "--vt-fps", 500, "--h-ft", 15000, "--json", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["xcg"] == 0.30
 
 
-def test_error_messages_have_one_prefix(tmp_path):
+def test_error_messages_have_one_prefix(cli, tmp_path):
     """No doubled prefix ("trim: error: trim: ...") and no unit "1" printed after a number."""
     r = cli("trim", "f16ha", "--vt-fps", 1e6, "--h-ft", 15000, cwd=tmp_path)
     assert r.returncode == 2
@@ -146,7 +153,7 @@ def test_convert_reproduces_the_committed_xml(tmp_path, nasa_dir):
         assert filecmp.cmp(ROOT / f, tmp_path / f, shallow=False), f
 
 
-def test_convert_cli_errors(tmp_path):
+def test_convert_cli_errors(cli, tmp_path):
     r = cli("convert", "bogus", cwd=tmp_path)
     assert r.returncode == 2 and "unknown converter" in r.stderr
     r = cli("convert", "--data", tmp_path / "none", cwd=tmp_path)
@@ -176,7 +183,7 @@ _WRITERS = [
     ("{tmp}/missing/x.csv", "does not exist"),
     ("/proc/x.csv", "not writable"),
 ], ids=["missing-folder", "proc"])
-def test_unwritable_output_fails_before_computing(tmp_path, args, opt, bad, why):
+def test_unwritable_output_fails_before_computing(cli, tmp_path, args, opt, bad, why):
     cwd = tmp_path / "cwd"
     cwd.mkdir()
     bad = bad.format(tmp=tmp_path)
@@ -199,7 +206,7 @@ def test_unwritable_output_fails_before_computing(tmp_path, args, opt, bad, why)
 
 @pytest.mark.parametrize("args, opt", [a for a in _WRITERS if a[1] in ("--plot", "--plot-extension")],
                          ids=lambda x: str(x))
-def test_plot_to_a_folder_or_an_unknown_type_fails_first(tmp_path, args, opt):
+def test_plot_to_a_folder_or_an_unknown_type_fails_first(cli, tmp_path, args, opt):
     (tmp_path / "adir").mkdir()
     for bad, why in (("adir", "is a folder"), ("x.xyz", "not supported")):
         r = cli(*args, opt, bad, cwd=tmp_path)
@@ -208,7 +215,7 @@ def test_plot_to_a_folder_or_an_unknown_type_fails_first(tmp_path, args, opt):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["adir"]
 
 
-def test_plot_without_ending_writes_and_reports_png(tmp_path):
+def test_plot_without_ending_writes_and_reports_png(cli, tmp_path):
     r = cli("aero", "f16ha", "--plot", "cm", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "cm.png").is_file() and not (tmp_path / "cm").exists()
@@ -305,7 +312,7 @@ def test_an_unknown_option_before_the_sub_command_is_the_programs(capsys):
 
 
 def test_the_issues_unknown_option_exits_2_from_the_shell(tmp_path):
-    r = cli("run", "cobra", "--bogus", cwd=tmp_path)
+    r = shell("run", "cobra", "--bogus", cwd=tmp_path)
     assert r.returncode == 2 and r.stdout == ""
     assert r.stderr.splitlines()[-1] == "pyjsb-highalpha run: error: unrecognized arguments: --bogus"
     assert list(tmp_path.iterdir()) == []
@@ -369,7 +376,7 @@ def test_set_with_a_word_that_is_not_an_item_says_so(capsys):
         "pyjsb-highalpha run: error: argument --set: expected at least one argument"
 
 
-def test_set_items_reach_the_model(tmp_path):
+def test_set_items_reach_the_model(cli, tmp_path):
     """End to end: both properties of one --set are set, and the positional after them is the script flown."""
     r = cli("run", "--set", "aero/asymmetry/cn0=0.02", "inertia/xcg-frac-cbar=0.33", "flat_spin", "--until", 0.1,
             "--record", "aero/asymmetry/cn0", "--record", "inertia/xcg-frac-cbar", "--out", "fs.csv", "--quiet",
@@ -382,7 +389,7 @@ def test_set_items_reach_the_model(tmp_path):
     assert float(rows[0]["position/h-sl-ft"]) == pytest.approx(40000, abs=50)     # init_flat_spin, not the Cobra
 
 
-def test_a_run_csv_reads_with_pandas(tmp_path):
+def test_a_run_csv_reads_with_pandas(cli, tmp_path):
     """Review defect: a '# aircraft:' line before the header made pandas.read_csv fail (ParserError).
     The run CSV is plain CSV: pandas gives the recorded columns, one row per frame, the values written."""
     pd = pytest.importorskip("pandas")
@@ -438,7 +445,7 @@ def test_bifurcation_list_counts_its_runs(capsys):
     assert len({ln.index(ln.split()[3]) for ln in lines}) == 1          # the titles start in one column
 
 
-def test_aero_reports_one_state_in_the_singular(tmp_path):
+def test_aero_reports_one_state_in_the_singular(cli, tmp_path):
     write_states(tmp_path / "in.csv", [[5, 0, 0, 0, 0, 500, 0, 0, 0, 0, 0.3]])
     r = cli("aero", "f16ha", "--states", "in.csv", "--out", "out.csv", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
