@@ -107,15 +107,17 @@ def test_unknown_keyword_is_rejected():
         Simulation("ball", root=STOCK, bogus=1)
 
 
-def _cli(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "pyjsb_highalpha", *args], capture_output=True, text=True, cwd=cwd)
+@pytest.fixture
+def cli(run_cli):
+    """``cli(*args, cwd=DIR)``: the command line run in this process (conftest's ``run_cli``)."""
+    return run_cli
 
 
-def test_cli_errors_are_one_line(tmp_path):
-    r = _cli("run", "no_such_script", "--quiet", cwd=tmp_path)
+def test_cli_errors_are_one_line(cli, tmp_path):
+    r = cli("run", "no_such_script", "--quiet", cwd=tmp_path)
     assert r.returncode == 2
     assert r.stderr.count("\n") == 1 and "unknown script" in r.stderr
-    r = _cli("run", "cobra", "--set", "aero/alpha-deg", "--quiet", cwd=tmp_path)
+    r = cli("run", "cobra", "--set", "aero/alpha-deg", "--quiet", cwd=tmp_path)
     assert r.returncode == 2 and "PROP=VALUE" in r.stderr
 
 
@@ -167,8 +169,8 @@ def test_until_out_of_range_is_rejected_before_running(until, message):
 
 @pytest.mark.parametrize("until, message", [("0", "--until 0: must be a positive time"),
                                             ("1e9", "beyond the end of script cobra.xml")])
-def test_run_cli_until_errors_write_nothing(tmp_path, until, message):
-    r = _cli("run", "cobra", "--until", until, "--quiet", cwd=tmp_path)
+def test_run_cli_until_errors_write_nothing(cli, tmp_path, until, message):
+    r = cli("run", "cobra", "--until", until, "--quiet", cwd=tmp_path)
     assert r.returncode == 2 and message in r.stderr and r.stderr.count("\n") == 1
     assert "wrote" not in r.stdout and list(tmp_path.iterdir()) == []
 
@@ -295,17 +297,17 @@ def test_a_setting_wins_over_the_scripts_initialisation_event():
         Simulation.from_script("cobra", settings={XCG: 5.0})
 
 
-def test_run_set_reaches_the_cobra(tmp_path):
-    r = _cli("run", "cobra", "--set", f"{XCG}=0.30", "--out", "c30.csv", cwd=tmp_path)
+def test_run_set_reaches_the_cobra(cli, tmp_path):
+    r = cli("run", "cobra", "--set", f"{XCG}=0.30", "--out", "c30.csv", cwd=tmp_path)
     assert r.returncode == 0 and f"--set {XCG}=0.3 replaces the script's value in its event 'trim'" in r.stdout
     assert float(np.max(Result.from_csv(tmp_path / "c30.csv")["aero/alpha-deg"])) < 60.0
 
 
-def test_a_setting_that_a_later_event_overrides_is_refused(tmp_path):
+def test_a_setting_that_a_later_event_overrides_is_refused(cli, tmp_path):
     with pytest.raises(InputError, match=r"fcs/throttle-cmd-norm=0\.5: script cobra.xml sets fcs/throttle-cmd-norm "
                                          r"in its event 'pull' \(line \d+, at t = 2 s\), which would override"):
         Simulation.from_script("cobra", settings={"fcs/throttle-cmd-norm": 0.5})
-    r = _cli("run", "cobra", "--set", "fcs/throttle-cmd-norm=0.5", "--quiet", cwd=tmp_path)
+    r = cli("run", "cobra", "--set", "fcs/throttle-cmd-norm=0.5", "--quiet", cwd=tmp_path)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "event 'pull'" in r.stderr
     assert list(tmp_path.iterdir()) == []
 
@@ -392,12 +394,12 @@ def test_a_diverged_run_warns_and_can_raise():
     assert quiet.status == "diverged"
 
 
-def test_run_cli_reports_a_failed_run_in_one_line_and_exit_3(tmp_path):
+def test_run_cli_reports_a_failed_run_in_one_line_and_exit_3(cli, tmp_path):
     path = tmp_path / "late_trim.xml"
     path.write_text('<?xml version="1.0"?><runscript name="late"><use aircraft="ball" initialize="reset00"/>'
                     '<run start="0" end="1" dt="0.01"><event name="trim"><condition>simulation/sim-time-sec ge 0.5'
                     '</condition><set name="simulation/do_simple_trim" value="1"/></event></run></runscript>')
-    r = _cli("run", str(path), "--root", str(STOCK), "--no-hooks", "--quiet", "--out", "late.csv", cwd=tmp_path)
+    r = cli("run", str(path), "--root", str(STOCK), "--no-hooks", "--quiet", "--out", "late.csv", cwd=tmp_path)
     assert r.returncode == 3 and r.stderr.count("\n") == 1, r.stderr      # no warning line besides the error
     assert "error:" in r.stderr and "TrimFailureError" in r.stderr and (tmp_path / "late.csv").is_file()
 
@@ -505,25 +507,25 @@ def test_bounds_do_not_depend_on_what_was_imported():
 
 
 @pytest.mark.parametrize("setting", ["systems/sprs/rocking-inhibit=5", "inertia/xcg-frac-cbar=5"])
-def test_run_refuses_an_out_of_range_switch_or_cg(tmp_path, setting):
-    r = _cli("run", "flat_spin", "--set", setting, "--quiet", cwd=tmp_path)
+def test_run_refuses_an_out_of_range_switch_or_cg(cli, tmp_path, setting):
+    r = cli("run", "flat_spin", "--set", setting, "--quiet", cwd=tmp_path)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "is outside its valid range [0, 1]" in r.stderr
     assert list(tmp_path.iterdir()) == []
 
 
-def test_run_quiet_prints_only_what_it_wrote(tmp_path):
-    r = _cli("run", "cobra", "--until", "3", "--quiet", cwd=tmp_path)
+def test_run_quiet_prints_only_what_it_wrote(cli, tmp_path):
+    r = cli("run", "cobra", "--until", "3", "--quiet", cwd=tmp_path)
     assert r.returncode == 0 and r.stderr == ""
     assert r.stdout.splitlines() == [r.stdout.splitlines()[0]] and r.stdout.startswith("wrote cobra.csv: 361 samples")
-    loud = _cli("run", "cobra", "--until", "3", cwd=tmp_path)
+    loud = cli("run", "cobra", "--until", "3", cwd=tmp_path)
     assert "event t =    2.008 s  pull" in loud.stdout
 
 
-def test_run_list_shows_every_script_with_its_description(tmp_path):
+def test_run_list_shows_every_script_with_its_description(cli, tmp_path):
     from pyjsb_highalpha.core.paths import ROOT
     from pyjsb_highalpha.fdm.scripts import read_script
 
-    r = _cli("run", "--list", cwd=tmp_path)
+    r = cli("run", "--list", cwd=tmp_path)
     assert r.returncode == 0 and r.stderr == ""
     rows = {ln.split()[0]: ln for ln in r.stdout.splitlines()}
     assert {"cobra", "flat_spin", "molniya_pitch_oscillation", "training/td01_spin_correct_recovery.xml"} <= set(rows)
@@ -551,8 +553,8 @@ def test_ctrl_c_keeps_what_was_flown(tmp_path, monkeypatch, capsys):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["cobra.csv"]          # no temporary file left
 
 
-def test_run_out_in_a_missing_folder_is_refused_clearly(tmp_path):
-    r = _cli("run", "cobra", "--out", "no/such/cobra.csv", cwd=tmp_path)
+def test_run_out_in_a_missing_folder_is_refused_clearly(cli, tmp_path):
+    r = cli("run", "cobra", "--out", "no/such/cobra.csv", cwd=tmp_path)
     assert r.returncode == 2 and r.stderr.count("\n") == 1
     assert "folder no/such does not exist (run creates no folders" in r.stderr
     assert list(tmp_path.iterdir()) == []
