@@ -786,31 +786,28 @@ def prop_coefficients(J):
     dr = r[1] - r[0]
     c = p["c_D"] * p["D"]
     beta = np.arctan(math.tan(math.radians(p["beta75"])) * 0.75 * R / r)   # constant geometric pitch
-    out_t, out_p = [], []
     n = 1.0
     om = 2 * math.pi * n
-    for j in np.atleast_1d(J):
-        V = j * n * p["D"]
-        vi, wt = np.full_like(r, 0.05 * om * R), np.zeros_like(r)
-        for _ in range(400):
-            ua, ut = V + vi, om * r - wt
-            phi = np.arctan2(ua, ut)
-            cl = np.clip(p["a0"] * (beta - phi - math.radians(p["alpha0"])), -p["clmax"], p["clmax"])
-            cd = p["cd0"] + p["k_cd"] * cl * cl
-            W2 = ua * ua + ut * ut
-            dT = 0.5 * W2 * c * (cl * np.cos(phi) - cd * np.sin(phi)) * p["B"]
-            dQ = 0.5 * W2 * c * (cl * np.sin(phi) + cd * np.cos(phi)) * p["B"] * r
-            f = p["B"] / 2 * (R - r) / (r * np.maximum(np.sin(phi), 0.02))
-            F = np.maximum(2 / math.pi * np.arccos(np.exp(-np.clip(f, 0, 50))), 0.05)
-            vi_new = np.sqrt(np.maximum(V * V / 4 + np.maximum(dT, 0) / (4 * math.pi * r * F), 0)) - V / 2
-            wt_new = dQ / (4 * math.pi * r * r * F * np.maximum(V + vi_new, 0.1))
-            vi = 0.8 * vi + 0.2 * vi_new
-            wt = 0.8 * wt + 0.2 * np.clip(wt_new, 0, 0.5 * om * r)
-        T = float(np.sum(dT) * dr)
-        Q = float(np.sum(dQ) * dr)
-        out_t.append(T / (n * n * p["D"] ** 4))     # rho = 1
-        out_p.append(2 * math.pi * Q / (n ** 3 * p["D"] ** 5))
-    return np.array(out_t), np.array(out_p)
+    # every advance ratio at once: one row of stations per J (the iteration of a row depends on that row only)
+    V = (np.atleast_1d(np.asarray(J, dtype=float)) * n * p["D"])[:, None]
+    vi, wt = np.full((V.shape[0], r.size), 0.05 * om * R), np.zeros((V.shape[0], r.size))
+    for _ in range(400):
+        ua, ut = V + vi, om * r - wt
+        phi = np.arctan2(ua, ut)
+        cl = np.clip(p["a0"] * (beta - phi - math.radians(p["alpha0"])), -p["clmax"], p["clmax"])
+        cd = p["cd0"] + p["k_cd"] * cl * cl
+        W2 = ua * ua + ut * ut
+        dT = 0.5 * W2 * c * (cl * np.cos(phi) - cd * np.sin(phi)) * p["B"]
+        dQ = 0.5 * W2 * c * (cl * np.sin(phi) + cd * np.cos(phi)) * p["B"] * r
+        f = p["B"] / 2 * (R - r) / (r * np.maximum(np.sin(phi), 0.02))
+        F = np.maximum(2 / math.pi * np.arccos(np.exp(-np.clip(f, 0, 50))), 0.05)
+        vi_new = np.sqrt(np.maximum(V * V / 4 + np.maximum(dT, 0) / (4 * math.pi * r * F), 0)) - V / 2
+        wt_new = dQ / (4 * math.pi * r * r * F * np.maximum(V + vi_new, 0.1))
+        vi = 0.8 * vi + 0.2 * vi_new
+        wt = 0.8 * wt + 0.2 * np.clip(wt_new, 0, 0.5 * om * r)
+    T = np.array([float(np.sum(row) * dr) for row in dT])
+    Q = np.array([float(np.sum(row) * dr) for row in dQ])
+    return T / (n * n * p["D"] ** 4), 2 * math.pi * Q / (n ** 3 * p["D"] ** 5)     # rho = 1
 
 
 #: advance ratios of the propeller tables
