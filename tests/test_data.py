@@ -223,7 +223,7 @@ def test_check_covers_every_converter():
     assert got == {(n, f, "current") for n, files in GENERATED.items() for f in files}
 
 
-def test_every_generator_script_is_a_converter():
+def test_every_generator_script_is_a_converter(run_cli):
     """Review defect: convert --check did not run aircraft/molniya1/generate_molniya1.py (only a test did).
     Every Python file beside the XML (aircraft/, engine/, systems/) is a registered converter's script or a
     module one of them imports, and ``convert --check`` lists each converter with each of its files."""
@@ -237,8 +237,7 @@ def test_every_generator_script_is_a_converter():
             continue
         assert any(f"import {Path(rel).stem}" in src or f'"{Path(rel).name}"' in src for src in sources.values()), \
             f"{rel}: a generator no converter runs (declare CONVERTER = {...} in it: pyjsb_highalpha.fdm.convert.converters)"
-    r = subprocess.run([sys.executable, "-m", "pyjsb_highalpha", "convert", "--check"], capture_output=True,
-                       text=True, timeout=300)
+    r = run_cli("convert", "--check")
     assert r.returncode == 0, r.stderr
     assert r.stdout.splitlines() == [f"{n}: {f} is up to date" for n, files in GENERATED.items() for f in files]
     assert r.stderr == ""                                 # JSBSim (molniya1's thrust table) prints nothing
@@ -247,18 +246,16 @@ def test_every_generator_script_is_a_converter():
 
 @pytest.mark.parametrize("stale", ["engine/f100-f16ha.xml", "aircraft/f16ha/Systems/f100-engine.xml",
                                    "aircraft/f16ha/f16ha-aero.xml", "aircraft/molniya1/Engines/molniya1-prop.xml"])
-def test_convert_check_finds_a_stale_file_and_convert_repairs_it(tmp_path, stale):
+def test_convert_check_finds_a_stale_file_and_convert_repairs_it(tmp_path, stale, run_cli):
     root = _copy_root(tmp_path / "root")
     original = (root / stale).read_bytes()
     (root / stale).write_bytes(original.replace(b"</fileheader>", b"</fileheader>\n<!-- edited -->", 1))
-    r = subprocess.run([sys.executable, "-m", "pyjsb_highalpha", "convert", "--check", "--root", str(root)],
-                       capture_output=True, text=True, timeout=300)
+    r = run_cli("convert", "--check", "--root", root)
     name = next(n for n, files in GENERATED.items() if stale in files)
     assert r.returncode == 1
     assert r.stderr.strip().splitlines() == [f"{name}: {stale} is out of date: run `pyjsb-highalpha convert {name}`"]
     assert r.stdout.count("is up to date") == N_GENERATED - 1
-    r = subprocess.run([sys.executable, "-m", "pyjsb_highalpha", "convert", "--root", str(root)],
-                       capture_output=True, text=True, timeout=300)
+    r = run_cli("convert", "--root", root)
     assert r.returncode == 0, r.stderr
     assert (root / stale).read_bytes() == original
     assert sorted(p.name for p in (root / Path(stale).parent).glob("*.tmp")) == []
