@@ -43,6 +43,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pyjsb_highalpha.analysis.metrics import DeepStallCriterion, NormalBand, SpinCriterion
+from pyjsb_highalpha.analysis.signals import upward_mean_crossings
 from pyjsb_highalpha.core.errors import InputError
 
 __all__ = ["ATTRACTORS", "AttractorClass", "oscillation", "classify_attractor"]
@@ -86,8 +87,10 @@ class AttractorClass:
 def oscillation(time, x, min_amplitude: float, *, min_returns: int = 3, tolerance: float = 0.25) -> tuple:
     """Period and amplitude of a regular oscillation of ``x(t)``, by returns to the section ``x = mean``.
 
-    The upward crossings of the mean (linearly interpolated) are the returns
-    to a Poincare section; the motion is periodic when there are at least
+    The upward crossings of the mean
+    (:func:`~pyjsb_highalpha.analysis.signals.upward_mean_crossings`, the cuts of
+    :func:`~pyjsb_highalpha.analysis.signals.cycle_stats`, here linearly
+    interpolated in time) are the returns to a Poincare section; the motion is periodic when there are at least
     ``min_returns`` of them, the intervals between them agree within
     ``tolerance`` (relative to their mean) and so do the peak-to-peak
     amplitudes of the cycles between them.
@@ -127,7 +130,7 @@ def oscillation(time, x, min_amplitude: float, *, min_returns: int = 3, toleranc
     if not amp > min_amplitude:
         return math.nan, amp
     d = y - float(np.mean(y))
-    up = np.flatnonzero((d[:-1] < 0) & (d[1:] >= 0))
+    up = upward_mean_crossings(y)             # d[up] < 0 <= d[up + 1]
     if up.size < min_returns:
         return math.nan, amp
     tc = t[up] + (t[up + 1] - t[up]) * (-d[up] / (d[up + 1] - d[up]))
