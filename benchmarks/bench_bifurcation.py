@@ -38,10 +38,10 @@ def main(argv=None) -> int:
     """
     import numpy as np
 
+    from pyjsb_highalpha.analysis.branches import find_all_equilibria
     from pyjsb_highalpha.analysis.continuation import continue_equilibria
     from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
     from pyjsb_highalpha.analysis.model import AircraftModel
-    from pyjsb_highalpha.apps.bifurcation import find_all_equilibria
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--points", type=int, default=400, help="branch points")

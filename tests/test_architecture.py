@@ -143,13 +143,6 @@ def test_only_the_plotting_layer_imports_matplotlib(tmp_path):
 NUMERICS = ("scipy.optimize", "scipy.integrate")
 #: composing layers checked
 COMPOSING = ("apps", "batch")
-#: modules of the composing layers that still call them, with the functions to move into analysis/:
-#: the list is exact (a new direct call fails, and so does a move that leaves its entry here)
-NUMERICS_PENDING = {
-    "apps/bifurcation.py": "spin_balance (scipy.optimize.root: the steady-spin force balance)",
-    "apps/molniya_figures.py": "_equilibrium (scipy.integrate.solve_ivp + scipy.optimize.least_squares), "
-                               "model_cycle (scipy.integrate.solve_ivp of the analysis model to its attractor)",
-}
 
 
 def _numerics_imports(path: Path) -> list[str]:
@@ -169,14 +162,13 @@ def _numerics_imports(path: Path) -> list[str]:
 def test_apps_and_batch_call_no_solver_or_integrator_directly(tmp_path):
     """A figure or a batch composes analyses; root finding, least squares and ODE integration are analysis.
 
-    The modules still doing it (:data:`NUMERICS_PENDING`) are listed with what is to move; the checker
-    finds ``import scipy.integrate``, ``from scipy.optimize import ...`` and ``from scipy import optimize``.
+    No module of ``apps/`` or ``batch/`` imports them (no exception); the checker finds ``import
+    scipy.integrate``, ``from scipy.optimize import ...`` and ``from scipy import optimize``.
     """
     found = {str(p.relative_to(PKG)): hits for p in _modules()
              if _own_layer(p) in COMPOSING and (hits := _numerics_imports(p))}
-    assert set(found) == set(NUMERICS_PENDING), "direct solver/integrator calls in apps/ or batch/:\n" + "\n".join(
-        f"{name}: {', '.join(h)}" for name, h in sorted(found.items()) if name not in NUMERICS_PENDING) + (
-        "\nmoved (drop from NUMERICS_PENDING): " + ", ".join(sorted(set(NUMERICS_PENDING) - set(found))))
+    assert found == {}, "direct solver/integrator calls in apps/ or batch/ (move them into analysis/):\n" + "\n".join(
+        f"{name}: {', '.join(h)}" for name, h in sorted(found.items()))
     assert any(_numerics_imports(p) for p in (PKG / "analysis").glob("*.py"))       # where they belong
     probe = tmp_path / "probe.py"
     probe.write_text('"""Uses scipy.optimize.root."""\nimport scipy.integrate as si\n\n\ndef f():\n'

@@ -14,13 +14,15 @@ import numpy as np
 import pytest
 
 from pyjsb_highalpha import Simulation
+from pyjsb_highalpha.analysis.branches import branch_tables, find_all_equilibria, trace_branches
 from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
 from pyjsb_highalpha.analysis.model import AircraftModel
-from pyjsb_highalpha.apps.bifurcation import (find_all_equilibria, load_spec, parse_spec, run_spec, spin_balance,
-                                              trace_branches, branch_tables)
+from pyjsb_highalpha.analysis.settling import simulation_state
+from pyjsb_highalpha.analysis.steady_spin import spin_balance
+from pyjsb_highalpha.apps.bifurcation import load_spec, parse_spec, run_spec
 from pyjsb_highalpha.core.errors import InputError, UnknownPropertyError
+from pyjsb_highalpha.physics.altitude_hold import AltitudeHold
 from pyjsb_highalpha.physics.unsteady import UnsteadyAero
-from pyjsb_highalpha.sim.hooks import Hook
 
 H_FT = 25000.0
 ANTI_SPIN = {"fcs/elevator-cmd-norm": 1.0, "fcs/rudder-cmd-norm": -1.0, "fcs/aileron-cmd-norm": 1.0}
@@ -31,31 +33,6 @@ CASES = (
     ({"fcs/elevator-cmd-norm": 1.0}, "inertia/xcg-frac-cbar", 0.40, (60.0, 65.0, 70.0), (-0.5, 0.0)),  # deep stall
     (ANTI_SPIN, "aero/asymmetry/cn0", 0.12, (55.0, 65.0, 80.0), (-1.5, -1.0, 3.0)),                 # flat spin
 )
-
-
-class AltitudeHold(Hook):
-    """Writes a fixed altitude back every frame: the simulation flies the frozen-altitude system."""
-
-    name = "altitude-hold"
-    state_names = ()
-
-    def __init__(self, h_ft):
-        self.h = h_ft
-
-    def bind(self, fdm):
-        self.node = fdm.get_property_manager().get_node("position/h-sl-ft", False)
-
-    def initial_state(self):
-        return []
-
-    def read_inputs(self):
-        return []
-
-    def derivatives(self, x, u):
-        return []
-
-    def write_outputs(self, x):
-        self.node.set_double_value(self.h)
 
 
 def _simulate(model, x, settings, until):
@@ -217,10 +194,7 @@ def test_limit_cycle_matches_simulation():
     r = sim.run(until=120.0)
     period_sim, amps = _cycles_in_sim(r, 60.0)
     assert len(amps) >= 12 and np.min(amps) > 0.05          # a cycle, not the equilibrium
-    f = sim.fdm
-    xs = np.array([f["velocities/vt-fps"], f["aero/alpha-rad"], f["aero/beta-rad"], f["velocities/p-rad_sec"],
-                   f["velocities/q-rad_sec"], f["velocities/r-rad_sec"], f["attitude/phi-rad"],
-                   f["attitude/theta-rad"], *sim.hooks[0].x])
+    xs = simulation_state(sim)
     cy = find_cycle(m, xs, pv, period_sim, method="rk4", steps=100,
                     options=ContinuationOptions(max_newton=6, tol=1e-7))
     assert cy.success, cy.message
@@ -268,10 +242,7 @@ def test_deep_stall_is_a_stable_cycle_found_from_the_simulated_attractor(predict
     np.testing.assert_allclose(a_next, a_k, atol=0.05)                 # a fixed point of the return map
     period_sim = float(np.mean(ps.return_times()))
     assert np.ptp(ps.return_times()) < 1e-3 * period_sim
-    f = sim.fdm
-    xs = np.array([f["velocities/vt-fps"], f["aero/alpha-rad"], f["aero/beta-rad"], f["velocities/p-rad_sec"],
-                   f["velocities/q-rad_sec"], f["velocities/r-rad_sec"], f["attitude/phi-rad"],
-                   f["attitude/theta-rad"], *sim.hooks[0].x])
+    xs = simulation_state(sim)
     pv = settings["inertia/xcg-frac-cbar"]
     cy = find_cycle(m, xs, pv, period_sim, method="rk4", steps=200, monodromy="broyden",
                     options=ContinuationOptions(max_newton=10, tol=1e-7))
@@ -527,7 +498,8 @@ def test_tables_carry_integer_columns_as_integers():
     """Issue 20: `branch 0.0`, `points 43.0` in the CSVs -- the tables hand the CSV writer int arrays."""
     from types import SimpleNamespace
 
-    from pyjsb_highalpha.apps.bifurcation import ANALYSIS_COLUMNS, BifurcationOutput, branch_columns, parse_spec
+    from pyjsb_highalpha.analysis.branches import ANALYSIS_COLUMNS
+    from pyjsb_highalpha.apps.bifurcation import BifurcationOutput, branch_columns, parse_spec
 
     n = 3
     tab = {"param": np.linspace(0.0, 1.0, n), "V": np.ones(n), **{c: np.zeros(n) for c in ANALYSIS_COLUMNS},

@@ -26,6 +26,8 @@ import pytest
 
 from pyjsb_highalpha import ROOT, Simulation
 from pyjsb_highalpha.aircraft import AircraftSpec
+from pyjsb_highalpha.analysis.settling import refine_cycle
+from pyjsb_highalpha.analysis.signals import cycle_stats
 from pyjsb_highalpha.apps import molniya_figures as mf
 from pyjsb_highalpha.core.errors import InputError, UnknownAircraftError, UnknownPropertyError
 
@@ -160,7 +162,7 @@ def test_rig_loops_damped_below_and_anti_damped_above_alpha_sens():
 def test_sustained_oscillation_and_recovery_by_pushing(flight, push_time):
     t, a = flight["simulation/sim-time-sec"], flight["aero/alpha-deg"]
     assert flight.status == "completed"
-    c = mf.cycle_stats(t, a, push_time - 25.0, push_time)
+    c = cycle_stats(t, a, push_time - 25.0, push_time)
     assert c.n >= 5
     assert 4.0 < c.amplitude < 8.0 and 2.0 < c.period < 3.2
     assert np.ptp(c.p2p) < 0.1 * c.p2p.mean()                 # steady amplitude, cycle to cycle
@@ -235,10 +237,10 @@ def test_simulated_cycle_matches_the_model_cycle(hopf):
     p = un.hopf.p - 0.08
     mc = mf.model_cycle(model, p)
     sim = mf.fixed_elevator_flight(p, until=120.0, dt=1.0 / 960.0)
-    sc = mf.cycle_stats(sim["simulation/sim-time-sec"], sim["aero/alpha-deg"], 80.0, 120.0)
+    sc = cycle_stats(sim["simulation/sim-time-sec"], sim["aero/alpha-deg"], 80.0, 120.0)
     assert mc.stats.n >= 5 and sc.n >= 10
     # the model's attractor is a periodic orbit of f (shooting), stable (Floquet multipliers inside 1)
-    cyc = mf.refine_cycle(model, mc)
+    cyc = refine_cycle(model, mc)
     assert cyc.stable and cyc.residual < 1e-6
     amp = math.degrees(cyc.amplitude[1])
     assert amp == pytest.approx(mc.stats.amplitude, rel=0.01) and 3.0 < amp < 7.0

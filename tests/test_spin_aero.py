@@ -23,7 +23,8 @@ from scipy.integrate import solve_ivp
 
 from pyjsb_highalpha import ROOT, Simulation
 from pyjsb_highalpha.analysis.rig import Rig
-from pyjsb_highalpha.apps.asymmetry_figures import asymmetry_loop, zero_crossings
+from pyjsb_highalpha.analysis.signals import zero_crossings
+from pyjsb_highalpha.apps.asymmetry_figures import asymmetry_loop
 
 _spec = importlib.util.spec_from_file_location("f16ha_unsteady_design_sa", ROOT / "aircraft" / "f16ha" / "unsteady_design.py")
 design = importlib.util.module_from_spec(_spec)

@@ -9,7 +9,8 @@ on f16ha with the unsteady hook: alpha = 55 +- 35 deg at reduced frequency k = 0
 = 0.1 and once with 0; ``Cn_asym = Cn(cn0) - Cn(0)`` (the motion is prescribed, so the
 difference is exactly the asymmetry term), normalised by cn0.  The static shape
 (hook off) is drawn for reference.  Written: ``<id>.png``, ``<id>.md`` (caption
-with the measured zero crossings of each branch), ``<id>-loop.csv``; returns a
+with the measured zero crossings of each branch,
+:func:`~pyjsb_highalpha.analysis.signals.zero_crossings`), ``<id>-loop.csv``; returns a
 :class:`~pyjsb_highalpha.apps.reproduce.FigureOutput`.  The shapes' points and
 sources are in the header of ``aircraft/f16ha/f16ha-aero.xml`` and in
 ``docs/unsteady.md`` (section 4).
@@ -20,10 +21,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pyjsb_highalpha.analysis.signals import zero_crossings
 from pyjsb_highalpha.apps.reproduce import Figure, FigureContext, FigureOutput
 from pyjsb_highalpha.core.results import TableResult
 
-__all__ = ["AsymmetryLoop", "asymmetry_loop", "zero_crossings", "fig9", "fig10", "LOOP", "ASYM_SHAPE"]
+__all__ = ["AsymmetryLoop", "asymmetry_loop", "fig9", "fig10", "LOOP", "ASYM_SHAPE"]
 
 
 #: the yaw-asymmetry amplitude and shape selector (the aircraft's aerodynamics declare them)
@@ -112,42 +114,6 @@ class AsymmetryLoop(TableResult):
         from pyjsb_highalpha.io.plots.asymmetry import plot_asymmetry_loop
 
         return plot_asymmetry_loop(self, out, title=title)
-
-
-def zero_crossings(alpha_deg, x, threshold: float = 0.05) -> list[tuple[float, int]]:
-    """Sign changes of ``x`` along increasing ``alpha``, ignoring values within ``threshold`` of 0.
-
-    Parameters
-    ----------
-    alpha_deg : array_like
-        Increasing alpha, deg.
-    x : array_like
-        Values at those alphas.
-    threshold : float
-        Values with ``|x| < threshold`` do not count as a sign (the flat zero parts of a shape).
-
-    Returns
-    -------
-    list of (float, int)
-        ``(alpha of the crossing (linear interpolation), sign after it)`` for each change.
-
-    Examples
-    --------
-    >>> zero_crossings([40, 50, 60], [1.0, 0.5, -0.5])
-    [(55.0, -1)]
-    """
-    a, v = np.asarray(alpha_deg, float), np.asarray(x, float)
-    idx = np.nonzero(np.abs(v) >= threshold)[0]
-    out = []
-    for i, j in zip(idx, idx[1:]):
-        if np.sign(v[i]) != np.sign(v[j]):
-            seg = slice(i, j + 1)
-            aa, vv = a[seg], v[seg]
-            k = int(np.nonzero(np.sign(vv[:-1]) != np.sign(vv[1:]))[0][0]) if np.any(
-                np.sign(vv[:-1]) != np.sign(vv[1:])) else 0
-            a0, a1, v0, v1 = aa[k], aa[k + 1], vv[k], vv[k + 1]
-            out.append((float(a0 + (a1 - a0) * v0 / (v0 - v1)) if v0 != v1 else float(a0), int(np.sign(v[j]))))
-    return out
 
 
 def asymmetry_loop(shape: int, *, alpha0_deg: float = LOOP[0], amp_deg: float = LOOP[1], k: float = LOOP[2],

@@ -3,7 +3,10 @@
 A spec names the model (:class:`~pyjsb_highalpha.analysis.model.AircraftModel`) and a list of runs; each
 run writes CSV tables and a paper-style diagram into the output folder.  Command line:
 :mod:`pyjsb_highalpha.cli.bifurcation` (``pyjsb-highalpha bifurcation SPEC.toml --out DIR``); guide:
-``docs/bifurcation.md``; built-in specs in ``pyjsb_highalpha/apps/bifurcations/``.
+``docs/bifurcation.md``; built-in specs in ``pyjsb_highalpha/apps/bifurcations/``.  The analyses are
+those of :mod:`pyjsb_highalpha.analysis` (:mod:`~pyjsb_highalpha.analysis.branches`,
+:mod:`~pyjsb_highalpha.analysis.cycles`, :mod:`~pyjsb_highalpha.analysis.closed_loop`); this module
+reads the spec, runs them and writes their tables and diagrams.
 
 Spec (every key optional unless marked)::
 
@@ -35,9 +38,9 @@ parameter, the states, ``alpha_deg`` ... ``omega_deg_s``, ``stable``, ``n_unstab
 ``<name>-special.csv`` (folds, Hopf and branch points with the same columns plus ``kind``,
 ``omega_hopf``, ``note``), ``<name>-status.csv`` (why each branch stopped) and ``<name>.png``.
 Equilibria runs write ``<name>.csv`` (one row per equilibrium with its classification);
-``straight_flight`` runs (:func:`closed_loop_equilibria`: ``max_points`` parameter values over ``span``,
-the longitudinal states and the pitch integrator of ``fcs = "closed"`` solved, the lateral ones held)
-write ``<name>.csv`` with ``stick``, ``alpha_deg``, ``V_fps``, ``theta_deg``, ``tail_deg``,
+``straight_flight`` runs (:func:`~pyjsb_highalpha.analysis.closed_loop.closed_loop_equilibria`:
+``max_points`` parameter values over ``span``, the longitudinal states and the pitch integrator of
+``fcs = "closed"`` solved, the lateral ones held) write ``<name>.csv`` with ``stick``, ``alpha_deg``, ``V_fps``, ``theta_deg``, ``tail_deg``,
 ``integrator_deg`` and ``stable``.
 
 Errors in the spec (unknown key, missing key, wrong type, unknown property) are one line naming the
@@ -52,20 +55,19 @@ from typing import Sequence
 
 import numpy as np
 
+from pyjsb_highalpha.analysis.branches import (ANALYSIS_COLUMNS, branch_tables, find_all_equilibria,
+                                               trace_branches, trace_special_curves)
+from pyjsb_highalpha.analysis.closed_loop import closed_loop_equilibria
 from pyjsb_highalpha.core.errors import HighAlphaError, InputError
 from pyjsb_highalpha.core.results import TableResult
 
-__all__ = ["closed_loop_equilibria", "RUN_KINDS", "ModelSpec", "RunSpec", "BifurcationSpec", "BifurcationOutput", "SPEC_DIR",
-           "builtin_specs", "load_spec", "parse_spec", "make_model", "find_all_equilibria", "trace_branches",
-           "branch_tables", "run_spec", "ANALYSIS_COLUMNS", "spin_balance", "pitch_potential", "EmptyAnalysisError"]
+__all__ = ["RUN_KINDS", "ModelSpec", "RunSpec", "BifurcationSpec", "BifurcationOutput", "SPEC_DIR", "builtin_specs",
+           "load_spec", "parse_spec", "make_model", "branch_columns", "run_spec", "EmptyAnalysisError"]
 
 #: the kinds of run a spec may contain
 RUN_KINDS = ("equilibria", "continuation", "cycles", "two_parameter", "straight_flight")
 #: folder of the built-in specs
 SPEC_DIR = Path(__file__).parent / "bifurcations"
-#: flight-variable columns added to every table (from :meth:`AircraftModel.outputs`)
-ANALYSIS_COLUMNS = ("V_fps", "alpha_deg", "beta_deg", "p_rad_s", "q_rad_s", "r_rad_s", "phi_deg", "theta_deg",
-                    "omega_rad_s", "omega_deg_s")
 
 _MODEL_KEYS = {"aircraft": str, "h_ft": float, "fcs": str, "hooks": str, "settings": dict}
 _RUN_KEYS = {"kind": str, "name": str, "parameter": str, "parameters": list, "span": list, "start": float,
@@ -430,146 +432,7 @@ def make_model(model: ModelSpec, parameters: Sequence[str], *, root=None):
                          h_ft=model.h_ft)
 
 
-# ---------------------------------------------------------------------------------------------- computations
-def find_all_equilibria(model, p, *, alphas_deg=None, omegas=(0.0,)):
-    """Every equilibrium of ``model`` at parameter ``p`` from a grid of alpha and spin rate.
-
-    Parameters
-    ----------
-    model : AircraftModel
-        The model.
-    p : float or sequence of float
-        Parameter value(s).
-    alphas_deg : sequence of float, optional
-        Alpha grid of the starts, deg (default :meth:`AircraftModel.starts`).
-    omegas : sequence of float
-        Spin-rate grid of the starts, rad/s.
-
-    Returns
-    -------
-    EquilibriaResult
-    """
-    from pyjsb_highalpha.analysis.equilibria import find_equilibria
-
-    starts = model.starts(p, alphas_deg=alphas_deg, omegas=omegas)
-    return find_equilibria(model, p, starts=starts, n_starts=0, dedup_tol=1e-4, ftol=1e-6)
-
-
-def _on_branches(x, p, branches, scale, p_tol):
-    for br in branches:
-        near = np.abs(br.p - p) <= p_tol
-        if np.any(near) and np.min(np.max(np.abs(br.x[near] - x) / scale, axis=1)) < 0.02:
-            return True
-    return False
-
-
-def trace_branches(model, p0, span, starts, *, options=None, progress=None, parameter_name=None):
-    """Continue every start equilibrium in both directions; skip starts on a branch already traced.
-
-    Parameters
-    ----------
-    model : AircraftModel
-        The model (one parameter).
-    p0 : float
-        Parameter value of the starts.
-    span : (float, float)
-        Continuation range.
-    starts : sequence of array_like
-        Equilibria at ``p0``.
-    options : ContinuationOptions, optional
-        Step controls of each branch (``max_points`` per direction, default 300; ``direction``
-        is set per branch).
-    progress : callable, optional
-        ``progress(message)`` after each branch.
-    parameter_name : str, optional
-        Name of the parameter column (default the property).
-
-    Returns
-    -------
-    list of (int, EquilibriumBranch, str)
-        ``(direction, branch, message)``: the branch's :attr:`~EquilibriumBranch.message` (why it
-        stopped; a range error of the model names the state and its range).
-    """
-    from pyjsb_highalpha.analysis.continuation import continue_equilibria
-    from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
-
-    options = ContinuationOptions(max_points=300) if options is None else options
-    if options.max_points is None:
-        options = options.replace(max_points=300)
-    out = []
-    done = []
-    pname = parameter_name or model.parameter_names[0]
-    dp = 0.02 * (span[1] - span[0])
-    for x0 in starts:
-        if _on_branches(np.asarray(x0), p0, done, model.scale, dp):
-            continue
-        for d in (-1, +1):
-            try:
-                br = continue_equilibria(model, x0, p0, span, options=options.replace(direction=d),
-                                         parameter_name=pname)
-            except InputError as exc:
-                if progress:
-                    progress(f"start skipped: {exc}")
-                continue
-            if not len(br):                     # the start did not converge
-                if progress:
-                    progress(f"start skipped: {br.message}")
-                continue
-            status = br.message
-            out.append((d, br, status))
-            done.append(br)
-            if progress:
-                progress(f"branch {len(out)}: {len(br)} points, {status}")
-    return out
-
-
-def _row_values(model, x):
-    o = model.outputs(x)
-    return {k: o[k] for k in ANALYSIS_COLUMNS}
-
-
-def branch_tables(model, traced) -> list[dict]:
-    """Tables (dicts of columns) of traced branches, with flight variables and special points.
-
-    Parameters
-    ----------
-    model : AircraftModel
-        The model.
-    traced : list of (int, EquilibriumBranch, str)
-        From :func:`trace_branches`.
-
-    Returns
-    -------
-    list of dict
-        Each: ``param`` (the parameter), the states, :data:`ANALYSIS_COLUMNS`, ``stable``, ``n_unstable``,
-        ``direction``, ``status`` and ``special_points`` (list of dicts: ``kind``, ``param``,
-        the flight variables, ``omega_hopf``, ``note``).
-    """
-    tabs = []
-    for d, br, status in traced:
-        if len(br) < 2:               # a start on the end of the span, continued outwards
-            continue
-        t = {"param": np.asarray(br.p, float)}
-        for i, nm in enumerate(model.state_names):
-            t[nm] = br.x[:, i]
-        t.update(_row_values(model, br.x))
-        t["stable"] = np.asarray(br.stable, bool)
-        t["n_unstable"] = np.asarray(br.n_unstable, int)
-        t["direction"] = d
-        t["status"] = status
-        t["f_calls"] = br.n_f_calls
-        sps = []
-        for sp in br.special_points:
-            row = {"kind": sp.kind, "param": float(sp.p), "omega_hopf": float(sp.omega) if sp.omega is not None else
-                   math.nan, "note": sp.note}
-            row.update({k: float(v) for k, v in _row_values(model, sp.x).items()})
-            row["x"] = np.asarray(sp.x)
-            sps.append(row)
-        t["special_points"] = sps
-        tabs.append(t)
-    return tabs
-
-
+# ---------------------------------------------------------------------------------------------- tables
 def _column(values) -> np.ndarray:
     """A table column with its type: integers as int, flags as bool, numbers as float, else objects."""
     a = np.asarray(values)
@@ -590,7 +453,7 @@ def branch_columns(tabs, model, pname: str) -> tuple[dict, dict, dict]:
     Parameters
     ----------
     tabs : list of dict
-        From :func:`branch_tables`.
+        From :func:`~pyjsb_highalpha.analysis.branches.branch_tables`.
     model : AircraftModel
         The model (its state names).
     pname : str
@@ -600,7 +463,8 @@ def branch_columns(tabs, model, pname: str) -> tuple[dict, dict, dict]:
     -------
     (dict, dict, dict)
         The branch points (``branch``, ``direction``, the parameter, the states,
-        :data:`ANALYSIS_COLUMNS`, ``stable``, ``n_unstable``), the special points and the
+        :data:`~pyjsb_highalpha.analysis.branches.ANALYSIS_COLUMNS`, ``stable``, ``n_unstable``), the
+        special points and the
         status table (``branch``, ``direction``, ``points``, ``status``); each column a
         numpy array (``branch``, ``direction``, ``points``, ``n_unstable`` of integers).
     """
@@ -686,7 +550,8 @@ def _run_equilibria(model, run: RunSpec, out_dir: Path, prefix: str, result: Bif
     cols = res.as_dict()
     if res.equilibria:
         X = np.array([e.x for e in res.equilibria]).reshape(len(res.equilibria), model.n)
-        cols.update({k: np.atleast_1d(v) for k, v in _row_values(model, X).items()})
+        o = model.outputs(X)
+        cols.update({k: np.atleast_1d(o[k]) for k in ANALYSIS_COLUMNS})
         path = out_dir / f"{prefix}{run.name}.csv"
         write_csv(path, _table(cols))
         result.files.append(path)
@@ -696,87 +561,6 @@ def _run_equilibria(model, run: RunSpec, out_dir: Path, prefix: str, result: Bif
                         f"no equilibrium found at {run.parameters[0]} = {run.start:g} from {res.n_starts} start(s)",
                         "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": res.n_f_calls, "wall_time_s": 0.0})
     return res
-
-
-def _longitudinal_eigenvalues(model, x, p):
-    """Eigenvalues of the longitudinal Jacobian (V, alpha, q, theta and the pitch integrator), central differences."""
-    idx = [0, 1, 4, 7] + ([model.n - 1] if model.state_names[-1] == "fcs/pitch/integrator-deg" else [])
-    J = np.empty((len(idx), len(idx)))
-    for k, i in enumerate(idx):
-        h = model.steps[i]
-        xp, xm = x.copy(), x.copy()
-        xp[i] += h
-        xm[i] -= h
-        J[:, k] = (model.f(xp, p)[idx] - model.f(xm, p)[idx]) / (2.0 * h)
-    return np.linalg.eigvals(J)
-
-
-def closed_loop_equilibria(model, sticks, alphas_deg) -> dict:
-    """Wings-level straight-flight equilibria of a model against the pitch stick, from several alphas.
-
-    At every stick value (in the order given) the equilibria of the previous value (with the pitch
-    integrator as it was and moved onto either anti-windup bound, ``tail limit - feedback``) and one
-    start per alpha (:meth:`AircraftModel.guess`, the pitch integrator bumpless) are solved by
-    :meth:`AircraftModel.straight_flight`; distinct solutions (alpha apart by more than 0.01 deg)
-    are kept with the longitudinal eigenvalues.
-
-    Parameters
-    ----------
-    model : AircraftModel
-        One parameter, the stick (``fcs/elevator-cmd-norm``).
-    sticks : sequence of float
-        Stick values, -1..1 (negative = aft).
-    alphas_deg : sequence of float
-        Start angles of attack, deg.
-
-    Returns
-    -------
-    dict
-        Arrays ``stick``, ``alpha_deg``, ``V_fps``, ``theta_deg``, ``tail_deg`` (actuator position),
-        ``integrator_deg`` (NaN without that state) and ``stable`` (longitudinal eigenvalues all in
-        the left half plane), one entry per equilibrium.
-    """
-    rows = []
-    prev = []
-    has_i = model.state_names[-1] == "fcs/pitch/integrator-deg"
-    for s in sticks:
-        found, sols = [], []
-        starts = list(prev)
-        if has_i:                      # ... and with the integrator moved onto its anti-windup bounds here
-            for x0 in prev:
-                try:
-                    model.f(x0, float(s))
-                except ValueError:
-                    continue
-                fb = model.fdm["fcs/pitch/feedback-deg"]
-                for lim in ("fcs/elevator/min-deg", "fcs/elevator/max-deg"):
-                    y = x0.copy()
-                    y[-1] = model.fdm[lim] - fb
-                    starts.append(y)
-        for a in alphas_deg:
-            try:
-                starts.append(model.guess(float(a), params=float(s)))
-            except ValueError:
-                continue
-        for x0 in starts:
-            try:
-                x = model.straight_flight(x0, float(s))
-            except ValueError:
-                continue
-            if x is None or any(abs(math.degrees(x[1]) - b) < 0.01 for b in found):
-                continue
-            found.append(math.degrees(x[1]))
-            sols.append(x)
-            ev = _longitudinal_eigenvalues(model, x, float(s))
-            model.f(x, float(s))
-            integ = x[-1] if model.state_names[-1] == "fcs/pitch/integrator-deg" else math.nan
-            rows.append((float(s), math.degrees(x[1]), x[0], math.degrees(x[7]),
-                         model.fdm["fcs/elevator-pos-deg"], integ, bool(np.all(ev.real < 0.0))))
-        prev = sols
-    cols = ("stick", "alpha_deg", "V_fps", "theta_deg", "tail_deg", "integrator_deg", "stable")
-    out = {c: np.array([r[k] for r in rows], dtype=float) for k, c in enumerate(cols)}
-    out["stable"] = out["stable"].astype(bool)
-    return out
 
 
 def _run_straight_flight(model, run: RunSpec, out_dir: Path, prefix: str, result: BifurcationOutput):
@@ -850,79 +634,14 @@ def _run_cycles(model, run: RunSpec, out_dir: Path, prefix: str, progress, resul
     return cyc_tabs
 
 
-def _seen_special(sp, followed, scale, span, p_rel=1e-3, x_rel=1e-2):
-    """True when ``sp`` is a point of ``followed`` again: a fold or Hopf point met by several scans of
-    one branch (starts on the same branch, a branch that turns back) -- same kind, ``p1`` within
-    ``p_rel`` of the span's width, states within ``x_rel`` (scaled by ``scale``)."""
-    tol_p = p_rel * abs(float(span[1]) - float(span[0]))
-    x = np.asarray(sp.x, float)
-    for o in followed:
-        if (o.kind == sp.kind and abs(float(o.p) - float(sp.p)) <= tol_p
-                and float(np.max(np.abs(np.asarray(o.x, float) - x) / scale)) <= x_rel):
-            return True
-    return False
-
-
-class _AtSecond:
-    """A two-parameter model at a fixed second parameter: a one-parameter ContinuationModel."""
-
-    def __init__(self, model, p2):
-        self.model, self.p2 = model, float(p2)
-        self.state_names, self.scale = model.state_names, model.scale
-        self.parameter_name = model.parameter_names[0]
-
-    def rhs(self, x, p):
-        return self.model.rhs(x, (p, self.p2))
-
-    def bounds(self):
-        return self.model.bounds()
-
-
 def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress, result: BifurcationOutput):
     from pyjsb_highalpha.core.csvio import write_csv
 
-    try:
-        from pyjsb_highalpha.analysis import two_parameter as tp
-    except ImportError:
-        result.rows.append({"run": run.name, "branch": -1, "points": 0,
-                            "status": "two-parameter continuation not available", "n_fold": 0, "n_hopf": 0,
-                            "n_branch": 0, "f_calls": 0, "wall_time_s": 0.0})
-        return []
     p2 = run.value2 if run.value2 is not None else float(model.fdm[run.parameters[1]])
-    at_p2 = _AtSecond(model, p2)
-    from pyjsb_highalpha.analysis.equilibria import find_equilibria
-
-    starts = model.starts((run.start, p2), alphas_deg=run.alphas_deg, omegas=run.omegas)
-    eqs = find_equilibria(at_p2, run.start, starts=starts, n_starts=0, dedup_tol=1e-4, ftol=1e-6)
-
-    curves = []
-    from pyjsb_highalpha.analysis.continuation import continue_equilibria
-
-    followed = []                               # special points already followed (one curve pair each)
-    for e in eqs.equilibria:
-        for d in (-1, 1):
-            try:
-                br = continue_equilibria(at_p2, e.x, run.start, run.span, options=run.options(
-                    step=None, max_points=max(run.max_points, 200), direction=d))
-            except InputError:
-                continue
-            for sp in br.special_points:
-                if sp.kind not in ("fold", "hopf"):
-                    continue
-                if _seen_special(sp, followed, model.scale, run.span):
-                    continue                    # the same point on another scan of its branch
-                followed.append(sp)
-                fn = tp.continue_fold if sp.kind == "fold" else tp.continue_hopf
-                for d2 in (-1, +1):
-                    try:
-                        cv = fn(model, sp, p2, run.span2, options=run.options(step=None, direction=d2),
-                                p1_name=run.parameters[0], p2_name=run.parameters[1])
-                    except (InputError, np.linalg.LinAlgError) as exc:
-                        if progress:
-                            progress(f"{sp.kind} curve failed: {exc}")
-                        continue
-                    if len(cv.p1) > 1:
-                        curves.append((sp.kind, cv))
+    found = trace_special_curves(model, run.start, run.span, p2, run.span2, alphas_deg=run.alphas_deg,
+                                 omegas=run.omegas, options=run.options(step=None), progress=progress,
+                                 p1_name=run.parameters[0], p2_name=run.parameters[1])
+    curves = found.curves
     rows: dict[str, list] = {}
     for i, (kind, cv) in enumerate(curves):
         d = cv.as_dict()
@@ -943,8 +662,8 @@ def _run_two_parameter(model, run: RunSpec, out_dir: Path, prefix: str, progress
                            title=f"{prefix}{run.name}: fold and Hopf curves")
         result.files.append(png)
     status = (f"{len(curves)} curves: " + "; ".join(f"{k} {len(c.p1)} points, {c.message}" for k, c in curves)
-              if curves else f"no fold or Hopf curve found ({len(eqs.equilibria)} start equilibria, "
-                             f"{len(followed)} special points followed)")
+              if curves else f"no fold or Hopf curve found ({found.n_equilibria} start equilibria, "
+                             f"{len(found.followed)} special points followed)")
     result.rows.append({"run": run.name, "branch": 0 if curves else -1, "points": sum(len(c.p1) for _, c in curves),
                         "status": status, "n_fold": 0, "n_hopf": 0, "n_branch": 0, "f_calls": 0, "wall_time_s": 0.0})
     return curves
@@ -1048,163 +767,3 @@ def run_spec(spec, out_dir, *, settings=None, root=None, progress=None, echo=Non
                           f"{r['n_hopf']} Hopf, {r['status']}", file=echo)
     return result
 
-
-# ---------------------------------------------------------------------------------------------- Fig. 11, 12
-def spin_balance(model, alphas_deg, omegas_deg_s, p=None, *, start=None) -> dict:
-    """Steady-spin residual fields on an alpha-Omega grid (the balance curves of Fig. 11).
-
-    A steady spin at angle of attack ``alpha`` turning at ``Omega`` about the vertical has body rates
-    ``p = -Omega sin(theta)``, ``q = Omega cos(theta) sin(phi)``, ``r = Omega cos(theta) cos(phi)``
-    (so that ``phidot = thetadot = 0``).  At each grid point the airspeed, sideslip, bank and pitch
-    attitude ``(V, beta, phi, theta)`` are solved from the three force equations and the rolling-moment
-    equation (``Vdot = alphadot = betadot = pdot = 0``, Powell's hybrid method warm-started from the
-    neighbouring point); what is left are the pitch-acceleration residual ``qdot`` and the
-    yaw-acceleration residual ``rdot`` (rad/s^2).  Their zero levels are the pitch-moment balance curve
-    and the roll-yaw balance curve; their intersections are the spin equilibria.  Every evaluation puts
-    the hook states on their steady values (:meth:`AircraftModel.steady_f`), so the intersections are
-    exactly the equilibria of the full model.
-
-    Parameters
-    ----------
-    model : AircraftModel
-        The model (hook states at their steady values).
-    alphas_deg : array_like
-        Alpha grid, deg.
-    omegas_deg_s : array_like
-        Spin-rate grid, deg/s.
-    p : float or sequence, optional
-        Parameter value(s).
-    start : sequence of 4 float, optional
-        First guess of ``(V ft/s, beta rad, phi rad, theta rad)`` at the first grid point (default
-        :meth:`AircraftModel.guess`); the force balance may have several solutions, the one found is
-        the one continued from this guess.
-
-    Returns
-    -------
-    dict
-        ``alpha_deg`` (nx,), ``omega_deg_s`` (ny,), ``pitch`` and ``rollyaw`` (ny, nx), NaN where the
-        force balance has no solution, and ``V_fps``, ``theta_deg``, ``phi_deg``, ``beta_deg`` (ny, nx).
-    """
-    from scipy.optimize import root
-
-    a_grid = np.asarray(alphas_deg, float)
-    o_grid = np.asarray(omegas_deg_s, float)
-    ny, nx = o_grid.size, a_grid.size
-    out = {k: np.full((ny, nx), np.nan) for k in ("pitch", "rollyaw", "V_fps", "theta_deg", "phi_deg", "beta_deg")}
-    if p is not None:
-        model.set_parameters(p)
-
-    def full(y, a, om):
-        V, b, ph, th = y
-        return np.array([V, a, b, -om * math.sin(th), om * math.cos(th) * math.sin(ph),
-                         om * math.cos(th) * math.cos(ph), ph, th])
-
-    def res(y, a, om):
-        try:
-            d = model.steady_f(full(y, a, om))
-        except ValueError:
-            return np.full(4, 1e6)
-        return np.array([d[0] / 10.0, d[1], d[2], d[3]])
-
-    for j in range(nx):
-        a = math.radians(a_grid[j])
-        order = np.argsort(np.abs(o_grid))                 # from Omega = 0 outwards, warm-started
-        prev = {}
-        for i in order:
-            om = math.radians(o_grid[i])
-            side = np.sign(o_grid[i])
-            y0 = prev.get(side)
-            if y0 is None:
-                y0 = prev.get(0.0)
-            if y0 is None and start is not None:
-                y0 = np.asarray(start, dtype=float)
-            if y0 is None:
-                g = model.guess(a_grid[j], om)
-                y0 = np.array([g[0], 0.0, 0.0, g[7]])
-            sol = root(res, y0, args=(a, om), method="hybr", options={"xtol": 1e-10, "maxfev": 200})
-            r = res(sol.x, a, om)
-            if not (sol.success or np.max(np.abs(r)) < 1e-6) or not (-math.pi / 2 < sol.x[3] < math.pi / 2) \
-                    or abs(sol.x[2]) > math.pi / 2 or sol.x[0] < 30.0:
-                continue
-            prev[side] = sol.x
-            if i == order[0]:
-                prev[0.0] = sol.x
-            d = model.steady_f(full(sol.x, a, om))
-            out["pitch"][i, j] = d[4]
-            out["rollyaw"][i, j] = d[5]
-            out["V_fps"][i, j] = sol.x[0]
-            out["beta_deg"][i, j] = math.degrees(sol.x[1])
-            out["phi_deg"][i, j] = math.degrees(sol.x[2])
-            out["theta_deg"][i, j] = math.degrees(sol.x[3])
-    out["alpha_deg"] = a_grid
-    out["omega_deg_s"] = o_grid
-    return out
-
-
-def pitch_potential(aircraft: str = "f16ha", *, xcg=None, elevators_deg=None, alpha_deg=None, root=None) -> dict:
-    """The pitch-moment potential ``U(alpha) = -int Cm(alpha) dalpha`` (alpha in rad) per tail setting (Fig. 12).
-
-    Static Cm (beta = 0, no rates, flap on its schedule) from
-    :func:`~pyjsb_highalpha.analysis.aero.cm_alpha_family`, integrated by the trapezoidal rule from the
-    first alpha.  The wells are the minima of ``U`` (stable zeros of Cm), the barriers its maxima.
-    ``rocking_energy`` is the energy one pitch-rocking cycle pumps in between the barrier and the
-    deep-stall well when the tail is at full nose-up while alpha grows and at full nose-down while it
-    falls: ``E = int_{alpha_barrier}^{alpha_well} (Cm_up - Cm_down) dalpha`` (same units as U), to be
-    compared with the depth of the deep-stall well ``U(barrier) - U(well)`` at full nose-down tail
-    (a static estimate: damping and the unsteady lags are not counted).
-
-    Parameters
-    ----------
-    aircraft : str
-        Aircraft name.
-    xcg : float, optional
-        cg, fraction of cbar (default: the aircraft's default).
-    elevators_deg : sequence of float, optional
-        Tail settings, deg (default: the pitch surface's two limits, nose-down first).
-    alpha_deg : array_like, optional
-        Alpha grid, deg (default: the data range in 0.5-deg steps).
-    root : path-like, optional
-        JSBSim root.
-
-    Returns
-    -------
-    dict
-        ``alpha_deg``, ``elevators_deg``, ``cm`` and ``U`` (dicts by tail setting), ``wells`` and
-        ``barriers`` (lists of ``(alpha_deg, U)`` per tail setting), ``depth`` (of the deep-stall well at
-        the first tail setting), ``rocking_energy``, ``cycles`` (depth / energy), ``xcg``.
-    """
-    from pyjsb_highalpha.aircraft import AircraftSpec
-    from pyjsb_highalpha.analysis.aero import cm_alpha_family
-
-    spec = AircraftSpec.load(aircraft, root)
-    el = spec.surface("elevator")
-    xcg = spec.default_xcg if xcg is None else xcg
-    if elevators_deg is None:
-        elevators_deg = (el.max_deg if el.max_deg > 0 else el.min_deg, el.min_deg if el.max_deg > 0 else el.max_deg)
-    lo, hi = spec.data_alpha_deg or (-20.0, 90.0)
-    a = np.arange(lo, hi + 1e-9, 0.5) if alpha_deg is None else np.asarray(alpha_deg, float)
-    tab = cm_alpha_family(aircraft, xcg=xcg, elevators=tuple(elevators_deg), alpha=a, root=root)
-    cm_all = np.asarray(tab["Cm"]).reshape(len(elevators_deg), a.size)
-    ar = np.radians(a)
-    cm, U, wells, barriers = {}, {}, {}, {}
-    for k, dh in enumerate(elevators_deg):
-        c = cm_all[k]
-        u = -np.concatenate([[0.0], np.cumsum(0.5 * (c[1:] + c[:-1]) * np.diff(ar))])
-        cm[dh], U[dh] = c, u
-        wells[dh] = [(float(a[i]), float(u[i])) for i in range(1, a.size - 1) if u[i] < u[i - 1] and u[i] <= u[i + 1]]
-        barriers[dh] = [(float(a[i]), float(u[i])) for i in range(1, a.size - 1)
-                        if u[i] > u[i - 1] and u[i] >= u[i + 1]]
-    d0, d1 = elevators_deg[0], elevators_deg[1]
-    deep = max(wells[d0], key=lambda w: w[0]) if wells[d0] else None
-    bar = [b for b in barriers[d0] if deep is not None and b[0] < deep[0]]
-    bar = max(bar, key=lambda b: b[0]) if bar else None
-    depth = energy = cycles = math.nan
-    if deep is not None and bar is not None:
-        depth = bar[1] - deep[1]
-        m = (a >= bar[0]) & (a <= deep[0])
-        diff = cm[d1][m] - cm[d0][m]
-        energy = float(np.trapezoid(diff, ar[m])) if hasattr(np, "trapezoid") else float(np.trapz(diff, ar[m]))
-        cycles = depth / energy if energy > 0 else math.inf
-    return {"alpha_deg": a, "elevators_deg": tuple(elevators_deg), "cm": cm, "U": U, "wells": wells,
-            "barriers": barriers, "deep_well": deep, "barrier": bar, "depth": depth, "rocking_energy": energy,
-            "cycles": cycles, "xcg": xcg}

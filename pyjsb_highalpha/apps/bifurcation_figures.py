@@ -21,10 +21,11 @@ import math
 
 import numpy as np
 
+from pyjsb_highalpha.analysis.branches import find_all_equilibria, summarise_branches
 from pyjsb_highalpha.apps.reproduce import Figure, FigureContext, FigureOutput
 
-__all__ = ["fig6", "deep_stall_cg", "fig11", "fig12", "FIG11_CN0", "summarise_branches", "oscillatory_regimes",
-           "simulated_cycle", "closed_loop", "CLOSED_LOOP_VARIANTS", "CLOSED_LOOP_STICKS"]
+__all__ = ["fig6", "deep_stall_cg", "fig11", "fig12", "FIG11_CN0", "oscillatory_regimes", "closed_loop",
+           "CLOSED_LOOP_VARIANTS", "CLOSED_LOOP_STICKS"]
 
 #: the three asymmetry levels of Fig. 11 (none, just above the birth of the left-spin equilibria, the
 #: flat-spin scenario's value)
@@ -40,61 +41,6 @@ def _tail_max(root=None) -> float:
 
 def _fmt(v, f=".3g"):
     return "n/a" if v is None or (isinstance(v, float) and not math.isfinite(v)) else format(v, f)
-
-
-def summarise_branches(tabs) -> dict:
-    """Measured facts of branch tables: stable segments, folds and Hopf points.
-
-    Parameters
-    ----------
-    tabs : list of dict
-        Branch tables of :func:`pyjsb_highalpha.apps.bifurcation.branch_tables`.
-
-    Returns
-    -------
-    dict
-        ``stable`` (list of dicts: ``param_min``, ``param_max``, ``alpha_min``, ``alpha_max``,
-        ``omega_min``, ``omega_max`` (deg/s) per stable run), ``folds`` and ``hopf`` (lists of dicts
-        with ``param``, ``alpha_deg``, ``omega_deg_s``, ``note`` and, for Hopf, ``period_s``).
-    """
-    from pyjsb_highalpha.io.plots.bifurcation import stability_runs
-
-    stable, folds, hopf = [], [], []
-    for t in tabs:
-        for a, b, s in stability_runs(t["stable"]):
-            if not s:
-                continue
-            b = b - 1 if b - a > 1 and not t["stable"][b - 1] else b
-            sl = slice(a, b)
-            stable.append({"param_min": float(np.min(t["param"][sl])), "param_max": float(np.max(t["param"][sl])),
-                           "alpha_min": float(np.min(t["alpha_deg"][sl])), "alpha_max": float(np.max(t["alpha_deg"][sl])),
-                           "omega_min": float(np.min(t["omega_deg_s"][sl])),
-                           "omega_max": float(np.max(t["omega_deg_s"][sl]))})
-        for sp in t["special_points"]:
-            row = {"param": sp["param"], "alpha_deg": sp["alpha_deg"], "omega_deg_s": sp["omega_deg_s"],
-                   "note": sp["note"]}
-            if sp["kind"] == "fold":
-                folds.append(row)
-            elif sp["kind"] == "hopf":
-                w = sp["omega_hopf"]
-                row["period_s"] = 2 * math.pi / w if w and math.isfinite(w) and w > 0 else math.nan
-                hopf.append(row)
-
-    def dedup(rows):
-        out = []
-        for r in sorted(rows, key=lambda r: (r["param"], r["alpha_deg"])):
-            if not any(abs(r["param"] - o["param"]) < 1e-4 and abs(r["alpha_deg"] - o["alpha_deg"]) < 0.05
-                       for o in out):
-                out.append(r)
-        return out
-
-    uniq = []
-    for r in stable:                      # the same segment met by two traced branches
-        if not any(abs(r["param_min"] - o["param_min"]) < 0.02 * max(abs(r["param_max"] - r["param_min"]), 1e-3)
-                   + 5e-3 and abs(r["param_max"] - o["param_max"]) < 5e-3 + 0.02 * abs(r["param_max"] - r["param_min"])
-                   and abs(r["alpha_min"] - o["alpha_min"]) < 0.5 for o in uniq):
-            uniq.append(r)
-    return {"stable": uniq, "folds": dedup(folds), "hopf": dedup(hopf)}
 
 
 def _describe(summary, pname, unit=""):
@@ -195,7 +141,7 @@ def fig11(ctx: FigureContext) -> FigureOutput:
     """Fig. 11: spin balance curves for three asymmetry levels and the spin equilibria against Cn0.
 
     Full anti-spin controls for a left spin (elevator +1, rudder -1, aileron +1), idle, 25,000 ft.  The
-    balance curves (:func:`~pyjsb_highalpha.apps.bifurcation.spin_balance`, hook states on their steady
+    balance curves (:func:`~pyjsb_highalpha.analysis.steady_spin.spin_balance`, hook states on their steady
     values) on alpha 20..88 deg by 2 x Omega -240..240 deg/s by 10, for the asymmetry levels
     :data:`FIG11_CN0`, and the equilibria with their stability come from the same full model.
 
@@ -210,7 +156,7 @@ def fig11(ctx: FigureContext) -> FigureOutput:
         The images, caption, CSV files, figures and measured metrics.
     """
     from pyjsb_highalpha.analysis.model import AircraftModel
-    from pyjsb_highalpha.apps.bifurcation import find_all_equilibria, spin_balance
+    from pyjsb_highalpha.analysis.steady_spin import spin_balance
     from pyjsb_highalpha.core.csvio import write_csv
     from pyjsb_highalpha.io.plots.bifurcation import plot_balance_curves
 
@@ -293,7 +239,7 @@ def fig12(ctx: FigureContext) -> FigureOutput:
     pyjsb_highalpha.apps.reproduce.FigureOutput
         The images, caption, CSV files, figures and measured metrics.
     """
-    from pyjsb_highalpha.apps.bifurcation import pitch_potential
+    from pyjsb_highalpha.analysis.potential import pitch_potential
     from pyjsb_highalpha.core.csvio import write_csv
     from pyjsb_highalpha.io.plots.bifurcation import plot_potential
 
@@ -336,113 +282,6 @@ def fig12(ctx: FigureContext) -> FigureOutput:
 
 
 # ------------------------------------------------------------------ oscillatory deep stall and spin
-_RIGID_PROPS = ("velocities/vt-fps", "aero/alpha-rad", "aero/beta-rad", "velocities/p-rad_sec",
-                "velocities/q-rad_sec", "velocities/r-rad_sec", "attitude/phi-rad", "attitude/theta-rad")
-_AB3 = {f"simulation/integrator/{k}": 4.0 for k in ("rate/rotational", "rate/translational", "position/rotational",
-                                                     "position/translational")}
-
-
-def _sim_state(sim):
-    """The analysis model's state of a simulation with the unsteady hook first: rigid body, then hook states."""
-    f = sim.fdm
-    return np.array([f[n] for n in _RIGID_PROPS] + list(sim.hooks[0].x))
-
-
-def _altitude_hold(h_ft):
-    """A hook writing ``h_ft`` back to ``position/h-sl-ft`` every frame (the frozen-altitude system)."""
-    from pyjsb_highalpha.sim.hooks import Hook
-
-    class _Hold(Hook):
-        name = "altitude-hold"
-        state_names = ()
-
-        def bind(self, fdm):
-            self.node = fdm.get_property_manager().get_node("position/h-sl-ft", False)
-
-        def initial_state(self):
-            return []
-
-        def read_inputs(self):
-            return []
-
-        def derivatives(self, x, u):
-            return []
-
-        def write_outputs(self, x):
-            self.node.set_double_value(h_ft)
-
-    return _Hold()
-
-
-def simulated_cycle(model, x0, p, settings, *, until, dt, window, steps=200, root=None) -> dict:
-    """Fly ``model``'s aircraft from ``x0`` at frozen altitude; section its attractor; refine it by shooting.
-
-    The simulation (the model's hooks, altitude held, AB3 integrators when ``dt < 1/300`` s) runs to
-    ``until``; the Poincare section ``q = 0`` (upwards) of its last ``window`` seconds gives the
-    return map; :func:`~pyjsb_highalpha.analysis.cycles.find_cycle` (rk4, ``steps`` per period,
-    Broyden monodromy) starts from the last simulated state with the mean return time.
-
-    Parameters
-    ----------
-    model : AircraftModel
-        The model (one parameter), ``fcs="direct"``.
-    x0 : array_like
-        Initial state.
-    p : float
-        Parameter value.
-    settings : mapping
-        Properties of the simulation (controls, the parameter).
-    until, dt, window : float
-        End time, frame and analysed final window, s.
-    steps : int
-        Runge-Kutta steps per period of the shooting.
-    root : path-like, optional
-        JSBSim root.
-
-    Returns
-    -------
-    dict
-        ``section`` (PoincareSection of alpha deg, p, q, r), ``period_sim`` (s), ``amp_sim`` (alpha deg,
-        p, q, r: half peak-to-peak over the window), ``cycle`` (Cycle or None), ``error`` (why no cycle),
-        ``t``, ``alpha`` (the window's time history), ``x_last``.
-    """
-    from pyjsb_highalpha import Simulation
-    from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
-    from pyjsb_highalpha.analysis.cycles import find_cycle
-    from pyjsb_highalpha.analysis.poincare import poincare_section
-    from pyjsb_highalpha.core.errors import InputError
-    from pyjsb_highalpha.physics.unsteady import UnsteadyAero
-
-    integ = _AB3 if dt < 1.0 / 300.0 else {}
-    sim = Simulation(model.aircraft, ic=model.ic(x0)["ic"], dt=dt, root=root,
-                     settings={**settings, "fcs/direct-mode": 1.0, **integ},
-                     hooks=[UnsteadyAero(), _altitude_hold(model.h_ft)])
-    r = sim.run(until=until)
-    t = np.asarray(r["simulation/sim-time-sec"], float)
-    w = t > t[-1] - window
-    X = np.column_stack([r["aero/alpha-deg"][w], r["velocities/p-rad_sec"][w], r["velocities/q-rad_sec"][w],
-                         r["velocities/r-rad_sec"][w]])
-    ps = poincare_section(t[w], X, index=2, value=0.0, direction=+1, state_names=["alpha_deg", "p", "q", "r"])
-    out = {"section": ps, "t": t[w], "alpha": X[:, 0], "status": r.status,
-           "amp_sim": (X.max(axis=0) - X.min(axis=0)) / 2.0, "cycle": None, "error": ""}
-    if len(ps) < 3:
-        out.update(period_sim=float("nan"), error="fewer than 3 section crossings: no oscillation")
-        return out
-    out["period_sim"] = float(np.mean(ps.return_times()))
-    out["x_last"] = xs = _sim_state(sim)
-    try:
-        cyc = find_cycle(model, xs, p, out["period_sim"], options=ContinuationOptions(max_newton=25, tol=1e-6),
-                         method="rk4", steps=steps, monodromy="broyden")
-    except InputError as exc:
-        out["error"] = str(exc)
-        return out
-    if cyc.success:
-        out["cycle"] = cyc
-    else:
-        out["error"] = cyc.message
-    return out
-
-
 def _cycle_panel(label, res):
     ps, cy = res["section"], res["cycle"]
     t0 = ps.times[-2] if len(ps) >= 2 else res["t"][0]
@@ -474,7 +313,7 @@ def oscillatory_regimes(ctx: FigureContext) -> FigureOutput:
     high-alpha focus and settles on a cycle.  Flat spin: ``scripts/flat_spin.xml`` (rocking
     inhibited) is flown to 50 s (the anti-spin phase) and its state continued at that altitude
     (held) with the same controls as direct surface commands.  Each: return map of the section
-    ``q = 0`` and the shooting cycle (:func:`simulated_cycle`).
+    ``q = 0`` and the shooting cycle (:func:`~pyjsb_highalpha.analysis.settling.simulated_cycle`).
 
     Parameters
     ----------
@@ -488,7 +327,7 @@ def oscillatory_regimes(ctx: FigureContext) -> FigureOutput:
     """
     from pyjsb_highalpha import Simulation
     from pyjsb_highalpha.analysis.model import AircraftModel
-    from pyjsb_highalpha.apps.bifurcation import find_all_equilibria
+    from pyjsb_highalpha.analysis.settling import simulated_cycle, simulation_state
     from pyjsb_highalpha.core.csvio import write_csv
     from pyjsb_highalpha.core.paths import resolve_root
     from pyjsb_highalpha.io.plots.bifurcation import plot_cycles
@@ -522,7 +361,7 @@ def oscillatory_regimes(ctx: FigureContext) -> FigureOutput:
     cn0 = float(f["aero/asymmetry/cn0"])
     ms = AircraftModel("f16ha", settings=fs_set, parameters=("aero/asymmetry/cn0",), h_ft=float(f["position/h-sl-ft"]),
                        root=root)
-    x = _sim_state(sim)
+    x = simulation_state(sim)
     results.append((f"flat spin, anti-spin controls, Cn0 {cn0:g}, {ms.h_ft:,.0f} ft held",
                     simulated_cycle(ms, x, cn0, {**fs_set, "aero/asymmetry/cn0": cn0}, until=900.0, dt=1 / 240,
                                     window=60.0, steps=100, root=root)))
@@ -577,7 +416,7 @@ def closed_loop(ctx: FigureContext) -> FigureOutput:
     Reads the built-in spec ``closed_loop`` (model and start alphas), builds one ``fcs="closed"``
     model per :data:`CLOSED_LOOP_VARIANTS` (the pitch integrator an explicit state) and solves the
     equilibria at :data:`CLOSED_LOOP_STICKS` stick values from -1 (full aft) to 0
-    (:func:`~pyjsb_highalpha.apps.bifurcation.closed_loop_equilibria`).
+    (:func:`~pyjsb_highalpha.analysis.closed_loop.closed_loop_equilibria`).
 
     Parameters
     ----------
@@ -590,7 +429,8 @@ def closed_loop(ctx: FigureContext) -> FigureOutput:
         The images, caption, CSV files, figures and measured metrics.
     """
     from pyjsb_highalpha.analysis.model import AircraftModel
-    from pyjsb_highalpha.apps.bifurcation import closed_loop_equilibria, load_spec
+    from pyjsb_highalpha.analysis.closed_loop import closed_loop_equilibria
+    from pyjsb_highalpha.apps.bifurcation import load_spec
     from pyjsb_highalpha.core.csvio import write_csv
     from pyjsb_highalpha.fdm.declarations import Declarations
     from pyjsb_highalpha.io.plots.bifurcation import plot_closed_loop

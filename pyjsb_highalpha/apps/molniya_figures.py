@@ -17,10 +17,13 @@
 
 Each writes ``<id>.png``, ``<id>.md`` (caption with the measured numbers) and
 CSVs, and returns a :class:`~pyjsb_highalpha.apps.reproduce.FigureOutput`.
-The helpers (:func:`cycle_stats`, :func:`pitch_oscillation_flight`,
-:func:`fixed_elevator_flight`, :func:`analysis_model`, :func:`hopf_analysis`,
-:func:`model_cycle`) are what ``tests/test_molniya1.py`` checks; the aircraft
-and its sources are in ``docs/molniya1.md``.
+The helpers (:func:`pitch_oscillation_flight`, :func:`fixed_elevator_flight`,
+:func:`analysis_model`, :func:`hopf_analysis`, :func:`model_cycle`) set up
+molniya1's flights and analysis model and compose the analyses of
+:mod:`pyjsb_highalpha.analysis` (:mod:`~pyjsb_highalpha.analysis.continuation`,
+:mod:`~pyjsb_highalpha.analysis.settling`, :mod:`~pyjsb_highalpha.analysis.signals`);
+they are what ``tests/test_molniya1.py`` checks.  The aircraft and its sources
+are in ``docs/molniya1.md``.
 
 The analysis model holds the propeller at the steady speed of the starting
 state (JSBSim's propeller speed only changes while time runs): its gyroscopic
@@ -30,17 +33,18 @@ steady thrust (``aero/m1/thrust-balance-lbs``).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
+from pyjsb_highalpha.analysis.settling import SettledCycle, settle_cycle, settle_equilibrium
+from pyjsb_highalpha.analysis.signals import cycle_stats
 from pyjsb_highalpha.apps.reproduce import Figure, FigureContext, FigureOutput
 from pyjsb_highalpha.core.results import TableResult
 
-__all__ = ["AIRCRAFT", "SCRIPT", "RIG_MOTION", "ANALYSIS", "CycleStats", "cycle_stats", "pitch_oscillation_flight",
-           "fixed_elevator_flight", "analysis_model", "HopfAnalysis", "hopf_analysis", "ModelCycle", "model_cycle",
-           "refine_cycle",
-           "RigLoop", "rig_loop", "fig22", "fig23", "molniya_bifurcation"]
+__all__ = ["AIRCRAFT", "SCRIPT", "RIG_MOTION", "ANALYSIS", "pitch_oscillation_flight", "fixed_elevator_flight",
+           "analysis_model", "HopfAnalysis", "hopf_analysis", "model_cycle", "RigLoop", "rig_loop", "fig22", "fig23",
+           "molniya_bifurcation"]
 
 AIRCRAFT = "molniya1"
 SCRIPT = "molniya_pitch_oscillation"
@@ -50,92 +54,6 @@ RIG_MOTION = (13.0, 21.0, 4.0, 0.05, 135.0, 3280.84, -9.0)
 #: bifurcation analysis: airspeed ft/s of the trim that starts the branch and sets the throttle, altitude ft,
 #: elevator-command span (-1..1), start state (V ft/s, alpha deg) of the fixed-elevator flights and model orbits
 ANALYSIS = {"vt_fps": 136.0, "h_ft": 3280.84, "span": (-0.6, 0.0), "start": (133.5, 17.5)}
-
-
-@dataclass
-class CycleStats(TableResult):
-    """Cycles of an oscillating signal between upward crossings of its mean.
-
-    Attributes
-    ----------
-    start_s : numpy.ndarray
-        Start time of each cycle, s.
-    period_s : numpy.ndarray
-        Its duration, s.
-    low, high : numpy.ndarray
-        Minimum and maximum over each cycle (unit of the signal).
-    """
-
-    start_s: np.ndarray
-    period_s: np.ndarray
-    low: np.ndarray
-    high: np.ndarray
-
-    def as_dict(self) -> dict:
-        """Columns ``start-s, period-s, low, high, peak-to-peak``.
-
-        Returns
-        -------
-        dict of str to numpy.ndarray
-        """
-        return {"start-s": self.start_s, "period-s": self.period_s, "low": self.low, "high": self.high,
-                "peak-to-peak": self.high - self.low}
-
-    @property
-    def n(self) -> int:
-        """Number of whole cycles."""
-        return len(self.period_s)
-
-    @property
-    def p2p(self) -> np.ndarray:
-        """Peak-to-peak excursion of each cycle."""
-        return self.high - self.low
-
-    @property
-    def amplitude(self) -> float:
-        """Mean half peak-to-peak excursion (nan without a cycle)."""
-        return float(np.mean(self.p2p) / 2) if self.n else math.nan
-
-    @property
-    def period(self) -> float:
-        """Mean period, s (nan without a cycle)."""
-        return float(np.mean(self.period_s)) if self.n else math.nan
-
-
-def cycle_stats(t, x, t0: float, t1: float) -> CycleStats:
-    """The whole cycles of ``x(t)`` in ``[t0, t1]``, cut at upward crossings of its mean there.
-
-    Parameters
-    ----------
-    t : array_like
-        Time, s.
-    x : array_like
-        Signal.
-    t0, t1 : float
-        Window, s.
-
-    Returns
-    -------
-    CycleStats
-        Empty when ``x`` does not cross its mean at least twice upwards.
-
-    Examples
-    --------
-    >>> t = np.linspace(0, 10, 10001)
-    >>> c = cycle_stats(t, 3 * np.sin(2 * np.pi * t / 2.5), 0.1, 10)
-    >>> c.n, round(c.period, 3), round(c.amplitude, 3)
-    (3, 2.5, 3.0)
-    """
-    t, x = np.asarray(t, float), np.asarray(x, float)
-    m = (t >= t0) & (t <= t1)
-    tt, xx = t[m], x[m]
-    if len(xx) < 3:
-        return CycleStats(*(np.zeros(0) for _ in range(4)))
-    mean = xx.mean()
-    up = np.where((xx[:-1] < mean) & (xx[1:] >= mean))[0]
-    rows = [(tt[i], tt[j] - tt[i], xx[i:j + 1].min(), xx[i:j + 1].max()) for i, j in zip(up[:-1], up[1:])]
-    cols = np.array(rows, float).reshape(-1, 4).T
-    return CycleStats(*cols)
 
 
 def pitch_oscillation_flight(*, root=None, settings=None, hooks="default", dt=None):
@@ -274,24 +192,6 @@ def analysis_model(*, unsteady: bool = True, root=None, parameter: str = "fcs/el
     return m
 
 
-def _equilibrium(m, x0, p0, tol=1e-9):
-    """An equilibrium of model ``m`` at command ``p0`` near ``x0``: fly 30 s more at a time, then least squares."""
-    from scipy.integrate import solve_ivp
-    from scipy.optimize import least_squares
-
-    x = np.asarray(x0, float)
-    for _ in range(4):
-        x = solve_ivp(lambda t, y: m.f(y, [p0]), (0.0, 30.0), x, rtol=1e-6, atol=1e-8, max_step=0.5).y[:, -1]
-        try:
-            sol = least_squares(lambda y: m.f(y, [p0]) / m.scale, x, x_scale=m.scale, xtol=1e-15, ftol=1e-15,
-                                gtol=1e-15, max_nfev=200)
-        except ValueError:            # a trial state outside the data range
-            continue
-        if np.abs(m.f(sol.x, [p0])).max() < tol:
-            return sol.x
-    return x
-
-
 @dataclass
 class HopfAnalysis(TableResult):
     """Equilibria of molniya1 against the elevator command and their Hopf point.
@@ -339,7 +239,8 @@ def hopf_analysis(*, unsteady: bool = True, root=None, model=None) -> HopfAnalys
     """Continue the equilibria in the elevator command from the trim of :data:`ANALYSIS` and find the Hopf point.
 
     The start is the trim at ``ANALYSIS["vt_fps"]`` flown for 30 s by the model (the propeller
-    torque tilts the equilibrium into a little sideslip and bank) and refined by Newton.
+    torque tilts the equilibrium into a little sideslip and bank) and refined by least squares
+    (:func:`~pyjsb_highalpha.analysis.settling.settle_equilibrium`).
 
     Parameters
     ----------
@@ -362,50 +263,19 @@ def hopf_analysis(*, unsteady: bool = True, root=None, model=None) -> HopfAnalys
     p0 = _cmd(r.elevator_deg, root)
     x0 = m.state(V=ANALYSIS["vt_fps"], alpha_deg=r.alpha_deg, params=[p0])
     # the propeller torque makes the equilibrium slightly asymmetric (sideslip, bank): let the fast modes
-    # settle for 30 s (the equilibrium is stable there), then Newton
-    x0 = _equilibrium(m, x0, p0)
+    # settle for 30 s (the equilibrium is stable there), then least squares
+    x0 = settle_equilibrium(m, x0, [p0])
     br = continue_equilibria(m, x0, p0, ANALYSIS["span"], options=ContinuationOptions(direction=-1, max_points=300),
                              parameter_name="elevator-cmd")
     hopf = next((s for s in br.special_points if s.kind == "hopf"), None)
     return HopfAnalysis(unsteady, br, hopf, float(m.throttle))
 
 
-@dataclass
-class ModelCycle(TableResult):
-    """A stable limit cycle of the analysis model at one elevator command, by integration to its attractor.
+def model_cycle(model, elevator_cmd: float, *, until: float = 160.0, window: float = 30.0) -> SettledCycle:
+    """The analysis model integrated from the start state of :data:`ANALYSIS` to its attractor.
 
-    Attributes
-    ----------
-    elevator_cmd : float
-        The parameter.
-    t : numpy.ndarray
-        Time over the analysed window, s.
-    alpha_deg : numpy.ndarray
-        Angle of attack there, deg.
-    stats : CycleStats
-        Its cycles.
-    x_start : numpy.ndarray
-        The model state at the start of the last whole cycle (a point on the orbit).
-    """
-
-    elevator_cmd: float
-    t: np.ndarray
-    alpha_deg: np.ndarray
-    stats: CycleStats = field(repr=False, default=None)
-    x_start: np.ndarray = field(repr=False, default=None)
-
-    def as_dict(self) -> dict:
-        """Columns ``time-s, alpha-deg``.
-
-        Returns
-        -------
-        dict of str to numpy.ndarray
-        """
-        return {"time-s": self.t, "alpha-deg": self.alpha_deg}
-
-
-def model_cycle(model, elevator_cmd: float, *, until: float = 160.0, window: float = 30.0) -> ModelCycle:
-    """Integrate ``dx/dt = f(x, p)`` of the analysis model from the start state to its attractor.
+    :func:`~pyjsb_highalpha.analysis.settling.settle_cycle` from ``ANALYSIS["start"]`` (V ft/s,
+    alpha deg) at the given elevator command.
 
     Parameters
     ----------
@@ -420,47 +290,12 @@ def model_cycle(model, elevator_cmd: float, *, until: float = 160.0, window: flo
 
     Returns
     -------
-    ModelCycle
+    pyjsb_highalpha.analysis.settling.SettledCycle
+        ``p`` is the elevator command; refine it with :func:`~pyjsb_highalpha.analysis.settling.refine_cycle`.
     """
-    from scipy.integrate import solve_ivp
-
     V, a = ANALYSIS["start"]
-    p = [float(elevator_cmd)]
-    x0 = model.state(V=V, alpha_deg=a, params=p)
-    sol = solve_ivp(lambda t, x: model.f(x, p), (0.0, until), x0, rtol=1e-7, atol=1e-9, max_step=0.05,
-                    dense_output=True)
-    t = np.linspace(until - window, until, int(window * 200) + 1)
-    alpha = np.degrees(sol.sol(t)[1])
-    st = cycle_stats(t, alpha, t[0], t[-1])
-    x_start = sol.sol(st.start_s[-1]) if st.n else sol.y[:, -1]
-    return ModelCycle(float(elevator_cmd), t, alpha, st, np.asarray(x_start))
-
-
-def refine_cycle(model, mc: ModelCycle):
-    """The periodic orbit through ``mc`` by shooting (:func:`pyjsb_highalpha.analysis.cycles.find_cycle`).
-
-    Fixed-step RK4 (250 steps per period), Broyden updates of the monodromy matrix, Newton
-    tolerance 1e-7 (scaled): the orbit closes to ~1e-7 of the state scales (a looser 1e-6 leaves
-    residuals up to ~2e-6, depending on the Broyden path); about 10 s on molniya1; gives the
-    Floquet multipliers of the cycle.
-
-    Parameters
-    ----------
-    model : AircraftModel
-        From :func:`analysis_model`.
-    mc : ModelCycle
-        An orbit from :func:`model_cycle` (its start point and period seed the Newton iteration).
-
-    Returns
-    -------
-    pyjsb_highalpha.analysis.cycles.Cycle
-        ``success`` False (the reason in ``message``) when the shooting does not converge.
-    """
-    from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
-    from pyjsb_highalpha.analysis.cycles import find_cycle
-
-    return find_cycle(model, mc.x_start, mc.elevator_cmd, mc.stats.period, method="rk4", steps=250,
-                      monodromy="broyden", options=ContinuationOptions(tol=1e-7, max_newton=8), samples=100)
+    p = float(elevator_cmd)
+    return settle_cycle(model, model.state(V=V, alpha_deg=a, params=[p]), p, until=until, window=window)
 
 
 @dataclass
@@ -642,12 +477,12 @@ def molniya_bifurcation(ctx: FigureContext) -> FigureOutput:
         branches.append({"x": _deg(d["elevator-cmd"], root), "alpha_deg": d["alpha-deg"], "stable": d["stable"] > 0.5,
                          "label": lab})
     hopf = (float(_deg(un.hopf.p, root)), un.alpha_hopf_deg) if un.hopf is not None else None
-    cycles = {"x": [float(_deg(c.elevator_cmd, root)) for c in cyc],
+    cycles = {"x": [float(_deg(c.p, root)) for c in cyc],
               "alpha_max": [c.stats.high.mean() for c in cyc], "alpha_min": [c.stats.low.mean() for c in cyc]}
     image = ctx.out_dir / f"{ctx.id}.png"
     fig = plot_hopf_diagram(branches, image, hopf=hopf, cycles=cycles, title=ctx.title)
     csvs = [un.to_csv(ctx.out_dir / f"{ctx.id}-unsteady.csv"), st.to_csv(ctx.out_dir / f"{ctx.id}-static.csv")]
-    rows = {"elevator-cmd": np.array([c.elevator_cmd for c in cyc]),
+    rows = {"elevator-cmd": np.array([c.p for c in cyc]),
             "alpha-min-deg": np.array([c.stats.low.mean() for c in cyc]),
             "alpha-max-deg": np.array([c.stats.high.mean() for c in cyc]),
             "period-s": np.array([c.stats.period for c in cyc])}
@@ -665,7 +500,7 @@ def molniya_bifurcation(ctx: FigureContext) -> FigureOutput:
     sh = ("no Hopf point near alpha_sens; " + sh) if all(abs(float(_deg(sp.p, root) - _deg(un.hopf.p, root))) > 3.0
                                                        for sp in st.branch.special_points if sp.kind == "hopf"
                                                        ) and un.hopf is not None else sh
-    cyc_txt = "; ".join(f"{float(_deg(c.elevator_cmd, root)):.1f} deg: alpha {c.stats.low.mean():.1f}..{c.stats.high.mean():.1f}, "
+    cyc_txt = "; ".join(f"{float(_deg(c.p, root)):.1f} deg: alpha {c.stats.low.mean():.1f}..{c.stats.high.mean():.1f}, "
                         f"period {c.stats.period:.2f} s" for c in cyc)
     caption = (f"Equilibria of molniya1 (full model, throttle {un.throttle:.3f}, h = {ANALYSIS['h_ft']:g} ft) against "
                f"the elevator. With the canard separation state the branch has {hop}; the stable limit cycles "

@@ -491,7 +491,7 @@ def plot_closed_loop(variants: Mapping[str, Mapping], out=None, *, title: str = 
     variants : mapping of str to mapping
         Label -> table with ``stick`` (-1..1, negative = aft), ``alpha_deg``, ``tail_deg`` (deg) and
         ``stable`` (bool), one entry per equilibrium
-        (:func:`pyjsb_highalpha.apps.bifurcation.closed_loop_equilibria`).
+        (:func:`pyjsb_highalpha.analysis.closed_loop.closed_loop_equilibria`).
     out : str or pathlib.Path, optional
         Image file to write.
     title : str
