@@ -1,34 +1,43 @@
 <?xml version="1.0"?>
 <!--
-  cobra.xml - Pugachev's Cobra on f16ha (the paper's Fig. 19).
+  cobra.xml - Pugachev's Cobra on f16ha (the paper's Fig. 19), inside the
+  F-16's limits (issue 23): peak Nz at the cg <= 9 g, alpha past 85 deg, the
+  tail within the paper's Fig. 19 elevator axis, -20 ... 0 deg
+  (fcs/elevator-pos-deg, + = trailing edge down).
 
-  Entry: H0 = 1423 ft, Mach 0.49, flight-path angle 0, wings level, trimmed by
-  JSBSim's own longitudinal trim with the augmented FCS, cg 0.35 cbar (the
-  F-16's relaxed static stability; at 0.30 the tail cannot pitch it past
-  ~57 deg).  The pilot:
+  Entry (init_cobra_9g): H0 = 1423 ft as in the paper, Mach 0.40 (444 ft/s,
+  487 km/h) instead of its Mach 0.49, flight-path angle 0, wings level, trimmed
+  by JSBSim's own longitudinal trim with the augmented FCS.  The speed follows
+  from Nz = qbar S C_N / W: with the pull's effective C_N of 2.5-2.7 at the g
+  peak, 8.8 g needs qbar <= about 240 lbf/ft^2 at the entry (Mach 0.42 here);
+  Mach 0.40 leaves room for turbulence.  The real Cobra is entered slower
+  still, at about 400-450 km/h (figure quoted in issue 23).
+  cg 0.36 cbar (0.35 in the paper's entry): with the tail stopped at -20 deg
+  the pull peaks at 82-84 deg at cg 0.35 from any entry Mach 0.34-0.49 at this
+  altitude (85 deg only above about 15,000 ft); 0.01 cbar aft gives 88 deg
+  (docs/scenarios.md, "Load factor and the F-16's limits").
+  The pilot:
+    t = 0      tail's nose-up stop at the axis, fcs/elevator/min-deg = -20;
     t = 2.0 s  manual pitch override on (AoA limiter overridden), throttle
-               0.25, full aft stick (tail -25 deg);
-    t = 3.9 s  full forward stick to stop the pitch-up;
-    alpha < 40 deg on the way down: stick neutral;
-    alpha < 15 deg: override off (augmented FCS back), throttle 0.9, right
-               aileron to level the wings (the measured yaw asymmetry of the
-               NASA data rolls the aircraft left at alpha 55-85 deg);
-    wings level: aileron neutral;
-    nose below the horizon: a 3 g pull until the nose is back above it.
-  Expected: alpha past 80 deg and back below 15 deg within about 3 s, about
-  half the airspeed lost, altitude kept, heading within 20 deg.
-  Load factor (measured, issue 23): 11.25 g at the cg at 2.92 s (10.56 g at
-  the pilot), tail -25 ... +22 deg: above the F-16's +9 g and outside the
-  paper's Fig. 19 elevator axis (-20 ... 0 deg, + = trailing edge down).  No
-  admissible pilot reaches alpha 85 deg at <= 9 g with the tail in that axis
-  from this entry at cg 0.35: the tail stopped at -20 deg caps alpha at 81 deg
-  (10.9 g), and 9 g needs an entry near Mach 0.44 (docs/scenarios.md, "Load
-  factor and the F-16's limits").
+               0.25, full aft stick: the tail goes to its -20 deg stop;
+    pitch rate reverses (nose stops rising): stick neutral, the tail back to
+               its trim, -0.3 deg (within -20 ... 0 the nose-down moment above
+               alpha ~62 deg is largest at 0);
+    alpha < 15 deg on the way down: override off (augmented FCS back), full
+               throttle, right aileron to level the wings (the measured yaw
+               asymmetry of the NASA data rolls the aircraft left at alpha
+               55-85 deg); stick neutral: the FCS flies the pull-out;
+    wings level: aileron neutral.
+  Expected (measured): 7.5 g at the cg, alpha 88 deg at 4.3 s, back below
+  15 deg 4 s after the pull, about 55 % of the airspeed lost, altitude kept
+  (never below the entry), heading within 10 deg.
   Runs in stock JSBSim: jsbsim - -root=. - -script=scripts/cobra.xml
+  The paper's entry: - -set ic/mach=0.49 - -set inertia/xcg-frac-cbar=0.35
+  (pyjsb-highalpha run).
 -->
 <runscript name="cobra">
-  <description>Cobra manoeuvre from Mach 0.49 at 1423 ft, full aft stick with the AoA limiter overridden</description>
-  <use aircraft="f16ha" initialize="init_cobra"/>
+  <description>Cobra manoeuvre from Mach 0.40 at 1423 ft, cg 0.36, full aft stick against the -20 deg tail stop with the AoA limiter overridden</description>
+  <use aircraft="f16ha" initialize="init_cobra_9g"/>
   <run start="0.0" end="15.0" dt="0.0083333333333">
     <!-- airframe integration: third-order Adams-Bashforth for the rates, the velocity, the attitude and the
          position (JSBSim's default is rectangular Euler for the rates and the attitude: first order); the
@@ -38,13 +47,14 @@
     <property value="4"> simulation/integrator/position/rotational </property>
     <property value="4"> simulation/integrator/position/translational </property>
     <event name="trim">
-      <description>cg 0.35 cbar, longitudinal trim</description>
+      <description>cg 0.36 cbar, tail's nose-up stop at -20 deg (the paper's Fig. 19 axis), longitudinal trim</description>
       <condition> simulation/sim-time-sec ge 0.0 </condition>
-      <set name="inertia/xcg-frac-cbar" value="0.35"/>
+      <set name="inertia/xcg-frac-cbar" value="0.36"/>
+      <set name="fcs/elevator/min-deg" value="-20.0"/>
       <set name="simulation/do_simple_trim" value="0"/>
     </event>
     <event name="pull">
-      <description>manual pitch override on, throttle 0.25, full aft stick</description>
+      <description>manual pitch override on, throttle 0.25, full aft stick (tail to its -20 deg stop)</description>
       <condition> simulation/sim-time-sec ge 2.0 </condition>
       <set name="fcs/pitch-override" value="1"/>
       <set name="fcs/throttle-cmd-norm" value="0.25"/>
@@ -52,28 +62,22 @@
       <notify/>
     </event>
     <event name="push">
-      <description>full forward stick to stop the pitch-up and bring the nose down</description>
-      <condition> simulation/sim-time-sec ge 3.9 </condition>
-      <set name="fcs/elevator-cmd-norm" value="1.0" action="FG_RAMP" tc="0.3"/>
-      <notify/>
-    </event>
-    <event name="neutral">
-      <description>stick neutral once alpha is below 40 deg on the way down</description>
+      <description>pitch rate reversed: stick neutral, the tail back to its trim (-0.3 deg) to bring the nose down</description>
       <condition>
-        simulation/sim-time-sec ge 4.2
-        aero/alpha-deg le 40.0
+        simulation/sim-time-sec ge 2.5
+        velocities/q-rad_sec le 0.0
       </condition>
       <set name="fcs/elevator-cmd-norm" value="0.0" action="FG_RAMP" tc="0.3"/>
       <notify/>
     </event>
     <event name="recovered">
-      <description>alpha below 15 deg: override off, power up, roll the wings level</description>
+      <description>alpha below 15 deg: override off, full power, roll the wings level; the FCS flies the pull-out</description>
       <condition>
         simulation/sim-time-sec ge 4.2
         aero/alpha-deg le 15.0
       </condition>
       <set name="fcs/pitch-override" value="0"/>
-      <set name="fcs/throttle-cmd-norm" value="0.9"/>
+      <set name="fcs/throttle-cmd-norm" value="1.0"/>
       <set name="fcs/aileron-cmd-norm" value="-0.6" action="FG_RAMP" tc="0.3"/>
       <notify/>
     </event>
@@ -83,23 +87,6 @@
         attitude/phi-deg ge -5.0
       </condition>
       <set name="fcs/aileron-cmd-norm" value="0.0" action="FG_RAMP" tc="0.3"/>
-      <notify/>
-    </event>
-    <event name="dive-pull">
-      <description>nose below the horizon: pull about 3 g</description>
-      <condition>
-        simulation/sim-time-sec ge 5.0
-        attitude/theta-deg le -3.0
-      </condition>
-      <set name="fcs/elevator-cmd-norm" value="-0.25" action="FG_RAMP" tc="0.3"/>
-      <notify/>
-    </event>
-    <event name="level">
-      <condition>
-        simulation/sim-time-sec ge 6.0
-        attitude/theta-deg ge 2.0
-      </condition>
-      <set name="fcs/elevator-cmd-norm" value="0.0" action="FG_RAMP" tc="0.5"/>
       <notify/>
     </event>
   </run>
