@@ -98,7 +98,7 @@ def test_the_comparison_can_fail(reference):
     """A 1e-6 change of the cg (a real change of the flight) is caught."""
     cols = list(reference["cobra/columns"])
     ref = reference["cobra/data"]
-    res = Simulation.from_script("cobra", settings={"inertia/xcg-frac-cbar": 0.350001}).run()   # the script's cg + 1e-6
+    res = Simulation.from_script("cobra", settings={"inertia/xcg-frac-cbar": 0.360001}).run()   # the script's cg + 1e-6
     new = np.column_stack([res[c] for c in cols])[::10]
     scale = np.maximum(np.max(np.abs(ref), axis=0), 1e-300)
     assert np.max(np.abs(new - ref) / scale) > 1e-9

@@ -626,7 +626,7 @@ LESSON_GRADES = {
     "flat_spin_recovery": ([("within_s", "passed"), ("min_altitude_ft", "passed"), ("max_nz_g", "passed")],
                            "passed"),
     "cobra": ([("reach_alpha_deg", "passed"), ("within_s", "passed"), ("max_altitude_loss_ft", "passed"),
-               ("max_nz_g", "failed")], "failed"),       # the scripted Cobra peaks at 11.25 g (docs/scenarios.md)
+               ("max_nz_g", "passed")], "passed"),       # 7.51 g at the cg (11.25 g, failed, before issue 23 item 4)
 }
 LESSON_SPEED = 40.0          # simulation seconds per wall second: the 195 s of the three lessons in ~5 s
 

@@ -299,7 +299,8 @@ def test_reset_is_a_new_attempt_and_another_flight_ends_the_lesson(tmp_path):
 def test_the_live_grade_is_the_grade_of_the_recording(tmp_path):
     """The Cobra lesson flown frame by frame (as the loop does): the station's live grade at the end, the
     .md's and the grade of the recorded CSV (:func:`grade_table`) are the same; the scripted Cobra passes
-    three criteria and fails "no more than 9 g" (11.25 g at the cg, docs/scenarios.md)."""
+    all four criteria, "no more than 9 g" with 7.51 g at the cg (11.25 g and failed before issue 23 item 4,
+    docs/scenarios.md)."""
     from pyjsb_highalpha.apps.trainer.session import TrainerSession
 
     session = TrainerSession(lesson="cobra", record_dir=tmp_path)
@@ -311,16 +312,16 @@ def test_the_live_grade_is_the_grade_of_the_recording(tmp_path):
         session.close()
     crits = [c for t in live["tasks"] for c in t["criteria"]]
     assert [(c["key"], c["state"]) for c in crits] == [("reach_alpha_deg", PASSED), ("within_s", PASSED),
-                                                       ("max_altitude_loss_ft", PASSED), ("max_nz_g", FAILED)]
-    assert crits[3]["value"] == pytest.approx(11.25, abs=0.01) and crits[1]["value"] == pytest.approx(5.8, abs=0.05)
-    assert live["result"] == FAILED
+                                                       ("max_altitude_loss_ft", PASSED), ("max_nz_g", PASSED)]
+    assert crits[3]["value"] == pytest.approx(7.51, abs=0.01) and crits[1]["value"] == pytest.approx(7.1, abs=0.05)
+    assert live["result"] == PASSED
     rec = grade_table(session.lesson, session.last_recording, end_s=session.grader.end_s)
     assert [(c["state"], c["detail"]) for t in rec.state()["tasks"] for c in t["criteria"]] == \
         [(c["state"], c["detail"]) for c in crits]
     md = session.last_recording.with_suffix(".md").read_text()
-    assert "Grade: **failed** (3 of 4 criteria passed, 1 failed)." in md
+    assert "Grade: **passed** (4 of 4 criteria passed, 0 failed)." in md
     assert (f"| 2. Bring the nose down and recover to normal flight | no more than 9 g | peak {crits[3]['value']:.2f} g "
-            f"| failed at ") in md
+            f"| passed at ") in md
     assert not math.isnan(crits[0]["value"])
 
 
@@ -331,7 +332,9 @@ def test_each_decision_is_one_notice():
     from pyjsb_highalpha.apps.trainer.session import TrainerSession
 
     out = io.StringIO()
-    session = TrainerSession(lesson="cobra", stream=out)
+    # the Cobra at the paper's entry with the full -25 deg tail: over 9 g during the pull (issue 23)
+    session = TrainerSession(lesson="cobra", stream=out, settings={"ic/mach": 0.49, "inertia/xcg-frac-cbar": 0.35,
+                                                                   "fcs/elevator/min-deg": -25.0})
     try:
         while session.t_s < 3.5:
             session.step()

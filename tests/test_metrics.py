@@ -336,7 +336,7 @@ def test_cobra_nz_equals_the_body_acceleration_and_gravity_balance():
            - r["accelerations/wdot-ft_sec2"] + r["accelerations/gravity-ft_sec2"] * np.cos(th) * np.cos(ph)) / G0
     force = -r["forces/fbz-total-lbs"] / r["inertia/weight-lbs"]
     nz = r["accelerations/Nz"]
-    assert np.ptp(kin) > 10.0                                           # a real manoeuvre (-1 ... 11 g)
+    assert np.ptp(kin) > 7.0                                            # a real manoeuvre (-0.3 ... 7.5 g)
     err = np.abs(kin[1:-1] - nz[2:])
     assert err.max() < 0.005, f"max |Nz - kinematic| = {err.max():.4f} g at {r.time[2:][np.argmax(err)]:.2f} s"
     assert np.abs(force[1:-1] - nz[2:]).max() < 1e-5

@@ -64,7 +64,7 @@ def test_the_settings_rule_on_the_cobra():
     assert plan.replaced == (("trim", "inertia/xcg-frac-cbar"),)
     copy = etree.fromstring(plan.text)
     sets = {s.get("name"): s.get("value") for s in copy.find("run").find("event").findall("set")}
-    assert sets == {"inertia/xcg-frac-cbar": "0.3", "simulation/do_simple_trim": "0"}
+    assert sets == {"inertia/xcg-frac-cbar": "0.3", "fcs/elevator/min-deg": "-20.0", "simulation/do_simple_trim": "0"}
     with pytest.raises(InputError, match="in its event 'pull'"):
         settings_plan(info, {"fcs/throttle-cmd-norm": 0.5})
 

@@ -261,7 +261,7 @@ def _cobra_peak(**set_):
     return float(np.max(res["aero/alpha-deg"])), res, sim
 
 
-def _separate_trim(xcg, init="init_cobra", settings=None):
+def _separate_trim(xcg, init="init_cobra_9g", settings=None):
     """An entry trimmed on its own: f16ha, ``init``, cg ``xcg``, JSBSim's longitudinal trim, no hooks."""
     from pyjsb_highalpha.core.paths import ROOT
     from pyjsb_highalpha.fdm.loading import load_aircraft
@@ -278,22 +278,25 @@ def _separate_trim(xcg, init="init_cobra", settings=None):
 
 @pytest.mark.slow
 def test_a_setting_wins_over_the_scripts_initialisation_event():
-    """cobra.xml sets the cg to 0.35 in its t = 0 trim event: the user's cg replaces it there (issue 20).
+    """cobra.xml sets the cg to 0.36 in its t = 0 trim event: the user's cg replaces it there (issue 20).
 
-    Before, every cg gave the 0.35 flight (peak alpha 90.395 deg).
+    Before, every cg gave the script's own flight.  With the tail stopped at -20 deg (issue 23) only the
+    script's 0.36 passes 85 deg (88.1); 0.35 peaks at 82.3, 0.33 at 67.1, 0.30 at 76.1 deg.
     """
     script = Path(Simulation.from_script("cobra", hooks=None).script)
     before = script.read_bytes()
     p30, r30, s30 = _cobra_peak(**{XCG: 0.30})
     p33, _, _ = _cobra_peak(**{XCG: 0.33})
-    p35, r35, _ = _cobra_peak(**{XCG: 0.35})
+    p35, _, _ = _cobra_peak(**{XCG: 0.35})
+    p36, r36, _ = _cobra_peak(**{XCG: 0.36})
     plain, r0, _ = _cobra_peak()
     assert s30.replaced == (("trim", XCG),) and r30.settings == {XCG: 0.30}
-    assert p35 == plain and np.array_equal(r35.data, r0.data)       # the script's own value: the same flight
-    assert p30 < 60.0 < p33 < 85.0 < p35                                # the header: ~57 deg at 0.30
+    assert p36 == plain and np.array_equal(r36.data, r0.data)       # the script's own value: the same flight
+    assert max(p30, p33) < p35 < 85.0 < p36                             # each cg its own flight
     assert script.read_bytes() == before                               # a copy was loaded, the file is as it was
     # the trim was done at the user's cg: the first row is the trim at 0.30
-    assert r30["aero/alpha-deg"][0] == pytest.approx(_separate_trim(0.30)["aero/alpha-deg"], abs=1e-9)
+    trim30 = _separate_trim(0.30, settings={"fcs/elevator/min-deg": -20.0})      # as the script's trim event
+    assert r30["aero/alpha-deg"][0] == pytest.approx(trim30["aero/alpha-deg"], abs=1e-9)
     with pytest.raises(InputError, match=r"inertia/xcg-frac-cbar = 5 is outside its valid range \[0, 1\]"):
         Simulation.from_script("cobra", settings={XCG: 5.0})
 
@@ -301,7 +304,9 @@ def test_a_setting_wins_over_the_scripts_initialisation_event():
 def test_run_set_reaches_the_cobra(cli, tmp_path):
     r = cli("run", "cobra", "--set", f"{XCG}=0.30", "--out", "c30.csv", cwd=tmp_path)
     assert r.returncode == 0 and f"--set {XCG}=0.3 replaces the script's value in its event 'trim'" in r.stdout
-    assert float(np.max(Result.from_csv(tmp_path / "c30.csv")["aero/alpha-deg"])) < 60.0
+    res = Result.from_csv(tmp_path / "c30.csv")
+    # at cg 0.30 the -20 deg tail stalls the pull out near alpha 48 deg (the script's cg 0.36: 88 deg by 4.3 s)
+    assert float(np.max(res["aero/alpha-deg"][res.time < 6.0])) < 60.0
 
 
 def test_a_setting_that_a_later_event_overrides_is_refused(cli, tmp_path):
@@ -321,8 +326,8 @@ def test_a_batch_case_gets_the_same_settings_rule():
 
     peaks = [run_case(Case(index=i, id=f"c{i:05d}", seed=0, variant="", replicate=0, params={XCG: x},
                            script="cobra", metrics=("peak_alpha_deg",)))["peak_alpha_deg"]
-             for i, x in enumerate((0.30, 0.35))]
-    assert peaks[0] < 60.0 < 85.0 < peaks[1]
+             for i, x in enumerate((0.33, 0.36))]
+    assert peaks[0] < 70.0 < 85.0 < peaks[1]           # 67.1 and 88.1 deg: the -20 deg tail needs the aft cg
     study = study_from_dict({"name": "s", "script": "cobra", "metrics": ["peak_alpha_deg"],
                              "design": {"kind": "grid", "grid": {"fcs/throttle-cmd-norm": [0.5]}}})
     with pytest.raises(InputError, match="s: fcs/throttle-cmd-norm=0.5: script cobra.xml sets"):
@@ -333,7 +338,7 @@ def test_the_first_row_is_the_state_after_the_initialisation_events():
     """Row 0 is the trimmed state (it was the initialisation file's alpha 4.0, then 1.73 at the first step)."""
     res = Simulation.from_script("cobra").run(until=0.5)
     a = res["aero/alpha-deg"]
-    trim = _separate_trim(0.35)
+    trim = _separate_trim(0.36, settings={"fcs/elevator/min-deg": -20.0})
     assert res.time[0] == 0.0 and res.time[1] == pytest.approx(1 / 120, abs=1e-9)
     assert a[0] == pytest.approx(trim["aero/alpha-deg"], abs=1e-9)
     assert res["fcs/elevator-pos-deg"][0] == pytest.approx(trim["fcs/elevator-pos-deg"], abs=1e-8)
@@ -413,7 +418,7 @@ def test_hooks_default_plus_mine():
     assert [h.name for h in both.hooks] == ["unsteady", "sine"] and [h.name for h in mine.hooks] == ["sine"]
     peak = {k: float(np.max(s.run()["aero/alpha-deg"])) for k, s in (("plain", plain), ("both", both),
                                                                        ("mine", mine))}
-    assert peak["both"] == peak["plain"] > 89.0 > 88.0 > peak["mine"]
+    assert peak["both"] == peak["plain"] > 87.5 > peak["mine"]          # 88.1 and 86.9 deg
     from pyjsb_highalpha.physics.unsteady import UnsteadyAero
 
     own = Simulation.from_script("cobra", hooks=["default", UnsteadyAero(channels=["cm"])])

@@ -42,7 +42,7 @@ def _header(path: Path):
 def test_the_file_list_is_complete():
     names = {_id(p) for p in FILES}
     for must in ("aircraft/f16ha/f16ha.xml", "aircraft/f16ha/f16ha-aero.xml", "aircraft/f16ha/gear.xml",
-                 "aircraft/f16ha/propulsion.xml", "aircraft/f16ha/external-reactions.xml", "aircraft/f16ha/init_cobra.xml",
+                 "aircraft/f16ha/propulsion.xml", "aircraft/f16ha/external-reactions.xml", "aircraft/f16ha/init_cobra.xml", "aircraft/f16ha/init_cobra_9g.xml",
                  "aircraft/f16ha/Systems/f100-engine.xml", "aircraft/f16ha/Systems/fcs-f16ha-params.xml",
                  "systems/fcs-highalpha.xml", "systems/spin-recovery.xml", "systems/turbulence.xml",
                  "engine/f100-f16ha.xml", "engine/direct.xml", "tests/aircraft/gk-tripod/gk-tripod.xml",
@@ -79,6 +79,7 @@ CITES = {
     "systems/spin-recovery.xml": {"TsAGI 2001"},
     "systems/antispin-chute.xml": {"TsAGI 2001"},
     "aircraft/f16ha/init_cobra.xml": {"TsAGI 2001"},
+    "aircraft/f16ha/init_cobra_9g.xml": {"TsAGI 2001"},
     "tests/aircraft/gk-tripod/gk-tripod.xml": {"GK 1994", "TsAGI 2001"},
 }
 
@@ -130,6 +131,7 @@ def test_stock_jsbsim_loads_every_f16ha_file_with_its_header(tmp_path):
 @pytest.mark.parametrize("init, prop, expected", [
     ("init_15k_500fps", "ic/h-agl-ft", 15000.0), ("init_15k_500fps", "ic/vt-fps", 500.0),
     ("init_cobra", "ic/h-agl-ft", 1423.0), ("init_cobra", "ic/mach", 0.49), ("init_cobra", "ic/psi-true-deg", 90.0),
+    ("init_cobra_9g", "ic/h-agl-ft", 1423.0), ("init_cobra_9g", "ic/mach", 0.40), ("init_cobra_9g", "ic/psi-true-deg", 90.0),
     ("init_deep_stall", "ic/h-agl-ft", 25000.0), ("init_flat_spin", "ic/h-agl-ft", 40000.0),
     ("init_flat_spin", "ic/alpha-deg", 7.0), ("init_runway", "ic/psi-true-deg", 120.0),
     ("init_runway", "ic/h-agl-ft", 4.7),
