@@ -13,7 +13,7 @@ line: ``pyjsb-highalpha identify-flight FLIGHT.csv --script cobra --params P1 P2
 # %%
 # The "flight test"
 # -----------------
-# The first 5 s of the Cobra (the pull to 90 deg alpha and the push) with the pitch
+# The first 5 s of the Cobra (the pull to 88 deg alpha and the push) with the pitch
 # channel's time-constant scale and cubic gain changed, plus seeded noise on the
 # longitudinal measurements.
 import numpy as np
@@ -34,12 +34,13 @@ print(len(flight), "samples,", f"{flight['simulation/sim-time-sec'].iloc[-1]:.1f
 # -------
 # The script gives the aircraft and its run properties; its events are off (the record's
 # controls replace the pilot), so the flight's configuration that the script's trim event
-# set, the cg, is given as a setting.  The initial state of each fitted output is
+# set, the cg and the tail's -20 deg stop, is given as settings.  The initial state of each fitted output is
 # estimated too (nuisance parameters ``ic/...``), and ``horizons=()`` fits the whole record
 # at once (the Cobra is not chaotic; a spin needs the growing horizons).
 from pyjsb_highalpha import identify_flight
 
-fit = identify_flight(flight, script="cobra", params=list(TRUTH), settings={"inertia/xcg-frac-cbar": 0.35},
+fit = identify_flight(flight, script="cobra", params=list(TRUTH),
+                      settings={"inertia/xcg-frac-cbar": 0.36, "fcs/elevator/min-deg": -20.0},
                       outputs=list(NOISE), horizons=(),
                       bounds={"aero/unsteady/cm/tau-scale": (0.2, 5.0), "aero/unsteady/cm/k3": (0.0, 20.0)})
 for name, truth in TRUTH.items():

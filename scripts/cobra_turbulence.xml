@@ -16,10 +16,13 @@
   Entry (init_cobra_9g): H0 = 1423 ft as in the paper, Mach 0.40 (444 ft/s,
   487 km/h) instead of its Mach 0.49, flight-path angle 0, wings level, trimmed
   by JSBSim's own longitudinal trim with the augmented FCS.  The speed follows
-  from Nz = qbar S C_N / W: with the pull's effective C_N of 2.5-2.7 at the g
-  peak, 8.8 g needs qbar <= about 240 lbf/ft^2 at the entry (Mach 0.42 here);
-  Mach 0.40 leaves room for turbulence.  The real Cobra is entered slower
-  still, at about 400-450 km/h (figure quoted in issue 23).
+  from Nz = qbar S C_N / W: at the g peak (alpha 40 deg, 1.1 s into the pull)
+  the effective C_N is 2.77 and qbar 0.82 of the entry's, so Nz = 0.033 g per
+  lbf/ft^2 of entry qbar and 8.8 g needs qbar <= 265 lbf/ft^2 (Mach 0.43 here);
+  Mach 0.40 (225 lbf/ft^2) gives 7.5 g, leaving room for gusts (7.2-7.8 g in
+  the turbulence ensemble).  The real Cobra is entered slower still, at about
+  400-450 km/h (the figure quoted in issue 23, an assumption not checked
+  against a primary source here).
   cg 0.36 cbar (0.35 in the paper's entry): with the tail stopped at -20 deg
   the pull peaks at 82-84 deg at cg 0.35 from any entry Mach 0.34-0.49 at this
   altitude (85 deg only above about 15,000 ft); 0.01 cbar aft gives 88 deg

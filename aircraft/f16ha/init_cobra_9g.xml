@@ -1,10 +1,10 @@
 <?xml version="1.0"?>
 <!-- Cobra entry inside the F-16's +9 g (issue 23): the paper's Fig. 19 altitude and heading, H0 = 1423 ft,
      Mach 0.40 (444 ft/s true, 487 km/h) instead of the paper's Mach 0.49, flight-path angle 0, wings level.
-     The speed is chosen from Nz = qbar S C_N / W: the pull's effective normal-force coefficient is 2.5-2.7 at
-     its g peak (alpha 35-40 deg), so 8.8 g needs qbar <= about 240 lbf/ft^2 at the entry (docs/scenarios.md,
-     "Load factor and the F-16's limits"); Mach 0.40 keeps the peak at 7.5 g, with room for the turbulence
-     ensemble.  The real Cobra is entered slower still, at about 400-450 km/h (Mach 0.33-0.37 here). -->
+     The speed is chosen from Nz = qbar S C_N / W: at the pull's g peak the effective C_N is 2.77 and qbar 0.82 of
+     the entry's, so 8.8 g needs an entry qbar <= 265 lbf/ft^2 (Mach 0.43) (docs/scenarios.md, "Load factor and the
+     F-16's limits"); Mach 0.40 (225 lbf/ft^2) gives 7.5 g, with room for gusts.  The real Cobra is entered slower
+     still, at about 400-450 km/h (Mach 0.33-0.37 here; the figure quoted in issue 23). -->
 <initialize name="init_cobra_9g">
   <fileheader>
     <author>pyjsb-highalpha developers</author>

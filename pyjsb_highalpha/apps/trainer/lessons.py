@@ -554,7 +554,7 @@ class LessonGrader:
         return "incomplete" if self.ended == "stopped" else "in progress"
 
     def _detail(self, lv) -> str:
-        """The measured value of a criterion, as shown (``"recovered in 26.7 s"``, ``"peak 11.25 g"``)."""
+        """The measured value of a criterion, as shown (``"recovered in 26.7 s"``, ``"peak 7.51 g"``)."""
         c, v = lv.crit, lv.value
         if not math.isfinite(v):
             return "not yet" if lv.state == PENDING else "no sample in its window"
