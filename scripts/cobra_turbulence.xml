@@ -19,7 +19,7 @@
   from Nz = qbar S C_N / W: at the g peak (alpha 40 deg, 1.1 s into the pull)
   the effective C_N is 2.77 and qbar 0.82 of the entry's, so Nz = 0.033 g per
   lbf/ft^2 of entry qbar and 8.8 g needs qbar <= 265 lbf/ft^2 (Mach 0.43 here);
-  Mach 0.40 (225 lbf/ft^2) gives 7.5 g, leaving room for gusts (7.2-7.8 g in
+  Mach 0.40 (225 lbf/ft^2) gives 7.5 g, leaving room for gusts (7.2-8.0 g in
   the turbulence ensemble).  The real Cobra is entered slower still, at about
   400-450 km/h (the figure quoted in issue 23, an assumption not checked
   against a primary source here).

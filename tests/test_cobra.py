@@ -122,7 +122,7 @@ def test_cobra_tail_limit_caps_alpha():
 @pytest.mark.slow
 def test_cobra_within_the_limits_in_turbulence():
     """Robustness: the cobra_turbulence flight (the same design in moderate Dryden turbulence) stays
-    within 9 g and past 85 deg over a few gust sequences (the 32-flight study: 7.2-7.8 g, 86.0-90.0 deg)."""
+    within 9 g and past 85 deg over a few gust sequences (the 32-flight study: 7.2-8.0 g, 86.7-90.8 deg)."""
     for seed in (3, 11, 19, 27):
         r = Simulation.from_script("cobra_turbulence", settings={"atmosphere/randomseed": seed}).run()
         assert r.ok, r.error

@@ -139,7 +139,8 @@ FIGURES = (
         script="deep_stall")),
     _figure("cobra-turbulence", "Cobra in moderate Dryden turbulence: Monte-Carlo spread", Distributions(
         "cobra_turbulence",
-        "The Cobra of Fig. 19 (script cobra_turbulence: same entry, trim and pilot events) flown {n_cases} "
+        "The Cobra of Fig. 19 (script cobra_turbulence: same entry, Mach 0.40 at 1423 ft, cg 0.36, tail stopped at "
+        "-20 deg, same trim and pilot events; issue 23) flown {n_cases} "
         "times in moderate low-altitude Dryden turbulence (Tustin, 30 ft/s at 20 ft AGL, severity 4, on from "
         "0.5 s), each with its own gust sequence (atmosphere/randomseed = the case's seed; study {study}, "
         "seed {seed}). Peak alpha: {peak_alpha_deg}. Heading change: {heading_change_deg}. Speed loss: "
@@ -196,7 +197,12 @@ FIGURES = (
     _figure("fig19", "Cobra manoeuvre", TimeHistory(
         "cobra",
         "Cobra from H0 = {initial_altitude_ft:.0f} ft, V0 = {initial_speed_fps:.0f} ft/s (script cobra), "
-        "limiter overridden: full aft stick then forward. Alpha peaks at {peak_alpha_deg:.1f} deg at "
+        "inside the F-16's limits (issue 23): cg 0.36 cbar, AoA limiter overridden, full aft stick against the "
+        "tail's -20 deg stop until the pitch rate reverses, then stick neutral (tail -0.3 deg) for the nose-down "
+        "and the FCS for the pull-out; the tail stays within the paper's -20...0 deg axis until the FCS is back. "
+        "Where it differs from the paper: the paper's entry (Mach 0.49, 544 ft/s, cg 0.35) pulls 10.9 g with "
+        "this tail (81 deg alpha; 11.2 g and 89 deg with -25 deg), so the entry is Mach 0.40 and the cg 0.01 cbar "
+        "aft (docs/scenarios.md, 'Load factor and the F-16's limits'). Alpha peaks at {peak_alpha_deg:.1f} deg at "
         "{time_of_peak_alpha_s:.2f} s and stays above 30 deg for {time_above_alpha_s:.2f} s; speed loss "
         "{speed_loss_fps:.0f} ft/s; heading change {heading_change_deg:+.1f} deg; altitude change "
         "{altitude_change_ft:+.0f} ft. " + _NZ_SENTENCE + "Final state: {final_state}. Time histories in {id}.png, the "
