@@ -212,6 +212,25 @@ def test_multistep_history_starts_at_the_trimmed_state():
     assert np.ptp(a[:20]) < 2e-4 and np.max(np.abs(q)) < 1e-4 and np.ptp(a) < 3e-3
 
 
+def test_multistep_history_holds_the_flown_derivatives_without_a_trim():
+    """Molniya-1 (no trim at its start): the first frames fly the start state's own acceleration.
+
+    ``run_ic`` fills AB3's history with derivatives evaluated with the integration suspended, where
+    molniya1's trim thrust balance adds the engine's steady thrust (the propeller is not at its steady
+    speed at t = 0: the flown acceleration is 1.43 ft/s^2).  The runner's history frames
+    (``HISTORY_FRAMES``) replace them: the airspeed's first increments agree to 1e-3, at 1/120 s as at
+    1/960 s (they were -0.002, 2.74 and 0.82 ft/s^2: a kick of first order in dt).
+    """
+    for k in (1, 8):
+        dt = 1 / (120 * k)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            r = Simulation.from_script("molniya_pitch_oscillation", dt=dt).run(until=4 * dt, warn=False)
+        acc = np.diff(r["velocities/vt-fps"][:4]) / dt
+        assert acc[0] == pytest.approx(acc[1], rel=1e-3) and acc[1] == pytest.approx(acc[2], rel=2e-2), (k, acc)
+        assert 1.0 < acc[0] < 2.0, (k, acc)
+
+
 def test_systems_read_the_frames_own_air_data():
     """systems/air-data.xml gives the systems FGAuxiliary's alpha, beta, qbar, airspeed and Mach of the same frame.
 

@@ -24,8 +24,10 @@ JSBSim executes them (with any other event whose condition holds) in a frame of
 :data:`INIT_STEP` (1 ns, so the airframe does not move) that ends at the start
 time.  Then the hooks are bound, a second such
 frame evaluates the properties they start from (the unsteady targets; it is run
-without hooks too, so that every run of a script starts the same way) and they
-are started, in steady motion at that state.  A trim there is thus done
+without hooks too, so that every run starts the same way), the hooks are
+started, in steady motion at that state, and :data:`HISTORY_FRAMES` more such
+frames fill the airframe's multistep history with derivatives of the flown model
+at the start state.  A trim there is thus done
 without the hooks, on the static model, which is the full model's steady state
 (a Goman-Khrabrov state at its target adds nothing).  (A frame with the
 integration suspended would do the evaluation too, but the XML's ``dt = 0``
@@ -34,7 +36,8 @@ would start at full thrust.)  The first recorded
 row is that state: the one the run starts from (a trim's result, not the
 initialisation file's guess).  Stock JSBSim runs those events in its first
 frame, at ``t = dt``.  A script without initialisation events starts as an
-aircraft does: from the initial condition, the hooks bound after ``run_ic``.
+aircraft does: from the initial condition, the hooks bound after ``run_ic``, then
+the second frame and the history frames.
 
 The result is a :class:`~pyjsb_highalpha.sim.result.Result`; the command line
 is :mod:`pyjsb_highalpha.cli.run`.
@@ -71,6 +74,18 @@ BACKENDS = ("python", "native")
 
 #: length of the frame in which a script's initialisation events run before the first recorded row, s
 INIT_STEP = 1e-9
+
+#: length of the history frames (:data:`HISTORY_FRAMES`), s: short enough that they leave the state the run
+#: starts from (a replay from a recorded first row, ``analysis.flight_identification``) unchanged to round-off
+HISTORY_STEP = 1e-12
+
+#: frames of :data:`HISTORY_STEP` flown after the hooks are started, before the first recorded row: after
+#: them every derivative that third-order Adams-Bashforth uses in the first frame was evaluated with the
+#: integration running and the hooks' steady outputs (``docs/numerics.md``, "Multistep start").  The history
+#: that ``run_ic`` or a trim leaves holds the derivative of the models evaluated with ``dt = 0``, where the
+#: XML's conventions may apply other forces (molniya1's trim thrust balance: the engine's steady thrust,
+#: 1.7 ft/s^2 of acceleration more than its propeller gives at the start)
+HISTORY_FRAMES = 3
 
 #: JSBSim's integration schemes of a run (``docs/numerics.md``, issue 25): third-order Adams-Bashforth
 #: (4) for the body rates, the velocity, the attitude and the position, instead of JSBSim's default
@@ -222,10 +237,13 @@ class Simulation:
         if init:
             self._init_frame()           # the script's initialisation events (a trim: without the hooks)
         self.hooks: list[Hook] = make_hooks(hooks, self.fdm, exclude=self._native)
-        if init:                         # with the hooks bound: evaluates what they start from (their targets);
-            self._init_frame()           # run without hooks too, so that hooks=None starts the same way
+        # with the hooks bound: evaluates what they start from (their targets); run without hooks too, so that
+        # hooks=None starts the same way (a script without initialisation events: as short as the history frames)
+        self._init_frame(INIT_STEP if init else HISTORY_STEP)
         for h in self.hooks:            # steady motion at the state the run starts from
             h.start()
+        for _ in range(HISTORY_FRAMES):  # the multistep history: derivatives of the flown model, hooks started
+            self._init_frame(HISTORY_STEP)
         names = list(RECORDED)
         for h in self.hooks:
             names += [s for s in h.state_names if s not in names]
@@ -301,25 +319,31 @@ class Simulation:
                              f"docs/backends.md)", parameter="backend", value="native")
         return tuple(native)
 
-    def _init_frame(self) -> None:
-        """One JSBSim frame of :data:`INIT_STEP` that ends at the script's start time (module docstring).
+    def _init_frame(self, step: float = INIT_STEP) -> None:
+        """One JSBSim frame of ``step`` (s, :data:`INIT_STEP`) that ends at the run's start time (module docstring).
 
         The script's events whose condition holds fire in it (the first call: the
-        initialisation events); the airframe moves by 1 ns of flight.
+        initialisation events); the airframe moves by ``step`` of flight.
+
+        Parameters
+        ----------
+        step : float
+            Length of the frame, s (:data:`INIT_STEP`, or :data:`HISTORY_STEP` for the history frames).
 
         Raises
         ------
         HighAlphaError
             JSBSim failed in them (a trim that finds no trimmed state, ...).
         """
-        fdm, start = self.fdm, self._info.start
-        t0 = start - INIT_STEP
-        while t0 + INIT_STEP < start:            # the frame ends exactly at the start time
+        fdm = self.fdm
+        start = self._info.start if self._info is not None else fdm.get_sim_time()
+        t0 = start - step
+        while t0 + step < start:                 # the frame ends exactly at the start time
             t0 = math.nextafter(t0, math.inf)
         lg = logger()
         fired = lg.collect_events()
         fdm.set_sim_time(t0)
-        fdm.set_dt(INIT_STEP)
+        fdm.set_dt(step)
         try:
             fdm.run()
         except RuntimeError as exc:              # JSBSim's own failures (the trim event, ...)
