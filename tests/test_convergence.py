@@ -16,11 +16,14 @@ JSBSim's default integrators 2.3 then 3.0 (first order, and 100-400 times larger
 systems before FGAuxiliary and FGAccelerations, so the FCS and the engine read the previous
 frame's air data, alphadot and load factor; the actuators held their frame-end input; a script's
 throttle step acted a frame early.  These first-order sources are removed in the XML
-(systems/air-data.xml, first-order-hold actuators, the throttle of the frame's start): the flat
-spin with the hooks converges at second order in every state, the Cobra in its rates and airspeed;
-the Cobra's alpha and theta and the flat spin without hooks have second-order errors whose ratios
-scatter (rate-limit transitions, clips and table kinks inside a frame); molniya1 stays first order
-through JSBSim's propeller (FGPropeller advances the rotor speed by explicit Euler).  On every
+(systems/air-data.xml, first-order-hold actuators, the throttle of the frame's start), and the
+multistep history starts with derivatives of the flown model (the runner's history frames): the
+flat spin with the hooks converges at second order in every state, the Cobra in its rates and
+airspeed; the Cobra's alpha and theta and the flat spin without hooks have second-order errors
+whose ratios scatter (the tail's rate-limit entry and exit inside a frame, the stick's clip, the
+kinks of the linearly interpolated tables under AB3: docs/numerics.md, "What limits it, measured");
+molniya1 stays first order through JSBSim's propeller (FGPropeller advances the rotor speed by
+explicit Euler; with the rotor frozen it converges at second order).  On every
 flight the tests also assert what the frame's numerics deliver: the integrators cut the error,
 the hook coupling adds no error of its own (it did: ten times the airframe's alpha error on the
 Molniya-1 flight), the Molniya-1 limit cycle is converged at the script's step, and time events
@@ -28,6 +31,8 @@ fire on the time grid.
 """
 from __future__ import annotations
 
+import re
+import shutil
 import warnings
 
 import numpy as np
@@ -55,33 +60,33 @@ OPEN_UNTIL = 5.0
 ORDER_STATES = (0, 1, 2, 3, 6)
 
 
-def _fly(script, dt, hooks, settings, until):
+def _fly(script, dt, hooks, settings, until, root=None):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         h = "default" if hooks else None
         if script is None:            # the open-loop flight
             sim = Simulation("f16ha", dt=dt, hooks=h, ic=OPEN_IC, settings={**OPEN_SETTINGS, **settings})
         else:
-            sim = Simulation.from_script(script, dt=dt, hooks=h, settings=settings)
+            sim = Simulation.from_script(script, dt=dt, hooks=h, settings=settings, root=root)
         res = sim.run(until=until, warn=False)
     assert res.status == "completed", res.error
     return np.column_stack([res[c] for c in STATES])
 
 
-def errors(script, hooks, settings=None, levels=(1, 2, 4), until=None):
+def errors(script, hooks, settings=None, levels=(1, 2, 4), until=None, root=None):
     """Largest error of every state over the window at dt = 1/(120 k), against dt = 1/960.
 
-    ``script`` None: the open-loop flight (module doc).
+    ``script`` None: the open-loop flight (module doc); ``root`` another JSBSim root (a modified copy).
 
     Returns
     -------
     numpy.ndarray, shape (len(levels), 7)
     """
     until = until or (OPEN_UNTIL if script is None else WINDOWS[script])
-    ref = _fly(script, 1 / 960, hooks, settings or {}, until)
+    ref = _fly(script, 1 / 960, hooks, settings or {}, until, root)
     out = []
     for k in levels:
-        y = _fly(script, 1 / (120 * k), hooks, settings or {}, until)
+        y = _fly(script, 1 / (120 * k), hooks, settings or {}, until, root)
         r = ref[:: 8 // k]
         n = min(len(y), len(r))
         d = y[:n] - r[:n]
@@ -261,7 +266,7 @@ def test_systems_read_the_frames_own_air_data():
 @pytest.mark.slow
 def test_flat_spin_converges_at_second_order_with_hooks():
     """The flat spin's entry (0-20 s: trim, augmented FCS, pro-spin controls, spin-up), hooks on: alpha, q, theta,
-    p, r and V errors shrink >= 3.5 times per halving (measured 3.75-4.26 then 5.2-7.0; 2.3 then 3.0, first order,
+    p, r and V errors shrink >= 3.5 times per halving (measured 3.78-4.47 then 5.7-8.1; 2.3 then 3.0, first order,
     with the systems reading the previous frame's air data and JSBSim's alphadot, frame-end-held actuator inputs)."""
     e = errors("flat_spin", True)
     for j in (0, 1, 2, 4, 5, 6):
@@ -283,14 +288,47 @@ def test_cobra_rates_and_airspeed_converge_at_second_order():
     assert on[0] < 0.03 and on[1] < 3e-3, on
 
 
-@pytest.mark.xfail(strict=True, reason="JSBSim's FGPropeller advances the rotor speed by explicit Euler (first order; "
-                                       "not removable in stock JSBSim): docs/numerics.md")
+@pytest.mark.xfail(strict=True, reason="JSBSim's FGPropeller advances the rotor speed by explicit Euler and computes "
+                                       "the thrust from the speed before the step (first order; not removable in "
+                                       "stock JSBSim): docs/numerics.md")
 def test_molniya_propeller_spin_down_limits_the_order():
-    """Molniya-1, 0-4 s, hooks off, no control input: the propeller spins down from 2,094 to 1,848 rpm, and
-    alpha, theta and V converge at first order (2.3 then 3.0).  The rotor speed is a JSBSim state
-    (FGPropeller::Calculate: RPM += ExcessTorque/Ixx dt, the thrust from the speed before the step),
-    outside the systems and the airframe's integrators.  Strict: this fails loudly when it converges."""
+    """Molniya-1, 0-4 s, hooks off, no control input: the propeller slows down towards its equilibrium, and
+    alpha, theta and V converge at first order (2.34 then 3.00; errors at 1/120 s 3.0e-4 deg, 3.4e-4 deg,
+    3.4e-3 ft/s).  The rotor speed is a JSBSim state (FGPropeller::Calculate: RPM += ExcessTorque/Ixx/(2 pi) dt,
+    the thrust from the speed before the step), outside the systems, the hooks and the airframe's integrators;
+    with it frozen the flight converges at second order
+    (test_molniya_converges_at_second_order_with_the_rotor_speed_frozen).  Strict: this fails loudly when it
+    converges."""
     e = errors("molniya_pitch_oscillation", False, until=4.0)
     for j in (0, 2, 6):
         r1, r2 = _ratios(e[:, j])
         assert r1 > 3.5 and r2 > 3.5, (STATES[j], e[:, j], r1, r2)
+
+
+@pytest.mark.slow
+def test_molniya_converges_at_second_order_with_the_rotor_speed_frozen(tmp_path):
+    """The same flight on a copy of molniya1 whose propeller has 10^6 times its inertia (the rotor speed stays
+    within 2e-6 rpm of its start) and no gyroscopic moment (``propulsion/engine/propeller-sense`` = 0, else
+    the huge angular momentum would couple pitch and yaw): alpha and theta converge at second order
+    (measured 3.99 then 4.09, 4.02 then 4.13; errors at 1/120 s 9.3e-5 and 8.8e-5 deg, against 3.0e-4 and
+    3.4e-4 deg with the rotor turning down).
+
+    The measurement that the propeller's rotor is the flight's first-order source: with it frozen nothing
+    else of first order is left in alpha and theta (the airspeed keeps a first-order residual 240 times
+    smaller than with the rotor, 1.4e-5 ft/s at 1/120 s).
+    """
+    from pyjsb_highalpha.core.paths import ROOT
+
+    for sub in ("engine", "systems", "scripts", "aircraft/molniya1"):
+        shutil.copytree(ROOT / sub, tmp_path / sub, ignore=shutil.ignore_patterns("*.py", "__pycache__"))
+    prop = tmp_path / "aircraft" / "molniya1" / "Engines" / "molniya1-prop.xml"
+    text, n = re.subn(r'(<ixx unit="SLUG\*FT2">)\s*([0-9.eE+-]+)\s*(</ixx>)',
+                      lambda m: f"{m[1]} {float(m[2]) * 1e6!r} {m[3]}", prop.read_text())
+    assert n == 1
+    prop.write_text(text)
+    e = errors("molniya_pitch_oscillation", False, {"propulsion/engine/propeller-sense": 0.0}, until=4.0,
+               root=tmp_path)
+    for j in (0, 2):
+        r1, r2 = _ratios(e[:, j])
+        assert r1 > 3.5 and r2 > 3.5, (STATES[j], e[:, j], r1, r2)
+    assert e[0, 0] < 1.5e-4 and e[0, 6] < 1e-4, e[0]
