@@ -83,8 +83,8 @@ HISTORY_STEP = 1e-12
 #: them every derivative that third-order Adams-Bashforth uses in the first frame was evaluated with the
 #: integration running and the hooks' steady outputs (``docs/numerics.md``, "Multistep start").  The history
 #: that ``run_ic`` or a trim leaves holds the derivative of the models evaluated with ``dt = 0``, where the
-#: XML's conventions may apply other forces (molniya1's trim thrust balance: the engine's steady thrust,
-#: 1.7 ft/s^2 of acceleration more than its propeller gives at the start)
+#: XML's conventions may apply other forces (a trim thrust balance that gives a propeller engine its
+#: steady thrust while dt = 0, when the propeller is not at its steady speed at the start)
 HISTORY_FRAMES = 3
 
 #: JSBSim's integration schemes of a run (``docs/numerics.md``, issue 25): third-order Adams-Bashforth
