@@ -2,10 +2,11 @@
 # Set up a virtual environment in .venv (once), install the package with its
 # test extras, and run the test suite.
 #
-#   bash tools/test.sh                 # the full suite: every test but the opt-in ones (what .ci/run runs)
-#   bash tools/test.sh --quick         # without the tests marked slow (-m "not slow"), one pytest-xdist
-#                                      # worker per core (-n auto --dist loadfile: a file's tests stay in one
-#                                      # process), for the edit-test loop; add -n 0 for one process (--pdb)
+#   bash tools/test.sh                 # the full suite: every test but the opt-in ones (what .ci/run runs),
+#                                      # one pytest-xdist worker per core (-n auto --dist loadfile: a file's
+#                                      # tests stay in one process); add -n 0 for one process (--pdb)
+#   bash tools/test.sh --quick         # the same without the tests marked slow (-m "not slow"), for the
+#                                      # edit-test loop
 #   bash tools/test.sh [--quick] ARGS  # other arguments go to pytest (tests/test_x.py -k name, -x, ...)
 #
 # The opt-in tests are never run by default: `realtime` (wall-clock assertions; add --realtime or
@@ -24,9 +25,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 args=()
+workers=(-n auto --dist loadfile)   # unless the arguments choose (-n N, -n0, --numprocesses, -p no:xdist)
 for a in "$@"; do
-    if [ "$a" = "--quick" ]; then args+=(-m "not slow" -n auto --dist loadfile); else args+=("$a"); fi
+    case "$a" in
+        --quick) args+=(-m "not slow") ;;
+        -n|-n[0-9]*|--numprocesses*|--dist*|no:xdist) workers=(); args+=("$a") ;;
+        *) args+=("$a") ;;
+    esac
 done
+args=(${workers[@]+"${workers[@]}"} ${args[@]+"${args[@]}"})
 if [ -z "${PYJSB_NO_APT:-}" ] && ! command -v chromium >/dev/null 2>&1 && [ ! -x /usr/bin/chromium ]; then
     if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
         echo "tools/test.sh: installing Debian's chromium for the instructor page's browser test" >&2
