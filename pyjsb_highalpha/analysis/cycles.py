@@ -51,12 +51,14 @@ from pyjsb_highalpha.core.errors import InputError
 from pyjsb_highalpha.core.results import TableResult
 
 __all__ = ["Cycle", "CycleBranch", "find_cycle", "continue_cycles", "integrate_variational", "CYCLE_KINDS",
-           "METHODS", "MONODROMY"]
+           "METHODS", "MONODROMY", "BRANCH_MONODROMY"]
 
 #: special points continue_cycles can detect
 CYCLE_KINDS = ("fold_cycle", "period_doubling", "torus")
 #: secant iterations that land a fixed RK4 step on a table corner (find_cycle's ``corners``)
 _CORNER_ITERATIONS = 3
+#: sub-steps shorter than this fraction of the full step get the one-point (midpoint) Magnus rule
+_MAGNUS_SHORT = 0.2
 #: integration methods: solve_ivp's, or the fixed-step classical Runge-Kutta "rk4"
 METHODS = ("DOP853", "RK45", "Radau", "LSODA", "rk4")
 
@@ -254,7 +256,7 @@ class _Flow:
         dp = yT[n + n * n:] if with_p else None
         return xT, M, dp, self.fy(xT, p), smp
 
-    def _rk4_cornered(self, x0, T, p, samples):
+    def _rk4_cornered(self, x0, T, p, samples, nodes=None):
         """Fixed-step RK4 over ``[0, T]`` whose steps end on every table corner crossed.
 
         The grid ``k T / steps`` is kept; a step in which a corner value (``corners[0](x)``, read right
@@ -264,6 +266,8 @@ class _Flow:
         step follows from there.  No stage of any step straddles a corner, so the discrete flow map is
         as smooth in ``x0`` as each linear piece of ``f``: its finite-difference derivatives (the
         monodromy) keep the RK4 accuracy instead of the O(dt) error of a step across a corner.
+        ``nodes``, a list, receives every sub-step as ``(y, f(y), y_end, f(y_end), length)`` (what
+        :meth:`magnus_monodromy` integrates the variational equations along).
         Returns ``(x(T), f(x(T)), samples or None)``."""
         g, bps = self.corners
         fy = self.fy
@@ -335,10 +339,14 @@ class _Flow:
                         jc = int(np.argmin(np.abs(bc - vc[c]))) if len(bc) else 0
                         if len(bc) and abs(vc[c] - bc[jc]) <= 1e-9 * (1.0 + abs(bc[jc])) and vn[c] != v[c]:
                             nbc[c] = jc + 1 if vn[c] > v[c] else jc
+                    if nodes is not None:
+                        nodes.append((y, k1, yc, fc, tau))
                     y, k1, v, bins = yc, fc, vc, nbc
                     left -= tau
                     splits += 1
                     crossings += 1
+                if nodes is not None:
+                    nodes.append((y, k1, yn, fn, left))
                 y, k1, v, bins = yn, fn, vn, nb
                 if samples and (k + 1) % every == 0:
                     X.append(y.copy())
@@ -346,6 +354,84 @@ class _Flow:
         self.n_corners = crossings
         smp = (np.array(tt), np.array(X)) if samples else None
         return y, k1, smp
+
+    def landed_run(self, x0, T, p, samples=0):
+        """The fixed-step RK4 orbit with its sub-steps recorded: ``(x(T), f(x(T)), samples, nodes)``.
+
+        The steps land on the corners when there are corners (:meth:`_rk4_cornered`), else plain steps."""
+        if not (np.isfinite(T) and T > 0):
+            raise FloatingPointError("non-positive period")
+        nodes = []
+        saved = self.corners
+        if saved is None:
+            self.corners = (lambda x: (), [])
+        try:
+            yT, fT, smp = self._rk4_cornered(np.asarray(x0, float), T, p, samples, nodes=nodes)
+        finally:
+            self.corners = saved
+        return yT, fT, smp, nodes
+
+    def _jacobian_at(self, x, p, with_p):
+        """``[f_x | f_p]`` at ``x`` by forward differences about ``f(x)`` (``n + 2`` calls; ``n + 1`` without
+        ``f_p``), the steps of :meth:`derivs`'s forward scheme."""
+        n = self.n
+        f0 = self.fy(x, p)
+        A = np.empty((n, n + 1 if with_p else n))
+        h = REL_FORWARD * np.maximum(np.abs(x), self.scale)
+        for j in range(n):
+            e = np.zeros(n)
+            e[j] = h[j]
+            A[:, j] = (self.fy(x + e, p) - f0) / h[j]
+        if with_p:
+            hp = REL_FORWARD * max(abs(p), self.p_scale)
+            A[:, n] = (self.fy(x, p + hp) - f0) / hp
+        if not np.all(np.isfinite(A)):
+            raise FloatingPointError("non-finite Jacobian along the orbit")
+        return A
+
+    def magnus_monodromy(self, nodes, p, with_p=True):
+        """The monodromy (and ``d phi / d p``) from the variational equations along a landed RK4 orbit.
+
+        On each sub-step ``[t, t + h]`` of ``nodes`` (:meth:`landed_run`, which never straddles a table
+        corner) the variational equations ``Phi' = f_x Phi``, ``psi' = f_x psi + f_p`` are advanced by
+        the fourth-order Magnus integrator at the two Gauss points ``c = 1/2 -+ sqrt(3)/6``:
+        ``Omega = h/2 (A1 + A2) + sqrt(3) h^2 / 12 [A2, A1]``, ``[Phi psi; 0 1] <- exp(Omega) [Phi psi; 0 1]``
+        with ``A = [[f_x, f_p], [0, 0]]``.  The state at a Gauss point is the cubic Hermite interpolant
+        of the sub-step's ends and their ``f`` (error O(h^4), the same order); ``f_x`` and ``f_p`` there by
+        forward differences, ``n + 2`` calls of ``f`` per Gauss point.  Inside a sub-step ``f`` is smooth,
+        and since ``f`` is continuous across a corner the variational solution needs no jump there (the
+        saltation matrix of a continuous vector field is the identity).  Returns ``(M, dphi/dp or None)``."""
+        n = self.n
+        m = n + 1 if with_p else n
+        P = np.eye(m)
+        r3 = np.sqrt(3.0)
+        c1, c2 = 0.5 - r3 / 6.0, 0.5 + r3 / 6.0
+
+        def hermite(s, y0, f0, y1, f1, h):
+            s2, s3 = s * s, s * s * s
+            return ((2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * h * f0 + (3 * s2 - 2 * s3) * y1
+                    + (s3 - s2) * h * f1)
+
+        h_full = max((nd[4] for nd in nodes), default=0.0)
+        for y0, f0, y1, f1, h in nodes:
+            if h <= _MAGNUS_SHORT * h_full:
+                # a short piece of a step split at a corner: the midpoint rule, local error O(h^3) below
+                # the O(h_full^5) of the full steps' fourth-order rule
+                A = self._jacobian_at(hermite(0.5, y0, f0, y1, f1, h), p, with_p)
+                if with_p:
+                    A = np.vstack([A, np.zeros(m)])
+                P = _expm_small(h * A) @ P
+                continue
+            A1 = self._jacobian_at(hermite(c1, y0, f0, y1, f1, h), p, with_p)
+            A2 = self._jacobian_at(hermite(c2, y0, f0, y1, f1, h), p, with_p)
+            if with_p:
+                A1 = np.vstack([A1, np.zeros(m)])
+                A2 = np.vstack([A2, np.zeros(m)])
+            Om = 0.5 * h * (A1 + A2) + (r3 / 12.0) * h * h * (A2 @ A1 - A1 @ A2)
+            P = _expm_small(Om) @ P
+        if not np.all(np.isfinite(P)):
+            raise FloatingPointError("non-finite monodromy")
+        return (P[:n, :n], P[:n, n]) if with_p else (P, None)
 
     def fd_monodromy(self, x0, T, p, xT):
         """``d phi(x0, T) / d x0`` by forward differences of the flow map (n integrations of f alone)."""
@@ -357,6 +443,24 @@ class _Flow:
             e[j] = h[j]
             M[:, j] = (self.run(x0 + e, T, p, with_p=False, variational=False)[0] - xT) / h[j]
         return M
+
+
+def _expm_small(A):
+    """``exp(A)`` of a small matrix: Taylor polynomial of degree 12 after scaling to norm <= 1/2, then squaring.
+
+    Truncation error below ``0.5**13 / 13! ~ 2e-14`` relative; about 15 products of (n, n) matrices, some
+    50 times cheaper than :func:`scipy.linalg.expm` on the 14 x 14 matrices of the Magnus steps."""
+    nrm = float(np.max(np.sum(np.abs(A), axis=1)))
+    if not np.isfinite(nrm):
+        return np.full_like(A, np.nan)
+    s = max(0, int(np.ceil(np.log2(nrm / 0.5)))) if nrm > 0.5 else 0
+    X = A / (2.0 ** s)
+    E = np.eye(A.shape[0])
+    for k in range(12, 0, -1):                  # Horner: I + X/1 (I + X/2 (I + ... X/12))
+        E = np.eye(A.shape[0]) + (X @ E) / k
+    for _ in range(s):
+        E = E @ E
+    return E
 
 
 def integrate_variational(f, x0, T, p, *, jacobian=None, method="DOP853", rtol=1e-10, atol=1e-12, steps=2000):
@@ -514,6 +618,60 @@ def _newton_cycle_fd(fl, x0, T, p, x_ref, f_ref, tol, max_newton, broyden):
     raise FloatingPointError("shooting Newton did not converge")
 
 
+def _newton_cycle_magnus(fl, x0, T, p, x_ref, f_ref, tol, max_newton):
+    """Shooting with the monodromy from the variational equations along the landed RK4 orbit
+    (:meth:`_Flow.magnus_monodromy`) at the first iterate, good-Broyden rank-one updates after (one
+    integration of ``f`` per iteration; the ``d/dT`` column ``f(x(T))`` exact), a fresh monodromy where
+    the updates stall.  Returns (x0, T, iterations)."""
+    n = fl.n
+    D = None
+    G_old = u_old = None
+    prev = np.inf
+    for it in range(1, max_newton + 1):
+        xT, fT, _, nodes = fl.landed_run(x0, T, p)
+        G = np.append(xT - x0, f_ref @ (x0 - x_ref))
+        if not np.all(np.isfinite(G)):
+            raise FloatingPointError("non-finite flow")
+        u = np.append(x0, T)
+        if D is None:
+            D = np.zeros((n + 1, n + 1))
+            D[:n, :n] = fl.magnus_monodromy(nodes, p, with_p=False)[0] - np.eye(n)
+            D[n, :n] = f_ref
+        else:
+            du, dG = u - u_old, G - G_old
+            D[:n] += np.outer(dG[:n] - D[:n] @ du, du) / float(du @ du)
+        D[:n, n] = fT
+        try:
+            d = np.linalg.solve(D, G)
+        except np.linalg.LinAlgError:
+            raise FloatingPointError("singular shooting matrix") from None
+        nd = float(np.max(np.abs(d)))
+        if it > 2 and nd > 0.5 * prev:                  # the rank-one updates stall: a fresh monodromy
+            D = None
+            prev = np.inf
+            continue
+        G_old, u_old = G, u
+        x0 = x0 - d[:n]
+        T = T - d[n]
+        if not (np.all(np.isfinite(x0)) and np.isfinite(T) and T > 0):
+            raise FloatingPointError("Newton left the admissible region")
+        if nd <= tol * (1.0 + max(np.max(np.abs(x0)), T)):
+            return x0, T, it
+        prev = nd
+    raise FloatingPointError("shooting Newton did not converge")
+
+
+def _finish_magnus(fl, x0, T, p, samples):
+    """The Cycle at a converged (x0, T): one sampled landed integration and its Magnus monodromy."""
+    xT, _, (t, X), nodes = fl.landed_run(x0, T, p, samples=samples)
+    M = fl.magnus_monodromy(nodes, p, with_p=False)[0]
+    mu = _sort_floquet(np.linalg.eigvals(M))
+    xmax, xmin = _extrema(t, X)
+    return Cycle(p=float(p), period=float(T), x0=x0.copy(), amplitude=0.5 * (xmax - xmin), floquet=mu,
+                 stable=bool(np.all(np.abs(mu[1:]) < 1.0)), x_min=xmin, x_max=xmax,
+                 residual=float(np.max(np.abs(xT - x0))), monodromy=M, t=t, orbit=X, n_f_calls=fl.calls)
+
+
 def _finish_fd(fl, x0, T, p, samples):
     """The Cycle at a converged (x0, T): one sampled integration of f and the monodromy by forward
     differences of the flow map (n more integrations)."""
@@ -527,7 +685,9 @@ def _finish_fd(fl, x0, T, p, samples):
 
 
 #: how find_cycle obtains the monodromy matrix
-MONODROMY = ("variational", "fd", "broyden")
+MONODROMY = ("variational", "fd", "broyden", "magnus")
+#: how continue_cycles obtains the shooting Jacobian
+BRANCH_MONODROMY = ("variational", "fd", "magnus")
 
 
 def _finish(fl, x0, T, p, samples):
@@ -622,6 +782,9 @@ def find_cycle(model, x0, p, period_guess, *, options: ContinuationOptions | Non
         raise InputError("find_cycle: x0 must be finite and period_guess > 0")
     if monodromy not in MONODROMY:
         raise InputError(f"find_cycle: unknown monodromy {monodromy!r} (use one of {', '.join(MONODROMY)})")
+    if monodromy == "magnus" and method != "rk4":
+        raise InputError(f"find_cycle: monodromy='magnus' integrates along the fixed-step orbit: method must be "
+                         f"'rk4', got {method!r}")
     sys = _system(model, "find_cycle", scale=scale)
     opts = _filled(options, "find_cycle", step=0.05, max_points=1, tol=1e-9, max_newton=20, scheme="central")
     p = float(p)
@@ -644,6 +807,10 @@ def find_cycle(model, x0, p, period_guess, *, options: ContinuationOptions | Non
             x, T, its = _newton_cycle(fl, x0.copy(), float(period_guess), p, x0.copy(), f_ref, opts.tol,
                                       opts.max_newton)
             cyc = _finish(fl, x, T, p, samples)
+        elif monodromy == "magnus":
+            x, T, its = _newton_cycle_magnus(fl, x0.copy(), float(period_guess), p, x0.copy(), f_ref, opts.tol,
+                                             opts.max_newton)
+            cyc = _finish_magnus(fl, x, T, p, samples)
         else:
             x, T, its = _newton_cycle_fd(fl, x0.copy(), float(period_guess), p, x0.copy(), f_ref, opts.tol,
                                          opts.max_newton, monodromy == "broyden")
@@ -880,14 +1047,15 @@ class _CEngine:
 
 
 class _CEngineFD(_CEngine):
-    """The continuation engine with flow-map differences (``monodromy="fd"``): chord Newton.
+    """The continuation engine with flow-map differences (``monodromy="fd"``): Broyden corrector.
 
-    The corrector iterates with the Jacobian of the last computed point (only the exact ``d x(T)/dT
-    = f(x(T))`` column refreshed), one integration of ``f`` per iteration; where that does not converge
-    in ``max_newton`` iterations the Jacobian is recomputed at the iterate (``n + 1`` integrations:
-    forward differences of the flow map in each state and in ``p``) and Newton continues.  At the
-    converged point the Jacobian is computed afresh: its monodromy gives the Floquet multipliers and
-    its null vector the tangent."""
+    The corrector starts from the Jacobian of the last computed point and updates it by good-Broyden
+    rank-one corrections (the exact ``d x(T)/dT = f(x(T))`` column and the linear phase row refreshed),
+    one integration of ``f`` per iteration; where that stalls (or does not converge in ``max_newton``
+    iterations) the Jacobian is recomputed at the iterate (``n + 1`` integrations: forward differences
+    of the flow map in each state and in ``p``) and the iteration continues.  At the converged point
+    the Jacobian is computed afresh: its monodromy gives the Floquet multipliers and its null vector
+    the tangent.  (Before issue 22 the corrector was a chord iteration without the rank-one updates.)"""
 
     D_chord = None
 
@@ -912,23 +1080,29 @@ class _CEngineFD(_CEngine):
         self.D_chord = D
         return G, D, M
 
-    def correct(self, Yp, t, ref, fref, max_it=None):
+    def final_system(self, Y, ref, fref):
+        """``system`` at a converged ``Y`` (the point's own Jacobian and monodromy)."""
+        return self.system(Y, ref, fref)
+
+    def correct(self, Yp, t, ref, fref, max_it=None, final_jacobian=True):
         n = self.n
         Y = Yp.copy()
         D = self.D_chord
         fresh = D is None
         if fresh:
-            _, D, _ = self.system(Y, ref, fref)
-        D = D.copy()
+            G, D, _ = self.system(Y, ref, fref)
+        else:
+            G, _, _, fT = self.system(Y, ref, fref, jac=False)
+            D = D.copy()
+            D[:n, n] = fT * self.w[n]
+        D[n] = np.append(fref, [0.0, 0.0]) * self.w     # the phase row: exact (linear)
         prev = np.inf
-        it = 0
         limit = max_it or self.max_newton
+        it = 0
         while it < 2 * limit:
             it += 1
-            G, _, _, fT = self.system(Y, ref, fref, jac=False)
             if not np.all(np.isfinite(G)):
                 raise FloatingPointError("non-finite flow")
-            D[:n, n] = fT * self.w[n]
             try:
                 d = np.linalg.solve(np.vstack([D, t]), np.append(G, t @ (Y - Yp)))
             except np.linalg.LinAlgError:
@@ -939,7 +1113,7 @@ class _CEngineFD(_CEngine):
             if (it > 2 and nd > 0.5 * prev) or it == limit:
                 if fresh:
                     raise FloatingPointError("diverging corrector" if nd > 0.5 * prev else "no convergence")
-                _, D, _ = self.system(Y, ref, fref)        # a fresh Jacobian at the iterate
+                G, D, _ = self.system(Y, ref, fref)          # a fresh Jacobian at the iterate
                 D = D.copy()
                 fresh = True
                 prev = np.inf
@@ -948,10 +1122,68 @@ class _CEngineFD(_CEngine):
             if Y[self.n] <= 0:
                 raise FloatingPointError("Newton left the admissible region")
             if nd <= self.tol * (1.0 + float(np.max(np.abs(Y)))):
-                _, D, M = self.system(Y, ref, fref)        # the point's own Jacobian and monodromy
+                if not final_jacobian:
+                    return Y, D
+                _, D, M = self.final_system(Y, ref, fref)    # the point's own Jacobian and monodromy
                 return Y, D, M, it
+            G_new, _, _, fT = self.system(Y, ref, fref, jac=False)
+            # good Broyden on the flow rows (the step was -d); the d/dT column and the phase row stay exact
+            dG = G_new - G
+            D[:n] += np.outer(dG[:n] + D[:n] @ d, -d) / float(d @ d)
+            D[:n, n] = fT * self.w[n]
+            G = G_new
             prev = nd
         raise FloatingPointError("no convergence")
+
+
+class _CEngineMagnus(_CEngineFD):
+    """The continuation engine of ``monodromy="magnus"``: Broyden corrector, Magnus monodromy at each point.
+
+    The shooting Jacobian ``[M - I, f(x(T)), d phi/dp]`` comes from the variational equations along the
+    landed RK4 orbit (:meth:`_Flow.magnus_monodromy`, ``2 (n + 2)`` calls of ``f`` per sub-step) at every
+    computed point: its monodromy gives the Floquet multipliers, its null vector the tangent.  The corrector
+    starts from the last point's Jacobian and updates it by good-Broyden rank-one corrections (one
+    integration of ``f`` per iteration, the exact ``d x(T)/dT = f(x(T))`` column refreshed); where that
+    stalls the Jacobian is recomputed at the iterate once."""
+
+    _run = None                               # (Y, x(T), f(x(T)), samples, sub-steps) of the last integration
+
+    def system(self, Y, ref, fref, jac=True):
+        x0, T, p = self.unpack(Y)
+        xT, fT, smp, nodes = self.fl.landed_run(x0, T, p, samples=self.samples)
+        self._run = (Y.copy(), xT, fT, smp, nodes)
+        G = np.append(xT - x0, fref @ (x0 - ref))
+        if not jac:
+            return G, None, None, fT
+        if not np.all(np.isfinite(G)):
+            raise FloatingPointError("non-finite flow")
+        D, M = self._jacobian(x0, T, p, xT, fT, smp, nodes, fref)
+        self.G_last = G
+        return G, D, M
+
+    def _jacobian(self, x0, T, p, xT, fT, smp, nodes, fref):
+        n = self.n
+        M, dp = self.fl.magnus_monodromy(nodes, p, with_p=True)
+        self.last = (x0, T, p, xT, M, smp)
+        D = np.zeros((n + 1, n + 2))
+        D[:n, :n] = M - np.eye(n)
+        D[:n, n] = fT
+        D[:n, n + 1] = dp
+        D[n, :n] = fref
+        D = D * self.w
+        self.D_chord = D
+        return D, M
+
+    def final_system(self, Y, ref, fref):
+        """The Jacobian along the last iteration's orbit (a corrector step, <= tol, from ``Y``): no new
+        integration of the orbit itself."""
+        run = self._run
+        if run is None or np.max(np.abs(run[0] - Y)) > 1e3 * self.tol * (1.0 + float(np.max(np.abs(Y)))):
+            return self.system(Y, ref, fref)
+        Yr, xT, fT, smp, nodes = run
+        x0, T, p = self.unpack(Yr)
+        D, M = self._jacobian(x0, T, p, xT, fT, smp, nodes, fref)
+        return np.append(xT - x0, fref @ (x0 - ref)), D, M
 
 
 def _pd_test(mu):
@@ -972,34 +1204,103 @@ def _cycle_special(eng, kind, pt, index, note=""):
                         tangent=ty / np.linalg.norm(ty))
 
 
+#: evaluations of the test function when locating a special point of cycles (Illinois; the bisection
+#: steps it falls back to at a table corner, where the test function jumps, halve the bracket)
+_CYCLE_LOCATE_MAXIT = 14
+#: relative width (of the arclength step) to which a special point of cycles is located
+_CYCLE_LOCATE_XTOL = 1e-6
+#: relative width (of the arclength step) to which a fold of cycles is located by Brent's method, and its
+#: evaluations at most (a fold at a table corner, where p(s) has a kink, takes golden sections: 0.618 each)
+_FOLD_XTOL = 1e-3
+_FOLD_MAXIT = 8
+
+
+def _locate_fold_light(eng, pk, pk1, ds, index):
+    """The fold of cycles between pk and pk1 as the extremum of ``p`` along the branch (flow-map engines).
+
+    A fold is where the branch's tangent has no ``p`` component, i.e. where ``p(s)`` (the cycle on the
+    hyperplane ``pk.t . (Y - pk.Y) = s``) is extremal; the extremum is a maximum when ``dp/ds`` goes from
+    positive to negative.  Brent's method (:func:`scipy.optimize.minimize_scalar`, bounded: parabolic
+    steps, golden sections at a table corner where ``p(s)`` has a kink) needs only ``p`` at corrected
+    cycles, i.e. a Broyden corrector per evaluation and no monodromy; the located cycle alone gets its
+    own.  Returns the SpecialPoint or None."""
+    from scipy.optimize import minimize_scalar
+
+    sign = 1.0 if pk.t[-1] > 0 else -1.0          # +1: p increases from pk, a maximum between
+    base = pk.Y
+    known = {0.0: pk.Y, ds: pk1.Y}
+
+    def corrected(s):
+        ss = np.array(sorted(known))
+        off = np.array([known[v] - (base + v * pk.t) for v in ss])
+        guess = base + s * pk.t + np.array([np.interp(s, ss, off[:, j]) for j in range(base.size)])
+        Y, _ = eng.correct(guess, pk.t, pk.ref, pk.fref, max_it=2 * eng.max_newton, final_jacobian=False)
+        known[s] = Y
+        return Y
+
+    def obj(s):
+        try:
+            return -sign * float(corrected(float(s))[-1])
+        except (FloatingPointError, np.linalg.LinAlgError):
+            return np.inf
+
+    res = minimize_scalar(obj, bounds=(0.0, ds) if ds > 0 else (ds, 0.0), method="bounded",
+                          options={"xatol": _FOLD_XTOL * abs(ds), "maxiter": _FOLD_MAXIT})
+    s_at = float(res.x)
+    if not np.isfinite(res.fun):
+        return None
+    Y0 = known.get(s_at, base + s_at * pk.t)
+    try:
+        Y, D, M, _ = eng.correct(Y0, pk.t, pk.ref, pk.fref, max_it=2 * eng.max_newton)
+        pt = eng.point(Y, D, pk.t)
+    except (FloatingPointError, np.linalg.LinAlgError):
+        return None
+    note = "" if res.success else f"located to {_FOLD_MAXIT} evaluations of p (a kink: a table corner)"
+    return _cycle_special(eng, "fold_cycle", pt, index, note=note)
+
+
 def _locate_cycle(eng, kind, pk, pk1, ds, index):
+    """The special point between pk and pk1 (``ds`` apart on pk's tangent).
+
+    A fold of cycles with a flow-map engine (``monodromy="fd"``/``"magnus"``): :func:`_locate_fold_light`.
+    Otherwise the Illinois method on the test function, each evaluation a corrected cycle with its own
+    monodromy.  The engine's chord is restored afterwards, so that the branch does not depend on
+    whether special points are located."""
     from pyjsb_highalpha.analysis.continuation import _illinois
 
-    cache = {0.0: pk, ds: pk1}
+    saved = getattr(eng, "D_chord", None)
+    try:
+        if kind == "fold_cycle" and isinstance(eng, _CEngineFD):
+            return _locate_fold_light(eng, pk, pk1, ds, index)
+        cache = {0.0: pk, ds: pk1}
 
-    def pt_at(s):
-        if s not in cache:
-            try:
-                Y, D, M, _ = eng.correct(pk.Y + s * pk.t, pk.t, pk.ref, pk.fref, max_it=2 * eng.max_newton)
-                cache[s] = eng.point(Y, D, pk.t)
-            except (FloatingPointError, np.linalg.LinAlgError):
-                cache[s] = None
-        return cache[s]
+        def pt_at(s):
+            if s not in cache:
+                try:
+                    Y, D, M, _ = eng.correct(pk.Y + s * pk.t, pk.t, pk.ref, pk.fref, max_it=2 * eng.max_newton)
+                    cache[s] = eng.point(Y, D, pk.t)
+                except (FloatingPointError, np.linalg.LinAlgError):
+                    cache[s] = None
+            return cache[s]
 
-    def g(s):
-        pt = pt_at(s)
-        if pt is None:
+        def g(s):
+            pt = pt_at(s)
+            if pt is None:
+                return None
+            return float(pt.t[-1]) if kind == "fold_cycle" else _pd_test(pt.mu)
+
+        g0, g1 = g(0.0), g(ds)
+        if g0 is None or g1 is None or g0 * g1 > 0:
             return None
-        return float(pt.t[-1]) if kind == "fold_cycle" else _pd_test(pt.mu)
-
-    g0, g1 = g(0.0), g(ds)
-    if g0 is None or g1 is None or g0 * g1 > 0:
-        return None
-    res = _illinois(g, 0.0, g0, ds, g1, xtol=1e-10, maxit=40)
-    if res is None:
-        return None
-    pt = pt_at(res[0])
-    return None if pt is None else _cycle_special(eng, kind, pt, index)
+        xtol = 1e-10 if not isinstance(eng, _CEngineFD) else _CYCLE_LOCATE_XTOL * abs(ds)
+        res = _illinois(g, 0.0, g0, ds, g1, xtol=xtol, maxit=40 if xtol == 1e-10 else _CYCLE_LOCATE_MAXIT)
+        if res is None:
+            return None
+        pt = pt_at(res[0])
+        return None if pt is None else _cycle_special(eng, kind, pt, index)
+    finally:
+        if saved is not None:
+            eng.D_chord = saved
 
 
 def _hopf_start(fl, hopf, eps, w, jacobian):
@@ -1128,11 +1429,15 @@ def continue_cycles(model, start, p_span, *, options: ContinuationOptions | None
         raise InputError(f"continue_cycles: need 0 < min_step <= step <= max_step, got {min_step}, {step}, "
                          f"{max_step}")
     max_period = 50.0 * T_start if max_period is None else float(max_period)
-    if monodromy not in ("variational", "fd"):
-        raise InputError(f"continue_cycles: unknown monodromy {monodromy!r} (use 'variational' or 'fd')")
+    if monodromy not in BRANCH_MONODROMY:
+        raise InputError(f"continue_cycles: unknown monodromy {monodromy!r} (use one of {', '.join(BRANCH_MONODROMY)})")
+    if monodromy == "magnus" and method != "rk4":
+        raise InputError(f"continue_cycles: monodromy='magnus' integrates along the fixed-step orbit: method must "
+                         f"be 'rk4', got {method!r}")
     fl = _Flow(f, n, jacobian, method, rtol, atol, steps, p_scale=w[-1], scale=sx, scheme=opts.scheme,
-               corners=_resolve_corners(corners, sys, method) if monodromy == "fd" else None)
-    eng = (_CEngineFD if monodromy == "fd" else _CEngine)(fl, n, w, opts.tol, opts.max_newton, int(samples))
+               corners=_resolve_corners(corners, sys, method) if monodromy != "variational" else None)
+    eng = {"fd": _CEngineFD, "magnus": _CEngineMagnus, "variational": _CEngine}[monodromy](
+        fl, n, w, opts.tol, opts.max_newton, int(samples))
 
     def branch(pts, sps, status, message):
         cyc = [pt.cyc for pt in pts]

@@ -30,7 +30,7 @@ from pyjsb_highalpha.analysis.signals import CycleStats, cycle_stats
 from pyjsb_highalpha.core.results import TableResult
 
 __all__ = ["settle_equilibrium", "SettledCycle", "settle_cycle", "refine_cycle", "simulation_state",
-           "simulated_cycle"]
+           "simulated_cycle", "flown_cycle"]
 
 #: the rigid-body states of an AircraftModel as JSBSim properties (ft/s, rad, rad/s), in its order
 _RIGID_PROPS = ("velocities/vt-fps", "aero/alpha-rad", "aero/beta-rad", "velocities/p-rad_sec",
@@ -284,4 +284,86 @@ def simulated_cycle(model, x0, p, settings, *, until, dt, window, steps=200, roo
         out["cycle"] = cyc
     else:
         out["error"] = cyc.message
+    return out
+
+
+def flown_cycle(model, cycle, settings, *, periods: float = 3.0, dt: float = 1.0 / 480.0, root=None) -> dict:
+    """Fly ``model``'s aircraft from a point of a computed periodic orbit; its period and alpha amplitude.
+
+    The check of a cycle against the simulation that the analysis claims to describe: JSBSim (the
+    unsteady hook and :class:`~pyjsb_highalpha.physics.altitude_hold.AltitudeHold` at ``model.h_ft``,
+    direct surface commands, JSBSim's AB3 integrators when ``dt < 1/300`` s) starts at ``cycle.x0`` --
+    the rigid-body state and the hook's dynamic states -- and flies ``periods`` periods.  The flight is
+    cut at the upward crossings of alpha through the orbit's mid-range ``(alpha_min + alpha_max) / 2``
+    (interpolated linearly between frames); each whole cycle gives a period and a half peak-to-peak
+    alpha amplitude.  An unstable orbit is left at the rate of its largest multiplier (``|mu|^k`` after
+    ``k`` periods), so a few periods compare it too.  The simulation keeps the Earth's rotation, whose
+    heading-dependent terms ``model`` averages out (``earth_rate="mean"``): a small periodic forcing.
+
+    Parameters
+    ----------
+    model : pyjsb_highalpha.analysis.model.AircraftModel
+        The model the cycle is of (one parameter), ``fcs="direct"``.
+    cycle : pyjsb_highalpha.analysis.cycles.Cycle
+        The orbit (``x0``, ``period``, ``p``, ``x_min``/``x_max``, ``amplitude``), e.g.
+        ``CycleBranch.cycle(i)``.
+    settings : mapping
+        Properties of the simulation besides the parameter (the model's held controls, cg,
+        asymmetry); the parameter is set to ``cycle.p``.
+    periods : float
+        Flight time in periods of the orbit.
+    dt : float
+        Frame, s.
+    root : path-like, optional
+        JSBSim root.
+
+    Returns
+    -------
+    dict
+        ``period_sim`` (s) and ``amp_sim`` (alpha, deg): means over the whole cycles flown;
+        ``periods``, ``amplitudes`` per cycle; ``period_error``, ``amplitude_error``: relative
+        differences ``sim / orbit - 1``; ``t``, ``alpha`` (deg) of the flight; ``status`` (the run's);
+        ``n_cycles``.  With fewer than two crossings the figures are NaN.
+    """
+    import math
+
+    from pyjsb_highalpha.physics.altitude_hold import AltitudeHold
+    from pyjsb_highalpha.physics.unsteady import UnsteadyAero
+    from pyjsb_highalpha.sim.runner import Simulation
+
+    d = model.ic(cycle.x0)
+    integ = _AB3 if dt < 1.0 / 300.0 else {}
+    par = dict(zip(model.parameter_names, np.atleast_1d(np.asarray(cycle.p, float)).tolist()))
+    sim = Simulation(model.aircraft, ic=d["ic"], dt=dt, root=root,
+                     settings={**dict(settings), **par, "fcs/direct-mode": 1.0, **integ},
+                     hooks=[UnsteadyAero(), AltitudeHold(model.h_ft)])
+    hs = d["hook_states"]
+    for h in sim.hooks:                      # the orbit's dynamic states, not the hook's rest state
+        if h.state_names and all(n in hs for n in h.state_names):
+            h.x = [hs[n] for n in h.state_names]
+            h.write_outputs(list(h.x))
+    sim.fdm.run_ic()
+    for h in sim.hooks:
+        if h.state_names and all(n in hs for n in h.state_names):
+            h.u = h.read_inputs()
+            if hasattr(h, "resample"):
+                h.resample()
+    r = sim.run(until=float(periods) * float(cycle.period) + 2.0 * dt)
+    t = np.asarray(r["simulation/sim-time-sec"], float)
+    a = np.asarray(r["aero/alpha-deg"], float)
+    mid = math.degrees(0.5 * (float(cycle.x_min[1]) + float(cycle.x_max[1])))
+    up = np.flatnonzero((a[:-1] < mid) & (a[1:] >= mid))
+    tc = t[up] + (mid - a[up]) / (a[up + 1] - a[up]) * (t[up + 1] - t[up])
+    per = np.diff(tc)
+    amps = np.array([(a[i:j + 2].max() - a[i:j + 2].min()) / 2.0 for i, j in zip(up[:-1], up[1:])])
+    out = {"t": t, "alpha": a, "status": r.status, "n_cycles": int(per.size), "periods": per, "amplitudes": amps}
+    if per.size == 0:
+        out.update(period_sim=float("nan"), amp_sim=float("nan"), period_error=float("nan"),
+                   amplitude_error=float("nan"))
+        return out
+    amp_orbit = math.degrees(float(cycle.amplitude[1]))
+    out["period_sim"] = float(np.mean(per))
+    out["amp_sim"] = float(np.mean(amps))
+    out["period_error"] = out["period_sim"] / float(cycle.period) - 1.0
+    out["amplitude_error"] = out["amp_sim"] / amp_orbit - 1.0
     return out
