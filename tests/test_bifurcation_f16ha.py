@@ -285,6 +285,42 @@ def test_cycle_branch_from_the_slow_spin_hopf_point_is_at_autos_standard():
     np.testing.assert_allclose(br.period, 2 * math.pi / hp.omega, rtol=0.01)     # born at the Hopf frequency
 
 
+@pytest.mark.slow
+def test_magnus_cycle_branch_is_periodic_and_flies_as_computed():
+    """The branch from the slow-spin Hopf point with ``monodromy="magnus"`` (issue 22, item 3): the
+    trivial multiplier within 1e-3 of 1 at every point; its last point is a periodic orbit (single shooting
+    from it returns it); and JSBSim, started on three of its orbits (the largest, 0.4-0.7 deg of alpha, a
+    stable and unstable mix near the Hopf point's corner) and flown for three periods, repeats the computed
+    period and alpha amplitude within 1 % (``analysis.settling.flown_cycle``)."""
+    from pyjsb_highalpha.analysis.continuation import SpecialPoint
+    from pyjsb_highalpha.analysis.cycles import continue_cycles, find_cycle
+    from pyjsb_highalpha.analysis.settling import flown_cycle
+
+    m = AircraftModel("f16ha", settings={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",),
+                      h_ft=H_FT)
+    st = [e for e in find_all_equilibria(m, 0.285, alphas_deg=(55.0, 60.0), omegas=(-1.0,)).equilibria if e.stable]
+    tabs = branch_tables(m, trace_branches(m, 0.285, (0.24, 0.285), [st[0].x],
+                                           options=ContinuationOptions(max_points=150)))
+    h = max((sp for t in tabs for sp in t["special_points"] if sp["kind"] == "hopf"), key=lambda sp: sp["param"])
+    hp = SpecialPoint(kind="hopf", p=float(h["param"]), x=h["x"], index=0, omega=float(h["omega_hopf"]))
+    br = continue_cycles(m, hp, (0.24, 0.285), method="rk4", steps=60, monodromy="magnus", samples=60,
+                         options=ContinuationOptions(max_points=8, step=0.05, max_step=0.2, tol=1e-7, max_newton=6))
+    assert len(br) == 8, br.message
+    assert np.max(np.abs(br.floquet[:, 0] - 1.0)) < 1e-3
+    amp = np.degrees(br.amplitude[:, 1])
+    assert np.all(np.diff(amp) > 0) and amp[-1] > 0.4             # leaving the Hopf point
+    again = find_cycle(m, br.x0[-1], br.p[-1], br.period[-1], method="rk4", steps=60, monodromy="magnus",
+                       options=ContinuationOptions(tol=1e-8, max_newton=8))
+    assert again.success, again.message
+    assert again.period == pytest.approx(br.period[-1], abs=1e-5)
+    np.testing.assert_allclose(again.x0, br.x0[-1], atol=1e-5 * np.max(np.abs(br.x0[-1])))
+    for i in np.argsort(amp)[-3:]:
+        r = flown_cycle(m, br.cycle(int(i)), {"fcs/elevator-cmd-norm": 1.0}, periods=3.0)
+        assert r["n_cycles"] >= 2
+        assert abs(r["period_error"]) < 0.01, (i, r["period_error"])
+        assert abs(r["amplitude_error"]) < 0.01, (i, r["amplitude_error"])
+
+
 # ------------------------------------------------------------------------------------------ spec and CLI
 def test_spec_unknown_key_one_line(tmp_path):
     p = tmp_path / "s.toml"

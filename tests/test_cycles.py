@@ -298,3 +298,57 @@ def test_fd_continuation_with_corners_keeps_the_trivial_multiplier_along_the_bra
     np.testing.assert_allclose(end.amplitude, cb.amplitude[-1], atol=1e-6)
     with pytest.raises(InputError, match="unknown monodromy"):
         continue_cycles(kinked, cy, (0.2, 0.3), monodromy="broyden")
+
+
+def test_magnus_monodromy_along_the_landed_orbit_is_fourth_order_and_cheaper():
+    """monodromy="magnus" (issue 22, item 3): the variational equations along the landed RK4 orbit, the
+    fourth-order Magnus rule at the Gauss points of each sub-step.  On the kinked normal form the trivial
+    multiplier converges to 1 like (T/steps)^4 (within 2e-5 at 50 steps, 1e-7 at 200), the other multiplier
+    is the flow-map differences' to 1e-5, for fewer calls of f; on the smooth normal form the non-trivial
+    multiplier is the exact exp(-2 p T)."""
+    fd = find_cycle(kinked, [0.5, 0.0], 0.25, 2.4, method="rk4", steps=50, monodromy="fd", corners=KINK)
+    mg = [find_cycle(kinked, [0.5, 0.0], 0.25, 2.4, method="rk4", steps=s, monodromy="magnus", corners=KINK)
+          for s in (50, 200)]
+    assert fd.success and all(c.success for c in mg)
+    e50, e200 = (abs(c.floquet[0] - 1.0) for c in mg)
+    assert e50 < 2e-5 and e200 < 1e-7 and e50 / e200 > 100          # fourth order: 4^4 = 256
+    assert mg[0].period == pytest.approx(fd.period, abs=1e-12)      # the same discrete orbit
+    assert abs(mg[0].floquet[1] - fd.floquet[1]) < 1e-5
+    assert mg[0].n_f_calls < fd.n_f_calls
+    plain = find_cycle(kinked, [0.5, 0.0], 0.25, 2.4, method="rk4", steps=50, monodromy="magnus", corners=None)
+    assert abs(plain.floquet[0] - 1.0) > 1e-3                       # across the corner: the O(dt) error
+    p = 0.25
+    sm = find_cycle(supercritical, [0.45, 0.0], p, 2.4, method="rk4", steps=100, monodromy="magnus")
+    T = 2 * np.pi / W
+    assert sm.period == pytest.approx(T, abs=1e-6)                 # the RK4 orbit's O(dt^4)
+    assert sm.floquet[1].real == pytest.approx(np.exp(-2 * p * T), abs=1e-7)
+    assert abs(sm.floquet[0] - 1.0) < 1e-6
+    with pytest.raises(InputError, match="magnus"):
+        find_cycle(kinked, [0.5, 0.0], 0.25, 2.4, method="DOP853", monodromy="magnus")
+
+
+@pytest.mark.slow
+def test_magnus_continuation_keeps_the_trivial_multiplier_and_locates_the_fold():
+    """continue_cycles(monodromy="magnus"): every point periodic (single shooting from it returns it), the
+    trivial multiplier within 5e-5 of 1 along the kinked branch; on the subcritical normal form the fold of
+    cycles at p = -1/4, r^2 = 1/2 is located as the extremum of p along the branch (no monodromy per
+    evaluation) to 1e-6 in p."""
+    cy = find_cycle(kinked, [0.5, 0.0], 0.25, 2.4, method="rk4", steps=60, monodromy="magnus", corners=KINK)
+    cb = continue_cycles(kinked, cy, (0.2, 0.3), method="rk4", steps=60, monodromy="magnus", corners=KINK,
+                         options=Options(max_points=12, direction=1))
+    assert cb.success and len(cb) >= 4 and cb.p[-1] == pytest.approx(0.3)
+    assert np.max(np.abs(cb.floquet[:, 0] - 1.0)) < 5e-5
+    end = find_cycle(kinked, cb.x0[-1], 0.3, cb.period[-1], method="rk4", steps=60, monodromy="fd", corners=KINK)
+    assert end.period == pytest.approx(cb.period[-1], abs=1e-7)
+    np.testing.assert_allclose(end.amplitude, cb.amplitude[-1], atol=1e-6)
+    st = find_cycle(subcritical, [np.sqrt(0.5 * (1 + np.sqrt(1 - 0.8))), 0.0], -0.2, 2 * np.pi / W, method="rk4",
+                    steps=80, monodromy="magnus")
+    assert st.success
+    fb = continue_cycles(subcritical, st, (-0.3, -0.05), method="rk4", steps=80, monodromy="magnus",
+                         options=Options(max_points=30, step=0.1, direction=-1))
+    folds = [sp for sp in fb.special_points if sp.kind == "fold_cycle"]
+    assert len(folds) == 1
+    assert folds[0].p == pytest.approx(-0.25, abs=1e-6)
+    assert np.hypot(*folds[0].x[:2]) ** 2 == pytest.approx(0.5, abs=2e-3)
+    with pytest.raises(InputError, match="unknown monodromy"):
+        continue_cycles(kinked, cy, (0.2, 0.3), monodromy="broyden")

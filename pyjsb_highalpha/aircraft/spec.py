@@ -147,6 +147,11 @@ class FlapSchedule:
         float or numpy.ndarray
             Deflection, deg.
         """
+        if isinstance(alpha_deg, float) and isinstance(qbar_psf, float) and isinstance(ps_psf, float):
+            # scalar fast path (AircraftModel.f calls this per evaluation; np.clip on scalars costs ~30 us)
+            a = min(max(alpha_deg, self.alpha_min_deg), self.alpha_max_deg)
+            d = self.k_alpha * a + self.k_qbar_ps * (qbar_psf / ps_psf) + self.bias_deg
+            return float(min(max(d, self.min_deg), self.max_deg))
         import numpy as np
 
         a = np.clip(alpha_deg, self.alpha_min_deg, self.alpha_max_deg)

@@ -735,7 +735,7 @@ def find_cycle(model, x0, p, period_guess, *, options: ContinuationOptions | Non
         Samples of the orbit kept (amplitudes are refined by parabolic interpolation).
     scale : array_like, optional
         Typical magnitude of each state (finite-difference steps); default the model's, else 1.
-    monodromy : {"variational", "fd", "broyden"}
+    monodromy : {"variational", "fd", "broyden", "magnus"}
         How the Newton iteration and the Floquet multipliers get the monodromy
         matrix.  ``"variational"`` (default): the variational equations
         (``f_x`` by finite differences at every stage, ``2n + 3`` calls per
@@ -750,8 +750,16 @@ def find_cycle(model, x0, p, period_guess, *, options: ContinuationOptions | Non
         difference steps are ``sqrt(eps)`` relative with ``method="rk4"`` (a
         smooth map: multipliers good to about 1e-7) and ``sqrt(rtol)`` with the
         adaptive methods (whose step selection makes the map rough: prefer
-        ``"rk4"`` here).  ``jacobian`` and ``scheme`` are not used by the
-        flow-map paths.
+        ``"rk4"`` here).  ``"magnus"`` (``method="rk4"`` only): the variational
+        equations integrated along the landed RK4 orbit by the fourth-order
+        Magnus rule at the two Gauss points of each sub-step (``f_x``, ``f_p`` by
+        forward differences there, ``2 (n + 1)`` calls per sub-step: about half
+        the ``n`` integrations of ``"fd"`` on a smooth orbit, a quarter on one
+        crossing many table corners, whose landing sub-steps the flow-map
+        differences repeat per integration), at the first iterate and at the
+        solution, good-Broyden updates in between; multipliers good to
+        O((T/steps)^4) (the trivial one within 1e-5 of 1 on the f16ha Hopf cycles at
+        60 steps).  ``jacobian`` and ``scheme`` are not used by these paths.
     corners : {"auto", None} or (callable, sequence of array_like)
         Corners of a piecewise-smooth ``f`` (linear table interpolation) that the
         fixed-step ``"rk4"`` of the flow-map paths lands its steps on: a pair
@@ -1212,7 +1220,7 @@ _CYCLE_LOCATE_XTOL = 1e-6
 #: relative width (of the arclength step) to which a fold of cycles is located by Brent's method, and its
 #: evaluations at most (a fold at a table corner, where p(s) has a kink, takes golden sections: 0.618 each)
 _FOLD_XTOL = 1e-3
-_FOLD_MAXIT = 8
+_FOLD_MAXIT = 10
 
 
 def _locate_fold_light(eng, pk, pk1, ds, index):
@@ -1255,7 +1263,8 @@ def _locate_fold_light(eng, pk, pk1, ds, index):
         pt = eng.point(Y, D, pk.t)
     except (FloatingPointError, np.linalg.LinAlgError):
         return None
-    note = "" if res.success else f"located to {_FOLD_MAXIT} evaluations of p (a kink: a table corner)"
+    note = "" if res.success else (f"located to {_FOLD_MAXIT} evaluations of p (not to {_FOLD_XTOL:g} of the step: "
+                                   f"p(s) has a kink there, a table corner)")
     return _cycle_special(eng, "fold_cycle", pt, index, note=note)
 
 
@@ -1369,13 +1378,19 @@ def continue_cycles(model, start, p_span, *, options: ContinuationOptions | None
         Name of the parameter column; default the model's parameter, else ``"p"``; a name
         that is another column of the table is refused
         (:func:`~pyjsb_highalpha.analysis.equilibria.parameter_label`).
-    monodromy : {"variational", "fd"}
+    monodromy : {"variational", "fd", "magnus"}
         ``"variational"`` (default): full Newton on the variational equations at every
         iteration.  ``"fd"``: the monodromy and ``d phi / d p`` by forward differences of
         the flow map (``n + 1`` integrations of ``f`` alone, at every computed point), a
-        chord corrector with the last point's Jacobian in between (one integration per
-        iteration): with ``method="rk4"`` and ``corners`` the method for an expensive,
-        table-driven ``f`` (:func:`find_cycle`).
+        Broyden corrector from the last point's Jacobian in between (one integration per
+        iteration).  ``"magnus"`` (``method="rk4"``): the monodromy and ``d phi / d p`` from
+        the variational equations along the landed orbit (fourth-order Magnus at the Gauss
+        points of each sub-step, ``2 (n + 2)`` calls of ``f`` per sub-step) at every
+        computed point, the same Broyden corrector: with ``corners`` the method for an
+        expensive, table-driven ``f`` (f16ha: 50 points in about 75 s of CPU instead of
+        330 s with ``"fd"``; :data:`BRANCH_MONODROMY`).  With ``"fd"`` and ``"magnus"`` a fold
+        of cycles is located as the extremum of ``p`` along the branch (Brent's method,
+        a corrector per evaluation, no monodromy), the located cycle alone getting its own.
     corners : {"auto", None} or (callable, sequence of array_like)
         Table corners the fixed-step ``"rk4"`` lands on (flow-map paths), as for
         :func:`find_cycle`.
