@@ -264,8 +264,8 @@ def test_deep_stall_is_a_stable_cycle_found_from_the_simulated_attractor(predict
 def test_cycle_branch_from_the_slow_spin_hopf_point_is_at_autos_standard():
     """The cycles born at the Hopf point that ends the stable slow spin (cg ~0.268), continued in the cg
     (``continue_cycles``, ``monodromy="fd"``, rk4 landing on the table corners): the trivial Floquet
-    multiplier within 1e-3 of 1 at every point (issue 22, item 3; 7e-5 at most over 50 points in
-    benchmarks/bench_cycles.py).  The Hopf point lies on a table corner: the branch first wiggles in the cg
+    multiplier within 1e-3 of 1 at every point (issue 22, item 3; 9e-5 at most over 50 points with "fd",
+    3.1e-5 with "magnus", benchmarks/bench_cycles.py).  The Hopf point lies on a table corner: the branch first wiggles in the cg
     about it (two folds of cycles within 1e-4 of it) before it grows below."""
     from pyjsb_highalpha.analysis.continuation import SpecialPoint
     from pyjsb_highalpha.analysis.cycles import continue_cycles

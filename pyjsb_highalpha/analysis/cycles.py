@@ -34,7 +34,15 @@ Continuation (:func:`continue_cycles`)
     non-trivial multipliers (a real multiplier through -1); torus
     (Neimark-Sacker) = the number of complex multipliers outside the unit
     circle changes by two (reported at the nearer computed point).  Folds and
-    period doublings are located by the Illinois method on the arclength.
+    period doublings are located by the Illinois method on the arclength
+    (with the flow-map engines a fold as the extremum of ``p`` along the branch).
+
+Landed fixed-step orbits (``method="rk4"``, ``corners``)
+    For a table-driven ``f`` the RK4 steps land on every table corner; the
+    monodromy then comes from differences of that flow map (``monodromy="fd"``)
+    or from the variational equations along it, fourth-order Magnus at the
+    Gauss points of each sub-step (``"magnus"``), with a Broyden corrector
+    between computed points (docs/continuation.md).
 """
 from __future__ import annotations
 
@@ -1387,8 +1395,8 @@ def continue_cycles(model, start, p_span, *, options: ContinuationOptions | None
         the variational equations along the landed orbit (fourth-order Magnus at the Gauss
         points of each sub-step, ``2 (n + 2)`` calls of ``f`` per sub-step) at every
         computed point, the same Broyden corrector: with ``corners`` the method for an
-        expensive, table-driven ``f`` (f16ha: 50 points in about 75 s of CPU instead of
-        330 s with ``"fd"``; :data:`BRANCH_MONODROMY`).  With ``"fd"`` and ``"magnus"`` a fold
+        expensive, table-driven ``f`` (f16ha: 50 points in about 100 s of CPU, 5,100 calls
+        of ``f`` per point, instead of 376 s and 18,000 before; :data:`BRANCH_MONODROMY`).  With ``"fd"`` and ``"magnus"`` a fold
         of cycles is located as the extremum of ``p`` along the branch (Brent's method,
         a corrector per evaluation, no monodromy), the located cycle alone getting its own.
     corners : {"auto", None} or (callable, sequence of array_like)
