@@ -415,10 +415,10 @@ class _Flow:
         r3 = np.sqrt(3.0)
         c1, c2 = 0.5 - r3 / 6.0, 0.5 + r3 / 6.0
 
-        def hermite(s, y0, f0, y1, f1, h):
+        def hermite(s, y0, f0, y1, f1, dt):
             s2, s3 = s * s, s * s * s
-            return ((2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * h * f0 + (3 * s2 - 2 * s3) * y1
-                    + (s3 - s2) * h * f1)
+            return ((2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * dt * f0 + (3 * s2 - 2 * s3) * y1
+                    + (s3 - s2) * dt * f1)
 
         h_full = max((nd[4] for nd in nodes), default=0.0)
         for y0, f0, y1, f1, h in nodes:
