@@ -156,9 +156,8 @@ def perturbed_root(tmp_path_factory):
         shutil.copytree(ROOT / sub, root / sub, ignore=shutil.ignore_patterns("__pycache__"))
     p = root / NATIVE_XML
     text = p.read_text()
-    old = ("<quotient><value>1</value> <product><property>aero/unsteady/cm/tau</property> "
-           "<property>aero/unsteady/time-scale-sec</property></product></quotient>")
-    assert text.count(old) == 2                                 # the start and the step
+    old = "<quotient><value>1</value> <product><property>aero/unsteady/cm/tau</property> "
+    assert text.count(old) == 2                                 # the start and the step: 1/(tau T)
     p.write_text(text.replace(old, old.replace("<value>1</value>", "<value>2</value>")))
     return root
 
@@ -185,7 +184,8 @@ def test_the_system_integrates_every_channel_the_aerodynamics_declare():
         assert {c.name for c in chans} == want
         text = (ROOT / "aircraft" / ac / "Systems" / "unsteady-native.xml").read_text()
         for c in want:
-            assert f"<output>aero/unsteady/{c}-dyn</output>" in text
+            assert f'<fcs_function name="aero/unsteady/{c}-dyn"' in text      # the step's prediction
+            assert f'<property value="aero/unsteady/{c}/target">aero/unsteady/{c}-dyn</property>' in text  # start
         # no number of the model: every aerodynamic input is a property of the aerodynamics
         assert "<table" not in text
 

@@ -564,6 +564,7 @@
  <property value="-5">aero/rotary/cl-a3</property>
  <property value="1">aero/rotary/cm-a2</property>
  <property value="1">aero/rotary/enabled</property>
+ <property value="0" unit="1" min="-0.3" max="0.3" meaning="spin coefficient w = Omega b/(2V) about the velocity vector, clipped to +-0.3 (0 while the unsteady chain is not evaluated)">aero/rotary/omega-hat</property>
  <function copyto="aero/unsteady/switch">
   <description>1 when the GK hook integrates the states and aero/unsteady/enabled = 1, else 0: every unsteady increment is multiplied by it (0 = exact static model, stock JSBSim)</description>
   <product>
@@ -1500,7 +1501,7 @@
    <value>0</value>
   </ifthen>
  </function>
- <function name="aero/rotary/omega-hat">
+ <function copyto="aero/rotary/omega-hat">
   <description>spin coefficient w = Omega*b/(2 max(V, Vmin)), Omega = p cos(a) cos(b) + q sin(b) + r sin(a) cos(b) (rotation about the velocity vector, rad/s), clipped to +-0.3 (0 while aero/unsteady/evaluate = 0: only the hooked model uses it)</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>
@@ -2828,10 +2829,7 @@
          <property>aero/unsteady/alphadot-hat</property>
         </product>
         <property>aero/unsteady/cz-dyn</property>
-        <product>
-         <value>-1</value>
-         <property>aero/unsteady/cz/target</property>
-        </product>
+        <property>-aero/unsteady/cz/target</property>
        </sum>
       </product>
      </product>
@@ -3253,17 +3251,13 @@
      </nq>
      <sum>
       <product>
-       <property>aero/qbar-area</property>
-       <property>metrics/bw-ft</property>
+       <property>aero/scale/qbar-area-bw</property>
        <product name="aero/unsteady/cl/increment">
         <description>unsteady increment switch*(C_pt + C_alphadot*alphadot_hat + C_dyn - C_st): exactly 0 without the hook or with aero/unsteady/enabled = 0</description>
         <property>aero/unsteady/switch</property>
         <sum>
          <property>aero/unsteady/cl-dyn</property>
-         <product>
-          <value>-1</value>
-          <property>aero/unsteady/cl/target</property>
-         </product>
+         <property>-aero/unsteady/cl/target</property>
         </sum>
        </product>
       </product>
@@ -3274,8 +3268,7 @@
         <value>0</value>
        </nq>
        <product>
-        <property>aero/qbar-area</property>
-        <property>metrics/bw-ft</property>
+        <property>aero/scale/qbar-area-bw</property>
         <property>aero/unsteady/switch</property>
         <property>aero/rotary/window</property>
         <sum>
@@ -3748,8 +3741,7 @@
      </nq>
      <sum>
       <product>
-       <property>aero/qbar-area</property>
-       <property>metrics/cbarw-ft</property>
+       <property>aero/scale/qbar-area-cbar</property>
        <product name="aero/unsteady/cm/increment">
         <description>unsteady increment switch*(C_pt + C_alphadot*alphadot_hat + C_dyn - C_st): exactly 0 without the hook or with aero/unsteady/enabled = 0</description>
         <property>aero/unsteady/switch</property>
@@ -3759,17 +3751,13 @@
           <property>aero/unsteady/alphadot-hat</property>
          </product>
          <property>aero/unsteady/cm-dyn</property>
-         <product>
-          <value>-1</value>
-          <property>aero/unsteady/cm/target</property>
-         </product>
+         <property>-aero/unsteady/cm/target</property>
         </sum>
        </product>
       </product>
       <product name="aero/coefficient/Cm_q_corr">
        <description>CMq where the cm channel models the lag: qbar*S*cbar*kc*q*switch*cmq-corr-gain*f(|w|)*dCMq(alpha), dCMq = -13.52 at 70 deg (NASA CM1120 +6.82 -&gt; -6.7, the mean of its 60 and 80 deg neighbours), 0 outside 60..80 deg, faded in with the spin coefficient |w|</description>
-       <property>aero/qbar-area</property>
-       <property>metrics/cbarw-ft</property>
+       <property>aero/scale/qbar-area-cbar</property>
        <property>aero/guard/ci2vel</property>
        <property>velocities/q-aero-rad_sec</property>
        <property>aero/unsteady/switch</property>
@@ -3803,8 +3791,7 @@
         <value>0</value>
        </nq>
        <product>
-        <property>aero/qbar-area</property>
-        <property>metrics/cbarw-ft</property>
+        <property>aero/scale/qbar-area-cbar</property>
         <property>aero/unsteady/switch</property>
         <property>aero/rotary/window</property>
         <property>aero/rotary/cm-a2</property>
@@ -4242,17 +4229,13 @@
      </nq>
      <sum>
       <product>
-       <property>aero/qbar-area</property>
-       <property>metrics/bw-ft</property>
+       <property>aero/scale/qbar-area-bw</property>
        <product name="aero/unsteady/cn/increment">
         <description>unsteady increment switch*(C_pt + C_alphadot*alphadot_hat + C_dyn - C_st): exactly 0 without the hook or with aero/unsteady/enabled = 0</description>
         <property>aero/unsteady/switch</property>
         <sum>
          <property>aero/unsteady/cn-dyn</property>
-         <product>
-          <value>-1</value>
-          <property>aero/unsteady/cn/target</property>
-         </product>
+         <property>-aero/unsteady/cn/target</property>
         </sum>
        </product>
       </product>
@@ -4263,8 +4246,7 @@
         <value>0</value>
        </nq>
        <product>
-        <property>aero/qbar-area</property>
-        <property>metrics/bw-ft</property>
+        <property>aero/scale/qbar-area-bw</property>
         <property>aero/unsteady/switch</property>
         <property>aero/rotary/window</property>
         <sum>
@@ -4292,8 +4274,7 @@
       <value>0</value>
      </nq>
      <product>
-      <property>aero/qbar-area</property>
-      <property>metrics/bw-ft</property>
+      <property>aero/scale/qbar-area-bw</property>
       <property>aero/asymmetry/cn0</property>
       <sum>
        <property>aero/unsteady/cn-asym/shape</property>

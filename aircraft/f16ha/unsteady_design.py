@@ -254,6 +254,19 @@ OMEGA_HAT = "aero/rotary/omega-hat"
 OMEGA_HAT_ABS = "aero/rotary/omega-hat-abs"
 #: JSBSim's qbar*S (set by FGAerodynamics before the axes; equal to qbar-psf * Sw-sqft to the last bit)
 QA = "aero/qbar-area"
+#: the static build-up's stored products qbar*S*ref (generate_aero.py: ``aero/scale/...``, each computed as
+#: ((qbar*S)*ref), the very double of qbar-area*ref), read once instead of the two factors
+QA_REF = {"metrics/bw-ft": "aero/scale/qbar-area-bw", "metrics/cbarw-ft": "aero/scale/qbar-area-cbar"}
+
+
+def _qa(ref=None):
+    """The left factors qbar*S(*ref) of an unsteady contribution: one stored property (bit-identical)."""
+    return [_p(QA_REF[ref])] if ref else [_p(QA)]
+
+
+def _neg(name):
+    """``-name``: JSBSim reads the property negated, the very double of ``(-1)*x`` without the product."""
+    return _p("-" + name)
 
 
 def _cos_window(alpha_deg, nodes):
@@ -364,6 +377,8 @@ DECLARATIONS = {
     EVALUATE: ("1", "1 while the unsteady chain is evaluated (a hook integrates the states, or dt = 0)", (0, 1)),
     "aero/unsteady/time-scale-sec": ("s", "aerodynamic time unit cbar/(2 max(V, V_min))"),
     ADOT_HAT: ("1", "dimensionless alphadot * cbar/(2V), clipped"),
+    OMEGA_HAT: ("1", "spin coefficient w = Omega b/(2V) about the velocity vector, clipped to +-0.3 (0 while the "
+                     "unsteady chain is not evaluated)", (-0.3, 0.3)),
     "aero/unsteady/alphadot-rad_sec": ("rad/s", "alphadot used by the unsteady terms"),
     **{k: v for ch in CHANNELS for k, v in {
         f"aero/unsteady/{ch}/tau": ("cbar/2V", f"GK channel {ch}: time constant tau = 1/k1 (dimensionless)"),
@@ -542,14 +557,14 @@ def _channel(ch, extra=()):
     funcs.append(_fn(f"{base}/target", f"C_vb0 = W(alpha) ({what}): target of {base}-dyn (GK eq. 5); "
                                        f"C_pt = C_st - C_vb0 (GK eq. 4); 0 while {EVALUATE} = 0",
                      _gated(_el("product", _p("aero/unsteady/window"), _el("difference", st, att)))))
-    inc_terms = [_p(f"{base}-dyn"), _el("product", _v(-1.0), _p(f"{base}/target"))]
+    inc_terms = [_p(f"{base}-dyn"), _neg(f"{base}/target")]
     if cadot:
         inc_terms.insert(0, _el("product", _p(f"{base}/cadot"), _p(ADOT_HAT)))
     inc = _named(f"{base}/increment", "unsteady increment switch*(C_pt + C_alphadot*alphadot_hat + C_dyn - C_st): "
                                       "exactly 0 without the hook or with aero/unsteady/enabled = 0",
                  _el("product", _p(SWITCH), _el("sum", *inc_terms)))
     coef = {"Z": "CZ", "PITCH": "Cm", "ROLL": "Cl", "YAW": "Cn"}[axis]
-    factors = [_p(QA)] + ([_p(ref)] if ref else []) + [inc]
+    factors = _qa(ref) + [inc]
     unit = "qbar*S" + ("*" + ref.split("/")[-1].replace("w-ft", "").replace("-ft", "") if ref else "")
     terms = list(extra)
     if ch == "cm":
@@ -559,7 +574,7 @@ def _channel(ch, extra=()):
             "CMq where the cm channel models the lag: qbar*S*cbar*kc*q*switch*cmq-corr-gain*f(|w|)*dCMq(alpha), "
             "dCMq = -13.52 at 70 deg (NASA CM1120 +6.82 -> -6.7, the mean of its 60 and 80 deg neighbours), "
             "0 outside 60..80 deg, faded in with the spin coefficient |w|",
-            _el("product", _p(QA), _p("metrics/cbarw-ft"), _p("aero/guard/ci2vel"), _p("velocities/q-aero-rad_sec"),
+            _el("product", *_qa("metrics/cbarw-ft"), _p("aero/guard/ci2vel"), _p("velocities/q-aero-rad_sec"),
                 _p(SWITCH), _p(f"{base}/cmq-corr-gain"),
                 _named(f"{base}/cmq-corr-spin", "rotation factor f(|w|) of the CMq correction: "
                        f"0 for |w| <= {CMQ_SPIN[0]:g}, 1 for |w| >= {CMQ_SPIN[1]:g} (w = {OMEGA_HAT}), linear between",
@@ -609,7 +624,7 @@ def _asymmetry():
              "yaw asymmetry qbar*S*b*cn0*(S(alpha) + switch*(x_a - S(alpha))), cn0 = aero/asymmetry/cn0, "
              f"S(alpha) = {base}/shape; static cn0*S(alpha) without the hook; not computed (0) while cn0 = 0",
              _unless_zero("aero/asymmetry/cn0", _el(
-                 "product", _p(QA), _p("metrics/bw-ft"), _p("aero/asymmetry/cn0"),
+                 "product", *_qa("metrics/bw-ft"), _p("aero/asymmetry/cn0"),
                  _el("sum", _p(f"{base}/shape"),
                      _el("product", _p(SWITCH), _el("difference", _p(f"{base}-dyn"), _p(f"{base}/shape")))))))
     return decls, funcs, ax
@@ -619,10 +634,11 @@ def _rotary():
     decls = [_decl(f"aero/rotary/{c}-{k}", v) for c, ks in ROTARY.items() for k, v in ks.items()]
     decls.append(_decl("aero/rotary/enabled", 1))
     w = OMEGA_HAT_MAX
-    funcs = [
-        _fn(OMEGA_HAT, f"spin coefficient w = Omega*b/(2 max(V, Vmin)), Omega = p cos(a) cos(b) + q sin(b) + r sin(a) "
-                       f"cos(b) (rotation about the velocity vector, rad/s), clipped to +-{w:g} "
-                       f"(0 while {EVALUATE} = 0: only the hooked model uses it)",
+    # w is read eleven times a frame (|w| and the three increments): stored in a plain property (stored_function)
+    omega = stored_function(
+        OMEGA_HAT, f"spin coefficient w = Omega*b/(2 max(V, Vmin)), Omega = p cos(a) cos(b) + q sin(b) + r sin(a) "
+                   f"cos(b) (rotation about the velocity vector, rad/s), clipped to +-{w:g} "
+                   f"(0 while {EVALUATE} = 0: only the hooked model uses it)",
             _gated(_el("max", _v(-w), _el("min", _v(w), _el(
                 "quotient",
                 _el("product", _p("metrics/bw-ft"), _el(
@@ -630,7 +646,10 @@ def _rotary():
                     _el("product", _p("velocities/p-aero-rad_sec"), _el("cos", _p(ALPHA_RAD)), _el("cos", _p(BETA_RAD))),
                     _el("product", _p("velocities/q-aero-rad_sec"), _el("sin", _p(BETA_RAD))),
                     _el("product", _p("velocities/r-aero-rad_sec"), _el("sin", _p(ALPHA_RAD)), _el("cos", _p(BETA_RAD))))),
-                _el("product", _v(2), _el("max", _p("velocities/vt-fps"), _p("aero/guard/vt-min-fps")))))))),
+                _el("product", _v(2), _el("max", _p("velocities/vt-fps"), _p("aero/guard/vt-min-fps"))))))))
+    decls.append(omega[0])
+    funcs = [
+        omega[1],
         _fn(OMEGA_HAT_ABS, f"|w|, the magnitude of the spin coefficient (0 while {EVALUATE} = 0)",
             _gated(_el("abs", _p(OMEGA_HAT)))),
         _fn("aero/rotary/window", f"Wr(alpha) of the rotary-balance increments: 0 below {ROTARY_WINDOW[0]:g} deg, 1 on "
@@ -651,13 +670,13 @@ def _rotary():
         "cn": _named("aero/coefficient/Cn_rot", "rotary-balance increment of Cn (nonlinear part of the rotary curve, "
                                                 "the linear part is the NASA Cn_r sin(a) + Cn_p cos(a)): "
                                                 "qbar*S*b*switch*Wr(alpha)*(cn-a1 w + cn-a3 w^3); not computed (0) while switch = 0",
-                     _unless_zero(SWITCH, _el("product", _p(QA), _p("metrics/bw-ft"), _p(SWITCH), W(), odd("cn")))),
+                     _unless_zero(SWITCH, _el("product", *_qa("metrics/bw-ft"), _p(SWITCH), W(), odd("cn")))),
         "cl": _named("aero/coefficient/Cl_rot", "rotary-balance increment of Cl (nonlinear part of the rotary curve): "
                                                 "qbar*S*b*switch*Wr(alpha)*(cl-a1 w + cl-a3 w^3); not computed (0) while switch = 0",
-                     _unless_zero(SWITCH, _el("product", _p(QA), _p("metrics/bw-ft"), _p(SWITCH), W(), odd("cl")))),
+                     _unless_zero(SWITCH, _el("product", *_qa("metrics/bw-ft"), _p(SWITCH), W(), odd("cl")))),
         "cm": _named("aero/coefficient/Cm_rot", "rotary-balance increment of Cm (even in the spin rate): "
                                                 "qbar*S*cbar*switch*Wr(alpha)*cm-a2*w^2; not computed (0) while switch = 0",
-                     _unless_zero(SWITCH, _el("product", _p(QA), _p("metrics/cbarw-ft"), _p(SWITCH), W(),
+                     _unless_zero(SWITCH, _el("product", *_qa("metrics/cbarw-ft"), _p(SWITCH), W(),
                                               _p("aero/rotary/cm-a2"), _p(OMEGA_HAT), _p(OMEGA_HAT)))),
     }
     return decls, funcs, axes

@@ -186,10 +186,23 @@ def _decl(name: str, value, unit: str, meaning: str, bounds=None) -> str:
     return f'  <property value="{value}" unit="{unit}"{b} meaning="{escape(meaning)}">{name}</property>'
 
 
-def _rate(ch: NativeChannel, d: str | None) -> str:
-    """The rate ``1/(tau T) + (k2 d + k3 d^2)/T`` of eq. 5 in physical time, 1/s (``d = None``: linear part)."""
+#: the aerodynamics' time scale cbar/(2V), s (read by the hook and the system)
+TIME_SCALE = "aero/unsteady/time-scale-sec"
+#: the step's copy of the time scale (a plain property: read twice a channel)
+TIME_SCALE_COPY = "systems/unsteady/time-scale-sec"
+
+
+def _target_copy(ch: str) -> str:
+    """The step's copy of channel ``ch``'s target (a plain property: read eight times a step)."""
+    return f"systems/unsteady/{ch}/u"
+
+
+def _rate(ch: NativeChannel, d: str | None, T: str = TIME_SCALE) -> str:
+    """The rate ``1/(tau T) + (k2 d + k3 d^2)/T`` of eq. 5 in physical time, 1/s (``d = None``: linear part).
+
+    ``T`` names the time scale to read: the aerodynamics' own, or the step's copy of it.
+    """
     a = f"aero/unsteady/{ch.name}"
-    T = "aero/unsteady/time-scale-sec"
     lin = _el("quotient", _v(1), _el("product", _p(f"{a}/tau"), _p(T)))
     if d is None or not (ch.k2 or ch.k3):
         return lin
@@ -202,47 +215,79 @@ def _rate(ch: NativeChannel, d: str | None) -> str:
     return _el("sum", lin, _el("quotient", _el("product", gain, d), _p(T)))
 
 
-def _integrate(ch: NativeChannel) -> str:
-    """The components of one channel's step (frame ``m``: completes ``m - 1``, predicts ``m``)."""
+def _neg(name: str) -> str:
+    """``-name``: JSBSim reads the property negated (exactly ``-x``, one operation less than ``(-1) x``)."""
+    return f"<property>-{name}</property>"
+
+
+def _distributor(name: str, meaning: str, pairs, ind: str = "    ") -> str:
+    """A ``<distributor>`` that sets every ``(target, value)`` of ``pairs`` (value: a property or a number).
+
+    One component for all the copies of a frame: it writes only its targets (an ``<fcs_function>`` also
+    writes its own node), and its entries cost a read and a write each.  Its own property (``name``,
+    declared by ``unit`` and ``meaning``) stays 0.
+    """
+    rows = "".join(f"\n{ind}   <property value=\"{v}\">{t}</property>" for t, v in pairs)
+    return (f'{ind}<distributor name="{name}" type="inclusive" unit="1" meaning="{_attr(meaning)}">\n'
+            f"{ind} <case>{rows}\n{ind} </case>\n{ind}</distributor>")
+
+
+def _attr(text: str) -> str:
+    """``text`` escaped for an XML attribute."""
+    return escape(text, {chr(34): "&quot;"})
+
+
+def _integrate(ch: NativeChannel, dyn_decl) -> str:
+    """The components of one channel's step (frame ``m``: completes ``m - 1``, predicts ``m``).
+
+    Four components, each one value of the step (the rate, ``E``, the corrected and the predicted state;
+    ``h`` is written out in ``E`` and ``phi``, the same double); the corrected state and the prediction are components named after the properties they set
+    (``systems/unsteady/<ch>/x``, ``aero/unsteady/<ch>-dyn``), so that each is written once; they carry
+    the declarations of those properties (``dyn_decl``: unit, meaning of the state) and say what they
+    compute in a comment.  The stored target and rate are copied by the channel's final distributor
+    (:func:`native_system`).
+    """
     c = ch.name
     a = f"aero/unsteady/{c}"
     s = f"systems/unsteady/{c}"
-    u, x, u0, g0, dyn = f"{a}/target", state_property(c), f"{s}/u0", f"{s}/g0", f"{a}-dyn"
+    u, x, u0, g0, dyn = _target_copy(c), state_property(c), f"{s}/u0", f"{s}/g0", f"{a}-dyn"
     dtp = "systems/unsteady/dt-prev"
     d = _el("difference", _p(u), _p(dyn))           # D at t_{m-1}: the target less the state the airframe saw
-    phi = _el("quotient", _el("difference", _v(1), _p(f"{s}/e")), _p(f"{s}/h"))
+    # h = 0.5 (g0 + g) dt: the step of the last frame in time constants, the rate at the mean of its end values
+    # times dt; written out where it is used (E and phi) rather than stored (a component and a write more)
+    gsum = _el("sum", _p(g0), _p(f"{s}/g"))
+    h = _el("product", _v(0.5), gsum, _p(dtp))
+    phi = _el("quotient", _el("difference", _v(1), _p(f"{s}/e")), h)
     return "\n".join([
         _fn(f"{s}/g", "rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with D = "
-                      "target - the state the last frame's aerodynamics used", _rate(ch, d), unit="1/s"),
-        _fn(f"{s}/h", "step of the last frame in time constants: the rate at the mean of its end values times dt",
-            _el("product", _v(0.5), _el("sum", _p(g0), _p(f"{s}/g")), _p(dtp))),
-        _fn(f"{s}/e", "E = exp(-h)", _el("exp", _el("product", _v(-1), _p(f"{s}/h")))),
-        _fn(f"{s}/x1", "the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, "
-                       "phi = (1 - E)/h",
+                      "target - the state the last frame's aerodynamics used", _rate(ch, d, TIME_SCALE_COPY),
+            unit="1/s"),
+        _fn(f"{s}/e", "E = exp(-h), h = 0.5 (g0 + g) dt the step of the last frame in time constants (the rate at "
+                      "the mean of its end values times dt)", _el("exp", _el("product", _v(-0.5), gsum, _p(dtp)))),
+        "    <!-- the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, "
+        "phi = (1 - E)/h -->",
+        _fn(x, _x_meaning(c),
             _el("sum", _p(u), _el("product", _el("difference", _p(x), _p(u0)), _p(f"{s}/e")),
-                _el("product", _v(-1), _el("difference", _p(u), _p(u0)), phi)), output=x),
-        _fn(f"{s}/xp", f"the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - "
-                       f"(u - u0) phi, the {dyn} this frame's aerodynamics read",
-            _el("sum", _el("product", _v(2), _p(u)), _el("product", _v(-1), _p(u0)),
+                _el("product", _el("difference", _p(u0), _p(u)), phi))),
+        f"    <!-- the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - "
+        f"(u - u0) phi, the {dyn} this frame's aerodynamics read -->",
+        _fn(dyn, dyn_decl[1],
+            _el("sum", _el("product", _v(2), _p(u)), _neg(u0),
                 _el("product", _el("difference", _p(x), _p(u)), _p(f"{s}/e")),
-                _el("product", _v(-1), _el("difference", _p(u), _p(u0)), phi)), output=dyn),
-        _fn(f"{s}/u0-next", "the target stored for the next frame", _p(u), output=u0),
-        _fn(f"{s}/g0-next", "the rate stored for the next frame", _p(f"{s}/g"), output=g0, unit="1/s"),
+                _el("product", _el("difference", _p(u0), _p(u)), phi)), unit=dyn_decl[0]),
     ])
+
+
+def _x_meaning(ch: str) -> str:
+    """The declared meaning of the native corrected state of channel ``ch``."""
+    return f"native back end, channel {ch}: the state C_dyn at the end of the last frame"
 
 
 def _reset(ch: NativeChannel) -> str:
-    """Steady start of one channel: every state at its target (as :meth:`~pyjsb_highalpha.physics.unsteady.UnsteadyAero.start`)."""
-    c = ch.name
-    a = f"aero/unsteady/{c}"
-    s = f"systems/unsteady/{c}"
-    u = f"{a}/target"
-    return "\n".join([
-        _fn(f"{s}/start", f"steady start: {a}-dyn, the state and the stored target at the target", _p(u),
-            output=[f"{a}-dyn", state_property(c), f"{s}/u0"]),
-        _fn(f"{s}/start-rate", "steady start: the stored rate 1/(tau T)", _rate(ch, None), output=f"{s}/g0",
-            unit="1/s"),
-    ])
+    """Steady start of one channel's rate: the stored rate at 1/(tau T) (as :meth:`~pyjsb_highalpha.physics.unsteady.UnsteadyAero.start`)."""
+    s = f"systems/unsteady/{ch.name}"
+    return _fn(f"{s}/start-rate", "steady start: the stored rate 1/(tau T)", _rate(ch, None), output=f"{s}/g0",
+               unit="1/s")
 
 
 def native_system(aircraft: str, channels, *, source: str, declarations) -> str:
@@ -270,6 +315,14 @@ def native_system(aircraft: str, channels, *, source: str, declarations) -> str:
     ------
     DataError
         A state or ``hook-active`` missing from ``declarations``.
+
+    Notes
+    -----
+    Frame cost (``docs/backends.md``): with the back end off, three channel switches and nothing else;
+    on, a distributor that sets the two switches, one that copies the inputs (targets, time scale), four
+    components per channel and one distributor for every copy to the next frame (stored targets and rates,
+    ``dt``), which also clears the switch, so that setting ``systems/unsteady/backend-native`` to 0 stops the
+    system at once.
     """
     need = ["aero/unsteady/hook-active", *(f"aero/unsteady/{c.name}-dyn" for c in channels)]
     missing = [n for n in need if n not in declarations]
@@ -277,6 +330,7 @@ def native_system(aircraft: str, channels, *, source: str, declarations) -> str:
         raise DataError(f"{source}: no declaration (unit, meaning) of {', '.join(missing)} in the design")
     names = ", ".join(c.name for c in channels)
     N, INIT, DT = BACKEND_NATIVE, "systems/unsteady/initialized", "simulation/dt"
+    RESET, INTEGRATE, DTP = "systems/unsteady/reset-now", "systems/unsteady/integrate", "systems/unsteady/dt-prev"
     decls = ["  <!-- written by both back ends (the Python hook and this system): declared here, where JSBSim creates "
              "them -->"]
     for n in need:
@@ -288,44 +342,70 @@ def native_system(aircraft: str, channels, *, source: str, declarations) -> str:
                          "unsteady hook is not run; 0: it does nothing", (0, 1)),
         _decl(INIT, 0, "1", "1 once the native back end flew a frame with dt > 0 (its states started at their "
                             "targets)"),
-        _decl("systems/unsteady/dt-prev", 0, "s", "dt of the last frame the native back end integrated"),
+        _decl(DTP, 0, "s", "dt of the last frame the native back end integrated"),
+        _decl(TIME_SCALE_COPY, 0, "s", f"native back end: {TIME_SCALE} of the last frame's end, copied at the "
+                                       f"start of the step"),
+        _decl(RESET, 0, "1", "1 while the native back end runs and has not flown a frame with dt > 0: every state "
+                             "is set to its target (steady start); set by the switches, cleared by the start",
+              (0, 1)),
+        _decl(INTEGRATE, 0, "1", "1 while the native back end runs, has started and dt > 0: the channels integrate "
+                                 "(dt = 0, run_ic and trim, holds the states); set by the switches, cleared at the "
+                                 "end of each step", (0, 1)),
     ]
     for c in channels:
         s = f"systems/unsteady/{c.name}"
         decls += [
-            _decl(state_property(c.name), 0, "1", f"native back end, channel {c.name}: the state C_dyn at the end "
-                                                  f"of the last frame"),
+            _decl(state_property(c.name), 0, "1", _x_meaning(c.name)),
+            _decl(_target_copy(c.name), 0, "1", f"native back end, channel {c.name}: the target of the last frame's "
+                                                f"end, copied at the start of the step"),
             _decl(f"{s}/u0", 0, "1", f"native back end, channel {c.name}: target stored from the last frame"),
             _decl(f"{s}/g0", 0, "1/s", f"native back end, channel {c.name}: rate of eq. 5 stored from the last "
                                        f"frame"),
         ]
+    switches = (f'    <distributor name="systems/unsteady/switches" type="inclusive" unit="1" meaning="'
+                + _attr(f"sets {RESET} before the first frame with dt > 0, {INTEGRATE} after it while dt > 0 (each "
+                        f"flag is cleared by the channel it runs); its own property is not written") + '">\n'
+
+                f"     <case>\n      <test>{INIT} eq 0</test>\n      <property value=\"1\">{RESET}</property>\n"
+                f"     </case>\n"
+                f"     <case>\n      <test logic=\"AND\">\n        {INIT} ne 0\n        {DT} gt 0\n      </test>\n"
+                f"      <property value=\"1\">{INTEGRATE}</property>\n     </case>\n    </distributor>")
+    start_copies = [("aero/unsteady/hook-active", 1)]
+    for c in channels:
+        u = f"aero/unsteady/{c.name}/target"
+        start_copies += [(f"aero/unsteady/{c.name}-dyn", u), (state_property(c.name), u),
+                         (f"systems/unsteady/{c.name}/u0", u)]
+    start_copies += [(DTP, DT), (RESET, 0)]
+    snapshot = [(_target_copy(c.name), f"aero/unsteady/{c.name}/target") for c in channels]
+    snapshot.append((TIME_SCALE_COPY, TIME_SCALE))
+    step_copies = []
+    for c in channels:
+        s = f"systems/unsteady/{c.name}"
+        step_copies += [(f"{s}/u0", _target_copy(c.name)), (f"{s}/g0", f"{s}/g")]
+    step_copies += [(DTP, DT), (INTEGRATE, 0)]
     body = [
-        "  <!-- the two switches: always evaluated (two components), so that setting the back end to 0 stops it -->",
-        '  <channel name="unsteady-native switches">',
-        _fn("systems/unsteady/reset-now", "1 while the native back end runs and has not flown a frame with dt > 0: "
-                                          "every state is set to its target (steady start)",
-            _el("product", _p(N), _el("eq", _p(INIT), _v(0)))),
-        _fn("systems/unsteady/integrate", "1 while the native back end runs, has started and dt > 0: the channels "
-                                          "integrate (dt = 0, run_ic and trim, holds the states)",
-            _el("product", _p(N), _p(INIT), _el("gt", _p(DT), _v(0)))),
+        "  <!-- the switches: evaluated only while the back end is on (with it off the system costs three channel "
+        "tests);\n       the start and the step clear their own flag, so that setting the back end to 0 stops "
+        "the system -->",
+        f'  <channel name="unsteady-native switches" execute="{N}">',
+        switches,
         "  </channel>",
-        '  <channel name="unsteady-native start" execute="systems/unsteady/reset-now">',
-        _fn("systems/unsteady/hook-active-native", "the native back end integrates the states: the unsteady "
-                                                   "increments are switched on, as by the Python hook's bind",
-            _v(1), output="aero/unsteady/hook-active"),
+        f'  <channel name="unsteady-native start" execute="{RESET}">',
         *[_reset(c) for c in channels],
         _fn("systems/unsteady/started", "1 from the first frame with dt > 0 (then the channels integrate)",
             _el("gt", _p(DT), _v(0)), output=INIT),
-        _fn("systems/unsteady/dt-start", "dt of the starting frame", _p(DT), output="systems/unsteady/dt-prev", unit="s"),
+        _distributor("systems/unsteady/start", "steady start: the unsteady increments switched on (as by the Python "
+                                               "hook's bind), every state, its prediction and its stored target at the "
+                                               "target, dt of the starting frame stored; clears the start flag",
+                     start_copies),
         "  </channel>",
-    ]
-    for c in channels:
-        body += [f'  <channel name="unsteady-native {c.name}" execute="systems/unsteady/integrate">',
-                 _integrate(c), "  </channel>"]
-    body += [
-        '  <channel name="unsteady-native end" execute="systems/unsteady/integrate">',
-        _fn("systems/unsteady/dt-next", "dt of this frame, for the next", _p(DT), output="systems/unsteady/dt-prev",
-            unit="s"),
+        f'  <channel name="unsteady-native step" execute="{INTEGRATE}">',
+        _distributor("systems/unsteady/inputs", "the targets and the time scale of the last frame's end copied "
+                                                "into plain properties (each is read several times a step; a "
+                                                "function's property is read through its binding)", snapshot),
+        *[_integrate(c, declarations[f"aero/unsteady/{c.name}-dyn"]) for c in channels],
+        _distributor("systems/unsteady/store", "the targets, the rates and dt of this frame stored for the next; "
+                                               "clears the step flag", step_copies),
         "  </channel>",
     ]
     head = f"""<?xml version="1.0"?>

@@ -29,81 +29,63 @@
   <property value="0" unit="1" min="0" max="1" meaning="1: this system integrates the Goman-Khrabrov states (native back end) and the Python unsteady hook is not run; 0: it does nothing">systems/unsteady/backend-native</property>
   <property value="0" unit="1" meaning="1 once the native back end flew a frame with dt &gt; 0 (its states started at their targets)">systems/unsteady/initialized</property>
   <property value="0" unit="s" meaning="dt of the last frame the native back end integrated">systems/unsteady/dt-prev</property>
+  <property value="0" unit="s" meaning="native back end: aero/unsteady/time-scale-sec of the last frame's end, copied at the start of the step">systems/unsteady/time-scale-sec</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1 while the native back end runs and has not flown a frame with dt &gt; 0: every state is set to its target (steady start); set by the switches, cleared by the start">systems/unsteady/reset-now</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1 while the native back end runs, has started and dt &gt; 0: the channels integrate (dt = 0, run_ic and trim, holds the states); set by the switches, cleared at the end of each step">systems/unsteady/integrate</property>
   <property value="0" unit="1" meaning="native back end, channel cz: the state C_dyn at the end of the last frame">systems/unsteady/cz/x</property>
+  <property value="0" unit="1" meaning="native back end, channel cz: the target of the last frame's end, copied at the start of the step">systems/unsteady/cz/u</property>
   <property value="0" unit="1" meaning="native back end, channel cz: target stored from the last frame">systems/unsteady/cz/u0</property>
   <property value="0" unit="1/s" meaning="native back end, channel cz: rate of eq. 5 stored from the last frame">systems/unsteady/cz/g0</property>
   <property value="0" unit="1" meaning="native back end, channel cm: the state C_dyn at the end of the last frame">systems/unsteady/cm/x</property>
+  <property value="0" unit="1" meaning="native back end, channel cm: the target of the last frame's end, copied at the start of the step">systems/unsteady/cm/u</property>
   <property value="0" unit="1" meaning="native back end, channel cm: target stored from the last frame">systems/unsteady/cm/u0</property>
   <property value="0" unit="1/s" meaning="native back end, channel cm: rate of eq. 5 stored from the last frame">systems/unsteady/cm/g0</property>
   <property value="0" unit="1" meaning="native back end, channel cl: the state C_dyn at the end of the last frame">systems/unsteady/cl/x</property>
+  <property value="0" unit="1" meaning="native back end, channel cl: the target of the last frame's end, copied at the start of the step">systems/unsteady/cl/u</property>
   <property value="0" unit="1" meaning="native back end, channel cl: target stored from the last frame">systems/unsteady/cl/u0</property>
   <property value="0" unit="1/s" meaning="native back end, channel cl: rate of eq. 5 stored from the last frame">systems/unsteady/cl/g0</property>
   <property value="0" unit="1" meaning="native back end, channel cn: the state C_dyn at the end of the last frame">systems/unsteady/cn/x</property>
+  <property value="0" unit="1" meaning="native back end, channel cn: the target of the last frame's end, copied at the start of the step">systems/unsteady/cn/u</property>
   <property value="0" unit="1" meaning="native back end, channel cn: target stored from the last frame">systems/unsteady/cn/u0</property>
   <property value="0" unit="1/s" meaning="native back end, channel cn: rate of eq. 5 stored from the last frame">systems/unsteady/cn/g0</property>
   <property value="0" unit="1" meaning="native back end, channel cn-asym: the state C_dyn at the end of the last frame">systems/unsteady/cn-asym/x</property>
+  <property value="0" unit="1" meaning="native back end, channel cn-asym: the target of the last frame's end, copied at the start of the step">systems/unsteady/cn-asym/u</property>
   <property value="0" unit="1" meaning="native back end, channel cn-asym: target stored from the last frame">systems/unsteady/cn-asym/u0</property>
   <property value="0" unit="1/s" meaning="native back end, channel cn-asym: rate of eq. 5 stored from the last frame">systems/unsteady/cn-asym/g0</property>
 
-  <!-- the two switches: always evaluated (two components), so that setting the back end to 0 stops it -->
-  <channel name="unsteady-native switches">
-    <fcs_function name="systems/unsteady/reset-now" unit="1" meaning="1 while the native back end runs and has not flown a frame with dt &gt; 0: every state is set to its target (steady start)">
-     <function><product><property>systems/unsteady/backend-native</property> <eq><property>systems/unsteady/initialized</property> <value>0</value></eq></product></function>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/integrate" unit="1" meaning="1 while the native back end runs, has started and dt &gt; 0: the channels integrate (dt = 0, run_ic and trim, holds the states)">
-     <function><product><property>systems/unsteady/backend-native</property> <property>systems/unsteady/initialized</property> <gt><property>simulation/dt</property> <value>0</value></gt></product></function>
-    </fcs_function>
+  <!-- the switches: evaluated only while the back end is on (with it off the system costs three channel tests);
+       the start and the step clear their own flag, so that setting the back end to 0 stops the system -->
+  <channel name="unsteady-native switches" execute="systems/unsteady/backend-native">
+    <distributor name="systems/unsteady/switches" type="inclusive" unit="1" meaning="sets systems/unsteady/reset-now before the first frame with dt &gt; 0, systems/unsteady/integrate after it while dt &gt; 0 (each flag is cleared by the channel it runs); its own property is not written">
+     <case>
+      <test>systems/unsteady/initialized eq 0</test>
+      <property value="1">systems/unsteady/reset-now</property>
+     </case>
+     <case>
+      <test logic="AND">
+        systems/unsteady/initialized ne 0
+        simulation/dt gt 0
+      </test>
+      <property value="1">systems/unsteady/integrate</property>
+     </case>
+    </distributor>
   </channel>
   <channel name="unsteady-native start" execute="systems/unsteady/reset-now">
-    <fcs_function name="systems/unsteady/hook-active-native" unit="1" meaning="the native back end integrates the states: the unsteady increments are switched on, as by the Python hook's bind">
-     <function><value>1</value></function>
-     <output>aero/unsteady/hook-active</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cz/start" unit="1" meaning="steady start: aero/unsteady/cz-dyn, the state and the stored target at the target">
-     <function><property>aero/unsteady/cz/target</property></function>
-     <output>aero/unsteady/cz-dyn</output>
-     <output>systems/unsteady/cz/x</output>
-     <output>systems/unsteady/cz/u0</output>
-    </fcs_function>
     <fcs_function name="systems/unsteady/cz/start-rate" unit="1/s" meaning="steady start: the stored rate 1/(tau T)">
      <function><quotient><value>1</value> <product><property>aero/unsteady/cz/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient></function>
      <output>systems/unsteady/cz/g0</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cm/start" unit="1" meaning="steady start: aero/unsteady/cm-dyn, the state and the stored target at the target">
-     <function><property>aero/unsteady/cm/target</property></function>
-     <output>aero/unsteady/cm-dyn</output>
-     <output>systems/unsteady/cm/x</output>
-     <output>systems/unsteady/cm/u0</output>
     </fcs_function>
     <fcs_function name="systems/unsteady/cm/start-rate" unit="1/s" meaning="steady start: the stored rate 1/(tau T)">
      <function><quotient><value>1</value> <product><property>aero/unsteady/cm/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient></function>
      <output>systems/unsteady/cm/g0</output>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cl/start" unit="1" meaning="steady start: aero/unsteady/cl-dyn, the state and the stored target at the target">
-     <function><property>aero/unsteady/cl/target</property></function>
-     <output>aero/unsteady/cl-dyn</output>
-     <output>systems/unsteady/cl/x</output>
-     <output>systems/unsteady/cl/u0</output>
-    </fcs_function>
     <fcs_function name="systems/unsteady/cl/start-rate" unit="1/s" meaning="steady start: the stored rate 1/(tau T)">
      <function><quotient><value>1</value> <product><property>aero/unsteady/cl/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient></function>
      <output>systems/unsteady/cl/g0</output>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cn/start" unit="1" meaning="steady start: aero/unsteady/cn-dyn, the state and the stored target at the target">
-     <function><property>aero/unsteady/cn/target</property></function>
-     <output>aero/unsteady/cn-dyn</output>
-     <output>systems/unsteady/cn/x</output>
-     <output>systems/unsteady/cn/u0</output>
-    </fcs_function>
     <fcs_function name="systems/unsteady/cn/start-rate" unit="1/s" meaning="steady start: the stored rate 1/(tau T)">
      <function><quotient><value>1</value> <product><property>aero/unsteady/cn/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient></function>
      <output>systems/unsteady/cn/g0</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cn-asym/start" unit="1" meaning="steady start: aero/unsteady/cn-asym-dyn, the state and the stored target at the target">
-     <function><property>aero/unsteady/cn-asym/target</property></function>
-     <output>aero/unsteady/cn-asym-dyn</output>
-     <output>systems/unsteady/cn-asym/x</output>
-     <output>systems/unsteady/cn-asym/u0</output>
     </fcs_function>
     <fcs_function name="systems/unsteady/cn-asym/start-rate" unit="1/s" meaning="steady start: the stored rate 1/(tau T)">
      <function><quotient><value>1</value> <product><property>aero/unsteady/cn-asym/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient></function>
@@ -113,150 +95,125 @@
      <function><gt><property>simulation/dt</property> <value>0</value></gt></function>
      <output>systems/unsteady/initialized</output>
     </fcs_function>
-    <fcs_function name="systems/unsteady/dt-start" unit="s" meaning="dt of the starting frame">
-     <function><property>simulation/dt</property></function>
-     <output>systems/unsteady/dt-prev</output>
-    </fcs_function>
+    <distributor name="systems/unsteady/start" type="inclusive" unit="1" meaning="steady start: the unsteady increments switched on (as by the Python hook's bind), every state, its prediction and its stored target at the target, dt of the starting frame stored; clears the start flag">
+     <case>
+       <property value="1">aero/unsteady/hook-active</property>
+       <property value="aero/unsteady/cz/target">aero/unsteady/cz-dyn</property>
+       <property value="aero/unsteady/cz/target">systems/unsteady/cz/x</property>
+       <property value="aero/unsteady/cz/target">systems/unsteady/cz/u0</property>
+       <property value="aero/unsteady/cm/target">aero/unsteady/cm-dyn</property>
+       <property value="aero/unsteady/cm/target">systems/unsteady/cm/x</property>
+       <property value="aero/unsteady/cm/target">systems/unsteady/cm/u0</property>
+       <property value="aero/unsteady/cl/target">aero/unsteady/cl-dyn</property>
+       <property value="aero/unsteady/cl/target">systems/unsteady/cl/x</property>
+       <property value="aero/unsteady/cl/target">systems/unsteady/cl/u0</property>
+       <property value="aero/unsteady/cn/target">aero/unsteady/cn-dyn</property>
+       <property value="aero/unsteady/cn/target">systems/unsteady/cn/x</property>
+       <property value="aero/unsteady/cn/target">systems/unsteady/cn/u0</property>
+       <property value="aero/unsteady/cn-asym/target">aero/unsteady/cn-asym-dyn</property>
+       <property value="aero/unsteady/cn-asym/target">systems/unsteady/cn-asym/x</property>
+       <property value="aero/unsteady/cn-asym/target">systems/unsteady/cn-asym/u0</property>
+       <property value="simulation/dt">systems/unsteady/dt-prev</property>
+       <property value="0">systems/unsteady/reset-now</property>
+     </case>
+    </distributor>
   </channel>
-  <channel name="unsteady-native cz" execute="systems/unsteady/integrate">
+  <channel name="unsteady-native step" execute="systems/unsteady/integrate">
+    <distributor name="systems/unsteady/inputs" type="inclusive" unit="1" meaning="the targets and the time scale of the last frame's end copied into plain properties (each is read several times a step; a function's property is read through its binding)">
+     <case>
+       <property value="aero/unsteady/cz/target">systems/unsteady/cz/u</property>
+       <property value="aero/unsteady/cm/target">systems/unsteady/cm/u</property>
+       <property value="aero/unsteady/cl/target">systems/unsteady/cl/u</property>
+       <property value="aero/unsteady/cn/target">systems/unsteady/cn/u</property>
+       <property value="aero/unsteady/cn-asym/target">systems/unsteady/cn-asym/u</property>
+       <property value="aero/unsteady/time-scale-sec">systems/unsteady/time-scale-sec</property>
+     </case>
+    </distributor>
     <fcs_function name="systems/unsteady/cz/g" unit="1/s" meaning="rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with D = target - the state the last frame's aerodynamics used">
-     <function><sum><quotient><value>1</value> <product><property>aero/unsteady/cz/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient> <quotient><product><sum><property>aero/unsteady/cz/k2</property> <product><property>aero/unsteady/cz/k3</property> <difference><property>aero/unsteady/cz/target</property> <property>aero/unsteady/cz-dyn</property></difference></product></sum> <difference><property>aero/unsteady/cz/target</property> <property>aero/unsteady/cz-dyn</property></difference></product> <property>aero/unsteady/time-scale-sec</property></quotient></sum></function>
+     <function><sum><quotient><value>1</value> <product><property>aero/unsteady/cz/tau</property> <property>systems/unsteady/time-scale-sec</property></product></quotient> <quotient><product><sum><property>aero/unsteady/cz/k2</property> <product><property>aero/unsteady/cz/k3</property> <difference><property>systems/unsteady/cz/u</property> <property>aero/unsteady/cz-dyn</property></difference></product></sum> <difference><property>systems/unsteady/cz/u</property> <property>aero/unsteady/cz-dyn</property></difference></product> <property>systems/unsteady/time-scale-sec</property></quotient></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cz/h" unit="1" meaning="step of the last frame in time constants: the rate at the mean of its end values times dt">
-     <function><product><value>0.5</value> <sum><property>systems/unsteady/cz/g0</property> <property>systems/unsteady/cz/g</property></sum> <property>systems/unsteady/dt-prev</property></product></function>
+    <fcs_function name="systems/unsteady/cz/e" unit="1" meaning="E = exp(-h), h = 0.5 (g0 + g) dt the step of the last frame in time constants (the rate at the mean of its end values times dt)">
+     <function><exp><product><value>-0.5</value> <sum><property>systems/unsteady/cz/g0</property> <property>systems/unsteady/cz/g</property></sum> <property>systems/unsteady/dt-prev</property></product></exp></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cz/e" unit="1" meaning="E = exp(-h)">
-     <function><exp><product><value>-1</value> <property>systems/unsteady/cz/h</property></product></exp></function>
+    <!-- the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h -->
+    <fcs_function name="systems/unsteady/cz/x" unit="1" meaning="native back end, channel cz: the state C_dyn at the end of the last frame">
+     <function><sum><property>systems/unsteady/cz/u</property> <product><difference><property>systems/unsteady/cz/x</property> <property>systems/unsteady/cz/u0</property></difference> <property>systems/unsteady/cz/e</property></product> <product><difference><property>systems/unsteady/cz/u0</property> <property>systems/unsteady/cz/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cz/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/cz/g0</property> <property>systems/unsteady/cz/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cz/x1" unit="1" meaning="the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h">
-     <function><sum><property>aero/unsteady/cz/target</property> <product><difference><property>systems/unsteady/cz/x</property> <property>systems/unsteady/cz/u0</property></difference> <property>systems/unsteady/cz/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/cz/target</property> <property>systems/unsteady/cz/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cz/e</property></difference> <property>systems/unsteady/cz/h</property></quotient></product></sum></function>
-     <output>systems/unsteady/cz/x</output>
+    <!-- the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/cz-dyn this frame's aerodynamics read -->
+    <fcs_function name="aero/unsteady/cz-dyn" unit="1" meaning="GK channel cz: dynamic state C_dyn, integrated by the unsteady hook or the native back end">
+     <function><sum><product><value>2</value> <property>systems/unsteady/cz/u</property></product> <property>-systems/unsteady/cz/u0</property> <product><difference><property>systems/unsteady/cz/x</property> <property>systems/unsteady/cz/u</property></difference> <property>systems/unsteady/cz/e</property></product> <product><difference><property>systems/unsteady/cz/u0</property> <property>systems/unsteady/cz/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cz/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/cz/g0</property> <property>systems/unsteady/cz/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cz/xp" unit="1" meaning="the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/cz-dyn this frame's aerodynamics read">
-     <function><sum><product><value>2</value> <property>aero/unsteady/cz/target</property></product> <product><value>-1</value> <property>systems/unsteady/cz/u0</property></product> <product><difference><property>systems/unsteady/cz/x</property> <property>aero/unsteady/cz/target</property></difference> <property>systems/unsteady/cz/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/cz/target</property> <property>systems/unsteady/cz/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cz/e</property></difference> <property>systems/unsteady/cz/h</property></quotient></product></sum></function>
-     <output>aero/unsteady/cz-dyn</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cz/u0-next" unit="1" meaning="the target stored for the next frame">
-     <function><property>aero/unsteady/cz/target</property></function>
-     <output>systems/unsteady/cz/u0</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cz/g0-next" unit="1/s" meaning="the rate stored for the next frame">
-     <function><property>systems/unsteady/cz/g</property></function>
-     <output>systems/unsteady/cz/g0</output>
-    </fcs_function>
-  </channel>
-  <channel name="unsteady-native cm" execute="systems/unsteady/integrate">
     <fcs_function name="systems/unsteady/cm/g" unit="1/s" meaning="rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with D = target - the state the last frame's aerodynamics used">
-     <function><sum><quotient><value>1</value> <product><property>aero/unsteady/cm/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient> <quotient><product><sum><property>aero/unsteady/cm/k2</property> <product><property>aero/unsteady/cm/k3</property> <difference><property>aero/unsteady/cm/target</property> <property>aero/unsteady/cm-dyn</property></difference></product></sum> <difference><property>aero/unsteady/cm/target</property> <property>aero/unsteady/cm-dyn</property></difference></product> <property>aero/unsteady/time-scale-sec</property></quotient></sum></function>
+     <function><sum><quotient><value>1</value> <product><property>aero/unsteady/cm/tau</property> <property>systems/unsteady/time-scale-sec</property></product></quotient> <quotient><product><sum><property>aero/unsteady/cm/k2</property> <product><property>aero/unsteady/cm/k3</property> <difference><property>systems/unsteady/cm/u</property> <property>aero/unsteady/cm-dyn</property></difference></product></sum> <difference><property>systems/unsteady/cm/u</property> <property>aero/unsteady/cm-dyn</property></difference></product> <property>systems/unsteady/time-scale-sec</property></quotient></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cm/h" unit="1" meaning="step of the last frame in time constants: the rate at the mean of its end values times dt">
-     <function><product><value>0.5</value> <sum><property>systems/unsteady/cm/g0</property> <property>systems/unsteady/cm/g</property></sum> <property>systems/unsteady/dt-prev</property></product></function>
+    <fcs_function name="systems/unsteady/cm/e" unit="1" meaning="E = exp(-h), h = 0.5 (g0 + g) dt the step of the last frame in time constants (the rate at the mean of its end values times dt)">
+     <function><exp><product><value>-0.5</value> <sum><property>systems/unsteady/cm/g0</property> <property>systems/unsteady/cm/g</property></sum> <property>systems/unsteady/dt-prev</property></product></exp></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cm/e" unit="1" meaning="E = exp(-h)">
-     <function><exp><product><value>-1</value> <property>systems/unsteady/cm/h</property></product></exp></function>
+    <!-- the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h -->
+    <fcs_function name="systems/unsteady/cm/x" unit="1" meaning="native back end, channel cm: the state C_dyn at the end of the last frame">
+     <function><sum><property>systems/unsteady/cm/u</property> <product><difference><property>systems/unsteady/cm/x</property> <property>systems/unsteady/cm/u0</property></difference> <property>systems/unsteady/cm/e</property></product> <product><difference><property>systems/unsteady/cm/u0</property> <property>systems/unsteady/cm/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cm/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/cm/g0</property> <property>systems/unsteady/cm/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cm/x1" unit="1" meaning="the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h">
-     <function><sum><property>aero/unsteady/cm/target</property> <product><difference><property>systems/unsteady/cm/x</property> <property>systems/unsteady/cm/u0</property></difference> <property>systems/unsteady/cm/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/cm/target</property> <property>systems/unsteady/cm/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cm/e</property></difference> <property>systems/unsteady/cm/h</property></quotient></product></sum></function>
-     <output>systems/unsteady/cm/x</output>
+    <!-- the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/cm-dyn this frame's aerodynamics read -->
+    <fcs_function name="aero/unsteady/cm-dyn" unit="1" meaning="GK channel cm: dynamic state C_dyn, integrated by the unsteady hook or the native back end">
+     <function><sum><product><value>2</value> <property>systems/unsteady/cm/u</property></product> <property>-systems/unsteady/cm/u0</property> <product><difference><property>systems/unsteady/cm/x</property> <property>systems/unsteady/cm/u</property></difference> <property>systems/unsteady/cm/e</property></product> <product><difference><property>systems/unsteady/cm/u0</property> <property>systems/unsteady/cm/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cm/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/cm/g0</property> <property>systems/unsteady/cm/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cm/xp" unit="1" meaning="the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/cm-dyn this frame's aerodynamics read">
-     <function><sum><product><value>2</value> <property>aero/unsteady/cm/target</property></product> <product><value>-1</value> <property>systems/unsteady/cm/u0</property></product> <product><difference><property>systems/unsteady/cm/x</property> <property>aero/unsteady/cm/target</property></difference> <property>systems/unsteady/cm/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/cm/target</property> <property>systems/unsteady/cm/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cm/e</property></difference> <property>systems/unsteady/cm/h</property></quotient></product></sum></function>
-     <output>aero/unsteady/cm-dyn</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cm/u0-next" unit="1" meaning="the target stored for the next frame">
-     <function><property>aero/unsteady/cm/target</property></function>
-     <output>systems/unsteady/cm/u0</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cm/g0-next" unit="1/s" meaning="the rate stored for the next frame">
-     <function><property>systems/unsteady/cm/g</property></function>
-     <output>systems/unsteady/cm/g0</output>
-    </fcs_function>
-  </channel>
-  <channel name="unsteady-native cl" execute="systems/unsteady/integrate">
     <fcs_function name="systems/unsteady/cl/g" unit="1/s" meaning="rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with D = target - the state the last frame's aerodynamics used">
-     <function><sum><quotient><value>1</value> <product><property>aero/unsteady/cl/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient> <quotient><product><sum><property>aero/unsteady/cl/k2</property> <product><property>aero/unsteady/cl/k3</property> <difference><property>aero/unsteady/cl/target</property> <property>aero/unsteady/cl-dyn</property></difference></product></sum> <difference><property>aero/unsteady/cl/target</property> <property>aero/unsteady/cl-dyn</property></difference></product> <property>aero/unsteady/time-scale-sec</property></quotient></sum></function>
+     <function><sum><quotient><value>1</value> <product><property>aero/unsteady/cl/tau</property> <property>systems/unsteady/time-scale-sec</property></product></quotient> <quotient><product><sum><property>aero/unsteady/cl/k2</property> <product><property>aero/unsteady/cl/k3</property> <difference><property>systems/unsteady/cl/u</property> <property>aero/unsteady/cl-dyn</property></difference></product></sum> <difference><property>systems/unsteady/cl/u</property> <property>aero/unsteady/cl-dyn</property></difference></product> <property>systems/unsteady/time-scale-sec</property></quotient></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cl/h" unit="1" meaning="step of the last frame in time constants: the rate at the mean of its end values times dt">
-     <function><product><value>0.5</value> <sum><property>systems/unsteady/cl/g0</property> <property>systems/unsteady/cl/g</property></sum> <property>systems/unsteady/dt-prev</property></product></function>
+    <fcs_function name="systems/unsteady/cl/e" unit="1" meaning="E = exp(-h), h = 0.5 (g0 + g) dt the step of the last frame in time constants (the rate at the mean of its end values times dt)">
+     <function><exp><product><value>-0.5</value> <sum><property>systems/unsteady/cl/g0</property> <property>systems/unsteady/cl/g</property></sum> <property>systems/unsteady/dt-prev</property></product></exp></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cl/e" unit="1" meaning="E = exp(-h)">
-     <function><exp><product><value>-1</value> <property>systems/unsteady/cl/h</property></product></exp></function>
+    <!-- the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h -->
+    <fcs_function name="systems/unsteady/cl/x" unit="1" meaning="native back end, channel cl: the state C_dyn at the end of the last frame">
+     <function><sum><property>systems/unsteady/cl/u</property> <product><difference><property>systems/unsteady/cl/x</property> <property>systems/unsteady/cl/u0</property></difference> <property>systems/unsteady/cl/e</property></product> <product><difference><property>systems/unsteady/cl/u0</property> <property>systems/unsteady/cl/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cl/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/cl/g0</property> <property>systems/unsteady/cl/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cl/x1" unit="1" meaning="the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h">
-     <function><sum><property>aero/unsteady/cl/target</property> <product><difference><property>systems/unsteady/cl/x</property> <property>systems/unsteady/cl/u0</property></difference> <property>systems/unsteady/cl/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/cl/target</property> <property>systems/unsteady/cl/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cl/e</property></difference> <property>systems/unsteady/cl/h</property></quotient></product></sum></function>
-     <output>systems/unsteady/cl/x</output>
+    <!-- the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/cl-dyn this frame's aerodynamics read -->
+    <fcs_function name="aero/unsteady/cl-dyn" unit="1" meaning="GK channel cl: dynamic state C_dyn, integrated by the unsteady hook or the native back end">
+     <function><sum><product><value>2</value> <property>systems/unsteady/cl/u</property></product> <property>-systems/unsteady/cl/u0</property> <product><difference><property>systems/unsteady/cl/x</property> <property>systems/unsteady/cl/u</property></difference> <property>systems/unsteady/cl/e</property></product> <product><difference><property>systems/unsteady/cl/u0</property> <property>systems/unsteady/cl/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cl/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/cl/g0</property> <property>systems/unsteady/cl/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cl/xp" unit="1" meaning="the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/cl-dyn this frame's aerodynamics read">
-     <function><sum><product><value>2</value> <property>aero/unsteady/cl/target</property></product> <product><value>-1</value> <property>systems/unsteady/cl/u0</property></product> <product><difference><property>systems/unsteady/cl/x</property> <property>aero/unsteady/cl/target</property></difference> <property>systems/unsteady/cl/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/cl/target</property> <property>systems/unsteady/cl/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cl/e</property></difference> <property>systems/unsteady/cl/h</property></quotient></product></sum></function>
-     <output>aero/unsteady/cl-dyn</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cl/u0-next" unit="1" meaning="the target stored for the next frame">
-     <function><property>aero/unsteady/cl/target</property></function>
-     <output>systems/unsteady/cl/u0</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cl/g0-next" unit="1/s" meaning="the rate stored for the next frame">
-     <function><property>systems/unsteady/cl/g</property></function>
-     <output>systems/unsteady/cl/g0</output>
-    </fcs_function>
-  </channel>
-  <channel name="unsteady-native cn" execute="systems/unsteady/integrate">
     <fcs_function name="systems/unsteady/cn/g" unit="1/s" meaning="rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with D = target - the state the last frame's aerodynamics used">
-     <function><sum><quotient><value>1</value> <product><property>aero/unsteady/cn/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient> <quotient><product><sum><property>aero/unsteady/cn/k2</property> <product><property>aero/unsteady/cn/k3</property> <difference><property>aero/unsteady/cn/target</property> <property>aero/unsteady/cn-dyn</property></difference></product></sum> <difference><property>aero/unsteady/cn/target</property> <property>aero/unsteady/cn-dyn</property></difference></product> <property>aero/unsteady/time-scale-sec</property></quotient></sum></function>
+     <function><sum><quotient><value>1</value> <product><property>aero/unsteady/cn/tau</property> <property>systems/unsteady/time-scale-sec</property></product></quotient> <quotient><product><sum><property>aero/unsteady/cn/k2</property> <product><property>aero/unsteady/cn/k3</property> <difference><property>systems/unsteady/cn/u</property> <property>aero/unsteady/cn-dyn</property></difference></product></sum> <difference><property>systems/unsteady/cn/u</property> <property>aero/unsteady/cn-dyn</property></difference></product> <property>systems/unsteady/time-scale-sec</property></quotient></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cn/h" unit="1" meaning="step of the last frame in time constants: the rate at the mean of its end values times dt">
-     <function><product><value>0.5</value> <sum><property>systems/unsteady/cn/g0</property> <property>systems/unsteady/cn/g</property></sum> <property>systems/unsteady/dt-prev</property></product></function>
+    <fcs_function name="systems/unsteady/cn/e" unit="1" meaning="E = exp(-h), h = 0.5 (g0 + g) dt the step of the last frame in time constants (the rate at the mean of its end values times dt)">
+     <function><exp><product><value>-0.5</value> <sum><property>systems/unsteady/cn/g0</property> <property>systems/unsteady/cn/g</property></sum> <property>systems/unsteady/dt-prev</property></product></exp></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cn/e" unit="1" meaning="E = exp(-h)">
-     <function><exp><product><value>-1</value> <property>systems/unsteady/cn/h</property></product></exp></function>
+    <!-- the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h -->
+    <fcs_function name="systems/unsteady/cn/x" unit="1" meaning="native back end, channel cn: the state C_dyn at the end of the last frame">
+     <function><sum><property>systems/unsteady/cn/u</property> <product><difference><property>systems/unsteady/cn/x</property> <property>systems/unsteady/cn/u0</property></difference> <property>systems/unsteady/cn/e</property></product> <product><difference><property>systems/unsteady/cn/u0</property> <property>systems/unsteady/cn/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cn/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/cn/g0</property> <property>systems/unsteady/cn/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cn/x1" unit="1" meaning="the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h">
-     <function><sum><property>aero/unsteady/cn/target</property> <product><difference><property>systems/unsteady/cn/x</property> <property>systems/unsteady/cn/u0</property></difference> <property>systems/unsteady/cn/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/cn/target</property> <property>systems/unsteady/cn/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cn/e</property></difference> <property>systems/unsteady/cn/h</property></quotient></product></sum></function>
-     <output>systems/unsteady/cn/x</output>
+    <!-- the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/cn-dyn this frame's aerodynamics read -->
+    <fcs_function name="aero/unsteady/cn-dyn" unit="1" meaning="GK channel cn: dynamic state C_dyn, integrated by the unsteady hook or the native back end">
+     <function><sum><product><value>2</value> <property>systems/unsteady/cn/u</property></product> <property>-systems/unsteady/cn/u0</property> <product><difference><property>systems/unsteady/cn/x</property> <property>systems/unsteady/cn/u</property></difference> <property>systems/unsteady/cn/e</property></product> <product><difference><property>systems/unsteady/cn/u0</property> <property>systems/unsteady/cn/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cn/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/cn/g0</property> <property>systems/unsteady/cn/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cn/xp" unit="1" meaning="the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/cn-dyn this frame's aerodynamics read">
-     <function><sum><product><value>2</value> <property>aero/unsteady/cn/target</property></product> <product><value>-1</value> <property>systems/unsteady/cn/u0</property></product> <product><difference><property>systems/unsteady/cn/x</property> <property>aero/unsteady/cn/target</property></difference> <property>systems/unsteady/cn/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/cn/target</property> <property>systems/unsteady/cn/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cn/e</property></difference> <property>systems/unsteady/cn/h</property></quotient></product></sum></function>
-     <output>aero/unsteady/cn-dyn</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cn/u0-next" unit="1" meaning="the target stored for the next frame">
-     <function><property>aero/unsteady/cn/target</property></function>
-     <output>systems/unsteady/cn/u0</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cn/g0-next" unit="1/s" meaning="the rate stored for the next frame">
-     <function><property>systems/unsteady/cn/g</property></function>
-     <output>systems/unsteady/cn/g0</output>
-    </fcs_function>
-  </channel>
-  <channel name="unsteady-native cn-asym" execute="systems/unsteady/integrate">
     <fcs_function name="systems/unsteady/cn-asym/g" unit="1/s" meaning="rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with D = target - the state the last frame's aerodynamics used">
-     <function><quotient><value>1</value> <product><property>aero/unsteady/cn-asym/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient></function>
+     <function><quotient><value>1</value> <product><property>aero/unsteady/cn-asym/tau</property> <property>systems/unsteady/time-scale-sec</property></product></quotient></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cn-asym/h" unit="1" meaning="step of the last frame in time constants: the rate at the mean of its end values times dt">
-     <function><product><value>0.5</value> <sum><property>systems/unsteady/cn-asym/g0</property> <property>systems/unsteady/cn-asym/g</property></sum> <property>systems/unsteady/dt-prev</property></product></function>
+    <fcs_function name="systems/unsteady/cn-asym/e" unit="1" meaning="E = exp(-h), h = 0.5 (g0 + g) dt the step of the last frame in time constants (the rate at the mean of its end values times dt)">
+     <function><exp><product><value>-0.5</value> <sum><property>systems/unsteady/cn-asym/g0</property> <property>systems/unsteady/cn-asym/g</property></sum> <property>systems/unsteady/dt-prev</property></product></exp></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cn-asym/e" unit="1" meaning="E = exp(-h)">
-     <function><exp><product><value>-1</value> <property>systems/unsteady/cn-asym/h</property></product></exp></function>
+    <!-- the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h -->
+    <fcs_function name="systems/unsteady/cn-asym/x" unit="1" meaning="native back end, channel cn-asym: the state C_dyn at the end of the last frame">
+     <function><sum><property>systems/unsteady/cn-asym/u</property> <product><difference><property>systems/unsteady/cn-asym/x</property> <property>systems/unsteady/cn-asym/u0</property></difference> <property>systems/unsteady/cn-asym/e</property></product> <product><difference><property>systems/unsteady/cn-asym/u0</property> <property>systems/unsteady/cn-asym/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cn-asym/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/cn-asym/g0</property> <property>systems/unsteady/cn-asym/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cn-asym/x1" unit="1" meaning="the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h">
-     <function><sum><property>aero/unsteady/cn-asym/target</property> <product><difference><property>systems/unsteady/cn-asym/x</property> <property>systems/unsteady/cn-asym/u0</property></difference> <property>systems/unsteady/cn-asym/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/cn-asym/target</property> <property>systems/unsteady/cn-asym/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cn-asym/e</property></difference> <property>systems/unsteady/cn-asym/h</property></quotient></product></sum></function>
-     <output>systems/unsteady/cn-asym/x</output>
+    <!-- the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/cn-asym-dyn this frame's aerodynamics read -->
+    <fcs_function name="aero/unsteady/cn-asym-dyn" unit="1" meaning="GK channel cn-asym: dynamic state x of the asymmetry lag, integrated by the unsteady hook or the native back end">
+     <function><sum><product><value>2</value> <property>systems/unsteady/cn-asym/u</property></product> <property>-systems/unsteady/cn-asym/u0</property> <product><difference><property>systems/unsteady/cn-asym/x</property> <property>systems/unsteady/cn-asym/u</property></difference> <property>systems/unsteady/cn-asym/e</property></product> <product><difference><property>systems/unsteady/cn-asym/u0</property> <property>systems/unsteady/cn-asym/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cn-asym/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/cn-asym/g0</property> <property>systems/unsteady/cn-asym/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/cn-asym/xp" unit="1" meaning="the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/cn-asym-dyn this frame's aerodynamics read">
-     <function><sum><product><value>2</value> <property>aero/unsteady/cn-asym/target</property></product> <product><value>-1</value> <property>systems/unsteady/cn-asym/u0</property></product> <product><difference><property>systems/unsteady/cn-asym/x</property> <property>aero/unsteady/cn-asym/target</property></difference> <property>systems/unsteady/cn-asym/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/cn-asym/target</property> <property>systems/unsteady/cn-asym/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/cn-asym/e</property></difference> <property>systems/unsteady/cn-asym/h</property></quotient></product></sum></function>
-     <output>aero/unsteady/cn-asym-dyn</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cn-asym/u0-next" unit="1" meaning="the target stored for the next frame">
-     <function><property>aero/unsteady/cn-asym/target</property></function>
-     <output>systems/unsteady/cn-asym/u0</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/cn-asym/g0-next" unit="1/s" meaning="the rate stored for the next frame">
-     <function><property>systems/unsteady/cn-asym/g</property></function>
-     <output>systems/unsteady/cn-asym/g0</output>
-    </fcs_function>
-  </channel>
-  <channel name="unsteady-native end" execute="systems/unsteady/integrate">
-    <fcs_function name="systems/unsteady/dt-next" unit="s" meaning="dt of this frame, for the next">
-     <function><property>simulation/dt</property></function>
-     <output>systems/unsteady/dt-prev</output>
-    </fcs_function>
+    <distributor name="systems/unsteady/store" type="inclusive" unit="1" meaning="the targets, the rates and dt of this frame stored for the next; clears the step flag">
+     <case>
+       <property value="systems/unsteady/cz/u">systems/unsteady/cz/u0</property>
+       <property value="systems/unsteady/cz/g">systems/unsteady/cz/g0</property>
+       <property value="systems/unsteady/cm/u">systems/unsteady/cm/u0</property>
+       <property value="systems/unsteady/cm/g">systems/unsteady/cm/g0</property>
+       <property value="systems/unsteady/cl/u">systems/unsteady/cl/u0</property>
+       <property value="systems/unsteady/cl/g">systems/unsteady/cl/g0</property>
+       <property value="systems/unsteady/cn/u">systems/unsteady/cn/u0</property>
+       <property value="systems/unsteady/cn/g">systems/unsteady/cn/g0</property>
+       <property value="systems/unsteady/cn-asym/u">systems/unsteady/cn-asym/u0</property>
+       <property value="systems/unsteady/cn-asym/g">systems/unsteady/cn-asym/g0</property>
+       <property value="simulation/dt">systems/unsteady/dt-prev</property>
+       <property value="0">systems/unsteady/integrate</property>
+     </case>
+    </distributor>
   </channel>
 </system>

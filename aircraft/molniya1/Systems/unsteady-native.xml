@@ -25,30 +25,32 @@
   <property value="0" unit="1" min="0" max="1" meaning="1: this system integrates the Goman-Khrabrov states (native back end) and the Python unsteady hook is not run; 0: it does nothing">systems/unsteady/backend-native</property>
   <property value="0" unit="1" meaning="1 once the native back end flew a frame with dt &gt; 0 (its states started at their targets)">systems/unsteady/initialized</property>
   <property value="0" unit="s" meaning="dt of the last frame the native back end integrated">systems/unsteady/dt-prev</property>
+  <property value="0" unit="s" meaning="native back end: aero/unsteady/time-scale-sec of the last frame's end, copied at the start of the step">systems/unsteady/time-scale-sec</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1 while the native back end runs and has not flown a frame with dt &gt; 0: every state is set to its target (steady start); set by the switches, cleared by the start">systems/unsteady/reset-now</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1 while the native back end runs, has started and dt &gt; 0: the channels integrate (dt = 0, run_ic and trim, holds the states); set by the switches, cleared at the end of each step">systems/unsteady/integrate</property>
   <property value="0" unit="1" meaning="native back end, channel canard: the state C_dyn at the end of the last frame">systems/unsteady/canard/x</property>
+  <property value="0" unit="1" meaning="native back end, channel canard: the target of the last frame's end, copied at the start of the step">systems/unsteady/canard/u</property>
   <property value="0" unit="1" meaning="native back end, channel canard: target stored from the last frame">systems/unsteady/canard/u0</property>
   <property value="0" unit="1/s" meaning="native back end, channel canard: rate of eq. 5 stored from the last frame">systems/unsteady/canard/g0</property>
 
-  <!-- the two switches: always evaluated (two components), so that setting the back end to 0 stops it -->
-  <channel name="unsteady-native switches">
-    <fcs_function name="systems/unsteady/reset-now" unit="1" meaning="1 while the native back end runs and has not flown a frame with dt &gt; 0: every state is set to its target (steady start)">
-     <function><product><property>systems/unsteady/backend-native</property> <eq><property>systems/unsteady/initialized</property> <value>0</value></eq></product></function>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/integrate" unit="1" meaning="1 while the native back end runs, has started and dt &gt; 0: the channels integrate (dt = 0, run_ic and trim, holds the states)">
-     <function><product><property>systems/unsteady/backend-native</property> <property>systems/unsteady/initialized</property> <gt><property>simulation/dt</property> <value>0</value></gt></product></function>
-    </fcs_function>
+  <!-- the switches: evaluated only while the back end is on (with it off the system costs three channel tests);
+       the start and the step clear their own flag, so that setting the back end to 0 stops the system -->
+  <channel name="unsteady-native switches" execute="systems/unsteady/backend-native">
+    <distributor name="systems/unsteady/switches" type="inclusive" unit="1" meaning="sets systems/unsteady/reset-now before the first frame with dt &gt; 0, systems/unsteady/integrate after it while dt &gt; 0 (each flag is cleared by the channel it runs); its own property is not written">
+     <case>
+      <test>systems/unsteady/initialized eq 0</test>
+      <property value="1">systems/unsteady/reset-now</property>
+     </case>
+     <case>
+      <test logic="AND">
+        systems/unsteady/initialized ne 0
+        simulation/dt gt 0
+      </test>
+      <property value="1">systems/unsteady/integrate</property>
+     </case>
+    </distributor>
   </channel>
   <channel name="unsteady-native start" execute="systems/unsteady/reset-now">
-    <fcs_function name="systems/unsteady/hook-active-native" unit="1" meaning="the native back end integrates the states: the unsteady increments are switched on, as by the Python hook's bind">
-     <function><value>1</value></function>
-     <output>aero/unsteady/hook-active</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/canard/start" unit="1" meaning="steady start: aero/unsteady/canard-dyn, the state and the stored target at the target">
-     <function><property>aero/unsteady/canard/target</property></function>
-     <output>aero/unsteady/canard-dyn</output>
-     <output>systems/unsteady/canard/x</output>
-     <output>systems/unsteady/canard/u0</output>
-    </fcs_function>
     <fcs_function name="systems/unsteady/canard/start-rate" unit="1/s" meaning="steady start: the stored rate 1/(tau T)">
      <function><quotient><value>1</value> <product><property>aero/unsteady/canard/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient></function>
      <output>systems/unsteady/canard/g0</output>
@@ -57,42 +59,45 @@
      <function><gt><property>simulation/dt</property> <value>0</value></gt></function>
      <output>systems/unsteady/initialized</output>
     </fcs_function>
-    <fcs_function name="systems/unsteady/dt-start" unit="s" meaning="dt of the starting frame">
-     <function><property>simulation/dt</property></function>
-     <output>systems/unsteady/dt-prev</output>
-    </fcs_function>
+    <distributor name="systems/unsteady/start" type="inclusive" unit="1" meaning="steady start: the unsteady increments switched on (as by the Python hook's bind), every state, its prediction and its stored target at the target, dt of the starting frame stored; clears the start flag">
+     <case>
+       <property value="1">aero/unsteady/hook-active</property>
+       <property value="aero/unsteady/canard/target">aero/unsteady/canard-dyn</property>
+       <property value="aero/unsteady/canard/target">systems/unsteady/canard/x</property>
+       <property value="aero/unsteady/canard/target">systems/unsteady/canard/u0</property>
+       <property value="simulation/dt">systems/unsteady/dt-prev</property>
+       <property value="0">systems/unsteady/reset-now</property>
+     </case>
+    </distributor>
   </channel>
-  <channel name="unsteady-native canard" execute="systems/unsteady/integrate">
+  <channel name="unsteady-native step" execute="systems/unsteady/integrate">
+    <distributor name="systems/unsteady/inputs" type="inclusive" unit="1" meaning="the targets and the time scale of the last frame's end copied into plain properties (each is read several times a step; a function's property is read through its binding)">
+     <case>
+       <property value="aero/unsteady/canard/target">systems/unsteady/canard/u</property>
+       <property value="aero/unsteady/time-scale-sec">systems/unsteady/time-scale-sec</property>
+     </case>
+    </distributor>
     <fcs_function name="systems/unsteady/canard/g" unit="1/s" meaning="rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with D = target - the state the last frame's aerodynamics used">
-     <function><quotient><value>1</value> <product><property>aero/unsteady/canard/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient></function>
+     <function><quotient><value>1</value> <product><property>aero/unsteady/canard/tau</property> <property>systems/unsteady/time-scale-sec</property></product></quotient></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/canard/h" unit="1" meaning="step of the last frame in time constants: the rate at the mean of its end values times dt">
-     <function><product><value>0.5</value> <sum><property>systems/unsteady/canard/g0</property> <property>systems/unsteady/canard/g</property></sum> <property>systems/unsteady/dt-prev</property></product></function>
+    <fcs_function name="systems/unsteady/canard/e" unit="1" meaning="E = exp(-h), h = 0.5 (g0 + g) dt the step of the last frame in time constants (the rate at the mean of its end values times dt)">
+     <function><exp><product><value>-0.5</value> <sum><property>systems/unsteady/canard/g0</property> <property>systems/unsteady/canard/g</property></sum> <property>systems/unsteady/dt-prev</property></product></exp></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/canard/e" unit="1" meaning="E = exp(-h)">
-     <function><exp><product><value>-1</value> <property>systems/unsteady/canard/h</property></product></exp></function>
+    <!-- the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h -->
+    <fcs_function name="systems/unsteady/canard/x" unit="1" meaning="native back end, channel canard: the state C_dyn at the end of the last frame">
+     <function><sum><property>systems/unsteady/canard/u</property> <product><difference><property>systems/unsteady/canard/x</property> <property>systems/unsteady/canard/u0</property></difference> <property>systems/unsteady/canard/e</property></product> <product><difference><property>systems/unsteady/canard/u0</property> <property>systems/unsteady/canard/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/canard/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/canard/g0</property> <property>systems/unsteady/canard/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/canard/x1" unit="1" meaning="the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h">
-     <function><sum><property>aero/unsteady/canard/target</property> <product><difference><property>systems/unsteady/canard/x</property> <property>systems/unsteady/canard/u0</property></difference> <property>systems/unsteady/canard/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/canard/target</property> <property>systems/unsteady/canard/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/canard/e</property></difference> <property>systems/unsteady/canard/h</property></quotient></product></sum></function>
-     <output>systems/unsteady/canard/x</output>
+    <!-- the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/canard-dyn this frame's aerodynamics read -->
+    <fcs_function name="aero/unsteady/canard-dyn" unit="1" meaning="GK channel canard: separation point x of the canard, integrated by the unsteady hook or the native back end">
+     <function><sum><product><value>2</value> <property>systems/unsteady/canard/u</property></product> <property>-systems/unsteady/canard/u0</property> <product><difference><property>systems/unsteady/canard/x</property> <property>systems/unsteady/canard/u</property></difference> <property>systems/unsteady/canard/e</property></product> <product><difference><property>systems/unsteady/canard/u0</property> <property>systems/unsteady/canard/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/canard/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/canard/g0</property> <property>systems/unsteady/canard/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <fcs_function name="systems/unsteady/canard/xp" unit="1" meaning="the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/canard-dyn this frame's aerodynamics read">
-     <function><sum><product><value>2</value> <property>aero/unsteady/canard/target</property></product> <product><value>-1</value> <property>systems/unsteady/canard/u0</property></product> <product><difference><property>systems/unsteady/canard/x</property> <property>aero/unsteady/canard/target</property></difference> <property>systems/unsteady/canard/e</property></product> <product><value>-1</value> <difference><property>aero/unsteady/canard/target</property> <property>systems/unsteady/canard/u0</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/canard/e</property></difference> <property>systems/unsteady/canard/h</property></quotient></product></sum></function>
-     <output>aero/unsteady/canard-dyn</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/canard/u0-next" unit="1" meaning="the target stored for the next frame">
-     <function><property>aero/unsteady/canard/target</property></function>
-     <output>systems/unsteady/canard/u0</output>
-    </fcs_function>
-    <fcs_function name="systems/unsteady/canard/g0-next" unit="1/s" meaning="the rate stored for the next frame">
-     <function><property>systems/unsteady/canard/g</property></function>
-     <output>systems/unsteady/canard/g0</output>
-    </fcs_function>
-  </channel>
-  <channel name="unsteady-native end" execute="systems/unsteady/integrate">
-    <fcs_function name="systems/unsteady/dt-next" unit="s" meaning="dt of this frame, for the next">
-     <function><property>simulation/dt</property></function>
-     <output>systems/unsteady/dt-prev</output>
-    </fcs_function>
+    <distributor name="systems/unsteady/store" type="inclusive" unit="1" meaning="the targets, the rates and dt of this frame stored for the next; clears the step flag">
+     <case>
+       <property value="systems/unsteady/canard/u">systems/unsteady/canard/u0</property>
+       <property value="systems/unsteady/canard/g">systems/unsteady/canard/g0</property>
+       <property value="simulation/dt">systems/unsteady/dt-prev</property>
+       <property value="0">systems/unsteady/integrate</property>
+     </case>
+    </distributor>
   </channel>
 </system>
