@@ -157,7 +157,7 @@ def perturbed_root(tmp_path_factory):
     p = root / NATIVE_XML
     text = p.read_text()
     old = "<quotient><value>1</value> <product><property>aero/unsteady/cm/tau</property> "
-    assert text.count(old) == 2                                 # the start and the step: 1/(tau T)
+    assert text.count(old) == 3                                 # the start and the two steps: 1/(tau T)
     p.write_text(text.replace(old, old.replace("<value>1</value>", "<value>2</value>")))
     return root
 

@@ -192,9 +192,19 @@ TIME_SCALE = "aero/unsteady/time-scale-sec"
 TIME_SCALE_COPY = "systems/unsteady/time-scale-sec"
 
 
-def _target_copy(ch: str) -> str:
-    """The step's copy of channel ``ch``'s target (a plain property: read eight times a step)."""
-    return f"systems/unsteady/{ch}/u"
+#: the two slots of the stored target and rate: the step of slot ``a`` writes ``u-a``, ``g-a`` and reads the
+#: last frame's ``u-b``, ``g-b`` as its stored values, and the other way round (systems/unsteady/parity)
+SLOTS = ("a", "b")
+
+
+def _target_copy(ch: str, slot: str) -> str:
+    """Slot ``slot``'s copy of channel ``ch``'s target (a plain property: read eight times a step)."""
+    return f"systems/unsteady/{ch}/u-{slot}"
+
+
+def _rate_slot(ch: str, slot: str) -> str:
+    """Slot ``slot``'s rate of channel ``ch`` (the component that computes it)."""
+    return f"systems/unsteady/{ch}/g-{slot}"
 
 
 def _rate(ch: NativeChannel, d: str | None, T: str = TIME_SCALE) -> str:
@@ -237,30 +247,32 @@ def _attr(text: str) -> str:
     return escape(text, {chr(34): "&quot;"})
 
 
-def _integrate(ch: NativeChannel, dyn_decl) -> str:
+def _integrate(ch: NativeChannel, dyn_decl, slot: str, other: str) -> str:
     """The components of one channel's step (frame ``m``: completes ``m - 1``, predicts ``m``).
 
     Four components, each one value of the step (the rate, ``E``, the corrected and the predicted state;
     ``h`` is written out in ``E`` and ``phi``, the same double); the corrected state and the prediction are components named after the properties they set
     (``systems/unsteady/<ch>/x``, ``aero/unsteady/<ch>-dyn``), so that each is written once; they carry
     the declarations of those properties (``dyn_decl``: unit, meaning of the state) and say what they
-    compute in a comment.  The stored target and rate are copied by the channel's final distributor
-    (:func:`native_system`).
+    compute in a comment.  The target and rate of the frame are slot ``slot``'s, the stored ones (of the
+    frame before) slot ``other``'s: the two steps alternate (:func:`native_system`), so nothing is copied
+    to the next frame.
     """
     c = ch.name
     a = f"aero/unsteady/{c}"
     s = f"systems/unsteady/{c}"
-    u, x, u0, g0, dyn = _target_copy(c), state_property(c), f"{s}/u0", f"{s}/g0", f"{a}-dyn"
+    u, x, u0, dyn = _target_copy(c, slot), state_property(c), _target_copy(c, other), f"{a}-dyn"
+    g, g0 = _rate_slot(c, slot), _rate_slot(c, other)
     dtp = "systems/unsteady/dt-prev"
     d = _el("difference", _p(u), _p(dyn))           # D at t_{m-1}: the target less the state the airframe saw
     # h = 0.5 (g0 + g) dt: the step of the last frame in time constants, the rate at the mean of its end values
     # times dt; written out where it is used (E and phi) rather than stored (a component and a write more)
-    gsum = _el("sum", _p(g0), _p(f"{s}/g"))
+    gsum = _el("sum", _p(g0), _p(g))
     h = _el("product", _v(0.5), gsum, _p(dtp))
     phi = _el("quotient", _el("difference", _v(1), _p(f"{s}/e")), h)
     return "\n".join([
-        _fn(f"{s}/g", "rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with D = "
-                      "target - the state the last frame's aerodynamics used", _rate(ch, d, TIME_SCALE_COPY),
+        _fn(g, f"slot {slot}: rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with "
+               f"D = target - the state the last frame's aerodynamics used", _rate(ch, d, TIME_SCALE_COPY),
             unit="1/s"),
         _fn(f"{s}/e", "E = exp(-h), h = 0.5 (g0 + g) dt the step of the last frame in time constants (the rate at "
                       "the mean of its end values times dt)", _el("exp", _el("product", _v(-0.5), gsum, _p(dtp)))),
@@ -286,8 +298,8 @@ def _x_meaning(ch: str) -> str:
 def _reset(ch: NativeChannel) -> str:
     """Steady start of one channel's rate: the stored rate at 1/(tau T) (as :meth:`~pyjsb_highalpha.physics.unsteady.UnsteadyAero.start`)."""
     s = f"systems/unsteady/{ch.name}"
-    return _fn(f"{s}/start-rate", "steady start: the stored rate 1/(tau T)", _rate(ch, None), output=f"{s}/g0",
-               unit="1/s")
+    return _fn(f"{s}/start-rate", "steady start: the stored rate 1/(tau T)", _rate(ch, None),
+               output=_rate_slot(ch.name, SLOTS[1]), unit="1/s")
 
 
 def native_system(aircraft: str, channels, *, source: str, declarations) -> str:
@@ -318,11 +330,13 @@ def native_system(aircraft: str, channels, *, source: str, declarations) -> str:
 
     Notes
     -----
-    Frame cost (``docs/backends.md``): with the back end off, three channel switches and nothing else;
-    on, a distributor that sets the two switches, one that copies the inputs (targets, time scale), four
-    components per channel and one distributor for every copy to the next frame (stored targets and rates,
-    ``dt``), which also clears the switch, so that setting ``systems/unsteady/backend-native`` to 0 stops the
-    system at once.
+    Frame cost (``docs/backends.md``): with the back end off, four channel tests and nothing else; on, a
+    distributor that sets the switches, then one of two alternating steps (slots ``a`` and ``b``, by
+    ``systems/unsteady/parity``): a distributor that copies the inputs (targets into the step's slot, the
+    time scale), four components per channel, and a distributor that stores ``dt``, flips the parity and
+    clears the step's flag (so that setting ``systems/unsteady/backend-native`` to 0 stops the system at
+    once).  The stored target and rate of a step are the other slot's, written by the last frame's step:
+    nothing is copied to the next frame.
     """
     need = ["aero/unsteady/hook-active", *(f"aero/unsteady/{c.name}-dyn" for c in channels)]
     missing = [n for n in need if n not in declarations]
@@ -330,7 +344,9 @@ def native_system(aircraft: str, channels, *, source: str, declarations) -> str:
         raise DataError(f"{source}: no declaration (unit, meaning) of {', '.join(missing)} in the design")
     names = ", ".join(c.name for c in channels)
     N, INIT, DT = BACKEND_NATIVE, "systems/unsteady/initialized", "simulation/dt"
-    RESET, INTEGRATE, DTP = "systems/unsteady/reset-now", "systems/unsteady/integrate", "systems/unsteady/dt-prev"
+    RESET, DTP, PARITY = "systems/unsteady/reset-now", "systems/unsteady/dt-prev", "systems/unsteady/parity"
+    A, B = SLOTS
+    STEP = {k: f"systems/unsteady/step-{k}" for k in SLOTS}
     decls = ["  <!-- written by both back ends (the Python hook and this system): declared here, where JSBSim creates "
              "them -->"]
     for n in need:
@@ -345,47 +361,42 @@ def native_system(aircraft: str, channels, *, source: str, declarations) -> str:
         _decl(DTP, 0, "s", "dt of the last frame the native back end integrated"),
         _decl(TIME_SCALE_COPY, 0, "s", f"native back end: {TIME_SCALE} of the last frame's end, copied at the "
                                        f"start of the step"),
+        _decl(PARITY, 0, "1", f"native back end: which step runs in the next integrating frame, 0 slot {A}, 1 slot "
+                              f"{B} (the two alternate, each reading the other's target and rate as the stored ones)",
+              (0, 1)),
         _decl(RESET, 0, "1", "1 while the native back end runs and has not flown a frame with dt > 0: every state "
                              "is set to its target (steady start); set by the switches, cleared by the start",
               (0, 1)),
-        _decl(INTEGRATE, 0, "1", "1 while the native back end runs, has started and dt > 0: the channels integrate "
-                                 "(dt = 0, run_ic and trim, holds the states); set by the switches, cleared at the "
-                                 "end of each step", (0, 1)),
+        *[_decl(STEP[k], 0, "1", f"1 while the native back end runs, has started, dt > 0 and the parity is slot "
+                                 f"{k}'s: slot {k}'s step integrates the channels (dt = 0, run_ic and trim, holds the "
+                                 f"states); set by the switches, cleared at the end of the step", (0, 1))
+          for k in SLOTS],
     ]
     for c in channels:
-        s = f"systems/unsteady/{c.name}"
-        decls += [
-            _decl(state_property(c.name), 0, "1", _x_meaning(c.name)),
-            _decl(_target_copy(c.name), 0, "1", f"native back end, channel {c.name}: the target of the last frame's "
-                                                f"end, copied at the start of the step"),
-            _decl(f"{s}/u0", 0, "1", f"native back end, channel {c.name}: target stored from the last frame"),
-            _decl(f"{s}/g0", 0, "1/s", f"native back end, channel {c.name}: rate of eq. 5 stored from the last "
-                                       f"frame"),
-        ]
+        decls.append(_decl(state_property(c.name), 0, "1", _x_meaning(c.name)))
+        decls += [_decl(_target_copy(c.name, k), 0, "1", f"native back end, channel {c.name}: the target of the "
+                                                         f"last frame's end, copied at the start of slot {k}'s step "
+                                                         f"(the stored target of the other slot's)")
+                  for k in SLOTS]
+    cond = f"        {INIT} ne 0\n        {DT} gt 0\n"
     switches = (f'    <distributor name="systems/unsteady/switches" type="inclusive" unit="1" meaning="'
-                + _attr(f"sets {RESET} before the first frame with dt > 0, {INTEGRATE} after it while dt > 0 (each "
-                        f"flag is cleared by the channel it runs); its own property is not written") + '">\n'
-
+                + _attr(f"sets {RESET} before the first frame with dt > 0, after it while dt > 0 the flag of the "
+                        f"step of the parity's slot (each flag is cleared by the channel it runs); its own property "
+                        f"is not written") + '">\n'
                 f"     <case>\n      <test>{INIT} eq 0</test>\n      <property value=\"1\">{RESET}</property>\n"
                 f"     </case>\n"
-                f"     <case>\n      <test logic=\"AND\">\n        {INIT} ne 0\n        {DT} gt 0\n      </test>\n"
-                f"      <property value=\"1\">{INTEGRATE}</property>\n     </case>\n    </distributor>")
+                f"     <case>\n      <test logic=\"AND\">\n{cond}        {PARITY} eq 0\n      </test>\n"
+                f"      <property value=\"1\">{STEP[A]}</property>\n     </case>\n"
+                f"     <case>\n      <test logic=\"AND\">\n{cond}        {PARITY} ne 0\n      </test>\n"
+                f"      <property value=\"1\">{STEP[B]}</property>\n     </case>\n    </distributor>")
     start_copies = [("aero/unsteady/hook-active", 1)]
     for c in channels:
         u = f"aero/unsteady/{c.name}/target"
-        start_copies += [(f"aero/unsteady/{c.name}-dyn", u), (state_property(c.name), u),
-                         (f"systems/unsteady/{c.name}/u0", u)]
-    start_copies += [(DTP, DT), (RESET, 0)]
-    snapshot = [(_target_copy(c.name), f"aero/unsteady/{c.name}/target") for c in channels]
-    snapshot.append((TIME_SCALE_COPY, TIME_SCALE))
-    step_copies = []
-    for c in channels:
-        s = f"systems/unsteady/{c.name}"
-        step_copies += [(f"{s}/u0", _target_copy(c.name)), (f"{s}/g0", f"{s}/g")]
-    step_copies += [(DTP, DT), (INTEGRATE, 0)]
+        start_copies += [(f"aero/unsteady/{c.name}-dyn", u), (state_property(c.name), u), (_target_copy(c.name, B), u)]
+    start_copies += [(DTP, DT), (PARITY, 0), (RESET, 0)]
     body = [
-        "  <!-- the switches: evaluated only while the back end is on (with it off the system costs three channel "
-        "tests);\n       the start and the step clear their own flag, so that setting the back end to 0 stops "
+        "  <!-- the switches: evaluated only while the back end is on (with it off the system costs four channel "
+        "tests);\n       the start and the steps clear their own flag, so that setting the back end to 0 stops "
         "the system -->",
         f'  <channel name="unsteady-native switches" execute="{N}">',
         switches,
@@ -394,20 +405,28 @@ def native_system(aircraft: str, channels, *, source: str, declarations) -> str:
         *[_reset(c) for c in channels],
         _fn("systems/unsteady/started", "1 from the first frame with dt > 0 (then the channels integrate)",
             _el("gt", _p(DT), _v(0)), output=INIT),
-        _distributor("systems/unsteady/start", "steady start: the unsteady increments switched on (as by the Python "
-                                               "hook's bind), every state, its prediction and its stored target at the "
-                                               "target, dt of the starting frame stored; clears the start flag",
-                     start_copies),
-        "  </channel>",
-        f'  <channel name="unsteady-native step" execute="{INTEGRATE}">',
-        _distributor("systems/unsteady/inputs", "the targets and the time scale of the last frame's end copied "
-                                                "into plain properties (each is read several times a step; a "
-                                                "function's property is read through its binding)", snapshot),
-        *[_integrate(c, declarations[f"aero/unsteady/{c.name}-dyn"]) for c in channels],
-        _distributor("systems/unsteady/store", "the targets, the rates and dt of this frame stored for the next; "
-                                               "clears the step flag", step_copies),
+        _distributor("systems/unsteady/start", f"steady start: the unsteady increments switched on (as by the Python "
+                                               f"hook's bind), every state and its prediction at the target, the "
+                                               f"stored target and rate (slot {B}'s) and dt of the starting frame "
+                                               f"stored, slot {A}'s step next; clears the start flag", start_copies),
         "  </channel>",
     ]
+    for k, o in ((A, B), (B, A)):
+        snapshot = [(_target_copy(c.name, k), f"aero/unsteady/{c.name}/target") for c in channels]
+        snapshot.append((TIME_SCALE_COPY, TIME_SCALE))
+        body += [
+            f"  <!-- slot {k}'s step: this frame's target and rate in slot {k}, the stored ones read from slot {o} -->",
+            f'  <channel name="unsteady-native step {k}" execute="{STEP[k]}">',
+            _distributor(f"systems/unsteady/inputs-{k}", f"the targets (into slot {k}) and the time scale of the last "
+                                                         f"frame's end copied into plain properties (each is read "
+                                                         f"several times a step; a function's property is read "
+                                                         f"through its binding)", snapshot),
+            *[_integrate(c, declarations[f"aero/unsteady/{c.name}-dyn"], k, o) for c in channels],
+            _distributor(f"systems/unsteady/end-{k}", f"dt of this frame stored for the next, slot {o}'s step next; "
+                                                      f"clears the step flag",
+                         [(DTP, DT), (PARITY, 1 if k == A else 0), (STEP[k], 0)]),
+            "  </channel>",
+        ]
     head = f"""<?xml version="1.0"?>
 <!--
   GENERATED by {source} (pyjsb-highalpha convert); do not edit: change the

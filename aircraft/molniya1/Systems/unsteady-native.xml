@@ -26,17 +26,18 @@
   <property value="0" unit="1" meaning="1 once the native back end flew a frame with dt &gt; 0 (its states started at their targets)">systems/unsteady/initialized</property>
   <property value="0" unit="s" meaning="dt of the last frame the native back end integrated">systems/unsteady/dt-prev</property>
   <property value="0" unit="s" meaning="native back end: aero/unsteady/time-scale-sec of the last frame's end, copied at the start of the step">systems/unsteady/time-scale-sec</property>
+  <property value="0" unit="1" min="0" max="1" meaning="native back end: which step runs in the next integrating frame, 0 slot a, 1 slot b (the two alternate, each reading the other's target and rate as the stored ones)">systems/unsteady/parity</property>
   <property value="0" unit="1" min="0" max="1" meaning="1 while the native back end runs and has not flown a frame with dt &gt; 0: every state is set to its target (steady start); set by the switches, cleared by the start">systems/unsteady/reset-now</property>
-  <property value="0" unit="1" min="0" max="1" meaning="1 while the native back end runs, has started and dt &gt; 0: the channels integrate (dt = 0, run_ic and trim, holds the states); set by the switches, cleared at the end of each step">systems/unsteady/integrate</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1 while the native back end runs, has started, dt &gt; 0 and the parity is slot a's: slot a's step integrates the channels (dt = 0, run_ic and trim, holds the states); set by the switches, cleared at the end of the step">systems/unsteady/step-a</property>
+  <property value="0" unit="1" min="0" max="1" meaning="1 while the native back end runs, has started, dt &gt; 0 and the parity is slot b's: slot b's step integrates the channels (dt = 0, run_ic and trim, holds the states); set by the switches, cleared at the end of the step">systems/unsteady/step-b</property>
   <property value="0" unit="1" meaning="native back end, channel canard: the state C_dyn at the end of the last frame">systems/unsteady/canard/x</property>
-  <property value="0" unit="1" meaning="native back end, channel canard: the target of the last frame's end, copied at the start of the step">systems/unsteady/canard/u</property>
-  <property value="0" unit="1" meaning="native back end, channel canard: target stored from the last frame">systems/unsteady/canard/u0</property>
-  <property value="0" unit="1/s" meaning="native back end, channel canard: rate of eq. 5 stored from the last frame">systems/unsteady/canard/g0</property>
+  <property value="0" unit="1" meaning="native back end, channel canard: the target of the last frame's end, copied at the start of slot a's step (the stored target of the other slot's)">systems/unsteady/canard/u-a</property>
+  <property value="0" unit="1" meaning="native back end, channel canard: the target of the last frame's end, copied at the start of slot b's step (the stored target of the other slot's)">systems/unsteady/canard/u-b</property>
 
-  <!-- the switches: evaluated only while the back end is on (with it off the system costs three channel tests);
-       the start and the step clear their own flag, so that setting the back end to 0 stops the system -->
+  <!-- the switches: evaluated only while the back end is on (with it off the system costs four channel tests);
+       the start and the steps clear their own flag, so that setting the back end to 0 stops the system -->
   <channel name="unsteady-native switches" execute="systems/unsteady/backend-native">
-    <distributor name="systems/unsteady/switches" type="inclusive" unit="1" meaning="sets systems/unsteady/reset-now before the first frame with dt &gt; 0, systems/unsteady/integrate after it while dt &gt; 0 (each flag is cleared by the channel it runs); its own property is not written">
+    <distributor name="systems/unsteady/switches" type="inclusive" unit="1" meaning="sets systems/unsteady/reset-now before the first frame with dt &gt; 0, after it while dt &gt; 0 the flag of the step of the parity's slot (each flag is cleared by the channel it runs); its own property is not written">
      <case>
       <test>systems/unsteady/initialized eq 0</test>
       <property value="1">systems/unsteady/reset-now</property>
@@ -45,58 +46,98 @@
       <test logic="AND">
         systems/unsteady/initialized ne 0
         simulation/dt gt 0
+        systems/unsteady/parity eq 0
       </test>
-      <property value="1">systems/unsteady/integrate</property>
+      <property value="1">systems/unsteady/step-a</property>
+     </case>
+     <case>
+      <test logic="AND">
+        systems/unsteady/initialized ne 0
+        simulation/dt gt 0
+        systems/unsteady/parity ne 0
+      </test>
+      <property value="1">systems/unsteady/step-b</property>
      </case>
     </distributor>
   </channel>
   <channel name="unsteady-native start" execute="systems/unsteady/reset-now">
     <fcs_function name="systems/unsteady/canard/start-rate" unit="1/s" meaning="steady start: the stored rate 1/(tau T)">
      <function><quotient><value>1</value> <product><property>aero/unsteady/canard/tau</property> <property>aero/unsteady/time-scale-sec</property></product></quotient></function>
-     <output>systems/unsteady/canard/g0</output>
+     <output>systems/unsteady/canard/g-b</output>
     </fcs_function>
     <fcs_function name="systems/unsteady/started" unit="1" meaning="1 from the first frame with dt &gt; 0 (then the channels integrate)">
      <function><gt><property>simulation/dt</property> <value>0</value></gt></function>
      <output>systems/unsteady/initialized</output>
     </fcs_function>
-    <distributor name="systems/unsteady/start" type="inclusive" unit="1" meaning="steady start: the unsteady increments switched on (as by the Python hook's bind), every state, its prediction and its stored target at the target, dt of the starting frame stored; clears the start flag">
+    <distributor name="systems/unsteady/start" type="inclusive" unit="1" meaning="steady start: the unsteady increments switched on (as by the Python hook's bind), every state and its prediction at the target, the stored target and rate (slot b's) and dt of the starting frame stored, slot a's step next; clears the start flag">
      <case>
        <property value="1">aero/unsteady/hook-active</property>
        <property value="aero/unsteady/canard/target">aero/unsteady/canard-dyn</property>
        <property value="aero/unsteady/canard/target">systems/unsteady/canard/x</property>
-       <property value="aero/unsteady/canard/target">systems/unsteady/canard/u0</property>
+       <property value="aero/unsteady/canard/target">systems/unsteady/canard/u-b</property>
        <property value="simulation/dt">systems/unsteady/dt-prev</property>
+       <property value="0">systems/unsteady/parity</property>
        <property value="0">systems/unsteady/reset-now</property>
      </case>
     </distributor>
   </channel>
-  <channel name="unsteady-native step" execute="systems/unsteady/integrate">
-    <distributor name="systems/unsteady/inputs" type="inclusive" unit="1" meaning="the targets and the time scale of the last frame's end copied into plain properties (each is read several times a step; a function's property is read through its binding)">
+  <!-- slot a's step: this frame's target and rate in slot a, the stored ones read from slot b -->
+  <channel name="unsteady-native step a" execute="systems/unsteady/step-a">
+    <distributor name="systems/unsteady/inputs-a" type="inclusive" unit="1" meaning="the targets (into slot a) and the time scale of the last frame's end copied into plain properties (each is read several times a step; a function's property is read through its binding)">
      <case>
-       <property value="aero/unsteady/canard/target">systems/unsteady/canard/u</property>
+       <property value="aero/unsteady/canard/target">systems/unsteady/canard/u-a</property>
        <property value="aero/unsteady/time-scale-sec">systems/unsteady/time-scale-sec</property>
      </case>
     </distributor>
-    <fcs_function name="systems/unsteady/canard/g" unit="1/s" meaning="rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with D = target - the state the last frame's aerodynamics used">
+    <fcs_function name="systems/unsteady/canard/g-a" unit="1/s" meaning="slot a: rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with D = target - the state the last frame's aerodynamics used">
      <function><quotient><value>1</value> <product><property>aero/unsteady/canard/tau</property> <property>systems/unsteady/time-scale-sec</property></product></quotient></function>
     </fcs_function>
     <fcs_function name="systems/unsteady/canard/e" unit="1" meaning="E = exp(-h), h = 0.5 (g0 + g) dt the step of the last frame in time constants (the rate at the mean of its end values times dt)">
-     <function><exp><product><value>-0.5</value> <sum><property>systems/unsteady/canard/g0</property> <property>systems/unsteady/canard/g</property></sum> <property>systems/unsteady/dt-prev</property></product></exp></function>
+     <function><exp><product><value>-0.5</value> <sum><property>systems/unsteady/canard/g-b</property> <property>systems/unsteady/canard/g-a</property></sum> <property>systems/unsteady/dt-prev</property></product></exp></function>
     </fcs_function>
     <!-- the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h -->
     <fcs_function name="systems/unsteady/canard/x" unit="1" meaning="native back end, channel canard: the state C_dyn at the end of the last frame">
-     <function><sum><property>systems/unsteady/canard/u</property> <product><difference><property>systems/unsteady/canard/x</property> <property>systems/unsteady/canard/u0</property></difference> <property>systems/unsteady/canard/e</property></product> <product><difference><property>systems/unsteady/canard/u0</property> <property>systems/unsteady/canard/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/canard/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/canard/g0</property> <property>systems/unsteady/canard/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
+     <function><sum><property>systems/unsteady/canard/u-a</property> <product><difference><property>systems/unsteady/canard/x</property> <property>systems/unsteady/canard/u-b</property></difference> <property>systems/unsteady/canard/e</property></product> <product><difference><property>systems/unsteady/canard/u-b</property> <property>systems/unsteady/canard/u-a</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/canard/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/canard/g-b</property> <property>systems/unsteady/canard/g-a</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
     <!-- the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/canard-dyn this frame's aerodynamics read -->
     <fcs_function name="aero/unsteady/canard-dyn" unit="1" meaning="GK channel canard: separation point x of the canard, integrated by the unsteady hook or the native back end">
-     <function><sum><product><value>2</value> <property>systems/unsteady/canard/u</property></product> <property>-systems/unsteady/canard/u0</property> <product><difference><property>systems/unsteady/canard/x</property> <property>systems/unsteady/canard/u</property></difference> <property>systems/unsteady/canard/e</property></product> <product><difference><property>systems/unsteady/canard/u0</property> <property>systems/unsteady/canard/u</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/canard/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/canard/g0</property> <property>systems/unsteady/canard/g</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
+     <function><sum><product><value>2</value> <property>systems/unsteady/canard/u-a</property></product> <property>-systems/unsteady/canard/u-b</property> <product><difference><property>systems/unsteady/canard/x</property> <property>systems/unsteady/canard/u-a</property></difference> <property>systems/unsteady/canard/e</property></product> <product><difference><property>systems/unsteady/canard/u-b</property> <property>systems/unsteady/canard/u-a</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/canard/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/canard/g-b</property> <property>systems/unsteady/canard/g-a</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
     </fcs_function>
-    <distributor name="systems/unsteady/store" type="inclusive" unit="1" meaning="the targets, the rates and dt of this frame stored for the next; clears the step flag">
+    <distributor name="systems/unsteady/end-a" type="inclusive" unit="1" meaning="dt of this frame stored for the next, slot b's step next; clears the step flag">
      <case>
-       <property value="systems/unsteady/canard/u">systems/unsteady/canard/u0</property>
-       <property value="systems/unsteady/canard/g">systems/unsteady/canard/g0</property>
        <property value="simulation/dt">systems/unsteady/dt-prev</property>
-       <property value="0">systems/unsteady/integrate</property>
+       <property value="1">systems/unsteady/parity</property>
+       <property value="0">systems/unsteady/step-a</property>
+     </case>
+    </distributor>
+  </channel>
+  <!-- slot b's step: this frame's target and rate in slot b, the stored ones read from slot a -->
+  <channel name="unsteady-native step b" execute="systems/unsteady/step-b">
+    <distributor name="systems/unsteady/inputs-b" type="inclusive" unit="1" meaning="the targets (into slot b) and the time scale of the last frame's end copied into plain properties (each is read several times a step; a function's property is read through its binding)">
+     <case>
+       <property value="aero/unsteady/canard/target">systems/unsteady/canard/u-b</property>
+       <property value="aero/unsteady/time-scale-sec">systems/unsteady/time-scale-sec</property>
+     </case>
+    </distributor>
+    <fcs_function name="systems/unsteady/canard/g-b" unit="1/s" meaning="slot b: rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with D = target - the state the last frame's aerodynamics used">
+     <function><quotient><value>1</value> <product><property>aero/unsteady/canard/tau</property> <property>systems/unsteady/time-scale-sec</property></product></quotient></function>
+    </fcs_function>
+    <fcs_function name="systems/unsteady/canard/e" unit="1" meaning="E = exp(-h), h = 0.5 (g0 + g) dt the step of the last frame in time constants (the rate at the mean of its end values times dt)">
+     <function><exp><product><value>-0.5</value> <sum><property>systems/unsteady/canard/g-a</property> <property>systems/unsteady/canard/g-b</property></sum> <property>systems/unsteady/dt-prev</property></product></exp></function>
+    </fcs_function>
+    <!-- the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, phi = (1 - E)/h -->
+    <fcs_function name="systems/unsteady/canard/x" unit="1" meaning="native back end, channel canard: the state C_dyn at the end of the last frame">
+     <function><sum><property>systems/unsteady/canard/u-b</property> <product><difference><property>systems/unsteady/canard/x</property> <property>systems/unsteady/canard/u-a</property></difference> <property>systems/unsteady/canard/e</property></product> <product><difference><property>systems/unsteady/canard/u-a</property> <property>systems/unsteady/canard/u-b</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/canard/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/canard/g-a</property> <property>systems/unsteady/canard/g-b</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
+    </fcs_function>
+    <!-- the state predicted for the end of this frame (the hook's predict): 2u - u0 + (x - u) E - (u - u0) phi, the aero/unsteady/canard-dyn this frame's aerodynamics read -->
+    <fcs_function name="aero/unsteady/canard-dyn" unit="1" meaning="GK channel canard: separation point x of the canard, integrated by the unsteady hook or the native back end">
+     <function><sum><product><value>2</value> <property>systems/unsteady/canard/u-b</property></product> <property>-systems/unsteady/canard/u-a</property> <product><difference><property>systems/unsteady/canard/x</property> <property>systems/unsteady/canard/u-b</property></difference> <property>systems/unsteady/canard/e</property></product> <product><difference><property>systems/unsteady/canard/u-a</property> <property>systems/unsteady/canard/u-b</property></difference> <quotient><difference><value>1</value> <property>systems/unsteady/canard/e</property></difference> <product><value>0.5</value> <sum><property>systems/unsteady/canard/g-a</property> <property>systems/unsteady/canard/g-b</property></sum> <property>systems/unsteady/dt-prev</property></product></quotient></product></sum></function>
+    </fcs_function>
+    <distributor name="systems/unsteady/end-b" type="inclusive" unit="1" meaning="dt of this frame stored for the next, slot a's step next; clears the step flag">
+     <case>
+       <property value="simulation/dt">systems/unsteady/dt-prev</property>
+       <property value="0">systems/unsteady/parity</property>
+       <property value="0">systems/unsteady/step-b</property>
      </case>
     </distributor>
   </channel>
