@@ -713,9 +713,14 @@
        <property>aero/alpha-deg</property>
        <value>55.000</value>
       </le>
-      <table>
-       <independentVar lookup="row">aero/alpha-deg</independentVar>
-       <tableData>
+      <ifthen>
+       <le>
+        <property>aero/alpha-deg</property>
+        <value>27.500</value>
+       </le>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
             0.000 -0.01040000
             0.500 -0.04863067
             1.000 -0.08683282
@@ -771,6 +776,13 @@
            26.000 -1.71569782
            26.500 -1.73821080
            27.000 -1.76018060
+           27.500 -1.78160054
+           28.000 -1.80246410
+      </tableData>
+       </table>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
            27.500 -1.78160054
            28.000 -1.80246410
            28.500 -1.82276492
@@ -829,10 +841,16 @@
            55.000 -1.99503270
            55.500 -1.98073573
       </tableData>
-      </table>
-      <table>
-       <independentVar lookup="row">aero/alpha-deg</independentVar>
-       <tableData>
+       </table>
+      </ifthen>
+      <ifthen>
+       <le>
+        <property>aero/alpha-deg</property>
+        <value>82.500</value>
+       </le>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
            55.000 -1.99503270
            55.500 -1.98073573
            56.000 -1.96582171
@@ -890,6 +908,13 @@
            82.000 -0.50577939
            82.500 -0.46867147
            83.000 -0.43140710
+      </tableData>
+       </table>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
+           82.500 -0.46867147
+           83.000 -0.43140710
            83.500 -0.39399762
            84.000 -0.35645444
            84.500 -0.31878898
@@ -945,7 +970,8 @@
           109.500  1.46683747
           110.000  1.49573035
       </tableData>
-      </table>
+       </table>
+      </ifthen>
      </ifthen>
     </difference>
    </product>
@@ -1012,9 +1038,14 @@
        <property>aero/alpha-deg</property>
        <value>55.000</value>
       </le>
-      <table>
-       <independentVar lookup="row">aero/alpha-deg</independentVar>
-       <tableData>
+      <ifthen>
+       <le>
+        <property>aero/alpha-deg</property>
+        <value>27.500</value>
+       </le>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
             0.000 -0.06110000
             0.500 -0.05971557
             1.000 -0.05837252
@@ -1070,6 +1101,13 @@
            26.000 -0.04935867
            26.500 -0.05036572
            27.000 -0.05141702
+           27.500 -0.05251223
+           28.000 -0.05365103
+      </tableData>
+       </table>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
            27.500 -0.05251223
            28.000 -0.05365103
            28.500 -0.05483307
@@ -1128,10 +1166,16 @@
            55.000 -0.16595645
            55.500 -0.16864726
       </tableData>
-      </table>
-      <table>
-       <independentVar lookup="row">aero/alpha-deg</independentVar>
-       <tableData>
+       </table>
+      </ifthen>
+      <ifthen>
+       <le>
+        <property>aero/alpha-deg</property>
+        <value>82.500</value>
+       </le>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
            55.000 -0.16595645
            55.500 -0.16864726
            56.000 -0.17134629
@@ -1189,6 +1233,13 @@
            82.000 -0.30270089
            82.500 -0.30468209
            83.000 -0.30663006
+      </tableData>
+       </table>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
+           82.500 -0.30468209
+           83.000 -0.30663006
            83.500 -0.30854421
            84.000 -0.31042396
            84.500 -0.31226873
@@ -1244,7 +1295,8 @@
           109.500 -0.35078642
           110.000 -0.35037738
       </tableData>
-      </table>
+       </table>
+      </ifthen>
      </ifthen>
     </difference>
    </product>

@@ -425,7 +425,7 @@ def _table1(var, pts):
 
 
 #: alpha nodes, deg, at which the 221-row attached-flow tables are split (see :func:`_split_table1`)
-ATT_SPLIT = (55.0,)
+ATT_SPLIT = (55.0, 27.5, 82.5)
 
 
 def _split_table1(var, pts, at):
@@ -442,7 +442,8 @@ def _split_table1(var, pts, at):
     table does), anything else (``key > x_m``, or NaN, which gives NaN either
     way) the nodes ``m..``.  A split (one ``<le>``, one property read) costs
     about as much as 10 rows, so it is placed where it skips many: at 55 deg
-    the flat spin (alpha 60-90 deg) searches 10-70 rows instead of 120-180.
+    the flat spin (alpha 60-90 deg) searches 10-70 rows instead of 120-180; 27.5 and 82.5 deg halve
+    the pieces again (at most 56 rows, fewer cache lines of table data a frame).
     ``tests/test_frame_cost.py`` checks the flights are unchanged to the bit.
     """
     xs = [x for x, _ in pts]
