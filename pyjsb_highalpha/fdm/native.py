@@ -250,8 +250,9 @@ def _attr(text: str) -> str:
 def _integrate(ch: NativeChannel, dyn_decl, slot: str, other: str) -> str:
     """The components of one channel's step (frame ``m``: completes ``m - 1``, predicts ``m``).
 
-    Four components, each one value of the step (the rate, ``E``, the corrected and the predicted state;
-    ``h`` is written out in ``E`` and ``phi``, the same double); the corrected state and the prediction are components named after the properties they set
+    Five components, each one value of the step (the rate, ``h``, ``E``, the corrected and the predicted
+    state; ``h`` written out in ``E`` and ``phi`` instead costs more reads than its component saves); the
+    corrected state and the prediction are components named after the properties they set
     (``systems/unsteady/<ch>/x``, ``aero/unsteady/<ch>-dyn``), so that each is written once; they carry
     the declarations of those properties (``dyn_decl``: unit, meaning of the state) and say what they
     compute in a comment.  The target and rate of the frame are slot ``slot``'s, the stored ones (of the
@@ -265,17 +266,14 @@ def _integrate(ch: NativeChannel, dyn_decl, slot: str, other: str) -> str:
     g, g0 = _rate_slot(c, slot), _rate_slot(c, other)
     dtp = "systems/unsteady/dt-prev"
     d = _el("difference", _p(u), _p(dyn))           # D at t_{m-1}: the target less the state the airframe saw
-    # h = 0.5 (g0 + g) dt: the step of the last frame in time constants, the rate at the mean of its end values
-    # times dt; written out where it is used (E and phi) rather than stored (a component and a write more)
-    gsum = _el("sum", _p(g0), _p(g))
-    h = _el("product", _v(0.5), gsum, _p(dtp))
-    phi = _el("quotient", _el("difference", _v(1), _p(f"{s}/e")), h)
+    phi = _el("quotient", _el("difference", _v(1), _p(f"{s}/e")), _p(f"{s}/h"))
     return "\n".join([
         _fn(g, f"slot {slot}: rate of eq. 5 at the end of the last frame, 1/s: 1/(tau T) + (k2 D + k3 D^2)/T with "
                f"D = target - the state the last frame's aerodynamics used", _rate(ch, d, TIME_SCALE_COPY),
             unit="1/s"),
-        _fn(f"{s}/e", "E = exp(-h), h = 0.5 (g0 + g) dt the step of the last frame in time constants (the rate at "
-                      "the mean of its end values times dt)", _el("exp", _el("product", _v(-0.5), gsum, _p(dtp)))),
+        _fn(f"{s}/h", "step of the last frame in time constants: the rate at the mean of its end values times dt",
+            _el("product", _v(0.5), _el("sum", _p(g0), _p(g)), _p(dtp))),
+        _fn(f"{s}/e", "E = exp(-h)", _el("exp", _neg(f"{s}/h"))),
         "    <!-- the state at the end of the last frame (the hook's advance): u + (x - u0) E - (u - u0) phi, "
         "phi = (1 - E)/h -->",
         _fn(x, _x_meaning(c),
@@ -333,7 +331,7 @@ def native_system(aircraft: str, channels, *, source: str, declarations) -> str:
     Frame cost (``docs/backends.md``): with the back end off, four channel tests and nothing else; on, a
     distributor that sets the switches, then one of two alternating steps (slots ``a`` and ``b``, by
     ``systems/unsteady/parity``): a distributor that copies the inputs (targets into the step's slot, the
-    time scale), four components per channel, and a distributor that stores ``dt``, flips the parity and
+    time scale), five components per channel, and a distributor that stores ``dt``, flips the parity and
     clears the step's flag (so that setting ``systems/unsteady/backend-native`` to 0 stops the system at
     once).  The stored target and rate of a step are the other slot's, written by the last frame's step:
     nothing is copied to the next frame.
