@@ -564,6 +564,7 @@
  <property value="-5">aero/rotary/cl-a3</property>
  <property value="1">aero/rotary/cm-a2</property>
  <property value="1">aero/rotary/enabled</property>
+ <property value="0" unit="1" min="-0.3" max="0.3" meaning="spin coefficient w = Omega b/(2V) about the velocity vector, clipped to +-0.3 (0 while the unsteady chain is not evaluated)">aero/rotary/omega-hat</property>
  <function copyto="aero/unsteady/switch">
   <description>1 when the GK hook integrates the states and aero/unsteady/enabled = 1, else 0: every unsteady increment is multiplied by it (0 = exact static model, stock JSBSim)</description>
   <product>
@@ -712,9 +713,14 @@
        <property>aero/alpha-deg</property>
        <value>55.000</value>
       </le>
-      <table>
-       <independentVar lookup="row">aero/alpha-deg</independentVar>
-       <tableData>
+      <ifthen>
+       <le>
+        <property>aero/alpha-deg</property>
+        <value>27.500</value>
+       </le>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
             0.000 -0.01040000
             0.500 -0.04863067
             1.000 -0.08683282
@@ -770,6 +776,13 @@
            26.000 -1.71569782
            26.500 -1.73821080
            27.000 -1.76018060
+           27.500 -1.78160054
+           28.000 -1.80246410
+      </tableData>
+       </table>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
            27.500 -1.78160054
            28.000 -1.80246410
            28.500 -1.82276492
@@ -828,10 +841,16 @@
            55.000 -1.99503270
            55.500 -1.98073573
       </tableData>
-      </table>
-      <table>
-       <independentVar lookup="row">aero/alpha-deg</independentVar>
-       <tableData>
+       </table>
+      </ifthen>
+      <ifthen>
+       <le>
+        <property>aero/alpha-deg</property>
+        <value>82.500</value>
+       </le>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
            55.000 -1.99503270
            55.500 -1.98073573
            56.000 -1.96582171
@@ -889,6 +908,13 @@
            82.000 -0.50577939
            82.500 -0.46867147
            83.000 -0.43140710
+      </tableData>
+       </table>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
+           82.500 -0.46867147
+           83.000 -0.43140710
            83.500 -0.39399762
            84.000 -0.35645444
            84.500 -0.31878898
@@ -944,7 +970,8 @@
           109.500  1.46683747
           110.000  1.49573035
       </tableData>
-      </table>
+       </table>
+      </ifthen>
      </ifthen>
     </difference>
    </product>
@@ -1011,9 +1038,14 @@
        <property>aero/alpha-deg</property>
        <value>55.000</value>
       </le>
-      <table>
-       <independentVar lookup="row">aero/alpha-deg</independentVar>
-       <tableData>
+      <ifthen>
+       <le>
+        <property>aero/alpha-deg</property>
+        <value>27.500</value>
+       </le>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
             0.000 -0.06110000
             0.500 -0.05971557
             1.000 -0.05837252
@@ -1069,6 +1101,13 @@
            26.000 -0.04935867
            26.500 -0.05036572
            27.000 -0.05141702
+           27.500 -0.05251223
+           28.000 -0.05365103
+      </tableData>
+       </table>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
            27.500 -0.05251223
            28.000 -0.05365103
            28.500 -0.05483307
@@ -1127,10 +1166,16 @@
            55.000 -0.16595645
            55.500 -0.16864726
       </tableData>
-      </table>
-      <table>
-       <independentVar lookup="row">aero/alpha-deg</independentVar>
-       <tableData>
+       </table>
+      </ifthen>
+      <ifthen>
+       <le>
+        <property>aero/alpha-deg</property>
+        <value>82.500</value>
+       </le>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
            55.000 -0.16595645
            55.500 -0.16864726
            56.000 -0.17134629
@@ -1188,6 +1233,13 @@
            82.000 -0.30270089
            82.500 -0.30468209
            83.000 -0.30663006
+      </tableData>
+       </table>
+       <table>
+        <independentVar lookup="row">aero/alpha-deg</independentVar>
+        <tableData>
+           82.500 -0.30468209
+           83.000 -0.30663006
            83.500 -0.30854421
            84.000 -0.31042396
            84.500 -0.31226873
@@ -1243,7 +1295,8 @@
           109.500 -0.35078642
           110.000 -0.35037738
       </tableData>
-      </table>
+       </table>
+      </ifthen>
      </ifthen>
     </difference>
    </product>
@@ -1500,7 +1553,7 @@
    <value>0</value>
   </ifthen>
  </function>
- <function name="aero/rotary/omega-hat">
+ <function copyto="aero/rotary/omega-hat">
   <description>spin coefficient w = Omega*b/(2 max(V, Vmin)), Omega = p cos(a) cos(b) + q sin(b) + r sin(a) cos(b) (rotation about the velocity vector, rad/s), clipped to +-0.3 (0 while aero/unsteady/evaluate = 0: only the hooked model uses it)</description>
   <ifthen>
    <property>aero/unsteady/evaluate</property>
@@ -2828,10 +2881,7 @@
          <property>aero/unsteady/alphadot-hat</property>
         </product>
         <property>aero/unsteady/cz-dyn</property>
-        <product>
-         <value>-1</value>
-         <property>aero/unsteady/cz/target</property>
-        </product>
+        <property>-aero/unsteady/cz/target</property>
        </sum>
       </product>
      </product>
@@ -3253,17 +3303,13 @@
      </nq>
      <sum>
       <product>
-       <property>aero/qbar-area</property>
-       <property>metrics/bw-ft</property>
+       <property>aero/scale/qbar-area-bw</property>
        <product name="aero/unsteady/cl/increment">
         <description>unsteady increment switch*(C_pt + C_alphadot*alphadot_hat + C_dyn - C_st): exactly 0 without the hook or with aero/unsteady/enabled = 0</description>
         <property>aero/unsteady/switch</property>
         <sum>
          <property>aero/unsteady/cl-dyn</property>
-         <product>
-          <value>-1</value>
-          <property>aero/unsteady/cl/target</property>
-         </product>
+         <property>-aero/unsteady/cl/target</property>
         </sum>
        </product>
       </product>
@@ -3274,8 +3320,7 @@
         <value>0</value>
        </nq>
        <product>
-        <property>aero/qbar-area</property>
-        <property>metrics/bw-ft</property>
+        <property>aero/scale/qbar-area-bw</property>
         <property>aero/unsteady/switch</property>
         <property>aero/rotary/window</property>
         <sum>
@@ -3748,8 +3793,7 @@
      </nq>
      <sum>
       <product>
-       <property>aero/qbar-area</property>
-       <property>metrics/cbarw-ft</property>
+       <property>aero/scale/qbar-area-cbar</property>
        <product name="aero/unsteady/cm/increment">
         <description>unsteady increment switch*(C_pt + C_alphadot*alphadot_hat + C_dyn - C_st): exactly 0 without the hook or with aero/unsteady/enabled = 0</description>
         <property>aero/unsteady/switch</property>
@@ -3759,17 +3803,13 @@
           <property>aero/unsteady/alphadot-hat</property>
          </product>
          <property>aero/unsteady/cm-dyn</property>
-         <product>
-          <value>-1</value>
-          <property>aero/unsteady/cm/target</property>
-         </product>
+         <property>-aero/unsteady/cm/target</property>
         </sum>
        </product>
       </product>
       <product name="aero/coefficient/Cm_q_corr">
        <description>CMq where the cm channel models the lag: qbar*S*cbar*kc*q*switch*cmq-corr-gain*f(|w|)*dCMq(alpha), dCMq = -13.52 at 70 deg (NASA CM1120 +6.82 -&gt; -6.7, the mean of its 60 and 80 deg neighbours), 0 outside 60..80 deg, faded in with the spin coefficient |w|</description>
-       <property>aero/qbar-area</property>
-       <property>metrics/cbarw-ft</property>
+       <property>aero/scale/qbar-area-cbar</property>
        <property>aero/guard/ci2vel</property>
        <property>velocities/q-aero-rad_sec</property>
        <property>aero/unsteady/switch</property>
@@ -3803,8 +3843,7 @@
         <value>0</value>
        </nq>
        <product>
-        <property>aero/qbar-area</property>
-        <property>metrics/cbarw-ft</property>
+        <property>aero/scale/qbar-area-cbar</property>
         <property>aero/unsteady/switch</property>
         <property>aero/rotary/window</property>
         <property>aero/rotary/cm-a2</property>
@@ -4242,17 +4281,13 @@
      </nq>
      <sum>
       <product>
-       <property>aero/qbar-area</property>
-       <property>metrics/bw-ft</property>
+       <property>aero/scale/qbar-area-bw</property>
        <product name="aero/unsteady/cn/increment">
         <description>unsteady increment switch*(C_pt + C_alphadot*alphadot_hat + C_dyn - C_st): exactly 0 without the hook or with aero/unsteady/enabled = 0</description>
         <property>aero/unsteady/switch</property>
         <sum>
          <property>aero/unsteady/cn-dyn</property>
-         <product>
-          <value>-1</value>
-          <property>aero/unsteady/cn/target</property>
-         </product>
+         <property>-aero/unsteady/cn/target</property>
         </sum>
        </product>
       </product>
@@ -4263,8 +4298,7 @@
         <value>0</value>
        </nq>
        <product>
-        <property>aero/qbar-area</property>
-        <property>metrics/bw-ft</property>
+        <property>aero/scale/qbar-area-bw</property>
         <property>aero/unsteady/switch</property>
         <property>aero/rotary/window</property>
         <sum>
@@ -4292,8 +4326,7 @@
       <value>0</value>
      </nq>
      <product>
-      <property>aero/qbar-area</property>
-      <property>metrics/bw-ft</property>
+      <property>aero/scale/qbar-area-bw</property>
       <property>aero/asymmetry/cn0</property>
       <sum>
        <property>aero/unsteady/cn-asym/shape</property>
