@@ -260,15 +260,11 @@ def test_deep_stall_is_a_stable_cycle_found_from_the_simulated_attractor(predict
     np.testing.assert_allclose(cy.amplitude[3:6], amp_sim[2:5], rtol=0.01)  # p, q, r
 
 
-@pytest.mark.slow
-def test_cycle_branch_from_the_slow_spin_hopf_point_is_at_autos_standard():
-    """The cycles born at the Hopf point that ends the stable slow spin (cg ~0.268), continued in the cg
-    (``continue_cycles``, ``monodromy="fd"``, rk4 landing on the table corners): the trivial Floquet
-    multiplier within 1e-3 of 1 at every point (issue 22, item 3; 9e-5 at most over 50 points with "fd",
-    3.1e-5 with "magnus", benchmarks/bench_cycles.py).  The Hopf point lies on a table corner: the branch first wiggles in the cg
-    about it (two folds of cycles within 1e-4 of it) before it grows below."""
+@pytest.fixture(scope="module")
+def slow_spin_hopf():
+    """The Hopf point that ends the stable slow spin (cg ~0.268, full nose-down elevator command, 25,000 ft):
+    the model in the cg and the point, from the stable spin at cg 0.285 continued down in the cg."""
     from pyjsb_highalpha.analysis.continuation import SpecialPoint
-    from pyjsb_highalpha.analysis.cycles import continue_cycles
 
     m = AircraftModel("f16ha", settings={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",),
                       h_ft=H_FT)
@@ -277,6 +273,19 @@ def test_cycle_branch_from_the_slow_spin_hopf_point_is_at_autos_standard():
                                            options=ContinuationOptions(max_points=150)))
     h = max((sp for t in tabs for sp in t["special_points"] if sp["kind"] == "hopf"), key=lambda sp: sp["param"])
     hp = SpecialPoint(kind="hopf", p=float(h["param"]), x=h["x"], index=0, omega=float(h["omega_hopf"]))
+    return m, hp
+
+
+@pytest.mark.slow
+def test_cycle_branch_from_the_slow_spin_hopf_point_is_at_autos_standard(slow_spin_hopf):
+    """The cycles born at the Hopf point that ends the stable slow spin (cg ~0.268), continued in the cg
+    (``continue_cycles``, ``monodromy="fd"``, rk4 landing on the table corners): the trivial Floquet
+    multiplier within 1e-3 of 1 at every point (issue 22, item 3; 9e-5 at most over 50 points with "fd",
+    3.1e-5 with "magnus", benchmarks/bench_cycles.py).  The Hopf point lies on a table corner: the branch first wiggles in the cg
+    about it (two folds of cycles within 1e-4 of it) before it grows below."""
+    from pyjsb_highalpha.analysis.cycles import continue_cycles
+
+    m, hp = slow_spin_hopf
     br = continue_cycles(m, hp, (0.24, 0.285), method="rk4", steps=60, monodromy="fd", samples=60,
                          options=ContinuationOptions(max_points=8, step=0.2, max_step=0.4, tol=1e-7, max_newton=6))
     assert len(br) == 8, br.message
@@ -286,23 +295,16 @@ def test_cycle_branch_from_the_slow_spin_hopf_point_is_at_autos_standard():
 
 
 @pytest.mark.slow
-def test_magnus_cycle_branch_is_periodic_and_flies_as_computed():
+def test_magnus_cycle_branch_is_periodic_and_flies_as_computed(slow_spin_hopf):
     """The branch from the slow-spin Hopf point with ``monodromy="magnus"`` (issue 22, item 3): the
     trivial multiplier within 1e-3 of 1 at every point; its last point is a periodic orbit (single shooting
     from it returns it); and JSBSim, started on three of its orbits (the largest, 0.4-0.7 deg of alpha, a
     stable and unstable mix near the Hopf point's corner) and flown for three periods, repeats the computed
     period and alpha amplitude within 1 % (``analysis.settling.flown_cycle``)."""
-    from pyjsb_highalpha.analysis.continuation import SpecialPoint
     from pyjsb_highalpha.analysis.cycles import continue_cycles, find_cycle
     from pyjsb_highalpha.analysis.settling import flown_cycle
 
-    m = AircraftModel("f16ha", settings={"fcs/elevator-cmd-norm": 1.0}, parameters=("inertia/xcg-frac-cbar",),
-                      h_ft=H_FT)
-    st = [e for e in find_all_equilibria(m, 0.285, alphas_deg=(55.0, 60.0), omegas=(-1.0,)).equilibria if e.stable]
-    tabs = branch_tables(m, trace_branches(m, 0.285, (0.24, 0.285), [st[0].x],
-                                           options=ContinuationOptions(max_points=150)))
-    h = max((sp for t in tabs for sp in t["special_points"] if sp["kind"] == "hopf"), key=lambda sp: sp["param"])
-    hp = SpecialPoint(kind="hopf", p=float(h["param"]), x=h["x"], index=0, omega=float(h["omega_hopf"]))
+    m, hp = slow_spin_hopf
     br = continue_cycles(m, hp, (0.24, 0.285), method="rk4", steps=60, monodromy="magnus", samples=60,
                          options=ContinuationOptions(max_points=8, step=0.05, max_step=0.2, tol=1e-7, max_newton=6))
     assert len(br) == 8, br.message

@@ -329,6 +329,12 @@ def design_root(tmp_path_factory):
     aero.append(_fn("aero/guard/ci2vel", _el("quotient", _el("property", text="metrics/cbarw-ft"),
                     _el("product", _el("value", text="2"), _el("max", _el("property", text="velocities/vt-fps"),
                                                             _el("property", text="aero/guard/vt-min-fps"))))))
+    from pyjsb_highalpha.fdm.xmlbuild import stored_function
+
+    for ref, name in design.QA_REF.items():                  # the static build-up's stored qbar*S*ref
+        aero.extend(stored_function(name, f"qbar*S*{ref}", _el("product", _el("property", text="aero/qbar-psf"),
+                                                                 _el("property", text="metrics/Sw-sqft"),
+                                                                 _el("property", text=ref))))
     aero.append(_fn("aero/static/cz-basic", _tab("aero/alpha-deg", NASA_A, NASA_CZ)))
     aero.append(_fn("aero/static/cm-basic", _tab("aero/alpha-deg", NASA_A, NASA_CM)))
     for c, d in (("cl", CLB), ("cn", CNB)):

@@ -1062,6 +1062,18 @@ class _CEngine:
         return _CPt(Y=Y, t=t, D=D, mu=cyc.floquet, cyc=cyc, ref=x0.copy(), fref=self.fl.fy(x0, p))
 
 
+def _bordered_jacobian(M, fT, dp, fref, w):
+    """The corrector's bordered Jacobian of the periodic-orbit system ``(x(T) - x0, fref . (x0 - ref))``
+    in ``(x0, T, p)``: ``[[M - I, f(x(T)), dx(T)/dp], [fref, 0, 0]]``, scaled column-wise by ``w``."""
+    n = M.shape[0]
+    D = np.zeros((n + 1, n + 2))
+    D[:n, :n] = M - np.eye(n)
+    D[:n, n] = fT
+    D[:n, n + 1] = dp
+    D[n, :n] = fref
+    return D * w
+
+
 class _CEngineFD(_CEngine):
     """The continuation engine with flow-map differences (``monodromy="fd"``): Broyden corrector.
 
@@ -1076,7 +1088,6 @@ class _CEngineFD(_CEngine):
     D_chord = None
 
     def system(self, Y, ref, fref, jac=True):
-        n = self.n
         x0, T, p = self.unpack(Y)
         fl = self.fl
         xT, _, _, fT, smp = fl.run(x0, T, p, with_p=False, samples=self.samples, variational=False)
@@ -1087,12 +1098,7 @@ class _CEngineFD(_CEngine):
         hp = fl.fd_rel * max(abs(p), fl.p_scale)
         dp = (fl.run(x0, T, p + hp, with_p=False, variational=False)[0] - xT) / hp
         self.last = (x0, T, p, xT, M, smp)
-        D = np.zeros((n + 1, n + 2))
-        D[:n, :n] = M - np.eye(n)
-        D[:n, n] = fT
-        D[:n, n + 1] = dp
-        D[n, :n] = fref
-        D = D * self.w
+        D = _bordered_jacobian(M, fT, dp, fref, self.w)
         self.D_chord = D
         return G, D, M
 
@@ -1178,15 +1184,9 @@ class _CEngineMagnus(_CEngineFD):
         return G, D, M
 
     def _jacobian(self, x0, T, p, xT, fT, smp, nodes, fref):
-        n = self.n
         M, dp = self.fl.magnus_monodromy(nodes, p, with_p=True)
         self.last = (x0, T, p, xT, M, smp)
-        D = np.zeros((n + 1, n + 2))
-        D[:n, :n] = M - np.eye(n)
-        D[:n, n] = fT
-        D[:n, n + 1] = dp
-        D[n, :n] = fref
-        D = D * self.w
+        D = _bordered_jacobian(M, fT, dp, fref, self.w)
         self.D_chord = D
         return D, M
 
