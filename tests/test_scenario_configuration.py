@@ -14,6 +14,7 @@ from pyjsb_highalpha.fdm.scripts import (CONFIGURATION_KINDS, configuration_kind
 
 #: the flight each built-in analysis explains (scenario, phase): a spec listed here must name it
 EXPLAINS = {
+    "fig6": ("flat_spin", ""),
     "spin_cn0": ("flat_spin", "anti-spin"),
     "basins_spin": ("flat_spin", "anti-spin"),
     "deep_stall_cg": ("deep_stall", "full forward"),

@@ -7,8 +7,9 @@ it runs the analysis (the built-in specs of ``pyjsb_highalpha/apps/bifurcations/
 ``<id>.md`` whose numbers are measured from this run, and returns a
 :class:`~pyjsb_highalpha.apps.reproduce.FigureOutput` (``metrics`` holds the measured figures by name).
 
-* :func:`fig6` -- equilibria against the elevator command (normal flight, deep stall, spin branches)
-  with folds and Hopf points;
+* :func:`fig6` -- equilibria and periodic orbits against the elevator command (the flat_spin aircraft):
+  normal flight, the spin branches, folds and Hopf points, and the cycle branches (oscillatory spin,
+  wing rock, roll coupling as the model has them) born at the Hopf points or through flown attractors;
 * :func:`deep_stall_cg` -- equilibria at full nose-down tail against the cg;
 * :func:`fig11` -- steady-spin balance curves in the alpha-Omega plane at the paper's three asymmetry
   levels in the flat_spin scenario's anti-spin configuration, the spin equilibria marked stable,
@@ -23,9 +24,11 @@ import math
 import numpy as np
 
 from pyjsb_highalpha.analysis.branches import find_all_equilibria, summarise_branches
+from pyjsb_highalpha.analysis.cycles import continue_cycles
 from pyjsb_highalpha.apps.reproduce import Figure, FigureContext, FigureOutput
 
-__all__ = ["fig6", "deep_stall_cg", "fig11", "fig12", "FIG11_CN0", "oscillatory_regimes", "closed_loop",
+__all__ = ["fig6", "cycle_regime", "CYCLE_REGIMES", "FIG6_CYCLE_POINTS", "FIG6_MAX_HOPF_PERIOD_S",
+           "FIG6_SPIN_FLIGHTS", "deep_stall_cg", "fig11", "fig12", "FIG11_CN0", "oscillatory_regimes", "closed_loop",
            "CLOSED_LOOP_VARIANTS", "CLOSED_LOOP_STICKS"]
 
 #: the three asymmetry levels of the paper's Fig. 11 (Goman, Khramtsovsky & Shapiro 2001): Cn0 = 0, 0.02, 0.035
@@ -77,33 +80,303 @@ def _spec_branches(ctx, name, runs, image, **plot):
             "\n".join(_branch_body(res, run) for run in runs))
 
 
+#: periodic-orbit points per branch of Fig. 6 (each costs about 5-10 s of CPU on f16ha)
+FIG6_CYCLE_POINTS = 12
+#: Hopf points of Fig. 6 whose cycles are continued: period ``2 pi / omega`` at most this, s (the slower
+#: crossings are the long-period lateral modes near folds, at table corners)
+FIG6_MAX_HOPF_PERIOD_S = 10.0
+#: elevator commands at which Fig. 6 flies the flat spin from its unstable equilibrium to the attractor
+#: (between the Hopf points that bound the stable flat spin, and beyond the last one)
+FIG6_SPIN_FLIGHTS = (-0.12, 0.8)
+#: how Fig. 6 integrates its cycles: RK4 landing on the table corners, 60 steps per period, monodromy
+#: by differences of the flow map (issue 22 item 3)
+_FIG6_SHOOTING = {"method": "rk4", "steps": 60, "monodromy": "fd", "samples": 60}
+#: the regimes :func:`cycle_regime` tells apart
+CYCLE_REGIMES = ("oscillatory spin", "roll coupling", "wing rock", "pitch oscillation")
+
+
+def cycle_regime(x_min, x_max, state_names=("V", "alpha", "beta", "p", "q", "r")) -> str:
+    """The character of a periodic orbit of an aircraft, as the paper names the regimes of its Fig. 6.
+
+    From the orbit's mid-range ``(min + max) / 2`` (its mean, for a near-harmonic orbit) and
+    half-range of alpha, p, q and r, in this order:
+
+    * ``"oscillatory spin"``: mean alpha above 35 deg and mean yaw rate ``|r|`` above 0.5 rad/s
+      (the spin criterion of :class:`~pyjsb_highalpha.analysis.metrics.SpinCriterion`);
+    * ``"roll coupling"``: mean roll rate ``|p|`` above 0.5 rad/s, or a roll-rate half-range above
+      1 rad/s (fast rolling, not a spin by its yaw rate);
+    * ``"wing rock"``: a lateral oscillation (roll-rate half-range at least the pitch-rate one) at
+      moderate alpha, mean alpha 15-60 deg, with small mean p and r;
+    * ``"pitch oscillation"``: the pitch rate dominates (a longitudinal, deep-stall-like cycle);
+    * ``"other oscillation"``: anything else.
+
+    Parameters
+    ----------
+    x_min, x_max : array_like
+        Minimum and maximum of each state over the orbit (rad, rad/s as the model's states).
+    state_names : sequence of str
+        Names of the states (``"alpha"``, ``"p"``, ``"q"``, ``"r"`` among them).
+
+    Returns
+    -------
+    str
+        One of :data:`CYCLE_REGIMES` or ``"other oscillation"``.
+
+    Examples
+    --------
+    >>> cycle_regime([0, 1.2, 0, -0.6, -0.02, -1.5], [0, 1.23, 0, -0.5, 0.02, -1.4])
+    'oscillatory spin'
+    >>> cycle_regime([0, 0.6, -0.1, -0.4, -0.05, -0.1], [0, 0.65, 0.1, 0.4, 0.05, 0.1])
+    'wing rock'
+    """
+    lo, hi = np.asarray(x_min, float), np.asarray(x_max, float)
+    k = {n: i for i, n in enumerate(state_names)}
+    mid, half = (lo + hi) / 2.0, (hi - lo) / 2.0
+    alpha = math.degrees(mid[k["alpha"]])
+    p, r = mid[k["p"]], mid[k["r"]]
+    if alpha > 35.0 and abs(r) > 0.5:
+        return "oscillatory spin"
+    if abs(p) > 0.5 or half[k["p"]] > 1.0:
+        return "roll coupling"
+    if half[k["p"]] >= half[k["q"]]:
+        return "wing rock" if 15.0 <= alpha <= 60.0 and abs(r) <= 0.5 else "other oscillation"
+    return "pitch oscillation"
+
+
+def _hopf_clusters(tabs, max_period_s):
+    """One Hopf point per cluster (within 0.01 of the elevator and 1 deg of alpha), period <= ``max_period_s``."""
+    found = []
+    for t in tabs:
+        for sp in t["special_points"]:
+            w = sp.get("omega_hopf")
+            if sp["kind"] != "hopf" or not (w and math.isfinite(w) and w > 0) or 2 * math.pi / w > max_period_s:
+                continue
+            if not any(abs(sp["param"] - o["param"]) < 0.01 and abs(sp["alpha_deg"] - o["alpha_deg"]) < 1.0
+                       for o in found):
+                found.append(sp)
+    return sorted(found, key=lambda sp: sp["param"])
+
+
+def _cycle_table(cb, names, source, start, period0):
+    """The plotting and CSV mapping of a CycleBranch (min/max of alpha deg, p, r rad/s; regime per orbit).
+
+    Only proper orbits are kept: finite, of period above a quarter of ``period0`` (the Hopf or flown
+    period) and of non-zero amplitude (a corrector that slid onto the equilibrium returns T = 0).
+    None when no orbit is left.
+    """
+    k = {n: i for i, n in enumerate(names)}
+    per = np.asarray(cb.period, float)
+    amp = np.asarray(cb.amplitude, float).reshape(len(cb), len(names))
+    ok = np.isfinite(per) & (per > 0.25 * period0) & (np.max(amp, axis=1) > 0.0) if len(cb) else \
+        np.zeros(0, bool)
+    if not ok.any():
+        return None
+    lo, hi = np.asarray(cb.x_min, float)[ok], np.asarray(cb.x_max, float)[ok]
+    mu = np.asarray(cb.floquet)[ok]
+    regimes = [cycle_regime(lo[i], hi[i], names) for i in range(len(lo))]
+    regime = max(set(regimes), key=regimes.count)
+    t = {"param": np.asarray(cb.p, float)[ok], "stable": np.asarray(cb.stable, bool)[ok], "regime": regime,
+         "regimes": regimes, "period_s": per[ok], "source": source, "start": start,
+         "alpha_deg_min": np.degrees(lo[:, k["alpha"]]), "alpha_deg_max": np.degrees(hi[:, k["alpha"]]),
+         "alpha_amp_deg": np.degrees(amp[ok, k["alpha"]]), "x0": np.asarray(cb.x0, float)[ok],
+         "residual_trivial": np.abs(mu[:, 0] - 1.0), "max_floquet": np.abs(mu[:, 1:]).max(axis=1),
+         "status": cb.message, "special_points": [], "dropped": int(np.sum(~ok))}
+    for q in ("p", "r"):
+        t[f"{q}_rad_s_min"], t[f"{q}_rad_s_max"] = lo[:, k[q]], hi[:, k[q]]
+        t[f"{q}_mid"] = (lo[:, k[q]] + hi[:, k[q]]) / 2.0
+    kept = np.flatnonzero(ok)
+    for sp in cb.special_points:
+        if not ok[min(max(int(sp.index), 0), len(cb) - 1)]:
+            continue
+        i = int(np.searchsorted(kept, min(max(int(sp.index), 0), len(cb) - 1)))
+        t["special_points"].append({"kind": sp.kind, "param": float(sp.p), "alpha_deg_max": t["alpha_deg_max"][i],
+                                    "p_rad_s_max": t["p_rad_s_max"][i], "r_rad_s_max": t["r_rad_s_max"][i]})
+    return t
+
+
+def _fig6_cycles(ctx, model, settings, tabs, span):
+    """Fig. 6's periodic-orbit branches: from its Hopf points and from the flown flat spins.
+
+    ``settings``: the model's configuration (the flights' properties).  Returns ``(cycle tables, notes)``:
+    one table per branch with at least one orbit, and one line per Hopf point or flight that gave none.
+    """
+    from pyjsb_highalpha.analysis.continuation import SpecialPoint
+    from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
+    from pyjsb_highalpha.analysis.settling import simulated_cycle
+
+    names = list(model.state_names)
+    opts = {"step": 0.1, "max_step": 0.4, "tol": 1e-7, "max_newton": 6}
+    out, notes = [], []
+    for sp in _hopf_clusters(tabs, FIG6_MAX_HOPF_PERIOD_S):
+        hp = SpecialPoint(kind="hopf", p=float(sp["param"]), x=np.asarray(sp["x"], float), index=0,
+                          omega=float(sp["omega_hopf"]))
+        cb = continue_cycles(model, hp, span, options=ContinuationOptions(max_points=FIG6_CYCLE_POINTS, **opts),
+                             **_FIG6_SHOOTING)
+        where = (f"Hopf point at elevator {hp.p:.4f} (alpha {sp['alpha_deg']:.1f} deg, Omega "
+                 f"{sp['omega_deg_s']:.0f} deg/s, period {2 * math.pi / hp.omega:.2f} s)")
+        t = _cycle_table(cb, names, "hopf", hp.p, 2 * math.pi / hp.omega)
+        if t is not None:
+            t.update(hopf_period_s=2 * math.pi / hp.omega, hopf_alpha_deg=float(sp["alpha_deg"]),
+                     hopf_omega_deg_s=float(sp["omega_deg_s"]))
+            out.append(t)
+        else:
+            notes.append(f"{where}: {cb.message if not len(cb) else 'only a degenerate orbit (period 0)'}")
+        if ctx.echo:
+            print(f"fig6: cycles from the {where}: {len(cb)} orbits ({cb.message})", file=ctx.echo, flush=True)
+    for e in FIG6_SPIN_FLIGHTS:
+        eqs = find_all_equilibria(model, e, alphas_deg=(65.0, 70.0, 75.0), omegas=(-1.6, 1.6)).equilibria
+        spins = [q for q in eqs if model.outputs(q.x)["alpha_deg"] > 55.0 and abs(model.spin_rate(q.x)) > 0.5]
+        if not spins:
+            notes.append(f"flight at elevator {e:+g}: no flat-spin equilibrium to start from")
+            continue
+        x = max(spins, key=lambda q: model.outputs(q.x)["alpha_deg"]).x.copy()   # the flattest spin
+        x[1] += math.radians(0.5)
+        sim = simulated_cycle(model, x, e, {**settings, model.parameter_name: e}, until=150.0,
+                              dt=1 / 240, window=40.0, steps=_FIG6_SHOOTING["steps"], root=ctx.root)
+        cy = sim["cycle"]
+        if cy is None:
+            notes.append(f"flight at elevator {e:+g}: no periodic attractor ({sim['error']})")
+            continue
+        for d in (+1, -1):
+            cb = continue_cycles(model, cy, span, options=ContinuationOptions(
+                max_points=max(2, FIG6_CYCLE_POINTS // 2), direction=d, **opts), **_FIG6_SHOOTING)
+            t = _cycle_table(cb, names, "flight", e, cy.period)
+            if t is None:
+                continue
+            t.update(period_sim_s=sim["period_sim"], alpha_amp_sim_deg=float(sim["amp_sim"][0]), direction=d)
+            out.append(t)
+        if ctx.echo:
+            print(f"fig6: flown at elevator {e:+g}: a periodic attractor of period {cy.period:.3f} s "
+                  f"(simulation {sim['period_sim']:.3f} s)", file=ctx.echo, flush=True)
+    return out, notes
+
+
+def _cycle_rows(cycles):
+    """The CSV columns of Fig. 6's cycle branches (one row per orbit)."""
+    cols = {k: [] for k in ("cycle", "source", "start", "regime", "elevator", "period_s", "alpha_min_deg",
+                            "alpha_max_deg", "alpha_amp_deg", "p_min_rad_s", "p_max_rad_s", "p_mid_rad_s",
+                            "r_min_rad_s", "r_max_rad_s", "r_mid_rad_s", "stable", "max_floquet_modulus",
+                            "trivial_multiplier_error")}
+    for j, t in enumerate(cycles):
+        n = len(t["param"])
+        for key, v in (("cycle", [j] * n), ("source", [t["source"]] * n), ("start", [t["start"]] * n),
+                       ("regime", t["regimes"]), ("elevator", t["param"]), ("period_s", t["period_s"]),
+                       ("alpha_min_deg", t["alpha_deg_min"]), ("alpha_max_deg", t["alpha_deg_max"]),
+                       ("alpha_amp_deg", t["alpha_amp_deg"]), ("p_min_rad_s", t["p_rad_s_min"]),
+                       ("p_max_rad_s", t["p_rad_s_max"]), ("p_mid_rad_s", t["p_mid"]),
+                       ("r_min_rad_s", t["r_rad_s_min"]), ("r_max_rad_s", t["r_rad_s_max"]),
+                       ("r_mid_rad_s", t["r_mid"]), ("stable", t["stable"]),
+                       ("max_floquet_modulus", t["max_floquet"]), ("trivial_multiplier_error", t["residual_trivial"])):
+            cols[key].extend(list(v))
+    return {k: np.asarray(v, dtype=object if k in ("source", "regime") else None) for k, v in cols.items()}
+
+
+def _describe_cycle(t):
+    st = np.asarray(t["stable"], bool)
+    stab = "stable" if st.all() else "unstable" if not st.any() else f"stable at {int(st.sum())} of {st.size} orbits"
+    start = (f"born at the Hopf point elevator {t['start']:.4f} (period there {t['hopf_period_s']:.2f} s)"
+             if t["source"] == "hopf" else
+             f"continued {'up' if t['direction'] > 0 else 'down'} from the orbit flown at elevator {t['start']:+g} "
+             f"(simulation period {t['period_sim_s']:.3f} s, half peak-to-peak alpha {t['alpha_amp_sim_deg']:.2f} deg)")
+    sps = ", ".join(f"{sp['kind'].replace('_', ' ')} at {sp['param']:.4f}" for sp in t["special_points"])
+    return (f"{t['regime']} {start}: {len(t['param'])} orbits over elevator {np.min(t['param']):.4f}.."
+            f"{np.max(t['param']):.4f}, period {np.min(t['period_s']):.3f}..{np.max(t['period_s']):.3f} s, "
+            f"half peak-to-peak alpha {np.min(t['alpha_amp_deg']):.3f}..{np.max(t['alpha_amp_deg']):.3f} deg, "
+            f"mean alpha {np.mean((t['alpha_deg_min'] + t['alpha_deg_max']) / 2):.1f} deg, mean p "
+            f"{np.mean(t['p_mid']):+.2f}, r {np.mean(t['r_mid']):+.2f} rad/s; {stab}"
+            f" (largest non-trivial |mu| {np.min(t['max_floquet']):.3f}..{np.max(t['max_floquet']):.3f})"
+            + (f"; {sps}" if sps else ""))
+
+
 def fig6(ctx: FigureContext) -> FigureOutput:
-    """Fig. 6: f16ha equilibria against the elevator command (built-in spec ``fig6``).
+    """Fig. 6: equilibria and periodic orbits of the flat_spin aircraft against the elevator (spec ``fig6``).
+
+    The equilibria of the built-in spec ``fig6`` (the flat_spin scenario's aircraft, inherited: cg 0.30,
+    Su-27-like asymmetry at Cn0 = 0.07, lateral controls neutral, idle; 25,000 ft); the periodic orbits
+    born at their Hopf points of period up to :data:`FIG6_MAX_HOPF_PERIOD_S` and those through the
+    attractors flown at :data:`FIG6_SPIN_FLIGHTS`, each continued in the elevator for
+    :data:`FIG6_CYCLE_POINTS` orbits (:func:`~pyjsb_highalpha.analysis.cycles.continue_cycles`, RK4 on
+    the table corners, monodromy by flow-map differences), classified by :func:`cycle_regime` and
+    drawn as their min and max of alpha, p and r, solid where stable.
 
     Parameters
     ----------
     ctx : pyjsb_highalpha.apps.reproduce.FigureContext
-        Output folder, JSBSim root and echo stream (the caption is printed; no simulation).
+        Output folder, JSBSim root and echo stream (the caption is printed; the flights run in this process).
 
     Returns
     -------
     pyjsb_highalpha.apps.reproduce.FigureOutput
-        The images, caption, CSV files, figures and measured metrics.
+        The images, caption, CSV files, figures and measured metrics: ``n_branches``, ``stable``,
+        ``hopf``, ``folds`` of the equilibria; ``cycles`` (one mapping per cycle branch: ``source``
+        ``"hopf"`` or ``"flight"``, ``start`` (elevator), ``regime``, ``n``, ``param``, ``period_s``,
+        ``alpha_amp_deg``, ``stable``, ``max_floquet``, ``trivial_error`` (the largest
+        ``|mu_trivial - 1|``), ``special_points``); ``no_cycle`` (why a start gave none).
     """
+    from pyjsb_highalpha.apps.bifurcation import load_spec, make_model
+    from pyjsb_highalpha.core.csvio import write_csv
+    from pyjsb_highalpha.io.plots.bifurcation import plot_regimes
+
     root = ctx.root
+    spec = load_spec("fig6")
+    runs = ("elevator-down", "elevator-neutral", "elevator-up", "elevator-normal")
     img = ctx.out_dir / f"{ctx.id}.png"
-    tabs, fig, s, csvs, body = _spec_branches(
-        ctx, "fig6", ("elevator-down", "elevator-neutral", "elevator-up", "elevator-normal"), img,
-        xlabel=f"elevator command (+1 = full nose-down tail {_tail_max(root):+g} deg)",
-        title="f16ha: equilibria against the elevator (cg 0.30, idle, 25,000 ft)")
+    img_eq = ctx.out_dir / f"{ctx.id}-equilibria.png"
+    cfg = spec.model.configuration(root)
+    xcg, cn0, shape = (cfg.get(k, math.nan) for k in ("inertia/xcg-frac-cbar", "aero/asymmetry/cn0",
+                                                        "aero/asymmetry/shape"))
+    where = f"the {spec.model.scenario} aircraft: cg {xcg:g}, Cn0 {cn0:g} (shape {shape:g}), {spec.model.h_ft:,.0f} ft"
+    xlabel = f"elevator command (+1 = full nose-down tail {_tail_max(root):+g} deg)"
+    tabs, fig_eq, s, csvs, body = _spec_branches(ctx, "fig6", runs, img_eq, xlabel=xlabel,
+                                                 title=f"f16ha: equilibria against the elevator ({where})")
+    model = make_model(spec.model, spec.runs[0].parameters, root=root)
+    cycles, no_cycle = _fig6_cycles(ctx, model, cfg, tabs, tuple(spec.runs[0].span))
+    fig = plot_regimes(tabs, cycles, img, xlabel=xlabel, quantities=("alpha_deg", "p_rad_s", "r_rad_s"),
+                       title=f"f16ha: equilibria and periodic orbits against the elevator ({where})")
+    if cycles:
+        path = ctx.out_dir / f"{ctx.id}-cycles.csv"
+        write_csv(path, _cycle_rows(cycles))
+        csvs.append(path)
     st, hp, fd = _describe(s, "elevator")
-    caption = (f"All equilibria of f16ha (full model with its unsteady states, direct controls, cg 0.30, idle, "
-               f"altitude frozen at 25,000 ft) against the elevator command, {len(tabs)} branches from starts "
-               f"over alpha and spin rate at commands +1, 0, -0.5 and -0.2; solid = stable, dashed = unstable, squares = "
-               f"folds, circles = Hopf points. Stable segments: {st}. Hopf points: {hp}. Folds at elevator "
-               f"{fd}.")
-    metrics = {"n_branches": len(tabs), "stable": s["stable"], "hopf": s["hopf"], "folds": s["folds"]}
-    return ctx.finish([img], caption, csv_files=csvs, figures=[fig], metrics=metrics, details=body, echo=True)
+    by_regime = {}
+    for t in cycles:
+        by_regime.setdefault(t["regime"], []).append(t)
+    cyc_text = "; ".join(_describe_cycle(t) for t in cycles) or "none"
+    missing = [r for r in ("wing rock", "roll coupling", "oscillatory spin") if r not in by_regime]
+    caption = (
+        f"Equilibria and periodic orbits of f16ha against the elevator command, in the configuration of the "
+        f"aircraft that flies the {spec.model.scenario} scenario (inherited from scripts/{spec.model.scenario}.xml "
+        f"before its pro-spin event: cg {xcg:g}, Su-27-like yaw asymmetry shape {shape:g} at Cn0 = {cn0:g}, rudder "
+        f"and aileron neutral, idle; altitude frozen at {spec.model.h_ft:,.0f} ft; unsteady states in). Black: "
+        f"{len(tabs)} equilibrium branches from starts at commands +1, 0, -0.5 and -0.2 (solid stable, dashed "
+        f"unstable, squares folds, circles Hopf points); colour: the periodic-orbit branches, drawn as the minimum "
+        f"and maximum of alpha, p and r over each orbit (solid stable, dashed unstable by the Floquet multipliers), "
+        f"coloured by regime (oscillatory spin: mean alpha > 35 deg and |mean r| > 0.5 rad/s; roll coupling: "
+        f"|mean p| > 0.5 rad/s; wing rock: a rolling oscillation at moderate alpha with small mean p and r). "
+        f"The cycles are continued from the Hopf points of period up to {FIG6_MAX_HOPF_PERIOD_S:g} s and from "
+        f"the attractors flown (altitude held) from the flat spin at elevator "
+        f"{', '.join(f'{e:+g}' for e in FIG6_SPIN_FLIGHTS)}, {FIG6_CYCLE_POINTS} orbits per Hopf branch (RK4 "
+        f"landing on the table corners, 60 steps per period). Cycle branches: {cyc_text}. "
+        + (f"No cycle: {'; '.join(no_cycle)}. " if no_cycle else "")
+        + f"Stable equilibria: {st}. Hopf points: {hp}. Folds at elevator {fd}. "
+        f"Where the paper differs: its Fig. 6 draws normal flight, roll coupling, wing rock and the oscillatory "
+        f"spin; this model has {', '.join(sorted(by_regime)) or 'no periodic regime'} among its cycles"
+        + (f" and no {' or '.join(missing)} branch" if missing else "")
+        + " (docs/bifurcation.md: the regimes, and why a table-corner Hopf point often gives no cycle near it). "
+          f"The equilibria alone: {img_eq.name}.")
+    metrics = {"n_branches": len(tabs), "stable": s["stable"], "hopf": s["hopf"], "folds": s["folds"],
+               "cycles": [{"source": t["source"], "start": t["start"], "regime": t["regime"], "n": len(t["param"]),
+                           "param": [float(np.min(t["param"])), float(np.max(t["param"]))],
+                           "period_s": [float(np.min(t["period_s"])), float(np.max(t["period_s"]))],
+                           "alpha_amp_deg": [float(np.min(t["alpha_amp_deg"])), float(np.max(t["alpha_amp_deg"]))],
+                           "stable": int(np.sum(t["stable"])), "max_floquet": [float(np.min(t["max_floquet"])),
+                                                                                float(np.max(t["max_floquet"]))],
+                           "trivial_error": float(np.max(t["residual_trivial"])),
+                           "special_points": [(sp["kind"], sp["param"]) for sp in t["special_points"]]}
+                          for t in cycles],
+               "no_cycle": no_cycle}
+    return ctx.finish([img, img_eq], caption, csv_files=csvs, figures=[fig, fig_eq], metrics=metrics,
+                      details=body, echo=True)
 
 
 def deep_stall_cg(ctx: FigureContext) -> FigureOutput:
@@ -585,7 +858,8 @@ def closed_loop(ctx: FigureContext) -> FigureOutput:
 FIGURES = (
     Figure("closed-loop", "Closed-loop equilibria against the stick, limiter on and off", "function", closed_loop,
            specs=("closed_loop",)),
-    Figure("fig6", "Equilibria of f16ha against the elevator (Fig. 6)", "function", fig6, specs=("fig6",)),
+    Figure("fig6", "Equilibria and periodic orbits of f16ha against the elevator (Fig. 6)", "function", fig6,
+           specs=("fig6",), scenario="flat_spin"),
     Figure("fig11", "Steady-spin balance curves and spin equilibria against Cn0 (Fig. 11)", "function", fig11,
            specs=("spin_cn0",), scenario="flat_spin"),
     Figure("fig12", "Pitch-moment potential at full nose-down tail (Fig. 12)", "function", fig12,

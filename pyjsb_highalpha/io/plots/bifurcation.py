@@ -5,6 +5,12 @@
   solid, unstable parts dashed, folds as filled squares, Hopf points as open
   circles, branch points as crosses; periodic-orbit branches (optional) as
   the envelope of their extremes with dots.
+* :func:`plot_regimes` -- equilibria and periodic-orbit branches against a
+  parameter in the paper's Fig. 6 style: the equilibria in black, each
+  cycle branch as the minimum and maximum of each quantity over the orbit in
+  the colour of its regime (:data:`REGIME_COLORS`), solid where the orbit is
+  stable, dashed where not, its Hopf origin, folds of cycles and period
+  doublings marked.
 * :func:`plot_balance_curves` -- the steady-spin balance curves in the
   alpha-Omega plane (Fig. 11): the zero level of the pitch-moment residual
   (solid) and of the roll-yaw residual (dashed), one panel per asymmetry
@@ -32,7 +38,7 @@ import numpy as np
 
 from pyjsb_highalpha.io.plots.style import MARGINS_IN, checked_image_path, line_style, new_figure, paper_style, save
 
-__all__ = ["plot_branches", "plot_balance_curves", "plot_spin_continuation", "plot_potential", "plot_two_parameter",
+__all__ = ["plot_branches", "plot_regimes", "REGIME_COLORS", "plot_balance_curves", "plot_spin_continuation", "plot_potential", "plot_two_parameter",
            "plot_cycles", "plot_closed_loop", "SPIN_MARKERS"]
 
 #: axis labels of the quantities a branch table may hold
@@ -51,6 +57,9 @@ MARKER_LABELS = {"fold": "fold", "hopf": "Hopf point", "branch": "branch point",
 SPIN_MARKERS = {"stable": ("o", True, "stable spin"),
                 "aperiodically unstable": ("s", False, "aperiodically unstable spin"),
                 "oscillatorily unstable": ("o", False, "oscillatorily unstable spin")}
+#: colour of each periodic-orbit regime of :func:`plot_regimes` (any other regime: grey)
+REGIME_COLORS = {"wing rock": "tab:blue", "roll coupling": "tab:green", "oscillatory spin": "tab:red",
+                 "pitch oscillation": "tab:purple"}
 #: colour of the spin-equilibrium markers
 _SPIN_COLOR = "tab:red"
 #: height of one more row of a figure legend below the axes, in
@@ -220,6 +229,108 @@ def plot_branches(branches: Sequence[Mapping], out=None, *, quantities: Sequence
         if hs:
             fig.legend(hs, ts, loc="lower center", ncol=min(ncol, len(hs)), frameon=False,
                        bbox_to_anchor=(0.5, 0.0), borderaxespad=0.2)
+    if out is not None:
+        save(fig, out)
+    return fig
+
+
+def plot_regimes(branches: Sequence[Mapping], cycles: Sequence[Mapping], out=None, *,
+                 quantities: Sequence[str] = ("alpha_deg", "p_rad_s", "r_rad_s", "omega_deg_s"), xlabel: str = "p",
+                 title: str | None = None, width_in: float = 6.0, row_height_in: float = 1.6, param: str = "param"):
+    """Equilibria and periodic-orbit branches against the parameter, as the paper's Fig. 6 draws them.
+
+    Parameters
+    ----------
+    branches : sequence of mapping
+        Equilibrium branches as for :func:`plot_branches` (the parameter, the ``quantities``,
+        ``"stable"``, optional ``"special_points"``); drawn in black, solid stable, dashed unstable,
+        folds as filled squares and Hopf points as open circles.
+    cycles : sequence of mapping
+        Periodic-orbit branches: the parameter, ``"stable"`` (bool per orbit), ``"regime"`` (str, the
+        legend entry and, through :data:`REGIME_COLORS`, the colour), ``"<q>_min"`` and ``"<q>_max"``
+        (the extremes over each orbit, unit of ``q``) for the quantities that have them, and optionally
+        ``"special_points"`` (mappings with ``"kind"``: ``fold_cycle`` or ``period_doubling``, the
+        parameter and ``"<q>_max"``).
+    out : str or pathlib.Path, optional
+        Image file.
+    quantities : sequence of str
+        One panel each (labels from :data:`QUANTITY_LABELS`).
+    xlabel : str
+        Label of the parameter axis.
+    title : str, optional
+        Figure title.
+    width_in, row_height_in : float
+        Figure size, in.
+    param : str
+        Key of the parameter in every mapping.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Axis ``k`` shows quantity ``k``: first the equilibrium lines (one per stability run), then per
+        cycle branch and extreme (min, max) one line per stability run in the regime's colour (its
+        ``get_label()`` is ``"<regime> <branch index> <min|max>"``), then the markers.  The legend below
+        the axes lists stable/unstable, the markers drawn and the regimes.
+    """
+    from matplotlib.lines import Line2D
+
+    if out is not None:
+        checked_image_path(out)
+    quantities = list(quantities)
+    kinds = [sp["kind"] for br in branches for sp in (br.get("special_points", ()) or ())
+             if any(q in sp for q in quantities)]
+    kinds += [sp["kind"] for cy in cycles for sp in (cy.get("special_points", ()) or ())]
+    regimes = list(dict.fromkeys(str(cy.get("regime", "periodic orbits")) for cy in cycles))
+    n_key = 2 + len(set(kinds)) + len(regimes)
+    ncol = 4
+    extra = (_legend_rows(n_key, ncol) - 1) * _LEGEND_ROW_IN
+    fig = new_figure(len(quantities), 1, width_in=width_in, row_height_in=row_height_in, title=title,
+                     legend_below=True, margins_in={"bottom": MARGINS_IN["bottom"] + extra})
+    with paper_style():
+        for br in branches:
+            p = np.asarray(br[param], dtype=float)
+            st = np.asarray(br["stable"], dtype=bool)
+            for k, q in enumerate(quantities):
+                y = np.asarray(br[q], dtype=float)
+                for a, b, s in stability_runs(st):
+                    fig.axes[k].plot(p[a:b], y[a:b], color="k", ls="-" if s else "--", lw=1.2 if s else 0.7)
+        for j, cy in enumerate(cycles):
+            regime = str(cy.get("regime", "periodic orbits"))
+            color = REGIME_COLORS.get(regime, "tab:gray")
+            p = np.asarray(cy[param], dtype=float)
+            st = np.asarray(cy["stable"], dtype=bool)
+            for k, q in enumerate(quantities):
+                for side in ("min", "max"):
+                    if f"{q}_{side}" not in cy:
+                        continue
+                    y = np.asarray(cy[f"{q}_{side}"], dtype=float)
+                    for a, b, s in stability_runs(st):
+                        fig.axes[k].plot(p[a:b], y[a:b], color=color, ls="-" if s else "--", lw=1.6 if s else 1.0,
+                                         label=f"{regime} {j} {side}")
+        for br in branches:
+            for sp in br.get("special_points", ()) or ():
+                mk, filled = MARKERS.get(sp["kind"], ("*", True))
+                for k, q in enumerate(quantities):
+                    if q in sp:
+                        fig.axes[k].plot([sp[param]], [sp[q]], ls="none", marker=mk, ms=4, color="k",
+                                         mfc="k" if filled else "white", mec="k", zorder=5)
+        for cy in cycles:
+            color = REGIME_COLORS.get(str(cy.get("regime", "")), "tab:gray")
+            for sp in cy.get("special_points", ()) or ():
+                mk, filled = MARKERS.get(sp["kind"], ("*", True))
+                for k, q in enumerate(quantities):
+                    if f"{q}_max" in sp:
+                        fig.axes[k].plot([sp[param]], [sp[f"{q}_max"]], ls="none", marker=mk, ms=5, color=color,
+                                         mfc=color if filled else "white", mec=color, zorder=6)
+        for k, q in enumerate(quantities):
+            fig.axes[k].set_ylabel(QUANTITY_LABELS.get(q, q))
+        fig.axes[-1].set_xlabel(xlabel)
+        hs, ts = _key(kinds, stability=True, color="k")
+        for regime in regimes:
+            hs.append(Line2D([], [], color=REGIME_COLORS.get(regime, "tab:gray"), lw=1.6))
+            ts.append(f"{regime} (cycle min, max)")
+        fig.legend(hs, ts, loc="lower center", ncol=min(ncol, len(hs)), frameon=False, bbox_to_anchor=(0.5, 0.0),
+                   borderaxespad=0.2)
     if out is not None:
         save(fig, out)
     return fig
