@@ -28,7 +28,8 @@ from pyjsb_highalpha.analysis.cycles import continue_cycles
 from pyjsb_highalpha.apps.reproduce import Figure, FigureContext, FigureOutput
 
 __all__ = ["fig6", "cycle_regime", "CYCLE_REGIMES", "FIG6_CYCLE_POINTS", "FIG6_MAX_HOPF_PERIOD_S",
-           "FIG6_SPIN_FLIGHTS", "deep_stall_cg", "fig11", "fig12", "FIG11_CN0", "oscillatory_regimes", "closed_loop",
+           "FIG6_SPIN_FLIGHTS", "FIG6_SWEEP_STEP", "FIG6_SWEEP_POINTS", "deep_stall_cg", "fig11", "fig12",
+           "FIG11_CN0", "oscillatory_regimes", "closed_loop",
            "CLOSED_LOOP_VARIANTS", "CLOSED_LOOP_STICKS"]
 
 #: the three asymmetry levels of the paper's Fig. 11 (Goman, Khramtsovsky & Shapiro 2001): Cn0 = 0, 0.02, 0.035
@@ -81,13 +82,17 @@ def _spec_branches(ctx, name, runs, image, **plot):
 
 
 #: periodic-orbit points per branch of Fig. 6 (each costs about 5-10 s of CPU on f16ha)
-FIG6_CYCLE_POINTS = 12
+FIG6_CYCLE_POINTS = 8
 #: Hopf points of Fig. 6 whose cycles are continued: period ``2 pi / omega`` at most this, s (the slower
 #: crossings are the long-period lateral modes near folds, at table corners)
 FIG6_MAX_HOPF_PERIOD_S = 10.0
 #: elevator commands at which Fig. 6 flies the flat spin from its unstable equilibrium to the attractor
 #: (between the Hopf points that bound the stable flat spin, and beyond the last one)
 FIG6_SPIN_FLIGHTS = (-0.12, 0.8)
+#: elevator step and largest number of further flights of the sweeps from each flown orbit (each direction):
+#: each flies 100 s from the previous attractor at the next elevator and shoots the orbit it settles on
+FIG6_SWEEP_STEP = 0.05
+FIG6_SWEEP_POINTS = 3
 #: how Fig. 6 integrates its cycles: RK4 landing on the table corners, 60 steps per period, monodromy
 #: by differences of the flow map (issue 22 item 3)
 _FIG6_SHOOTING = {"method": "rk4", "steps": 60, "monodromy": "fd", "samples": 60}
@@ -202,8 +207,6 @@ def _fig6_cycles(ctx, model, settings, tabs, span):
     """
     from pyjsb_highalpha.analysis.continuation import SpecialPoint
     from pyjsb_highalpha.analysis.continuation_options import ContinuationOptions
-    from pyjsb_highalpha.analysis.settling import simulated_cycle
-
     names = list(model.state_names)
     opts = {"step": 0.1, "max_step": 0.4, "tol": 1e-7, "max_newton": 6}
     out, notes = [], []
@@ -231,25 +234,65 @@ def _fig6_cycles(ctx, model, settings, tabs, span):
             continue
         x = max(spins, key=lambda q: model.outputs(q.x)["alpha_deg"]).x.copy()   # the flattest spin
         x[1] += math.radians(0.5)
-        sim = simulated_cycle(model, x, e, {**settings, model.parameter_name: e}, until=150.0,
-                              dt=1 / 240, window=40.0, steps=_FIG6_SHOOTING["steps"], root=ctx.root)
-        cy = sim["cycle"]
-        if cy is None:
-            notes.append(f"flight at elevator {e:+g}: no periodic attractor ({sim['error']})")
+        first = _flown_cycle(ctx, model, settings, x, e, 150.0)
+        if first is None:
+            notes.append(f"flight at elevator {e:+g}: no periodic attractor")
             continue
         for d in (+1, -1):
-            cb = continue_cycles(model, cy, span, options=ContinuationOptions(
-                max_points=max(2, FIG6_CYCLE_POINTS // 2), direction=d, **opts), **_FIG6_SHOOTING)
-            t = _cycle_table(cb, names, "flight", e, cy.period)
+            flown = [first]
+            while len(flown) <= FIG6_SWEEP_POINTS:
+                p = flown[-1][0].p + d * FIG6_SWEEP_STEP
+                if not span[0] - 1e-9 <= p <= span[1] + 1e-9:
+                    break
+                nxt = _flown_cycle(ctx, model, settings, flown[-1][0].x0, p, 100.0)
+                if nxt is None:
+                    break
+                flown.append(nxt)
+            t = _cycle_table(_branch_of([c for c, _ in flown], model), names, "flight", e, first[0].period)
             if t is None:
                 continue
-            t.update(period_sim_s=sim["period_sim"], alpha_amp_sim_deg=float(sim["amp_sim"][0]), direction=d)
+            t.update(period_sim_s=np.array([r["period_sim"] for _, r in flown]),
+                     alpha_amp_sim_deg=np.array([float(r["amp_sim"][0]) for _, r in flown]), direction=d)
             out.append(t)
-        if ctx.echo:
-            print(f"fig6: flown at elevator {e:+g}: a periodic attractor of period {cy.period:.3f} s "
-                  f"(simulation {sim['period_sim']:.3f} s)", file=ctx.echo, flush=True)
     return out, notes
 
+
+def _flown_cycle(ctx, model, settings, x, p, until):
+    """The periodic attractor flown from ``x`` at elevator ``p`` (altitude held), and its shooting orbit.
+
+    :func:`~pyjsb_highalpha.analysis.settling.simulated_cycle` for ``until`` s at dt = 1/240 s, its last
+    20 s sectioned at q = 0; ``(Cycle, simulation result)`` when the section's return times agree within
+    1 % (a settled oscillation), alpha swings by more than 0.02 deg and the shooting converges, else None
+    (the motion left the regime, or damped onto a stable equilibrium).
+    """
+    from pyjsb_highalpha.analysis.settling import simulated_cycle
+
+    sim = simulated_cycle(model, x, p, {**settings, model.parameter_name: p}, until=until, dt=1 / 240,
+                          window=20.0, steps=_FIG6_SHOOTING["steps"], root=ctx.root)
+    rt = sim["section"].return_times() if len(sim["section"]) >= 3 else np.zeros(0)
+    cy = sim["cycle"]
+    ok = (cy is not None and rt.size >= 2 and np.ptp(rt) < 0.01 * np.mean(rt) and sim["amp_sim"][0] > 0.02)
+    if ctx.echo:
+        print(f"fig6: flown at elevator {p:+.3f}: " + (f"periodic attractor, period {cy.period:.3f} s (simulation "
+                                                       f"{sim['period_sim']:.3f} s)" if ok else
+                                                       f"no settled oscillation ({sim['error'] or 'not periodic'})"),
+              file=ctx.echo, flush=True)
+    return (cy, sim) if ok else None
+
+
+def _branch_of(cycles, model):
+    """A :class:`~pyjsb_highalpha.analysis.cycles.CycleBranch` of separately found orbits, in their order."""
+    from pyjsb_highalpha.analysis.cycles import CycleBranch
+
+    n = len(cycles[0].x0)
+    return CycleBranch(p=np.array([c.p for c in cycles]), period=np.array([c.period for c in cycles]),
+                       amplitude=np.array([c.amplitude for c in cycles]).reshape(-1, n),
+                       floquet=np.array([c.floquet for c in cycles], dtype=complex).reshape(-1, n),
+                       stable=np.array([c.stable for c in cycles], bool), status="completed",
+                       message=f"{len(cycles)} flown orbits", x0=np.array([c.x0 for c in cycles]),
+                       x_min=np.array([c.x_min for c in cycles]).reshape(-1, n),
+                       x_max=np.array([c.x_max for c in cycles]).reshape(-1, n), state_names=list(model.state_names),
+                       parameter_name=model.parameter_name or "p")
 
 def _cycle_rows(cycles):
     """The CSV columns of Fig. 6's cycle branches (one row per orbit)."""
@@ -276,8 +319,9 @@ def _describe_cycle(t):
     stab = "stable" if st.all() else "unstable" if not st.any() else f"stable at {int(st.sum())} of {st.size} orbits"
     start = (f"born at the Hopf point elevator {t['start']:.4f} (period there {t['hopf_period_s']:.2f} s)"
              if t["source"] == "hopf" else
-             f"continued {'up' if t['direction'] > 0 else 'down'} from the orbit flown at elevator {t['start']:+g} "
-             f"(simulation period {t['period_sim_s']:.3f} s, half peak-to-peak alpha {t['alpha_amp_sim_deg']:.2f} deg)")
+             f"flown {'up' if t['direction'] > 0 else 'down'} from elevator {t['start']:+g} in steps of "
+             f"{FIG6_SWEEP_STEP:g} (simulated periods {np.min(t['period_sim_s']):.3f}..{np.max(t['period_sim_s']):.3f} s, "
+             f"orbit/simulation period within {np.max(np.abs(t['period_s'] / t['period_sim_s'] - 1)) * 100:.2f} %)")
     sps = ", ".join(f"{sp['kind'].replace('_', ' ')} at {sp['param']:.4f}" for sp in t["special_points"])
     return (f"{t['regime']} {start}: {len(t['param'])} orbits over elevator {np.min(t['param']):.4f}.."
             f"{np.max(t['param']):.4f}, period {np.min(t['period_s']):.3f}..{np.max(t['period_s']):.3f} s, "
@@ -293,11 +337,13 @@ def fig6(ctx: FigureContext) -> FigureOutput:
 
     The equilibria of the built-in spec ``fig6`` (the flat_spin scenario's aircraft, inherited: cg 0.30,
     Su-27-like asymmetry at Cn0 = 0.07, lateral controls neutral, idle; 25,000 ft); the periodic orbits
-    born at their Hopf points of period up to :data:`FIG6_MAX_HOPF_PERIOD_S` and those through the
-    attractors flown at :data:`FIG6_SPIN_FLIGHTS`, each continued in the elevator for
-    :data:`FIG6_CYCLE_POINTS` orbits (:func:`~pyjsb_highalpha.analysis.cycles.continue_cycles`, RK4 on
-    the table corners, monodromy by flow-map differences), classified by :func:`cycle_regime` and
-    drawn as their min and max of alpha, p and r, solid where stable.
+    born at their Hopf points of period up to :data:`FIG6_MAX_HOPF_PERIOD_S`, continued in the elevator
+    for :data:`FIG6_CYCLE_POINTS` orbits (:func:`~pyjsb_highalpha.analysis.cycles.continue_cycles`, RK4
+    on the table corners, monodromy by flow-map differences), and the attractors flown (altitude held)
+    from the unstable flat spin at :data:`FIG6_SPIN_FLIGHTS` and from each flown attractor at the next
+    elevator (:data:`FIG6_SWEEP_STEP`, up to :data:`FIG6_SWEEP_POINTS` each way), each shot to its
+    periodic orbit (:func:`~pyjsb_highalpha.analysis.settling.simulated_cycle`); every orbit
+    classified by :func:`cycle_regime` and drawn as its min and max of alpha, p and r, solid where stable.
 
     Parameters
     ----------
@@ -328,11 +374,12 @@ def fig6(ctx: FigureContext) -> FigureOutput:
     where = f"the {spec.model.scenario} aircraft: cg {xcg:g}, Cn0 {cn0:g} (shape {shape:g}), {spec.model.h_ft:,.0f} ft"
     xlabel = f"elevator command (+1 = full nose-down tail {_tail_max(root):+g} deg)"
     tabs, fig_eq, s, csvs, body = _spec_branches(ctx, "fig6", runs, img_eq, xlabel=xlabel,
-                                                 title=f"f16ha: equilibria against the elevator ({where})")
+                                                 title=f"f16ha, the {spec.model.scenario} aircraft (Cn0 {cn0:g}): "
+                                                       f"equilibria")
     model = make_model(spec.model, spec.runs[0].parameters, root=root)
     cycles, no_cycle = _fig6_cycles(ctx, model, cfg, tabs, tuple(spec.runs[0].span))
     fig = plot_regimes(tabs, cycles, img, xlabel=xlabel, quantities=("alpha_deg", "p_rad_s", "r_rad_s"),
-                       title=f"f16ha: equilibria and periodic orbits against the elevator ({where})")
+                       title=f"f16ha, the {spec.model.scenario} aircraft (Cn0 {cn0:g}): equilibria and cycles")
     if cycles:
         path = ctx.out_dir / f"{ctx.id}-cycles.csv"
         write_csv(path, _cycle_rows(cycles))
@@ -353,10 +400,12 @@ def fig6(ctx: FigureContext) -> FigureOutput:
         f"and maximum of alpha, p and r over each orbit (solid stable, dashed unstable by the Floquet multipliers), "
         f"coloured by regime (oscillatory spin: mean alpha > 35 deg and |mean r| > 0.5 rad/s; roll coupling: "
         f"|mean p| > 0.5 rad/s; wing rock: a rolling oscillation at moderate alpha with small mean p and r). "
-        f"The cycles are continued from the Hopf points of period up to {FIG6_MAX_HOPF_PERIOD_S:g} s and from "
-        f"the attractors flown (altitude held) from the flat spin at elevator "
-        f"{', '.join(f'{e:+g}' for e in FIG6_SPIN_FLIGHTS)}, {FIG6_CYCLE_POINTS} orbits per Hopf branch (RK4 "
-        f"landing on the table corners, 60 steps per period). Cycle branches: {cyc_text}. "
+        f"The cycles are continued from the Hopf points of period up to {FIG6_MAX_HOPF_PERIOD_S:g} s "
+        f"({FIG6_CYCLE_POINTS} orbits per branch, pseudo-arclength) and found through the attractors flown "
+        f"(altitude held, dt 1/240 s) from the unstable flat spin at elevator "
+        f"{', '.join(f'{e:+g}' for e in FIG6_SPIN_FLIGHTS)} (150 s) and from each flown attractor at the next "
+        f"elevator {FIG6_SWEEP_STEP:g} on (100 s, up to {FIG6_SWEEP_POINTS} each way), every one shot to its "
+        f"periodic orbit (RK4 landing on the table corners, 60 steps per period). Cycle branches: {cyc_text}. "
         + (f"No cycle: {'; '.join(no_cycle)}. " if no_cycle else "")
         + f"Stable equilibria: {st}. Hopf points: {hp}. Folds at elevator {fd}. "
         f"Where the paper differs: its Fig. 6 draws normal flight, roll coupling, wing rock and the oscillatory "

@@ -38,8 +38,8 @@ import numpy as np
 
 from pyjsb_highalpha.io.plots.style import MARGINS_IN, checked_image_path, line_style, new_figure, paper_style, save
 
-__all__ = ["plot_branches", "plot_regimes", "REGIME_COLORS", "plot_balance_curves", "plot_spin_continuation", "plot_potential", "plot_two_parameter",
-           "plot_cycles", "plot_closed_loop", "SPIN_MARKERS"]
+__all__ = ["plot_branches", "plot_regimes", "REGIME_COLORS", "plot_balance_curves", "plot_spin_continuation",
+           "plot_potential", "plot_two_parameter", "plot_cycles", "plot_closed_loop", "SPIN_MARKERS"]
 
 #: axis labels of the quantities a branch table may hold
 QUANTITY_LABELS = {"alpha_deg": r"$\alpha$, deg", "beta_deg": r"$\beta$, deg", "p_rad_s": "p, rad/s",
