@@ -134,16 +134,16 @@ def test_cycles_born_at_the_flat_spin_hopf_point(flat_spin_hopf):
 
 @pytest.mark.slow
 def test_the_flown_oscillatory_spin_is_a_stable_orbit_reached_by_a_simulation_started_on_it():
-    """Fig. 6's flight at elevator FIG6_SPIN_FLIGHTS[0]: the flat spin left from its unstable equilibrium
+    """Fig. 6's flight at elevator FIG6_FLIGHTS[0][0]: the flat spin left from its unstable equilibrium
     settles on a periodic attractor; the shooting orbit through it is stable (multipliers inside the unit
     circle, trivial one within 1e-3 of 1), periodic, with the simulation's period (1 %), and a second
     simulation started on the orbit stays on it (alpha within 0.1 deg of the orbit's range, same period)."""
     from pyjsb_highalpha.analysis.settling import simulated_cycle
-    from pyjsb_highalpha.apps.bifurcation_figures import FIG6_SPIN_FLIGHTS
+    from pyjsb_highalpha.apps.bifurcation_figures import FIG6_FLIGHTS
 
     spec = load_spec("fig6")
     model = make_model(spec.model, ("fcs/elevator-cmd-norm",))
-    e = FIG6_SPIN_FLIGHTS[0]
+    e = FIG6_FLIGHTS[0][0]
     eqs = find_all_equilibria(model, e, alphas_deg=(65.0, 70.0, 75.0), omegas=(-1.6,)).equilibria
     spins = [q for q in eqs if model.outputs(q.x)["alpha_deg"] > 55.0]
     assert spins and not any(q.stable for q in spins)            # the flat spin is unstable there

@@ -28,7 +28,7 @@ from pyjsb_highalpha.analysis.cycles import continue_cycles
 from pyjsb_highalpha.apps.reproduce import Figure, FigureContext, FigureOutput
 
 __all__ = ["fig6", "cycle_regime", "CYCLE_REGIMES", "FIG6_CYCLE_POINTS", "FIG6_MAX_HOPF_PERIOD_S",
-           "FIG6_SPIN_FLIGHTS", "FIG6_SWEEP_STEP", "FIG6_SWEEP_POINTS", "deep_stall_cg", "fig11", "fig12",
+           "FIG6_FLIGHTS", "FIG6_SWEEP_STEP", "FIG6_SWEEP_POINTS", "deep_stall_cg", "fig11", "fig12",
            "FIG11_CN0", "oscillatory_regimes", "closed_loop",
            "CLOSED_LOOP_VARIANTS", "CLOSED_LOOP_STICKS"]
 
@@ -86,13 +86,14 @@ FIG6_CYCLE_POINTS = 8
 #: Hopf points of Fig. 6 whose cycles are continued: period ``2 pi / omega`` at most this, s (the slower
 #: crossings are the long-period lateral modes near folds, at table corners)
 FIG6_MAX_HOPF_PERIOD_S = 10.0
-#: elevator commands at which Fig. 6 flies the flat spin from its unstable equilibrium to the attractor
-#: (between the Hopf points that bound the stable flat spin, and beyond the last one)
-FIG6_SPIN_FLIGHTS = (-0.12, 0.8)
+#: where Fig. 6 flies from an unstable equilibrium to the attractor: (elevator command, alpha deg of the
+#: equilibrium on the branches): the flat spin between the Hopf points that bound its stable parts
+#: (-0.12) and beyond the last one (+0.8), and the alpha-53 deg equilibrium past its Hopf point (-0.84)
+FIG6_FLIGHTS = ((-0.12, 70.0), (0.8, 73.0), (-0.84, 53.0))
 #: elevator step and largest number of further flights of the sweeps from each flown orbit (each direction):
-#: each flies 100 s from the previous attractor at the next elevator and shoots the orbit it settles on
+#: each flies 80 s from the previous attractor at the next elevator and shoots the orbit it settles on
 FIG6_SWEEP_STEP = 0.05
-FIG6_SWEEP_POINTS = 3
+FIG6_SWEEP_POINTS = 2
 #: how Fig. 6 integrates its cycles: RK4 landing on the table corners, 60 steps per period, monodromy
 #: by differences of the flow map (issue 22 item 3)
 _FIG6_SHOOTING = {"method": "rk4", "steps": 60, "monodromy": "fd", "samples": 60}
@@ -226,17 +227,17 @@ def _fig6_cycles(ctx, model, settings, tabs, span):
             notes.append(f"{where}: {cb.message if not len(cb) else 'only a degenerate orbit (period 0)'}")
         if ctx.echo:
             print(f"fig6: cycles from the {where}: {len(cb)} orbits ({cb.message})", file=ctx.echo, flush=True)
-    for e in FIG6_SPIN_FLIGHTS:
-        eqs = find_all_equilibria(model, e, alphas_deg=(65.0, 70.0, 75.0), omegas=(-1.6, 1.6)).equilibria
-        spins = [q for q in eqs if model.outputs(q.x)["alpha_deg"] > 55.0 and abs(model.spin_rate(q.x)) > 0.5]
-        if not spins:
-            notes.append(f"flight at elevator {e:+g}: no flat-spin equilibrium to start from")
+    for e0, a0 in FIG6_FLIGHTS:
+        start = _equilibrium_near(tabs, names, e0, a0)
+        if start is None:
+            notes.append(f"flight at elevator {e0:+g}: no unstable equilibrium within 3 deg of alpha {a0:g} deg")
             continue
-        x = max(spins, key=lambda q: model.outputs(q.x)["alpha_deg"]).x.copy()   # the flattest spin
-        x[1] += math.radians(0.5)
+        e, x = start
+        x[names.index("alpha")] += math.radians(0.5)
+        x[names.index("p")] += 0.02
         first = _flown_cycle(ctx, model, settings, x, e, 150.0)
         if first is None:
-            notes.append(f"flight at elevator {e:+g}: no periodic attractor")
+            notes.append(f"flight at elevator {e:+.3f} from alpha {a0:g} deg: no periodic attractor")
             continue
         for d in (+1, -1):
             flown = [first]
@@ -244,7 +245,7 @@ def _fig6_cycles(ctx, model, settings, tabs, span):
                 p = flown[-1][0].p + d * FIG6_SWEEP_STEP
                 if not span[0] - 1e-9 <= p <= span[1] + 1e-9:
                     break
-                nxt = _flown_cycle(ctx, model, settings, flown[-1][0].x0, p, 100.0)
+                nxt = _flown_cycle(ctx, model, settings, flown[-1][0].x0, p, 80.0)
                 if nxt is None:
                     break
                 flown.append(nxt)
@@ -255,6 +256,19 @@ def _fig6_cycles(ctx, model, settings, tabs, span):
                      alpha_amp_sim_deg=np.array([float(r["amp_sim"][0]) for _, r in flown]), direction=d)
             out.append(t)
     return out, notes
+
+
+def _equilibrium_near(tabs, names, param, alpha_deg):
+    """``(parameter, state)`` of the unstable equilibrium-branch point nearest ``param`` within 3 deg of alpha."""
+    best = None
+    for t in tabs:
+        p, a = np.asarray(t["param"], float), np.asarray(t["alpha_deg"], float)
+        cand = np.flatnonzero((np.abs(a - alpha_deg) < 3.0) & ~np.asarray(t["stable"], bool))
+        if cand.size:
+            i = int(cand[np.argmin(np.abs(p[cand] - param))])
+            if best is None or abs(p[i] - param) < abs(best[0] - param):
+                best = (float(p[i]), np.array([t[n][i] for n in names], float))
+    return best if best is not None and abs(best[0] - param) < 0.02 else None
 
 
 def _flown_cycle(ctx, model, settings, x, p, until):
@@ -340,7 +354,7 @@ def fig6(ctx: FigureContext) -> FigureOutput:
     born at their Hopf points of period up to :data:`FIG6_MAX_HOPF_PERIOD_S`, continued in the elevator
     for :data:`FIG6_CYCLE_POINTS` orbits (:func:`~pyjsb_highalpha.analysis.cycles.continue_cycles`, RK4
     on the table corners, monodromy by flow-map differences), and the attractors flown (altitude held)
-    from the unstable flat spin at :data:`FIG6_SPIN_FLIGHTS` and from each flown attractor at the next
+    from the unstable flat spin at :data:`FIG6_FLIGHTS` and from each flown attractor at the next
     elevator (:data:`FIG6_SWEEP_STEP`, up to :data:`FIG6_SWEEP_POINTS` each way), each shot to its
     periodic orbit (:func:`~pyjsb_highalpha.analysis.settling.simulated_cycle`); every orbit
     classified by :func:`cycle_regime` and drawn as its min and max of alpha, p and r, solid where stable.
@@ -402,9 +416,9 @@ def fig6(ctx: FigureContext) -> FigureOutput:
         f"|mean p| > 0.5 rad/s; wing rock: a rolling oscillation at moderate alpha with small mean p and r). "
         f"The cycles are continued from the Hopf points of period up to {FIG6_MAX_HOPF_PERIOD_S:g} s "
         f"({FIG6_CYCLE_POINTS} orbits per branch, pseudo-arclength) and found through the attractors flown "
-        f"(altitude held, dt 1/240 s) from the unstable flat spin at elevator "
-        f"{', '.join(f'{e:+g}' for e in FIG6_SPIN_FLIGHTS)} (150 s) and from each flown attractor at the next "
-        f"elevator {FIG6_SWEEP_STEP:g} on (100 s, up to {FIG6_SWEEP_POINTS} each way), every one shot to its "
+        f"(altitude held, dt 1/240 s, 150 s) from the unstable equilibria at elevator "
+        f"{', '.join(f'{e:+g} (alpha {a:g} deg)' for e, a in FIG6_FLIGHTS)} and from each flown attractor at the next "
+        f"elevator {FIG6_SWEEP_STEP:g} on (80 s, up to {FIG6_SWEEP_POINTS} each way), every one shot to its "
         f"periodic orbit (RK4 landing on the table corners, 60 steps per period). Cycle branches: {cyc_text}. "
         + (f"No cycle: {'; '.join(no_cycle)}. " if no_cycle else "")
         + f"Stable equilibria: {st}. Hopf points: {hp}. Folds at elevator {fd}. "
