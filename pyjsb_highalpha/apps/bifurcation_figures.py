@@ -249,6 +249,8 @@ def _fig6_cycles(ctx, model, settings, tabs, span):
                 if nxt is None:
                     break
                 flown.append(nxt)
+            if len(flown) == 1 and d < 0 and out and out[-1]["source"] == "flight" and out[-1]["start"] == e:
+                continue                       # only the start orbit, already in the table going up
             t = _cycle_table(_branch_of([c for c, _ in flown], model), names, "flight", e, first[0].period)
             if t is None:
                 continue
@@ -275,7 +277,8 @@ def _flown_cycle(ctx, model, settings, x, p, until):
     """The periodic attractor flown from ``x`` at elevator ``p`` (altitude held), and its shooting orbit.
 
     :func:`~pyjsb_highalpha.analysis.settling.simulated_cycle` for ``until`` s at dt = 1/240 s, its last
-    20 s sectioned at q = 0; ``(Cycle, simulation result)`` when the section's return times agree within
+    20 s sectioned at q = 0 (when the shooting from the last state fails, 60 s more are flown from there
+    and shot once more); ``(Cycle, simulation result)`` when the section's return times agree within
     1 % (a settled oscillation), alpha swings by more than 0.02 deg and the shooting converges, else None
     (the motion left the regime, or damped onto a stable equilibrium).
     """
@@ -283,6 +286,9 @@ def _flown_cycle(ctx, model, settings, x, p, until):
 
     sim = simulated_cycle(model, x, p, {**settings, model.parameter_name: p}, until=until, dt=1 / 240,
                           window=20.0, steps=_FIG6_SHOOTING["steps"], root=ctx.root)
+    if sim["cycle"] is None and "x_last" in sim:       # oscillating, but the shooting failed: settle 60 s more
+        sim = simulated_cycle(model, sim["x_last"], p, {**settings, model.parameter_name: p}, until=60.0,
+                              dt=1 / 240, window=20.0, steps=_FIG6_SHOOTING["steps"], root=ctx.root)
     rt = sim["section"].return_times() if len(sim["section"]) >= 3 else np.zeros(0)
     cy = sim["cycle"]
     ok = (cy is not None and rt.size >= 2 and np.ptp(rt) < 0.01 * np.mean(rt) and sim["amp_sim"][0] > 0.02)
@@ -333,16 +339,17 @@ def _describe_cycle(t):
     stab = "stable" if st.all() else "unstable" if not st.any() else f"stable at {int(st.sum())} of {st.size} orbits"
     start = (f"born at the Hopf point elevator {t['start']:.4f} (period there {t['hopf_period_s']:.2f} s)"
              if t["source"] == "hopf" else
-             f"flown {'up' if t['direction'] > 0 else 'down'} from elevator {t['start']:+g} in steps of "
+             f"flown {'up' if t['direction'] > 0 else 'down'} from elevator {t['start']:+.3f} in steps of "
              f"{FIG6_SWEEP_STEP:g} (simulated periods {np.min(t['period_sim_s']):.3f}..{np.max(t['period_sim_s']):.3f} s, "
              f"orbit/simulation period within {np.max(np.abs(t['period_s'] / t['period_sim_s'] - 1)) * 100:.2f} %)")
     sps = ", ".join(f"{sp['kind'].replace('_', ' ')} at {sp['param']:.4f}" for sp in t["special_points"])
-    return (f"{t['regime']} {start}: {len(t['param'])} orbits over elevator {np.min(t['param']):.4f}.."
+    n = len(t["param"])
+    return (f"{t['regime']} {start}: {n} orbit{'s' if n != 1 else ''} over elevator {np.min(t['param']):.4f}.."
             f"{np.max(t['param']):.4f}, period {np.min(t['period_s']):.3f}..{np.max(t['period_s']):.3f} s, "
             f"half peak-to-peak alpha {np.min(t['alpha_amp_deg']):.3f}..{np.max(t['alpha_amp_deg']):.3f} deg, "
             f"mean alpha {np.mean((t['alpha_deg_min'] + t['alpha_deg_max']) / 2):.1f} deg, mean p "
             f"{np.mean(t['p_mid']):+.2f}, r {np.mean(t['r_mid']):+.2f} rad/s; {stab}"
-            f" (largest non-trivial |mu| {np.min(t['max_floquet']):.3f}..{np.max(t['max_floquet']):.3f})"
+            f" (largest non-trivial |mu| {np.min(t['max_floquet']):.4f}..{np.max(t['max_floquet']):.4f})"
             + (f"; {sps}" if sps else ""))
 
 

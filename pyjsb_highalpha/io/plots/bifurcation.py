@@ -268,8 +268,9 @@ def plot_regimes(branches: Sequence[Mapping], cycles: Sequence[Mapping], out=Non
     -------
     matplotlib.figure.Figure
         Axis ``k`` shows quantity ``k``: first the equilibrium lines (one per stability run), then per
-        cycle branch and extreme (min, max) one line per stability run in the regime's colour (its
-        ``get_label()`` is ``"<regime> <branch index> <min|max>"``), then the markers.  The legend below
+        cycle branch and extreme (min, max) one line per stability run in the regime's colour with a dot
+        per orbit (filled where stable; its ``get_label()`` is ``"<regime> <branch index> <min|max>"``),
+        then the markers.  The legend below
         the axes lists stable/unstable, the markers drawn and the regimes.
     """
     from matplotlib.lines import Line2D
@@ -306,6 +307,7 @@ def plot_regimes(branches: Sequence[Mapping], cycles: Sequence[Mapping], out=Non
                     y = np.asarray(cy[f"{q}_{side}"], dtype=float)
                     for a, b, s in stability_runs(st):
                         fig.axes[k].plot(p[a:b], y[a:b], color=color, ls="-" if s else "--", lw=1.6 if s else 1.0,
+                                         marker="o", ms=2.5, mfc=color if s else "white", mec=color,
                                          label=f"{regime} {j} {side}")
         for br in branches:
             for sp in br.get("special_points", ()) or ():
