@@ -86,10 +86,11 @@ FIG6_CYCLE_POINTS = 8
 #: Hopf points of Fig. 6 whose cycles are continued: period ``2 pi / omega`` at most this, s (the slower
 #: crossings are the long-period lateral modes near folds, at table corners)
 FIG6_MAX_HOPF_PERIOD_S = 10.0
-#: where Fig. 6 flies from an unstable equilibrium to the attractor: (elevator command, alpha deg of the
-#: equilibrium on the branches): the flat spin between the Hopf points that bound its stable parts
-#: (-0.12) and beyond the last one (+0.8), and the alpha-53 deg equilibrium past its Hopf point (-0.84)
-FIG6_FLIGHTS = ((-0.12, 70.0), (0.8, 73.0), (-0.84, 53.0))
+#: where Fig. 6 flies from an unstable equilibrium to the attractor: (elevator command, alpha deg, spin rate
+#: Omega deg/s of the equilibrium on the branches): the flat spin between the Hopf points that bound its
+#: stable parts (-0.12) and beyond the last one (+0.8), the alpha-53 deg equilibrium past its Hopf point
+#: (-0.84) and the right-rolling equilibrium at alpha 40 deg (-0.46)
+FIG6_FLIGHTS = ((-0.12, 70.0, -90.0), (0.8, 73.0, -93.0), (-0.84, 53.0, 0.0), (-0.46, 40.0, 42.0))
 #: elevator step and largest number of further flights of the sweeps from each flown orbit (each direction):
 #: each flies 80 s from the previous attractor at the next elevator and shoots the orbit it settles on
 FIG6_SWEEP_STEP = 0.05
@@ -227,10 +228,11 @@ def _fig6_cycles(ctx, model, settings, tabs, span):
             notes.append(f"{where}: {cb.message if not len(cb) else 'only a degenerate orbit (period 0)'}")
         if ctx.echo:
             print(f"fig6: cycles from the {where}: {len(cb)} orbits ({cb.message})", file=ctx.echo, flush=True)
-    for e0, a0 in FIG6_FLIGHTS:
-        start = _equilibrium_near(tabs, names, e0, a0)
+    for e0, a0, o0 in FIG6_FLIGHTS:
+        start = _equilibrium_near(tabs, names, e0, a0, o0)
         if start is None:
-            notes.append(f"flight at elevator {e0:+g}: no unstable equilibrium within 3 deg of alpha {a0:g} deg")
+            notes.append(f"flight at elevator {e0:+g}: no unstable equilibrium near alpha {a0:g} deg, Omega "
+                         f"{o0:g} deg/s")
             continue
         e, x = start
         x[names.index("alpha")] += math.radians(0.5)
@@ -260,18 +262,23 @@ def _fig6_cycles(ctx, model, settings, tabs, span):
     return out, notes
 
 
-def _equilibrium_near(tabs, names, param, alpha_deg):
-    """``(parameter, state)`` of the unstable equilibrium-branch point nearest ``param`` within 3 deg of alpha."""
-    best = None
+def _equilibrium_near(tabs, names, param, alpha_deg, omega_deg_s):
+    """``(parameter, state)`` of the unstable equilibrium-branch point nearest ``(param, alpha, Omega)``.
+
+    Distance ``|dp| / 0.02 + |dalpha| / 3 deg + |dOmega| / 20 deg/s`` over the unstable points within
+    0.02 of ``param``; None when there is none within 3 deg of alpha and 20 deg/s of Omega.
+    """
+    best, dist = None, math.inf
     for t in tabs:
         p, a = np.asarray(t["param"], float), np.asarray(t["alpha_deg"], float)
-        cand = np.flatnonzero((np.abs(a - alpha_deg) < 3.0) & ~np.asarray(t["stable"], bool))
-        if cand.size:
-            i = int(cand[np.argmin(np.abs(p[cand] - param))])
-            if best is None or abs(p[i] - param) < abs(best[0] - param):
-                best = (float(p[i]), np.array([t[n][i] for n in names], float))
-    return best if best is not None and abs(best[0] - param) < 0.02 else None
-
+        o = np.asarray(t["omega_deg_s"], float)
+        d = np.abs(p - param) / 0.02 + np.abs(a - alpha_deg) / 3.0 + np.abs(o - omega_deg_s) / 20.0
+        d[(np.abs(p - param) >= 0.02) | (np.abs(a - alpha_deg) >= 3.0) | (np.abs(o - omega_deg_s) >= 20.0)
+          | np.asarray(t["stable"], bool)] = math.inf
+        i = int(np.argmin(d)) if d.size else 0
+        if d.size and d[i] < dist:
+            best, dist = (float(p[i]), np.array([t[n][i] for n in names], float)), float(d[i])
+    return best
 
 def _flown_cycle(ctx, model, settings, x, p, until):
     """The periodic attractor flown from ``x`` at elevator ``p`` (altitude held), and its shooting orbit.
@@ -424,7 +431,7 @@ def fig6(ctx: FigureContext) -> FigureOutput:
         f"The cycles are continued from the Hopf points of period up to {FIG6_MAX_HOPF_PERIOD_S:g} s "
         f"({FIG6_CYCLE_POINTS} orbits per branch, pseudo-arclength) and found through the attractors flown "
         f"(altitude held, dt 1/240 s, 150 s) from the unstable equilibria at elevator "
-        f"{', '.join(f'{e:+g} (alpha {a:g} deg)' for e, a in FIG6_FLIGHTS)} and from each flown attractor at the next "
+        f"{', '.join(f'{e:+g} (alpha {a:g} deg, Omega {o:+g} deg/s)' for e, a, o in FIG6_FLIGHTS)} and from each flown attractor at the next "
         f"elevator {FIG6_SWEEP_STEP:g} on (80 s, up to {FIG6_SWEEP_POINTS} each way), every one shot to its "
         f"periodic orbit (RK4 landing on the table corners, 60 steps per period). Cycle branches: {cyc_text}. "
         + (f"No cycle: {'; '.join(no_cycle)}. " if no_cycle else "")
