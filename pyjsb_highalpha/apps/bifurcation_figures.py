@@ -87,10 +87,10 @@ FIG6_CYCLE_POINTS = 8
 #: crossings are the long-period lateral modes near folds, at table corners)
 FIG6_MAX_HOPF_PERIOD_S = 10.0
 #: where Fig. 6 flies from an unstable equilibrium to the attractor: (elevator command, alpha deg, spin rate
-#: Omega deg/s of the equilibrium on the branches): the flat spin between the Hopf points that bound its
+#: Omega deg/s of the equilibrium on the branches, alpha offset of the start deg; p is offset by 0.02 rad/s): the flat spin between the Hopf points that bound its
 #: stable parts (-0.12) and beyond the last one (+0.8), the alpha-53 deg equilibrium past its Hopf point
 #: (-0.84) and the right-rolling equilibrium at alpha 40 deg (-0.46)
-FIG6_FLIGHTS = ((-0.12, 70.0, -90.0), (0.8, 73.0, -93.0), (-0.84, 53.0, 0.0), (-0.46, 40.0, 42.0))
+FIG6_FLIGHTS = ((-0.12, 70.0, -90.0, 0.5), (0.8, 73.0, -93.0, 0.5), (-0.84, 52.9, 0.0, 0.5), (-0.46, 40.0, 42.0, 0.0))
 #: elevator step and largest number of further flights of the sweeps from each flown orbit (each direction):
 #: each flies 80 s from the previous attractor at the next elevator and shoots the orbit it settles on
 FIG6_SWEEP_STEP = 0.05
@@ -228,14 +228,14 @@ def _fig6_cycles(ctx, model, settings, tabs, span):
             notes.append(f"{where}: {cb.message if not len(cb) else 'only a degenerate orbit (period 0)'}")
         if ctx.echo:
             print(f"fig6: cycles from the {where}: {len(cb)} orbits ({cb.message})", file=ctx.echo, flush=True)
-    for e0, a0, o0 in FIG6_FLIGHTS:
+    for e0, a0, o0, da in FIG6_FLIGHTS:
         start = _equilibrium_near(tabs, names, e0, a0, o0)
         if start is None:
             notes.append(f"flight at elevator {e0:+g}: no unstable equilibrium near alpha {a0:g} deg, Omega "
                          f"{o0:g} deg/s")
             continue
         e, x = start
-        x[names.index("alpha")] += math.radians(0.5)
+        x[names.index("alpha")] += math.radians(da)
         x[names.index("p")] += 0.02
         first = _flown_cycle(ctx, model, settings, x, e, 150.0)
         if first is None:
@@ -431,7 +431,7 @@ def fig6(ctx: FigureContext) -> FigureOutput:
         f"The cycles are continued from the Hopf points of period up to {FIG6_MAX_HOPF_PERIOD_S:g} s "
         f"({FIG6_CYCLE_POINTS} orbits per branch, pseudo-arclength) and found through the attractors flown "
         f"(altitude held, dt 1/240 s, 150 s) from the unstable equilibria at elevator "
-        f"{', '.join(f'{e:+g} (alpha {a:g} deg, Omega {o:+g} deg/s)' for e, a, o in FIG6_FLIGHTS)} and from each flown attractor at the next "
+        f"{', '.join(f'{e:+g} (alpha {a:g} deg, Omega {o:+g} deg/s)' for e, a, o, _ in FIG6_FLIGHTS)} and from each flown attractor at the next "
         f"elevator {FIG6_SWEEP_STEP:g} on (80 s, up to {FIG6_SWEEP_POINTS} each way), every one shot to its "
         f"periodic orbit (RK4 landing on the table corners, 60 steps per period). Cycle branches: {cyc_text}. "
         + (f"No cycle: {'; '.join(no_cycle)}. " if no_cycle else "")
