@@ -284,7 +284,7 @@ def _flown_cycle(ctx, model, settings, x, p, until):
     """The periodic attractor flown from ``x`` at elevator ``p`` (altitude held), and its shooting orbit.
 
     :func:`~pyjsb_highalpha.analysis.settling.simulated_cycle` for ``until`` s at dt = 1/240 s, its last
-    20 s sectioned at q = 0 (when the shooting from the last state fails, 60 s more are flown from there
+    40 s sectioned at q = 0 (when the shooting from the last state fails, 60 s more are flown from there
     and shot once more); ``(Cycle, simulation result)`` when the section's return times agree within
     1 % (a settled oscillation), alpha swings by more than 0.02 deg and the shooting converges, else None
     (the motion left the regime, or damped onto a stable equilibrium).
@@ -292,10 +292,10 @@ def _flown_cycle(ctx, model, settings, x, p, until):
     from pyjsb_highalpha.analysis.settling import simulated_cycle
 
     sim = simulated_cycle(model, x, p, {**settings, model.parameter_name: p}, until=until, dt=1 / 240,
-                          window=20.0, steps=_FIG6_SHOOTING["steps"], root=ctx.root)
+                          window=40.0, steps=_FIG6_SHOOTING["steps"], root=ctx.root)
     if sim["cycle"] is None and "x_last" in sim:       # oscillating, but the shooting failed: settle 60 s more
         sim = simulated_cycle(model, sim["x_last"], p, {**settings, model.parameter_name: p}, until=60.0,
-                              dt=1 / 240, window=20.0, steps=_FIG6_SHOOTING["steps"], root=ctx.root)
+                              dt=1 / 240, window=40.0, steps=_FIG6_SHOOTING["steps"], root=ctx.root)
     rt = sim["section"].return_times() if len(sim["section"]) >= 3 else np.zeros(0)
     cy = sim["cycle"]
     ok = (cy is not None and rt.size >= 2 and np.ptp(rt) < 0.01 * np.mean(rt) and sim["amp_sim"][0] > 0.02)
