@@ -141,6 +141,37 @@ def stability_runs(stable) -> list[tuple[int, int, bool]]:
     return runs
 
 
+def _stacked_figure(n_rows, n_key, ncol, *, width_in, row_height_in, title):
+    """A column of ``n_rows`` axes with room below for a legend of ``n_key`` entries in ``ncol`` columns."""
+    extra = (_legend_rows(n_key, ncol) - 1) * _LEGEND_ROW_IN
+    return new_figure(n_rows, 1, width_in=width_in, row_height_in=row_height_in, title=title,
+                      legend_below=n_key > 0, margins_in={"bottom": MARGINS_IN["bottom"] + extra})
+
+
+def _draw_stability_runs(fig, branches, param, quantities, lw):
+    """Each branch's quantity ``k`` on axis ``k`` in black, solid where stable (line width ``lw[0]``),
+    dashed where unstable (``lw[1]``)."""
+    for br in branches:
+        p = np.asarray(br[param], dtype=float)
+        st = np.asarray(br["stable"], dtype=bool)
+        for k, q in enumerate(quantities):
+            y = np.asarray(br[q], dtype=float)
+            for a, b, s in stability_runs(st):
+                fig.axes[k].plot(p[a:b], y[a:b], color="k", ls="-" if s else "--", lw=lw[0] if s else lw[1])
+
+
+def _draw_special_points(fig, branches, param, quantities, ms):
+    """Each branch's special points (folds, Hopf points, ...) on every axis whose quantity they carry, with the
+    marker of :data:`MARKERS` (open or filled) in black, above the lines."""
+    for br in branches:
+        for sp in br.get("special_points", ()) or ():
+            mk, filled = MARKERS.get(sp["kind"], ("*", True))
+            for k, q in enumerate(quantities):
+                if q in sp:
+                    fig.axes[k].plot([sp[param]], [sp[q]], ls="none", marker=mk, ms=ms, color="k",
+                                     mfc="k" if filled else "white", mec="k", zorder=5)
+
+
 def plot_branches(branches: Sequence[Mapping], out=None, *, quantities: Sequence[str] = ("alpha_deg", "p_rad_s",
                   "r_rad_s", "omega_deg_s"), xlabel: str = "p", title: str | None = None,
                   labels: Sequence[str] | None = None, cycles: Sequence[Mapping] | None = None,
@@ -187,9 +218,7 @@ def plot_branches(branches: Sequence[Mapping], out=None, *, quantities: Sequence
              if any(q in sp for q in quantities)]
     n_key = 2 * bool(branches) + len(set(kinds)) + 2 * bool(cycles) + (len(labels) if labels else 0)
     ncol = 4
-    extra = (_legend_rows(n_key, ncol) - 1) * _LEGEND_ROW_IN
-    fig = new_figure(len(quantities), 1, width_in=width_in, row_height_in=row_height_in, title=title,
-                     legend_below=n_key > 0, margins_in={"bottom": MARGINS_IN["bottom"] + extra})
+    fig = _stacked_figure(len(quantities), n_key, ncol, width_in=width_in, row_height_in=row_height_in, title=title)
     with paper_style():
         handles = []
         for j, br in enumerate(branches):
@@ -284,17 +313,9 @@ def plot_regimes(branches: Sequence[Mapping], cycles: Sequence[Mapping], out=Non
     regimes = list(dict.fromkeys(str(cy.get("regime", "periodic orbits")) for cy in cycles))
     n_key = 2 + len(set(kinds)) + len(regimes)
     ncol = 4
-    extra = (_legend_rows(n_key, ncol) - 1) * _LEGEND_ROW_IN
-    fig = new_figure(len(quantities), 1, width_in=width_in, row_height_in=row_height_in, title=title,
-                     legend_below=True, margins_in={"bottom": MARGINS_IN["bottom"] + extra})
+    fig = _stacked_figure(len(quantities), n_key, ncol, width_in=width_in, row_height_in=row_height_in, title=title)
     with paper_style():
-        for br in branches:
-            p = np.asarray(br[param], dtype=float)
-            st = np.asarray(br["stable"], dtype=bool)
-            for k, q in enumerate(quantities):
-                y = np.asarray(br[q], dtype=float)
-                for a, b, s in stability_runs(st):
-                    fig.axes[k].plot(p[a:b], y[a:b], color="k", ls="-" if s else "--", lw=1.2 if s else 0.7)
+        _draw_stability_runs(fig, branches, param, quantities, lw=(1.2, 0.7))
         for j, cy in enumerate(cycles):
             regime = str(cy.get("regime", "periodic orbits"))
             color = REGIME_COLORS.get(regime, "tab:gray")
@@ -309,13 +330,7 @@ def plot_regimes(branches: Sequence[Mapping], cycles: Sequence[Mapping], out=Non
                         fig.axes[k].plot(p[a:b], y[a:b], color=color, ls="-" if s else "--", lw=1.6 if s else 1.0,
                                          marker="o", ms=2.5, mfc=color if s else "white", mec=color,
                                          label=f"{regime} {j} {side}")
-        for br in branches:
-            for sp in br.get("special_points", ()) or ():
-                mk, filled = MARKERS.get(sp["kind"], ("*", True))
-                for k, q in enumerate(quantities):
-                    if q in sp:
-                        fig.axes[k].plot([sp[param]], [sp[q]], ls="none", marker=mk, ms=4, color="k",
-                                         mfc="k" if filled else "white", mec="k", zorder=5)
+        _draw_special_points(fig, branches, param, quantities, ms=4)
         for cy in cycles:
             color = REGIME_COLORS.get(str(cy.get("regime", "")), "tab:gray")
             for sp in cy.get("special_points", ()) or ():
@@ -502,24 +517,10 @@ def plot_spin_continuation(branches: Sequence[Mapping], out=None, *, levels: Seq
                    key=lambda k: (list(MARKERS).index(k) if k in MARKERS else len(MARKERS), k))
     n_key = 2 + len(kinds) + len(SPIN_MARKERS) + (reference is not None)
     ncol = 3
-    extra = (_legend_rows(n_key, ncol) - 1) * _LEGEND_ROW_IN
-    fig = new_figure(len(quantities), 1, width_in=width_in, row_height_in=row_height_in, title=title,
-                     legend_below=True, margins_in={"bottom": MARGINS_IN["bottom"] + extra})
+    fig = _stacked_figure(len(quantities), n_key, ncol, width_in=width_in, row_height_in=row_height_in, title=title)
     with paper_style():
-        for br in branches:
-            p = np.asarray(br[param], dtype=float)
-            st = np.asarray(br["stable"], dtype=bool)
-            for k, q in enumerate(quantities):
-                y = np.asarray(br[q], dtype=float)
-                for a, b, s in stability_runs(st):
-                    fig.axes[k].plot(p[a:b], y[a:b], color="k", ls="-" if s else "--", lw=1.3 if s else 0.9)
-        for br in branches:
-            for sp in br.get("special_points", ()) or ():
-                mk, filled = MARKERS.get(sp["kind"], ("*", True))
-                for k, q in enumerate(quantities):
-                    if q in sp:
-                        fig.axes[k].plot([sp[param]], [sp[q]], ls="none", marker=mk, ms=5, color="k",
-                                         mfc="k" if filled else "white", mec="k", zorder=5)
+        _draw_stability_runs(fig, branches, param, quantities, lw=(1.3, 0.9))
+        _draw_special_points(fig, branches, param, quantities, ms=5)
         marks = marks or {}
         types = np.asarray([str(t) for t in marks.get("stability", [])], dtype=object)
         for k, q in enumerate(quantities):
