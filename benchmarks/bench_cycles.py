@@ -55,8 +55,7 @@ def hopf_branch(points: int, steps: int, monodromy: str = "magnus") -> tuple:
     tabs = branch_tables(m, trace_branches(m, 0.285, (0.24, 0.285), [st[0].x],
                                            options=ContinuationOptions(max_points=150)))
     h = max((sp for t in tabs for sp in t["special_points"] if sp["kind"] == "hopf"), key=lambda sp: sp["param"])
-    hp = SpecialPoint(kind="hopf", p=float(h["param"]), x=h["x"], index=0, omega=float(h["omega_hopf"]),
-                      eigenvalues=None)
+    hp = SpecialPoint.from_row(h)
     c0 = m.n_calls
     w0, p0 = time.perf_counter(), time.process_time()
     br = continue_cycles(m, hp, (0.24, 0.285), method="rk4", steps=steps, monodromy=monodromy, samples=steps,

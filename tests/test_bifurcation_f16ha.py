@@ -272,7 +272,7 @@ def slow_spin_hopf():
     tabs = branch_tables(m, trace_branches(m, 0.285, (0.24, 0.285), [st[0].x],
                                            options=ContinuationOptions(max_points=150)))
     h = max((sp for t in tabs for sp in t["special_points"] if sp["kind"] == "hopf"), key=lambda sp: sp["param"])
-    hp = SpecialPoint(kind="hopf", p=float(h["param"]), x=h["x"], index=0, omega=float(h["omega_hopf"]))
+    hp = SpecialPoint.from_row(h)
     return m, hp
 
 

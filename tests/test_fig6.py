@@ -104,8 +104,7 @@ def flat_spin_hopf():
     hs = [sp for t in tabs for sp in t["special_points"] if sp["kind"] == "hopf"]
     assert hs, "no Hopf point on the flat spin near elevator 0"
     h = min(hs, key=lambda sp: abs(sp["param"]))
-    return model, SpecialPoint(kind="hopf", p=float(h["param"]), x=np.asarray(h["x"]), index=0,
-                               omega=float(h["omega_hopf"]))
+    return model, SpecialPoint.from_row(h)
 
 
 @pytest.mark.slow

@@ -64,6 +64,7 @@ Examples
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -123,6 +124,26 @@ class SpecialPoint:
     note: str = ""
     tangent: np.ndarray = field(default_factory=lambda: np.zeros(0))
     test_value: float = 0.0
+
+    @classmethod
+    def from_row(cls, row) -> "SpecialPoint":
+        """The point back from its row in :func:`~pyjsb_highalpha.analysis.branches.branch_tables`.
+
+        Parameters
+        ----------
+        row : mapping
+            A ``special_points`` entry of a branch table: ``kind``, ``param``, ``x``, ``omega_hopf``
+            (rad per unit time; NaN for a point that is not a Hopf point), ``note``.
+
+        Returns
+        -------
+        SpecialPoint
+            With ``index`` 0 (the row does not keep the branch position), e.g. the start of
+            :func:`~pyjsb_highalpha.analysis.cycles.continue_cycles` from a Hopf point.
+        """
+        w = float(row.get("omega_hopf", math.nan))
+        return cls(kind=str(row["kind"]), p=float(row["param"]), x=np.asarray(row["x"], float), index=0,
+                   omega=w if math.isfinite(w) else None, note=str(row.get("note", "")))
 
     def __repr__(self):
         om = f", omega={self.omega:.6g}" if self.omega is not None else ""

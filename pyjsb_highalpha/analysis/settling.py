@@ -215,6 +215,19 @@ def simulation_state(sim) -> np.ndarray:
     return np.array([f[n] for n in _RIGID_PROPS] + list(sim.hooks[0].x))
 
 
+def _held_altitude_flight(model, ic, settings, dt, root):
+    """The simulation both cycle checks fly: ``model``'s aircraft from ``ic`` with the unsteady hook and
+    :class:`~pyjsb_highalpha.physics.altitude_hold.AltitudeHold` at ``model.h_ft``, direct surface commands,
+    ``settings`` and JSBSim's AB3 integrators when ``dt < 1/300`` s."""
+    from pyjsb_highalpha.physics.altitude_hold import AltitudeHold
+    from pyjsb_highalpha.physics.unsteady import UnsteadyAero
+    from pyjsb_highalpha.sim.runner import Simulation
+
+    integ = _AB3 if dt < 1.0 / 300.0 else {}
+    return Simulation(model.aircraft, ic=ic, dt=dt, root=root, settings={**settings, "fcs/direct-mode": 1.0, **integ},
+                      hooks=[UnsteadyAero(), AltitudeHold(model.h_ft)])
+
+
 def simulated_cycle(model, x0, p, settings, *, until, dt, window, steps=200, root=None) -> dict:
     """Fly ``model``'s aircraft from ``x0`` at frozen altitude; section its attractor; refine it by shooting.
 
@@ -253,14 +266,8 @@ def simulated_cycle(model, x0, p, settings, *, until, dt, window, steps=200, roo
     from pyjsb_highalpha.analysis.cycles import find_cycle
     from pyjsb_highalpha.analysis.poincare import poincare_section
     from pyjsb_highalpha.core.errors import InputError
-    from pyjsb_highalpha.physics.altitude_hold import AltitudeHold
-    from pyjsb_highalpha.physics.unsteady import UnsteadyAero
-    from pyjsb_highalpha.sim.runner import Simulation
 
-    integ = _AB3 if dt < 1.0 / 300.0 else {}
-    sim = Simulation(model.aircraft, ic=model.ic(x0)["ic"], dt=dt, root=root,
-                     settings={**settings, "fcs/direct-mode": 1.0, **integ},
-                     hooks=[UnsteadyAero(), AltitudeHold(model.h_ft)])
+    sim = _held_altitude_flight(model, model.ic(x0)["ic"], settings, dt, root)
     r = sim.run(until=until)
     t = np.asarray(r["simulation/sim-time-sec"], float)
     w = t > t[-1] - window
@@ -327,16 +334,9 @@ def flown_cycle(model, cycle, settings, *, periods: float = 3.0, dt: float = 1.0
     """
     import math
 
-    from pyjsb_highalpha.physics.altitude_hold import AltitudeHold
-    from pyjsb_highalpha.physics.unsteady import UnsteadyAero
-    from pyjsb_highalpha.sim.runner import Simulation
-
     d = model.ic(cycle.x0)
-    integ = _AB3 if dt < 1.0 / 300.0 else {}
     par = dict(zip(model.parameter_names, np.atleast_1d(np.asarray(cycle.p, float)).tolist()))
-    sim = Simulation(model.aircraft, ic=d["ic"], dt=dt, root=root,
-                     settings={**dict(settings), **par, "fcs/direct-mode": 1.0, **integ},
-                     hooks=[UnsteadyAero(), AltitudeHold(model.h_ft)])
+    sim = _held_altitude_flight(model, d["ic"], {**dict(settings), **par}, dt, root)
     hs = d["hook_states"]
     for h in sim.hooks:                      # the orbit's dynamic states, not the hook's rest state
         if h.state_names and all(n in hs for n in h.state_names):

@@ -668,7 +668,7 @@ def _run_cycles(model, run: RunSpec, out_dir: Path, prefix: str, progress, resul
                 continue
             from pyjsb_highalpha.analysis.continuation import SpecialPoint
 
-            hp = SpecialPoint(kind="hopf", p=sp["param"], x=sp["x"], index=0, omega=sp["omega_hopf"])
+            hp = SpecialPoint.from_row(sp)
             try:                        # the spec's step is that of the equilibria: cycles keep their own
                 cb = continue_cycles(model, hp, run.span, options=run.options(step=None,
                                                                              max_points=min(run.max_points, 60)),

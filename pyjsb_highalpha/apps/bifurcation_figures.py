@@ -213,8 +213,7 @@ def _fig6_cycles(ctx, model, settings, tabs, span):
     opts = {"step": 0.1, "max_step": 0.4, "tol": 1e-7, "max_newton": 6}
     out, notes = [], []
     for sp in _hopf_clusters(tabs, FIG6_MAX_HOPF_PERIOD_S):
-        hp = SpecialPoint(kind="hopf", p=float(sp["param"]), x=np.asarray(sp["x"], float), index=0,
-                          omega=float(sp["omega_hopf"]))
+        hp = SpecialPoint.from_row(sp)
         cb = continue_cycles(model, hp, span, options=ContinuationOptions(max_points=FIG6_CYCLE_POINTS, **opts),
                              **_FIG6_SHOOTING)
         where = (f"Hopf point at elevator {hp.p:.4f} (alpha {sp['alpha_deg']:.1f} deg, Omega "
@@ -399,7 +398,6 @@ def fig6(ctx: FigureContext) -> FigureOutput:
     cfg = spec.model.configuration(root)
     xcg, cn0, shape = (cfg.get(k, math.nan) for k in ("inertia/xcg-frac-cbar", "aero/asymmetry/cn0",
                                                         "aero/asymmetry/shape"))
-    where = f"the {spec.model.scenario} aircraft: cg {xcg:g}, Cn0 {cn0:g} (shape {shape:g}), {spec.model.h_ft:,.0f} ft"
     xlabel = f"elevator command (+1 = full nose-down tail {_tail_max(root):+g} deg)"
     tabs, fig_eq, s, csvs, body = _spec_branches(ctx, "fig6", runs, img_eq, xlabel=xlabel,
                                                  title=f"f16ha, the {spec.model.scenario} aircraft (Cn0 {cn0:g}): "
